@@ -1,0 +1,379 @@
+// BRL, Bricklayer's own format (thesis 5.3, Figures 5.7 and 5.8).
+//   type 1: "cube x y z" + six faces (bottom, front, right, back, left, top), each
+//           "r g b a fF fE fV smooth": the keyword and 51 numbers, which may wrap over lines.
+//   type 2: "v x y z", "e a b" (0-based vertex ids), "f v0..vn-1 e0..en-1 r g b a smooth"
+//           where edge i joins vertex i and i+1.
+// The reader works on tokens, not lines; '#' starts a comment that runs to the end of the line.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <tuple>
+#include <unordered_map>
+
+#include "io/format.h"
+#include "io/io_util.h"
+
+namespace bl::io {
+namespace {
+
+using detail::fmtDouble;
+using detail::fmtFloat;
+
+struct Token {
+  const char* p = nullptr;
+  size_t n = 0;
+  size_t line = 0;
+  bool eof() const { return p == nullptr; }
+  bool is(const char* s) const { return !eof() && n == std::strlen(s) && std::memcmp(p, s, n) == 0; }
+};
+
+class Lexer {
+ public:
+  explicit Lexer(const Bytes& b)
+      : p_(reinterpret_cast<const char*>(b.data())), end_(p_ + b.size()) {}
+  const Token& peek() {
+    if (!hasPeek_) {
+      peek_ = scan();
+      hasPeek_ = true;
+    }
+    return peek_;
+  }
+  Token next() {
+    Token t = peek();
+    hasPeek_ = false;
+    return t;
+  }
+  size_t line() const { return line_; }
+
+ private:
+  static bool space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
+  Token scan() {
+    while (p_ < end_) {
+      char c = *p_;
+      if (c == '\n') {
+        ++line_;
+        ++p_;
+      } else if (space(c)) {
+        ++p_;
+      } else if (c == '#') {
+        while (p_ < end_ && *p_ != '\n') ++p_;
+      } else {
+        break;
+      }
+    }
+    Token t;
+    t.line = line_;
+    if (p_ >= end_) return t;
+    t.p = p_;
+    while (p_ < end_ && !space(*p_) && *p_ != '#') ++p_;
+    t.n = size_t(p_ - t.p);
+    return t;
+  }
+  const char* p_;
+  const char* end_;
+  size_t line_ = 1;
+  Token peek_;
+  bool hasPeek_ = false;
+};
+
+std::string at(size_t line) { return "line " + std::to_string(line) + ": "; }
+
+// Reads the numbers after a keyword (until the next token that is not a number). Stores at
+// most `cap` of them (values and lines) and returns how many there were.
+size_t readNumbers(Lexer& lx, std::vector<double>& vals, std::vector<size_t>& lines, size_t cap) {
+  vals.clear();
+  lines.clear();
+  size_t count = 0;
+  for (;;) {
+    const Token& t = lx.peek();
+    double v;
+    if (t.eof() || !detail::parseNumber(t.p, t.n, v)) break;
+    if (count < cap) {
+      vals.push_back(v);
+      lines.push_back(t.line);
+    }
+    ++count;
+    lx.next();
+  }
+  return count;
+}
+
+std::string unknownKeyword(const Token& t, const char* expected) {
+  double v;
+  if (detail::parseNumber(t.p, t.n, v))
+    return at(t.line) + "unexpected number " + detail::quoteToken(t.p, t.n) + " (expected " + expected + ")";
+  return at(t.line) + "unknown keyword " + detail::quoteToken(t.p, t.n) + " (expected " + expected + ")";
+}
+
+Result<LoadedModel> readType1(Lexer& lx) {
+  CubeGrid grid;
+  std::vector<double> vals;
+  std::vector<size_t> lines;
+  vals.reserve(52);
+  lines.reserve(52);
+  std::unordered_map<CellKey, size_t> firstLine;
+  for (;;) {
+    Token kw = lx.next();
+    if (kw.eof()) break;
+    if (!kw.is("cube")) return Result<LoadedModel>::fail(unknownKeyword(kw, "'cube'"));
+    size_t count = readNumbers(lx, vals, lines, 51);
+    if (count != 51)
+      return Result<LoadedModel>::fail(at(kw.line) + "expected 51 numbers after 'cube', got " + std::to_string(count));
+    glm::ivec3 cell;
+    for (int a = 0; a < 3; ++a) {
+      double v = vals[a];
+      if (v != std::floor(v) || std::fabs(v) > double(CubeGrid::kCoordLimit))
+        return Result<LoadedModel>::fail(at(lines[a]) + "cube coordinate " + fmtDouble(v) +
+                                         " is not an integer within the grid");
+      cell[a] = int(v);
+    }
+    if (!CubeGrid::inBounds(cell))
+      return Result<LoadedModel>::fail(at(kw.line) + "cube outside the grid (coordinates must lie in [" +
+                                       std::to_string(-CubeGrid::kCoordLimit) + ", " +
+                                       std::to_string(CubeGrid::kCoordLimit) + "))");
+    Cube cube;
+    cube.cell = cell;
+    for (int d = 0; d < kDirCount; ++d) {
+      const size_t base = 3 + size_t(d) * 8;
+      for (int i = 0; i < 7; ++i) {
+        double v = vals[base + i];
+        if (!(v >= 0.0 && v <= 1.0))
+          return Result<LoadedModel>::fail(at(lines[base + i]) + (i < 4 ? "colour" : "subdivision factor") +
+                                           " of the " + dirName(d) + " face is " + fmtDouble(v) +
+                                           ", must be in [0, 1]");
+      }
+      double s = vals[base + 7];
+      if (s != 0.0 && s != 1.0)
+        return Result<LoadedModel>::fail(at(lines[base + 7]) + "smooth flag of the " + dirName(d) +
+                                         " face is " + fmtDouble(s) + ", must be 0 or 1");
+      FaceAttr& fa = cube.faces[d];
+      fa.color = {float(vals[base]), float(vals[base + 1]), float(vals[base + 2]), float(vals[base + 3])};
+      fa.factors = {float(vals[base + 4]), float(vals[base + 5]), float(vals[base + 6])};
+      fa.smooth = s == 1.0;
+    }
+    CellKey key = CubeGrid::key(cell);
+    auto [it, fresh] = firstLine.emplace(key, kw.line);
+    if (!fresh)
+      return Result<LoadedModel>::fail(at(kw.line) + "duplicate cube at " + std::to_string(cell.x) + " " +
+                                       std::to_string(cell.y) + " " + std::to_string(cell.z) +
+                                       " (first on line " + std::to_string(it->second) + ")");
+    if (grid.size() >= CubeGrid::kMaxCubes)
+      return Result<LoadedModel>::fail(at(kw.line) + "too many cubes (at most " +
+                                       std::to_string(CubeGrid::kMaxCubes) + ")");
+    grid.put(cube);
+  }
+  LoadedModel m;
+  m.cubes = std::move(grid);
+  return m;
+}
+
+bool asIndex(double v, uint32_t& out) {
+  if (!(v >= 0.0) || v != std::floor(v) || v > 4294967295.0) return false;
+  out = uint32_t(v);
+  return true;
+}
+
+Result<LoadedModel> readType2(Lexer& lx) {
+  PolyMesh mesh;
+  std::vector<std::array<uint32_t, 2>> edges;
+  std::vector<size_t> edgeLine, faceLine;
+  std::vector<uint32_t> faceEdges;  // per corner, the edge id
+  std::vector<double> vals;
+  std::vector<size_t> lines;
+  std::vector<uint32_t> ids;
+  auto fail = [](size_t line, const std::string& msg) { return Result<LoadedModel>::fail(at(line) + msg); };
+  for (;;) {
+    Token kw = lx.next();
+    if (kw.eof()) break;
+    if (kw.is("v")) {
+      size_t count = readNumbers(lx, vals, lines, 3);
+      if (count != 3) return fail(kw.line, "expected 3 numbers after 'v', got " + std::to_string(count));
+      for (int a = 0; a < 3; ++a)
+        if (!std::isfinite(vals[a])) return fail(lines[a], "vertex coordinate is not a finite number");
+      if (mesh.positions.size() >= kMaxMeshVertices)
+        return fail(kw.line, "too many vertices (at most " + std::to_string(kMaxMeshVertices) + ")");
+      mesh.addVertex({vals[0], vals[1], vals[2]});
+    } else if (kw.is("e")) {
+      size_t count = readNumbers(lx, vals, lines, 2);
+      if (count != 2) return fail(kw.line, "expected 2 numbers after 'e', got " + std::to_string(count));
+      std::array<uint32_t, 2> e;
+      for (int i = 0; i < 2; ++i)
+        if (!asIndex(vals[i], e[i])) return fail(lines[i], "edge vertex id " + fmtDouble(vals[i]) + " is not a valid id");
+      if (e[0] == e[1]) return fail(kw.line, "edge joins vertex " + std::to_string(e[0]) + " with itself");
+      if (edges.size() >= 4 * kMaxMeshFaces)
+        return fail(kw.line, "too many edges (at most " + std::to_string(4 * kMaxMeshFaces) + ")");
+      edges.push_back(e);
+      edgeLine.push_back(kw.line);
+    } else if (kw.is("f")) {
+      const size_t cap = 2 * kMaxFaceVertices + 5;
+      size_t count = readNumbers(lx, vals, lines, cap);
+      if (count < 11 || (count - 5) % 2 != 0)
+        return fail(kw.line, "expected 2n+5 numbers after 'f' (n >= 3 vertex ids, n edge ids, r g b a smooth), got " +
+                                 std::to_string(count));
+      if (count > cap)
+        return fail(kw.line, "face has more than " + std::to_string(kMaxFaceVertices) + " vertices");
+      const size_t n = (count - 5) / 2;
+      ids.resize(2 * n);
+      for (size_t i = 0; i < 2 * n; ++i)
+        if (!asIndex(vals[i], ids[i]))
+          return fail(lines[i], std::string(i < n ? "vertex" : "edge") + " id " + fmtDouble(vals[i]) +
+                                    " is not a valid id");
+      for (size_t i = 0; i < n; ++i)
+        for (size_t j = i + 1; j < n; ++j)
+          if (ids[i] == ids[j]) {
+            if (n > 64) break;  // long faces: checked below with a sort
+            return fail(kw.line, "face uses vertex " + std::to_string(ids[i]) + " twice");
+          }
+      if (n > 64) {
+        std::vector<uint32_t> s(ids.begin(), ids.begin() + n);
+        std::sort(s.begin(), s.end());
+        if (std::adjacent_find(s.begin(), s.end()) != s.end()) return fail(kw.line, "face uses a vertex twice");
+      }
+      const size_t c = 2 * n;
+      for (size_t i = 0; i < 4; ++i)
+        if (!(vals[c + i] >= 0.0 && vals[c + i] <= 1.0))
+          return fail(lines[c + i], "face colour " + fmtDouble(vals[c + i]) + " must be in [0, 1]");
+      if (vals[c + 4] != 0.0 && vals[c + 4] != 1.0)
+        return fail(lines[c + 4], "face smooth flag " + fmtDouble(vals[c + 4]) + " must be 0 or 1");
+      if (mesh.faces.size() >= kMaxMeshFaces)
+        return fail(kw.line, "too many faces (at most " + std::to_string(kMaxMeshFaces) + ")");
+      FaceData fd;
+      fd.color = {float(vals[c]), float(vals[c + 1]), float(vals[c + 2]), float(vals[c + 3])};
+      fd.smooth = vals[c + 4] == 1.0;
+      fd.factors = presetFactors(fd.smooth ? Preset::Sphere : Preset::Block);
+      fd.hasCube = false;
+      fd.source = int32_t(mesh.faces.size());
+      mesh.addFace(ids.data(), uint32_t(n), fd);
+      faceEdges.insert(faceEdges.end(), ids.begin() + n, ids.end());
+      faceLine.push_back(kw.line);
+    } else {
+      return Result<LoadedModel>::fail(unknownKeyword(kw, "'v', 'e' or 'f'"));
+    }
+  }
+  if (mesh.faces.empty()) return fail(lx.line(), "no faces in the file");
+  const size_t nv = mesh.positions.size();
+  for (size_t e = 0; e < edges.size(); ++e)
+    for (uint32_t v : edges[e])
+      if (v >= nv)
+        return fail(edgeLine[e], "edge " + std::to_string(e) + " uses vertex " + std::to_string(v) + ", but there are " +
+                                     std::to_string(nv) + " vertices");
+  for (size_t f = 0; f < mesh.faceCount(); ++f) {
+    const uint32_t n = mesh.faceSize(f);
+    const uint32_t* v = mesh.faceCorners(f);
+    const uint32_t* fe = faceEdges.data() + mesh.faceStart[f];
+    for (uint32_t i = 0; i < n; ++i) {
+      if (v[i] >= nv)
+        return fail(faceLine[f], "face uses vertex " + std::to_string(v[i]) + ", but there are " + std::to_string(nv) +
+                                     " vertices");
+      if (fe[i] >= edges.size())
+        return fail(faceLine[f], "face uses edge " + std::to_string(fe[i]) + ", but there are " +
+                                     std::to_string(edges.size()) + " edges");
+      uint32_t a = v[i], b = v[(i + 1) % n];
+      const auto& e = edges[fe[i]];
+      if (!((e[0] == a && e[1] == b) || (e[0] == b && e[1] == a)))
+        return fail(faceLine[f], "edge " + std::to_string(fe[i]) + " joins vertices " + std::to_string(e[0]) + " and " +
+                                     std::to_string(e[1]) + ", but the face needs an edge from " + std::to_string(a) +
+                                     " to " + std::to_string(b));
+    }
+  }
+  Status s = validateMesh(mesh);
+  if (!s.ok()) return Result<LoadedModel>::fail(s.error);
+  LoadedModel m;
+  m.mesh = std::move(mesh);
+  return m;
+}
+
+void appendFace(std::string& line, const FaceAttr& a) {
+  for (float v : {a.color.r, a.color.g, a.color.b, a.color.a, a.factors.face, a.factors.edge, a.factors.vertex}) {
+    line += ' ';
+    line += fmtFloat(v);
+  }
+  line += a.smooth ? " 1" : " 0";
+}
+
+const char* kHeader = "# BRL File Saved from Bricklayer\n";
+
+}  // namespace
+
+Result<LoadedModel> readBrl(const Bytes& bytes) {
+  if (bytes.size() > kMaxFileBytes) return Result<LoadedModel>::fail("file is too large (more than 512 MiB)");
+  Lexer lx(bytes);
+  Token t = lx.next();
+  if (t.eof()) return Result<LoadedModel>::fail(at(lx.line()) + "empty file (expected 'type 1' or 'type 2')");
+  if (!t.is("type"))
+    return Result<LoadedModel>::fail(at(t.line) + "expected 'type 1' or 'type 2', got " + detail::quoteToken(t.p, t.n));
+  std::vector<double> vals;
+  std::vector<size_t> lines;
+  size_t count = readNumbers(lx, vals, lines, 1);
+  if (count != 1 || (vals[0] != 1.0 && vals[0] != 2.0))
+    return Result<LoadedModel>::fail(at(t.line) + "expected 'type 1' or 'type 2'");
+  return vals[0] == 1.0 ? readType1(lx) : readType2(lx);
+}
+
+Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOptions& o) {
+  using R = Result<std::vector<OutputFile>>;
+  OutputFile file{o.baseName + ".brl", {}};
+  std::string text = kHeader;
+  if (in.cubes) {
+    // Type 1: cells are integers, so the scale does not apply.
+    text += "type 1\n";
+    std::vector<const Cube*> cubes;
+    cubes.reserve(in.cubes->size());
+    for (const Cube& c : in.cubes->cubes()) cubes.push_back(&c);
+    std::sort(cubes.begin(), cubes.end(), [](const Cube* a, const Cube* b) {
+      return std::tie(a->cell.x, a->cell.y, a->cell.z) < std::tie(b->cell.x, b->cell.y, b->cell.z);
+    });
+    std::string line;
+    for (const Cube* c : cubes) {
+      line = "cube " + std::to_string(c->cell.x) + " " + std::to_string(c->cell.y) + " " + std::to_string(c->cell.z);
+      for (const FaceAttr& a : c->faces) appendFace(line, a);
+      line += '\n';
+      text += line;
+    }
+    detail::append(file.bytes, text);
+    return std::vector<OutputFile>{std::move(file)};
+  }
+  Status s = detail::checkExportMesh(in, o);
+  if (!s.ok()) return R::fail(s.error);
+  const PolyMesh& m = *in.mesh;
+  text += "type 2\n";
+  detail::append(file.bytes, text);
+  std::string line;
+  for (const glm::dvec3& p : m.positions) {
+    line = "v " + fmtDouble(p.x * o.scale) + " " + fmtDouble(p.y * o.scale) + " " + fmtDouble(p.z * o.scale) + "\n";
+    detail::append(file.bytes, line);
+  }
+  // Edges: unique undirected vertex pairs, numbered in the order the faces meet them.
+  std::unordered_map<uint64_t, uint32_t> edgeId;
+  edgeId.reserve(m.corners.size());
+  std::vector<uint32_t> cornerEdge(m.corners.size());
+  std::string edgesText;
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    const uint32_t n = m.faceSize(f);
+    const uint32_t* v = m.faceCorners(f);
+    for (uint32_t i = 0; i < n; ++i) {
+      uint32_t a = v[i], b = v[(i + 1) % n];
+      uint64_t key = (uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+      auto [it, fresh] = edgeId.emplace(key, uint32_t(edgeId.size()));
+      if (fresh) {
+        line = "e " + std::to_string(a) + " " + std::to_string(b) + "\n";
+        detail::append(file.bytes, line);
+      }
+      cornerEdge[m.faceStart[f] + i] = it->second;
+    }
+  }
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    const uint32_t n = m.faceSize(f);
+    const uint32_t* v = m.faceCorners(f);
+    line = "f";
+    for (uint32_t i = 0; i < n; ++i) line += " " + std::to_string(v[i]);
+    for (uint32_t i = 0; i < n; ++i) line += " " + std::to_string(cornerEdge[m.faceStart[f] + i]);
+    const FaceData& d = m.faces[f];
+    for (float c : {d.color.r, d.color.g, d.color.b, d.color.a}) line += " " + fmtFloat(c);
+    line += d.smooth ? " 1\n" : " 0\n";
+    detail::append(file.bytes, line);
+  }
+  return std::vector<OutputFile>{std::move(file)};
+}
+
+}  // namespace bl::io

@@ -1,0 +1,74 @@
+// One file per format behind this small interface (after Goxel's file_format.h).
+// Readers take bytes and give a model or a message naming the line or byte offset;
+// they never touch the model that is open. Writers take the model and give files.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/grid/cube_grid.h"
+#include "core/mesh/poly_mesh.h"
+#include "core/result.h"
+
+namespace bl::io {
+
+using Bytes = std::vector<uint8_t>;
+
+// What a reader gives: a cube model (BRL type 1) or a free mesh (BRL type 2, OBJ).
+struct LoadedModel {
+  std::optional<CubeGrid> cubes;
+  std::optional<PolyMesh> mesh;
+};
+
+struct OutputFile {
+  std::string name;  // file name (the main one first; OBJ adds its .mtl)
+  Bytes bytes;
+};
+
+struct ExportOptions {
+  double scale = 1.0;  // one cube = one unit = one metre; must be finite and > 0
+  std::string baseName = "model";  // names companion files (model.mtl) and references to them
+};
+
+// What a writer is given: the cubes (only BRL type 1 writes them) and the mesh to write.
+struct ExportInput {
+  const CubeGrid* cubes = nullptr;  // modelling phase and no subdivision: BRL writes type 1
+  const PolyMesh* mesh = nullptr;   // always set (BRL type 1 needs only cubes)
+};
+
+struct FileFormat {
+  const char* id;          // "brl", "obj", "stl", "stl-ascii", "glb", "gltf"
+  const char* label;       // for menus
+  const char* extension;   // ".brl"
+  Result<LoadedModel> (*read)(const Bytes& bytes);                                   // null: cannot read
+  Result<std::vector<OutputFile>> (*write)(const ExportInput& in, const ExportOptions& o);  // null: cannot write
+};
+
+// All formats; lookup by id or by a file name's extension (case-insensitive).
+const std::vector<FileFormat>& formats();
+const FileFormat* formatById(const std::string& id);
+const FileFormat* formatForFileName(const std::string& fileName);
+
+// Convenience: read by file name's extension.
+Result<LoadedModel> readModel(const Bytes& bytes, const std::string& fileName);
+
+// The readers and writers themselves (also reachable through formats()).
+Result<LoadedModel> readBrl(const Bytes& bytes);
+Result<LoadedModel> readObj(const Bytes& bytes);
+// OBJ with the text of its .mtl (colours from Kd and d/Tr); mtl may be empty.
+Result<LoadedModel> readObjWithMtl(const Bytes& obj, const Bytes& mtl);
+Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOptions& o);
+Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOptions& o);
+Result<std::vector<OutputFile>> writeStlBinary(const ExportInput& in, const ExportOptions& o);
+Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const ExportOptions& o);
+Result<std::vector<OutputFile>> writeGlb(const ExportInput& in, const ExportOptions& o);
+Result<std::vector<OutputFile>> writeGltf(const ExportInput& in, const ExportOptions& o);
+
+// Limits against absurd files (a clear message, not an out-of-memory crash).
+constexpr size_t kMaxFileBytes = size_t(512) << 20;
+constexpr size_t kMaxMeshVertices = 20'000'000;
+constexpr size_t kMaxMeshFaces = 20'000'000;
+constexpr size_t kMaxFaceVertices = 1'000'000;  // corners of one polygon
+
+}  // namespace bl::io

@@ -1,0 +1,45 @@
+// The format registry: lookup by id and by a file name's extension.
+#include <algorithm>
+#include <cctype>
+
+#include "io/format.h"
+
+namespace bl::io {
+
+const std::vector<FileFormat>& formats() {
+  static const std::vector<FileFormat> all = {
+      {"brl", "Bricklayer (.brl)", ".brl", &readBrl, &writeBrl},
+      {"obj", "Wavefront OBJ + MTL (.obj)", ".obj", &readObj, &writeObj},
+      {"stl", "STL, binary (.stl)", ".stl", nullptr, &writeStlBinary},
+      {"stl-ascii", "STL, ASCII (.stl)", ".stl", nullptr, &writeStlAscii},
+      {"glb", "glTF 2.0, binary (.glb)", ".glb", nullptr, &writeGlb},
+      {"gltf", "glTF 2.0, embedded (.gltf)", ".gltf", nullptr, &writeGltf},
+  };
+  return all;
+}
+
+const FileFormat* formatById(const std::string& id) {
+  for (const FileFormat& f : formats())
+    if (id == f.id) return &f;
+  return nullptr;
+}
+
+const FileFormat* formatForFileName(const std::string& fileName) {
+  size_t dot = fileName.find_last_of('.');
+  size_t slash = fileName.find_last_of("/\\");
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return nullptr;
+  std::string ext = fileName.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  for (const FileFormat& f : formats())
+    if (ext == f.extension) return &f;  // the first one: ".stl" is binary STL
+  return nullptr;
+}
+
+Result<LoadedModel> readModel(const Bytes& bytes, const std::string& fileName) {
+  const FileFormat* f = formatForFileName(fileName);
+  if (!f) return Result<LoadedModel>::fail("unknown file type: " + fileName + " (open .brl or .obj)");
+  if (!f->read) return Result<LoadedModel>::fail(std::string("cannot open ") + f->extension + " files (open .brl or .obj)");
+  return f->read(bytes);
+}
+
+}  // namespace bl::io

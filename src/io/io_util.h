@@ -1,0 +1,152 @@
+// Helpers shared by the format files (not part of the io interface).
+#pragma once
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "io/format.h"
+
+namespace bl::io::detail {
+
+// Shortest decimal text that reads back as exactly the same float / double.
+inline std::string fmtFloat(float v) {
+  char buf[48];
+  for (int digits = 6; digits <= 9; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
+    if (std::strtof(buf, nullptr) == v) break;
+  }
+  if (std::strcmp(buf, "-0") == 0) return "0";
+  return buf;
+}
+inline std::string fmtDouble(double v) {
+  char buf[48];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  if (std::strcmp(buf, "-0") == 0) return "0";
+  return buf;
+}
+
+inline void append(Bytes& out, const std::string& s) { out.insert(out.end(), s.begin(), s.end()); }
+
+// A token for an error message: at most 24 printable characters.
+inline std::string quoteToken(const char* p, size_t n) {
+  std::string s = "'";
+  for (size_t i = 0; i < n && i < 24; ++i) {
+    unsigned char c = static_cast<unsigned char>(p[i]);
+    if (c >= 32 && c < 127) {
+      s += char(c);
+    } else {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02x", c);
+      s += b;
+    }
+  }
+  if (n > 24) s += "...";
+  return s + "'";
+}
+
+// Parses a whole token as a number (decimal; no hex, no inf/nan). False if it is not one.
+inline bool parseNumber(const char* p, size_t n, double& out) {
+  if (n == 0 || n > 64) return false;
+  char buf[72];
+  std::memcpy(buf, p, n);
+  buf[n] = 0;
+  // Only characters of a decimal number: sign, digits, '.', exponent.
+  bool digit = false;
+  for (size_t i = 0; i < n; ++i) {
+    char c = buf[i];
+    if (c >= '0' && c <= '9') digit = true;
+    else if (!(c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E')) return false;
+  }
+  if (!digit) return false;
+  char* end = nullptr;
+  double v = std::strtod(buf, &end);
+  if (end != buf + n) return false;
+  out = v;
+  return true;
+}
+
+inline Status checkScale(const ExportOptions& o) {
+  if (!std::isfinite(o.scale) || o.scale <= 0) return Status::fail("export: scale must be a finite number > 0");
+  return Status::success();
+}
+
+// Area-weighted face normal (length = twice the area), Newell's method.
+inline glm::dvec3 newell(const PolyMesh& m, size_t f) {
+  glm::dvec3 nrm(0.0);
+  uint32_t n = m.faceSize(f);
+  const uint32_t* v = m.faceCorners(f);
+  for (uint32_t i = 0; i < n; ++i) {
+    const glm::dvec3& a = m.positions[v[i]];
+    const glm::dvec3& b = m.positions[v[(i + 1) % n]];
+    nrm.x += (a.y - b.y) * (a.z + b.z);
+    nrm.y += (a.z - b.z) * (a.x + b.x);
+    nrm.z += (a.x - b.x) * (a.y + b.y);
+  }
+  return nrm;
+}
+
+inline glm::dvec3 unitOr(const glm::dvec3& v, const glm::dvec3& fallback) {
+  double len = glm::length(v);
+  if (!(len > 1e-300) || !std::isfinite(len)) return fallback;
+  return v / len;
+}
+
+// Per vertex: the normalized sum of the area-weighted normals of the smooth faces around it
+// (zero vector for vertices no smooth face uses). usedBySmooth marks those vertices.
+inline std::vector<glm::dvec3> smoothVertexNormals(const PolyMesh& m, std::vector<char>& usedBySmooth) {
+  std::vector<glm::dvec3> acc(m.vertexCount(), glm::dvec3(0.0));
+  usedBySmooth.assign(m.vertexCount(), 0);
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    if (!m.faces[f].smooth) continue;
+    glm::dvec3 n = newell(m, f);
+    const uint32_t* v = m.faceCorners(f);
+    for (uint32_t i = 0; i < m.faceSize(f); ++i) {
+      acc[v[i]] += n;
+      usedBySmooth[v[i]] = 1;
+    }
+  }
+  for (size_t i = 0; i < acc.size(); ++i)
+    if (usedBySmooth[i]) acc[i] = unitOr(acc[i], glm::dvec3(0, 1, 0));
+  return acc;
+}
+
+inline glm::dvec3 faceUnitNormal(const PolyMesh& m, size_t f) { return unitOr(newell(m, f), glm::dvec3(0, 1, 0)); }
+
+// Triangles of face f as corner triples (indices into the face's corners): quads are cut
+// along the shorter diagonal, other polygons fanned from corner 0.
+inline void triangulateFace(const PolyMesh& m, size_t f, std::vector<uint32_t>& tris) {
+  tris.clear();
+  uint32_t n = m.faceSize(f);
+  const uint32_t* v = m.faceCorners(f);
+  if (n == 4) {
+    double d02 = glm::length(m.positions[v[2]] - m.positions[v[0]]);
+    double d13 = glm::length(m.positions[v[3]] - m.positions[v[1]]);
+    if (d13 < d02) {
+      tris.insert(tris.end(), {1, 2, 3, 1, 3, 0});
+    } else {
+      tris.insert(tris.end(), {0, 1, 2, 0, 2, 3});
+    }
+    return;
+  }
+  for (uint32_t i = 1; i + 1 < n; ++i) tris.insert(tris.end(), {0, i, i + 1});
+}
+
+inline Status checkExportMesh(const ExportInput& in, const ExportOptions& o) {
+  Status s = checkScale(o);
+  if (!s.ok()) return s;
+  if (!in.mesh) return Status::fail("export: no mesh given");
+  s = validateMesh(*in.mesh);
+  if (!s.ok()) return s;
+  if (in.mesh->faceCount() == 0) return Status::fail("export: the model is empty");
+  return Status::success();
+}
+
+}  // namespace bl::io::detail

@@ -1,0 +1,273 @@
+// Wavefront OBJ + MTL. Export: quads stay quads, one material per distinct RGBA, smooth faces
+// share averaged vertex normals ("s 1"), flat faces get one normal each ("s off").
+// Import: tinyobjloader parses faces, materials and smoothing groups; a line-based pre-scan
+// checks what tinyobjloader accepts silently (indices out of range, bad numbers) and gives
+// the line of the problem. Positions come from the pre-scan (exact strtod).
+#define TINYOBJLOADER_IMPLEMENTATION
+#define TINYOBJLOADER_USE_DOUBLE
+#include <tiny_obj_loader.h>
+
+#include <algorithm>
+#include <map>
+#include <tuple>
+
+#include "io/format.h"
+#include "io/io_util.h"
+
+namespace bl::io {
+namespace {
+
+using detail::fmtDouble;
+using detail::fmtFloat;
+
+std::string at(size_t line) { return "line " + std::to_string(line) + ": "; }
+
+struct Prescan {
+  std::vector<glm::dvec3> positions;
+  size_t faces = 0;
+  size_t corners = 0;
+};
+
+struct Span {
+  const char* p;
+  size_t n;
+  bool is(const char* s) const { return n == std::strlen(s) && std::memcmp(p, s, n) == 0; }
+};
+
+void splitTokens(const char* b, const char* e, std::vector<Span>& out) {
+  out.clear();
+  const char* p = b;
+  while (p < e) {
+    while (p < e && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\v' || *p == '\f')) ++p;
+    if (p >= e || *p == '#') break;
+    const char* s = p;
+    while (p < e && !(*p == ' ' || *p == '\t' || *p == '\r' || *p == '\v' || *p == '\f' || *p == '#')) ++p;
+    out.push_back({s, size_t(p - s)});
+  }
+}
+
+// Parses the vertex part of a face token ("7", "7/1", "7//3", "-2/1/1").
+bool faceVertexIndex(const Span& t, long long& idx) {
+  size_t i = 0, n = t.n;
+  bool neg = false;
+  if (i < n && (t.p[i] == '-' || t.p[i] == '+')) neg = t.p[i++] == '-';
+  if (i >= n || t.p[i] < '0' || t.p[i] > '9') return false;
+  long long v = 0;
+  for (; i < n && t.p[i] >= '0' && t.p[i] <= '9'; ++i) {
+    v = v * 10 + (t.p[i] - '0');
+    if (v > (1LL << 40)) return false;
+  }
+  if (i < n && t.p[i] != '/') return false;
+  idx = neg ? -v : v;
+  return true;
+}
+
+Status prescan(const std::string& text, Prescan& out) {
+  std::vector<Span> tok;
+  std::vector<uint32_t> faceVerts;
+  size_t line = 0;
+  const char* p = text.data();
+  const char* end = p + text.size();
+  while (p < end) {
+    ++line;
+    const char* e = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
+    if (!e) e = end;
+    splitTokens(p, e, tok);
+    p = e + (e < end ? 1 : 0);
+    if (tok.empty()) continue;
+    if (tok[0].is("v")) {
+      if (tok.size() < 4) return Status::fail(at(line) + "expected 3 numbers after 'v', got " + std::to_string(tok.size() - 1));
+      glm::dvec3 v;
+      for (size_t i = 1; i < tok.size(); ++i) {
+        double d;
+        if (!detail::parseNumber(tok[i].p, tok[i].n, d) || !std::isfinite(d))
+          return Status::fail(at(line) + "bad vertex coordinate " + detail::quoteToken(tok[i].p, tok[i].n));
+        if (i <= 3) v[int(i - 1)] = d;
+      }
+      if (out.positions.size() >= kMaxMeshVertices)
+        return Status::fail(at(line) + "too many vertices (at most " + std::to_string(kMaxMeshVertices) + ")");
+      out.positions.push_back(v);
+    } else if (tok[0].is("f")) {
+      const size_t n = tok.size() - 1;
+      if (n < 3) return Status::fail(at(line) + "face has " + std::to_string(n) + " vertices (needs at least 3)");
+      if (n > kMaxFaceVertices) return Status::fail(at(line) + "face has too many vertices");
+      const long long nv = (long long)out.positions.size();
+      faceVerts.clear();
+      for (size_t i = 1; i < tok.size(); ++i) {
+        long long idx;
+        if (!faceVertexIndex(tok[i], idx)) return Status::fail(at(line) + "bad face vertex " + detail::quoteToken(tok[i].p, tok[i].n));
+        if (idx == 0 || idx > nv || idx < -nv)
+          return Status::fail(at(line) + "face vertex " + std::to_string(idx) + " out of range (" + std::to_string(nv) +
+                              " vertices so far)");
+        faceVerts.push_back(uint32_t(idx > 0 ? idx - 1 : nv + idx));
+      }
+      std::sort(faceVerts.begin(), faceVerts.end());
+      if (std::adjacent_find(faceVerts.begin(), faceVerts.end()) != faceVerts.end())
+        return Status::fail(at(line) + "face uses a vertex twice");
+      if (++out.faces > kMaxMeshFaces)
+        return Status::fail(at(line) + "too many faces (at most " + std::to_string(kMaxMeshFaces) + ")");
+      out.corners += n;
+    }
+  }
+  if (out.faces == 0) return Status::fail(at(line == 0 ? 1 : line) + "no faces in the file");
+  return Status::success();
+}
+
+float unitClamp(double v, float fallback) {
+  if (!std::isfinite(v)) return fallback;
+  return float(std::min(1.0, std::max(0.0, v)));
+}
+
+}  // namespace
+
+Result<LoadedModel> readObjWithMtl(const Bytes& objBytes, const Bytes& mtlBytes) {
+  using R = Result<LoadedModel>;
+  if (objBytes.size() > kMaxFileBytes || mtlBytes.size() > kMaxFileBytes) return R::fail("file is too large (more than 512 MiB)");
+  const void* nul = std::memchr(objBytes.data(), 0, objBytes.size());
+  if (nul) {
+    size_t off = size_t(static_cast<const uint8_t*>(nul) - objBytes.data());
+    size_t line = 1 + size_t(std::count(objBytes.begin(), objBytes.begin() + off, uint8_t('\n')));
+    return R::fail(at(line) + "NUL byte: not a text file (byte offset " + std::to_string(off) + ")");
+  }
+  std::string text(objBytes.begin(), objBytes.end());
+  std::string mtl(mtlBytes.begin(), mtlBytes.end());
+  if (mtl.find('\0') != std::string::npos) return R::fail("mtl: NUL byte: not a text file");
+  Prescan pre;
+  Status s = prescan(text, pre);
+  if (!s.ok()) return R::fail(s.error);
+
+  tinyobj::ObjReaderConfig cfg;
+  cfg.triangulate = false;
+  cfg.vertex_color = false;
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromString(text, mtl, cfg)) {
+    std::string err = reader.Error();
+    while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
+    for (char& c : err)
+      if (c == '\n' || c == '\r') c = ' ';
+    return R::fail("obj: " + (err.empty() ? std::string("could not be parsed") : err));
+  }
+  const auto& attrib = reader.GetAttrib();
+  const auto& shapes = reader.GetShapes();
+  const auto& materials = reader.GetMaterials();
+  if (attrib.vertices.size() != pre.positions.size() * 3) return R::fail("obj: vertex count mismatch while parsing");
+
+  PolyMesh mesh;
+  mesh.reserve(pre.positions.size(), pre.faces, pre.corners);
+  mesh.positions = pre.positions;
+  const size_t nv = mesh.positions.size();
+  std::vector<uint32_t> verts;
+  for (const auto& shape : shapes) {
+    const auto& m = shape.mesh;
+    size_t idx = 0;
+    for (size_t f = 0; f < m.num_face_vertices.size(); ++f) {
+      const size_t n = m.num_face_vertices[f];
+      if (idx + n > m.indices.size()) return R::fail("obj: face table is inconsistent");
+      if (n < 3) return R::fail("obj: face " + std::to_string(mesh.faceCount()) + " has fewer than 3 vertices");
+      verts.clear();
+      for (size_t i = 0; i < n; ++i) {
+        int vi = m.indices[idx + i].vertex_index;
+        if (vi < 0 || size_t(vi) >= nv) return R::fail("obj: vertex index out of range");
+        verts.push_back(uint32_t(vi));
+      }
+      idx += n;
+      FaceData fd;
+      int mat = f < m.material_ids.size() ? m.material_ids[f] : -1;
+      if (mat >= 0 && size_t(mat) < materials.size()) {
+        const auto& mm = materials[size_t(mat)];
+        Rgba grey;
+        fd.color = {unitClamp(mm.diffuse[0], grey.r), unitClamp(mm.diffuse[1], grey.g), unitClamp(mm.diffuse[2], grey.b),
+                    unitClamp(mm.dissolve, 1.0f)};
+      }
+      fd.smooth = f < m.smoothing_group_ids.size() && m.smoothing_group_ids[f] != 0;
+      fd.factors = presetFactors(fd.smooth ? Preset::Sphere : Preset::Block);
+      fd.hasCube = false;
+      fd.source = int32_t(mesh.faceCount());
+      if (mesh.faceCount() >= kMaxMeshFaces) return R::fail("obj: too many faces");
+      mesh.addFace(verts.data(), uint32_t(n), fd);
+    }
+  }
+  if (mesh.faceCount() != pre.faces) return R::fail("obj: face count mismatch while parsing");
+  s = validateMesh(mesh);
+  if (!s.ok()) return R::fail("obj: " + s.error);
+  LoadedModel out;
+  out.mesh = std::move(mesh);
+  return out;
+}
+
+Result<LoadedModel> readObj(const Bytes& bytes) { return readObjWithMtl(bytes, {}); }
+
+Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOptions& o) {
+  using R = Result<std::vector<OutputFile>>;
+  Status s = detail::checkExportMesh(in, o);
+  if (!s.ok()) return R::fail(s.error);
+  const PolyMesh& m = *in.mesh;
+  const std::string mtlName = o.baseName + ".mtl";
+  OutputFile obj{o.baseName + ".obj", {}}, mtl{mtlName, {}};
+  std::string line;
+
+  // Materials: one per distinct RGBA, numbered in order of first use.
+  auto rgbaKey = [](const Rgba& c) { return std::make_tuple(c.r, c.g, c.b, c.a); };
+  std::map<std::tuple<float, float, float, float>, size_t> matOf;
+  std::vector<Rgba> mats;
+  std::vector<size_t> faceMat(m.faceCount());
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    auto [it, fresh] = matOf.emplace(rgbaKey(m.faces[f].color), mats.size());
+    if (fresh) mats.push_back(m.faces[f].color);
+    faceMat[f] = it->second;
+  }
+  auto matName = [](size_t i) { return "material_" + std::to_string(i); };
+  detail::append(mtl.bytes, "# MTL File Exported from Bricklayer\n");
+  for (size_t i = 0; i < mats.size(); ++i) {
+    const Rgba& c = mats[i];
+    line = "\nnewmtl " + matName(i) + "\nKa 0 0 0\nKd " + fmtFloat(c.r) + " " + fmtFloat(c.g) + " " + fmtFloat(c.b) +
+           "\nKs 0 0 0\nd " + fmtFloat(c.a) + "\nTr " + fmtFloat(1.0f - c.a) + "\nillum 2\n";
+    detail::append(mtl.bytes, line);
+  }
+
+  detail::append(obj.bytes, "# OBJ File Exported from Bricklayer\nmtllib " + mtlName + "\no " + o.baseName + "\n");
+  for (const glm::dvec3& p : m.positions) {
+    line = "v " + fmtDouble(p.x * o.scale) + " " + fmtDouble(p.y * o.scale) + " " + fmtDouble(p.z * o.scale) + "\n";
+    detail::append(obj.bytes, line);
+  }
+  // Normals: smooth vertices first (in vertex order), then one per flat face.
+  std::vector<char> usedBySmooth;
+  std::vector<glm::dvec3> vn = detail::smoothVertexNormals(m, usedBySmooth);
+  std::vector<uint32_t> vertexNormal(m.vertexCount(), 0);
+  uint32_t next = 1;
+  auto writeNormal = [&](const glm::dvec3& n) {
+    glm::vec3 f(n);
+    detail::append(obj.bytes, "vn " + fmtFloat(f.x) + " " + fmtFloat(f.y) + " " + fmtFloat(f.z) + "\n");
+    return next++;
+  };
+  for (size_t v = 0; v < m.vertexCount(); ++v)
+    if (usedBySmooth[v]) vertexNormal[v] = writeNormal(vn[v]);
+  std::vector<uint32_t> faceNormal(m.faceCount(), 0);
+  for (size_t f = 0; f < m.faceCount(); ++f)
+    if (!m.faces[f].smooth) faceNormal[f] = writeNormal(detail::faceUnitNormal(m, f));
+
+  size_t curMat = SIZE_MAX;
+  int curSmooth = -1;
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    if (faceMat[f] != curMat) {
+      curMat = faceMat[f];
+      detail::append(obj.bytes, "usemtl " + matName(curMat) + "\n");
+    }
+    int sm = m.faces[f].smooth ? 1 : 0;
+    if (sm != curSmooth) {
+      curSmooth = sm;
+      detail::append(obj.bytes, sm ? "s 1\n" : "s off\n");
+    }
+    line = "f";
+    const uint32_t* v = m.faceCorners(f);
+    for (uint32_t i = 0; i < m.faceSize(f); ++i) {
+      uint32_t n = sm ? vertexNormal[v[i]] : faceNormal[f];
+      line += " " + std::to_string(v[i] + 1) + "//" + std::to_string(n);
+    }
+    line += '\n';
+    detail::append(obj.bytes, line);
+  }
+  return std::vector<OutputFile>{std::move(obj), std::move(mtl)};
+}
+
+}  // namespace bl::io

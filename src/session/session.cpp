@@ -1,0 +1,113 @@
+// The open document: loading goes through io::readModel (a broken file never reaches the
+// editor), exporting picks the cubes or the right mesh for the phase and level asked for.
+#include "session/session.h"
+
+#include <cmath>
+
+#include "core/subdiv/refine.h"
+
+namespace bl {
+
+namespace {
+std::string stemOf(const std::string& fileName) {
+  size_t s = fileName.find_last_of("/\\");
+  std::string name = s == std::string::npos ? fileName : fileName.substr(s + 1);
+  size_t d = name.find_last_of('.');
+  return d == std::string::npos || d == 0 ? name : name.substr(0, d);
+}
+}  // namespace
+
+Json Session::load(const io::Bytes& bytes, const std::string& fileName) {
+  Result<io::LoadedModel> r = io::readModel(bytes, fileName);
+  if (!r.ok()) return {{"ok", false}, {"error", r.error()}};
+  const std::string label = "Open " + fileName;
+  Json out = {{"ok", true}};
+  if (r->cubes) {
+    out["kind"] = "cubes";
+    out["cubes"] = r->cubes->size();
+    editor.replaceWithCubes(std::move(*r->cubes), label);
+  } else if (r->mesh) {
+    out["kind"] = "mesh";
+    out["vertices"] = r->mesh->vertexCount();
+    out["faces"] = r->mesh->faceCount();
+    editor.replaceWithMesh(std::move(*r->mesh), label);
+  } else {
+    return {{"ok", false}, {"error", fileName + ": the file holds no model"}};
+  }
+  documentName = stemOf(fileName);
+  out["name"] = documentName;
+  return out;
+}
+
+void Session::newModel() {
+  editor.replaceWithCubes(CubeGrid(), "New model");
+  documentName = "untitled";
+}
+
+Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& request) const {
+  using R = Result<std::vector<io::OutputFile>>;
+  const io::FileFormat* fmt = io::formatById(request.format);
+  if (!fmt || !fmt->write) return R::fail("unknown export format '" + request.format + "'");
+  if (request.subdiv < -1 || request.subdiv > kMaxSubdivLevel)
+    return R::fail("subdiv must be -1 (as shown) or 0.." + std::to_string(kMaxSubdivLevel));
+  io::ExportOptions opt;
+  opt.scale = request.scale;
+  opt.baseName = request.baseName.empty() ? documentName : request.baseName;
+  if (opt.baseName.empty()) opt.baseName = "model";
+  io::ExportInput in;
+  PolyMesh owned;
+  if (editor.phase() == Phase::Modelling) {
+    const int level = request.subdiv < 0 ? editor.subdivLevel() : request.subdiv;
+    if (std::string(fmt->id) == "brl" && level == 0) {
+      in.cubes = &editor.grid();
+      in.mesh = &editor.baseMesh();
+    } else if (level == editor.subdivLevel()) {
+      in.mesh = &editor.displayMesh();
+    } else {
+      owned = subdivide(editor.baseMesh(), level);
+      in.mesh = &owned;
+    }
+  } else {
+    if (request.subdiv > 0) {
+      owned = subdivide(editor.postMesh(), request.subdiv);
+      in.mesh = &owned;
+    } else {
+      in.mesh = &editor.postMesh();
+    }
+  }
+  return fmt->write(in, opt);
+}
+
+Result<ExportRequest> exportRequestFromJson(const std::string& format, const Json& options) {
+  using R = Result<ExportRequest>;
+  ExportRequest req;
+  req.format = format;
+  const io::FileFormat* fmt = io::formatById(format);
+  if (!fmt || !fmt->write) return R::fail("unknown export format '" + format + "' (brl, obj, stl, stl-ascii, glb, gltf)");
+  if (options.is_null()) return req;
+  if (!options.is_object()) return R::fail("export options must be an object");
+  for (auto it = options.begin(); it != options.end(); ++it) {
+    const std::string& k = it.key();
+    const Json& v = it.value();
+    if (k == "format") {
+      continue;
+    } else if (k == "scale") {
+      if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= 0)
+        return R::fail("scale must be a number > 0");
+      req.scale = v.get<double>();
+    } else if (k == "subdiv") {
+      if (!v.is_number_integer() || v.get<long long>() < -1 || v.get<long long>() > kMaxSubdivLevel)
+        return R::fail("subdiv must be an integer from -1 to " + std::to_string(kMaxSubdivLevel));
+      req.subdiv = int(v.get<long long>());
+    } else if (k == "baseName" || k == "name") {
+      if (!v.is_string()) return R::fail(k + " must be a string");
+      req.baseName = v.get<std::string>();
+      if (req.baseName.find_first_of("/\\") != std::string::npos) return R::fail(k + " must be a plain file name");
+    } else {
+      return R::fail("unknown export option '" + k + "' (scale, subdiv, baseName)");
+    }
+  }
+  return req;
+}
+
+}  // namespace bl
