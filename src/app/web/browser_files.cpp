@@ -1,0 +1,81 @@
+// Browser side of files (Emscripten only): downloads through a Blob, the hidden file input,
+// dropped files. See browser_files.h. The JS half of drops lives in web/bricklayer-api.js.
+#include "app/web/browser_files.h"
+
+#include <emscripten.h>
+
+#include <utility>
+
+#include "app/web/js_api.h"
+
+// clang-format off
+EM_JS(void, bl_js_save_file, (const char* name, const uint8_t* data, size_t size), {
+  const bytes = HEAPU8.slice(data, data + size);  // copy: the heap may grow or be reused
+  const fileName = UTF8ToString(name);
+  const blob = new Blob([bytes], {type: "application/octet-stream"});
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement("a");
+  a.href = url;
+  a.download = fileName;
+  a.style.display = "none";
+  document.body.appendChild(a);
+  a.click();
+  setTimeout(function() { URL.revokeObjectURL(url); a.remove(); }, 30000);
+});
+
+EM_JS(void, bl_js_open_picker, (const char* accept), {
+  let input = document.getElementById("bl-file-input");
+  if (!input) {
+    input = document.createElement("input");
+    input.type = "file";
+    input.id = "bl-file-input";
+    input.style.display = "none";
+    document.body.appendChild(input);
+  }
+  if (!input.dataset.blBound) {
+    input.dataset.blBound = "1";
+    input.addEventListener("change", function() {
+      const file = input.files && input.files[0];
+      input.value = "";
+      if (!file) return;
+      file.arrayBuffer().then(function(buf) {
+        if (window.bricklayer && window.bricklayer._deliverFile)
+          window.bricklayer._deliverFile(new Uint8Array(buf), file.name, 1);
+      });
+    });
+  }
+  input.accept = UTF8ToString(accept);
+  input.click();
+});
+// clang-format on
+
+namespace {
+std::function<void(std::string, std::vector<uint8_t>)> g_pendingPicker;
+}
+
+namespace bl::app {
+
+bool saveFile(const std::string& name, const std::vector<uint8_t>& bytes, std::string* error) {
+  bl_js_save_file(name.c_str(), bytes.data(), bytes.size());
+  return true;
+}
+
+void openFilePicker(const char* accept, std::function<void(std::string name, std::vector<uint8_t> bytes)> onFile) {
+  g_pendingPicker = std::move(onFile);
+  bl_js_open_picker(accept ? accept : "");
+}
+
+}  // namespace bl::app
+
+extern "C" EMSCRIPTEN_KEEPALIVE void bl_file_picked(const uint8_t* bytes, size_t size, const char* fileName,
+                                                    int fromPicker) {
+  std::vector<uint8_t> data(bytes, bytes + (bytes ? size : 0));
+  std::string name = fileName ? fileName : "";
+  if (g_pendingPicker) {
+    auto cb = std::move(g_pendingPicker);
+    g_pendingPicker = nullptr;
+    cb(std::move(name), std::move(data));
+    return;
+  }
+  bl::app::deliverBrowserFile(std::move(name), std::move(data), fromPicker != 0);
+}

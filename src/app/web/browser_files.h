@@ -1,0 +1,31 @@
+// Files to and from the browser: downloads, the file picker, dropped files.
+//
+// Build (src/app/CMakeLists.txt adds these by platform):
+//   Emscripten: src/app/web/js_api.cpp src/app/web/browser_files.cpp
+//   native:     src/app/web/js_api.cpp src/app/web/browser_files_native.cpp
+//
+// Web: saveFile makes a Blob and clicks an <a download> (works without a user gesture; caught
+// by Playwright's 'download' event). openFilePicker opens the page's hidden <input type=file>
+// (id "bl-file-input", created on demand); the picked file comes back through the callback on
+// a later frame. A file dropped onto the page while a picker is pending goes to that picker's
+// callback; otherwise to the handler set with bl::app::setOpenFileHandler (js_api.h) — so a
+// dropped file opens exactly like a picked one if the app registers its Open callback there.
+//
+// Native stand-ins: saveFile writes <name> into the current directory; openFilePicker reads
+// the file named by the environment variable BL_OPEN_FILE (if set) and calls onFile at once,
+// otherwise it prints a message and does nothing.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace bl::app {
+
+// Returns false (and leaves a message in *error if given) when the file could not be written.
+bool saveFile(const std::string& name, const std::vector<uint8_t>& bytes, std::string* error = nullptr);
+
+// accept: like the HTML attribute, e.g. ".brl,.obj". A new call replaces a pending one.
+void openFilePicker(const char* accept, std::function<void(std::string name, std::vector<uint8_t> bytes)> onFile);
+
+}  // namespace bl::app

@@ -1,0 +1,187 @@
+// The JS API over the one Session (see js_api.h). Everything here returns errors as JSON
+// results; nothing throws across the JS boundary.
+#include "app/web/js_api.h"
+
+#include <cstdlib>
+#include <cstring>
+
+#include <nlohmann/json.hpp>
+
+#include "session/session.h"
+
+#if __has_include("ui/widget_rects.h")
+#include "ui/widget_rects.h"
+#define BL_HAVE_WIDGET_RECTS 1
+#endif
+
+#ifdef __EMSCRIPTEN__
+#include <emscripten.h>
+#else
+#define EMSCRIPTEN_KEEPALIVE
+#endif
+
+namespace bl::app {
+namespace {
+
+using Json = nlohmann::json;
+
+bl::Session* g_session = nullptr;
+ShowMessageFn g_showMessage;
+OpenFileFn g_openFile;
+std::string g_lastMessage;
+std::vector<io::OutputFile> g_exported;
+
+char* dupString(const std::string& s) {
+  char* out = static_cast<char*>(std::malloc(s.size() + 1));
+  if (!out) return nullptr;
+  std::memcpy(out, s.data(), s.size());
+  out[s.size()] = '\0';
+  return out;
+}
+
+char* reply(const Json& j) { return dupString(j.dump(-1, ' ', false, Json::error_handler_t::replace)); }
+char* fail(const std::string& msg) { return reply(Json{{"ok", false}, {"error", msg}}); }
+
+void show(const std::string& msg) {
+  g_lastMessage = msg;
+  if (g_showMessage) g_showMessage(msg);
+}
+
+}  // namespace
+
+void installJsApi(bl::Session* session, ShowMessageFn showMessage) {
+  g_session = session;
+  g_showMessage = std::move(showMessage);
+}
+
+void setOpenFileHandler(OpenFileFn onFile) { g_openFile = std::move(onFile); }
+
+const std::string& lastJsApiMessage() { return g_lastMessage; }
+
+void deliverBrowserFile(std::string name, std::vector<uint8_t> bytes, bool /*fromPicker*/) {
+  if (g_openFile) {
+    g_openFile(std::move(name), std::move(bytes));
+    return;
+  }
+  if (!g_session) return;
+  Json r = g_session->load(bytes, name);
+  if (r.value("ok", false))
+    show("Opened " + name);
+  else
+    show("Could not open " + name + ": " + r.value("error", std::string("unknown error")));
+}
+
+}  // namespace bl::app
+
+using namespace bl::app;
+using Json = nlohmann::json;
+
+extern "C" {
+
+EMSCRIPTEN_KEEPALIVE char* bl_run(const char* commandJson) {
+  if (!g_session) return fail("the editor is not ready");
+  if (!commandJson) return fail("no command");
+  Json cmd = Json::parse(commandJson, nullptr, /*allow_exceptions=*/false);
+  if (cmd.is_discarded()) return fail("the command is not valid JSON");
+  if (!cmd.is_object()) return fail("a command is a JSON object like {\"op\": \"addCube\", \"x\": 0, \"y\": 0, \"z\": 0}");
+  try {
+    return reply(g_session->editor.run(cmd));
+  } catch (const std::exception& e) {
+    return fail(std::string("internal error: ") + e.what());
+  }
+}
+
+EMSCRIPTEN_KEEPALIVE char* bl_load(const uint8_t* bytes, size_t size, const char* fileName) {
+  if (!g_session) return fail("the editor is not ready");
+  std::string name = fileName ? fileName : "";
+  if (name.empty()) return fail("a file name is needed to know the format (e.g. model.brl)");
+  bl::io::Bytes data(bytes, bytes + (bytes ? size : 0));
+  try {
+    return reply(g_session->load(data, name));
+  } catch (const std::exception& e) {
+    return fail(std::string("could not open ") + name + ": " + e.what());
+  }
+}
+
+EMSCRIPTEN_KEEPALIVE char* bl_export(const char* format, const char* optionsJson) {
+  g_exported.clear();
+  if (!g_session) return fail("the editor is not ready");
+  Json options = Json::object();
+  if (optionsJson && *optionsJson) {
+    options = Json::parse(optionsJson, nullptr, false);
+    if (options.is_discarded() || !options.is_object()) return fail("export options must be a JSON object");
+  }
+  try {
+    auto req = bl::exportRequestFromJson(format ? format : "", options);
+    if (!req.ok()) return fail(req.error());
+    auto files = g_session->exportFiles(req.value());
+    if (!files.ok()) return fail(files.error());
+    g_exported = std::move(files.value());
+  } catch (const std::exception& e) {
+    return fail(std::string("export failed: ") + e.what());
+  }
+  Json list = Json::array();
+  for (const auto& f : g_exported) list.push_back(Json{{"name", f.name}, {"size", f.bytes.size()}});
+  return reply(Json{{"ok", true}, {"files", list}});
+}
+
+EMSCRIPTEN_KEEPALIVE const uint8_t* bl_export_data(int i) {
+  if (i < 0 || size_t(i) >= g_exported.size()) return nullptr;
+  return g_exported[size_t(i)].bytes.data();
+}
+
+EMSCRIPTEN_KEEPALIVE size_t bl_export_size(int i) {
+  if (i < 0 || size_t(i) >= g_exported.size()) return 0;
+  return g_exported[size_t(i)].bytes.size();
+}
+
+EMSCRIPTEN_KEEPALIVE char* bl_stats() {
+  if (!g_session) return fail("the editor is not ready");
+  try {
+    Json s = g_session->editor.stats();
+    if (s.is_object() && !s.contains("ok")) s["ok"] = true;
+    return reply(s);
+  } catch (const std::exception& e) {
+    return fail(std::string("internal error: ") + e.what());
+  }
+}
+
+EMSCRIPTEN_KEEPALIVE char* bl_undo() {
+  if (!g_session) return fail("the editor is not ready");
+  std::string label = g_session->editor.undoLabel();
+  if (!g_session->editor.undo()) return fail("nothing to undo");
+  return reply(Json{{"ok", true}, {"undone", label}});
+}
+
+EMSCRIPTEN_KEEPALIVE char* bl_redo() {
+  if (!g_session) return fail("the editor is not ready");
+  std::string label = g_session->editor.redoLabel();
+  if (!g_session->editor.redo()) return fail("nothing to redo");
+  return reply(Json{{"ok", true}, {"redone", label}});
+}
+
+EMSCRIPTEN_KEEPALIVE char* bl_widget_rects() {
+  Json list = Json::array();
+#ifdef BL_HAVE_WIDGET_RECTS
+  for (const auto& r : bl::ui::lastFrameWidgetRects())
+    list.push_back(Json{{"id", r.id}, {"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h}});
+#endif
+  return reply(list);
+}
+
+EMSCRIPTEN_KEEPALIVE char* bl_debug() {
+  Json d = Json::object();
+  if (&bl::app::appDebugJson) {
+    Json app = Json::parse(bl::app::appDebugJson(), nullptr, false);
+    if (!app.is_discarded()) d = app;
+    if (!d.is_object()) d = Json{{"app", d}};
+  }
+  d["jsApi"] = Json{{"status", g_lastMessage}, {"ready", g_session != nullptr}};
+  return reply(d);
+}
+
+EMSCRIPTEN_KEEPALIVE char* bl_status() { return reply(Json{{"status", g_lastMessage}}); }
+
+EMSCRIPTEN_KEEPALIVE void bl_free(void* p) { std::free(p); }
+
+}  // extern "C"

@@ -1,0 +1,79 @@
+// The JavaScript API of the web editor (web/bricklayer-api.js wraps it as window.bricklayer).
+// C functions exported to JS over the one bl::Session the app registers at start.
+//
+// The app calls once, after creating its Session and before the main loop:
+//     bl::app::installJsApi(&session, [](const std::string& msg) { /* status bar */ });
+// This file compiles natively too (the bl_* functions are then plain C functions nobody calls),
+// so the app may call installJsApi on both platforms.
+//
+// Contract with the app (src/app, src/ui):
+//   - std::string bl::app::appDebugJson();   defined by the app: a JSON object (camera matrices,
+//     viewport, ...; please include "status": the status-bar text). Declared weak here: when
+//     the app does not define it, bl_debug() returns {}.
+//   - src/ui/widget_rects.h: const std::vector<WidgetRect>& lastFrameWidgetRects() (fields id, x,
+//     y, w, h) — bl_widget_rects() returns them unchanged. They are ImGui coordinates: with
+//     SDL_WINDOW_ALLOW_HIGHDPI on Emscripten, ImGui's DisplaySize is the canvas' CSS size, so
+//     these are CSS pixels relative to the canvas' top-left corner (what page.mouse uses).
+//   - a file dropped on the page (or picked with no openFilePicker pending) goes to the handler
+//     set by setOpenFileHandler(); without one it is loaded into the session and the result is
+//     shown with showMessage.
+//
+// Memory: every returned char* is a malloc'd NUL-terminated UTF-8 JSON string that the caller
+// frees with bl_free (or Module._free). bl_export keeps the exported files in a buffer owned
+// here until the next bl_export; bl_export_data(i) / bl_export_size(i) point into it.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace bl {
+class Session;
+}
+
+namespace bl::app {
+
+using ShowMessageFn = std::function<void(const std::string&)>;
+using OpenFileFn = std::function<void(std::string name, std::vector<uint8_t> bytes)>;
+
+void installJsApi(bl::Session* session, ShowMessageFn showMessage);
+
+// What happens to a file dropped onto the page (also used when no picker is pending).
+void setOpenFileHandler(OpenFileFn onFile);
+// Routes a file that arrived from the browser (drop or picker) — used by browser_files.cpp.
+void deliverBrowserFile(std::string name, std::vector<uint8_t> bytes, bool fromPicker);
+
+// The last message passed to showMessage through this API (for tests: bl_status()).
+const std::string& lastJsApiMessage();
+
+// Defined by the app (src/app); weak so that a missing definition links (bl_debug gives {}).
+std::string appDebugJson() __attribute__((weak));
+
+}  // namespace bl::app
+
+extern "C" {
+// {"op": ...} JSON in -> result JSON out ({"ok":true,...} / {"ok":false,"error":...}).
+char* bl_run(const char* commandJson);
+// Opens a file (bytes + name for the format) as one undoable step; on error nothing changes.
+char* bl_load(const uint8_t* bytes, size_t size, const char* fileName);
+// Exports {"format": "glb"|"gltf"|"obj"|"stl"|"stl-ascii"|"brl"} with options JSON
+// ({"scale":1,"subdiv":-1,"baseName":"model"}). Result: {"ok":true,"files":[{"name","size"}]}.
+char* bl_export(const char* format, const char* optionsJson);
+const uint8_t* bl_export_data(int fileIndex);
+size_t bl_export_size(int fileIndex);
+// The fields of `bricklayer-cli info`.
+char* bl_stats();
+char* bl_undo();
+char* bl_redo();
+// [{"id","x","y","w","h"}] of the last frame (CSS pixels, canvas top-left origin).
+char* bl_widget_rects();
+// The app's debug JSON plus {"jsApi":{"status": last message}}.
+char* bl_debug();
+// {"status": last message shown through the JS API}.
+char* bl_status();
+void bl_free(void* p);
+// Called by the browser side with a file from the picker (fromPicker=1) or a drop (0).
+// `bytes` is owned by the caller.
+void bl_file_picked(const uint8_t* bytes, size_t size, const char* fileName, int fromPicker);
+}
