@@ -1,0 +1,32 @@
+# Layers, lowest first; each links only the ones below it.
+
+# core: the geometry kernel, no GL/SDL/ImGui/browser/file I/O.
+add_library(bl_core STATIC
+  core/types.cpp
+  core/grid/cube_grid.cpp
+  core/shell/shell.cpp
+  core/mesh/poly_mesh.cpp
+  core/mesh/mesh_ops.cpp
+  core/subdiv/topology.cpp
+  core/subdiv/rules.cpp
+  core/subdiv/refine.cpp
+  core/edit/history.cpp
+  core/edit/selection.cpp
+  core/edit/editor.cpp
+  core/edit/commands.cpp
+)
+target_include_directories(bl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(NOT EMSCRIPTEN)
+  target_link_libraries(bl_core PUBLIC glm::glm nlohmann_json::nlohmann_json)
+endif()
+
+add_subdirectory(io)
+add_subdirectory(session)
+if(NOT EMSCRIPTEN)
+  add_subdirectory(cli)
+endif()
+if(BL_BUILD_APP)
+  add_subdirectory(render)
+  add_subdirectory(ui)
+  add_subdirectory(app)
+endif()

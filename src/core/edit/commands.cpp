@@ -1,0 +1,740 @@
+// The command registry and the handlers behind Editor::run. A handler validates everything
+// first and builds the complete change; only then does it commit, so a failed command
+// changes nothing.
+#include "core/edit/commands.h"
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "core/mesh/mesh_ops.h"
+#include "core/subdiv/refine.h"
+
+namespace bl {
+
+namespace {
+
+struct CommandError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+[[noreturn]] void fail(const std::string& msg) { throw CommandError(msg); }
+
+std::string cellText(const glm::ivec3& c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
+}
+
+// ---- argument parsing ----
+
+double number(const Json& args, const char* name, std::optional<double> fallback = std::nullopt) {
+  auto it = args.find(name);
+  if (it == args.end() || it->is_null()) {
+    if (fallback) return *fallback;
+    fail(std::string("missing argument '") + name + "'");
+  }
+  if (!it->is_number()) fail(std::string("argument '") + name + "' must be a number");
+  double v = it->get<double>();
+  if (!std::isfinite(v)) fail(std::string("argument '") + name + "' must be finite");
+  return v;
+}
+
+int integer(const Json& args, const char* name, std::optional<int> fallback = std::nullopt) {
+  double v = number(args, name, fallback ? std::optional<double>(*fallback) : std::nullopt);
+  if (v != std::floor(v) || std::abs(v) > 1e9) fail(std::string("argument '") + name + "' must be an integer");
+  return int(v);
+}
+
+std::string text(const Json& args, const char* name, std::optional<std::string> fallback = std::nullopt) {
+  auto it = args.find(name);
+  if (it == args.end() || it->is_null()) {
+    if (fallback) return *fallback;
+    fail(std::string("missing argument '") + name + "'");
+  }
+  if (!it->is_string()) fail(std::string("argument '") + name + "' must be a string");
+  return it->get<std::string>();
+}
+
+bool flag(const Json& args, const char* name, bool fallback) {
+  auto it = args.find(name);
+  if (it == args.end() || it->is_null()) return fallback;
+  if (it->is_boolean()) return it->get<bool>();
+  if (it->is_number()) return it->get<double>() != 0;
+  fail(std::string("argument '") + name + "' must be true or false");
+}
+
+float unit(double v, const char* what) {
+  if (!(v >= 0.0 && v <= 1.0)) fail(std::string(what) + " must be between 0 and 1");
+  return float(v);
+}
+
+Rgba parseColor(const Json& j) {
+  Rgba c;
+  if (j.is_array() && (j.size() == 3 || j.size() == 4)) {
+    for (const auto& x : j)
+      if (!x.is_number()) fail("color components must be numbers");
+    c.r = unit(j[0].get<double>(), "color.r");
+    c.g = unit(j[1].get<double>(), "color.g");
+    c.b = unit(j[2].get<double>(), "color.b");
+    c.a = j.size() == 4 ? unit(j[3].get<double>(), "color.a") : 1.0f;
+  } else if (j.is_object()) {
+    c.r = unit(number(j, "r"), "color.r");
+    c.g = unit(number(j, "g"), "color.g");
+    c.b = unit(number(j, "b"), "color.b");
+    c.a = unit(number(j, "a", 1.0), "color.a");
+  } else {
+    fail("color must be [r, g, b, a] with components in 0..1");
+  }
+  return c;
+}
+
+int parseDir(const Json& j) {
+  if (j.is_string()) {
+    if (auto d = dirFromName(j.get<std::string>())) return *d;
+    fail("unknown face direction '" + j.get<std::string>() + "' (bottom, front, right, back, left, top or -y, +z, +x, -z, -x, +y)");
+  }
+  if (j.is_number_integer() && j.get<int>() >= 0 && j.get<int>() < kDirCount) return j.get<int>();
+  fail("face direction must be a name like \"top\" or 0..5");
+}
+
+glm::ivec3 parseCell(const Json& j) {
+  if (j.is_array() && j.size() >= 3) {
+    glm::ivec3 c;
+    for (int i = 0; i < 3; ++i) {
+      if (!j[i].is_number() || j[i].get<double>() != std::floor(j[i].get<double>()) || std::abs(j[i].get<double>()) > 1e9)
+        fail("cell coordinates must be integers");
+      c[i] = int(j[i].get<double>());
+    }
+    return c;
+  }
+  if (j.is_object()) return {integer(j, "x"), integer(j, "y"), integer(j, "z")};
+  fail("a cell is [x, y, z]");
+}
+
+// Attribute changes shared by setFaces and setNewCube: only the fields given are changed.
+struct AttrPatch {
+  std::optional<Rgba> color;
+  std::optional<float> face, edge, vertex;
+  std::optional<bool> smooth;
+  bool empty() const { return !color && !face && !edge && !vertex && !smooth; }
+  void applyTo(FaceAttr& a) const {
+    if (color) a.color = *color;
+    if (face) a.factors.face = *face;
+    if (edge) a.factors.edge = *edge;
+    if (vertex) a.factors.vertex = *vertex;
+    if (smooth) a.smooth = *smooth;
+  }
+};
+
+AttrPatch parsePatch(const Json& args) {
+  AttrPatch p;
+  if (args.contains("color")) p.color = parseColor(args["color"]);
+  if (args.contains("alpha")) {
+    Rgba c = p.color.value_or(Rgba{});
+    if (!p.color) fail("give alpha inside color: [r, g, b, a]");
+    c.a = unit(number(args, "alpha"), "alpha");
+    p.color = c;
+  }
+  if (args.contains("preset")) {
+    auto preset = presetFromName(text(args, "preset"));
+    if (!preset) fail("unknown preset '" + text(args, "preset") + "' (block, sphere, octahedron)");
+    FaceFactors f = presetFactors(*preset);
+    p.face = f.face;
+    p.edge = f.edge;
+    p.vertex = f.vertex;
+  }
+  if (args.contains("factors")) {
+    const Json& f = args["factors"];
+    if (!f.is_object()) fail("factors must be {\"face\": f, \"edge\": e, \"vertex\": v}");
+    if (f.contains("face")) p.face = unit(number(f, "face"), "face factor");
+    if (f.contains("edge")) p.edge = unit(number(f, "edge"), "edge factor");
+    if (f.contains("vertex")) p.vertex = unit(number(f, "vertex"), "vertex factor");
+  }
+  if (args.contains("smooth")) p.smooth = flag(args, "smooth", true);
+  return p;
+}
+
+}  // namespace
+
+// Friend of Editor: the handlers' access to its state.
+struct CommandContext {
+  Editor& e;
+  CubeGrid& grid() { return e.grid_; }
+  Selection& sel() { return e.selection_; }
+  void commit(std::vector<CubeChange> changes, const std::string& label) { e.commitCubeChanges(std::move(changes), label); }
+  void selectionChanged() { e.touchSelection(); }
+
+  void requireModelling(const char* what) {
+    if (e.phase_ != Phase::Modelling)
+      fail(std::string(what) + " works on cubes and is not available in post-processing");
+  }
+  void requirePost(const char* what) {
+    if (e.phase_ != Phase::PostProcessing) fail(std::string(what) + " is available in post-processing only");
+  }
+  void checkCell(const glm::ivec3& c) {
+    if (!CubeGrid::inBounds(c))
+      fail("cell " + cellText(c) + " is outside the grid (coordinates within +-" + std::to_string(CubeGrid::kCoordLimit) + ")");
+  }
+  Cube newCube(const glm::ivec3& cell) {
+    Cube c;
+    c.cell = cell;
+    c.faces.fill(e.newCubeAttr_);
+    return c;
+  }
+  // Cells of the selected cubes and of the cubes of selected faces.
+  std::set<CellKey> selectedCells() {
+    std::set<CellKey> cells(e.selection_.cubes.begin(), e.selection_.cubes.end());
+    for (uint64_t f : e.selection_.faces) cells.insert(CubeGrid::key(faceSelCell(f)));
+    return cells;
+  }
+  std::set<uint64_t> allExposedFaces() {
+    std::set<uint64_t> out;
+    for (const Cube& c : grid().cubes())
+      for (int d = 0; d < kDirCount; ++d)
+        if (!grid().occupied(c.cell + dirNormal(d))) out.insert(faceSelKey(c.cell, d));
+    return out;
+  }
+  void commitPost(PolyMesh mesh, const std::string& label) {
+    ModelSnapshot before = e.snapshotNow(false), after = before;
+    after.mesh = std::make_shared<const PolyMesh>(std::move(mesh));
+    e.commitSnapshot(std::move(before), std::move(after), label);
+  }
+  const PolyMesh& post() { return *e.postMesh_; }
+  void enterPost(int level) {
+    ModelSnapshot before = e.snapshotNow(false);
+    ModelSnapshot after;
+    after.phase = Phase::PostProcessing;
+    const PolyMesh& base = e.baseMesh();
+    after.mesh = std::make_shared<const PolyMesh>(toPostProcessing(level == 0 ? base : subdivide(base, level)));
+    e.commitSnapshot(std::move(before), std::move(after), "Enter post-processing");
+  }
+  Editor& editor() { return e; }
+  FaceAttr& newCubeAttr() { return e.newCubeAttr_; }
+  int& subdivLevel() { return e.subdivLevel_; }
+  SelectMode& selectMode() { return e.selectMode_; }
+};
+
+namespace {
+
+using Handler = std::function<Json(CommandContext&, const Json&)>;
+
+Json okResult() { return Json{{"ok", true}}; }
+
+// ---- modelling ----
+
+Json addCube(CommandContext& c, const Json& a) {
+  c.requireModelling("Add cube");
+  glm::ivec3 origin{integer(a, "x"), integer(a, "y"), integer(a, "z")};
+  glm::ivec3 n{integer(a, "nx", 1), integer(a, "ny", 1), integer(a, "nz", 1)};
+  for (int i = 0; i < 3; ++i)
+    if (n[i] < 1 || n[i] > 1000) fail("batch counts must be between 1 and 1000");
+  size_t total = size_t(n.x) * n.y * n.z;
+  if (c.grid().size() + total > CubeGrid::kMaxCubes)
+    fail("the model would exceed " + std::to_string(CubeGrid::kMaxCubes) + " cubes");
+  AttrPatch patch = parsePatch(a);
+  std::vector<CubeChange> changes;
+  changes.reserve(total);
+  for (int z = 0; z < n.z; ++z)
+    for (int y = 0; y < n.y; ++y)
+      for (int x = 0; x < n.x; ++x) {
+        glm::ivec3 cell = origin + glm::ivec3(x, y, z);
+        c.checkCell(cell);
+        if (c.grid().occupied(cell)) fail("cell " + cellText(cell) + " is already occupied");
+        Cube cube = c.newCube(cell);
+        for (FaceAttr& f : cube.faces) patch.applyTo(f);
+        changes.push_back({cell, std::nullopt, cube});
+      }
+  c.commit(std::move(changes), total == 1 ? "Add cube" : "Add " + std::to_string(total) + " cubes");
+  return Json{{"ok", true}, {"added", total}};
+}
+
+Json extrude(CommandContext& c, const Json& a) {
+  c.requireModelling("Extrude");
+  std::vector<uint64_t> faces;
+  bool fromSelection = !a.contains("faces");
+  if (fromSelection) {
+    faces.assign(c.sel().faces.begin(), c.sel().faces.end());
+  } else {
+    if (!a["faces"].is_array()) fail("faces must be a list of [x, y, z, dir]");
+    for (const Json& f : a["faces"]) {
+      if (!f.is_array() || f.size() != 4) fail("a face is [x, y, z, dir]");
+      faces.push_back(faceSelKey(parseCell(f), parseDir(f[3])));
+    }
+  }
+  if (faces.empty()) fail("Extrude needs selected faces: select faces in Face mode first");
+  std::map<CellKey, CubeChange> targets;
+  std::set<uint64_t> newSelection;
+  for (uint64_t f : faces) {
+    glm::ivec3 cell = faceSelCell(f);
+    int dir = faceSelDir(f);
+    if (!c.grid().occupied(cell)) fail("no cube at " + cellText(cell) + " to extrude from");
+    glm::ivec3 target = cell + dirNormal(dir);
+    c.checkCell(target);
+    if (c.grid().occupied(target))
+      fail("cannot extrude the " + std::string(dirName(dir)) + " face of " + cellText(cell) + ": cell " + cellText(target) + " is occupied");
+    targets.emplace(CubeGrid::key(target), CubeChange{target, std::nullopt, c.newCube(target)});
+    newSelection.insert(faceSelKey(target, dir));
+  }
+  if (c.grid().size() + targets.size() > CubeGrid::kMaxCubes) fail("the model would exceed the maximum number of cubes");
+  std::vector<CubeChange> changes;
+  for (auto& [k, ch] : targets) changes.push_back(ch);
+  size_t count = changes.size();
+  c.commit(std::move(changes), "Extrude");
+  if (fromSelection) {
+    // Keep extruding from the new faces (press E again to continue the row).
+    c.sel().faces = newSelection;
+    c.selectionChanged();
+  }
+  return Json{{"ok", true}, {"added", count}};
+}
+
+std::vector<glm::ivec3> cellsArgOrSelection(CommandContext& c, const Json& a, const char* what) {
+  std::vector<glm::ivec3> cells;
+  if (a.contains("cubes")) {
+    if (!a["cubes"].is_array()) fail("cubes must be a list of [x, y, z]");
+    for (const Json& j : a["cubes"]) cells.push_back(parseCell(j));
+  } else {
+    for (CellKey k : c.selectedCells()) cells.push_back(CubeGrid::cellOf(k));
+  }
+  if (cells.empty()) fail(std::string(what) + " needs selected cubes (Body mode) or faces");
+  for (const glm::ivec3& cell : cells)
+    if (!c.grid().occupied(cell)) fail("no cube at " + cellText(cell));
+  return cells;
+}
+
+Json deleteCubes(CommandContext& c, const Json& a) {
+  c.requireModelling("Delete");
+  std::vector<glm::ivec3> cells = cellsArgOrSelection(c, a, "Delete");
+  std::set<CellKey> unique;
+  std::vector<CubeChange> changes;
+  for (const glm::ivec3& cell : cells)
+    if (unique.insert(CubeGrid::key(cell)).second) changes.push_back({cell, *c.grid().find(cell), std::nullopt});
+  size_t n = changes.size();
+  c.commit(std::move(changes), n == 1 ? "Delete cube" : "Delete " + std::to_string(n) + " cubes");
+  return Json{{"ok", true}, {"deleted", n}};
+}
+
+// Moves or mirrors a set of cubes: `mapping` gives each source its new cube. With keepSources the
+// sources stay (mirror copies); otherwise they leave their cells (move).
+Json relocate(CommandContext& c, const std::vector<glm::ivec3>& sources, const std::function<Cube(const Cube&)>& mapping,
+              bool keepSources, const std::string& label) {
+  std::set<CellKey> sourceKeys;
+  for (const glm::ivec3& s : sources) sourceKeys.insert(CubeGrid::key(s));
+  std::map<CellKey, CubeChange> changes;
+  auto change = [&](const glm::ivec3& cell) -> CubeChange& {
+    auto [it, inserted] = changes.try_emplace(CubeGrid::key(cell), CubeChange{cell, std::nullopt, std::nullopt});
+    if (inserted) {
+      if (const Cube* cur = c.grid().find(cell)) it->second.before = it->second.after = *cur;
+    }
+    return it->second;
+  };
+  if (!keepSources)
+    for (const glm::ivec3& s : sources) change(s).after = std::nullopt;
+  std::set<CellKey> targetKeys;
+  for (const glm::ivec3& s : sources) {
+    Cube moved = mapping(*c.grid().find(s));
+    c.checkCell(moved.cell);
+    CellKey k = CubeGrid::key(moved.cell);
+    bool freed = !keepSources && sourceKeys.count(k);
+    if (c.grid().occupied(moved.cell) && !freed) fail(label + ": cell " + cellText(moved.cell) + " is occupied");
+    if (!targetKeys.insert(k).second) fail(label + ": two cubes would land in " + cellText(moved.cell));
+    change(moved.cell).after = moved;
+  }
+  if (keepSources && c.grid().size() + sources.size() > CubeGrid::kMaxCubes) fail("the model would exceed the maximum number of cubes");
+  std::vector<CubeChange> list;
+  for (auto& [k, ch] : changes)
+    if (ch.before != ch.after) list.push_back(ch);
+  c.commit(std::move(list), label);
+  return Json{{"ok", true}, {"cubes", sources.size()}};
+}
+
+Json moveCubes(CommandContext& c, const Json& a) {
+  c.requireModelling("Move");
+  auto dir = dirFromName(text(a, "direction"));
+  if (!dir) fail("direction must be one of +x, -x, +y, -y, +z, -z");
+  int distance = integer(a, "distance", 1);
+  if (distance < 1 || distance > 100000) fail("distance must be a whole number of cubes, 1 or more");
+  std::vector<glm::ivec3> cells = cellsArgOrSelection(c, a, "Move");
+  glm::ivec3 offset = dirNormal(*dir) * distance;
+  Selection oldSel = c.sel();
+  Json r = relocate(c, cells, [&](const Cube& cube) {
+    Cube m = cube;
+    m.cell += offset;
+    return m;
+  }, false, "Move");
+  // The selection moves with the cubes.
+  Selection moved;
+  for (uint64_t k : oldSel.cubes) moved.cubes.insert(CubeGrid::key(CubeGrid::cellOf(k) + offset));
+  for (uint64_t f : oldSel.faces) moved.faces.insert(faceSelKey(faceSelCell(f) + offset, faceSelDir(f)));
+  c.sel() = moved;
+  c.selectionChanged();
+  return r;
+}
+
+Json mirrorCubes(CommandContext& c, const Json& a) {
+  c.requireModelling("Mirror");
+  auto axis = axisFromName(text(a, "axis", std::string("x")));
+  if (!axis) fail("axis must be x, y or z");
+  int plane = integer(a, "plane", 0);
+  std::vector<glm::ivec3> cells = cellsArgOrSelection(c, a, "Mirror");
+  // The faces on the mirrored axis trade places.
+  int swapA = -1, swapB = -1;
+  for (int d = 0; d < kDirCount; ++d)
+    if (dirNormal(d)[*axis] == 1) swapA = d;
+    else if (dirNormal(d)[*axis] == -1) swapB = d;
+  return relocate(c, cells, [&](const Cube& cube) {
+    Cube m = cube;
+    m.cell[*axis] = 2 * plane - cube.cell[*axis] - 1;
+    std::swap(m.faces[swapA], m.faces[swapB]);
+    return m;
+  }, true, "Mirror");
+}
+
+Json setFaces(CommandContext& c, const Json& a) {
+  c.requireModelling("Set faces");
+  AttrPatch patch = parsePatch(a);
+  if (patch.empty()) fail("give color, preset, factors or smooth");
+  std::set<uint64_t> targets;
+  if (a.contains("faces")) {
+    for (const Json& f : a["faces"]) {
+      if (!f.is_array() || f.size() != 4) fail("a face is [x, y, z, dir]");
+      targets.insert(faceSelKey(parseCell(f), parseDir(f[3])));
+    }
+  } else if (a.contains("dir")) {
+    int dir = parseDir(a["dir"]);
+    for (CellKey k : c.selectedCells()) targets.insert(faceSelKey(CubeGrid::cellOf(k), dir));
+  } else {
+    targets.insert(c.sel().faces.begin(), c.sel().faces.end());
+    for (CellKey k : c.sel().cubes)
+      for (int d = 0; d < kDirCount; ++d) targets.insert(faceSelKey(CubeGrid::cellOf(k), d));
+  }
+  if (targets.empty()) fail("select faces or cubes first");
+  std::map<CellKey, CubeChange> changes;
+  for (uint64_t f : targets) {
+    glm::ivec3 cell = faceSelCell(f);
+    const Cube* cube = c.grid().find(cell);
+    if (!cube) fail("no cube at " + cellText(cell));
+    auto [it, inserted] = changes.try_emplace(CubeGrid::key(cell), CubeChange{cell, *cube, *cube});
+    patch.applyTo(it->second.after->faces[faceSelDir(f)]);
+  }
+  std::vector<CubeChange> list;
+  for (auto& [k, ch] : changes)
+    if (ch.before != ch.after) list.push_back(ch);
+  size_t n = list.size();
+  c.commit(std::move(list), "Set faces");
+  return Json{{"ok", true}, {"cubes", n}, {"faces", targets.size()}};
+}
+
+Json setNewCube(CommandContext& c, const Json& a) {
+  AttrPatch patch = parsePatch(a);
+  patch.applyTo(c.newCubeAttr());
+  return okResult();
+}
+
+Json setSubdivLevel(CommandContext& c, const Json& a) {
+  int level = integer(a, "level");
+  if (level < 0 || level > kMaxSubdivLevel) fail("subdivision level must be 0 to " + std::to_string(kMaxSubdivLevel));
+  c.subdivLevel() = level;
+  c.selectionChanged();
+  return okResult();
+}
+
+Json enterPostProcessing(CommandContext& c, const Json& a) {
+  c.requireModelling("Enter post-processing");
+  int level = integer(a, "level", c.subdivLevel());
+  if (level < 0 || level > kMaxSubdivLevel) fail("subdivision level must be 0 to " + std::to_string(kMaxSubdivLevel));
+  if (c.grid().empty()) fail("there is no model to post-process: add cubes first");
+  c.enterPost(level);
+  return okResult();
+}
+
+// ---- post-processing ----
+
+std::vector<uint32_t> requirePostVertices(CommandContext& c, const char* what) {
+  std::vector<uint32_t> v = c.editor().selectedPostVertices();
+  if (v.empty()) fail(std::string(what) + " needs selected vertices, edges or faces");
+  return v;
+}
+
+Json ppMove(CommandContext& c, const Json& a) {
+  c.requirePost("Position");
+  std::string modeName = text(a, "mode", std::string("relative"));
+  MoveMode mode;
+  if (modeName == "relative") mode = MoveMode::Relative;
+  else if (modeName == "absolute") mode = MoveMode::Absolute;
+  else if (modeName == "centre" || modeName == "center") mode = MoveMode::Centre;
+  else fail("mode must be relative, absolute or centre");
+  std::array<std::optional<double>, 3> value;
+  const char* names[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i)
+    if (a.contains(names[i]) && !a[names[i]].is_null()) {
+      value[i] = number(a, names[i]);
+      if (std::abs(*value[i]) > 1e6) fail("positions are limited to +-1e6");
+    }
+  if (!value[0] && !value[1] && !value[2]) fail("give x, y or z");
+  std::vector<uint32_t> verts = requirePostVertices(c, "Position");
+  PolyMesh mesh = c.post();
+  moveVertices(mesh, verts, mode, value);
+  c.commitPost(std::move(mesh), "Position");
+  return Json{{"ok", true}, {"vertices", verts.size()}};
+}
+
+Json ppScale(CommandContext& c, const Json& a) {
+  c.requirePost("Scale");
+  glm::dvec3 f{number(a, "x", 1.0), number(a, "y", 1.0), number(a, "z", 1.0)};
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(f[i]) > 1e4) fail("scale factors are limited to +-10000");
+  std::vector<uint32_t> verts = requirePostVertices(c, "Scale");
+  PolyMesh mesh = c.post();
+  scaleVertices(mesh, verts, f);
+  c.commitPost(std::move(mesh), "Scale");
+  return Json{{"ok", true}, {"vertices", verts.size()}};
+}
+
+Json ppFaces(CommandContext& c, const Json& a, bool colour) {
+  c.requirePost(colour ? "Face colour" : "Smooth");
+  if (c.sel().faces.empty()) fail("select faces first (Face mode)");
+  PolyMesh mesh = c.post();
+  Rgba color;
+  bool smooth = true;
+  if (colour) color = parseColor(a.contains("color") ? a["color"] : Json());
+  else smooth = flag(a, "smooth", true);
+  for (uint64_t f : c.sel().faces) {
+    if (colour) mesh.faces[f].color = color;
+    else {
+      mesh.faces[f].smooth = smooth;
+      mesh.faces[f].factors = presetFactors(smooth ? Preset::Sphere : Preset::Block);
+    }
+  }
+  c.commitPost(std::move(mesh), colour ? "Face colour" : "Smooth");
+  return Json{{"ok", true}, {"faces", c.sel().faces.size()}};
+}
+
+Json ppSubdivide(CommandContext& c, const Json& a) {
+  c.requirePost("Apply subdivision");
+  int level = integer(a, "level", 1);
+  if (level < 1 || level > 3) fail("apply 1 to 3 levels at a time");
+  if ((c.post().corners.size() << (2 * (level - 1))) > kMaxEditorFaces) fail("the mesh would become too large (over " + std::to_string(kMaxEditorFaces) + " faces)");
+  c.commitPost(subdivide(c.post(), level), "Apply subdivision");
+  return Json{{"ok", true}, {"faces", c.post().faceCount()}};
+}
+
+Json ppSubdivideSelected(CommandContext& c, const Json& a) {
+  c.requirePost("Subdivide selected");
+  if (c.sel().faces.empty()) fail("select the faces to subdivide first (Face mode)");
+  std::vector<uint8_t> mark(c.post().faceCount(), 0);
+  for (uint64_t f : c.sel().faces) mark[f] = 1;
+  c.commitPost(subdivideSelectedFaces(c.post(), mark), "Subdivide selected faces");
+  return Json{{"ok", true}, {"faces", c.post().faceCount()}};
+}
+
+// ---- selection ----
+
+Json setSelectMode(CommandContext& c, const Json& a) {
+  auto mode = selectModeFromName(text(a, "mode"));
+  if (!mode) fail("mode must be none, vertex, edge, face, body or all");
+  bool post = c.editor().phase() == Phase::PostProcessing;
+  if (post && *mode == SelectMode::Body) fail("Body selection needs cubes and is not available in post-processing");
+  if (!post && *mode == SelectMode::Edge) fail("Edge selection is available in post-processing only");
+  c.selectMode() = *mode;
+  if (*mode == SelectMode::All) {
+    // "All" selects the whole model at once.
+    if (post)
+      for (uint32_t f = 0; f < c.post().faceCount(); ++f) c.sel().faces.insert(f);
+    else
+      for (const Cube& cube : c.grid().cubes()) c.sel().cubes.insert(CubeGrid::key(cube.cell));
+  }
+  c.selectionChanged();
+  return okResult();
+}
+
+bool postEdgeExists(const PolyMesh& m, uint32_t a, uint32_t b) {
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    uint32_t n = m.faceSize(f);
+    const uint32_t* v = m.faceCorners(f);
+    for (uint32_t i = 0; i < n; ++i)
+      if ((v[i] == a && v[(i + 1) % n] == b) || (v[i] == b && v[(i + 1) % n] == a)) return true;
+  }
+  return false;
+}
+
+uint32_t parseIndex(const Json& j, size_t limit, const char* what) {
+  if (!j.is_number_integer() || j.get<int64_t>() < 0 || size_t(j.get<int64_t>()) >= limit)
+    fail(std::string(what) + " index out of range");
+  return uint32_t(j.get<int64_t>());
+}
+
+Json select(CommandContext& c, const Json& a) {
+  bool add = flag(a, "add", false), toggle = flag(a, "toggle", false);
+  Selection picked;
+  bool post = c.editor().phase() == Phase::PostProcessing;
+  auto list = [&](const char* name) -> const Json& {
+    static const Json empty = Json::array();
+    if (!a.contains(name)) return empty;
+    if (!a[name].is_array()) fail(std::string(name) + " must be a list");
+    return a[name];
+  };
+  if (post) {
+    const PolyMesh& m = c.post();
+    for (const Json& j : list("faces")) picked.faces.insert(parseIndex(j, m.faceCount(), "face"));
+    for (const Json& j : list("vertices")) picked.vertices.insert(parseIndex(j, m.vertexCount(), "vertex"));
+    for (const Json& j : list("edges")) {
+      if (!j.is_array() || j.size() != 2) fail("an edge is [a, b]");
+      uint32_t v0 = parseIndex(j[0], m.vertexCount(), "vertex"), v1 = parseIndex(j[1], m.vertexCount(), "vertex");
+      if (!postEdgeExists(m, v0, v1)) fail("there is no edge between vertices " + std::to_string(v0) + " and " + std::to_string(v1));
+      picked.edges.insert(edgeKey(v0, v1));
+    }
+    if (a.contains("cubes")) fail("there are no cubes in post-processing");
+  } else {
+    for (const Json& j : list("faces")) {
+      if (!j.is_array() || j.size() != 4) fail("a face is [x, y, z, dir]");
+      glm::ivec3 cell = parseCell(j);
+      int dir = parseDir(j[3]);
+      if (!c.grid().occupied(cell)) fail("no cube at " + cellText(cell));
+      if (c.grid().occupied(cell + dirNormal(dir))) fail("the " + std::string(dirName(dir)) + " face of " + cellText(cell) + " is inside the model");
+      picked.faces.insert(faceSelKey(cell, dir));
+    }
+    for (const Json& j : list("cubes")) {
+      glm::ivec3 cell = parseCell(j);
+      if (!c.grid().occupied(cell)) fail("no cube at " + cellText(cell));
+      picked.cubes.insert(CubeGrid::key(cell));
+    }
+    for (const Json& j : list("vertices")) {
+      glm::ivec3 p = parseCell(j);
+      bool corner = false;
+      for (int o = 0; o < 8 && !corner; ++o) corner = c.grid().occupied(p - glm::ivec3(o & 1, (o >> 1) & 1, (o >> 2) & 1));
+      if (!corner) fail("no cube has a corner at " + cellText(p));
+      picked.vertices.insert(CubeGrid::key(p));
+    }
+    if (a.contains("edges")) fail("edges can be selected in post-processing only");
+  }
+  Selection& s = c.sel();
+  if (!add && !toggle) s.clear();
+  auto merge = [&](std::set<uint64_t>& dst, const std::set<uint64_t>& src) {
+    for (uint64_t k : src) {
+      if (toggle && dst.count(k)) dst.erase(k);
+      else dst.insert(k);
+    }
+  };
+  merge(s.faces, picked.faces);
+  merge(s.cubes, picked.cubes);
+  merge(s.vertices, picked.vertices);
+  merge(s.edges, picked.edges);
+  c.selectionChanged();
+  return Json{{"ok", true}, {"selected", s.faces.size() + s.cubes.size() + s.vertices.size() + s.edges.size()}};
+}
+
+Json selectAll(CommandContext& c, const Json&) {
+  Selection& s = c.sel();
+  s.clear();
+  SelectMode mode = c.editor().selectMode();
+  if (c.editor().phase() == Phase::PostProcessing) {
+    const PolyMesh& m = c.post();
+    if (mode == SelectMode::Vertex)
+      for (uint32_t v = 0; v < m.vertexCount(); ++v) s.vertices.insert(v);
+    else if (mode == SelectMode::Edge)
+      for (size_t f = 0; f < m.faceCount(); ++f)
+        for (uint32_t i = 0, n = m.faceSize(f); i < n; ++i) s.edges.insert(edgeKey(m.faceCorners(f)[i], m.faceCorners(f)[(i + 1) % n]));
+    else
+      for (uint32_t f = 0; f < m.faceCount(); ++f) s.faces.insert(f);
+  } else if (mode == SelectMode::Face) {
+    s.faces = c.allExposedFaces();
+  } else {
+    for (const Cube& cube : c.grid().cubes()) s.cubes.insert(CubeGrid::key(cube.cell));
+  }
+  c.selectionChanged();
+  return Json{{"ok", true}, {"selected", s.faces.size() + s.cubes.size() + s.vertices.size() + s.edges.size()}};
+}
+
+Json selectNone(CommandContext& c, const Json&) {
+  c.sel().clear();
+  c.selectionChanged();
+  return okResult();
+}
+
+Json newModel(CommandContext& c, const Json&) {
+  c.editor().replaceWithCubes(CubeGrid(), "New model");
+  return okResult();
+}
+
+Json undo(CommandContext& c, const Json&) {
+  if (!c.editor().undo()) fail("nothing to undo");
+  return okResult();
+}
+
+Json redo(CommandContext& c, const Json&) {
+  if (!c.editor().redo()) fail("nothing to redo");
+  return okResult();
+}
+
+struct Entry {
+  CommandInfo info;
+  Handler handler;
+};
+
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> entries = {
+      {{"addCube", "Add", "Add a cube at x y z, or a batch of nx x ny x nz cubes from there", "", true}, addCube},
+      {{"extrude", "Extrude", "Add one cube against each selected face", "E", true}, extrude},
+      {{"delete", "Delete", "Delete the selected cubes", "Delete", true}, deleteCubes},
+      {{"move", "Move", "Move the selected cubes by the distance", "", true}, moveCubes},
+      {{"mirror", "Mirror", "Copy the selected cubes mirrored about an axis plane", "", true}, mirrorCubes},
+      {{"setFaces", "Set faces", "Change colour, shape or smooth flag of the selected faces or cubes", "", true}, setFaces},
+      {{"setNewCube", "Next cube", "Shape, colour and smooth flag of the next cube", "", false}, setNewCube},
+      {{"setSubdivLevel", "Subdivision level", "How many times the shown model is subdivided (0-4)", "", false}, setSubdivLevel},
+      {{"enterPostProcessing", "Enter post-processing", "Turn the model into a free vertex/edge/face mesh (undo brings the cubes back)", "", true}, enterPostProcessing},
+      {{"ppMove", "Position", "Move the selection: relative by the values, absolute to them, or its centre to them", "", true}, ppMove},
+      {{"ppScale", "Scale", "Scale the selection about its centre per axis", "", true}, ppScale},
+      {{"ppColor", "Face colour", "Colour of the selected faces", "", true}, [](CommandContext& c, const Json& a) { return ppFaces(c, a, true); }},
+      {{"ppSmooth", "Smooth", "Smooth or simple subdivision for the selected faces", "", true}, [](CommandContext& c, const Json& a) { return ppFaces(c, a, false); }},
+      {{"ppSubdivide", "Apply subdivision", "Subdivide the whole mesh and apply it", "", true}, ppSubdivide},
+      {{"ppSubdivideSelected", "Subdivide selected", "Subdivide only the selected faces; the mesh stays closed", "", true}, ppSubdivideSelected},
+      {{"setSelectMode", "Select mode", "None, Vertex, Edge, Face, Body or All", "1-6", false}, setSelectMode},
+      {{"select", "Select", "Click selects, Ctrl+click adds, drag a rectangle to select inside it", "", false}, select},
+      {{"selectAll", "Select all", "Select everything of the current mode", "Ctrl+A", false}, selectAll},
+      {{"selectNone", "Select none", "Clear the selection", "Escape", false}, selectNone},
+      {{"new", "New", "Start an empty model", "Ctrl+N", true}, newModel},
+      {{"undo", "Undo", "Undo the last edit", "Ctrl+Z", false}, undo},
+      {{"redo", "Redo", "Redo the edit undone last", "Ctrl+Shift+Z", false}, redo},
+  };
+  return entries;
+}
+
+}  // namespace
+
+const std::vector<CommandInfo>& commands() {
+  static const std::vector<CommandInfo> infos = [] {
+    std::vector<CommandInfo> v;
+    for (const Entry& e : registry()) v.push_back(e.info);
+    return v;
+  }();
+  return infos;
+}
+
+const CommandInfo* findCommand(const std::string& name) {
+  for (const CommandInfo& c : commands())
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
+Json runCommand(Editor& editor, const Json& command) {
+  try {
+    if (!command.is_object()) fail("a command is a JSON object like {\"op\": \"addCube\", \"x\": 0, \"y\": 0, \"z\": 0}");
+    auto op = command.find("op");
+    if (op == command.end() || !op->is_string()) fail("the command has no \"op\"");
+    for (const Entry& e : registry())
+      if (*op == e.info.name) {
+        CommandContext context{editor};
+        return e.handler(context, command);
+      }
+    fail("unknown command '" + op->get<std::string>() + "'");
+  } catch (const CommandError& err) {
+    return Json{{"ok", false}, {"error", err.what()}};
+  } catch (const Json::exception& err) {
+    return Json{{"ok", false}, {"error", std::string("bad arguments: ") + err.what()}};
+  } catch (const std::bad_alloc&) {
+    return Json{{"ok", false}, {"error", "out of memory: the operation was not done"}};
+  }
+}
+
+}  // namespace bl

@@ -1,0 +1,233 @@
+#include "core/edit/editor.h"
+
+#include <algorithm>
+
+#include "core/mesh/mesh_ops.h"
+#include "core/subdiv/refine.h"
+
+namespace bl {
+
+Json runCommand(Editor& editor, const Json& command);  // commands.cpp
+
+Editor::Editor() : postMesh_(std::make_shared<PolyMesh>()) {
+  newCubeAttr_.color = {0.72f, 0.74f, 0.78f, 1.0f};
+  newCubeAttr_.factors = presetFactors(Preset::Block);
+  newCubeAttr_.smooth = true;
+}
+
+Json Editor::run(const Json& command) { return runCommand(*this, command); }
+
+void Editor::touchModel() {
+  ++revision_;
+  ++selectionRevision_;
+}
+
+// ---- cube edits ----
+
+void Editor::applyCubeChanges(const std::vector<CubeChange>& changes, bool forward) {
+  std::vector<glm::ivec3> cells;
+  cells.reserve(changes.size());
+  auto apply = [&](const CubeChange& c) {
+    const std::optional<Cube>& target = forward ? c.after : c.before;
+    if (target)
+      grid_.put(*target);
+    else
+      grid_.remove(c.cell);
+    cells.push_back(c.cell);
+  };
+  if (forward)
+    for (const CubeChange& c : changes) apply(c);
+  else
+    for (auto it = changes.rbegin(); it != changes.rend(); ++it) apply(*it);
+  shell_.update(grid_, cells);
+  touchModel();
+  pruneSelection();
+}
+
+void Editor::commitCubeChanges(std::vector<CubeChange> changes, const std::string& label) {
+  if (changes.empty()) return;
+  applyCubeChanges(changes, true);
+  HistoryEntry entry;
+  entry.label = label;
+  entry.cubeChanges = std::move(changes);
+  history_.push(std::move(entry));
+}
+
+// ---- whole-model edits ----
+
+ModelSnapshot Editor::snapshotNow(bool withGrid) const {
+  ModelSnapshot s;
+  s.phase = phase_;
+  if (withGrid) s.grid = std::make_shared<const CubeGrid>(grid_);
+  s.mesh = postMesh_;
+  return s;
+}
+
+void Editor::setPostMesh(std::shared_ptr<const PolyMesh> mesh) {
+  postMesh_ = mesh ? std::move(mesh) : std::make_shared<PolyMesh>();
+}
+
+void Editor::applySnapshot(const ModelSnapshot& s) {
+  bool phaseChanged = s.phase != phase_;
+  if (s.grid) {
+    grid_ = *s.grid;
+    shell_.rebuild(grid_);
+  }
+  phase_ = s.phase;
+  setPostMesh(s.mesh);
+  if (phaseChanged || s.grid) selection_.clear();
+  if (phase_ == Phase::PostProcessing && selectMode_ == SelectMode::Body) selectMode_ = SelectMode::Face;
+  touchModel();
+  pruneSelection();
+}
+
+void Editor::commitSnapshot(ModelSnapshot before, ModelSnapshot after, const std::string& label) {
+  applySnapshot(after);
+  HistoryEntry entry;
+  entry.label = label;
+  entry.before = std::move(before);
+  entry.after = std::move(after);
+  history_.push(std::move(entry));
+}
+
+void Editor::replaceWithCubes(CubeGrid grid, const std::string& label) {
+  ModelSnapshot before = snapshotNow(true);
+  ModelSnapshot after;
+  after.phase = Phase::Modelling;
+  after.grid = std::make_shared<const CubeGrid>(std::move(grid));
+  selection_.clear();
+  commitSnapshot(std::move(before), std::move(after), label);
+}
+
+void Editor::replaceWithMesh(PolyMesh mesh, const std::string& label) {
+  ModelSnapshot before = snapshotNow(true);
+  ModelSnapshot after;
+  after.phase = Phase::PostProcessing;
+  after.grid = std::make_shared<const CubeGrid>();
+  after.mesh = std::make_shared<const PolyMesh>(std::move(mesh));
+  selection_.clear();
+  commitSnapshot(std::move(before), std::move(after), label);
+}
+
+bool Editor::undo() {
+  const HistoryEntry* e = history_.undoEntry();
+  if (!e) return false;
+  if (e->before)
+    applySnapshot(*e->before);
+  else
+    applyCubeChanges(e->cubeChanges, false);
+  history_.stepBack();
+  return true;
+}
+
+bool Editor::redo() {
+  const HistoryEntry* e = history_.redoEntry();
+  if (!e) return false;
+  if (e->after)
+    applySnapshot(*e->after);
+  else
+    applyCubeChanges(e->cubeChanges, true);
+  history_.stepForward();
+  return true;
+}
+
+std::string Editor::undoLabel() const { return history_.undoEntry() ? history_.undoEntry()->label : ""; }
+std::string Editor::redoLabel() const { return history_.redoEntry() ? history_.redoEntry()->label : ""; }
+
+// Drops selected items that no longer exist (after delete, move, undo, ...).
+void Editor::pruneSelection() {
+  if (phase_ == Phase::Modelling) {
+    for (auto it = selection_.cubes.begin(); it != selection_.cubes.end();)
+      it = grid_.occupied(CubeGrid::cellOf(*it)) ? std::next(it) : selection_.cubes.erase(it);
+    for (auto it = selection_.faces.begin(); it != selection_.faces.end();) {
+      glm::ivec3 cell = faceSelCell(*it);
+      bool exposed = grid_.occupied(cell) && !grid_.occupied(cell + dirNormal(faceSelDir(*it)));
+      it = exposed ? std::next(it) : selection_.faces.erase(it);
+    }
+    selection_.edges.clear();
+    for (auto it = selection_.vertices.begin(); it != selection_.vertices.end();) {
+      glm::ivec3 p = CubeGrid::cellOf(*it);
+      bool corner = false;
+      for (int o = 0; o < 8 && !corner; ++o)
+        corner = grid_.occupied(p - glm::ivec3(o & 1, (o >> 1) & 1, (o >> 2) & 1));
+      it = corner ? std::next(it) : selection_.vertices.erase(it);
+    }
+  } else {
+    const PolyMesh& m = *postMesh_;
+    selection_.cubes.clear();
+    for (auto it = selection_.faces.begin(); it != selection_.faces.end();)
+      it = *it < m.faceCount() ? std::next(it) : selection_.faces.erase(it);
+    for (auto it = selection_.vertices.begin(); it != selection_.vertices.end();)
+      it = *it < m.vertexCount() ? std::next(it) : selection_.vertices.erase(it);
+    for (auto it = selection_.edges.begin(); it != selection_.edges.end();)
+      it = (*it >> 32) < m.vertexCount() && (*it & 0xffffffffu) < m.vertexCount() ? std::next(it)
+                                                                                  : selection_.edges.erase(it);
+  }
+}
+
+// ---- derived meshes ----
+
+const PolyMesh& Editor::baseMesh() const {
+  if (phase_ == Phase::PostProcessing) return *postMesh_;
+  if (baseRevision_ != revision_) {
+    shell_.buildMesh(grid_, base_, sources_);
+    baseRevision_ = revision_;
+  }
+  return base_;
+}
+
+const std::vector<Shell::FaceSource>& Editor::faceSources() const {
+  baseMesh();
+  return sources_;
+}
+
+const PolyMesh& Editor::displayMesh() const {
+  if (phase_ == Phase::PostProcessing) return *postMesh_;
+  const PolyMesh& base = baseMesh();
+  if (subdivLevel_ == 0) return base;
+  if (displayRevision_ != revision_ || displayLevel_ != subdivLevel_) {
+    display_ = subdivide(base, subdivLevel_);
+    displayRevision_ = revision_;
+    displayLevel_ = subdivLevel_;
+  }
+  return display_;
+}
+
+Json Editor::stats() const {
+  const PolyMesh& m = displayMesh();
+  MeshStats s = analyze(m);
+  Json j;
+  j["cubes"] = phase_ == Phase::Modelling ? grid_.size() : 0;
+  j["vertices"] = s.vertices;
+  j["edges"] = s.edges;
+  j["faces"] = s.faces;
+  j["triangles"] = s.triangles;
+  j["shells"] = s.shells;
+  j["closed"] = s.closed;
+  j["manifold"] = s.manifold;
+  j["oriented"] = s.oriented;
+  j["volume"] = s.volume;
+  j["bbox"] = {{"min", {s.bboxMin.x, s.bboxMin.y, s.bboxMin.z}}, {"max", {s.bboxMax.x, s.bboxMax.y, s.bboxMax.z}}};
+  j["phase"] = phase_ == Phase::Modelling ? "modelling" : "post-processing";
+  j["subdivLevel"] = phase_ == Phase::Modelling ? subdivLevel_ : 0;
+  return j;
+}
+
+std::vector<uint32_t> Editor::selectedPostVertices() const {
+  std::vector<uint32_t> verts;
+  if (phase_ != Phase::PostProcessing) return verts;
+  const PolyMesh& m = *postMesh_;
+  std::vector<uint8_t> mark(m.vertexCount(), 0);
+  for (uint64_t v : selection_.vertices) mark[v] = 1;
+  for (uint64_t e : selection_.edges) {
+    mark[e >> 32] = 1;
+    mark[e & 0xffffffffu] = 1;
+  }
+  for (uint64_t f : selection_.faces)
+    for (uint32_t i = 0; i < m.faceSize(f); ++i) mark[m.faceCorners(f)[i]] = 1;
+  for (uint32_t v = 0; v < m.vertexCount(); ++v)
+    if (mark[v]) verts.push_back(v);
+  return verts;
+}
+
+}  // namespace bl

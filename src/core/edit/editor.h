@@ -1,0 +1,106 @@
+// The one editor API. Every edit - from a menu, a shortcut, the JS API, the CLI or a test -
+// is a command run here: the Editor checks it against the current model, applies it whole or
+// not at all, records what undo needs, and reports what changed. Queries (meshes, stats,
+// picking) read the current state and never change it.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/edit/history.h"
+#include "core/edit/selection.h"
+#include "core/grid/cube_grid.h"
+#include "core/mesh/poly_mesh.h"
+#include "core/result.h"
+#include "core/shell/shell.h"
+
+namespace bl {
+
+using Json = nlohmann::json;
+
+class Editor {
+ public:
+  Editor();
+
+  // Runs one command, e.g. {"op": "addCube", "x": 0, "y": 0, "z": 0}. The result is
+  // {"ok": true, ...} or {"ok": false, "error": "..."}; a failed command changes nothing.
+  // The commands, their arguments and help texts are listed by commands() (commands.h).
+  Json run(const Json& command);
+
+  // Replace the whole model (New, Open, Import). Undoable like every edit.
+  void replaceWithCubes(CubeGrid grid, const std::string& label);
+  void replaceWithMesh(PolyMesh mesh, const std::string& label);
+
+  bool undo();
+  bool redo();
+  bool canUndo() const { return history_.canUndo(); }
+  bool canRedo() const { return history_.canRedo(); }
+  std::string undoLabel() const;
+  std::string redoLabel() const;
+  History& history() { return history_; }
+
+  // ---- state ----
+  Phase phase() const { return phase_; }
+  const CubeGrid& grid() const { return grid_; }
+  const PolyMesh& postMesh() const { return *postMesh_; }
+  const Selection& selection() const { return selection_; }
+  SelectMode selectMode() const { return selectMode_; }
+  int subdivLevel() const { return subdivLevel_; }
+  // Attributes given to the next cube (the preview window).
+  const FaceAttr& newCubeAttr() const { return newCubeAttr_; }
+  // Bumps on every change of the model (not of selection or view settings).
+  uint64_t revision() const { return revision_; }
+  uint64_t selectionRevision() const { return selectionRevision_; }
+
+  // ---- derived meshes (cached, rebuilt lazily) ----
+  // Level 0: the shell of the cube model, or the post-processing mesh.
+  const PolyMesh& baseMesh() const;
+  // In the modelling phase, base face i is face sources()[i] of a cube.
+  const std::vector<Shell::FaceSource>& faceSources() const;
+  // What is shown: the base mesh subdivided to subdivLevel() (modelling phase) or the
+  // post-processing mesh as it is.
+  const PolyMesh& displayMesh() const;
+  // The fields of `bricklayer-cli info`.
+  Json stats() const;
+
+  // Post-processing: vertices the selection moves (from selected vertices, edges and faces).
+  std::vector<uint32_t> selectedPostVertices() const;
+
+ private:
+  friend struct CommandContext;
+  // Cube edits: validated change lists applied in one go.
+  void applyCubeChanges(const std::vector<CubeChange>& changes, bool forward);
+  void commitCubeChanges(std::vector<CubeChange> changes, const std::string& label);
+  void applySnapshot(const ModelSnapshot& s);
+  ModelSnapshot snapshotNow(bool withGrid) const;
+  void commitSnapshot(ModelSnapshot before, ModelSnapshot after, const std::string& label);
+  void setPostMesh(std::shared_ptr<const PolyMesh> mesh);
+  void pruneSelection();
+  void touchModel();
+  void touchSelection() { ++selectionRevision_; }
+
+  Phase phase_ = Phase::Modelling;
+  CubeGrid grid_;
+  Shell shell_;
+  std::shared_ptr<const PolyMesh> postMesh_;
+  Selection selection_;
+  SelectMode selectMode_ = SelectMode::Face;
+  int subdivLevel_ = 0;
+  FaceAttr newCubeAttr_;
+  History history_;
+  uint64_t revision_ = 1, selectionRevision_ = 1;
+
+  mutable uint64_t baseRevision_ = 0, displayRevision_ = 0;
+  mutable int displayLevel_ = -1;
+  mutable PolyMesh base_, display_;
+  mutable std::vector<Shell::FaceSource> sources_;
+};
+
+// Keys used in selections and command arguments.
+inline uint64_t faceSelKey(const glm::ivec3& cell, int dir) { return (CubeGrid::key(cell) << 3) | uint64_t(dir); }
+inline glm::ivec3 faceSelCell(uint64_t k) { return CubeGrid::cellOf(k >> 3); }
+inline int faceSelDir(uint64_t k) { return int(k & 7); }
+
+}  // namespace bl

@@ -1,0 +1,41 @@
+#include "core/edit/history.h"
+
+namespace bl {
+
+size_t History::estimateBytes(const HistoryEntry& e) {
+  size_t b = sizeof(HistoryEntry) + e.label.size() + e.cubeChanges.size() * sizeof(CubeChange);
+  auto snap = [](const std::optional<ModelSnapshot>& s) -> size_t {
+    if (!s) return 0;
+    size_t n = 0;
+    if (s->grid) n += s->grid->size() * (sizeof(Cube) + 16);
+    if (s->mesh)
+      n += s->mesh->positions.size() * sizeof(glm::dvec3) + s->mesh->corners.size() * 5 +
+           s->mesh->faces.size() * (sizeof(FaceData) + 4);
+    return n;
+  };
+  // Snapshots are shared with the neighbouring entry, so count each side half.
+  return b + (snap(e.before) + snap(e.after)) / 2;
+}
+
+void History::push(HistoryEntry entry) {
+  while (entries_.size() > cursor_) {
+    bytes_ -= entries_.back().bytes;
+    entries_.pop_back();
+  }
+  entry.bytes = estimateBytes(entry);
+  bytes_ += entry.bytes;
+  entries_.push_back(std::move(entry));
+  cursor_ = entries_.size();
+  trim();
+}
+
+void History::trim() {
+  // Keep at least the newest entry so that the last edit can always be undone.
+  while (bytes_ > limit_ && entries_.size() > 1 && cursor_ > 1) {
+    bytes_ -= entries_.front().bytes;
+    entries_.pop_front();
+    --cursor_;
+  }
+}
+
+}  // namespace bl

@@ -1,0 +1,63 @@
+// Undo/redo: every undoable command leaves one Entry that can be applied backwards and forwards.
+// Cube edits store per-cell before/after states (small, exact); phase changes and
+// post-processing edits store immutable snapshots shared between neighbouring entries.
+// The history is unlimited in steps and bounded in bytes: the oldest entries go first.
+#pragma once
+#include <cstddef>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/grid/cube_grid.h"
+#include "core/mesh/poly_mesh.h"
+
+namespace bl {
+
+struct CubeChange {
+  glm::ivec3 cell;
+  std::optional<Cube> before, after;
+};
+
+enum class Phase { Modelling, PostProcessing };
+
+// A whole model: used for New/Open/enter post-processing, and post-processing edits.
+struct ModelSnapshot {
+  Phase phase = Phase::Modelling;
+  std::shared_ptr<const CubeGrid> grid;  // set when the change replaces the cube model
+  std::shared_ptr<const PolyMesh> mesh;  // the post-processing mesh (phase PostProcessing)
+};
+
+struct HistoryEntry {
+  std::string label;
+  std::vector<CubeChange> cubeChanges;  // cube edit, or
+  std::optional<ModelSnapshot> before, after;  // snapshot edit
+  size_t bytes = 0;
+};
+
+class History {
+ public:
+  explicit History(size_t byteLimit = size_t(512) << 20) : limit_(byteLimit) {}
+  void push(HistoryEntry entry);
+  bool canUndo() const { return cursor_ > 0; }
+  bool canRedo() const { return cursor_ < entries_.size(); }
+  const HistoryEntry* undoEntry() const { return canUndo() ? &entries_[cursor_ - 1] : nullptr; }
+  const HistoryEntry* redoEntry() const { return canRedo() ? &entries_[cursor_] : nullptr; }
+  void stepBack() { --cursor_; }
+  void stepForward() { ++cursor_; }
+  void clear() { entries_.clear(); cursor_ = 0; bytes_ = 0; }
+  size_t size() const { return entries_.size(); }
+  size_t cursor() const { return cursor_; }
+  size_t bytes() const { return bytes_; }
+  void setLimit(size_t bytes) { limit_ = bytes; trim(); }
+
+  static size_t estimateBytes(const HistoryEntry& e);
+
+ private:
+  void trim();
+  std::deque<HistoryEntry> entries_;
+  size_t cursor_ = 0, bytes_ = 0, limit_;
+};
+
+}  // namespace bl

@@ -1,0 +1,65 @@
+// Cubes -> one closed, consistently oriented polygon mesh (thesis 4.2.3, 5.1).
+// A cube face is part of the shell when the cell behind it is empty. Cubes that touch
+// only along an edge or at a corner are kept apart: a shell vertex is a lattice point
+// *and* one fan of faces around it, so every vertex has exactly one fan and every edge
+// two faces. The shell is updated locally: only faces around changed cells are redone.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "core/grid/cube_grid.h"
+#include "core/mesh/poly_mesh.h"
+
+namespace bl {
+
+class Shell {
+ public:
+  // Rebuild from scratch (used on load and by tests as the reference).
+  void rebuild(const CubeGrid& grid);
+  // Recompute the faces around the given cells after they were added, removed or changed.
+  void update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedCells);
+
+  size_t faceCount() const { return faceSlotOf_.size(); }
+  size_t vertexCount() const { return vertexSlotOf_.size(); }
+
+  // The shell as a compact mesh (level 0): faces carry their cube face's attributes,
+  // FaceData::source indexes faceSources().
+  struct FaceSource {
+    glm::ivec3 cell;
+    int dir;
+  };
+  void buildMesh(const CubeGrid& grid, PolyMesh& out, std::vector<FaceSource>& sources) const;
+
+ private:
+  struct FaceSlot {
+    glm::ivec3 cell;
+    int8_t dir = -1;  // -1: free slot
+    std::array<uint32_t, 4> verts{};
+  };
+  struct VertexSlot {
+    glm::ivec3 point;
+    uint32_t refs = 0;  // 0: free slot
+  };
+  static uint64_t faceKey(const glm::ivec3& cell, int dir) { return (CubeGrid::key(cell) << 3) | uint64_t(dir); }
+  static uint64_t vertexKey(const glm::ivec3& point, int fan) { return (CubeGrid::key(point) << 3) | uint64_t(fan); }
+
+  void removeFace(uint64_t key);
+  void addFace(const CubeGrid& grid, const glm::ivec3& cell, int dir);
+  uint32_t acquireVertex(const glm::ivec3& point, int fan);
+  void releaseVertex(uint32_t slot);
+
+  std::vector<FaceSlot> faces_;
+  std::vector<uint32_t> freeFaces_;
+  std::unordered_map<uint64_t, uint32_t> faceSlotOf_;
+  std::vector<VertexSlot> verts_;
+  std::vector<uint32_t> freeVerts_;
+  std::unordered_map<uint64_t, uint32_t> vertexSlotOf_;
+  std::vector<uint64_t> vertexKeys_;  // per vertex slot, its key
+};
+
+// Corner offsets of a cube face, counter-clockwise seen from outside.
+const std::array<glm::ivec3, 4>& faceCornerOffsets(int dir);
+
+}  // namespace bl

@@ -1,0 +1,38 @@
+// What the 3D view shows and from where: shared by the renderer (draws it), the UI (changes it)
+// and picking (reads it). Plain data, no GL.
+#pragma once
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace bl::render {
+
+enum class DrawMode { Solid, Wireframe, BoundingBox };
+const char* drawModeLabel(DrawMode m);
+
+struct ViewSettings {
+  DrawMode mode = DrawMode::Solid;
+  bool showGrid = true, showAxes = true;
+  bool showCubeEdges = true;    // level-0 edges, black
+  bool showSubdivEdges = true;  // edges made by subdivision, orange
+};
+
+// Orbit camera around a target (Blender/Goxel-like): yaw/pitch/distance, y up.
+struct Camera {
+  glm::vec3 target{0.0f};
+  float yaw = 0.7f, pitch = 0.5f, distance = 12.0f, fovY = 0.8f;
+  glm::vec2 viewport{1280, 800};  // in framebuffer pixels
+  glm::vec3 eye() const;
+  glm::mat4 view() const;
+  glm::mat4 projection() const;
+  // Ray through a viewport pixel (origin, unit direction), pixel (0,0) = top-left.
+  void ray(glm::vec2 pixel, glm::vec3& origin, glm::vec3& dir) const;
+  // Viewport pixel of a world point; z < 0 or > 1 means outside the depth range.
+  glm::vec3 project(const glm::vec3& world) const;
+  void orbit(float dYaw, float dPitch);
+  void pan(glm::vec2 pixels);  // drag the scene by this many pixels (x right, y down)
+  void zoom(float factor);     // < 1 comes closer
+  void frame(const glm::vec3& bboxMin, const glm::vec3& bboxMax);
+};
+
+}  // namespace bl::render

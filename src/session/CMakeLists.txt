@@ -1,0 +1,2 @@
+add_library(bl_session STATIC session.cpp)
+target_link_libraries(bl_session PUBLIC bl_core bl_io)

@@ -1,0 +1,36 @@
+// The open document: the Editor plus the file formats. Menus, the JS API and the CLI
+// load and export through here, so a broken file is rejected before the editor sees it.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/edit/editor.h"
+#include "io/format.h"
+
+namespace bl {
+
+struct ExportRequest {
+  std::string format;     // a FileFormat id: brl, obj, stl, stl-ascii, glb, gltf
+  double scale = 1.0;
+  int subdiv = -1;        // -1: the level shown in the editor; in post-processing the mesh as it is
+  std::string baseName;   // default: the document's name
+};
+
+class Session {
+ public:
+  Editor editor;
+  std::string documentName = "spaceship";  // without extension
+
+  // Reads a file into the editor as one undoable step, or returns {"ok":false,"error":...}
+  // and leaves the open model untouched.
+  Json load(const io::Bytes& bytes, const std::string& fileName);
+  // Starts a new empty model (undoable).
+  void newModel();
+  // The files an export writes (OBJ gives .obj and .mtl).
+  Result<std::vector<io::OutputFile>> exportFiles(const ExportRequest& request) const;
+};
+
+// Parses {"format": "glb", "scale": 1, "subdiv": 2} (the JS API's export options).
+Result<ExportRequest> exportRequestFromJson(const std::string& format, const Json& options);
+
+}  // namespace bl

@@ -1,0 +1,268 @@
+#include <catch2/catch.hpp>
+
+#include "core/edit/commands.h"
+#include "core/edit/editor.h"
+#include "core_test_util.h"
+
+using namespace bl;
+using namespace bl::test;
+
+static Json run(Editor& e, const Json& cmd) {
+  Json r = e.run(cmd);
+  INFO(cmd.dump() << " -> " << r.dump());
+  return r;
+}
+static void ok(Editor& e, const Json& cmd) {
+  Json r = run(e, cmd);
+  INFO(cmd.dump() << " -> " << r.dump());
+  REQUIRE(r["ok"] == true);
+}
+static std::string failure(Editor& e, const Json& cmd) {
+  Json r = run(e, cmd);
+  INFO(cmd.dump() << " -> " << r.dump());
+  REQUIRE(r["ok"] == false);
+  REQUIRE(!r["error"].get<std::string>().empty());
+  return r["error"];
+}
+
+static void requireSoundModel(const Editor& e) {
+  Json s = e.stats();
+  REQUIRE(s["closed"] == true);
+  REQUIRE(s["manifold"] == true);
+  REQUIRE(s["oriented"] == true);
+}
+
+TEST_CASE("every command is in the registry with a label and help", "[editor]") {
+  for (const CommandInfo& c : commands()) {
+    CHECK(std::string(c.label).size() > 0);
+    CHECK(std::string(c.help).size() > 0);
+    CHECK(findCommand(c.name) == &c);
+  }
+  Editor e;
+  CHECK(failure(e, {{"op", "noSuchThing"}}).find("unknown command") != std::string::npos);
+  CHECK(failure(e, Json::array()).find("JSON object") != std::string::npos);
+}
+
+TEST_CASE("add, batch add and the errors that change nothing", "[editor]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}});
+  ok(e, {{"op", "addCube"}, {"x", 1}, {"y", 0}, {"z", 0}, {"nx", 3}, {"ny", 2}, {"nz", 2}});
+  CHECK(e.grid().size() == 13);
+  CHECK(e.stats()["volume"].get<double>() == Approx(13));
+  requireSoundModel(e);
+  uint64_t revision = e.revision();
+  CHECK(failure(e, {{"op", "addCube"}, {"x", 2}, {"y", 1}, {"z", 1}}).find("occupied") != std::string::npos);
+  // A batch that overlaps anywhere adds nothing.
+  CHECK(failure(e, {{"op", "addCube"}, {"x", -2}, {"y", 0}, {"z", 0}, {"nx", 3}}).find("(0, 0, 0)") != std::string::npos);
+  CHECK(failure(e, {{"op", "addCube"}, {"x", CubeGrid::kCoordLimit}, {"y", 0}, {"z", 0}}).find("outside") != std::string::npos);
+  CHECK(failure(e, {{"op", "addCube"}, {"x", 0.5}, {"y", 0}, {"z", 0}}).find("integer") != std::string::npos);
+  CHECK(failure(e, {{"op", "addCube"}, {"y", 0}, {"z", 0}}).find("missing") != std::string::npos);
+  CHECK(e.grid().size() == 13);
+  CHECK(e.revision() == revision);
+}
+
+TEST_CASE("extrude from selected faces, repeatedly, and from a clicked face", "[editor]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}});
+  CHECK(failure(e, {{"op", "extrude"}}).find("select") != std::string::npos);
+  ok(e, {{"op", "select"}, {"faces", {{0, 0, 0, "top"}, {0, 0, 0, "right"}}}});
+  ok(e, {{"op", "extrude"}});
+  CHECK(e.grid().occupied({0, 1, 0}));
+  CHECK(e.grid().occupied({1, 0, 0}));
+  // The selection follows the new faces, so E again continues the rows.
+  ok(e, {{"op", "extrude"}});
+  CHECK(e.grid().occupied({0, 2, 0}));
+  CHECK(e.grid().occupied({2, 0, 0}));
+  ok(e, {{"op", "extrude"}, {"faces", {{0, 0, 0, "front"}}}});
+  CHECK(e.grid().occupied({0, 0, 1}));
+  CHECK(e.grid().size() == 6);
+  CHECK(failure(e, {{"op", "extrude"}, {"faces", {{0, 0, 0, "top"}}}}).find("occupied") != std::string::npos);
+  CHECK(failure(e, {{"op", "select"}, {"faces", {{0, 0, 0, "top"}}}}).find("inside") != std::string::npos);
+  requireSoundModel(e);
+}
+
+TEST_CASE("delete, move and mirror the selected cubes", "[editor]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 3}});
+  ok(e, {{"op", "setSelectMode"}, {"mode", "body"}});
+  ok(e, {{"op", "select"}, {"cubes", {{1, 0, 0}, {2, 0, 0}}}});
+  // Moving into an unselected cube is refused; moving into cells the selection frees is fine.
+  CHECK(failure(e, {{"op", "move"}, {"direction", "-x"}, {"distance", 1}}).find("occupied") != std::string::npos);
+  ok(e, {{"op", "move"}, {"direction", "+x"}, {"distance", 1}});
+  CHECK(e.grid().occupied({0, 0, 0}));
+  CHECK(!e.grid().occupied({1, 0, 0}));
+  CHECK(e.grid().occupied({2, 0, 0}));
+  CHECK(e.grid().occupied({3, 0, 0}));
+  CHECK(e.selection().cubes.count(CubeGrid::key({3, 0, 0})));
+  ok(e, {{"op", "move"}, {"direction", "+y"}, {"distance", 2}});
+  CHECK(e.grid().occupied({2, 2, 0}));
+  CHECK(e.stats()["shells"] == 2);
+
+  // Mirror about the plane x = 0 copies (2,2,0) and (3,2,0) to (-3,2,0) and (-4,2,0), swapping left and right faces.
+  Editor m;
+  ok(m, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 2}, {"color", {1, 0, 0, 1}}});
+  ok(m, {{"op", "setSelectMode"}, {"mode", "body"}});
+  ok(m, {{"op", "select"}, {"cubes", {{0, 0, 0}, {1, 0, 0}}}});
+  ok(m, {{"op", "setFaces"}, {"dir", "right"}, {"color", {0, 0, 1, 1}}});
+  ok(m, {{"op", "mirror"}, {"axis", "x"}});
+  CHECK(m.grid().size() == 4);
+  REQUIRE(m.grid().find({-1, 0, 0}));
+  REQUIRE(m.grid().find({-2, 0, 0}));
+  CHECK(m.grid().find({-1, 0, 0})->faces[Left].color == Rgba{0, 0, 1, 1});
+  CHECK(m.grid().find({-1, 0, 0})->faces[Right].color == Rgba{1, 0, 0, 1});
+  CHECK(failure(m, {{"op", "mirror"}, {"axis", "x"}}).find("occupied") != std::string::npos);
+  CHECK(failure(m, {{"op", "mirror"}, {"axis", "w"}}).find("axis") != std::string::npos);
+  requireSoundModel(m);
+  CHECK(m.stats()["volume"].get<double>() == Approx(4));
+
+  ok(m, {{"op", "delete"}});
+  CHECK(m.grid().size() == 2);
+  CHECK(failure(m, {{"op", "delete"}}).find("selected") != std::string::npos);
+}
+
+TEST_CASE("set colour, factors, preset and smooth on faces and cubes", "[editor]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}});
+  ok(e, {{"op", "select"}, {"faces", {{0, 0, 0, "top"}}}});
+  ok(e, {{"op", "setFaces"}, {"preset", "sphere"}, {"color", {0.2, 0.4, 0.6, 0.5}}});
+  const Cube* c = e.grid().find({0, 0, 0});
+  CHECK(c->faces[Top].factors == presetFactors(Preset::Sphere));
+  CHECK(c->faces[Top].color == Rgba{0.2f, 0.4f, 0.6f, 0.5f});
+  CHECK(c->faces[Bottom].factors == presetFactors(Preset::Block));
+  ok(e, {{"op", "setFaces"}, {"factors", {{"edge", 0.25}}}, {"smooth", false}});
+  CHECK(e.grid().find({0, 0, 0})->faces[Top].factors.edge == 0.25f);
+  CHECK(e.grid().find({0, 0, 0})->faces[Top].factors.vertex == presetFactors(Preset::Sphere).vertex);
+  CHECK(!e.grid().find({0, 0, 0})->faces[Top].smooth);
+  CHECK(failure(e, {{"op", "setFaces"}, {"factors", {{"edge", 1.5}}}}).find("between 0 and 1") != std::string::npos);
+  CHECK(failure(e, {{"op", "setFaces"}, {"preset", "torus"}}).find("unknown preset") != std::string::npos);
+  ok(e, {{"op", "setNewCube"}, {"preset", "octahedron"}});
+  ok(e, {{"op", "addCube"}, {"x", 5}, {"y", 0}, {"z", 0}});
+  CHECK(e.grid().find({5, 0, 0})->faces[Front].factors == presetFactors(Preset::Octahedron));
+}
+
+TEST_CASE("undo and redo of random edit sequences give back exactly every earlier state", "[editor][random]") {
+  std::mt19937 rng(GENERATE(7u, 8u, 9u));
+  Editor e;
+  std::vector<CubeGrid> states{e.grid()};
+  std::uniform_int_distribution<int> coord(-3, 3), op(0, 7);
+  const char* dirs[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  const char* presets[] = {"block", "sphere", "octahedron"};
+  int committed = 0;
+  for (int step = 0; step < 300 && committed < 120; ++step) {
+    Json cmd;
+    switch (op(rng)) {
+      case 0:
+      case 1: cmd = {{"op", "addCube"}, {"x", coord(rng)}, {"y", coord(rng)}, {"z", coord(rng)}}; break;
+      case 2: cmd = {{"op", "addCube"}, {"x", coord(rng)}, {"y", coord(rng)}, {"z", coord(rng)}, {"nx", 2}, {"ny", 1}, {"nz", 2}}; break;
+      default: {
+        if (e.grid().empty()) continue;
+        const Cube& pick = e.grid().cubes()[rng() % e.grid().size()];
+        e.run({{"op", "setSelectMode"}, {"mode", "body"}});
+        e.run({{"op", "select"}, {"cubes", {{pick.cell.x, pick.cell.y, pick.cell.z}}}});
+        int k = op(rng);
+        if (k < 2) cmd = {{"op", "delete"}};
+        else if (k < 4) cmd = {{"op", "move"}, {"direction", dirs[rng() % 6]}, {"distance", 1 + int(rng() % 2)}};
+        else if (k < 5) cmd = {{"op", "mirror"}, {"axis", std::string(1, "xyz"[rng() % 3])}, {"plane", coord(rng)}};
+        else if (k < 6) cmd = {{"op", "extrude"}, {"faces", {{pick.cell.x, pick.cell.y, pick.cell.z, dirs[rng() % 6]}}}};
+        else cmd = {{"op", "setFaces"}, {"preset", presets[rng() % 3]}, {"color", {double(rng() % 5) / 4, 0.5, 0.5, 1}}};
+      }
+    }
+    uint64_t before = e.history().cursor();
+    Json r = e.run(cmd);
+    if (r["ok"] == true && e.history().cursor() != before) {
+      states.push_back(e.grid());
+      ++committed;
+    } else if (r["ok"] == false) {
+      REQUIRE(e.grid().sameModel(states.back()));
+    }
+    requireSoundModel(e);
+  }
+  REQUIRE(committed > 30);
+  for (size_t i = states.size() - 1; i-- > 0;) {
+    REQUIRE(e.undo());
+    REQUIRE(e.grid().sameModel(states[i]));
+  }
+  REQUIRE(!e.undo());
+  for (size_t i = 1; i < states.size(); ++i) {
+    REQUIRE(e.redo());
+    REQUIRE(e.grid().sameModel(states[i]));
+    requireSoundModel(e);
+  }
+  // The shell after undo/redo equals a shell built from scratch.
+  CHECK(analyze(e.baseMesh()).faces == analyze(shellMesh(e.grid())).faces);
+}
+
+TEST_CASE("post-processing: enter, move, scale, colour, subdivide, undo back to cubes", "[editor][post]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 2}, {"preset", "sphere"}});
+  CHECK(failure(e, {{"op", "ppMove"}, {"x", 1}}).find("post-processing only") != std::string::npos);
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 1}});
+  ok(e, {{"op", "enterPostProcessing"}});
+  CHECK(e.phase() == Phase::PostProcessing);
+  CHECK(e.postMesh().faceCount() == 40);
+  CHECK(failure(e, {{"op", "addCube"}, {"x", 5}, {"y", 0}, {"z", 0}}).find("not available in post-processing") != std::string::npos);
+  CHECK(failure(e, {{"op", "ppMove"}, {"x", 1}}).find("selected") != std::string::npos);
+
+  ok(e, {{"op", "setSelectMode"}, {"mode", "vertex"}});
+  ok(e, {{"op", "select"}, {"vertices", {0, 1}}});
+  glm::dvec3 p0 = e.postMesh().positions[0], p1 = e.postMesh().positions[1];
+  ok(e, {{"op", "ppMove"}, {"mode", "relative"}, {"x", 0.5}});
+  CHECK(e.postMesh().positions[0].x == Approx(p0.x + 0.5));
+  ok(e, {{"op", "ppMove"}, {"mode", "absolute"}, {"y", 3}});
+  CHECK(e.postMesh().positions[0].y == Approx(3));
+  CHECK(e.postMesh().positions[1].y == Approx(3));
+  ok(e, {{"op", "ppMove"}, {"mode", "centre"}, {"z", 10}});
+  CHECK((e.postMesh().positions[0].z + e.postMesh().positions[1].z) / 2 == Approx(10));
+  double gap = e.postMesh().positions[0].z - e.postMesh().positions[1].z;
+  ok(e, {{"op", "ppScale"}, {"z", 2}});
+  CHECK(e.postMesh().positions[0].z - e.postMesh().positions[1].z == Approx(2 * gap));
+  CHECK((e.postMesh().positions[0].z + e.postMesh().positions[1].z) / 2 == Approx(10));
+  (void)p1;
+
+  ok(e, {{"op", "undo"}});
+  ok(e, {{"op", "undo"}});
+  ok(e, {{"op", "undo"}});
+  ok(e, {{"op", "undo"}});
+  CHECK(e.postMesh().positions[0] == p0);
+
+  ok(e, {{"op", "setSelectMode"}, {"mode", "face"}});
+  ok(e, {{"op", "select"}, {"faces", {3}}});
+  ok(e, {{"op", "ppColor"}, {"color", {1, 0, 0, 1}}});
+  CHECK(e.postMesh().faces[3].color == Rgba{1, 0, 0, 1});
+  ok(e, {{"op", "ppSubdivideSelected"}});
+  CHECK(e.postMesh().faceCount() == 43);
+  requireSoundModel(e);
+  ok(e, {{"op", "ppSubdivide"}});
+  requireSoundModel(e);
+  CHECK(e.stats()["faces"].get<int>() > 160);
+
+  // Undo all the way gives back the cube model.
+  while (e.phase() == Phase::PostProcessing) REQUIRE(e.undo());
+  CHECK(e.grid().size() == 2);
+  CHECK(e.stats()["closed"] == true);
+}
+
+TEST_CASE("post-processing selection: edges must exist, indices in range", "[editor][post]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}});
+  ok(e, {{"op", "enterPostProcessing"}, {"level", 0}});
+  const PolyMesh& m = e.postMesh();
+  uint32_t a = m.faceCorners(0)[0], b = m.faceCorners(0)[1];
+  ok(e, {{"op", "setSelectMode"}, {"mode", "edge"}});
+  ok(e, {{"op", "select"}, {"edges", {{a, b}}}});
+  CHECK(e.selectedPostVertices().size() == 2);
+  CHECK(failure(e, {{"op", "select"}, {"faces", {99}}}).find("out of range") != std::string::npos);
+  CHECK(failure(e, {{"op", "setSelectMode"}, {"mode", "body"}}).find("not available") != std::string::npos);
+  ok(e, {{"op", "selectAll"}});
+  CHECK(e.selection().edges.size() == 12);
+}
+
+TEST_CASE("the history keeps to its memory bound and always keeps the last edit", "[editor]") {
+  Editor e;
+  e.history().setLimit(4096);
+  for (int i = 0; i < 200; ++i) ok(e, {{"op", "addCube"}, {"x", i}, {"y", 0}, {"z", 0}});
+  CHECK(e.history().bytes() <= 4096 + e.history().undoEntry()->bytes);
+  CHECK(e.history().size() < 200);
+  REQUIRE(e.undo());
+  CHECK(e.grid().size() == 199);
+}

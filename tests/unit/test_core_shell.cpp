@@ -1,0 +1,125 @@
+#include <catch2/catch.hpp>
+
+#include "core_test_util.h"
+
+using namespace bl;
+using namespace bl::test;
+
+static void requireSound(const PolyMesh& m, size_t cubes) {
+  MeshStats s = analyze(m);
+  REQUIRE(s.closed);
+  REQUIRE(s.manifold);
+  REQUIRE(s.oriented);
+  REQUIRE(s.volume == Approx(double(cubes)).margin(1e-9));
+}
+
+TEST_CASE("a lone cube is a closed box of 8 vertices, 12 edges, 6 outward quads", "[shell]") {
+  PolyMesh m = shellMesh(gridOf({{0, 0, 0}}));
+  MeshStats s = analyze(m);
+  CHECK(s.vertices == 8);
+  CHECK(s.edges == 12);
+  CHECK(s.faces == 6);
+  CHECK(s.shells == 1);
+  CHECK(s.eulerCharacteristic() == 2);
+  requireSound(m, 1);
+  // Every face normal points away from the cube centre.
+  for (size_t f = 0; f < m.faceCount(); ++f) CHECK(glm::dot(m.normal(f), m.centroid(f) - glm::dvec3(0.5)) > 0.4);
+}
+
+TEST_CASE("the shared face of two cubes vanishes", "[shell]") {
+  PolyMesh m = shellMesh(gridOf({{0, 0, 0}, {1, 0, 0}}));
+  MeshStats s = analyze(m);
+  CHECK(s.faces == 10);
+  CHECK(s.vertices == 12);
+  CHECK(s.edges == 20);
+  requireSound(m, 2);
+}
+
+TEST_CASE("cubes touching along an edge are split there: two shells, no non-manifold edge", "[shell]") {
+  PolyMesh m = shellMesh(gridOf({{0, 0, 0}, {1, 1, 0}}));
+  MeshStats s = analyze(m);
+  CHECK(s.faces == 12);
+  CHECK(s.vertices == 16);  // the 2 + 2 coincident corners on the shared edge stay separate
+  CHECK(s.edges == 24);
+  CHECK(s.shells == 2);
+  requireSound(m, 2);
+}
+
+TEST_CASE("cubes touching at a corner are split there", "[shell]") {
+  PolyMesh m = shellMesh(gridOf({{0, 0, 0}, {1, 1, 1}}));
+  MeshStats s = analyze(m);
+  CHECK(s.vertices == 16);
+  CHECK(s.shells == 2);
+  requireSound(m, 2);
+}
+
+TEST_CASE("an L of three cubes around an edge joins into one shell", "[shell]") {
+  PolyMesh m = shellMesh(gridOf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  MeshStats s = analyze(m);
+  CHECK(s.shells == 1);
+  CHECK(s.eulerCharacteristic() == 2);
+  requireSound(m, 3);
+}
+
+TEST_CASE("a ring of cubes is a torus (Euler characteristic 0)", "[shell]") {
+  std::vector<glm::ivec3> cells;
+  for (int x = 0; x < 3; ++x)
+    for (int z = 0; z < 3; ++z)
+      if (x != 1 || z != 1) cells.push_back({x, 0, z});
+  PolyMesh m = shellMesh(gridOf(cells));
+  MeshStats s = analyze(m);
+  CHECK(s.shells == 1);
+  CHECK(s.eulerCharacteristic() == 0);
+  requireSound(m, 8);
+}
+
+TEST_CASE("a hollow box has an inner shell facing inwards", "[shell]") {
+  std::vector<glm::ivec3> cells;
+  for (int x = 0; x < 3; ++x)
+    for (int y = 0; y < 3; ++y)
+      for (int z = 0; z < 3; ++z)
+        if (x != 1 || y != 1 || z != 1) cells.push_back({x, y, z});
+  PolyMesh m = shellMesh(gridOf(cells));
+  MeshStats s = analyze(m);
+  CHECK(s.shells == 2);
+  CHECK(s.eulerCharacteristic() == 4);
+  requireSound(m, 26);
+}
+
+TEST_CASE("the local shell update equals a rebuild after long random edit sequences", "[shell][random]") {
+  std::mt19937 rng(GENERATE(1u, 2u, 3u, 4u));
+  CubeGrid grid;
+  Shell incremental;
+  incremental.rebuild(grid);
+  std::uniform_int_distribution<int> coord(-3, 3), op(0, 9);
+  for (int step = 0; step < 400; ++step) {
+    std::vector<glm::ivec3> changed;
+    int kind = op(rng);
+    glm::ivec3 cell{coord(rng), coord(rng), coord(rng)};
+    if (kind < 6) {
+      grid.put(cubeWith(cell, Preset::Sphere));
+      changed.push_back(cell);
+    } else if (!grid.empty()) {
+      glm::ivec3 victim = grid.cubes()[size_t(rng() % grid.size())].cell;
+      grid.remove(victim);
+      changed.push_back(victim);
+    }
+    incremental.update(grid, changed);
+    if (step % 20 != 19) continue;
+    PolyMesh a, b;
+    std::vector<Shell::FaceSource> sa, sb;
+    incremental.buildMesh(grid, a, sa);
+    Shell fresh;
+    fresh.rebuild(grid);
+    fresh.buildMesh(grid, b, sb);
+    MeshStats s = analyze(a);
+    REQUIRE(s.faces == analyze(b).faces);
+    REQUIRE(s.vertices == analyze(b).vertices);
+    REQUIRE(s.closed);
+    REQUIRE(s.manifold);
+    REQUIRE(s.oriented);
+    REQUIRE(s.volume == Approx(double(grid.size())).margin(1e-9));
+    REQUIRE(s.eulerCharacteristic() == predictedSurfaceEuler(grid));
+    REQUIRE(sortedPositions(a.positions) == sortedPositions(b.positions));
+  }
+}
