@@ -30,6 +30,12 @@ set(BL_IMGUI_SRC ${BL_DEPS_DIR}/src/imgui)
 set(BL_SDL2_SRC ${BL_DEPS_DIR}/src/sdl2)
 
 if(EMSCRIPTEN)
+  # The core reports command errors by throwing inside Editor::run and catching them there
+  # (commands.cpp). Emscripten's default (DISABLE_EXCEPTION_CATCHING=1) turns every throw into
+  # an abort, so every target of the web build is compiled and linked with -fexceptions
+  # (JS-based exceptions; the frozen Debian cache has libc++-except.a, no wasm-EH variant).
+  add_compile_options(-fexceptions)
+
   # ---- SDL2 (wasm) ----
   set(BL_SDL2_WASM_DIR ${BL_DEPS_DIR}/sdl2-wasm)
   if(NOT EXISTS ${BL_SDL2_WASM_DIR}/libSDL2.a)
@@ -78,6 +84,7 @@ if(EMSCRIPTEN)
   set(BL_WEB_LINK_FLAGS
     -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
     -sALLOW_MEMORY_GROWTH=1
+    -fexceptions
     -sEXPORTED_FUNCTIONS=${_bl_exp}
     -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,stringToUTF8,lengthBytesUTF8,HEAPU8
     -sENVIRONMENT=web

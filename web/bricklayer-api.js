@@ -1,0 +1,223 @@
+// Bricklayer's JavaScript API: window.bricklayer and window.bricklayerReady.
+// Load this before bricklayer.js (the Emscripten output); it sets up window.Module.
+// Every call returns a result and never throws: failures are {ok: false, error: "..."}.
+// Documented in docs/web.md.
+(function () {
+  'use strict';
+
+  const Module = (window.Module = window.Module || {});
+  if (!Module.canvas) Module.canvas = document.getElementById('canvas');
+  Module.print = Module.print || function (text) { console.log(text); };
+  // Emscripten's stderr is diagnostics, not page errors.
+  Module.printErr = Module.printErr || function (text) { console.warn(text); };
+
+  let resolveReady, rejectReady;
+  const ready = new Promise(function (resolve, reject) { resolveReady = resolve; rejectReady = reject; });
+  let isReady = false;
+  const listeners = { status: [], error: [] };
+
+  function emit(kind, value) {
+    for (const fn of listeners[kind]) { try { fn(value); } catch (e) { console.warn(e); } }
+  }
+
+  function err(message) { return { ok: false, error: String(message) }; }
+
+  function notReady() { return Module.calledRun ? null : err('the editor is still loading (await window.bricklayerReady)'); }
+
+  // ---- memory helpers: strings and bytes go through malloc'd buffers (no stack limits) ----
+  function withString(str, fn) {
+    const len = Module.lengthBytesUTF8(str) + 1;
+    const ptr = Module._malloc(len);
+    if (!ptr) throw new Error('out of memory');
+    try {
+      Module.stringToUTF8(str, ptr, len);
+      return fn(ptr);
+    } finally {
+      Module._free(ptr);
+    }
+  }
+
+  function withBytes(bytes, fn) {
+    const ptr = Module._malloc(Math.max(1, bytes.length));
+    if (!ptr) throw new Error('out of memory');
+    try {
+      Module.HEAPU8.set(bytes, ptr);
+      return fn(ptr);
+    } finally {
+      Module._free(ptr);
+    }
+  }
+
+  // Takes a malloc'd JSON string from C, frees it, parses it.
+  function takeJson(ptr) {
+    if (!ptr) return err('no result (out of memory?)');
+    let text;
+    try {
+      text = Module.UTF8ToString(ptr);
+    } finally {
+      Module._bl_free(ptr);
+    }
+    return JSON.parse(text);
+  }
+
+  function guarded(fn) {
+    return function () {
+      const nr = notReady();
+      if (nr) return nr;
+      try {
+        return fn.apply(null, arguments);
+      } catch (e) {
+        return err(e && e.message ? e.message : e);
+      }
+    };
+  }
+
+  function toBytes(data) {
+    if (data instanceof Uint8Array) return data;
+    if (data instanceof ArrayBuffer) return new Uint8Array(data);
+    if (ArrayBuffer.isView(data)) return new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
+    if (typeof data === 'string') return new TextEncoder().encode(data);
+    if (Array.isArray(data)) return Uint8Array.from(data);
+    return null;
+  }
+
+  function optionsText(options) {
+    if (options === undefined || options === null) return '{}';
+    return typeof options === 'string' ? options : JSON.stringify(options);
+  }
+
+  const exportFiles = guarded(function (format, options) {
+    if (typeof format !== 'string' || !format) return err('export needs a format: glb, gltf, obj, stl, stl-ascii or brl');
+    const result = withString(format, function (fp) {
+      return withString(optionsText(options), function (op) { return takeJson(Module._bl_export(fp, op)); });
+    });
+    if (!result.ok) return result;
+    return result.files.map(function (f, i) {
+      const ptr = Module._bl_export_data(i);
+      const size = Module._bl_export_size(i);
+      return { name: f.name, bytes: Module.HEAPU8.slice(ptr, ptr + size) };
+    });
+  });
+
+  // A file from the picker (fromPicker=1) or a drop (0) -> C++ (bl_file_picked).
+  function deliverFile(bytes, name, fromPicker) {
+    const nr = notReady();
+    if (nr) return nr;
+    withString(name, function (np) {
+      withBytes(bytes, function (bp) { Module._bl_file_picked(bp, bytes.length, np, fromPicker ? 1 : 0); });
+    });
+    return { ok: true };
+  }
+
+  const api = {
+    // run({op: "addCube", x: 0, y: 0, z: 0}) or run('{"op":"undo"}') -> result object.
+    run: guarded(function (command) {
+      const text = typeof command === 'string' ? command : JSON.stringify(command);
+      if (text === undefined) return err('run needs a command object or JSON string');
+      return withString(text, function (p) { return takeJson(Module._bl_run(p)); });
+    }),
+    // load(Uint8Array, "model.brl") -> {ok:true,...} or {ok:false,error}; on error the model is unchanged.
+    load: guarded(function (bytes, filename) {
+      const data = toBytes(bytes);
+      if (!data) return err('load needs the file contents as a Uint8Array');
+      if (typeof filename !== 'string' || !filename) return err('load needs a file name (its extension names the format)');
+      return withString(filename, function (np) {
+        return withBytes(data, function (bp) { return takeJson(Module._bl_load(bp, data.length, np)); });
+      });
+    }),
+    // export("glb", {scale: 1, subdiv: -1}) -> Uint8Array of the main file, or {ok:false,error}.
+    export: function (format, options) {
+      const files = exportFiles(format, options);
+      return Array.isArray(files) ? files[0].bytes : files;
+    },
+    // exportFiles("obj") -> [{name: "model.obj", bytes}, {name: "model.mtl", bytes}], or {ok:false,error}.
+    exportFiles: exportFiles,
+    // Saves an export as browser downloads (what File > Export does).
+    download: function (format, options) {
+      const files = exportFiles(format, options);
+      if (!Array.isArray(files)) return files;
+      for (const f of files) {
+        const url = URL.createObjectURL(new Blob([f.bytes]));
+        const a = document.createElement('a');
+        a.href = url; a.download = f.name; a.style.display = 'none';
+        document.body.appendChild(a); a.click();
+        setTimeout(function () { URL.revokeObjectURL(url); a.remove(); }, 30000);
+      }
+      return { ok: true, files: files.map(function (f) { return f.name; }) };
+    },
+    // The fields of `bricklayer-cli info`: cubes, vertices, edges, faces, triangles, shells,
+    // closed, manifold, oriented, volume, bbox.
+    stats: guarded(function () { return takeJson(Module._bl_stats()); }),
+    undo: guarded(function () { return takeJson(Module._bl_undo()); }),
+    redo: guarded(function () { return takeJson(Module._bl_redo()); }),
+    // Opens a file from bytes exactly like a dropped file (through the app's open handler).
+    open: function (bytes, filename) {
+      const data = toBytes(bytes);
+      if (!data) return err('open needs the file contents as a Uint8Array');
+      try { return deliverFile(data, String(filename || ''), false); } catch (e) { return err(e.message || e); }
+    },
+    // Subscribe to 'status' (loading text) or 'error' (fatal: abort, no WebGL2).
+    on: function (kind, fn) { if (listeners[kind]) listeners[kind].push(fn); return api; },
+    get ready() { return isReady; },
+    // ---- for tests ----
+    // [{id, x, y, w, h}]: ImGui widgets of the last frame, CSS pixels from the canvas' top-left.
+    _widgetRects: guarded(function () { return takeJson(Module._bl_widget_rects()); }),
+    // The app's debug JSON (camera, viewport, status) + {jsApi: {status, ready}}.
+    _debug: guarded(function () { return takeJson(Module._bl_debug()); }),
+    _status: guarded(function () { return takeJson(Module._bl_status()).status; }),
+    _deliverFile: function (bytes, name, fromPicker) {
+      try { return deliverFile(bytes, name, fromPicker); } catch (e) { return err(e.message || e); }
+    },
+    _metrics: {},
+  };
+  window.bricklayer = api;
+  window.bricklayerReady = ready;
+
+  // ---- start-up: ready = runtime up, main() ran (installJsApi), first frame drawn ----
+  Module.setStatus = function (text) { emit('status', text); };
+  Module.onAbort = function (what) {
+    const message = 'Bricklayer stopped: ' + what;
+    emit('error', message);
+    rejectReady(new Error(message));
+  };
+  Module.postRun = [].concat(Module.postRun || []);
+  Module.postRun.push(function () {
+    let frames = 0;
+    function tick() {
+      frames++;
+      let jsApiReady = false;
+      try { jsApiReady = !!takeJson(Module._bl_debug()).jsApi.ready; } catch (e) { jsApiReady = false; }
+      // The main loop runs in requestAnimationFrame callbacks registered before this one, so
+      // two frames after main() the app has drawn at least one frame.
+      if ((jsApiReady && frames >= 2) || frames > 600) {
+        isReady = true;
+        api._metrics.startupMs = Math.round(performance.now());
+        api._metrics.jsApiReady = jsApiReady;
+        resolveReady(api);
+        return;
+      }
+      requestAnimationFrame(tick);
+    }
+    requestAnimationFrame(tick);
+  });
+
+  // ---- drag and drop: a dropped file opens through the same path as a picked one ----
+  function hasFiles(e) { return e.dataTransfer && Array.prototype.indexOf.call(e.dataTransfer.types || [], 'Files') >= 0; }
+  window.addEventListener('dragover', function (e) {
+    if (!hasFiles(e)) return;
+    e.preventDefault();
+    e.dataTransfer.dropEffect = 'copy';
+    document.body.classList.add('bl-dragging');
+  });
+  window.addEventListener('dragleave', function (e) {
+    if (e.target === document.documentElement || e.target === Module.canvas || !e.relatedTarget) document.body.classList.remove('bl-dragging');
+  });
+  window.addEventListener('drop', function (e) {
+    document.body.classList.remove('bl-dragging');
+    if (!hasFiles(e)) return;
+    e.preventDefault();
+    const file = e.dataTransfer.files[0];
+    if (!file) return;
+    file.arrayBuffer().then(function (buf) { api._deliverFile(new Uint8Array(buf), file.name, 0); });
+  });
+})();
