@@ -250,7 +250,6 @@ Result<LoadedModel> readType2(Lexer& lx) {
       return Result<LoadedModel>::fail(unknownKeyword(kw, "'v', 'e' or 'f'"));
     }
   }
-  if (mesh.faces.empty()) return fail(lx.line(), "no faces in the file");
   const size_t nv = mesh.positions.size();
   for (size_t e = 0; e < edges.size(); ++e)
     for (uint32_t v : edges[e])
@@ -261,10 +260,11 @@ Result<LoadedModel> readType2(Lexer& lx) {
     const uint32_t n = mesh.faceSize(f);
     const uint32_t* v = mesh.faceCorners(f);
     const uint32_t* fe = faceEdges.data() + mesh.faceStart[f];
-    for (uint32_t i = 0; i < n; ++i) {
+    for (uint32_t i = 0; i < n; ++i)
       if (v[i] >= nv)
         return fail(faceLine[f], "face uses vertex " + std::to_string(v[i]) + ", but there are " + std::to_string(nv) +
                                      " vertices");
+    for (uint32_t i = 0; i < n; ++i) {
       if (fe[i] >= edges.size())
         return fail(faceLine[f], "face uses edge " + std::to_string(fe[i]) + ", but there are " +
                                      std::to_string(edges.size()) + " edges");
@@ -276,6 +276,7 @@ Result<LoadedModel> readType2(Lexer& lx) {
                                      " to " + std::to_string(b));
     }
   }
+  if (mesh.faces.empty()) return fail(lx.line(), "no faces in the file");
   Status s = validateMesh(mesh);
   if (!s.ok()) return Result<LoadedModel>::fail(s.error);
   LoadedModel m;

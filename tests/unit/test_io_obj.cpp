@@ -1,0 +1,241 @@
+#include <catch2/catch.hpp>
+
+#include <regex>
+#include <sstream>
+
+#include "io_test_util.h"
+
+using namespace bl;
+using namespace bl::iotest;
+
+#define CHECK_ERR(fn, text, prefix)             \
+  do {                                          \
+    std::string e_ = fn(text);                  \
+    INFO("error: " << e_);                      \
+    CHECK(e_.rfind(prefix, 0) == 0);            \
+  } while (0)
+#define CHECK_HAS(fn, text, part)               \
+  do {                                          \
+    std::string e_ = fn(text);                  \
+    INFO("error: " << e_);                      \
+    CHECK(e_.find(part) != std::string::npos);  \
+  } while (0)
+
+static std::string objError(const std::string& text) {
+  auto r = io::readObj(bytesOf(text));
+  INFO(text.substr(0, 200));
+  REQUIRE_FALSE(r.ok());
+  return r.error();
+}
+
+TEST_CASE("OBJ export: mtllib, one material per colour, quads, v//vn faces", "[io][obj]") {
+  CubeGrid g = loadExample("spaceship");
+  PolyMesh m = shellOf(g);
+  auto files = write(&io::writeObj, &m, nullptr, 1.0, "ship");
+  REQUIRE(files.size() == 2);
+  REQUIRE(files[0].name == "ship.obj");
+  REQUIRE(files[1].name == "ship.mtl");
+  std::string obj = textOf(files[0].bytes), mtl = textOf(files[1].bytes);
+  REQUIRE(obj.find("mtllib ship.mtl\n") != std::string::npos);
+  std::set<std::tuple<float, float, float, float>> colours;
+  for (const FaceData& f : m.faces) colours.insert({f.color.r, f.color.g, f.color.b, f.color.a});
+  size_t newmtl = 0;
+  for (size_t p = 0; (p = mtl.find("newmtl ", p)) != std::string::npos; ++p) ++newmtl;
+  REQUIRE(newmtl == colours.size());
+  REQUIRE(mtl.find("illum 2") != std::string::npos);
+  REQUIRE(mtl.find("\nTr ") != std::string::npos);
+
+  std::istringstream in(obj);
+  std::string line;
+  size_t v = 0, vn = 0, f = 0;
+  bool sawUsemtl = false;
+  const std::regex faceTok("^[0-9]+//[0-9]+$");
+  while (std::getline(in, line)) {
+    if (line.rfind("v ", 0) == 0) ++v;
+    if (line.rfind("vn ", 0) == 0) ++vn;
+    if (line.rfind("usemtl ", 0) == 0) sawUsemtl = true;
+    if (line.rfind("f ", 0) == 0) {
+      REQUIRE(sawUsemtl);
+      ++f;
+      std::istringstream ts(line.substr(2));
+      std::string tok;
+      int n = 0;
+      while (ts >> tok) {
+        INFO(line);
+        REQUIRE(std::regex_match(tok, faceTok));
+        ++n;
+      }
+      REQUIRE(n == 4);  // quads stay quads
+    }
+  }
+  REQUIRE(v == m.vertexCount());
+  REQUIRE(f == m.faceCount());
+  REQUIRE(vn > 0);
+}
+
+TEST_CASE("OBJ write -> read keeps faces, positions, colours and smooth flags", "[io][obj]") {
+  PolyMesh m = subdivide(shellOf(loadExample("spaceship")), 1);
+  for (size_t f = 0; f < m.faceCount(); ++f) m.faces[f].smooth = (f / 7) % 2 == 0;
+  auto files = write(&io::writeObj, &m);
+  auto r = io::readObjWithMtl(files[0].bytes, files[1].bytes);
+  INFO(r.error());
+  REQUIRE(r.ok());
+  REQUIRE(r->mesh);
+  const PolyMesh& b = *r->mesh;
+  REQUIRE(b.positions == m.positions);
+  REQUIRE(b.faceStart == m.faceStart);
+  REQUIRE(b.corners == m.corners);
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    INFO("face " << f);
+    REQUIRE(b.faces[f].color == m.faces[f].color);
+    REQUIRE(b.faces[f].smooth == m.faces[f].smooth);
+    REQUIRE_FALSE(b.faces[f].hasCube);
+  }
+  // Without the .mtl: same geometry, grey.
+  auto grey = io::readObj(files[0].bytes);
+  REQUIRE(grey.ok());
+  REQUIRE(grey->mesh->corners == m.corners);
+  REQUIRE(grey->mesh->faces[0].color == Rgba{});
+  // Through the registry.
+  auto viaName = io::readModel(files[0].bytes, "x.OBJ");
+  REQUIRE(viaName.ok());
+}
+
+TEST_CASE("OBJ normals: smooth vertices averaged, flat faces their own", "[io][obj]") {
+  // One cube: smooth top face, everything else flat.
+  CubeGrid g;
+  Cube c;
+  for (auto& f : c.faces) f.smooth = false;
+  c.faces[Top].smooth = true;
+  g.put(c);
+  PolyMesh m = shellOf(g);
+  std::string obj = textOf(write(&io::writeObj, &m)[0].bytes);
+  size_t vn = 0;
+  for (size_t p = 0; (p = obj.find("\nvn ", p)) != std::string::npos; ++p) ++vn;
+  REQUIRE(vn == 4 + 5);  // 4 vertices of the smooth face + 5 flat faces
+  REQUIRE(obj.find("vn 0 1 0\n") != std::string::npos);
+  REQUIRE(obj.find("s 1\n") != std::string::npos);
+  REQUIRE(obj.find("s off\n") != std::string::npos);
+}
+
+TEST_CASE("OBJ scale multiplies positions", "[io][obj]") {
+  PolyMesh m = shellOf(loadExample("chair"));
+  auto r = io::readObj(write(&io::writeObj, &m, nullptr, 0.01)[0].bytes);
+  REQUIRE(r.ok());
+  for (size_t i = 0; i < m.vertexCount(); ++i) REQUIRE(r->mesh->positions[i] == m.positions[i] * 0.01);
+}
+
+TEST_CASE("the thesis's Figure 5.6 OBJ cube loads", "[io][obj]") {
+  std::string text =
+      "# OBJ File Exported from Bricklayer 1.0\nmtllib a.mtl\no Cube\n"
+      "v 0.000000 0.000000 0.000000\nv 1.000000 0.000000 0.000000\nv 1.000000 0.000000 -1.000000\n"
+      "v 0.000000 0.000000 -1.000000\nv 0.000000 1.000000 0.000000\nv 1.000000 1.000000 0.000000\n"
+      "v 1.000000 1.000000 -1.000000\nv 0.000000 1.000000 -1.000000\nusemtl Material\ns off\n"
+      "f 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\nf 5 6 7 8\n";
+  auto r = io::readObj(bytesOf(text));
+  INFO(r.error());
+  REQUIRE(r.ok());
+  REQUIRE(r->mesh->vertexCount() == 8);
+  REQUIRE(r->mesh->faceCount() == 6);
+  MeshStats s = analyze(*r->mesh);
+  REQUIRE(s.closed);
+  REQUIRE(s.oriented);
+  REQUIRE(std::abs(s.volume) == Approx(1.0));
+  REQUIRE_FALSE(r->mesh->faces[0].smooth);
+}
+
+TEST_CASE("OBJ relative indices and v/vt/vn tokens", "[io][obj]") {
+  auto r = io::readObj(bytesOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf -3/1/1 -2/1/1 -1/1/1\n"));
+  INFO(r.error());
+  REQUIRE(r.ok());
+  REQUIRE(r->mesh->corners == std::vector<uint32_t>{0, 1, 2});
+}
+
+TEST_CASE("bad OBJ files are rejected with the line of the problem", "[io][obj]") {
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  CHECK_HAS(objError, "", "no faces");
+  CHECK_ERR(objError, tri, "line 3: no faces");
+  CHECK(objError(tri + "f 1 2 4\n") == "line 4: face vertex 4 out of range (3 vertices so far)");
+  CHECK_ERR(objError, tri + "f 1 2 0\n", "line 4: face vertex 0 out of range");
+  CHECK_ERR(objError, tri + "f 1 2 -4\n", "line 4: face vertex -4 out of range");
+  CHECK(objError(tri + "f 1 2\n") == "line 4: face has 2 vertices (needs at least 3)");
+  CHECK(objError(tri + "f 1 2 2\n") == "line 4: face uses a vertex twice");
+  CHECK_ERR(objError, tri + "f 1 2 x\n", "line 4: bad face vertex 'x'");
+  CHECK_ERR(objError, "v 0 nan 0\n" + tri + "f 1 2 3\n", "line 1: bad vertex coordinate 'nan'");
+  CHECK_ERR(objError, "v 0 1e999 0\n", "line 1: bad vertex coordinate");
+  CHECK_ERR(objError, "v 0 0\n", "line 1: expected 3 numbers after 'v'");
+  CHECK_ERR(objError, "f 1 2 3\n" + tri, "line 1: face vertex 1 out of range (0 vertices so far)");
+  CHECK_ERR(objError, tri + "f 1 2 99999999999999999999\n", "line 4: bad face vertex");
+  std::string bin = tri + "f 1 2 3\n";
+  bin[9] = '\0';
+  CHECK_ERR(objError, bin, "line 2: NUL byte");
+}
+
+TEST_CASE("STL: triangle count, sizes, outward normals", "[io][stl]") {
+  PolyMesh m = shellOf(loadExample("chair"));
+  size_t tris = 0;
+  for (size_t f = 0; f < m.faceCount(); ++f) tris += m.faceSize(f) - 2;
+  REQUIRE(tris == 2 * m.faceCount());
+  auto bin = write(&io::writeStlBinary, &m, nullptr, 1.0, "chair")[0];
+  REQUIRE(bin.name == "chair.stl");
+  REQUIRE(bin.bytes.size() == 84 + 50 * tris);
+  uint32_t count;
+  std::memcpy(&count, bin.bytes.data() + 80, 4);
+  REQUIRE(count == tris);
+  // Normals point away from the model: the first face of a lone cube.
+  CubeGrid one;
+  one.put(Cube{});
+  PolyMesh cube = shellOf(one);
+  auto b1 = write(&io::writeStlBinary, &cube)[0].bytes;
+  for (size_t t = 0; t < 12; ++t) {
+    float n[3], v[9];
+    std::memcpy(n, b1.data() + 84 + 50 * t, 12);
+    std::memcpy(v, b1.data() + 84 + 50 * t + 12, 36);
+    glm::dvec3 c = (glm::dvec3(v[0], v[1], v[2]) + glm::dvec3(v[3], v[4], v[5]) + glm::dvec3(v[6], v[7], v[8])) / 3.0;
+    REQUIRE(glm::dot(glm::dvec3(n[0], n[1], n[2]), c - glm::dvec3(0.5)) > 0);
+  }
+  std::string ascii = textOf(write(&io::writeStlAscii, &m, nullptr, 1.0, "chair")[0].bytes);
+  size_t facets = 0;
+  for (size_t p = 0; (p = ascii.find("facet normal", p)) != std::string::npos; ++p) ++facets;
+  REQUIRE(facets == tris);
+  REQUIRE(ascii.rfind("solid chair\n", 0) == 0);
+  REQUIRE(ascii.find("endsolid chair\n") != std::string::npos);
+  // Pentagons are fanned.
+  PolyMesh pent;
+  for (int i = 0; i < 5; ++i) pent.addVertex({std::cos(i * 1.2566), std::sin(i * 1.2566), 0});
+  uint32_t ids[5] = {0, 1, 2, 3, 4};
+  pent.addFace(ids, 5, FaceData{});
+  REQUIRE(write(&io::writeStlBinary, &pent)[0].bytes.size() == 84 + 50 * 3);
+}
+
+TEST_CASE("exporters refuse empty models and bad scales", "[io]") {
+  PolyMesh empty;
+  io::ExportInput in;
+  in.mesh = &empty;
+  io::ExportOptions o;
+  for (auto fn : {&io::writeObj, &io::writeStlBinary, &io::writeStlAscii, &io::writeGlb, &io::writeGltf}) {
+    auto r = fn(in, o);
+    REQUIRE_FALSE(r.ok());
+    REQUIRE(r.error().find("empty") != std::string::npos);
+  }
+  PolyMesh m = shellOf(loadExample("sphere"));
+  in.mesh = &m;
+  o.scale = 0;
+  REQUIRE_FALSE(io::writeGlb(in, o).ok());
+  o.scale = std::nan("");
+  REQUIRE_FALSE(io::writeObj(in, o).ok());
+}
+
+TEST_CASE("format registry", "[io]") {
+  REQUIRE(std::string(io::formatForFileName("a.BRL")->id) == "brl");
+  REQUIRE(std::string(io::formatForFileName("dir.v2/x.stl")->id) == "stl");
+  REQUIRE(std::string(io::formatForFileName("x.glb")->id) == "glb");
+  REQUIRE(std::string(io::formatForFileName("x.gltf")->id) == "gltf");
+  REQUIRE(io::formatForFileName("x.fbx") == nullptr);
+  REQUIRE(io::formatForFileName("dir.v2/x") == nullptr);
+  REQUIRE(io::formatById("stl-ascii") != nullptr);
+  REQUIRE(io::formats().size() == 6);
+  auto r = io::readModel(bytesOf("solid x\n"), "x.stl");
+  REQUIRE_FALSE(r.ok());
+  REQUIRE_FALSE(io::readModel({}, "x.fbx").ok());
+}
