@@ -19,3 +19,11 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/exports/CMakeLists.txt)
   add_subdirectory(exports)
 endif()
+
+# Benchmarks (tools/bench): not a test, never timed in tests.
+add_executable(bl_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_core.cpp)
+target_link_libraries(bl_bench PRIVATE bl_core)
+if(OSD_CPU)
+  target_link_libraries(bl_bench PRIVATE ${OSD_CPU})
+  target_compile_definitions(bl_bench PRIVATE BL_HAVE_OPENSUBDIV=1)
+endif()

@@ -194,7 +194,10 @@ struct CommandContext {
         if (!grid().occupied(c.cell + dirNormal(d))) out.insert(faceSelKey(c.cell, d));
     return out;
   }
-  void commitPost(PolyMesh mesh, const std::string& label) {
+  // A post-processing edit. When it changes the topology, indices in the selection would point
+  // at other elements, so the selection is cleared.
+  void commitPost(PolyMesh mesh, const std::string& label, bool topologyChanged = false) {
+    if (topologyChanged) e.selection_.clear();
     ModelSnapshot before = e.snapshotNow(false), after = before;
     after.mesh = std::make_shared<const PolyMesh>(std::move(mesh));
     e.commitSnapshot(std::move(before), std::move(after), label);
@@ -515,7 +518,7 @@ Json ppSubdivide(CommandContext& c, const Json& a) {
   int level = integer(a, "level", 1);
   if (level < 1 || level > 3) fail("apply 1 to 3 levels at a time");
   if ((c.post().corners.size() << (2 * (level - 1))) > kMaxEditorFaces) fail("the mesh would become too large (over " + std::to_string(kMaxEditorFaces) + " faces)");
-  c.commitPost(subdivide(c.post(), level), "Apply subdivision");
+  c.commitPost(subdivide(c.post(), level), "Apply subdivision", true);
   return Json{{"ok", true}, {"faces", c.post().faceCount()}};
 }
 
@@ -524,7 +527,7 @@ Json ppSubdivideSelected(CommandContext& c, const Json& a) {
   if (c.sel().faces.empty()) fail("select the faces to subdivide first (Face mode)");
   std::vector<uint8_t> mark(c.post().faceCount(), 0);
   for (uint64_t f : c.sel().faces) mark[f] = 1;
-  c.commitPost(subdivideSelectedFaces(c.post(), mark), "Subdivide selected faces");
+  c.commitPost(subdivideSelectedFaces(c.post(), mark), "Subdivide selected faces", true);
   return Json{{"ok", true}, {"faces", c.post().faceCount()}};
 }
 
