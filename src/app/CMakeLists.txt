@@ -1,0 +1,18 @@
+# The editor executable `bricklayer`: native (build/<dir>/bricklayer) and, with the platform's
+# link flags (BL_WEB_LINK_FLAGS from cmake/ThirdParty.cmake), the web build.
+set(BL_APP_SOURCES main.cpp app.cpp web/js_api.cpp)
+if(EMSCRIPTEN)
+  list(APPEND BL_APP_SOURCES web/browser_files.cpp)
+else()
+  list(APPEND BL_APP_SOURCES web/browser_files_native.cpp)
+endif()
+add_executable(bricklayer ${BL_APP_SOURCES})
+target_include_directories(bricklayer PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bricklayer PRIVATE bl_ui bl_render bl_session bl::imgui bl::sdl2 bl::gl)
+target_compile_definitions(bricklayer PRIVATE BL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(EMSCRIPTEN)
+  target_link_options(bricklayer PRIVATE ${BL_WEB_LINK_FLAGS})
+else()
+  # Put the binary at build/<dir>/bricklayer.
+  set_target_properties(bricklayer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

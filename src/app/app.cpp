@@ -1,0 +1,373 @@
+#include "app/app.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include <SDL.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+#include <imgui_impl_sdl.h>
+
+#include "app/web/browser_files.h"
+#include "app/web/js_api.h"
+#include "render/gl.h"
+#include "ui/editor_ui.h"
+
+#ifdef __EMSCRIPTEN__
+#include <emscripten.h>
+#include <emscripten/html5.h>
+#else
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
+#endif
+
+namespace bl {
+
+namespace {
+App* g_app = nullptr;  // the one App (set by its constructor)
+
+bool readWholeFile(const std::string& path, std::vector<uint8_t>& bytes, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = "cannot open " + path;
+    return false;
+  }
+  bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return true;
+}
+
+// SDL key -> the names used in shortcut strings.
+std::string keyName(SDL_Keycode key) {
+  if (key >= SDLK_a && key <= SDLK_z) return std::string(1, char('A' + (key - SDLK_a)));
+  if (key >= SDLK_0 && key <= SDLK_9) return std::string(1, char('0' + (key - SDLK_0)));
+  if (key >= SDLK_KP_1 && key <= SDLK_KP_9) return std::string(1, char('1' + (key - SDLK_KP_1)));
+  if (key >= SDLK_F1 && key <= SDLK_F12) return "F" + std::to_string(1 + key - SDLK_F1);
+  switch (key) {
+    case SDLK_DELETE: return "Delete";
+    case SDLK_BACKSPACE: return "Backspace";
+    case SDLK_ESCAPE: return "Escape";
+    case SDLK_RETURN: return "Enter";
+    case SDLK_TAB: return "Tab";
+    case SDLK_SPACE: return "Space";
+    default: return "";
+  }
+}
+}  // namespace
+
+App* theApp() { return g_app; }
+
+const char* appUsage() {
+  return "usage: bricklayer [--open model.brl] [--run '{\"op\":...}']... [--screenshot out.png]\n"
+         "                  [--size WIDTHxHEIGHT] [--frames N]\n"
+         "  --open FILE        open a .brl or .obj at start (default: examples/spaceship.brl)\n"
+         "  --run JSON         run a command after opening (repeatable), e.g. '{\"op\":\"setSubdivLevel\",\"level\":2}'\n"
+         "  --screenshot PNG   render a few frames, save the window as PNG and quit\n"
+         "                     (windowless: SDL_VIDEODRIVER=offscreen bricklayer --screenshot out.png)\n"
+         "  --size WxH         window size in points (default 1280x800)\n"
+         "  --frames N         frames rendered before the screenshot (default 6)\n";
+}
+
+bool parseAppOptions(int argc, char** argv, AppOptions& o, std::string& error) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= argc) {
+        error = a + " needs a value";
+        return false;
+      }
+      out = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--open") {
+      if (!value(o.openPath)) return false;
+    } else if (a == "--run") {
+      if (!value(v)) return false;
+      o.commands.push_back(v);
+    } else if (a == "--screenshot") {
+      if (!value(o.screenshotPath)) return false;
+    } else if (a == "--size") {
+      if (!value(v) || std::sscanf(v.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 320 || o.height < 240) {
+        error = "--size wants WIDTHxHEIGHT, at least 320x240";
+        return false;
+      }
+    } else if (a == "--frames") {
+      if (!value(v)) return false;
+      o.screenshotFrames = std::max(1, std::atoi(v.c_str()));
+    } else if (a == "--help" || a == "-h") {
+      error = "help";
+      return false;
+    } else if (!a.empty() && a[0] != '-' && o.openPath.empty()) {
+      o.openPath = a;  // a file given like an editor's argument
+    } else {
+      error = "unknown argument " + a;
+      return false;
+    }
+  }
+  return true;
+}
+
+App::App(AppOptions options) : options_(std::move(options)) { g_app = this; }
+
+App::~App() {
+  if (ui_) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplSDL2_Shutdown();
+    ui_.reset();  // GL objects go while the context is alive
+    ImGui::DestroyContext();
+  }
+  if (glContext_) SDL_GL_DeleteContext(glContext_);
+  if (window_) SDL_DestroyWindow(window_);
+  SDL_Quit();
+  if (g_app == this) g_app = nullptr;
+}
+
+bool App::init(std::string& error) {
+  if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER | SDL_INIT_EVENTS) != 0) {
+    error = std::string("SDL_Init: ") + SDL_GetError();
+    return false;
+  }
+#ifdef __EMSCRIPTEN__
+  SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_ES);
+  SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
+  SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 0);
+  const char* glslVersion = "#version 300 es";
+  // The page sizes the canvas; start with its CSS size.
+  double cssW = 0, cssH = 0;
+  if (emscripten_get_element_css_size("#canvas", &cssW, &cssH) == EMSCRIPTEN_RESULT_SUCCESS && cssW > 0 && cssH > 0) {
+    options_.width = int(cssW);
+    options_.height = int(cssH);
+  }
+#else
+  SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
+  SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
+  SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 3);
+  SDL_GL_SetAttribute(SDL_GL_CONTEXT_FLAGS, SDL_GL_CONTEXT_FORWARD_COMPATIBLE_FLAG);
+  const char* glslVersion = "#version 330 core";
+#endif
+  SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+  SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 24);
+  SDL_GL_SetAttribute(SDL_GL_STENCIL_SIZE, 8);
+  SDL_SetHint(SDL_HINT_TOUCH_MOUSE_EVENTS, "1");  // taps still press buttons
+
+  window_ = SDL_CreateWindow("Bricklayer", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, options_.width,
+                             options_.height, SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
+  if (!window_) {
+    error = std::string("SDL_CreateWindow: ") + SDL_GetError();
+    return false;
+  }
+  glContext_ = SDL_GL_CreateContext(window_);
+  if (!glContext_) {
+    error = std::string("SDL_GL_CreateContext: ") + SDL_GetError();
+    return false;
+  }
+  SDL_GL_MakeCurrent(window_, glContext_);
+  SDL_GL_SetSwapInterval(1);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
+  // Sharp text on HiDPI: rasterise the font at the framebuffer scale and draw it back down.
+  int ww = 1, wh = 1, dw = 1, dh = 1;
+  SDL_GetWindowSize(window_, &ww, &wh);
+  SDL_GL_GetDrawableSize(window_, &dw, &dh);
+  fontScale_ = std::clamp(float(dw) / float(std::max(ww, 1)), 1.0f, 4.0f);
+  ImFontConfig font;
+  font.SizePixels = std::round(14.0f * fontScale_);
+  font.OversampleH = font.OversampleV = 1;
+  font.PixelSnapH = true;
+  io.Fonts->AddFontDefault(&font);
+  io.FontGlobalScale = 14.0f / font.SizePixels;
+  ui::EditorUi::applyStyle(1.0f);
+  ImGui_ImplSDL2_InitForOpenGL(window_, glContext_);
+  ImGui_ImplOpenGL3_Init(glslVersion);
+
+  ui::PlatformFiles files;
+  files.save = [](const std::string& name, const std::vector<uint8_t>& bytes) {
+    std::string err;
+    if (!app::saveFile(name, bytes, &err)) return name + " (failed: " + err + ")";
+#ifdef __EMSCRIPTEN__
+    return name;
+#else
+    return name + " in the current folder";
+#endif
+  };
+#ifdef __EMSCRIPTEN__
+  files.pick = [](const char* accept, std::function<void(std::string, std::vector<uint8_t>)> onFile) {
+    app::openFilePicker(accept, std::move(onFile));
+  };
+#else
+  files.readPath = readWholeFile;
+#endif
+  ui_ = std::make_unique<ui::EditorUi>(session_, std::move(files));
+  if (!ui_->initGraphics(error)) return false;
+
+  app::installJsApi(&session_, [this](const std::string& msg) { ui_->setStatus(msg); });
+  app::setOpenFileHandler([this](std::string name, std::vector<uint8_t> bytes) { ui_->openBytes(name, bytes); });
+
+  openStartFile();
+  for (const std::string& text : options_.commands) {
+    const Json command = Json::parse(text, nullptr, false);
+    if (command.is_discarded()) {
+      std::fprintf(stderr, "--run: not JSON: %s\n", text.c_str());
+      exitCode_ = 2;
+      continue;
+    }
+    const Json result = ui_->run(command);
+    std::printf("%s -> %s\n", text.c_str(), result.dump().c_str());
+    if (!result.value("ok", false)) exitCode_ = 1;
+  }
+  return true;
+}
+
+void App::openStartFile() {
+  std::vector<std::string> candidates;
+  if (!options_.openPath.empty()) {
+    candidates.push_back(options_.openPath);
+  } else {
+#ifdef __EMSCRIPTEN__
+    candidates.push_back("/examples/spaceship.brl");  // embedded by the web build
+#else
+    candidates.push_back("examples/spaceship.brl");
+#ifdef BL_SOURCE_DIR
+    candidates.push_back(std::string(BL_SOURCE_DIR) + "/examples/spaceship.brl");
+#endif
+#endif
+  }
+  for (const std::string& path : candidates) {
+    std::vector<uint8_t> bytes;
+    std::string error;
+    if (!readWholeFile(path, bytes, error)) continue;
+    const Json r = ui_->openBytes(path, bytes);
+    if (!r.value("ok", false)) {
+      std::fprintf(stderr, "%s: %s\n", path.c_str(), r.value("error", std::string()).c_str());
+      exitCode_ = 1;
+    }
+    // The start file is not an edit the user should undo.
+    session_.editor.history().clear();
+    return;
+  }
+  if (!options_.openPath.empty()) {
+    std::fprintf(stderr, "cannot open %s\n", options_.openPath.c_str());
+    ui_->setStatus("Cannot open " + options_.openPath, true);
+    exitCode_ = 1;
+  }
+}
+
+void App::handleEvent(const SDL_Event& e) {
+  ImGui_ImplSDL2_ProcessEvent(&e);
+  switch (e.type) {
+    case SDL_QUIT:
+      quit_ = true;
+      break;
+    case SDL_WINDOWEVENT:
+      if (e.window.event == SDL_WINDOWEVENT_CLOSE && e.window.windowID == SDL_GetWindowID(window_)) quit_ = true;
+      break;
+    case SDL_KEYDOWN: {
+      ui::KeyPress press;
+      press.key = keyName(e.key.keysym.sym);
+      if (press.key.empty()) break;
+      const Uint16 mod = e.key.keysym.mod;
+      press.ctrl = (mod & (KMOD_CTRL | KMOD_GUI)) != 0;
+      press.shift = (mod & KMOD_SHIFT) != 0;
+      press.alt = (mod & KMOD_ALT) != 0;
+      ui_->onKey(press);
+      break;
+    }
+    case SDL_FINGERDOWN:
+    case SDL_FINGERMOTION:
+    case SDL_FINGERUP: {
+      int ww = 1, wh = 1;
+      SDL_GetWindowSize(window_, &ww, &wh);
+      if (e.type == SDL_FINGERUP)
+        fingers_.erase(e.tfinger.fingerId);
+      else
+        fingers_[e.tfinger.fingerId] = {e.tfinger.x * ww, e.tfinger.y * wh};
+      std::vector<ui::Finger> fingers;
+      for (const auto& [id, p] : fingers_) fingers.push_back({id, p.first, p.second});
+      ui_->onFingers(fingers);
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+bool App::frame() {
+  SDL_Event e;
+  while (SDL_PollEvent(&e)) handleEvent(e);
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplSDL2_NewFrame();
+  ImGuiIO& io = ImGui::GetIO();
+  if (!(io.DeltaTime > 0.0f)) io.DeltaTime = 1.0f / 60.0f;  // virtual time can stand still
+  ImGui::NewFrame();
+  ui_->build();
+  ImGui::Render();
+
+  int fbWidth = 1, fbHeight = 1;
+  SDL_GL_GetDrawableSize(window_, &fbWidth, &fbHeight);
+  ui_->renderViews(fbWidth, fbHeight);
+  glViewport(0, 0, fbWidth, fbHeight);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+  ++frameCount_;
+  if (!options_.screenshotPath.empty() && frameCount_ >= options_.screenshotFrames) {
+    std::string error;
+    if (saveScreenshot(options_.screenshotPath, fbWidth, fbHeight, error)) {
+      std::printf("screenshot %s (%dx%d)\n", options_.screenshotPath.c_str(), fbWidth, fbHeight);
+    } else {
+      std::fprintf(stderr, "screenshot: %s\n", error.c_str());
+      exitCode_ = 1;
+    }
+    quit_ = true;
+  }
+  SDL_GL_SwapWindow(window_);
+  return !quit_;
+}
+
+bool App::saveScreenshot(const std::string& path, int w, int h, std::string& error) {
+#ifdef __EMSCRIPTEN__
+  error = "screenshots are a native feature";
+  return false;
+#else
+  std::vector<uint8_t> pixels(size_t(w) * h * 4), flipped(pixels.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  for (int y = 0; y < h; ++y)  // GL rows start at the bottom, PNG rows at the top
+    std::memcpy(&flipped[size_t(y) * w * 4], &pixels[size_t(h - 1 - y) * w * 4], size_t(w) * 4);
+  for (size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;  // the window is opaque
+  if (!stbi_write_png(path.c_str(), w, h, 4, flipped.data(), w * 4)) {
+    error = "cannot write " + path;
+    return false;
+  }
+  return true;
+#endif
+}
+
+std::string App::debugJson() const {
+  Json j = ui_ ? ui_->debugState() : Json::object();
+  j["frame"] = frameCount_;
+  return j.dump();
+}
+
+namespace app {
+// Declared (weak) in js_api.h: the JS API's bl_debug() returns it.
+std::string appDebugJson() { return theApp() ? theApp()->debugJson() : "{}"; }
+}  // namespace app
+
+namespace ui {
+// Declared in widget_rects.h; the table lives in the App's one EditorUi.
+const std::vector<WidgetRect>& lastFrameWidgetRects() {
+  static const std::vector<WidgetRect> none;
+  return theApp() ? theApp()->ui().widgetRects() : none;
+}
+}  // namespace ui
+
+}  // namespace bl

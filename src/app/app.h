@@ -1,0 +1,69 @@
+// The application: one SDL window with a GL context (GL 3.3 core natively, WebGL2 on the web),
+// Dear ImGui, the Session and the editor's UI. There is exactly one App; main() owns it.
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "session/session.h"
+
+struct SDL_Window;
+union SDL_Event;
+
+namespace bl::ui {
+class EditorUi;
+}
+
+namespace bl {
+
+struct AppOptions {
+  std::string openPath;                 // model opened at start (default: the spaceship example)
+  std::vector<std::string> commands;    // JSON commands run after opening (--run)
+  std::string screenshotPath;           // native: render a few frames, save a PNG and quit
+  int width = 1280, height = 800;       // window size in UI points
+  int screenshotFrames = 6;
+};
+
+// Parses the command line; false with a message on a bad argument. --help fills `usage`.
+bool parseAppOptions(int argc, char** argv, AppOptions& options, std::string& error);
+const char* appUsage();
+
+class App {
+ public:
+  explicit App(AppOptions options);
+  ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+
+  bool init(std::string& error);
+  // One iteration of the main loop; false once the app should quit.
+  bool frame();
+  int exitCode() const { return exitCode_; }
+
+  Session& session() { return session_; }
+  ui::EditorUi& ui() { return *ui_; }
+  // Camera matrices, viewport and UI state as JSON (the JS API's bl_debug).
+  std::string debugJson() const;
+
+ private:
+  void handleEvent(const SDL_Event& e);
+  void openStartFile();
+  bool saveScreenshot(const std::string& path, int fbWidth, int fbHeight, std::string& error);
+
+  AppOptions options_;
+  Session session_;
+  std::unique_ptr<ui::EditorUi> ui_;
+  SDL_Window* window_ = nullptr;
+  void* glContext_ = nullptr;
+  bool quit_ = false;
+  int frameCount_ = 0;
+  int exitCode_ = 0;
+  float fontScale_ = 1.0f;
+  std::map<int64_t, std::pair<float, float>> fingers_;  // touch points in UI points
+};
+
+// The one App, while it exists (for the JS API and the tests' widget table).
+App* theApp();
+
+}  // namespace bl

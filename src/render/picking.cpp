@@ -1,0 +1,140 @@
+#include "render/picking.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <glm/geometric.hpp>
+
+namespace bl::render {
+
+namespace {
+
+constexpr uint32_t kLeafSize = 4;
+
+bool rayBox(const glm::vec3& o, const glm::vec3& invDir, const glm::vec3& lo, const glm::vec3& hi, float tMax) {
+  float t0 = 0.0f, t1 = tMax;
+  for (int i = 0; i < 3; ++i) {
+    float a = (lo[i] - o[i]) * invDir[i], b = (hi[i] - o[i]) * invDir[i];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Möller-Trumbore, two-sided.
+bool rayTriangle(const glm::vec3& o, const glm::vec3& d, const glm::vec3& a, const glm::vec3& b,
+                 const glm::vec3& c, float& t) {
+  const glm::vec3 e1 = b - a, e2 = c - a, p = glm::cross(d, e2);
+  const float det = glm::dot(e1, p);
+  if (std::fabs(det) < 1e-12f) return false;
+  const float inv = 1.0f / det;
+  const glm::vec3 s = o - a;
+  const float u = glm::dot(s, p) * inv;
+  if (u < 0.0f || u > 1.0f) return false;
+  const glm::vec3 q = glm::cross(s, e1);
+  const float v = glm::dot(d, q) * inv;
+  if (v < 0.0f || u + v > 1.0f) return false;
+  t = glm::dot(e2, q) * inv;
+  return t > 0.0f;
+}
+
+}  // namespace
+
+void TriangleBvh::build(const PolyMesh& mesh) {
+  clear();
+  tris_.reserve(mesh.corners.size());
+  for (size_t f = 0; f < mesh.faceCount(); ++f) {
+    const uint32_t n = mesh.faceSize(f);
+    const uint32_t* c = mesh.faceCorners(f);
+    for (uint32_t i = 1; i + 1 < n; ++i)
+      tris_.push_back({glm::vec3(mesh.positions[c[0]]), glm::vec3(mesh.positions[c[i]]),
+                       glm::vec3(mesh.positions[c[i + 1]]), uint32_t(f)});
+  }
+  if (tris_.empty()) return;
+  std::vector<glm::vec3> centroids(tris_.size());
+  for (size_t i = 0; i < tris_.size(); ++i) centroids[i] = (tris_[i].a + tris_[i].b + tris_[i].c) / 3.0f;
+  nodes_.reserve(2 * tris_.size() / kLeafSize + 1);
+  buildNode(0, uint32_t(tris_.size()), centroids);
+}
+
+uint32_t TriangleBvh::buildNode(uint32_t begin, uint32_t end, std::vector<glm::vec3>& centroids) {
+  const uint32_t index = uint32_t(nodes_.size());
+  nodes_.push_back({});
+  glm::vec3 lo(INFINITY), hi(-INFINITY), clo(INFINITY), chi(-INFINITY);
+  for (uint32_t i = begin; i < end; ++i) {
+    for (const glm::vec3& p : {tris_[i].a, tris_[i].b, tris_[i].c}) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    clo = glm::min(clo, centroids[i]);
+    chi = glm::max(chi, centroids[i]);
+  }
+  nodes_[index].lo = lo;
+  nodes_[index].hi = hi;
+  const glm::vec3 ext = chi - clo;
+  const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
+  if (end - begin <= kLeafSize || ext[axis] <= 0.0f) {
+    nodes_[index].first = begin;
+    nodes_[index].count = end - begin;
+    return index;
+  }
+  // Median split on the longest axis of the centroids: balanced depth whatever the distribution.
+  const uint32_t mid = begin + (end - begin) / 2;
+  std::vector<uint32_t> order(end - begin);
+  std::iota(order.begin(), order.end(), begin);
+  std::nth_element(order.begin(), order.begin() + (mid - begin), order.end(),
+                   [&](uint32_t x, uint32_t y) { return centroids[x][axis] < centroids[y][axis]; });
+  std::vector<Triangle> tris(order.size());
+  std::vector<glm::vec3> cents(order.size());
+  for (size_t i = 0; i < order.size(); ++i) {
+    tris[i] = tris_[order[i]];
+    cents[i] = centroids[order[i]];
+  }
+  std::copy(tris.begin(), tris.end(), tris_.begin() + begin);
+  std::copy(cents.begin(), cents.end(), centroids.begin() + begin);
+  const uint32_t left = buildNode(begin, mid, centroids);
+  const uint32_t right = buildNode(mid, end, centroids);
+  nodes_[index].left = left;  // after the recursion: nodes_ may have reallocated
+  nodes_[index].right = right;
+  nodes_[index].count = 0;
+  return index;
+}
+
+std::optional<RayHit> TriangleBvh::raycast(const glm::vec3& origin, const glm::vec3& dir, float tMax) const {
+  if (nodes_.empty()) return std::nullopt;
+  const glm::vec3 invDir(1.0f / dir.x, 1.0f / dir.y, 1.0f / dir.z);
+  std::optional<RayHit> best;
+  float bestT = tMax;
+  uint32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (!rayBox(origin, invDir, node.lo, node.hi, bestT)) continue;
+    if (node.count > 0) {
+      for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+        float t;
+        if (rayTriangle(origin, dir, tris_[i].a, tris_[i].b, tris_[i].c, t) && t < bestT) {
+          bestT = t;
+          best = RayHit{tris_[i].face, t, origin + dir * t};
+        }
+      }
+    } else {
+      stack[top++] = node.left;  // depth <= 2*log2(n): 128 entries cover any mesh that fits in memory
+      stack[top++] = node.right;
+    }
+  }
+  return best;
+}
+
+bool TriangleBvh::visible(const glm::vec3& eye, const glm::vec3& point, float slack) const {
+  const glm::vec3 d = point - eye;
+  const float len = glm::length(d);
+  if (len <= slack) return true;
+  return !raycast(eye, d / len, len - slack * std::max(1.0f, len)).has_value();
+}
+
+}  // namespace bl::render

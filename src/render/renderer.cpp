@@ -1,0 +1,534 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/gl.h"
+
+namespace bl::render {
+
+const char* glslHeader() {
+#ifdef __EMSCRIPTEN__
+  return "#version 300 es\nprecision highp float;\n";
+#else
+  return "#version 330 core\n";
+#endif
+}
+
+namespace {
+
+struct MeshVertex {
+  glm::vec3 pos;
+  glm::vec3 normal;
+  uint8_t color[4];
+};
+
+const char* kLitVertex = R"(
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec4 aColor;
+uniform mat4 uViewProj;
+uniform mat4 uView;
+out vec3 vNormal;
+out vec4 vColor;
+void main() {
+  vNormal = mat3(uView) * aNormal;
+  vColor = aColor;
+  gl_Position = uViewProj * vec4(aPos, 1.0);
+}
+)";
+
+// A headlight from the upper left of the eye, two-sided so the inside of a transparent model reads.
+const char* kLitFragment = R"(
+in vec3 vNormal;
+in vec4 vColor;
+out vec4 fragColor;
+void main() {
+  float len = length(vNormal);
+  vec3 n = len > 1e-6 ? vNormal / len : vec3(0.0, 0.0, 1.0);
+  if (!gl_FrontFacing) n = -n;
+  float diffuse = max(dot(n, normalize(vec3(-0.35, 0.55, 1.0))), 0.0);
+  float rim = max(dot(n, vec3(0.0, 0.0, 1.0)), 0.0);
+  fragColor = vec4(vColor.rgb * (0.30 + 0.55 * diffuse + 0.15 * rim), vColor.a);
+}
+)";
+
+const char* kFlatVertex = R"(
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec4 aColor;
+uniform mat4 uViewProj;
+uniform float uPointSize;
+out vec4 vColor;
+void main() {
+  vColor = aColor;
+  gl_Position = uViewProj * vec4(aPos, 1.0);
+  gl_PointSize = uPointSize;
+}
+)";
+
+const char* kFlatFragment = R"(
+in vec4 vColor;
+uniform int uRound;
+out vec4 fragColor;
+void main() {
+  if (uRound != 0 && length(gl_PointCoord - vec2(0.5)) > 0.5) discard;
+  fragColor = vColor;
+}
+)";
+
+unsigned compile(unsigned type, const char* body, std::string& error) {
+  const unsigned shader = glCreateShader(type);
+  const char* sources[2] = {glslHeader(), body};
+  glShaderSource(shader, 2, sources, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    error += std::string("shader: ") + log;
+    glDeleteShader(shader);
+    return 0;
+  }
+  return shader;
+}
+
+unsigned link(const char* vs, const char* fs, std::string& error) {
+  const unsigned v = compile(GL_VERTEX_SHADER, vs, error), f = compile(GL_FRAGMENT_SHADER, fs, error);
+  if (!v || !f) return 0;
+  const unsigned program = glCreateProgram();
+  glAttachShader(program, v);
+  glAttachShader(program, f);
+  glLinkProgram(program);
+  glDeleteShader(v);
+  glDeleteShader(f);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    error += std::string("link: ") + log;
+    glDeleteProgram(program);
+    return 0;
+  }
+  return program;
+}
+
+uint8_t toByte(float v) { return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+
+void setupColorVertexLayout() {
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(ColorVertex), (void*)offsetof(ColorVertex, pos));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(ColorVertex), (void*)offsetof(ColorVertex, color));
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- ColorBatch
+
+ColorBatch::~ColorBatch() {
+  if (vbo_) glDeleteBuffers(1, &vbo_);
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+}
+
+void ColorBatch::ensure() {
+  if (vao_) return;
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &vbo_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  setupColorVertexLayout();
+  glBindVertexArray(0);
+}
+
+void ColorBatch::set(const std::vector<ColorVertex>& vertices) {
+  ensure();
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(ColorVertex)), vertices.data(), GL_DYNAMIC_DRAW);
+  count_ = vertices.size();
+}
+
+// ---------------------------------------------------------------- MeshBuffers
+
+MeshBuffers::~MeshBuffers() {
+  const unsigned buffers[3] = {vbo_, ibo_, edgeVbo_};
+  for (unsigned b : buffers)
+    if (b) glDeleteBuffers(1, &b);
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+  if (edgeVao_) glDeleteVertexArrays(1, &edgeVao_);
+}
+
+void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceTint) {
+  const size_t nv = mesh.vertexCount(), nf = mesh.faceCount();
+  // Area-weighted (Newell) normals: a face's own for flat shading, summed over the smooth
+  // faces around a vertex for smooth shading.
+  std::vector<glm::vec3> faceNormal(nf), vertexNormal(nv, glm::vec3(0.0f));
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t n = mesh.faceSize(f);
+    const uint32_t* c = mesh.faceCorners(f);
+    glm::dvec3 sum(0.0);
+    for (uint32_t i = 0; i < n; ++i) {
+      const glm::dvec3& a = mesh.positions[c[i]];
+      const glm::dvec3& b = mesh.positions[c[(i + 1) % n]];
+      sum += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    }
+    faceNormal[f] = glm::vec3(sum);
+    if (mesh.faces[f].smooth)
+      for (uint32_t i = 0; i < n; ++i) vertexNormal[c[i]] += faceNormal[f];
+  }
+
+  std::vector<MeshVertex> opaque, transparent;
+  opaque.reserve(mesh.corners.size() * 3);
+  transparentCentroids_.clear();
+  bboxMin_ = glm::vec3(INFINITY);
+  bboxMax_ = glm::vec3(-INFINITY);
+  for (const glm::dvec3& p : mesh.positions) {
+    bboxMin_ = glm::min(bboxMin_, glm::vec3(p));
+    bboxMax_ = glm::max(bboxMax_, glm::vec3(p));
+  }
+  if (nv == 0) bboxMin_ = bboxMax_ = glm::vec3(0.0f);
+
+  for (size_t f = 0; f < nf; ++f) {
+    const FaceData& data = mesh.faces[f];
+    glm::vec4 color(data.color.r, data.color.g, data.color.b, data.color.a);
+    if (f < faceTint.size() && faceTint[f] == kTintSelected)
+      color = glm::vec4(glm::mix(glm::vec3(color), glm::vec3(palette::kSelected), 0.6f), std::max(color.a, 0.6f));
+    const bool isTransparent = color.a < 0.999f;
+    std::vector<MeshVertex>& out = isTransparent ? transparent : opaque;
+    const uint32_t n = mesh.faceSize(f);
+    const uint32_t* c = mesh.faceCorners(f);
+    auto vertex = [&](uint32_t v) {
+      MeshVertex mv;
+      mv.pos = glm::vec3(mesh.positions[v]);
+      mv.normal = data.smooth ? vertexNormal[v] : faceNormal[f];
+      mv.color[0] = toByte(color.r);
+      mv.color[1] = toByte(color.g);
+      mv.color[2] = toByte(color.b);
+      mv.color[3] = toByte(color.a);
+      return mv;
+    };
+    for (uint32_t i = 1; i + 1 < n; ++i) {
+      out.push_back(vertex(c[0]));
+      out.push_back(vertex(c[i]));
+      out.push_back(vertex(c[i + 1]));
+      if (isTransparent)
+        transparentCentroids_.push_back((out[out.size() - 1].pos + out[out.size() - 2].pos + out[out.size() - 3].pos) / 3.0f);
+    }
+  }
+  opaqueCount_ = opaque.size();
+  transparentCount_ = transparent.size();
+  opaque.insert(opaque.end(), transparent.begin(), transparent.end());
+
+  if (!vao_) {
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &vbo_);
+    glGenBuffers(1, &ibo_);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, pos));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, normal));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, color));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);  // part of the VAO state
+    glBindVertexArray(0);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(opaque.size() * sizeof(MeshVertex)), opaque.data(), GL_STATIC_DRAW);
+  sortedFor_ = glm::vec3(NAN);
+
+  // Edges, each once (a closed mesh lists every edge twice, once per side).
+  std::vector<ColorVertex> cubeEdges, subdivEdges;
+  std::unordered_set<uint64_t> seen;
+  seen.reserve(mesh.corners.size());
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t n = mesh.faceSize(f);
+    const uint32_t start = mesh.faceStart[f];
+    const uint32_t* c = mesh.faceCorners(f);
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t a = c[i], b = c[(i + 1) % n];
+      if (!seen.insert(a < b ? (uint64_t(a) << 32) | b : (uint64_t(b) << 32) | a).second) continue;
+      const bool onBase = start + i >= mesh.cornerOnBaseEdge.size() || mesh.cornerOnBaseEdge[start + i];
+      auto& out = onBase ? cubeEdges : subdivEdges;
+      const glm::vec4 color = onBase ? palette::kCubeEdge : palette::kSubdivEdge;
+      out.push_back({glm::vec3(mesh.positions[a]), color});
+      out.push_back({glm::vec3(mesh.positions[b]), color});
+    }
+  }
+  cubeEdgeCount_ = cubeEdges.size();
+  subdivEdgeCount_ = subdivEdges.size();
+  cubeEdges.insert(cubeEdges.end(), subdivEdges.begin(), subdivEdges.end());
+  if (!edgeVao_) {
+    glGenVertexArrays(1, &edgeVao_);
+    glGenBuffers(1, &edgeVbo_);
+    glBindVertexArray(edgeVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, edgeVbo_);
+    setupColorVertexLayout();
+    glBindVertexArray(0);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, edgeVbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(cubeEdges.size() * sizeof(ColorVertex)), cubeEdges.data(), GL_STATIC_DRAW);
+}
+
+void MeshBuffers::sortTransparent(const glm::vec3& eye) {
+  if (transparentCount_ == 0 || eye == sortedFor_) return;
+  sortedFor_ = eye;
+  const size_t tris = transparentCentroids_.size();
+  std::vector<std::pair<float, uint32_t>> byDistance(tris);
+  for (size_t i = 0; i < tris; ++i) {
+    const glm::vec3 d = transparentCentroids_[i] - eye;
+    byDistance[i] = {-glm::dot(d, d), uint32_t(i)};  // farthest first
+  }
+  std::sort(byDistance.begin(), byDistance.end());
+  order_.resize(tris * 3);
+  const uint32_t base = uint32_t(opaqueCount_);
+  for (size_t i = 0; i < tris; ++i)
+    for (uint32_t k = 0; k < 3; ++k) order_[i * 3 + k] = base + byDistance[i].second * 3 + k;
+  glBindVertexArray(vao_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(order_.size() * sizeof(uint32_t)), order_.data(), GL_DYNAMIC_DRAW);
+  glBindVertexArray(0);
+}
+
+// ---------------------------------------------------------------- RenderTarget
+
+RenderTarget::~RenderTarget() {
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+  if (texture_) glDeleteTextures(1, &texture_);
+  if (depth_) glDeleteRenderbuffers(1, &depth_);
+}
+
+void RenderTarget::resize(int width, int height) {
+  width = std::max(width, 1);
+  height = std::max(height, 1);
+  if (fbo_ && width == width_ && height == height_) return;
+  width_ = width;
+  height_ = height;
+  if (!fbo_) {
+    glGenFramebuffers(1, &fbo_);
+    glGenTextures(1, &texture_);
+    glGenRenderbuffers(1, &depth_);
+  }
+  glBindTexture(GL_TEXTURE_2D, texture_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void RenderTarget::bind() {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, width_, height_);
+}
+
+void RenderTarget::unbind() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+
+// ---------------------------------------------------------------- Renderer
+
+Renderer::~Renderer() {
+  if (litProgram_) glDeleteProgram(litProgram_);
+  if (flatProgram_) glDeleteProgram(flatProgram_);
+}
+
+bool Renderer::init() {
+  error_.clear();
+  litProgram_ = link(kLitVertex, kLitFragment, error_);
+  flatProgram_ = link(kFlatVertex, kFlatFragment, error_);
+  if (!litProgram_ || !flatProgram_) return false;
+  litViewProj_ = glGetUniformLocation(litProgram_, "uViewProj");
+  litView_ = glGetUniformLocation(litProgram_, "uView");
+  flatViewProj_ = glGetUniformLocation(flatProgram_, "uViewProj");
+  flatPointSize_ = glGetUniformLocation(flatProgram_, "uPointSize");
+  flatRound_ = glGetUniformLocation(flatProgram_, "uRound");
+
+  // The axes: x red, y green, z blue; bright on the positive side.
+  std::vector<ColorVertex> axes;
+  const float L = 1000.0f;
+  for (int a = 0; a < 3; ++a) {
+    glm::vec4 color(0.0f, 0.0f, 0.0f, 1.0f);
+    color[a] = 0.95f;
+    if (a == 1) color = {0.25f, 0.85f, 0.25f, 1.0f};
+    glm::vec3 dir(0.0f);
+    dir[a] = L;
+    axes.push_back({glm::vec3(0.0f), color});
+    axes.push_back({dir, color});
+    axes.push_back({glm::vec3(0.0f), color * glm::vec4(0.55f, 0.55f, 0.55f, 0.8f)});
+    axes.push_back({-dir, color * glm::vec4(0.55f, 0.55f, 0.55f, 0.8f)});
+  }
+  axes_.set(axes);
+  return true;
+}
+
+void Renderer::beginView(int x, int y, int width, int height, const glm::vec4& clear) {
+  glViewport(x, y, width, height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x, y, width, height);
+  glClearColor(clear.r, clear.g, clear.b, clear.a);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void Renderer::endView() {
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+void Renderer::updateGrid(const Camera& camera) {
+  // The grid grows with the view so it always reaches the horizon of what is looked at.
+  const float reach = glm::length(glm::vec2(camera.target.x, camera.target.z)) + camera.distance * 2.0f;
+  const int extent = std::clamp(int(std::ceil(reach / 10.0f)) * 10, 10, 2000);
+  if (extent == gridExtent_) return;
+  gridExtent_ = extent;
+  const int step = extent > 400 ? 10 : 1;
+  std::vector<ColorVertex> lines;
+  for (int i = -extent; i <= extent; i += step) {
+    if (i == 0) continue;  // the axes are drawn there
+    const float alpha = (i % (step * 10) == 0) ? 0.45f : 0.18f;
+    const glm::vec4 color(0.85f, 0.85f, 0.85f, alpha);
+    lines.push_back({{float(i), 0.0f, float(-extent)}, color});
+    lines.push_back({{float(i), 0.0f, float(extent)}, color});
+    lines.push_back({{float(-extent), 0.0f, float(i)}, color});
+    lines.push_back({{float(extent), 0.0f, float(i)}, color});
+  }
+  grid_.set(lines);
+}
+
+void Renderer::drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4& viewProj, float pointSize) {
+  if (batch.size() == 0) return;
+  glUseProgram(flatProgram_);
+  glUniformMatrix4fv(flatViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
+  glUniform1f(flatPointSize_, pointSize);
+  glUniform1i(flatRound_, mode == GL_POINTS ? 1 : 0);
+  glBindVertexArray(batch.vao_);
+  glDrawArrays(mode, 0, GLsizei(batch.size()));
+}
+
+void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSettings& settings, float pixelScale) {
+  const glm::mat4 view = camera.view(), viewProj = camera.projection() * view;
+#ifndef __EMSCRIPTEN__
+  glEnable(GL_PROGRAM_POINT_SIZE);  // always on in GLES / WebGL2
+#endif
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+
+  // Grid first without depth writes: faces lying on y = 0 cover it without fighting.
+  if (settings.showGrid) {
+    updateGrid(camera);
+    glDepthMask(GL_FALSE);
+    drawBatch(grid_, GL_LINES, viewProj);
+    glDepthMask(GL_TRUE);
+  }
+
+  MeshBuffers* mesh = scene.mesh;
+  const bool haveMesh = mesh && !mesh->empty();
+  if (haveMesh && settings.mode == DrawMode::Solid && mesh->opaqueCount_ > 0) {
+    glDisable(GL_BLEND);
+    glEnable(GL_POLYGON_OFFSET_FILL);  // faces a little behind, so their edges stay on top
+    glPolygonOffset(1.0f, 1.0f);
+    glUseProgram(litProgram_);
+    glUniformMatrix4fv(litViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
+    glUniformMatrix4fv(litView_, 1, GL_FALSE, glm::value_ptr(view));
+    glBindVertexArray(mesh->vao_);
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(mesh->opaqueCount_));
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glEnable(GL_BLEND);
+  }
+
+  if (haveMesh && settings.mode != DrawMode::BoundingBox) {
+    const bool wire = settings.mode == DrawMode::Wireframe;
+    if (wire) glDisable(GL_DEPTH_TEST);  // wireframe shows the hidden edges too
+    glUseProgram(flatProgram_);
+    glUniformMatrix4fv(flatViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
+    glUniform1f(flatPointSize_, 1.0f);
+    glUniform1i(flatRound_, 0);
+    glBindVertexArray(mesh->edgeVao_);
+    if (settings.showCubeEdges || wire) glDrawArrays(GL_LINES, 0, GLsizei(mesh->cubeEdgeCount_));
+    if (settings.showSubdivEdges || wire)
+      glDrawArrays(GL_LINES, GLint(mesh->cubeEdgeCount_), GLsizei(mesh->subdivEdgeCount_));
+    glEnable(GL_DEPTH_TEST);
+  }
+
+  if (settings.showAxes) drawBatch(axes_, GL_LINES, viewProj);
+
+  if (scene.hoverTriangles && settings.mode != DrawMode::BoundingBox) {
+    glDepthMask(GL_FALSE);
+    if (settings.mode == DrawMode::Wireframe) glDisable(GL_DEPTH_TEST);
+    drawBatch(*scene.hoverTriangles, GL_TRIANGLES, viewProj);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+  }
+
+  // Transparent faces last, back to front, reading but not writing depth.
+  if (haveMesh && settings.mode == DrawMode::Solid && mesh->transparentCount_ > 0) {
+    mesh->sortTransparent(camera.eye());
+    glDepthMask(GL_FALSE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    glUseProgram(litProgram_);
+    glUniformMatrix4fv(litViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
+    glUniformMatrix4fv(litView_, 1, GL_FALSE, glm::value_ptr(view));
+    glBindVertexArray(mesh->vao_);
+    glDrawElements(GL_TRIANGLES, GLsizei(mesh->order_.size()), GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDepthMask(GL_TRUE);
+  }
+
+  if (settings.mode == DrawMode::BoundingBox && scene.haveBox) {
+    if (scene.boxMin != boxMinDrawn_ || scene.boxMax != boxMaxDrawn_) {
+      boxMinDrawn_ = scene.boxMin;
+      boxMaxDrawn_ = scene.boxMax;
+      std::vector<ColorVertex> lines;
+      const glm::vec3 lo = scene.boxMin, hi = scene.boxMax;
+      for (int axis = 0; axis < 3; ++axis)
+        for (int k = 0; k < 4; ++k) {
+          glm::vec3 a, b;
+          const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+          a[axis] = lo[axis];
+          b[axis] = hi[axis];
+          a[u] = b[u] = (k & 1) ? hi[u] : lo[u];
+          a[v] = b[v] = (k & 2) ? hi[v] : lo[v];
+          lines.push_back({a, palette::kBoundingBox});
+          lines.push_back({b, palette::kBoundingBox});
+        }
+      box_.set(lines);
+    }
+    drawBatch(box_, GL_LINES, viewProj);
+  }
+
+  if (settings.mode != DrawMode::Solid) glDisable(GL_DEPTH_TEST);
+  if (scene.hoverLines) drawBatch(*scene.hoverLines, GL_LINES, viewProj);
+  glEnable(GL_DEPTH_TEST);
+  if (scene.selectedLines) {
+    if (settings.mode != DrawMode::Solid) glDisable(GL_DEPTH_TEST);
+    drawBatch(*scene.selectedLines, GL_LINES, viewProj);
+    glEnable(GL_DEPTH_TEST);
+  }
+  // Selected vertices stay visible through the surface: in a subdivided view the lattice
+  // points of the cubes lie inside the smoothed shape.
+  if (scene.selectedPoints || scene.hoverPoints) {
+    glDisable(GL_DEPTH_TEST);
+    if (scene.selectedPoints) drawBatch(*scene.selectedPoints, GL_POINTS, viewProj, 9.0f * pixelScale);
+    if (scene.hoverPoints) drawBatch(*scene.hoverPoints, GL_POINTS, viewProj, 11.0f * pixelScale);
+    glEnable(GL_DEPTH_TEST);
+  }
+}
+
+}  // namespace bl::render

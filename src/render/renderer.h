@@ -1,0 +1,136 @@
+// The GL renderer of the 3D views (main view and the next-cube preview). It draws what it is
+// given - meshes, overlays, grid and axes - and knows nothing of the editor or of ImGui.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/mesh/poly_mesh.h"
+#include "render/view.h"
+
+namespace bl::render {
+
+// Colours of the drawing (thesis figures: black cube edges, orange subdivision edges, red selection).
+namespace palette {
+inline const glm::vec4 kBackground{0.27f, 0.28f, 0.30f, 1.0f};
+inline const glm::vec4 kCubeEdge{0.02f, 0.02f, 0.02f, 1.0f};
+inline const glm::vec4 kSubdivEdge{1.0f, 0.55f, 0.08f, 1.0f};
+inline const glm::vec4 kSelected{0.95f, 0.08f, 0.06f, 1.0f};
+inline const glm::vec4 kHover{1.0f, 0.85f, 0.45f, 0.35f};
+inline const glm::vec4 kBoundingBox{1.0f, 0.9f, 0.3f, 1.0f};
+}  // namespace palette
+
+struct ColorVertex {
+  glm::vec3 pos;
+  glm::vec4 color;
+};
+
+// Coloured vertices drawn unlit: overlays (hover, selected edges and vertices, boxes).
+class ColorBatch {
+ public:
+  ColorBatch() = default;
+  ColorBatch(const ColorBatch&) = delete;
+  ColorBatch& operator=(const ColorBatch&) = delete;
+  ~ColorBatch();
+  void set(const std::vector<ColorVertex>& vertices);
+  size_t size() const { return count_; }
+
+ private:
+  friend class Renderer;
+  void ensure();
+  unsigned vao_ = 0, vbo_ = 0;
+  size_t count_ = 0;
+};
+
+// Per-face tint baked into the mesh buffers.
+enum FaceTint : uint8_t { kTintNone = 0, kTintSelected = 1 };
+
+// The GPU copy of one PolyMesh: triangles (opaque ones, then transparent ones drawn sorted
+// back to front), and the edges coloured by cornerOnBaseEdge.
+class MeshBuffers {
+ public:
+  MeshBuffers() = default;
+  MeshBuffers(const MeshBuffers&) = delete;
+  MeshBuffers& operator=(const MeshBuffers&) = delete;
+  ~MeshBuffers();
+  // faceTint: one entry per face, or empty for no tint.
+  void upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceTint);
+  bool empty() const { return opaqueCount_ + transparentCount_ == 0; }
+  glm::vec3 bboxMin() const { return bboxMin_; }
+  glm::vec3 bboxMax() const { return bboxMax_; }
+
+ private:
+  friend class Renderer;
+  void sortTransparent(const glm::vec3& eye);
+  unsigned vao_ = 0, vbo_ = 0, ibo_ = 0;
+  unsigned edgeVao_ = 0, edgeVbo_ = 0;
+  size_t opaqueCount_ = 0, transparentCount_ = 0;  // vertices (3 per triangle)
+  size_t cubeEdgeCount_ = 0, subdivEdgeCount_ = 0;  // vertices (2 per edge): cube edges first
+  std::vector<glm::vec3> transparentCentroids_;     // one per transparent triangle
+  std::vector<uint32_t> order_;
+  glm::vec3 sortedFor_{NAN};
+  glm::vec3 bboxMin_{0.0f}, bboxMax_{0.0f};
+};
+
+// An offscreen colour + depth target (the preview window), shown by the UI as a texture.
+class RenderTarget {
+ public:
+  RenderTarget() = default;
+  RenderTarget(const RenderTarget&) = delete;
+  RenderTarget& operator=(const RenderTarget&) = delete;
+  ~RenderTarget();
+  void resize(int width, int height);
+  void bind();         // draw into it (sets the GL viewport)
+  static void unbind();  // back to the window
+  unsigned texture() const { return texture_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  unsigned fbo_ = 0, texture_ = 0, depth_ = 0;
+  int width_ = 0, height_ = 0;
+};
+
+// What one view draws this frame.
+struct Scene {
+  MeshBuffers* mesh = nullptr;
+  const ColorBatch* hoverTriangles = nullptr;  // drawn over the faces
+  const ColorBatch* hoverLines = nullptr;
+  const ColorBatch* hoverPoints = nullptr;
+  const ColorBatch* selectedLines = nullptr;
+  const ColorBatch* selectedPoints = nullptr;
+  bool haveBox = false;
+  glm::vec3 boxMin{0.0f}, boxMax{0.0f};
+};
+
+class Renderer {
+ public:
+  Renderer() = default;
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+  ~Renderer();
+  // Compiles the shaders; false with error() on failure.
+  bool init();
+  const std::string& error() const { return error_; }
+
+  // Sets viewport + scissor to the rectangle (framebuffer pixels, origin bottom-left) and clears it.
+  void beginView(int x, int y, int width, int height, const glm::vec4& clear = palette::kBackground);
+  // pixelScale: framebuffer pixels per UI point (points and line sizes follow it).
+  void drawScene(const Scene& scene, const Camera& camera, const ViewSettings& settings, float pixelScale = 1.0f);
+  void endView();
+
+ private:
+  void drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4& viewProj, float pointSize = 1.0f);
+  void updateGrid(const Camera& camera);
+  unsigned litProgram_ = 0, flatProgram_ = 0;
+  int litViewProj_ = -1, litView_ = -1, flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1;
+  ColorBatch grid_, axes_, box_;
+  int gridExtent_ = -1;
+  glm::vec3 boxMinDrawn_{NAN}, boxMaxDrawn_{NAN};
+  std::string error_;
+};
+
+}  // namespace bl::render

@@ -1,0 +1,54 @@
+// The editor's model as a view draws and picks it. GPU buffers and the picking BVH follow
+// editor.revision(), the selection tint follows selectionRevision(); hover is an overlay.
+#pragma once
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "core/edit/editor.h"
+#include "render/picking.h"
+#include "render/renderer.h"
+
+namespace bl::render {
+
+// Elements to highlight, in world space (faces are faces of the display mesh).
+struct Highlight {
+  std::vector<uint32_t> faces;
+  std::vector<std::pair<glm::vec3, glm::vec3>> lines;
+  std::vector<glm::vec3> points;
+  bool operator==(const Highlight& o) const { return faces == o.faces && lines == o.lines && points == o.points; }
+  bool empty() const { return faces.empty() && lines.empty() && points.empty(); }
+};
+
+class SceneView {
+ public:
+  // Re-uploads whatever changed since the last call; cheap when nothing did.
+  void sync(const Editor& editor);
+  void setHover(const Highlight& hover);
+  Scene scene();
+
+  const PolyMesh& mesh() const { return *mesh_; }  // the display mesh as drawn and picked
+  const TriangleBvh& bvh() const { return bvh_; }
+  bool hasGeometry() const { return mesh_ && mesh_->faceCount() > 0; }
+  glm::vec3 bboxMin() const { return buffers_.bboxMin(); }
+  glm::vec3 bboxMax() const { return buffers_.bboxMax(); }
+  // Bumps whenever the drawn mesh was replaced (for callers caching mesh-derived data).
+  uint64_t meshGeneration() const { return meshGeneration_; }
+
+ private:
+  void rebuildSelectionOverlay(const Editor& editor);
+  MeshBuffers buffers_;
+  TriangleBvh bvh_;
+  ColorBatch selectedLines_, selectedPoints_, hoverTriangles_, hoverLines_, hoverPoints_;
+  Highlight hover_;
+  const PolyMesh* mesh_ = nullptr;
+  const Editor* editor_ = nullptr;
+  uint64_t revision_ = 0, selectionRevision_ = 0, meshGeneration_ = 0;
+  int level_ = -1;
+  Phase phase_ = Phase::Modelling;
+};
+
+// Per display face: is it selected? (modelling: its cube face or its cube; post-processing: itself)
+std::vector<uint8_t> selectedFaceTint(const Editor& editor, const PolyMesh& display);
+
+}  // namespace bl::render

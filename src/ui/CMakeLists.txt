@@ -1,0 +1,9 @@
+# bl_ui: every ImGui panel - the only target that includes imgui.h.
+add_library(bl_ui STATIC
+  editor_ui.cpp
+  panels.cpp
+  shortcuts.cpp
+  view_input.cpp
+)
+target_include_directories(bl_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bl_ui PUBLIC bl_render bl_session bl::imgui)

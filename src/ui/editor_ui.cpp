@@ -1,0 +1,682 @@
+// The editor window: frame layout, menus, toolbars, status bar and dialogs.
+// Panels with tabs are in panels.cpp, the 3D view's input in view_input.cpp.
+#include "ui/editor_ui.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include <imgui.h>
+
+#include "core/edit/commands.h"
+#include "render/gl.h"
+
+namespace bl::ui {
+
+namespace {
+const char* const kModeNames[6] = {"none", "vertex", "edge", "face", "body", "all"};
+const char* const kModeLabels[6] = {"None", "Vertex", "Edge", "Face", "Body", "All"};
+const ImVec4 kErrorColor(1.0f, 0.32f, 0.28f, 1.0f);
+}  // namespace
+
+std::string widgetRectsJson(const std::vector<WidgetRect>& rects) {
+  Json out = Json::array();
+  for (const WidgetRect& r : rects) out.push_back({{"id", r.id}, {"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h}});
+  return out.dump();
+}
+
+EditorUi::EditorUi(Session& session, PlatformFiles files) : session_(session), files_(std::move(files)) {
+  previewSettings_.showGrid = false;
+  previewSettings_.showAxes = false;
+  previewCamera_.target = glm::vec3(0.5f);
+  previewCamera_.distance = 3.2f;
+  previewCamera_.yaw = 0.65f;
+  previewCamera_.pitch = 0.45f;
+}
+
+EditorUi::~EditorUi() = default;
+
+bool EditorUi::initGraphics(std::string& error) {
+  if (!renderer_.init()) {
+    error = renderer_.error();
+    return false;
+  }
+  graphicsReady_ = true;
+  return true;
+}
+
+void EditorUi::applyStyle(float uiScale) {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 0.0f;
+  style.FrameRounding = 3.0f;
+  style.GrabRounding = 3.0f;
+  style.WindowBorderSize = 0.0f;
+  style.FramePadding = ImVec2(6, 4);
+  style.ItemSpacing = ImVec2(6, 5);
+  style.Colors[ImGuiCol_WindowBg] = ImVec4(0.15f, 0.155f, 0.17f, 1.0f);
+  style.Colors[ImGuiCol_Button] = ImVec4(0.26f, 0.28f, 0.32f, 1.0f);
+  style.Colors[ImGuiCol_ButtonActive] = ImVec4(0.85f, 0.30f, 0.20f, 1.0f);  // the selection red, toned down
+  if (uiScale != 1.0f) style.ScaleAllSizes(uiScale);
+}
+
+// ---------------------------------------------------------------- helpers
+
+void EditorUi::record(const char* id) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  rects_.push_back({id, a.x, a.y, b.x - a.x, b.y - a.y});
+}
+
+void EditorUi::tipText(const char* text) {
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) hoverTip_ = text;
+}
+
+void EditorUi::tip(const char* commandName) {
+  if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
+  if (const CommandInfo* info = findCommand(commandName)) {
+    hoverTip_ = info->help;
+    if (info->shortcut[0]) hoverTip_ += std::string("   [") + info->shortcut + "]";
+  }
+}
+
+const char* EditorUi::shortcut(const char* commandName) const {
+  const CommandInfo* info = findCommand(commandName);
+  return info && info->shortcut[0] ? info->shortcut : nullptr;
+}
+
+void EditorUi::setStatus(const std::string& text, bool isError) {
+  status_ = text;
+  statusError_ = isError;
+  statusTime_ = ImGui::GetCurrentContext() ? ImGui::GetTime() : 0.0;
+}
+
+Json EditorUi::run(const Json& command) {
+  Json result = editor().run(command);
+  if (!result.value("ok", false)) {
+    setStatus(command.value("op", std::string("command")) + ": " + result.value("error", std::string("failed")), true);
+  } else if (statusError_) {
+    setStatus("");  // a success clears an old warning
+  }
+  return result;
+}
+
+void EditorUi::frameModel() {
+  mainView_.sync(session_.editor);
+  camera_.viewport = glm::vec2(viewRect_.w, viewRect_.h) * pixelScale_;
+  if (mainView_.hasGeometry())
+    camera_.frame(mainView_.bboxMin(), mainView_.bboxMax());
+  else
+    camera_.frame(glm::vec3(-2.0f, 0.0f, -2.0f), glm::vec3(2.0f, 1.0f, 2.0f));
+}
+
+Json EditorUi::openBytes(const std::string& name, const std::vector<uint8_t>& bytes) {
+  Json result = session_.load(bytes, name);
+  if (result.value("ok", false)) {
+    setStatus("Opened " + name);
+    frameModel();
+  } else {
+    setStatus("Open " + name + ": " + result.value("error", std::string("failed")), true);
+  }
+  return result;
+}
+
+Json EditorUi::exportAs(const std::string& format) {
+  ExportRequest request;
+  request.format = format;
+  // Saving .brl in the modelling phase keeps the cubes (type 1), whatever level is shown.
+  if (format == "brl" && editor().phase() == Phase::Modelling) request.subdiv = 0;
+  auto files = session_.exportFiles(request);
+  if (!files.ok()) {
+    setStatus("Export " + format + ": " + files.error(), true);
+    return {{"ok", false}, {"error", files.error()}};
+  }
+  Json names = Json::array();
+  std::string message;
+  for (const io::OutputFile& f : files.value()) {
+    names.push_back(f.name);
+    const std::string said = files_.save ? files_.save(f.name, f.bytes) : f.name;
+    message += (message.empty() ? "" : ", ") + said;
+  }
+  setStatus("Saved " + message);
+  return {{"ok", true}, {"files", names}};
+}
+
+void EditorUi::saveDocument() { exportAs("brl"); }
+
+void EditorUi::newDocument() {
+  session_.newModel();
+  setStatus("New model");
+  frameModel();
+}
+
+void EditorUi::openDialog(const char* accept) {
+  if (files_.pick) {
+    files_.pick(accept, [this](std::string name, std::vector<uint8_t> bytes) { openBytes(name, bytes); });
+  } else {
+    openAccept_ = accept;
+    wantOpenPath_ = true;
+  }
+}
+
+// ---------------------------------------------------------------- frame
+
+void EditorUi::build() {
+  ImGuiIO& io = ImGui::GetIO();
+  // Headless browsers under virtual time can report a zero step; ImGui asserts on it.
+  if (!(io.DeltaTime > 0.0f)) io.DeltaTime = 1.0f / 60.0f;
+  pixelScale_ = io.DisplayFramebufferScale.x > 0 ? io.DisplayFramebufferScale.x : 1.0f;
+  rects_.clear();
+  hoverTip_.clear();
+
+  mainView_.sync(session_.editor);
+  if (!framedOnce_ && viewRect_.w > 1) {
+    framedOnce_ = true;
+    frameModel();
+  }
+
+  menuBar();
+  toolbars();
+  layout();
+  viewWindow();
+  sidePanel();
+  statusBar();
+  dialogs();
+
+  lastRects_.swap(rects_);
+}
+
+void EditorUi::layout() {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float panelWidth = std::min(360.0f, std::max(260.0f, display.x * 0.28f));
+  viewRect_.x = 0;
+  viewRect_.y = toolbarBottom_;
+  viewRect_.w = std::max(display.x - panelWidth, 1.0f);
+  viewRect_.h = std::max(display.y - toolbarBottom_ - statusHeight_, 1.0f);
+}
+
+void EditorUi::menuBar() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  const bool modelling = editor().phase() == Phase::Modelling;
+  const bool hasSelection = !editor().selection().empty();
+
+  const bool fileOpen = ImGui::BeginMenu("File");
+  record("menu.File");
+  if (fileOpen) {
+    if (ImGui::MenuItem("New", shortcut("new"))) newDocument();
+    record("file.new");
+    tip("new");
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) openDialog(".brl,.obj");
+    record("file.open");
+    tipText("Open a .brl model or an .obj mesh");
+    if (ImGui::MenuItem("Save .brl", "Ctrl+S")) saveDocument();
+    record("file.save");
+    tipText("Save the model as <name>.brl");
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) {
+      std::snprintf(nameField_, sizeof nameField_, "%s", session_.documentName.c_str());
+      wantSaveAs_ = true;
+    }
+    record("file.save_as");
+    tipText("Save the model under a new name");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Import OBJ...")) openDialog(".obj");
+    record("file.import_obj");
+    tipText("Open an OBJ mesh for post-processing");
+    if (ImGui::BeginMenu("Export")) {
+      record("file.export");
+      if (ImGui::MenuItem("OBJ + MTL")) exportAs("obj");
+      record("file.export_obj");
+      tipText("Wavefront OBJ with its material library (colours)");
+      if (ImGui::MenuItem("STL")) exportAs("stl");
+      record("file.export_stl");
+      tipText("Binary STL for 3D printing (one unit = one millimetre in most slicers)");
+      if (ImGui::MenuItem("GLB")) exportAs("glb");
+      record("file.export_glb");
+      tipText("glTF binary with vertex colours: Blender, three.js, model viewers");
+      ImGui::EndMenu();
+    }
+    ImGui::EndMenu();
+  }
+
+  const bool editOpen = ImGui::BeginMenu("Edit");
+  record("menu.Edit");
+  if (editOpen) {
+    const std::string undoText = "Undo " + editor().undoLabel(), redoText = "Redo " + editor().redoLabel();
+    if (ImGui::MenuItem(editor().canUndo() ? undoText.c_str() : "Undo", shortcut("undo"), false, editor().canUndo()))
+      run({{"op", "undo"}});
+    record("edit.undo");
+    tip("undo");
+    if (ImGui::MenuItem(editor().canRedo() ? redoText.c_str() : "Redo", "Ctrl+Shift+Z / Ctrl+Y", false, editor().canRedo()))
+      run({{"op", "redo"}});
+    record("edit.redo");
+    tip("redo");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Extrude", shortcut("extrude"), false, modelling && hasSelection)) run({{"op", "extrude"}});
+    record("edit.extrude");
+    tip("extrude");
+    if (ImGui::MenuItem("Delete", shortcut("delete"), false, modelling && hasSelection)) run({{"op", "delete"}});
+    record("edit.delete");
+    tip("delete");
+    if (ImGui::BeginMenu("Mirror", modelling && hasSelection)) {
+      record("edit.mirror");
+      for (const char* axis : {"x", "y", "z"}) {
+        const std::string label = std::string("About ") + char(std::toupper(axis[0])) + " = 0";
+        if (ImGui::MenuItem(label.c_str())) run({{"op", "mirror"}, {"axis", axis}});
+        record((std::string("edit.mirror_") + axis).c_str());
+        tip("mirror");
+      }
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Select all", shortcut("selectAll"))) run({{"op", "selectAll"}});
+    record("edit.select_all");
+    tip("selectAll");
+    if (ImGui::MenuItem("Select none", shortcut("selectNone"))) run({{"op", "selectNone"}});
+    record("edit.select_none");
+    tip("selectNone");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Build mode", "B", buildMode_, modelling)) buildMode_ = !buildMode_;
+    record("edit.build_mode");
+    tipText("Click a face to place a cube against it (Minecraft-like)");
+    ImGui::EndMenu();
+  }
+
+  const bool viewOpen = ImGui::BeginMenu("View");
+  record("menu.View");
+  if (viewOpen) {
+    using render::DrawMode;
+    if (ImGui::MenuItem("Solid", nullptr, settings_.mode == DrawMode::Solid)) settings_.mode = DrawMode::Solid;
+    record("view.solid");
+    if (ImGui::MenuItem("Wireframe", nullptr, settings_.mode == DrawMode::Wireframe)) settings_.mode = DrawMode::Wireframe;
+    record("view.wireframe");
+    tipText("Edges only; a rectangle selects hidden elements too");
+    if (ImGui::MenuItem("Bounding box", nullptr, settings_.mode == DrawMode::BoundingBox)) settings_.mode = DrawMode::BoundingBox;
+    record("view.bbox");
+    ImGui::Separator();
+    ImGui::MenuItem("Grid", nullptr, &settings_.showGrid);
+    record("view.grid");
+    ImGui::MenuItem("Axes", nullptr, &settings_.showAxes);
+    record("view.axes");
+    ImGui::MenuItem("Cube edges (black)", nullptr, &settings_.showCubeEdges);
+    record("view.cube_edges");
+    ImGui::MenuItem("Subdivision edges (orange)", nullptr, &settings_.showSubdivEdges);
+    record("view.subdiv_edges");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Frame model", "F")) frameModel();
+    record("view.frame");
+    if (ImGui::MenuItem("Swap main and preview", nullptr, swapped_)) swapped_ = !swapped_;
+    record("view.swap");
+    ImGui::EndMenu();
+  }
+
+  const bool helpOpen = ImGui::BeginMenu("Help");
+  record("menu.Help");
+  if (helpOpen) {
+    if (ImGui::MenuItem("Shortcuts", "F1")) showShortcuts_ = true;
+    record("help.shortcuts");
+    if (ImGui::MenuItem("About Bricklayer")) showAbout_ = true;
+    record("help.about");
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void EditorUi::toolbars() {
+  const ImGuiIO& io = ImGui::GetIO();
+  const float top = ImGui::GetFrameHeight();
+  ImGui::SetNextWindowPos(ImVec2(0, top));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(io.DisplaySize.x, 0), ImVec2(io.DisplaySize.x, 400));
+  ImGui::Begin("##toolbars", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  const bool modelling = editor().phase() == Phase::Modelling;
+  const float field = ImGui::GetFontSize() * 3.2f;
+
+  // Wraps the next toolbar group onto a new row when it does not fit.
+  auto group = [&](float width) {
+    const float used = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
+    if (used + width + 24.0f < ImGui::GetWindowContentRegionMax().x) {
+      ImGui::SameLine(0, 18);
+      ImGui::TextDisabled("|");
+      ImGui::SameLine(0, 18);
+    }
+  };
+
+  // ---- AddCube ----
+  ImGui::BeginDisabled(!modelling);
+  ImGui::TextUnformatted("Add cube");
+  const char* axes[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(field);
+    const std::string label = std::string("##add") + axes[i];
+    ImGui::InputInt(label.c_str(), &addPos_[i], 0, 0);
+    record((std::string("addcube.") + axes[i]).c_str());
+    tipText(i == 0 ? "x of the new cube" : i == 1 ? "y of the new cube (up)" : "z of the new cube");
+  }
+  ImGui::SameLine();
+  if (batch_) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyle().Colors[ImGuiCol_ButtonActive]);
+  if (ImGui::Button("Batch")) batch_ = !batch_;
+  if (batch_) ImGui::PopStyleColor();
+  record("addcube.batch");
+  tipText("Batch mode: add nx x ny x nz cubes from x y z");
+  if (batch_) {
+    const char* counts[3] = {"nx", "ny", "nz"};
+    for (int i = 0; i < 3; ++i) {
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(field);
+      ImGui::InputInt((std::string("##") + counts[i]).c_str(), &batchCount_[i], 0, 0);
+      batchCount_[i] = std::clamp(batchCount_[i], 1, 1000);
+      record((std::string("addcube.") + counts[i]).c_str());
+      tipText("Number of cubes along this axis");
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Add")) {
+    Json cmd = {{"op", "addCube"}, {"x", addPos_[0]}, {"y", addPos_[1]}, {"z", addPos_[2]}};
+    if (batch_) {
+      cmd["nx"] = batchCount_[0];
+      cmd["ny"] = batchCount_[1];
+      cmd["nz"] = batchCount_[2];
+    }
+    run(cmd);
+  }
+  record("addcube.add");
+  tip("addCube");
+  ImGui::EndDisabled();
+
+  // ---- SelectMode ----
+  group(6 * ImGui::GetFontSize() * 4.0f);
+  ImGui::TextUnformatted("Select");
+  const int current = int(editor().selectMode());
+  for (int m = 0; m < 6; ++m) {
+    ImGui::SameLine(0, m == 0 ? -1.0f : 2.0f);
+    const bool available = !(modelling && m == int(SelectMode::Edge)) && !(!modelling && m == int(SelectMode::Body));
+    const bool active = m == current;
+    if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyle().Colors[ImGuiCol_ButtonActive]);
+    ImGui::BeginDisabled(!available);
+    if (ImGui::Button(kModeLabels[m])) run({{"op", "setSelectMode"}, {"mode", kModeNames[m]}});
+    ImGui::EndDisabled();
+    if (active) ImGui::PopStyleColor();
+    record((std::string("mode.") + kModeNames[m]).c_str());
+    static const char* const modeTips[6] = {
+        "No selection: clicks only orbit   [1]",
+        "Select vertices (in modelling: shows a corner's coordinates)   [2]",
+        "Select edges (post-processing)   [3]",
+        "Select faces; Ctrl+click adds, drag a rectangle   [4]",
+        "Select whole cubes (modelling)   [5]",
+        "Select the whole model   [6]"};
+    tipText(modeTips[m]);
+  }
+
+  // ---- Move ----
+  group(field + 6 * ImGui::GetFontSize() * 2.5f);
+  ImGui::BeginDisabled(!modelling);
+  ImGui::TextUnformatted("Move");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(field);
+  ImGui::InputInt("##movedist", &moveDistance_, 0, 0);
+  moveDistance_ = std::clamp(moveDistance_, 1, 100000);
+  record("move.distance");
+  tipText("Distance of a move, in cubes");
+  const char* dirs[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  const char* dirLabels[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+  for (int d = 0; d < 6; ++d) {
+    ImGui::SameLine(0, 2);
+    if (ImGui::Button(dirLabels[d])) run({{"op", "move"}, {"direction", dirs[d]}, {"distance", moveDistance_}});
+    record((std::string("move.") + dirs[d]).c_str());
+    tip("move");
+  }
+  ImGui::SameLine(0, 18);
+  if (buildMode_) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyle().Colors[ImGuiCol_ButtonActive]);
+  if (ImGui::Button("Build")) buildMode_ = !buildMode_;
+  if (buildMode_) ImGui::PopStyleColor();
+  record("build.toggle");
+  tipText("Build mode: a click on a face places a cube against it   [B]");
+  ImGui::SameLine(0, 2);
+  if (ImGui::Button("Extrude")) run({{"op", "extrude"}});
+  record("extrude");
+  tip("extrude");
+  ImGui::EndDisabled();
+
+  toolbarBottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
+  ImGui::End();
+}
+
+void EditorUi::statusBar() {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  statusHeight_ = ImGui::GetFrameHeight() + 4.0f;
+  ImGui::SetNextWindowPos(ImVec2(0, display.y - statusHeight_));
+  ImGui::SetNextWindowSize(ImVec2(display.x, statusHeight_));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 4));
+  ImGui::Begin("##status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollbar);
+  // A warning stays until the next success; an info message gives way to tips after a while.
+  const bool showStatus = !status_.empty() && (statusError_ || hoverTip_.empty() || ImGui::GetTime() - statusTime_ < 1.5);
+  if (showStatus && statusError_) {
+    ImGui::TextColored(kErrorColor, "%s", status_.c_str());
+  } else if (showStatus) {
+    ImGui::TextUnformatted(status_.c_str());
+  } else {
+    ImGui::TextDisabled("%s", hoverTip_.c_str());
+  }
+  record("status");
+
+  const Editor& ed = session_.editor;
+  char info[256];
+  const Selection& sel = ed.selection();
+  std::string selText;
+  if (ed.phase() == Phase::Modelling && sel.vertices.size() == 1) {
+    const glm::ivec3 p = CubeGrid::cellOf(*sel.vertices.begin());
+    selText = "vertex (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")";
+  } else {
+    const size_t n = sel.faces.size() + sel.cubes.size() + sel.vertices.size() + sel.edges.size();
+    selText = std::to_string(n) + " selected";
+  }
+  if (ed.phase() == Phase::Modelling)
+    std::snprintf(info, sizeof info, "%s   |   %zu cubes   %zu faces shown   level %d   |   modelling%s", selText.c_str(),
+                  ed.grid().size(), ed.displayMesh().faceCount(), ed.subdivLevel(), buildMode_ ? "   BUILD" : "");
+  else
+    std::snprintf(info, sizeof info, "%s   |   %zu vertices   %zu faces   |   post-processing", selText.c_str(),
+                  ed.postMesh().vertexCount(), ed.postMesh().faceCount());
+  const float w = ImGui::CalcTextSize(info).x;
+  ImGui::SameLine(std::max(display.x - w - 12.0f, ImGui::GetCursorPosX() + 20.0f));
+  ImGui::TextDisabled("%s", info);
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+void EditorUi::dialogs() {
+  if (wantOpenPath_) {
+    ImGui::OpenPopup("Open file");
+    wantOpenPath_ = false;
+  }
+  if (wantSaveAs_) {
+    ImGui::OpenPopup("Save as");
+    wantSaveAs_ = false;
+  }
+  if (wantConfirmPost_) {
+    ImGui::OpenPopup("Enter post-processing?");
+    wantConfirmPost_ = false;
+  }
+  const ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
+
+  ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (ImGui::BeginPopupModal("Open file", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("Path of a file (%s):", openAccept_.c_str());
+    ImGui::SetNextItemWidth(420);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool enter = ImGui::InputText("##path", pathField_, sizeof pathField_, ImGuiInputTextFlags_EnterReturnsTrue);
+    record("open.path");
+    if (ImGui::Button("Open") || enter) {
+      std::vector<uint8_t> bytes;
+      std::string error;
+      if (files_.readPath && files_.readPath(pathField_, bytes, error)) {
+        openBytes(pathField_, bytes);
+        ImGui::CloseCurrentPopup();
+      } else {
+        setStatus(error.empty() ? std::string("cannot read ") + pathField_ : error, true);
+      }
+    }
+    record("open.ok");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (ImGui::BeginPopupModal("Save as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("Name (without .brl):");
+    ImGui::SetNextItemWidth(300);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool enter = ImGui::InputText("##name", nameField_, sizeof nameField_, ImGuiInputTextFlags_EnterReturnsTrue);
+    record("saveas.name");
+    if ((ImGui::Button("Save") || enter) && nameField_[0]) {
+      std::string name = nameField_;
+      if (name.size() > 4 && name.substr(name.size() - 4) == ".brl") name.resize(name.size() - 4);
+      session_.documentName = name;
+      saveDocument();
+      ImGui::CloseCurrentPopup();
+    }
+    record("saveas.ok");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (ImGui::BeginPopupModal("Enter post-processing?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("The cubes become a free vertex / edge / face mesh,");
+    ImGui::TextUnformatted("subdivided at the level shown. Adding and moving cubes");
+    ImGui::TextUnformatted("ends here; Undo brings the cubes back.");
+    if (ImGui::Button("Enter post-processing")) {
+      run({{"op", "enterPostProcessing"}, {"level", editor().subdivLevel()}});
+      ImGui::CloseCurrentPopup();
+    }
+    record("post.confirm");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    record("post.cancel");
+    ImGui::EndPopup();
+  }
+
+  if (showShortcuts_) {
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin("Shortcuts", &showShortcuts_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+      record("shortcuts.window");
+      if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+        auto row = [](const char* keys, const char* what) {
+          ImGui::TableNextRow();
+          ImGui::TableSetColumnIndex(0);
+          ImGui::TextUnformatted(keys);
+          ImGui::TableSetColumnIndex(1);
+          ImGui::TextUnformatted(what);
+        };
+        for (const CommandInfo& c : commands())
+          if (c.shortcut[0]) row(c.shortcut, c.label);
+        row("Ctrl+Y", "Redo");
+        row("Ctrl+S", "Save .brl");
+        row("Ctrl+O", "Open");
+        row("F", "Frame the model");
+        row("B", "Build mode on / off");
+        row("Middle drag, Alt+left drag, right drag", "Orbit");
+        row("Shift+middle drag", "Pan");
+        row("Wheel", "Zoom");
+        row("Click / Ctrl+click", "Select / add to the selection");
+        row("Left drag", "Select inside a rectangle");
+        row("Right click", "Extrude, Delete, Mirror");
+        row("One finger / two fingers", "Orbit / pinch zoom and pan");
+        ImGui::EndTable();
+      }
+    }
+    ImGui::End();
+  }
+  if (showAbout_) {
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin("About Bricklayer", &showAbout_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+      ImGui::TextUnformatted("Bricklayer - low-poly modelling with cubes");
+      ImGui::TextUnformatted("Cubes, Catmull-Clark subdivision with face / edge / vertex factors,");
+      ImGui::TextUnformatted("post-processing of the free mesh; export OBJ, STL and glTF.");
+      ImGui::TextDisabled("After the thesis' cube modeller (Qt), rebuilt with SDL2 + Dear ImGui.");
+    }
+    ImGui::End();
+  }
+}
+
+// ---------------------------------------------------------------- keys
+
+void EditorUi::onKey(const KeyPress& press) {
+  if (ImGui::GetIO().WantTextInput) return;
+  const bool modelling = editor().phase() == Phase::Modelling;
+  // Keys of the application itself (no command behind them).
+  if (matches("Ctrl+S", press)) return saveDocument();
+  if (matches("Ctrl+O", press)) return openDialog(".brl,.obj");
+  if (matches("Ctrl+Shift+S", press)) {
+    std::snprintf(nameField_, sizeof nameField_, "%s", session_.documentName.c_str());
+    wantSaveAs_ = true;
+    return;
+  }
+  if (matches("Ctrl+Y", press)) {
+    run({{"op", "redo"}});
+    return;
+  }
+  if (matches("F", press)) return frameModel();
+  if (matches("F1", press)) {
+    showShortcuts_ = !showShortcuts_;
+    return;
+  }
+  if (matches("B", press) && modelling) {
+    buildMode_ = !buildMode_;
+    setStatus(buildMode_ ? "Build mode: click a face to place a cube against it (B to leave)" : "Build mode off");
+    return;
+  }
+  if (press.key.size() == 1 && press.key[0] >= '1' && press.key[0] <= '6' && !press.ctrl && !press.alt) {
+    run({{"op", "setSelectMode"}, {"mode", kModeNames[press.key[0] - '1']}});
+    return;
+  }
+  if (matches("Backspace", press) && modelling) {  // Delete on laptop keyboards
+    run({{"op", "delete"}});
+    return;
+  }
+  // Everything else from the command registry.
+  for (const CommandInfo& c : commands())
+    if (matches(c.shortcut, press)) {
+      run({{"op", c.name}});
+      return;
+    }
+}
+
+// ---------------------------------------------------------------- debug state
+
+Json EditorUi::debugState() const {
+  auto mat = [](const glm::mat4& m) {
+    Json a = Json::array();
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) a.push_back(m[c][r]);
+    return a;  // column-major, as GL and glm store it
+  };
+  const glm::vec3 eye = camera_.eye();
+  return {
+      {"camera",
+       {{"target", {camera_.target.x, camera_.target.y, camera_.target.z}},
+        {"eye", {eye.x, eye.y, eye.z}},
+        {"yaw", camera_.yaw},
+        {"pitch", camera_.pitch},
+        {"distance", camera_.distance},
+        {"fovY", camera_.fovY},
+        {"view", mat(camera_.view())},
+        {"projection", mat(camera_.projection())}}},
+      // The view's rectangle in UI points (CSS pixels on the web), top-left origin; a world point
+      // p maps to x = rect.x + (ndc.x + 1) / 2 * rect.w, y = rect.y + (1 - ndc.y) / 2 * rect.h.
+      {"viewport", {{"x", viewRect_.x}, {"y", viewRect_.y}, {"w", viewRect_.w}, {"h", viewRect_.h}}},
+      {"pixelScale", pixelScale_},
+      {"drawMode", render::drawModeLabel(settings_.mode)},
+      {"swapped", swapped_},
+      {"buildMode", buildMode_},
+      {"status", status_},
+      {"statusIsError", statusError_},
+  };
+}
+
+}  // namespace bl::ui

@@ -1,0 +1,196 @@
+// The editor's window (thesis 4.4, Figures 4.18-4.20): menu bar, the AddCube / SelectMode /
+// Move toolbars, the main 3D view, the next-cube preview, the Face form / Colour /
+// Post-processing tabs and the status bar. Every edit it makes is a command run on the
+// Session's editor. This header is free of ImGui; only the .cpp files include it.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/renderer.h"
+#include "render/scene_view.h"
+#include "render/view.h"
+#include "session/session.h"
+#include "ui/shortcuts.h"
+#include "ui/widget_rects.h"
+
+namespace bl::ui {
+
+// Files as the platform offers them; the app fills this in (browser downloads / pickers on
+// the web, the current directory and a path field natively).
+struct PlatformFiles {
+  // Hand a file to the user. Returns what the status bar says (e.g. the path written).
+  std::function<std::string(const std::string& name, const std::vector<uint8_t>& bytes)> save;
+  // Let the user choose a file (the browser's picker); null natively, where a path field is shown.
+  std::function<void(const char* accept, std::function<void(std::string name, std::vector<uint8_t> bytes)>)> pick;
+  // Read a file by path (the native path field); null on the web.
+  std::function<bool(const std::string& path, std::vector<uint8_t>& bytes, std::string& error)> readPath;
+};
+
+// A touch point (SDL finger events), position in UI points.
+struct Finger {
+  int64_t id;
+  float x, y;
+};
+
+class EditorUi {
+ public:
+  EditorUi(Session& session, PlatformFiles files);
+  ~EditorUi();
+  EditorUi(const EditorUi&) = delete;
+  EditorUi& operator=(const EditorUi&) = delete;
+
+  // After the GL context exists.
+  bool initGraphics(std::string& error);
+  // Applies the app's look to the ImGui style (after ImGui::CreateContext()).
+  static void applyStyle(float uiScale);
+
+  // One frame of widgets: between ImGui::NewFrame() and ImGui::Render().
+  void build();
+  // Draws the 3D views (main view into the window, preview into its texture) with GL:
+  // after build(), before ImGui's draw data is rendered. fbWidth/fbHeight in pixels.
+  void renderViews(int fbWidth, int fbHeight);
+
+  // A key that ImGui did not take for text input.
+  void onKey(const KeyPress& press);
+  // Touch: fingers down now (empty when all are up). One finger orbits, two pinch and pan.
+  void onFingers(const std::vector<Finger>& fingers);
+
+  // Runs a command; a failure is shown (red) in the status bar. The result is returned.
+  Json run(const Json& command);
+  // Opens a file's bytes as the document (Open / Import / drop / JS API).
+  Json openBytes(const std::string& name, const std::vector<uint8_t>& bytes);
+  // Writes the document in a format through PlatformFiles::save ("brl", "obj", "stl", "glb", ...).
+  Json exportAs(const std::string& format);
+  void frameModel();
+  void setStatus(const std::string& text, bool isError = false);
+
+  render::Camera& camera() { return camera_; }
+  const render::Camera& camera() const { return camera_; }
+  render::ViewSettings& viewSettings() { return settings_; }
+  // The main view's rectangle in UI points (top-left origin) and the framebuffer scale.
+  struct ViewRect {
+    float x = 0, y = 0, w = 1, h = 1;
+  };
+  ViewRect viewRect() const { return viewRect_; }
+  float pixelScale() const { return pixelScale_; }
+  bool buildMode() const { return buildMode_; }
+  const std::vector<WidgetRect>& widgetRects() const { return lastRects_; }
+  const std::string& statusText() const { return status_; }
+  bool statusIsError() const { return statusError_; }
+  // Camera, viewport and view state as JSON (for the tests' coordinate maths).
+  Json debugState() const;
+
+ private:
+  struct PickTarget;
+  enum class Drag { None, Pending, Orbit, Pan, Rect, PreviewOrbit };
+
+  Editor& editor() { return session_.editor; }
+  void record(const char* id);
+  void tip(const char* commandName);
+  void tipText(const char* text);
+  const char* shortcut(const char* commandName) const;
+
+  // Panels (editor_ui.cpp, panels.cpp)
+  void layout();
+  void menuBar();
+  void toolbars();
+  void sidePanel();
+  void previewPanel();
+  void faceFormTab();
+  void colourTab();
+  void postProcessingTab();
+  void statusBar();
+  void dialogs();
+  void viewWindow();
+  void contextMenu();
+
+  // The main view's input and picking (view_input.cpp)
+  void handleViewInput(bool hovered);
+  PickTarget pick(glm::vec2 viewPixel);
+  void clickSelect(const PickTarget& target, bool additive);
+  void rectSelect(glm::vec2 a, glm::vec2 b, bool additive);
+  void buildAt(glm::vec2 viewPixel);
+  void updateHover(glm::vec2 viewPixel, bool inside);
+  void indexDisplayFaces();
+  glm::vec2 toViewPixel(float x, float y) const;
+
+  void syncPreview();
+  void saveDocument();
+  void openDialog(const char* accept);
+  void newDocument();
+
+  Session& session_;
+  PlatformFiles files_;
+
+  render::Renderer renderer_;
+  render::SceneView mainView_, previewView_;
+  render::RenderTarget previewTarget_;
+  render::Camera camera_, previewCamera_;
+  render::ViewSettings settings_, previewSettings_;
+  std::unique_ptr<Editor> previewEditor_;  // one cube with the next cube's attributes
+  FaceAttr previewAttr_;
+  int previewLevel_ = -1;
+  bool graphicsReady_ = false;
+  bool swapped_ = false;  // main view shows the next cube, the small window the model
+  bool framedOnce_ = false;
+
+  ViewRect viewRect_, previewRect_;
+  float pixelScale_ = 1.0f;
+  float toolbarBottom_ = 60.0f, statusHeight_ = 26.0f;
+
+  // Toolbar fields
+  int addPos_[3] = {0, 0, 0}, batchCount_[3] = {2, 2, 2};
+  bool batch_ = false;
+  int moveDistance_ = 1;
+  bool buildMode_ = false;
+  // Post-processing fields
+  float ppPos_[3] = {0, 0, 0};
+  bool ppRelative_[3] = {true, true, true};
+  float ppScale_[3] = {1, 1, 1};
+  int enterLevel_ = -1;
+
+  // Face form and Colour tabs: edited copies of the first selected element's attributes,
+  // refreshed from the model while no widget is being dragged.
+  FaceFactors formFactors_[kDirCount];
+  Rgba formColor_;
+  bool formSmooth_ = true;
+  uint64_t formRevision_ = 0, formSelectionRevision_ = 0;
+  void refreshForm();
+
+  // Status bar
+  std::string status_, hoverTip_;
+  bool statusError_ = false;
+  double statusTime_ = 0;
+
+  // Dialogs
+  bool showShortcuts_ = false, showAbout_ = false, wantOpenPath_ = false, wantSaveAs_ = false,
+       wantConfirmPost_ = false;
+  std::string openAccept_;
+  char pathField_[512] = "";
+  char nameField_[128] = "";
+
+  // View interaction
+  Drag drag_ = Drag::None;
+  glm::vec2 dragStart_{0.0f}, dragNow_{0.0f};
+  int dragButton_ = -1;
+  bool wantContextMenu_ = false;
+  std::vector<Finger> fingers_;
+  uint64_t indexedGeneration_ = ~uint64_t(0);
+  std::map<int32_t, std::vector<uint32_t>> displayFacesOfSource_;
+  std::map<uint64_t, std::vector<uint32_t>> displayFacesOfCell_;
+  glm::vec2 lastHoverPixel_{-1.0f};
+  uint64_t hoverGeneration_ = ~uint64_t(0);
+  SelectMode hoverMode_ = SelectMode::None;
+  bool hoverBuild_ = false;
+
+  std::vector<WidgetRect> rects_, lastRects_;
+};
+
+// The table as JSON: [{"id": "...", "x": .., "y": .., "w": .., "h": ..}, ...]
+std::string widgetRectsJson(const std::vector<WidgetRect>& rects);
+
+}  // namespace bl::ui

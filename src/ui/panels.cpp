@@ -1,0 +1,505 @@
+// The side panel (next-cube preview, Face form / Colour / Post-processing tabs), the 3D view
+// window and its context menu, and drawing both views with the renderer.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "core/edit/commands.h"
+#include "core/subdiv/refine.h"
+#include "render/gl.h"
+#include "ui/editor_ui.h"
+
+namespace bl::ui {
+
+namespace {
+
+const ImVec4 kWarnColor(1.0f, 0.75f, 0.2f, 1.0f);
+
+Json colorJson(const Rgba& c) { return Json::array({c.r, c.g, c.b, c.a}); }
+Json factorsJson(const FaceFactors& f) { return {{"face", f.face}, {"edge", f.edge}, {"vertex", f.vertex}}; }
+
+// The first cube touched by the selection (modelling), to show its values in the forms.
+const Cube* firstSelectedCube(const Editor& ed, int* dir) {
+  const Selection& sel = ed.selection();
+  *dir = -1;
+  if (!sel.faces.empty()) {
+    const uint64_t k = *sel.faces.begin();
+    *dir = faceSelDir(k);
+    return ed.grid().find(faceSelCell(k));
+  }
+  if (!sel.cubes.empty()) return ed.grid().find(CubeGrid::cellOf(*sel.cubes.begin()));
+  return nullptr;
+}
+
+bool activeButton(const char* label, bool active, const ImVec2& size = ImVec2(0, 0)) {
+  if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyle().Colors[ImGuiCol_ButtonActive]);
+  const bool pressed = ImGui::Button(label, size);
+  if (active) ImGui::PopStyleColor();
+  return pressed;
+}
+
+// ImGui 1.86 has no SeparatorText.
+void sectionTitle(const char* text) {
+  ImGui::Spacing();
+  ImGui::TextDisabled("%s", text);
+  ImGui::Separator();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- side panel
+
+void EditorUi::sidePanel() {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(viewRect_.w, toolbarBottom_));
+  ImGui::SetNextWindowSize(ImVec2(display.x - viewRect_.w, viewRect_.h));
+  ImGui::Begin("##side", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+  previewPanel();
+  ImGui::Spacing();
+
+  // Draw mode (the thesis' polygon-mode combo box), also in the View menu.
+  int mode = int(settings_.mode);
+  const char* modes[3] = {"Solid", "Wireframe", "Bounding box"};
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
+  if (ImGui::Combo("Draw mode", &mode, modes, 3)) settings_.mode = render::DrawMode(mode);
+  record("view.mode");
+  tipText("How the model is drawn: solid faces, edges only, or its bounding box");
+
+  refreshForm();
+  if (ImGui::BeginTabBar("tabs")) {
+    const bool faceForm = ImGui::BeginTabItem("Face form");
+    record("tab.faceform");
+    tipText("Shape factors of each face of the selected cubes");
+    if (faceForm) {
+      faceFormTab();
+      ImGui::EndTabItem();
+    }
+    const bool colour = ImGui::BeginTabItem("Colour");
+    record("tab.colour");
+    tipText("Colour and transparency of the selected faces");
+    if (colour) {
+      colourTab();
+      ImGui::EndTabItem();
+    }
+    const bool post = ImGui::BeginTabItem("Post-processing");
+    record("tab.post");
+    tipText("Free mesh editing: position, scale, subdivision");
+    if (post) {
+      postProcessingTab();
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::End();
+}
+
+void EditorUi::previewPanel() {
+  const FaceAttr attr = editor().newCubeAttr();
+  const bool modelling = editor().phase() == Phase::Modelling;
+  const float width = ImGui::GetContentRegionAvail().x;
+  const ImVec2 size(width, std::round(width * 0.62f));
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  previewRect_ = {at.x, at.y, size.x, size.y};
+  if (previewTarget_.texture()) {
+    // GL textures start at the bottom row: flip v.
+    ImGui::Image((ImTextureID)(intptr_t)previewTarget_.texture(), size, ImVec2(0, 1), ImVec2(1, 0));
+  } else {
+    ImGui::Dummy(size);
+  }
+  record("preview.image");
+  tipText(swapped_ ? "The model (drag to rotate); the main view shows the next cube"
+                   : "The next cube at the current subdivision level (drag to rotate)");
+  if (ImGui::IsItemHovered() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) drag_ = Drag::PreviewOrbit;
+  if (drag_ == Drag::PreviewOrbit) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      const ImVec2 d = ImGui::GetIO().MouseDelta;
+      render::Camera& cam = swapped_ ? camera_ : previewCamera_;
+      cam.orbit(-d.x * 0.01f, d.y * 0.01f);
+    } else {
+      drag_ = Drag::None;
+    }
+  }
+
+  ImGui::BeginDisabled(!modelling);
+  const std::optional<Preset> preset = presetOf(attr.factors);
+  const float third = (width - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
+  const char* presetIds[3] = {"block", "sphere", "octahedron"};
+  const char* presetLabels[3] = {"Block", "Sphere", "Octahedron"};
+  for (int p = 0; p < 3; ++p) {
+    if (p) ImGui::SameLine();
+    if (activeButton(presetLabels[p], preset && int(*preset) == p, ImVec2(third, 0)))
+      run({{"op", "setNewCube"}, {"preset", presetIds[p]}});
+    record((std::string("preview.") + presetIds[p]).c_str());
+    tipText("Ready-made shape of the next cube (sets the three factors)");
+  }
+  FaceFactors f = attr.factors;
+  bool changed = false;
+  ImGui::SetNextItemWidth(width * 0.62f);
+  changed |= ImGui::SliderFloat("Face factor", &f.face, 0.0f, 1.0f, "%.2f");
+  record("preview.face");
+  tipText("Face point: from the cube centre (0) to the face centroid (1)");
+  ImGui::SetNextItemWidth(width * 0.62f);
+  changed |= ImGui::SliderFloat("Edge factor", &f.edge, 0.0f, 1.0f, "%.2f");
+  record("preview.edge");
+  tipText("Edge point: from the mean of the face points (0) to the edge midpoint (1)");
+  ImGui::SetNextItemWidth(width * 0.62f);
+  changed |= ImGui::SliderFloat("Vertex factor", &f.vertex, 0.0f, 1.0f, "%.2f");
+  record("preview.vertex");
+  tipText("New vertex: from the face-point average F (0) to the old vertex V (1)");
+  if (changed) run({{"op", "setNewCube"}, {"factors", factorsJson(f)}});  // not undoable: live while dragging
+
+  bool smooth = attr.smooth;
+  if (ImGui::Checkbox("Smooth", &smooth)) run({{"op", "setNewCube"}, {"smooth", smooth}});
+  record("preview.smooth");
+  tipText("Smooth: Catmull-Clark with the factors; off: subdivide without changing the shape");
+  ImGui::SameLine();
+  float color[4] = {attr.color.r, attr.color.g, attr.color.b, attr.color.a};
+  if (ImGui::ColorEdit4("Colour##next", color, ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_AlphaBar |
+                                                     ImGuiColorEditFlags_AlphaPreviewHalf))
+    run({{"op", "setNewCube"}, {"color", {color[0], color[1], color[2], color[3]}}});
+  record("preview.color");
+  tipText("Colour and transparency of the next cube");
+  ImGui::EndDisabled();
+
+  ImGui::SameLine();
+  if (ImGui::Button("Swap views")) swapped_ = !swapped_;
+  record("preview.swap");
+  tipText("Show the next cube in the main view and the model here (and back)");
+
+  int level = editor().subdivLevel();
+  ImGui::SetNextItemWidth(width * 0.62f);
+  if (ImGui::SliderInt("Subdivision", &level, 0, kMaxSubdivLevel)) run({{"op", "setSubdivLevel"}, {"level", level}});
+  record("preview.level");
+  tip("setSubdivLevel");
+  if (editor().subdivLevel() >= 4)
+    ImGui::TextColored(kWarnColor, "Level 4: 256 faces per cube face - slow for big models");
+}
+
+void EditorUi::refreshForm() {
+  if (ImGui::IsAnyItemActive()) return;  // do not fight a slider being dragged
+  const Editor& ed = session_.editor;
+  if (ed.revision() == formRevision_ && ed.selectionRevision() == formSelectionRevision_) return;
+  formRevision_ = ed.revision();
+  formSelectionRevision_ = ed.selectionRevision();
+  if (ed.phase() == Phase::Modelling) {
+    int dir;
+    const Cube* cube = firstSelectedCube(ed, &dir);
+    const FaceAttr& shown = cube ? cube->faces[dir < 0 ? Top : dir] : ed.newCubeAttr();
+    for (int d = 0; d < kDirCount; ++d) formFactors_[d] = cube ? cube->faces[d].factors : ed.newCubeAttr().factors;
+    formColor_ = shown.color;
+    formSmooth_ = shown.smooth;
+  } else {
+    const Selection& sel = ed.selection();
+    const PolyMesh& m = ed.postMesh();
+    if (!sel.faces.empty() && *sel.faces.begin() < m.faceCount()) {
+      const FaceData& d = m.faces[*sel.faces.begin()];
+      formColor_ = d.color;
+      formSmooth_ = d.smooth;
+    }
+  }
+}
+
+void EditorUi::faceFormTab() {
+  const bool modelling = editor().phase() == Phase::Modelling;
+  if (!modelling) {
+    ImGui::TextWrapped("The face form needs cubes: it is part of the modelling phase.");
+    return;
+  }
+  if (editor().selection().faces.empty() && editor().selection().cubes.empty())
+    ImGui::TextDisabled("Select faces or cubes to shape them.");
+  ImGui::BeginDisabled(editor().selection().faces.empty() && editor().selection().cubes.empty());
+  const char* shapes[4] = {"Block", "Sphere", "Octahedron", "Custom"};
+  const char* presetIds[3] = {"block", "sphere", "octahedron"};
+  const float w = ImGui::GetContentRegionAvail().x;
+  if (ImGui::BeginTable("faceform", 5, ImGuiTableFlags_SizingStretchProp)) {
+    ImGui::TableSetupColumn("Face", ImGuiTableColumnFlags_WidthFixed, w * 0.17f);
+    ImGui::TableSetupColumn("Shape", ImGuiTableColumnFlags_WidthFixed, w * 0.27f);
+    ImGui::TableSetupColumn("F");
+    ImGui::TableSetupColumn("E");
+    ImGui::TableSetupColumn("V");
+    ImGui::TableHeadersRow();
+    for (int d = 0; d < kDirCount; ++d) {
+      ImGui::PushID(d);
+      const std::string dir = dirName(d);
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextUnformatted(dir.c_str());
+      ImGui::TableSetColumnIndex(1);
+      const std::optional<Preset> preset = presetOf(formFactors_[d]);
+      int shape = preset ? int(*preset) : 3;
+      ImGui::SetNextItemWidth(-1);
+      if (ImGui::Combo("##shape", &shape, shapes, 4) && shape < 3)
+        run({{"op", "setFaces"}, {"preset", presetIds[shape]}, {"dir", dir}});
+      record(("face." + dir + ".shape").c_str());
+      tipText("Ready-made shape for this face of every selected cube");
+      float* values[3] = {&formFactors_[d].face, &formFactors_[d].edge, &formFactors_[d].vertex};
+      const char* which[3] = {"face", "edge", "vertex"};
+      for (int k = 0; k < 3; ++k) {
+        ImGui::TableSetColumnIndex(2 + k);
+        ImGui::SetNextItemWidth(-1);
+        ImGui::SliderFloat((std::string("##") + which[k]).c_str(), values[k], 0.0f, 1.0f, "%.2f");
+        // One undo step per drag: the edit is sent when the slider is let go.
+        if (ImGui::IsItemDeactivatedAfterEdit())
+          run({{"op", "setFaces"}, {"factors", factorsJson(formFactors_[d])}, {"dir", dir}});
+        record(("face." + dir + "." + which[k]).c_str());
+        tipText(k == 0 ? "Face factor of this face" : k == 1 ? "Edge factor of this face" : "Vertex factor of this face");
+      }
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+  }
+  if (ImGui::Button("Whole cubes: block")) run({{"op", "setFaces"}, {"preset", "block"}});
+  record("face.all_block");
+  tip("setFaces");
+  ImGui::SameLine();
+  if (ImGui::Button("sphere")) run({{"op", "setFaces"}, {"preset", "sphere"}});
+  record("face.all_sphere");
+  tip("setFaces");
+  ImGui::SameLine();
+  if (ImGui::Button("octahedron")) run({{"op", "setFaces"}, {"preset", "octahedron"}});
+  record("face.all_octahedron");
+  tip("setFaces");
+  ImGui::EndDisabled();
+}
+
+void EditorUi::colourTab() {
+  const bool modelling = editor().phase() == Phase::Modelling;
+  const bool hasFaces = !editor().selection().faces.empty() || (modelling && !editor().selection().cubes.empty());
+  if (!hasFaces) ImGui::TextDisabled("Select faces (or cubes) to colour them.");
+  ImGui::BeginDisabled(!hasFaces);
+  float color[4] = {formColor_.r, formColor_.g, formColor_.b, formColor_.a};
+  ImGui::SetNextItemWidth(std::min(ImGui::GetContentRegionAvail().x, 260.0f));
+  if (ImGui::ColorPicker4("##colour", color, ImGuiColorEditFlags_AlphaBar | ImGuiColorEditFlags_AlphaPreviewHalf |
+                                                 ImGuiColorEditFlags_DisplayRGB))
+    formColor_ = {color[0], color[1], color[2], color[3]};
+  const bool released = ImGui::IsItemDeactivatedAfterEdit();
+  record("colour.picker");
+  tip(modelling ? "setFaces" : "ppColor");
+  if (released) {
+    if (modelling)
+      run({{"op", "setFaces"}, {"color", colorJson(formColor_)}});
+    else
+      run({{"op", "ppColor"}, {"color", colorJson(formColor_)}});
+  }
+  if (ImGui::Button("Apply colour")) {
+    if (modelling)
+      run({{"op", "setFaces"}, {"color", colorJson(formColor_)}});
+    else
+      run({{"op", "ppColor"}, {"color", colorJson(formColor_)}});
+  }
+  record("colour.apply");
+  tip(modelling ? "setFaces" : "ppColor");
+  ImGui::SameLine();
+  if (ImGui::Checkbox("Smooth faces", &formSmooth_)) {
+    if (modelling)
+      run({{"op", "setFaces"}, {"smooth", formSmooth_}});
+    else
+      run({{"op", "ppSmooth"}, {"smooth", formSmooth_}});
+  }
+  record("colour.smooth");
+  tip(modelling ? "setFaces" : "ppSmooth");
+  ImGui::EndDisabled();
+  ImGui::TextDisabled("Alpha below 1 makes faces transparent.");
+}
+
+void EditorUi::postProcessingTab() {
+  const bool modelling = editor().phase() == Phase::Modelling;
+  if (modelling) {
+    ImGui::TextWrapped("Post-processing turns the cubes into a free mesh of vertices, edges and faces "
+                       "(at the subdivision level shown) to move and scale them freely.");
+    if (ImGui::Button("Enter post-processing...")) wantConfirmPost_ = true;
+    record("post.enter");
+    tip("enterPostProcessing");
+    return;
+  }
+  if (ImGui::Button("Apply subdivision")) run({{"op", "ppSubdivide"}, {"level", 1}});
+  record("post.subdivide");
+  tip("ppSubdivide");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(editor().selection().faces.empty());
+  if (ImGui::Button("Subdivide selected")) run({{"op", "ppSubdivideSelected"}});
+  record("post.subdivide_selected");
+  tip("ppSubdivideSelected");
+  ImGui::EndDisabled();
+
+  sectionTitle("Position");
+  const bool hasSelection = !editor().selection().empty();
+  ImGui::BeginDisabled(!hasSelection);
+  const char* axes[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    ImGui::PushID(i);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
+    ImGui::InputFloat(axes[i], &ppPos_[i], 0.1f, 1.0f, "%.3f");
+    record((std::string("post.") + axes[i]).c_str());
+    tipText("Relative: move by this much; absolute: move every selected vertex to this coordinate");
+    ImGui::SameLine();
+    ImGui::Checkbox("relative", &ppRelative_[i]);
+    record((std::string("post.rel_") + axes[i]).c_str());
+    tipText("Relative (keeps the shape) or absolute (flattens onto the coordinate)");
+    ImGui::PopID();
+  }
+  if (ImGui::Button("Move selection")) {
+    // The command takes one mode for the axes it is given: relative and absolute axes go separately.
+    Json relative = {{"op", "ppMove"}, {"mode", "relative"}}, absolute = {{"op", "ppMove"}, {"mode", "absolute"}};
+    for (int i = 0; i < 3; ++i) {
+      if (ppRelative_[i] && ppPos_[i] != 0.0f) relative[axes[i]] = ppPos_[i];
+      if (!ppRelative_[i]) absolute[axes[i]] = ppPos_[i];
+    }
+    if (relative.size() > 2) run(relative);
+    if (absolute.size() > 2) run(absolute);
+  }
+  record("post.move");
+  tip("ppMove");
+
+  sectionTitle("Scale");
+  for (int i = 0; i < 3; ++i) {
+    ImGui::PushID(10 + i);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
+    ImGui::InputFloat(axes[i], &ppScale_[i], 0.1f, 0.5f, "%.3f");
+    record((std::string("post.scale_") + axes[i]).c_str());
+    tipText("Scale factor along this axis, about the selection's centre");
+    ImGui::PopID();
+  }
+  if (ImGui::Button("Scale selection")) run({{"op", "ppScale"}, {"x", ppScale_[0]}, {"y", ppScale_[1]}, {"z", ppScale_[2]}});
+  record("post.scale");
+  tip("ppScale");
+  ImGui::EndDisabled();
+  if (!hasSelection) ImGui::TextDisabled("Select vertices, edges or faces to move or scale them.");
+}
+
+// ---------------------------------------------------------------- 3D view
+
+void EditorUi::viewWindow() {
+  ImGui::SetNextWindowPos(ImVec2(viewRect_.x, viewRect_.y));
+  ImGui::SetNextWindowSize(ImVec2(viewRect_.w, viewRect_.h));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin("##view", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                   ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::InvisibleButton("##viewarea", ImVec2(viewRect_.w, viewRect_.h),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  record("view");
+  const bool hovered = ImGui::IsItemHovered();
+  if (hovered && hoverTip_.empty())
+    hoverTip_ = buildMode_ ? "Build: click a face to place a cube against it; B leaves build mode"
+                           : "Click selects, Ctrl+click adds, drag a rectangle; right/middle drag orbits, wheel zooms, "
+                             "Shift+middle pans, F frames";
+  handleViewInput(hovered);
+
+  // Rubber band of a rectangle selection.
+  if (drag_ == Drag::Rect) {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 a(dragStart_.x, dragStart_.y), b(dragNow_.x, dragNow_.y);
+    const ImVec2 lo(std::min(a.x, b.x), std::min(a.y, b.y)), hi(std::max(a.x, b.x), std::max(a.y, b.y));
+    dl->AddRectFilled(lo, hi, IM_COL32(240, 60, 40, 40));
+    dl->AddRect(lo, hi, IM_COL32(240, 80, 60, 220));
+  }
+  // View overlay: the mode of the mouse, top-left.
+  ImGui::SetCursorPos(ImVec2(8, 6));
+  if (buildMode_) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "BUILD MODE");
+  else if (swapped_) ImGui::TextDisabled("Next cube (swapped)");
+  contextMenu();
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+void EditorUi::contextMenu() {
+  if (wantContextMenu_) {
+    ImGui::OpenPopup("viewcontext");
+    wantContextMenu_ = false;
+  }
+  if (!ImGui::BeginPopup("viewcontext")) return;
+  record("context");
+  const bool modelling = editor().phase() == Phase::Modelling;
+  const bool hasSelection = !editor().selection().empty();
+  if (ImGui::MenuItem("Extrude", shortcut("extrude"), false, modelling && hasSelection)) run({{"op", "extrude"}});
+  record("context.extrude");
+  tip("extrude");
+  if (ImGui::MenuItem("Delete", shortcut("delete"), false, modelling && hasSelection)) run({{"op", "delete"}});
+  record("context.delete");
+  tip("delete");
+  if (ImGui::BeginMenu("Mirror", modelling && hasSelection)) {
+    record("context.mirror");
+    for (const char* axis : {"x", "y", "z"}) {
+      const std::string label = std::string(1, char(std::toupper(axis[0]))) + " axis";
+      if (ImGui::MenuItem(label.c_str())) run({{"op", "mirror"}, {"axis", axis}});
+      record((std::string("context.mirror_") + axis).c_str());
+      tip("mirror");
+    }
+    ImGui::EndMenu();
+  }
+  ImGui::Separator();
+  if (ImGui::MenuItem("Select all", shortcut("selectAll"))) run({{"op", "selectAll"}});
+  if (ImGui::MenuItem("Select none", shortcut("selectNone"))) run({{"op", "selectNone"}});
+  if (ImGui::MenuItem("Frame model", "F")) frameModel();
+  ImGui::EndPopup();
+}
+
+// ---------------------------------------------------------------- drawing
+
+void EditorUi::syncPreview() {
+  const FaceAttr& attr = editor().newCubeAttr();
+  const int level = std::min(editor().subdivLevel(), kMaxSubdivLevel);
+  if (previewEditor_ && attr == previewAttr_ && level == previewLevel_) return;
+  previewAttr_ = attr;
+  previewLevel_ = level;
+  // The preview is an editor of its own holding one cube: the same shell and subdivision
+  // code as the model, so what is previewed is what gets built.
+  previewEditor_ = std::make_unique<Editor>();
+  previewEditor_->run({{"op", "setNewCube"},
+                       {"color", colorJson(attr.color)},
+                       {"factors", factorsJson(attr.factors)},
+                       {"smooth", attr.smooth}});
+  previewEditor_->run({{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}});
+  previewEditor_->run({{"op", "setSubdivLevel"}, {"level", level}});
+  previewEditor_->run({{"op", "setSelectMode"}, {"mode", "none"}});
+  previewEditor_->run({{"op", "selectNone"}});
+  previewView_.sync(*previewEditor_);
+}
+
+void EditorUi::renderViews(int fbWidth, int fbHeight) {
+  if (!graphicsReady_) return;
+  const float s = pixelScale_;
+  mainView_.sync(session_.editor);
+  syncPreview();
+  camera_.viewport = glm::vec2(std::max(viewRect_.w * s, 1.0f), std::max(viewRect_.h * s, 1.0f));
+
+  // The small window: into its texture.
+  const int pw = int(std::lround(previewRect_.w * s)), ph = int(std::lround(previewRect_.h * s));
+  if (pw > 0 && ph > 0) {
+    previewTarget_.resize(pw, ph);
+    previewTarget_.bind();
+    render::Camera cam = swapped_ ? camera_ : previewCamera_;
+    cam.viewport = glm::vec2(pw, ph);
+    renderer_.beginView(0, 0, pw, ph, glm::vec4(0.20f, 0.21f, 0.23f, 1.0f));
+    renderer_.drawScene(swapped_ ? mainView_.scene() : previewView_.scene(), cam, swapped_ ? settings_ : previewSettings_, s);
+    renderer_.endView();
+    render::RenderTarget::unbind();
+  }
+
+  // The main view: straight into the window, under the ImGui panels.
+  glViewport(0, 0, fbWidth, fbHeight);
+  glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const int vx = int(std::lround(viewRect_.x * s));
+  const int vh = int(std::lround(viewRect_.h * s));
+  const int vy = fbHeight - int(std::lround(viewRect_.y * s)) - vh;  // GL counts rows from the bottom
+  const int vw = int(std::lround(viewRect_.w * s));
+  renderer_.beginView(vx, vy, vw, vh);
+  if (swapped_) {
+    render::Camera cam = previewCamera_;
+    cam.viewport = camera_.viewport;
+    renderer_.drawScene(previewView_.scene(), cam, previewSettings_, s);
+  } else {
+    renderer_.drawScene(mainView_.scene(), camera_, settings_, s);
+  }
+  renderer_.endView();
+}
+
+}  // namespace bl::ui

@@ -1,0 +1,400 @@
+// The main view's mouse and touch input: orbit / pan / zoom (Blender- and Goxel-like), click and
+// rectangle selection, build mode, hover highlight. Picking casts rays against the display mesh
+// as drawn and maps the hit back to what the select command takes.
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <glm/geometric.hpp>
+#include <imgui.h>
+
+#include "core/shell/shell.h"
+#include "ui/editor_ui.h"
+
+namespace bl::ui {
+
+// What is under a pixel, ready for the select command and the hover overlay.
+struct EditorUi::PickTarget {
+  bool hit = false;
+  uint32_t displayFace = 0;
+  glm::vec3 point{0.0f};
+  // Modelling: the cube face hit.
+  glm::ivec3 cell{0};
+  int dir = -1;
+  Json select;  // {"faces": [...]} etc.; null when the mode picks nothing
+  render::Highlight highlight;
+};
+
+namespace {
+
+Json cellJson(const glm::ivec3& c) { return Json::array({c.x, c.y, c.z}); }
+
+float pointSegmentDistance(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
+  const glm::vec2 ab = b - a;
+  const float len2 = glm::dot(ab, ab);
+  const float t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
+  return glm::length(p - (a + t * ab));
+}
+
+}  // namespace
+
+glm::vec2 EditorUi::toViewPixel(float x, float y) const {
+  return glm::vec2(x - viewRect_.x, y - viewRect_.y) * pixelScale_;
+}
+
+void EditorUi::indexDisplayFaces() {
+  if (indexedGeneration_ == mainView_.meshGeneration()) return;
+  indexedGeneration_ = mainView_.meshGeneration();
+  displayFacesOfSource_.clear();
+  displayFacesOfCell_.clear();
+  const PolyMesh& mesh = mainView_.mesh();
+  const bool modelling = editor().phase() == Phase::Modelling;
+  const auto& sources = editor().faceSources();
+  for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
+    const int32_t src = mesh.faces[f].source;
+    displayFacesOfSource_[src].push_back(f);
+    if (modelling && src >= 0 && size_t(src) < sources.size())
+      displayFacesOfCell_[CubeGrid::key(sources[src].cell)].push_back(f);
+  }
+}
+
+EditorUi::PickTarget EditorUi::pick(glm::vec2 viewPixel) {
+  PickTarget target;
+  if (swapped_ || !mainView_.hasGeometry()) return target;
+  indexDisplayFaces();
+  glm::vec3 origin, dir;
+  camera_.ray(viewPixel, origin, dir);
+  const auto hit = mainView_.bvh().raycast(origin, dir);
+  if (!hit) return target;
+  target.hit = true;
+  target.displayFace = hit->face;
+  target.point = hit->point;
+
+  const PolyMesh& mesh = mainView_.mesh();
+  const SelectMode mode = editor().selectMode();
+  const uint32_t f = hit->face;
+  const uint32_t n = mesh.faceSize(f);
+  const uint32_t* corners = mesh.faceCorners(f);
+  auto screen = [&](const glm::vec3& p) { return glm::vec2(camera_.project(p)); };
+
+  if (editor().phase() == Phase::Modelling) {
+    const int32_t src = mesh.faces[f].source;
+    const auto& sources = editor().faceSources();
+    if (src < 0 || size_t(src) >= sources.size()) return target;
+    target.cell = sources[src].cell;
+    target.dir = sources[src].dir;
+    switch (mode) {
+      case SelectMode::Face:
+        target.select = {{"faces", Json::array({Json::array({target.cell.x, target.cell.y, target.cell.z, dirName(target.dir)})})}};
+        target.highlight.faces = displayFacesOfSource_[src];
+        break;
+      case SelectMode::Body:
+      case SelectMode::All:
+        target.select = {{"cubes", Json::array({cellJson(target.cell)})}};
+        target.highlight.faces = displayFacesOfCell_[CubeGrid::key(target.cell)];
+        break;
+      case SelectMode::Vertex: {
+        // The corner of the cube face nearest to the pointer on screen.
+        const auto& offsets = faceCornerOffsets(target.dir);
+        float best = INFINITY;
+        glm::ivec3 bestPoint{0};
+        for (const glm::ivec3& o : offsets) {
+          const glm::ivec3 p = target.cell + o;
+          const float d = glm::length(screen(glm::vec3(p)) - viewPixel);
+          if (d < best) best = d, bestPoint = p;
+        }
+        target.select = {{"vertices", Json::array({cellJson(bestPoint)})}};
+        target.highlight.points = {glm::vec3(bestPoint)};
+        break;
+      }
+      default:
+        break;
+    }
+    return target;
+  }
+
+  // Post-processing: indices of the free mesh (drawn as it is).
+  switch (mode) {
+    case SelectMode::Face:
+    case SelectMode::All:
+      target.select = {{"faces", Json::array({f})}};
+      target.highlight.faces = {f};
+      break;
+    case SelectMode::Vertex: {
+      float best = INFINITY;
+      uint32_t bestVertex = corners[0];
+      for (uint32_t i = 0; i < n; ++i) {
+        const float d = glm::length(screen(glm::vec3(mesh.positions[corners[i]])) - viewPixel);
+        if (d < best) best = d, bestVertex = corners[i];
+      }
+      target.select = {{"vertices", Json::array({bestVertex})}};
+      target.highlight.points = {glm::vec3(mesh.positions[bestVertex])};
+      break;
+    }
+    case SelectMode::Edge: {
+      float best = INFINITY;
+      uint32_t a = corners[0], b = corners[1 % n];
+      for (uint32_t i = 0; i < n; ++i) {
+        const uint32_t u = corners[i], v = corners[(i + 1) % n];
+        const float d = pointSegmentDistance(viewPixel, screen(glm::vec3(mesh.positions[u])), screen(glm::vec3(mesh.positions[v])));
+        if (d < best) best = d, a = u, b = v;
+      }
+      target.select = {{"edges", Json::array({Json::array({a, b})})}};
+      target.highlight.lines = {{glm::vec3(mesh.positions[a]), glm::vec3(mesh.positions[b])}};
+      break;
+    }
+    default:
+      break;
+  }
+  return target;
+}
+
+void EditorUi::clickSelect(const PickTarget& target, bool additive) {
+  const SelectMode mode = editor().selectMode();
+  if (mode == SelectMode::None) return;
+  if (mode == SelectMode::All) {
+    run({{"op", "selectAll"}});
+    return;
+  }
+  if (!target.hit || target.select.is_null()) {
+    if (!additive) run({{"op", "selectNone"}});  // a click into empty space clears, like Blender
+    return;
+  }
+  Json cmd = target.select;
+  cmd["op"] = "select";
+  if (additive) cmd["toggle"] = true;
+  run(cmd);
+  if (editor().phase() == Phase::Modelling && mode == SelectMode::Vertex) {
+    const Json& p = target.select["vertices"][0];
+    setStatus("Vertex (" + std::to_string(p[0].get<int>()) + ", " + std::to_string(p[1].get<int>()) + ", " +
+              std::to_string(p[2].get<int>()) + ")");
+  }
+}
+
+void EditorUi::rectSelect(glm::vec2 a, glm::vec2 b, bool additive) {
+  const SelectMode mode = editor().selectMode();
+  if (mode == SelectMode::None || swapped_) return;
+  if (mode == SelectMode::All) {
+    run({{"op", "selectAll"}});
+    return;
+  }
+  const glm::vec2 lo = glm::min(a, b), hi = glm::max(a, b);
+  auto inside = [&](const glm::vec3& world) {
+    const glm::vec3 p = camera_.project(world);
+    return p.z >= 0.0f && p.z <= 1.0f && p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y;
+  };
+  // In solid mode only what is seen counts; in wireframe and box mode hidden elements too.
+  const bool needVisible = settings_.mode == render::DrawMode::Solid;
+  const glm::vec3 eye = camera_.eye();
+  const render::TriangleBvh& bvh = mainView_.bvh();
+  const PolyMesh& mesh = mainView_.mesh();
+  auto faceVisible = [&](uint32_t f, const glm::vec3& c) {
+    if (!needVisible) return true;
+    const glm::vec3 d = c - eye;
+    const float len = glm::length(d);
+    const auto hit = bvh.raycast(eye, d / len, len * 1.001f + 1e-4f);
+    return !hit || hit->face == f || hit->t >= len * 0.999f - 1e-4f;
+  };
+  auto pointVisible = [&](const glm::vec3& p) { return !needVisible || bvh.visible(eye, p, 2e-3f); };
+
+  Json list = Json::array();
+  const char* key = "faces";
+  if (editor().phase() == Phase::Modelling) {
+    const auto& sources = editor().faceSources();
+    if (mode == SelectMode::Vertex) {
+      key = "vertices";
+      // Base vertices come first at every subdivision level, so display vertex i is where
+      // lattice point i of the shell ended up: use it for visibility.
+      const PolyMesh& base = editor().baseMesh();
+      std::set<uint64_t> seen;
+      for (size_t v = 0; v < base.vertexCount(); ++v) {
+        const glm::vec3 lattice(base.positions[v]);
+        const glm::vec3 shown = v < mesh.vertexCount() ? glm::vec3(mesh.positions[v]) : lattice;
+        if (!inside(lattice) || !pointVisible(shown)) continue;
+        const glm::ivec3 p = glm::ivec3(glm::round(lattice));
+        if (seen.insert(CubeGrid::key(p)).second) list.push_back(cellJson(p));
+      }
+    } else {
+      std::set<int32_t> sourcesIn;
+      for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
+        const int32_t src = mesh.faces[f].source;
+        if (src < 0 || size_t(src) >= sources.size() || sourcesIn.count(src)) continue;
+        const glm::vec3 c(mesh.centroid(f));
+        if (inside(c) && faceVisible(f, c)) sourcesIn.insert(src);
+      }
+      std::set<uint64_t> cells;
+      for (int32_t src : sourcesIn) {
+        const Shell::FaceSource& s = sources[src];
+        if (mode == SelectMode::Body) {
+          key = "cubes";
+          if (cells.insert(CubeGrid::key(s.cell)).second) list.push_back(cellJson(s.cell));
+        } else {
+          list.push_back(Json::array({s.cell.x, s.cell.y, s.cell.z, dirName(s.dir)}));
+        }
+      }
+    }
+  } else {
+    if (mode == SelectMode::Vertex) {
+      key = "vertices";
+      for (uint32_t v = 0; v < mesh.vertexCount(); ++v) {
+        const glm::vec3 p(mesh.positions[v]);
+        if (inside(p) && pointVisible(p)) list.push_back(v);
+      }
+    } else if (mode == SelectMode::Edge) {
+      key = "edges";
+      std::set<uint64_t> seen;
+      for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
+        const uint32_t n = mesh.faceSize(f);
+        const uint32_t* c = mesh.faceCorners(f);
+        for (uint32_t i = 0; i < n; ++i) {
+          const uint32_t u = c[i], w = c[(i + 1) % n];
+          const glm::vec3 pu(mesh.positions[u]), pw(mesh.positions[w]);
+          if (!inside(pu) || !inside(pw) || !seen.insert(edgeKey(u, w)).second) continue;
+          if (pointVisible((pu + pw) * 0.5f)) list.push_back(Json::array({u, w}));
+        }
+      }
+    } else {
+      for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
+        const glm::vec3 c(mesh.centroid(f));
+        if (inside(c) && faceVisible(f, c)) list.push_back(f);
+      }
+    }
+  }
+  Json cmd = {{"op", "select"}, {key, list}};
+  if (additive) cmd["add"] = true;
+  const Json result = run(cmd);
+  if (result.value("ok", false)) setStatus("Rectangle: " + std::to_string(list.size()) + " " + key);
+}
+
+void EditorUi::buildAt(glm::vec2 viewPixel) {
+  const PickTarget target = pick(viewPixel);
+  if (target.hit && target.dir >= 0) {
+    run({{"op", "extrude"},
+         {"faces", Json::array({Json::array({target.cell.x, target.cell.y, target.cell.z, dirName(target.dir)})})}});
+    return;
+  }
+  // Nothing under the pointer: place the cube on the ground grid (y = 0) where the ray meets it.
+  glm::vec3 origin, dir;
+  camera_.ray(viewPixel, origin, dir);
+  if (std::fabs(dir.y) < 1e-6f) return;
+  const float t = -origin.y / dir.y;
+  if (t <= 0) return;
+  const glm::vec3 p = origin + dir * t;
+  run({{"op", "addCube"}, {"x", int(std::floor(p.x))}, {"y", 0}, {"z", int(std::floor(p.z))}});
+}
+
+void EditorUi::updateHover(glm::vec2 viewPixel, bool inside) {
+  const bool same = viewPixel == lastHoverPixel_ && hoverGeneration_ == mainView_.meshGeneration() &&
+                    hoverMode_ == editor().selectMode() && hoverBuild_ == buildMode_;
+  if (same) return;
+  lastHoverPixel_ = viewPixel;
+  hoverGeneration_ = mainView_.meshGeneration();
+  hoverMode_ = editor().selectMode();
+  hoverBuild_ = buildMode_;
+  if (!inside) {
+    mainView_.setHover({});
+    return;
+  }
+  PickTarget target = pick(viewPixel);
+  if (buildMode_ && target.hit && target.dir >= 0) {
+    // Show the face the new cube will stand on.
+    indexDisplayFaces();
+    render::Highlight h;
+    const auto& sources = editor().faceSources();
+    const int32_t src = mainView_.mesh().faces[target.displayFace].source;
+    if (src >= 0 && size_t(src) < sources.size()) h.faces = displayFacesOfSource_[src];
+    mainView_.setHover(h);
+    return;
+  }
+  mainView_.setHover(target.hit ? target.highlight : render::Highlight());
+}
+
+void EditorUi::onFingers(const std::vector<Finger>& fingers) {
+  // Deltas between successive finger sets with the same ids.
+  if (fingers.size() == fingers_.size() && !fingers.empty() && !swapped_) {
+    bool sameIds = true;
+    for (size_t i = 0; i < fingers.size(); ++i) sameIds &= fingers[i].id == fingers_[i].id;
+    const auto inView = [&](const Finger& f) {
+      return f.x >= viewRect_.x && f.x < viewRect_.x + viewRect_.w && f.y >= viewRect_.y && f.y < viewRect_.y + viewRect_.h;
+    };
+    if (sameIds && inView(fingers_[0])) {
+      if (fingers.size() == 1) {
+        camera_.orbit(-(fingers[0].x - fingers_[0].x) * 0.01f, (fingers[0].y - fingers_[0].y) * 0.01f);
+      } else if (fingers.size() >= 2) {
+        const glm::vec2 a0(fingers_[0].x, fingers_[0].y), b0(fingers_[1].x, fingers_[1].y);
+        const glm::vec2 a1(fingers[0].x, fingers[0].y), b1(fingers[1].x, fingers[1].y);
+        const float d0 = glm::length(b0 - a0), d1 = glm::length(b1 - a1);
+        if (d0 > 1.0f && d1 > 1.0f) camera_.zoom(d0 / d1);
+        camera_.pan(((a1 + b1) - (a0 + b0)) * 0.5f * pixelScale_);
+      }
+    }
+  }
+  fingers_ = fingers;
+  if (!fingers_.empty() && drag_ == Drag::Rect) drag_ = Drag::None;  // touch orbits, it does not select
+}
+
+void EditorUi::handleViewInput(bool hovered) {
+  ImGuiIO& io = ImGui::GetIO();
+  const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
+  const glm::vec2 pixel = toViewPixel(mouse.x, mouse.y);
+  const bool touching = !fingers_.empty();
+
+  if (hovered && io.MouseWheel != 0.0f) camera_.zoom(std::pow(0.88f, io.MouseWheel));
+
+  // Start of a press in the view.
+  if (hovered && drag_ == Drag::None) {
+    for (int button = 0; button < 3; ++button) {
+      if (!ImGui::IsMouseClicked(button)) continue;
+      dragButton_ = button;
+      dragStart_ = dragNow_ = mouse;
+      drag_ = Drag::Pending;
+      break;
+    }
+  }
+
+  if (drag_ == Drag::Pending || drag_ == Drag::Orbit || drag_ == Drag::Pan || drag_ == Drag::Rect) {
+    dragNow_ = mouse;
+    const bool down = ImGui::IsMouseDown(dragButton_);
+    if (drag_ == Drag::Pending && glm::length(mouse - dragStart_) > 4.0f) {
+      // Which drag this is, decided once it moves (Blender/Goxel habits).
+      if (dragButton_ == 2)
+        drag_ = io.KeyShift ? Drag::Pan : Drag::Orbit;
+      else if (dragButton_ == 1)
+        drag_ = io.KeyShift ? Drag::Pan : Drag::Orbit;
+      else if (io.KeyAlt || touching)
+        drag_ = io.KeyShift ? Drag::Pan : Drag::Orbit;
+      else
+        drag_ = Drag::Rect;
+    }
+    const glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
+    if (drag_ == Drag::Orbit && !touching) camera_.orbit(-delta.x * 0.008f, delta.y * 0.008f);
+    if (drag_ == Drag::Pan && !touching) camera_.pan(delta * pixelScale_);
+
+    if (!down) {
+      if (drag_ == Drag::Pending) {  // a click
+        if (dragButton_ == 0 && !touching) {
+          if (buildMode_) buildAt(pixel);
+          else clickSelect(pick(pixel), io.KeyCtrl || io.KeySuper);
+        } else if (dragButton_ == 0 && touching) {
+          clickSelect(pick(pixel), false);
+        } else if (dragButton_ == 1) {
+          // Right click on a face with nothing selected: select it first, so the menu acts on it.
+          if (editor().selection().empty()) {
+            const PickTarget t = pick(pixel);
+            if (t.hit && !t.select.is_null()) clickSelect(t, false);
+          }
+          wantContextMenu_ = true;
+        }
+      } else if (drag_ == Drag::Rect) {
+        rectSelect(toViewPixel(dragStart_.x, dragStart_.y), pixel, io.KeyCtrl || io.KeySuper);
+      }
+      drag_ = Drag::None;
+      dragButton_ = -1;
+    }
+  }
+
+  const bool idle = drag_ == Drag::None || drag_ == Drag::Pending;
+  updateHover(pixel, hovered && idle && !touching);
+}
+
+}  // namespace bl::ui
