@@ -1,0 +1,36 @@
+# Exports checked by independent tools: every example at subdivision levels 0, 1, 2 is
+# converted by bricklayer-cli and checked with the Khronos glTF validator (node), admesh
+# (STL, `admesh -e` only: it never repairs) and the CLI's own `info` (OBJ re-imported).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(BL_NODE node)
+find_program(BL_ADMESH admesh)
+set(BL_NODE_MODULES ${PROJECT_SOURCE_DIR}/tests/node_modules)
+set(BL_EXPORT_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_export.py)
+set(BL_EXPORT_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+
+file(GLOB BL_EXAMPLE_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.brl)
+foreach(model_file ${BL_EXAMPLE_MODELS})
+  get_filename_component(model ${model_file} NAME_WE)
+  foreach(level 0 1 2)
+    set(kinds info glb gltf stl stl-ascii obj)
+    if(level EQUAL 0)
+      list(APPEND kinds stl-scaled brl)
+    endif()
+    foreach(kind ${kinds})
+      add_test(NAME export.${model}.L${level}.${kind}
+               COMMAND ${Python3_EXECUTABLE} ${BL_EXPORT_CHECK}
+                       --cli $<TARGET_FILE:bricklayer-cli> --model ${model_file} --level ${level} --kind ${kind}
+                       --out ${BL_EXPORT_OUT} --node "${BL_NODE}" --admesh "${BL_ADMESH}"
+                       --node-modules ${BL_NODE_MODULES}
+                       --validator ${CMAKE_CURRENT_SOURCE_DIR}/validate-gltf.mjs)
+      set_tests_properties(export.${model}.L${level}.${kind} PROPERTIES LABELS exports TIMEOUT 120)
+    endforeach()
+  endforeach()
+endforeach()
+
+# The CLI's behaviour on bad input: non-zero exit and exactly one line on stderr.
+add_test(NAME cli.errors
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_errors.py
+                 --cli $<TARGET_FILE:bricklayer-cli> --out ${BL_EXPORT_OUT}/cli-errors
+                 --examples ${PROJECT_SOURCE_DIR}/examples --data ${PROJECT_SOURCE_DIR}/tests/data)
+set_tests_properties(cli.errors PROPERTIES LABELS exports TIMEOUT 60)

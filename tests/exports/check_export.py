@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""One export check: converts an example model with bricklayer-cli and checks the result
+with an independent tool. Exit 0 when the check passes; otherwise prints why and exits 1.
+
+kinds:
+  info        `info` JSON: closed, manifold, oriented; at level 0 volume == number of cubes
+  glb, gltf   gltf-validator: 0 errors, 0 warnings (validate-gltf.mjs)
+  stl         binary STL, `admesh -e`: 0 facets with 1/2/3 disconnected edges, 0 backwards
+              edges, facet count == triangles; at level 0 |volume - cubes| < 1e-3
+  stl-ascii   the same for ASCII STL (--ascii)
+  stl-scaled  binary STL with --scale 0.5: volume == cubes / 8 (level 0)
+  obj         OBJ + MTL: faces written v//vn, .mtl beside it; read back by `info`, the same
+              vertices, edges, faces and topology, the same volume
+  brl         BRL type 1 written back is the same model (info identical, bytes stable)
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+
+
+def fail(msg):
+    print("FAIL: " + msg)
+    sys.exit(1)
+
+
+def run(cmd, **kw):
+    p = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    return p
+
+
+def cli(args, ns):
+    p = run([ns.cli] + args)
+    if p.returncode != 0:
+        fail(f"bricklayer-cli {' '.join(args)} exited {p.returncode}: {p.stderr.strip()}")
+    return p.stdout
+
+
+def info(path, ns, level=0):
+    out = cli(["info", path, "--subdiv", str(level)], ns)
+    try:
+        return json.loads(out)
+    except json.JSONDecodeError as e:
+        fail(f"info printed no JSON object ({e}): {out!r}")
+
+
+def admesh(path, ns):
+    if not ns.admesh or ns.admesh.endswith("NOTFOUND") or not os.path.exists(ns.admesh):
+        fail("admesh is not installed (Debian package admesh)")
+    p = run([ns.admesh, "-e", path])  # -e: check exactly, never repair
+    text = p.stdout + p.stderr
+
+    def number(label):
+        m = re.search(re.escape(label) + r"\s*:\s*(-?[0-9.]+)", text)
+        if not m:
+            fail(f"admesh output has no '{label}':\n{text}")
+        return float(m.group(1))
+
+    return text, {
+        "facets": number("Number of facets"),
+        "d1": number("Facets with 1 disconnected edge"),
+        "d2": number("Facets with 2 disconnected edges"),
+        "d3": number("Facets with 3 disconnected edges"),
+        "backwards": number("Backwards edges"),
+        "volume": number("Volume"),
+    }
+
+
+def check_stl(path, base, ns, volume=None):
+    text, a = admesh(path, ns)
+    problems = []
+    for k in ("d1", "d2", "d3", "backwards"):
+        if a[k] != 0:
+            problems.append(f"{k} = {a[k]:g}")
+    if a["facets"] != base["triangles"]:
+        problems.append(f"{a['facets']:g} facets, expected {base['triangles']}")
+    if volume is not None and abs(a["volume"] - volume) >= 1e-3:
+        problems.append(f"volume {a['volume']} != {volume}")
+    if problems:
+        fail(f"{path}: " + "; ".join(problems) + "\n" + text)
+    print(f"{path}: admesh facets {a['facets']:g}, disconnected 0/0/0, backwards 0, volume {a['volume']}")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    for opt in ("--cli", "--model", "--kind", "--out", "--node", "--admesh", "--node-modules", "--validator"):
+        ap.add_argument(opt, default="")
+    ap.add_argument("--level", type=int, default=0)
+    ns = ap.parse_args()
+
+    name = os.path.splitext(os.path.basename(ns.model))[0]
+    out = os.path.join(ns.out, f"{name}_L{ns.level}_{ns.kind}")
+    os.makedirs(out, exist_ok=True)
+    sub = ["--subdiv", str(ns.level)]
+    base = info(ns.model, ns, ns.level)
+    for k in ("closed", "manifold", "oriented"):
+        if base.get(k) is not True:
+            fail(f"info: {k} is {base.get(k)}: {base}")
+    cubes = base["cubes"]
+    if ns.level == 0 and abs(base["volume"] - cubes) > 1e-9:
+        fail(f"info: volume {base['volume']} != {cubes} cubes")
+
+    kind = ns.kind
+    if kind == "info":
+        if cubes <= 0 or base["faces"] <= 0 or base["shells"] < 1:
+            fail(f"info: implausible {base}")
+        print(json.dumps(base))
+    elif kind in ("glb", "gltf"):
+        if not ns.node or ns.node.endswith("NOTFOUND"):
+            fail("node is not installed (needed for gltf-validator)")
+        if not os.path.isdir(os.path.join(ns.node_modules, "gltf-validator")):
+            fail(f"gltf-validator missing: expected {ns.node_modules}/gltf-validator (run npm ci in tests/)")
+        path = os.path.join(out, f"{name}.{kind}")
+        cli(["convert", ns.model, path] + sub, ns)
+        p = run([ns.node, ns.validator, path])
+        print(p.stdout.strip())
+        if p.returncode != 0:
+            fail(f"gltf-validator rejected {path}:\n{p.stdout}\n{p.stderr}")
+    elif kind in ("stl", "stl-ascii"):
+        path = os.path.join(out, f"{name}.stl")
+        cli(["convert", ns.model, path] + sub + (["--ascii"] if kind == "stl-ascii" else []), ns)
+        with open(path, "rb") as f:
+            head = f.read(6)
+        if (head == b"solid ") != (kind == "stl-ascii"):
+            fail(f"{path}: wrong STL flavour (starts with {head!r})")
+        check_stl(path, base, ns, volume=cubes if ns.level == 0 else None)
+    elif kind == "stl-scaled":
+        path = os.path.join(out, f"{name}.stl")
+        cli(["convert", ns.model, path, "--scale", "0.5"] + sub, ns)
+        check_stl(path, base, ns, volume=cubes / 8.0)
+    elif kind == "obj":
+        path = os.path.join(out, f"{name}.obj")
+        cli(["convert", ns.model, path] + sub, ns)
+        mtl = os.path.join(out, f"{name}.mtl")
+        if not os.path.exists(mtl):
+            fail(f"{mtl} was not written")
+        with open(path) as f:
+            text = f.read()
+        if f"mtllib {name}.mtl\n" not in text:
+            fail("no mtllib line")
+        tok = re.compile(r"^[0-9]+//[0-9]+$")
+        nfaces = 0
+        for line in text.splitlines():
+            if line.startswith("f "):
+                nfaces += 1
+                for t in line.split()[1:]:
+                    if not tok.match(t):
+                        fail(f"bad face token {t!r} in {line!r}")
+        if nfaces != base["faces"]:
+            fail(f"{nfaces} faces written, expected {base['faces']}")
+        back = info(path, ns)
+        for k in ("vertices", "edges", "faces", "triangles", "shells", "closed", "manifold", "oriented"):
+            if back[k] != base[k]:
+                fail(f"OBJ read back: {k} {back[k]} != {base[k]}")
+        if abs(back["volume"] - base["volume"]) > 1e-9 * max(1.0, abs(base["volume"])):
+            fail(f"OBJ read back: volume {back['volume']} != {base['volume']}")
+        print(f"{path}: {nfaces} faces, read back identical topology, volume {back['volume']}")
+    elif kind == "brl":
+        path = os.path.join(out, f"{name}.brl")
+        cli(["convert", ns.model, path], ns)
+        again = os.path.join(out, f"{name}-again.brl")
+        cli(["convert", path, again], ns)
+        with open(path, "rb") as a, open(again, "rb") as b:
+            if a.read() != b.read():
+                fail("BRL written twice differs")
+        with open(path) as f:
+            if "type 1\n" not in f.read():
+                fail("a cube model at level 0 must be written as type 1")
+        if info(path, ns) != base:
+            fail("BRL read back differs")
+        print(f"{path}: type 1, stable, same model")
+    else:
+        fail(f"unknown kind {kind}")
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
