@@ -123,7 +123,7 @@ float unitClamp(double v, float fallback) {
 Result<LoadedModel> readObjWithMtl(const Bytes& objBytes, const Bytes& mtlBytes) {
   using R = Result<LoadedModel>;
   if (objBytes.size() > kMaxFileBytes || mtlBytes.size() > kMaxFileBytes) return R::fail("file is too large (more than 512 MiB)");
-  const void* nul = std::memchr(objBytes.data(), 0, objBytes.size());
+  const void* nul = objBytes.empty() ? nullptr : std::memchr(objBytes.data(), 0, objBytes.size());
   if (nul) {
     size_t off = size_t(static_cast<const uint8_t*>(nul) - objBytes.data());
     size_t line = 1 + size_t(std::count(objBytes.begin(), objBytes.begin() + off, uint8_t('\n')));

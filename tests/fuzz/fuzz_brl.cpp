@@ -1,0 +1,27 @@
+// libFuzzer target: the BRL reader must never crash, and what it accepts must survive
+// write -> read unchanged. Built by tools/lib/fuzz.sh.
+#include <cstddef>
+#include <cstdint>
+
+#include "io/format.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  bl::io::Bytes bytes(data, data + size);
+  auto r = bl::io::readBrl(bytes);
+  if (!r.ok()) {
+    if (r.error().empty()) __builtin_trap();
+    return 0;
+  }
+  bl::io::ExportInput in;
+  if (r->cubes) in.cubes = &*r->cubes;
+  if (r->mesh) in.mesh = &*r->mesh;
+  auto w = bl::io::writeBrl(in, bl::io::ExportOptions());
+  if (!w.ok()) __builtin_trap();
+  auto again = bl::io::readBrl((*w)[0].bytes);
+  if (!again.ok()) __builtin_trap();
+  if (r->cubes && (!again->cubes || !again->cubes->sameModel(*r->cubes))) __builtin_trap();
+  if (r->mesh && (!again->mesh || again->mesh->positions != r->mesh->positions ||
+                  again->mesh->corners != r->mesh->corners))
+    __builtin_trap();
+  return 0;
+}

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (tests/fuzz/*.cpp) with clang and runs each for a bounded time.
+#   tools/lib/fuzz.sh [SECONDS]    (default 15 per target)
+# No CMake: the needed core + io sources are compiled directly into build/fuzz/.
+# Seeds: examples/ and tests/data/. Exits non-zero when a target crashes (the input that
+# crashed is left in build/fuzz/artifacts/).
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+SECONDS_PER_TARGET="${1:-15}"
+OUT="$ROOT/build/fuzz"
+CXX="${FUZZ_CXX:-clang++}"
+command -v "$CXX" >/dev/null || { echo "fuzz.sh: $CXX not found (Debian package clang)" >&2; exit 1; }
+[ -f /usr/include/tiny_obj_loader.h ] || { echo "fuzz.sh: tiny_obj_loader.h missing (libtinyobjloader-dev)" >&2; exit 1; }
+mkdir -p "$OUT/artifacts"
+
+FLAGS=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I"$ROOT/src")
+SOURCES=(core/types.cpp core/grid/cube_grid.cpp core/mesh/poly_mesh.cpp
+         io/brl.cpp io/obj.cpp io/stl.cpp io/gltf.cpp io/formats.cpp)
+
+# Compile the library sources once (objects without the fuzzer main).
+OBJS=()
+for s in "${SOURCES[@]}"; do
+  o="$OUT/obj/${s//\//_}.o"
+  mkdir -p "$OUT/obj"
+  if [ ! -f "$o" ] || [ "$ROOT/src/$s" -nt "$o" ] || [ "$ROOT/src/io/io_util.h" -nt "$o" ] || [ "$ROOT/src/io/format.h" -nt "$o" ]; then
+    echo "== compiling $s"
+    nice "$CXX" "${FLAGS[@]/-fsanitize=fuzzer,/-fsanitize=fuzzer-no-link,}" -c "$ROOT/src/$s" -o "$o"
+  fi
+  OBJS+=("$o")
+done
+
+status=0
+for target in brl obj; do
+  bin="$OUT/fuzz_$target"
+  echo "== building fuzz_$target"
+  nice "$CXX" "${FLAGS[@]}" "$ROOT/tests/fuzz/fuzz_$target.cpp" "${OBJS[@]}" -o "$bin"
+  corpus="$OUT/corpus_$target"
+  mkdir -p "$corpus"
+  for f in "$ROOT"/examples/*."$target" "$ROOT"/tests/data/*."$target"; do
+    [ -f "$f" ] && cp -f "$f" "$corpus/seed_$(basename "$f")"
+  done
+  if [ "$target" = obj ]; then
+    for f in "$ROOT"/tests/data/*.obj; do
+      m="${f%.obj}.mtl"
+      [ -f "$m" ] && { cat "$f"; printf '\n@@mtl\n'; cat "$m"; } > "$corpus/seed_$(basename "$f").withmtl"
+    done
+  fi
+  echo "== running fuzz_$target for ${SECONDS_PER_TARGET}s"
+  if ! nice "$bin" "$corpus" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 \
+        -max_len=65536 -print_final_stats=1 -artifact_prefix="$OUT/artifacts/${target}-" 2>"$OUT/fuzz_$target.log"; then
+    echo "fuzz_$target FAILED (see $OUT/fuzz_$target.log):" >&2
+    tail -40 "$OUT/fuzz_$target.log" >&2
+    status=1
+  else
+    grep -E "^stat::number_of_executed_units|^Done" "$OUT/fuzz_$target.log" || true
+    echo "fuzz_$target: no crash"
+  fi
+done
+exit $status
