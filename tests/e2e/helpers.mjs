@@ -1,0 +1,177 @@
+// Shared helpers of the end-to-end tests: Debian's Chromium through playwright-core, the page
+// of build/web served by run.sh (BL_E2E_URL), clicks on ImGui widgets by id, screenshots.
+import { createRequire } from 'node:module';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const require = createRequire(import.meta.url);
+const { chromium } = require('../node_modules/playwright-core');
+
+export const here = path.dirname(fileURLToPath(import.meta.url));
+export const root = path.resolve(here, '../..');
+export const artifacts = path.join(here, 'artifacts');
+fs.mkdirSync(artifacts, { recursive: true });
+export const url = process.env.BL_E2E_URL || 'http://127.0.0.1:8080/';
+
+// Exactly the flags of docs/toolchain.md: WebGL2 in software, no background networking.
+export const chromiumArgs = [
+  '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+];
+
+// SwiftShader's performance notes (e.g. "GPU stall due to ReadPixels" after a screenshot) are
+// driver chatter, logged as warnings; everything at level "error" counts as a failure.
+export async function openEditor({ viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1 } = {}) {
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: chromiumArgs });
+  const context = await browser.newContext({ viewport, deviceScaleFactor, acceptDownloads: true });
+  const page = await context.newPage();
+  const errors = [];
+  const logs = [];
+  page.on('console', (m) => {
+    logs.push(`${m.type()}: ${m.text()}`);
+    if (m.type() === 'error') errors.push(m.text());
+  });
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()} ${r.failure() && r.failure().errorText}`));
+  page.on('response', (r) => { if (r.status() >= 400) errors.push(`HTTP ${r.status()}: ${r.url()}`); });
+  await page.goto(url);
+  await page.evaluate(() => window.bricklayerReady);
+  await waitForWidget(page, 'menu.File');
+  return { browser, context, page, errors, logs };
+}
+
+export async function rects(page) {
+  return page.evaluate(() => window.bricklayer._widgetRects());
+}
+
+export async function waitForWidget(page, id, timeoutMs = 10000) {
+  const start = Date.now();
+  for (;;) {
+    const r = (await rects(page)).find((w) => w.id === id);
+    if (r && r.w > 0 && r.h > 0) return r;
+    if (Date.now() - start > timeoutMs) {
+      const ids = (await rects(page)).map((w) => w.id).join(' ');
+      throw new Error(`widget '${id}' did not appear; visible: ${ids}`);
+    }
+    await nextFrames(page, 1);
+  }
+}
+
+// Waits until the app has drawn n more frames.
+export async function nextFrames(page, n = 2) {
+  await page.evaluate((count) => new Promise((resolve) => {
+    let left = count;
+    const tick = () => (--left <= 0 ? resolve() : requestAnimationFrame(tick));
+    requestAnimationFrame(tick);
+  }), n);
+}
+
+export async function hover(page, id) {
+  const r = await waitForWidget(page, id);
+  await page.mouse.move(r.x + r.w / 2, r.y + r.h / 2);
+  await nextFrames(page, 2);
+  return r;
+}
+
+// A real mouse click in the middle of widget `id` (ImGui needs the press and the release on
+// separate frames to see a click).
+export async function click(page, id, { dx = 0.5, dy = 0.5 } = {}) {
+  const r = await waitForWidget(page, id);
+  const x = r.x + r.w * dx, y = r.y + r.h * dy;
+  await page.mouse.move(x, y);
+  await nextFrames(page, 2);
+  await page.mouse.down();
+  await nextFrames(page, 2);
+  await page.mouse.up();
+  await nextFrames(page, 3);
+  return r;
+}
+
+export async function clickAt(page, x, y, { button = 'left', modifiers = [] } = {}) {
+  await page.mouse.move(x, y);
+  await nextFrames(page, 2);
+  for (const m of modifiers) await page.keyboard.down(m);
+  await page.mouse.down({ button });
+  await nextFrames(page, 2);
+  await page.mouse.up({ button });
+  await nextFrames(page, 2);
+  for (const m of modifiers) await page.keyboard.up(m);
+  await nextFrames(page, 2);
+}
+
+// Opens a menu of the menu bar and clicks one of its items.
+export async function menu(page, menuId, itemId) {
+  await click(page, menuId);
+  await click(page, itemId);
+}
+
+export async function press(page, keys) {
+  await page.keyboard.press(keys);
+  await nextFrames(page, 3);
+}
+
+// Types a number into an ImGui InputInt/InputFloat field: click, select all, type, Enter.
+export async function typeInto(page, id, text) {
+  await click(page, id);
+  await page.keyboard.press('Control+A');
+  await nextFrames(page, 1);
+  await page.keyboard.type(String(text), { delay: 20 });
+  await nextFrames(page, 1);
+  await page.keyboard.press('Enter');
+  await nextFrames(page, 3);
+}
+
+export const stats = (page) => page.evaluate(() => window.bricklayer.stats());
+export const debug = (page) => page.evaluate(() => window.bricklayer._debug());
+
+// Screen position (CSS pixels) of a world point, from the app's camera matrices and view rect.
+export async function project(page, p) {
+  const d = await debug(page);
+  const V = d.camera.view, P = d.camera.projection;  // column-major
+  const mul = (M, v) => [0, 1, 2, 3].map((r) => M[r] * v[0] + M[4 + r] * v[1] + M[8 + r] * v[2] + M[12 + r] * v[3]);
+  const c = mul(P, mul(V, [p[0], p[1], p[2], 1]));
+  const ndc = [c[0] / c[3], c[1] / c[3]];
+  const vp = d.viewport;
+  return { x: vp.x + (ndc[0] + 1) / 2 * vp.w, y: vp.y + (1 - ndc[1]) / 2 * vp.h };
+}
+
+export async function clickWorld(page, p, options) {
+  const s = await project(page, p);
+  await clickAt(page, s.x, s.y, options);
+  return s;
+}
+
+export async function screenshot(page, name) {
+  const file = path.join(artifacts, name.endsWith('.png') ? name : `${name}.png`);
+  await page.screenshot({ path: file });
+  return file;
+}
+
+// The document as BRL text (a read-only query used to check face attributes).
+export async function brlText(page) {
+  return page.evaluate(() => new TextDecoder().decode(window.bricklayer.export('brl')));
+}
+
+// cube lines of a BRL type 1 file -> [{cell:[x,y,z], faces:[{color:[r,g,b,a], factors:[f,e,v], smooth}]}]
+export function parseBrl(text) {
+  const cubes = [];
+  for (const line of text.split('\n')) {
+    const t = line.trim().split(/\s+/);
+    if (t[0] !== 'cube') continue;
+    const n = t.slice(1).map(Number);
+    const faces = [];
+    for (let i = 0; i < 6; ++i) {
+      const f = n.slice(3 + i * 8, 3 + (i + 1) * 8);
+      faces.push({ color: f.slice(0, 4), factors: f.slice(4, 7), smooth: f[7] });
+    }
+    cubes.push({ cell: n.slice(0, 3), faces });
+  }
+  return cubes;
+}
+
+export async function saveDownload(download, name) {
+  const file = path.join(artifacts, name || download.suggestedFilename());
+  await download.saveAs(file);
+  return file;
+}

@@ -1,0 +1,104 @@
+// The page loads: a WebGL2 context, no console errors, a first frame drawn, sharp on HiDPI,
+// follows window resizes. Measures the startup time and the gzipped download size and writes
+// them to build/web/metrics.json.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import { openEditor, screenshot, nextFrames, root, stats, debug } from './helpers.mjs';
+
+// Distinct colours of a screenshot, counted in the page (no PNG decoder needed in node).
+async function distinctColours(page, png) {
+  return page.evaluate(async (b64) => {
+    const img = await createImageBitmap(await (await fetch('data:image/png;base64,' + b64)).blob());
+    const c = new OffscreenCanvas(img.width, img.height);
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, img.width, img.height).data;
+    const seen = new Set();
+    for (let i = 0; i < d.length; i += 4 * 7) seen.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    return seen.size;
+  }, png.toString('base64'));
+}
+
+test('page loads with WebGL2, draws the spaceship, no console errors', async () => {
+  const { browser, page, errors } = await openEditor();
+  try {
+    const gl = await page.evaluate(() => {
+      const c = document.getElementById('canvas');
+      const ctx = c.getContext('webgl2');
+      return { webgl2: !!ctx && ctx instanceof WebGL2RenderingContext, version: ctx && ctx.getParameter(ctx.VERSION) };
+    });
+    assert.ok(gl.webgl2, 'the canvas has a WebGL2 context');
+    const s = await stats(page);
+    assert.equal(s.ok, true);
+    assert.ok(s.cubes > 0, 'the spaceship is open at start');
+    const overlayHidden = await page.evaluate(() => document.getElementById('overlay').classList.contains('hidden'));
+    assert.ok(overlayHidden, 'the loading indicator is gone');
+    await nextFrames(page, 5);
+    const file = await screenshot(page, '01-start');
+    const colours = await distinctColours(page, fs.readFileSync(file));
+    assert.ok(colours > 20, `the first frame is drawn (${colours} distinct colours)`);
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
+
+test('canvas is sized by devicePixelRatio and follows resizes', async () => {
+  const { browser, page, errors } = await openEditor({ viewport: { width: 900, height: 600 }, deviceScaleFactor: 2 });
+  try {
+    const size = () => page.evaluate(() => {
+      const c = document.getElementById('canvas');
+      return { w: c.width, h: c.height, cssW: c.clientWidth, cssH: c.clientHeight, dpr: devicePixelRatio };
+    });
+    let s = await size();
+    assert.equal(s.cssW, 900);
+    assert.equal(s.w, 1800, `drawing buffer ${s.w}x${s.h} for CSS ${s.cssW}x${s.cssH} at dpr ${s.dpr}`);
+    assert.equal(s.h, 1200);
+    await screenshot(page, '01-hidpi');
+    await page.setViewportSize({ width: 1100, height: 700 });
+    await nextFrames(page, 6);
+    s = await size();
+    assert.equal(s.cssW, 1100);
+    assert.equal(s.w, 2200, 'the drawing buffer follows the window');
+    assert.equal(s.h, 1400);
+    const d = await debug(page);
+    assert.ok(Math.abs(d.viewport.x + d.viewport.w - 1100) < 400, 'the UI laid itself out for the new size');
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
+
+test('startup time and download size (build/web/metrics.json)', async () => {
+  const web = path.join(root, 'build/web');
+  const gz = (f) => zlib.gzipSync(fs.readFileSync(path.join(web, f)), { level: 9 }).length;
+  const wasmGz = gz('bricklayer.wasm'), jsGz = gz('bricklayer.js'), apiGz = gz('web/bricklayer-api.js'), htmlGz = gz('index.html');
+  const runs = [];
+  for (let i = 0; i < 3; ++i) {
+    const { browser, page } = await openEditor();
+    try {
+      runs.push(await page.evaluate(() => window.bricklayer._metrics.startupMs));
+    } finally {
+      await browser.close();
+    }
+  }
+  runs.sort((a, b) => a - b);
+  const metrics = {
+    startupMs: runs[1],
+    startupRunsMs: runs,
+    startupMeasures: 'navigation start to the first drawn frame (window.bricklayerReady), headless Chromium, SwiftShader, 127.0.0.1',
+    wasmBytes: fs.statSync(path.join(web, 'bricklayer.wasm')).size,
+    wasmGzipBytes: wasmGz,
+    jsBytes: fs.statSync(path.join(web, 'bricklayer.js')).size,
+    jsGzipBytes: jsGz,
+    totalGzipBytes: wasmGz + jsGz + apiGz + htmlGz,
+    measuredAt: new Date().toISOString(),
+  };
+  fs.writeFileSync(path.join(web, 'metrics.json'), JSON.stringify(metrics, null, 2) + '\n');
+  console.log(`startup ${metrics.startupMs} ms (runs ${runs.join(', ')}); wasm ${wasmGz} B + js ${jsGz} B gzipped = ${wasmGz + jsGz} B`);
+  assert.ok(metrics.startupMs < 2000, `startup ${metrics.startupMs} ms < 2000 ms`);
+  assert.ok(wasmGz + jsGz < 1.5e6, `gzipped wasm + js ${wasmGz + jsGz} B < 1.5 MB`);
+});

@@ -1,0 +1,101 @@
+// Builds a model with the mouse and the keyboard only: AddCube toolbar, face picks in the 3D
+// view, Extrude (button and key E), a face's shape (Face form), its colour (Colour tab),
+// undo/redo keys. stats() and a BRL export only check the result.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  openEditor, click, clickWorld, menu, press, typeInto, stats, debug, screenshot, brlText, parseBrl,
+  waitForWidget, nextFrames, clickAt,
+} from './helpers.mjs';
+
+const TOP = 5;  // face order in BRL: bottom, front, right, back, left, top
+const cubeAt = (cubes, x, y, z) => cubes.find((c) => c.cell[0] === x && c.cell[1] === y && c.cell[2] === z);
+
+test('build a model with the mouse and keyboard', async () => {
+  const { browser, page, errors } = await openEditor();
+  try {
+    // File > New
+    await menu(page, 'menu.File', 'file.new');
+    assert.equal((await stats(page)).cubes, 0, 'File > New empties the model');
+
+    // AddCube toolbar: (0,0,0) and (1,0,0)
+    await typeInto(page, 'addcube.x', 0);
+    await typeInto(page, 'addcube.y', 0);
+    await typeInto(page, 'addcube.z', 0);
+    await click(page, 'addcube.add');
+    assert.equal((await stats(page)).cubes, 1, 'Add puts one cube');
+    await typeInto(page, 'addcube.x', 1);
+    await click(page, 'addcube.add');
+    let s = await stats(page);
+    assert.equal(s.cubes, 2, 'a second cube at x=1');
+    assert.deepEqual(s.bbox, { min: [0, 0, 0], max: [2, 1, 1] });
+
+    // Face select mode, frame the model, click the top face of cube (0,0,0), Extrude button.
+    await click(page, 'mode.face');
+    await menu(page, 'menu.View', 'view.frame');
+    await nextFrames(page, 3);
+    await clickWorld(page, [0.5, 1, 0.5]);
+    await screenshot(page, '02-face-selected');
+    await click(page, 'extrude');
+    s = await stats(page);
+    assert.equal(s.cubes, 3, 'Extrude adds a cube on the selected face');
+    assert.ok(cubeAt(parseBrl(await brlText(page)), 0, 1, 0), 'the new cube is on top of (0,0,0)');
+
+    // The top face of the new cube, key E.
+    await clickWorld(page, [0.5, 2, 0.5]);
+    await press(page, 'e');
+    s = await stats(page);
+    assert.equal(s.cubes, 4, 'key E extrudes');
+    assert.ok(cubeAt(parseBrl(await brlText(page)), 0, 2, 0), 'the cube of key E is at (0,2,0)');
+    await screenshot(page, '03-extruded');
+
+    // Undo / redo with the keys.
+    await press(page, 'Control+z');
+    assert.equal((await stats(page)).cubes, 3, 'Ctrl+Z undoes the extrusion');
+    await press(page, 'Control+Shift+z');
+    assert.equal((await stats(page)).cubes, 4, 'Ctrl+Shift+Z redoes it');
+
+    // Select the top face of (0,2,0) and give it the Sphere shape in the Face form.
+    await clickWorld(page, [0.5, 3, 0.5]);
+    await click(page, 'tab.faceform');
+    const combo = await click(page, 'face.top.shape');
+    await nextFrames(page, 2);
+    await screenshot(page, '04-shape-combo');
+    // The combo's list opens under it: Block, Sphere, Octahedron, Custom (one text line each).
+    const line = combo.h - 2 * 3 + 4;  // font size + item spacing (FramePadding.y 3, ItemSpacing.y 4)
+    await clickAt(page, combo.x + combo.w / 2, combo.y + combo.h + 8 + line * 1.5);
+    let cubes = parseBrl(await brlText(page));
+    const top = cubeAt(cubes, 0, 2, 0).faces[TOP];
+    assert.notDeepEqual(top.factors, [1, 1, 1], `the top face has the sphere factors now (${top.factors})`);
+    assert.deepEqual(cubeAt(cubes, 0, 2, 0).faces[0].factors, [1, 1, 1], 'the other faces keep theirs');
+    await screenshot(page, '05-shape');
+
+    // Colour tab: a click in the picker's saturation/value square colours the selected face.
+    const before = cubeAt(parseBrl(await brlText(page)), 0, 2, 0).faces[TOP].color;
+    await click(page, 'tab.colour');
+    const picker = await waitForWidget(page, 'colour.picker');
+    const bar = 22;  // hue and alpha bars beside the square
+    const sv = Math.min(picker.w - 2 * (bar + 4), picker.h);
+    await clickAt(page, picker.x + sv * 0.85, picker.y + sv * 0.15);
+    let after = cubeAt(parseBrl(await brlText(page)), 0, 2, 0).faces[TOP].color;
+    assert.notDeepEqual(after, before, `the colour changed (${before} -> ${after})`);
+    await screenshot(page, '06-colour');
+    await press(page, 'Control+z');
+    assert.deepEqual(cubeAt(parseBrl(await brlText(page)), 0, 2, 0).faces[TOP].color, before, 'Ctrl+Z restores the colour');
+    await press(page, 'Control+y');
+    assert.deepEqual(cubeAt(parseBrl(await brlText(page)), 0, 2, 0).faces[TOP].color, after, 'Ctrl+Y redoes the colour');
+
+    s = await stats(page);
+    assert.equal(s.cubes, 4);
+    assert.equal(s.closed, true, 'closed');
+    assert.equal(s.manifold, true, 'manifold');
+    assert.equal(s.oriented, true, 'oriented');
+    assert.equal(s.shells, 1);
+    const d = await debug(page);
+    assert.equal(d.statusIsError, false, `no error in the status bar (${d.status})`);
+    await screenshot(page, '07-model');
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
