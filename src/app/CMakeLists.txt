@@ -1,6 +1,6 @@
 # The editor executable `bricklayer`: native (build/<dir>/bricklayer) and, with the platform's
 # link flags (BL_WEB_LINK_FLAGS from cmake/ThirdParty.cmake), the web build.
-set(BL_APP_SOURCES main.cpp app.cpp web/js_api.cpp)
+set(BL_APP_SOURCES main.cpp app.cpp input_script.cpp web/js_api.cpp)
 if(EMSCRIPTEN)
   list(APPEND BL_APP_SOURCES web/browser_files.cpp)
 else()

@@ -7,9 +7,6 @@
 #include <iterator>
 
 #include <SDL.h>
-#include <imgui.h>
-#include <imgui_impl_opengl3.h>
-#include <imgui_impl_sdl.h>
 
 #include "app/web/browser_files.h"
 #include "app/web/js_api.h"
@@ -68,7 +65,10 @@ const char* appUsage() {
          "  --screenshot PNG   render a few frames, save the window as PNG and quit\n"
          "                     (windowless: SDL_VIDEODRIVER=offscreen bricklayer --screenshot out.png)\n"
          "  --size WxH         window size in points (default 1280x800)\n"
-         "  --frames N         frames rendered before the screenshot (default 6)\n";
+         "  --frames N         frames rendered before the screenshot (default 6)\n"
+         "  scripted input (one frame per step, before the screenshot; POS is X,Y in points or @widget.id):\n"
+         "  --click POS  --rclick POS  --ctrl-click POS  --hover POS  --key 'Ctrl+Z'  --wheel N  --wait FRAMES\n"
+         "  --drag X1,Y1,X2,Y2 (left: rectangle)  --mdrag / --rdrag / --alt-drag (orbit)\n";
 }
 
 bool parseAppOptions(int argc, char** argv, AppOptions& o, std::string& error) {
@@ -98,6 +98,8 @@ bool parseAppOptions(int argc, char** argv, AppOptions& o, std::string& error) {
     } else if (a == "--frames") {
       if (!value(v)) return false;
       o.screenshotFrames = std::max(1, std::atoi(v.c_str()));
+    } else if (InputScript::isOption(a)) {
+      if (!value(v) || !o.script.addOption(a, v, error)) return false;
     } else if (a == "--help" || a == "-h") {
       error = "help";
       return false;
@@ -111,15 +113,11 @@ bool parseAppOptions(int argc, char** argv, AppOptions& o, std::string& error) {
   return true;
 }
 
-App::App(AppOptions options) : options_(std::move(options)) { g_app = this; }
+App::App(AppOptions options) : options_(std::move(options)), script_(options_.script) { g_app = this; }
 
 App::~App() {
-  if (ui_) {
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplSDL2_Shutdown();
-    ui_.reset();  // GL objects go while the context is alive
-    ImGui::DestroyContext();
-  }
+  ui_.reset();  // GL objects go while the context is alive
+  imgui_.shutdown();
   if (glContext_) SDL_GL_DeleteContext(glContext_);
   if (window_) SDL_DestroyWindow(window_);
   SDL_Quit();
@@ -168,24 +166,10 @@ bool App::init(std::string& error) {
   SDL_GL_MakeCurrent(window_, glContext_);
   SDL_GL_SetSwapInterval(1);
 
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
-  // Sharp text on HiDPI: rasterise the font at the framebuffer scale and draw it back down.
   int ww = 1, wh = 1, dw = 1, dh = 1;
   SDL_GetWindowSize(window_, &ww, &wh);
   SDL_GL_GetDrawableSize(window_, &dw, &dh);
-  fontScale_ = std::clamp(float(dw) / float(std::max(ww, 1)), 1.0f, 4.0f);
-  ImFontConfig font;
-  font.SizePixels = std::round(14.0f * fontScale_);
-  font.OversampleH = font.OversampleV = 1;
-  font.PixelSnapH = true;
-  io.Fonts->AddFontDefault(&font);
-  io.FontGlobalScale = 14.0f / font.SizePixels;
-  ui::EditorUi::applyStyle(1.0f);
-  ImGui_ImplSDL2_InitForOpenGL(window_, glContext_);
-  ImGui_ImplOpenGL3_Init(glslVersion);
+  imgui_.init(window_, glContext_, glslVersion, float(dw) / float(std::max(ww, 1)));
 
   ui::PlatformFiles files;
   files.save = [](const std::string& name, const std::vector<uint8_t>& bytes) {
@@ -260,7 +244,7 @@ void App::openStartFile() {
 }
 
 void App::handleEvent(const SDL_Event& e) {
-  ImGui_ImplSDL2_ProcessEvent(&e);
+  imgui_.processEvent(e);
   switch (e.type) {
     case SDL_QUIT:
       quit_ = true;
@@ -302,22 +286,30 @@ bool App::frame() {
   SDL_Event e;
   while (SDL_PollEvent(&e)) handleEvent(e);
 
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplSDL2_NewFrame();
-  ImGuiIO& io = ImGui::GetIO();
-  if (!(io.DeltaTime > 0.0f)) io.DeltaTime = 1.0f / 60.0f;  // virtual time can stand still
-  ImGui::NewFrame();
+  const ui::SyntheticInput* synthetic = nullptr;
+  if (!script_.empty()) {
+    std::optional<ui::KeyPress> key;
+    std::string error;
+    synthetic = &script_.advance(ui_->widgetRects(), key, error);
+    if (!error.empty()) {
+      std::fprintf(stderr, "input script: %s\n", error.c_str());
+      exitCode_ = 1;
+    }
+    if (key) ui_->onKey(*key);
+  }
+  imgui_.beginFrame(synthetic);
   ui_->build();
-  ImGui::Render();
+  imgui_.endFrame();
 
   int fbWidth = 1, fbHeight = 1;
   SDL_GL_GetDrawableSize(window_, &fbWidth, &fbHeight);
   ui_->renderViews(fbWidth, fbHeight);
   glViewport(0, 0, fbWidth, fbHeight);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  imgui_.draw();
 
   ++frameCount_;
-  if (!options_.screenshotPath.empty() && frameCount_ >= options_.screenshotFrames) {
+  if (script_.finished() && !options_.screenshotPath.empty()) ++framesAfterScript_;
+  if (!options_.screenshotPath.empty() && framesAfterScript_ >= options_.screenshotFrames) {
     std::string error;
     if (saveScreenshot(options_.screenshotPath, fbWidth, fbHeight, error)) {
       std::printf("screenshot %s (%dx%d)\n", options_.screenshotPath.c_str(), fbWidth, fbHeight);

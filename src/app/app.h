@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "app/input_script.h"
 #include "session/session.h"
+#include "ui/imgui_host.h"
 
 struct SDL_Window;
 union SDL_Event;
@@ -22,7 +24,8 @@ struct AppOptions {
   std::vector<std::string> commands;    // JSON commands run after opening (--run)
   std::string screenshotPath;           // native: render a few frames, save a PNG and quit
   int width = 1280, height = 800;       // window size in UI points
-  int screenshotFrames = 6;
+  int screenshotFrames = 6;             // frames after the input script, before the screenshot
+  InputScript script;                   // --click, --drag, --key ...
 };
 
 // Parses the command line; false with a message on a bad argument. --help fills `usage`.
@@ -53,13 +56,14 @@ class App {
 
   AppOptions options_;
   Session session_;
+  InputScript script_;
+  ui::ImGuiHost imgui_;
   std::unique_ptr<ui::EditorUi> ui_;
   SDL_Window* window_ = nullptr;
   void* glContext_ = nullptr;
   bool quit_ = false;
-  int frameCount_ = 0;
+  int frameCount_ = 0, framesAfterScript_ = 0;
   int exitCode_ = 0;
-  float fontScale_ = 1.0f;
   std::map<int64_t, std::pair<float, float>> fingers_;  // touch points in UI points
 };
 

@@ -24,19 +24,23 @@ struct MeshVertex {
   glm::vec3 pos;
   glm::vec3 normal;
   uint8_t color[4];
+  float selected;  // 1: drawn striped red, readable on any face colour (also on red faces)
 };
 
 const char* kLitVertex = R"(
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec4 aColor;
+layout(location = 3) in float aSelected;
 uniform mat4 uViewProj;
 uniform mat4 uView;
 out vec3 vNormal;
 out vec4 vColor;
+out float vSelected;
 void main() {
   vNormal = mat3(uView) * aNormal;
   vColor = aColor;
+  vSelected = aSelected;
   gl_Position = uViewProj * vec4(aPos, 1.0);
 }
 )";
@@ -45,6 +49,8 @@ void main() {
 const char* kLitFragment = R"(
 in vec3 vNormal;
 in vec4 vColor;
+in float vSelected;
+uniform float uStripeWidth;
 out vec4 fragColor;
 void main() {
   float len = length(vNormal);
@@ -52,7 +58,15 @@ void main() {
   if (!gl_FrontFacing) n = -n;
   float diffuse = max(dot(n, normalize(vec3(-0.35, 0.55, 1.0))), 0.0);
   float rim = max(dot(n, vec3(0.0, 0.0, 1.0)), 0.0);
-  fragColor = vec4(vColor.rgb * (0.30 + 0.55 * diffuse + 0.15 * rim), vColor.a);
+  vec3 base = vColor.rgb;
+  float alpha = vColor.a;
+  if (vSelected > 0.5) {
+    // Red with diagonal stripes in screen space: selected faces read as such on any colour.
+    float stripe = step(0.5, fract((gl_FragCoord.x + gl_FragCoord.y) / uStripeWidth));
+    base = mix(vec3(0.95, 0.10, 0.06), vec3(1.0, 0.55, 0.50), 0.55 * stripe);
+    alpha = max(alpha, 0.75);
+  }
+  fragColor = vec4(base * (0.30 + 0.55 * diffuse + 0.15 * rim), alpha);
 }
 )";
 
@@ -194,10 +208,9 @@ void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceT
 
   for (size_t f = 0; f < nf; ++f) {
     const FaceData& data = mesh.faces[f];
-    glm::vec4 color(data.color.r, data.color.g, data.color.b, data.color.a);
-    if (f < faceTint.size() && faceTint[f] == kTintSelected)
-      color = glm::vec4(glm::mix(glm::vec3(color), glm::vec3(palette::kSelected), 0.6f), std::max(color.a, 0.6f));
-    const bool isTransparent = color.a < 0.999f;
+    const glm::vec4 color(data.color.r, data.color.g, data.color.b, data.color.a);
+    const bool selected = f < faceTint.size() && faceTint[f] == kTintSelected;
+    const bool isTransparent = color.a < 0.999f && !selected;  // the shader makes selected faces opaque enough
     std::vector<MeshVertex>& out = isTransparent ? transparent : opaque;
     const uint32_t n = mesh.faceSize(f);
     const uint32_t* c = mesh.faceCorners(f);
@@ -209,6 +222,7 @@ void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceT
       mv.color[1] = toByte(color.g);
       mv.color[2] = toByte(color.b);
       mv.color[3] = toByte(color.a);
+      mv.selected = selected ? 1.0f : 0.0f;
       return mv;
     };
     for (uint32_t i = 1; i + 1 < n; ++i) {
@@ -235,6 +249,8 @@ void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceT
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, normal));
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, color));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, selected));
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);  // part of the VAO state
     glBindVertexArray(0);
   }
@@ -348,6 +364,7 @@ bool Renderer::init() {
   if (!litProgram_ || !flatProgram_) return false;
   litViewProj_ = glGetUniformLocation(litProgram_, "uViewProj");
   litView_ = glGetUniformLocation(litProgram_, "uView");
+  litStripe_ = glGetUniformLocation(litProgram_, "uStripeWidth");
   flatViewProj_ = glGetUniformLocation(flatProgram_, "uViewProj");
   flatPointSize_ = glGetUniformLocation(flatProgram_, "uPointSize");
   flatRound_ = glGetUniformLocation(flatProgram_, "uRound");
@@ -446,6 +463,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glUseProgram(litProgram_);
     glUniformMatrix4fv(litViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
     glUniformMatrix4fv(litView_, 1, GL_FALSE, glm::value_ptr(view));
+    glUniform1f(litStripe_, 10.0f * pixelScale);
     glBindVertexArray(mesh->vao_);
     glDrawArrays(GL_TRIANGLES, 0, GLsizei(mesh->opaqueCount_));
     glDisable(GL_POLYGON_OFFSET_FILL);
@@ -485,6 +503,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glUseProgram(litProgram_);
     glUniformMatrix4fv(litViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
     glUniformMatrix4fv(litView_, 1, GL_FALSE, glm::value_ptr(view));
+    glUniform1f(litStripe_, 10.0f * pixelScale);
     glBindVertexArray(mesh->vao_);
     glDrawElements(GL_TRIANGLES, GLsizei(mesh->order_.size()), GL_UNSIGNED_INT, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);

@@ -17,7 +17,7 @@ namespace bl::render {
 namespace palette {
 inline const glm::vec4 kBackground{0.27f, 0.28f, 0.30f, 1.0f};
 inline const glm::vec4 kCubeEdge{0.02f, 0.02f, 0.02f, 1.0f};
-inline const glm::vec4 kSubdivEdge{1.0f, 0.55f, 0.08f, 1.0f};
+inline const glm::vec4 kSubdivEdge{1.0f, 0.55f, 0.08f, 0.55f};  // lighter: there are many
 inline const glm::vec4 kSelected{0.95f, 0.08f, 0.06f, 1.0f};
 inline const glm::vec4 kHover{1.0f, 0.85f, 0.45f, 0.35f};
 inline const glm::vec4 kBoundingBox{1.0f, 0.9f, 0.3f, 1.0f};
@@ -126,7 +126,7 @@ class Renderer {
   void drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4& viewProj, float pointSize = 1.0f);
   void updateGrid(const Camera& camera);
   unsigned litProgram_ = 0, flatProgram_ = 0;
-  int litViewProj_ = -1, litView_ = -1, flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1;
+  int litViewProj_ = -1, litView_ = -1, litStripe_ = -1, flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1;
   ColorBatch grid_, axes_, box_;
   int gridExtent_ = -1;
   glm::vec3 boxMinDrawn_{NAN}, boxMaxDrawn_{NAN};

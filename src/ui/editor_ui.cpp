@@ -30,7 +30,7 @@ EditorUi::EditorUi(Session& session, PlatformFiles files) : session_(session), f
   previewSettings_.showGrid = false;
   previewSettings_.showAxes = false;
   previewCamera_.target = glm::vec3(0.5f);
-  previewCamera_.distance = 3.2f;
+  previewCamera_.distance = 2.3f;
   previewCamera_.yaw = 0.65f;
   previewCamera_.pitch = 0.45f;
 }
@@ -163,8 +163,6 @@ void EditorUi::openDialog(const char* accept) {
 
 void EditorUi::build() {
   ImGuiIO& io = ImGui::GetIO();
-  // Headless browsers under virtual time can report a zero step; ImGui asserts on it.
-  if (!(io.DeltaTime > 0.0f)) io.DeltaTime = 1.0f / 60.0f;
   pixelScale_ = io.DisplayFramebufferScale.x > 0 ? io.DisplayFramebufferScale.x : 1.0f;
   rects_.clear();
   hoverTip_.clear();

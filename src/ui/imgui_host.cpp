@@ -1,0 +1,68 @@
+#include "ui/imgui_host.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <SDL.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+#include <imgui_impl_sdl.h>
+
+#include "ui/editor_ui.h"
+
+namespace bl::ui {
+
+void ImGuiHost::init(SDL_Window* window, void* glContext, const char* glslVersion, float fontScale) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
+  // Rasterise the font at the framebuffer scale and draw it back down: sharp on HiDPI.
+  fontScale = std::clamp(fontScale, 1.0f, 4.0f);
+  ImFontConfig font;
+  font.SizePixels = std::round(14.0f * fontScale);
+  font.OversampleH = font.OversampleV = 1;
+  font.PixelSnapH = true;
+  io.Fonts->AddFontDefault(&font);
+  io.FontGlobalScale = 14.0f / font.SizePixels;
+  EditorUi::applyStyle(1.0f);
+  ImGui_ImplSDL2_InitForOpenGL(window, glContext);
+  ImGui_ImplOpenGL3_Init(glslVersion);
+  initialised_ = true;
+}
+
+void ImGuiHost::shutdown() {
+  if (!initialised_) return;
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplSDL2_Shutdown();
+  ImGui::DestroyContext();
+  initialised_ = false;
+}
+
+void ImGuiHost::processEvent(const SDL_Event& event) { ImGui_ImplSDL2_ProcessEvent(&event); }
+
+void ImGuiHost::beginFrame(const SyntheticInput* input) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplSDL2_NewFrame();
+  ImGuiIO& io = ImGui::GetIO();
+  if (input) {
+    io.MousePos = ImVec2(input->x, input->y);
+    for (int b = 0; b < 3; ++b) io.MouseDown[b] = input->down[b];
+    io.KeyCtrl = input->ctrl;
+    io.KeyShift = input->shift;
+    io.KeyAlt = input->alt;
+    io.MouseWheel = input->wheel;
+  }
+  // Headless browsers under virtual time can report a zero step; ImGui asserts on it.
+  if (!(io.DeltaTime > 0.0f)) io.DeltaTime = 1.0f / 60.0f;
+  io.DeltaTime = std::min(io.DeltaTime, 0.25f);
+  ImGui::NewFrame();
+}
+
+void ImGuiHost::endFrame() { ImGui::Render(); }
+
+void ImGuiHost::draw() { ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData()); }
+
+bool ImGuiHost::wantsTextInput() const { return ImGui::GetIO().WantTextInput; }
+
+}  // namespace bl::ui

@@ -1,0 +1,35 @@
+// Dear ImGui's context and its SDL2 + OpenGL3 backends, behind a header without ImGui or SDL,
+// so that src/ui stays the only code that includes imgui.h.
+#pragma once
+
+union SDL_Event;
+struct SDL_Window;
+
+namespace bl::ui {
+
+// Mouse and modifier state that replaces the real one for a frame (scripted input: the
+// native --click/--drag options that screenshots and tests use).
+struct SyntheticInput {
+  float x = 0, y = 0;  // UI points
+  bool down[3] = {false, false, false};  // left, right, middle
+  bool ctrl = false, shift = false, alt = false;
+  float wheel = 0;
+};
+
+class ImGuiHost {
+ public:
+  // glslVersion: "#version 330 core" natively, "#version 300 es" on the web.
+  // fontScale: framebuffer pixels per point, so text is rasterised sharp on HiDPI screens.
+  void init(SDL_Window* window, void* glContext, const char* glslVersion, float fontScale);
+  void shutdown();
+  void processEvent(const SDL_Event& event);
+  void beginFrame(const SyntheticInput* input = nullptr);
+  void endFrame();  // ends the frame's widgets (ImGui::Render)
+  void draw();      // draws ImGui's draw data into the bound framebuffer
+  bool wantsTextInput() const;
+
+ private:
+  bool initialised_ = false;
+};
+
+}  // namespace bl::ui
