@@ -34,3 +34,11 @@ add_test(NAME cli.errors
                  --cli $<TARGET_FILE:bricklayer-cli> --out ${BL_EXPORT_OUT}/cli-errors
                  --examples ${PROJECT_SOURCE_DIR}/examples --data ${PROJECT_SOURCE_DIR}/tests/data)
 set_tests_properties(cli.errors PROPERTIES LABELS exports TIMEOUT 60)
+
+# Session (load/export through the editor): its own Catch2 binary, since bl_tests links
+# only bl_core and bl_io.
+add_executable(bl_session_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_session.cpp)
+target_link_libraries(bl_session_tests PRIVATE bl_session Catch2::Catch2)
+target_compile_definitions(bl_session_tests PRIVATE BL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+                                                    BL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+catch_discover_tests(bl_session_tests TEST_PREFIX "session: ")

@@ -1,0 +1,140 @@
+// Session: load through the readers (a bad file leaves the editor untouched) and export the
+// right model for the phase and subdivision level. Its own binary (bl_session_tests).
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <iterator>
+
+#include "session/session.h"
+
+using namespace bl;
+
+static io::Bytes readFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return io::Bytes(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+static std::string textOf(const io::Bytes& b) { return std::string(b.begin(), b.end()); }
+
+static std::vector<io::OutputFile> exportOk(const Session& s, const std::string& format, int subdiv = -1) {
+  ExportRequest r;
+  r.format = format;
+  r.subdiv = subdiv;
+  auto files = s.exportFiles(r);
+  INFO(format << " subdiv " << subdiv << ": " << files.error());
+  REQUIRE(files.ok());
+  return *files;
+}
+
+TEST_CASE("Session loads a BRL cube model and exports it", "[session]") {
+  Session s;
+  io::Bytes ship = readFile(std::string(BL_EXAMPLES_DIR) + "/spaceship.brl");
+  Json r = s.load(ship, "spaceship.brl");
+  INFO(r.dump());
+  REQUIRE(r["ok"] == true);
+  REQUIRE(r["kind"] == "cubes");
+  REQUIRE(s.editor.phase() == Phase::Modelling);
+  REQUIRE(s.editor.grid().size() == 188);
+  REQUIRE(s.documentName == "spaceship");
+  REQUIRE(s.editor.canUndo());
+
+  // Level 0 BRL: type 1, the same model.
+  auto brl = exportOk(s, "brl");
+  REQUIRE(brl[0].name == "spaceship.brl");
+  REQUIRE(textOf(brl[0].bytes).find("type 1\n") != std::string::npos);
+  auto back = io::readBrl(brl[0].bytes);
+  REQUIRE(back.ok());
+  REQUIRE(back->cubes->sameModel(s.editor.grid()));
+
+  // Subdivided BRL is type 2; the shown level is used when subdiv is -1.
+  REQUIRE(textOf(exportOk(s, "brl", 1)[0].bytes).find("type 2\n") != std::string::npos);
+  REQUIRE(s.editor.run({{"op", "setSubdivLevel"}, {"level", 2}})["ok"] == true);
+  auto shown = io::readBrl(exportOk(s, "brl")[0].bytes);
+  REQUIRE(shown.ok());
+  REQUIRE(shown->mesh->faceCount() == s.editor.displayMesh().faceCount());
+  auto l1 = io::readBrl(exportOk(s, "brl", 1)[0].bytes);
+  REQUIRE(l1->mesh->faceCount() * 4 == shown->mesh->faceCount());
+  REQUIRE(textOf(exportOk(s, "brl", 0)[0].bytes).find("type 1\n") != std::string::npos);
+
+  auto obj = exportOk(s, "obj");
+  REQUIRE(obj.size() == 2);
+  REQUIRE(obj[1].name == "spaceship.mtl");
+  for (const char* f : {"stl", "stl-ascii", "glb", "gltf"}) REQUIRE(!exportOk(s, f, 1)[0].bytes.empty());
+
+  ExportRequest named;
+  named.format = "glb";
+  named.baseName = "other";
+  REQUIRE(s.exportFiles(named)->at(0).name == "other.glb");
+  ExportRequest bad;
+  bad.format = "fbx";
+  REQUIRE_FALSE(s.exportFiles(bad).ok());
+  bad.format = "glb";
+  bad.subdiv = 7;
+  REQUIRE_FALSE(s.exportFiles(bad).ok());
+  bad.subdiv = 0;
+  bad.scale = -1;
+  REQUIRE_FALSE(s.exportFiles(bad).ok());
+}
+
+TEST_CASE("Session rejects a broken file and leaves the open model alone", "[session]") {
+  Session s;
+  REQUIRE(s.load(readFile(std::string(BL_EXAMPLES_DIR) + "/chair.brl"), "chair.brl")["ok"] == true);
+  const size_t undo = s.editor.history().size();
+  const uint64_t rev = s.editor.revision();
+  for (auto [text, name] : std::vector<std::pair<std::string, std::string>>{
+           {"type 1\ncube 0 0 0 1\n", "bad.brl"},
+           {"v 0 0 0\nf 1 2 3\n", "bad.obj"},
+           {"solid x\n", "x.stl"},
+           {"whatever", "x.fbx"}}) {
+    Json r = s.load(io::Bytes(text.begin(), text.end()), name);
+    INFO(r.dump());
+    REQUIRE(r["ok"] == false);
+    REQUIRE_FALSE(r["error"].get<std::string>().empty());
+  }
+  Json r = s.load(io::Bytes{'t', 'y', 'p', 'e', ' ', '1', '\n', 'x'}, "t.brl");
+  REQUIRE(r["error"].get<std::string>().find("line 2") == 0);
+  REQUIRE(s.editor.history().size() == undo);
+  REQUIRE(s.editor.revision() == rev);
+  REQUIRE(s.editor.grid().size() == 48);
+  REQUIRE(s.documentName == "chair");
+}
+
+TEST_CASE("Session loads a free mesh into post-processing and exports it", "[session]") {
+  Session s;
+  Json r = s.load(readFile(std::string(BL_TEST_DATA_DIR) + "/chair.obj"), "chair.obj");
+  INFO(r.dump());
+  REQUIRE(r["ok"] == true);
+  REQUIRE(r["kind"] == "mesh");
+  REQUIRE(s.editor.phase() == Phase::PostProcessing);
+  REQUIRE(s.editor.postMesh().faceCount() == 146);
+  auto brl = exportOk(s, "brl");
+  REQUIRE(textOf(brl[0].bytes).find("type 2\n") != std::string::npos);
+  auto l1 = io::readBrl(exportOk(s, "brl", 1)[0].bytes);
+  REQUIRE(l1.ok());
+  REQUIRE(l1->mesh->faceCount() == 4 * 146);
+  // New model is undoable.
+  s.newModel();
+  REQUIRE(s.editor.phase() == Phase::Modelling);
+  REQUIRE(s.editor.grid().empty());
+  REQUIRE(s.editor.undo());
+  REQUIRE(s.editor.postMesh().faceCount() == 146);
+}
+
+TEST_CASE("export options from JSON", "[session]") {
+  auto r = exportRequestFromJson("glb", {{"scale", 2.5}, {"subdiv", 1}, {"baseName", "ship"}});
+  REQUIRE(r.ok());
+  REQUIRE(r->format == "glb");
+  REQUIRE(r->scale == 2.5);
+  REQUIRE(r->subdiv == 1);
+  REQUIRE(r->baseName == "ship");
+  REQUIRE(exportRequestFromJson("obj", Json()).ok());
+  REQUIRE(exportRequestFromJson("stl", Json::object())->subdiv == -1);
+  REQUIRE_FALSE(exportRequestFromJson("fbx", Json::object()).ok());
+  REQUIRE_FALSE(exportRequestFromJson("glb", {{"subdiv", 9}}).ok());
+  REQUIRE_FALSE(exportRequestFromJson("glb", {{"subdiv", 1.5}}).ok());
+  REQUIRE_FALSE(exportRequestFromJson("glb", {{"scale", 0}}).ok());
+  REQUIRE_FALSE(exportRequestFromJson("glb", {{"scale", "big"}}).ok());
+  REQUIRE_FALSE(exportRequestFromJson("glb", {{"baseName", "../x"}}).ok());
+  REQUIRE_FALSE(exportRequestFromJson("glb", {{"colour", 1}}).ok());
+  REQUIRE_FALSE(exportRequestFromJson("glb", Json::array()).ok());
+}
