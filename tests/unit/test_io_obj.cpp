@@ -239,3 +239,19 @@ TEST_CASE("format registry", "[io]") {
   REQUIRE_FALSE(r.ok());
   REQUIRE_FALSE(io::readModel({}, "x.fbx").ok());
 }
+
+TEST_CASE("the OBJ + MTL fixture (chair exported by the CLI) reads with its colours", "[io][obj]") {
+  const std::string dir = BL_TEST_DATA_DIR;
+  auto r = io::readObjWithMtl(readFile(dir + "/chair.obj"), readFile(dir + "/chair.mtl"));
+  INFO(r.error());
+  REQUIRE(r.ok());
+  PolyMesh ref = shellOf(loadExample("chair"));
+  REQUIRE(r->mesh->faceCount() == ref.faceCount());
+  std::set<std::tuple<float, float, float, float>> a, b;
+  for (const FaceData& f : r->mesh->faces) a.insert({f.color.r, f.color.g, f.color.b, f.color.a});
+  for (const FaceData& f : ref.faces) b.insert({f.color.r, f.color.g, f.color.b, f.color.a});
+  REQUIRE(a == b);
+  MeshStats s = analyze(*r->mesh);
+  REQUIRE(s.closed);
+  REQUIRE(s.volume == Approx(48.0));
+}
