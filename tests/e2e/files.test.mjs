@@ -8,7 +8,7 @@ import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import {
-  openEditor, click, hover, stats, debug, screenshot, saveDownload, root, nextFrames, waitForWidget,
+  openEditor, click, hover, rects, stats, debug, screenshot, saveDownload, root, nextFrames, waitForWidget,
 } from './helpers.mjs';
 
 const require = createRequire(import.meta.url);
@@ -23,7 +23,17 @@ async function exportThroughMenu(page, itemId, count = 1) {
     });
   });
   await click(page, 'menu.File');
-  await hover(page, 'file.export');
+  // The Export submenu opens on hover. (Its rect is only recorded while it is open, so it is
+  // found one row below "Import OBJ..." when it is not in the table yet.)
+  const all = await rects(page);
+  const exportItem = all.find((r) => r.id === 'file.export');
+  if (exportItem) {
+    await hover(page, 'file.export');
+  } else {
+    const above = await waitForWidget(page, 'file.import_obj');
+    await page.mouse.move(above.x + above.w / 2, above.y + above.h * 1.5);
+    await nextFrames(page, 3);
+  }
   await click(page, itemId);
   await Promise.race([seen, new Promise((_, reject) => setTimeout(() => reject(new Error(`no download from ${itemId}`)), 15000))]);
   return downloads;

@@ -42,6 +42,7 @@ test('build a model with the mouse and keyboard', async () => {
     assert.ok(cubeAt(parseBrl(await brlText(page)), 0, 1, 0), 'the new cube is on top of (0,0,0)');
 
     // The top face of the new cube, key E.
+    await menu(page, 'menu.View', 'view.frame');
     await clickWorld(page, [0.5, 2, 0.5]);
     await press(page, 'e');
     s = await stats(page);
@@ -56,6 +57,7 @@ test('build a model with the mouse and keyboard', async () => {
     assert.equal((await stats(page)).cubes, 4, 'Ctrl+Shift+Z redoes it');
 
     // Select the top face of (0,2,0) and give it the Sphere shape in the Face form.
+    await menu(page, 'menu.View', 'view.frame');
     await clickWorld(page, [0.5, 3, 0.5]);
     await click(page, 'tab.faceform');
     const combo = await click(page, 'face.top.shape');
@@ -93,6 +95,7 @@ test('build a model with the mouse and keyboard', async () => {
     assert.equal(s.shells, 1);
     const d = await debug(page);
     assert.equal(d.statusIsError, false, `no error in the status bar (${d.status})`);
+    await press(page, 'Escape');  // select none: the colour shows
     await screenshot(page, '07-model');
     assert.deepEqual(errors, [], 'no console errors');
   } finally {
