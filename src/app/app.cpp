@@ -287,7 +287,8 @@ bool App::frame() {
   while (SDL_PollEvent(&e)) handleEvent(e);
 
   const ui::SyntheticInput* synthetic = nullptr;
-  if (!script_.empty()) {
+  // The script starts once a frame has been built: "@widget" positions need its rectangles.
+  if (!script_.empty() && frameCount_ >= 2) {
     std::optional<ui::KeyPress> key;
     std::string error;
     synthetic = &script_.advance(ui_->widgetRects(), key, error);
@@ -308,7 +309,7 @@ bool App::frame() {
   imgui_.draw();
 
   ++frameCount_;
-  if (script_.finished() && !options_.screenshotPath.empty()) ++framesAfterScript_;
+  if ((script_.empty() || script_.finished()) && !options_.screenshotPath.empty()) ++framesAfterScript_;
   if (!options_.screenshotPath.empty() && framesAfterScript_ >= options_.screenshotFrames) {
     std::string error;
     if (saveScreenshot(options_.screenshotPath, fbWidth, fbHeight, error)) {

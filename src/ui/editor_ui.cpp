@@ -88,7 +88,6 @@ const char* EditorUi::shortcut(const char* commandName) const {
 void EditorUi::setStatus(const std::string& text, bool isError) {
   status_ = text;
   statusError_ = isError;
-  statusTime_ = ImGui::GetCurrentContext() ? ImGui::GetTime() : 0.0;
 }
 
 Json EditorUi::run(const Json& command) {
@@ -220,8 +219,9 @@ void EditorUi::menuBar() {
     if (ImGui::MenuItem("Import OBJ...")) openDialog(".obj");
     record("file.import_obj");
     tipText("Open an OBJ mesh for post-processing");
-    if (ImGui::BeginMenu("Export")) {
-      record("file.export");
+    const bool exportOpen = ImGui::BeginMenu("Export");
+    record("file.export");
+    if (exportOpen) {
       if (ImGui::MenuItem("OBJ + MTL")) exportAs("obj");
       record("file.export_obj");
       tipText("Wavefront OBJ with its material library (colours)");
@@ -255,8 +255,9 @@ void EditorUi::menuBar() {
     if (ImGui::MenuItem("Delete", shortcut("delete"), false, modelling && hasSelection)) run({{"op", "delete"}});
     record("edit.delete");
     tip("delete");
-    if (ImGui::BeginMenu("Mirror", modelling && hasSelection)) {
-      record("edit.mirror");
+    const bool mirrorOpen = ImGui::BeginMenu("Mirror", modelling && hasSelection);
+    record("edit.mirror");
+    if (mirrorOpen) {
       for (const char* axis : {"x", "y", "z"}) {
         const std::string label = std::string("About ") + char(std::toupper(axis[0])) + " = 0";
         if (ImGui::MenuItem(label.c_str())) run({{"op", "mirror"}, {"axis", axis}});
@@ -450,17 +451,6 @@ void EditorUi::statusBar() {
   ImGui::Begin("##status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollbar);
-  // A warning stays until the next success; an info message gives way to tips after a while.
-  const bool showStatus = !status_.empty() && (statusError_ || hoverTip_.empty() || ImGui::GetTime() - statusTime_ < 1.5);
-  if (showStatus && statusError_) {
-    ImGui::TextColored(kErrorColor, "%s", status_.c_str());
-  } else if (showStatus) {
-    ImGui::TextUnformatted(status_.c_str());
-  } else {
-    ImGui::TextDisabled("%s", hoverTip_.c_str());
-  }
-  record("status");
-
   const Editor& ed = session_.editor;
   char info[256];
   const Selection& sel = ed.selection();
@@ -478,8 +468,29 @@ void EditorUi::statusBar() {
   else
     std::snprintf(info, sizeof info, "%s   |   %zu vertices   %zu faces   |   post-processing", selText.c_str(),
                   ed.postMesh().vertexCount(), ed.postMesh().faceCount());
-  const float w = ImGui::CalcTextSize(info).x;
-  ImGui::SameLine(std::max(display.x - w - 12.0f, ImGui::GetCursorPosX() + 20.0f));
+  // The model's numbers on the right; the message or tip on the left, cut short before them.
+  const float infoWidth = ImGui::CalcTextSize(info).x;
+  const float infoX = display.x - infoWidth - 12.0f;
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImGui::PushClipRect(ImVec2(0, origin.y - 4), ImVec2(infoX - 16.0f, origin.y + statusHeight_), true);
+  ImGui::BeginGroup();
+  // A warning (red) stays until the next success; the tip of the control under the pointer
+  // comes before an info message.
+  if (statusError_) {
+    ImGui::TextColored(kErrorColor, "%s", status_.c_str());
+    if (!hoverTip_.empty()) {
+      ImGui::SameLine(0, 24);
+      ImGui::TextDisabled("%s", hoverTip_.c_str());
+    }
+  } else if (!hoverTip_.empty()) {
+    ImGui::TextDisabled("%s", hoverTip_.c_str());
+  } else {
+    ImGui::TextUnformatted(status_.c_str());
+  }
+  ImGui::EndGroup();
+  ImGui::PopClipRect();
+  record("status");
+  ImGui::SameLine(infoX);
   ImGui::TextDisabled("%s", info);
   ImGui::End();
   ImGui::PopStyleVar();

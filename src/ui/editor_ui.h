@@ -164,7 +164,6 @@ class EditorUi {
   // Status bar
   std::string status_, hoverTip_;
   bool statusError_ = false;
-  double statusTime_ = 0;
 
   // Dialogs
   bool showShortcuts_ = false, showAbout_ = false, wantOpenPath_ = false, wantSaveAs_ = false,

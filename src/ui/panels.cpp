@@ -424,8 +424,9 @@ void EditorUi::contextMenu() {
   if (ImGui::MenuItem("Delete", shortcut("delete"), false, modelling && hasSelection)) run({{"op", "delete"}});
   record("context.delete");
   tip("delete");
-  if (ImGui::BeginMenu("Mirror", modelling && hasSelection)) {
-    record("context.mirror");
+  const bool mirrorOpen = ImGui::BeginMenu("Mirror", modelling && hasSelection);
+  record("context.mirror");
+  if (mirrorOpen) {
     for (const char* axis : {"x", "y", "z"}) {
       const std::string label = std::string(1, char(std::toupper(axis[0]))) + " axis";
       if (ImGui::MenuItem(label.c_str())) run({{"op", "mirror"}, {"axis", axis}});
