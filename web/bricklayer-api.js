@@ -169,6 +169,11 @@
       try { return deliverFile(bytes, name, fromPicker); } catch (e) { return err(e.message || e); }
     },
     _metrics: {},
+    // The page calls this when the editor cannot start (e.g. no WebGL2): ready rejects.
+    _fail: function (message) {
+      emit('error', message);
+      rejectReady(new Error(message));
+    },
   };
   window.bricklayer = api;
   window.bricklayerReady = ready;
@@ -180,18 +185,26 @@
     emit('error', message);
     rejectReady(new Error(message));
   };
+  const userInit = Module.onRuntimeInitialized;
+  Module.onRuntimeInitialized = function () {
+    api._metrics.runtimeReadyMs = Math.round(performance.now());  // wasm compiled + instantiated
+    if (userInit) userInit();
+  };
   Module.postRun = [].concat(Module.postRun || []);
   Module.postRun.push(function () {
+    api._metrics.mainDoneMs = Math.round(performance.now());  // main(): app + model ready
     let frames = 0;
-    function tick() {
+    function tick(frameStart) {
       frames++;
       let jsApiReady = false;
       try { jsApiReady = !!takeJson(Module._bl_debug()).jsApi.ready; } catch (e) { jsApiReady = false; }
-      // The main loop runs in requestAnimationFrame callbacks registered before this one, so
-      // two frames after main() the app has drawn at least one frame.
+      // The main loop runs in a requestAnimationFrame callback registered before this one: at
+      // the first tick the app has issued its first frame; the second animation frame starts
+      // (frameStart) once that frame is on screen.
+      if (frames === 1) api._metrics.firstFrameIssuedMs = Math.round(performance.now());
       if ((jsApiReady && frames >= 2) || frames > 600) {
         isReady = true;
-        api._metrics.startupMs = Math.round(performance.now());
+        api._metrics.startupMs = Math.round(Math.min(frameStart || performance.now(), performance.now()));
         api._metrics.jsApiReady = jsApiReady;
         resolveReady(api);
         return;

@@ -22,8 +22,8 @@ export const chromiumArgs = [
 
 // SwiftShader's performance notes (e.g. "GPU stall due to ReadPixels" after a screenshot) are
 // driver chatter, logged as warnings; everything at level "error" counts as a failure.
-export async function openEditor({ viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1 } = {}) {
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: chromiumArgs });
+export async function openEditor({ viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, extraArgs = [], waitReady = true } = {}) {
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: [...chromiumArgs, ...extraArgs] });
   const context = await browser.newContext({ viewport, deviceScaleFactor, acceptDownloads: true });
   const page = await context.newPage();
   const errors = [];
@@ -36,8 +36,10 @@ export async function openEditor({ viewport = { width: 1280, height: 800 }, devi
   page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()} ${r.failure() && r.failure().errorText}`));
   page.on('response', (r) => { if (r.status() >= 400) errors.push(`HTTP ${r.status()}: ${r.url()}`); });
   await page.goto(url);
-  await page.evaluate(() => window.bricklayerReady);
-  await waitForWidget(page, 'menu.File');
+  if (waitReady) {
+    await page.evaluate(() => window.bricklayerReady);
+    await waitForWidget(page, 'menu.File');
+  }
   return { browser, context, page, errors, logs };
 }
 

@@ -72,6 +72,21 @@ test('canvas is sized by devicePixelRatio and follows resizes', async () => {
   }
 });
 
+test('without WebGL2 the page says so clearly', async () => {
+  const { browser, page, errors } = await openEditor({ extraArgs: ['--disable-webgl', '--disable-webgl2'], waitReady: false });
+  try {
+    const outcome = await page.evaluate(() => window.bricklayerReady.then(() => 'ready', (e) => e.message));
+    assert.match(outcome, /needs WebGL 2/);
+    const text = await page.textContent('#status');
+    assert.match(text, /needs WebGL 2/);
+    assert.ok(await page.isVisible('#overlay'), 'the message is visible');
+    await screenshot(page, '01-no-webgl2');
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
+
 test('startup time and download size (build/web/metrics.json)', async () => {
   const web = path.join(root, 'build/web');
   const gz = (f) => zlib.gzipSync(fs.readFileSync(path.join(web, f)), { level: 9 }).length;
