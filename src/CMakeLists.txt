@@ -7,6 +7,7 @@ add_library(bl_core STATIC
   core/shell/shell.cpp
   core/mesh/poly_mesh.cpp
   core/mesh/mesh_ops.cpp
+  core/mesh/normals.cpp
   core/subdiv/topology.cpp
   core/subdiv/rules.cpp
   core/subdiv/refine.cpp

@@ -233,3 +233,23 @@ TEST_CASE("sphere preset equals OpenSubdiv at every level and irregular valences
   for (int level = 1; level <= 3; ++level) requireSamePoints(subdivide(base, level).positions, openSubdiv(base, level), 1e-6);
 }
 #endif
+
+#include "core/mesh/normals.h"
+
+TEST_CASE("shading normals: flat faces flat, smooth blocks crisp at 90 degrees, spheres smooth", "[normals]") {
+  PolyMesh block = shellMesh(gridOf({{0, 0, 0}}, Preset::Block));
+  std::vector<glm::vec3> n = cornerNormals(block);
+  for (size_t f = 0; f < block.faceCount(); ++f)
+    for (uint32_t c = block.faceStart[f]; c < block.faceStart[f + 1]; ++c)
+      CHECK(glm::length(glm::dvec3(n[c]) - block.normal(f)) < 1e-6);
+  PolyMesh sphere = subdivide(shellMesh(gridOf({{0, 0, 0}}, Preset::Sphere)), 3);
+  n = cornerNormals(sphere);
+  // Corners that share a vertex share one normal, pointing away from the centre.
+  for (uint32_t c = 0; c < sphere.corners.size(); ++c) {
+    glm::dvec3 out = glm::normalize(sphere.positions[sphere.corners[c]] - glm::dvec3(0.5));
+    CHECK(glm::dot(glm::dvec3(n[c]), out) > 0.95);
+  }
+  sphere.faces[0].smooth = false;
+  n = cornerNormals(sphere);
+  CHECK(glm::length(glm::dvec3(n[0]) - sphere.normal(0)) < 1e-6);
+}

@@ -1,0 +1,53 @@
+#include "core/mesh/normals.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace bl {
+
+std::vector<glm::vec3> cornerNormals(const PolyMesh& m, double creaseDegrees) {
+  const size_t nf = m.faceCount(), nv = m.vertexCount(), nc = m.corners.size();
+  // Area-weighted face normals (Newell's method gives twice the area vector).
+  std::vector<glm::dvec3> area(nf);
+  std::vector<glm::dvec3> unit(nf);
+  for (size_t f = 0; f < nf; ++f) {
+    glm::dvec3 n(0.0);
+    uint32_t k = m.faceSize(f);
+    const uint32_t* v = m.faceCorners(f);
+    for (uint32_t i = 0; i < k; ++i) n += glm::cross(m.positions[v[i]], m.positions[v[(i + 1) % k]]);
+    area[f] = 0.5 * n;
+    double len = glm::length(n);
+    unit[f] = len > 0 ? n / len : glm::dvec3(0.0);
+  }
+  std::vector<uint32_t> cornerFace(nc);
+  for (size_t f = 0; f < nf; ++f)
+    for (uint32_t c = m.faceStart[f]; c < m.faceStart[f + 1]; ++c) cornerFace[c] = uint32_t(f);
+  // Corners around each vertex (CSR).
+  std::vector<uint32_t> start(nv + 1, 0), around(nc);
+  for (uint32_t v : m.corners) ++start[v + 1];
+  for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+  for (uint32_t c = 0; c < nc; ++c) around[fill[m.corners[c]]++] = c;
+
+  const double cosCrease = std::cos(creaseDegrees * M_PI / 180.0);
+  std::vector<glm::vec3> out(nc);
+  for (uint32_t c = 0; c < nc; ++c) {
+    uint32_t f = cornerFace[c];
+    if (!m.faces[f].smooth) {
+      out[c] = glm::vec3(unit[f]);
+      continue;
+    }
+    glm::dvec3 sum(0.0);
+    uint32_t v = m.corners[c];
+    for (uint32_t i = start[v]; i < start[v + 1]; ++i) {
+      uint32_t g = cornerFace[around[i]];
+      if (m.faces[g].smooth && glm::dot(unit[f], unit[g]) >= cosCrease) sum += area[g];
+    }
+    double len = glm::length(sum);
+    out[c] = glm::vec3(len > 0 ? sum / len : unit[f]);
+  }
+  return out;
+}
+
+}  // namespace bl
