@@ -369,21 +369,6 @@ bool Renderer::init() {
   flatPointSize_ = glGetUniformLocation(flatProgram_, "uPointSize");
   flatRound_ = glGetUniformLocation(flatProgram_, "uRound");
 
-  // The axes: x red, y green, z blue; bright on the positive side.
-  std::vector<ColorVertex> axes;
-  const float L = 1000.0f;
-  for (int a = 0; a < 3; ++a) {
-    glm::vec4 color(0.0f, 0.0f, 0.0f, 1.0f);
-    color[a] = 0.95f;
-    if (a == 1) color = {0.25f, 0.85f, 0.25f, 1.0f};
-    glm::vec3 dir(0.0f);
-    dir[a] = L;
-    axes.push_back({glm::vec3(0.0f), color});
-    axes.push_back({dir, color});
-    axes.push_back({glm::vec3(0.0f), color * glm::vec4(0.55f, 0.55f, 0.55f, 0.8f)});
-    axes.push_back({-dir, color * glm::vec4(0.55f, 0.55f, 0.55f, 0.8f)});
-  }
-  axes_.set(axes);
   return true;
 }
 
@@ -406,6 +391,16 @@ void Renderer::endView() {
   glUseProgram(0);
 }
 
+// Long lines are cut into short segments: some WebGL rasterisers (ANGLE on SwiftShader) drop a
+// whole line when one end lies behind the eye instead of clipping it.
+static void addSegmentedLine(std::vector<ColorVertex>& out, glm::vec3 a, glm::vec3 b, const glm::vec4& color, float maxLength) {
+  const int pieces = std::max(1, int(std::ceil(glm::length(b - a) / maxLength)));
+  for (int i = 0; i < pieces; ++i) {
+    out.push_back({glm::mix(a, b, float(i) / pieces), color});
+    out.push_back({glm::mix(a, b, float(i + 1) / pieces), color});
+  }
+}
+
 void Renderer::updateGrid(const Camera& camera) {
   // The grid grows with the view so it always reaches the horizon of what is looked at.
   const float reach = glm::length(glm::vec2(camera.target.x, camera.target.z)) + camera.distance * 2.0f;
@@ -413,17 +408,31 @@ void Renderer::updateGrid(const Camera& camera) {
   if (extent == gridExtent_) return;
   gridExtent_ = extent;
   const int step = extent > 400 ? 10 : 1;
+  const float piece = std::max(float(step), extent / 40.0f);
+  const float e = float(extent);
   std::vector<ColorVertex> lines;
   for (int i = -extent; i <= extent; i += step) {
     if (i == 0) continue;  // the axes are drawn there
     const float alpha = (i % (step * 10) == 0) ? 0.45f : 0.18f;
     const glm::vec4 color(0.85f, 0.85f, 0.85f, alpha);
-    lines.push_back({{float(i), 0.0f, float(-extent)}, color});
-    lines.push_back({{float(i), 0.0f, float(extent)}, color});
-    lines.push_back({{float(-extent), 0.0f, float(i)}, color});
-    lines.push_back({{float(extent), 0.0f, float(i)}, color});
+    addSegmentedLine(lines, {float(i), 0.0f, -e}, {float(i), 0.0f, e}, color, piece);
+    addSegmentedLine(lines, {-e, 0.0f, float(i)}, {e, 0.0f, float(i)}, color, piece);
   }
   grid_.set(lines);
+
+  // The axes: x red, y green, z blue; bright on the positive side, dim on the negative one.
+  std::vector<ColorVertex> axes;
+  for (int a = 0; a < 3; ++a) {
+    glm::vec4 color(0.0f, 0.0f, 0.0f, 1.0f);
+    color[a] = 0.95f;
+    if (a == 1) color = {0.25f, 0.85f, 0.25f, 1.0f};
+    const glm::vec4 dim = color * glm::vec4(0.55f, 0.55f, 0.55f, 0.8f);
+    glm::vec3 dir(0.0f);
+    dir[a] = e;
+    addSegmentedLine(axes, glm::vec3(0.0f), dir, color, piece);
+    addSegmentedLine(axes, glm::vec3(0.0f), -dir, dim, piece);
+  }
+  axes_.set(axes);
 }
 
 void Renderer::drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4& viewProj, float pointSize) {
@@ -484,7 +493,10 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glEnable(GL_DEPTH_TEST);
   }
 
-  if (settings.showAxes) drawBatch(axes_, GL_LINES, viewProj);
+  if (settings.showAxes) {
+    updateGrid(camera);
+    drawBatch(axes_, GL_LINES, viewProj);
+  }
 
   if (scene.hoverTriangles && settings.mode != DrawMode::BoundingBox) {
     glDepthMask(GL_FALSE);
@@ -524,8 +536,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
           b[axis] = hi[axis];
           a[u] = b[u] = (k & 1) ? hi[u] : lo[u];
           a[v] = b[v] = (k & 2) ? hi[v] : lo[v];
-          lines.push_back({a, palette::kBoundingBox});
-          lines.push_back({b, palette::kBoundingBox});
+          addSegmentedLine(lines, a, b, palette::kBoundingBox, std::max(1.0f, glm::length(hi - lo) / 20.0f));
         }
       box_.set(lines);
     }

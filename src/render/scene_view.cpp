@@ -38,8 +38,26 @@ void SceneView::sync(const Editor& editor) {
     hover_ = Highlight();
     setHover(Highlight());
   }
-  buffers_.upload(*mesh_, selectedFaceTint(editor, *mesh_));
+  const std::vector<uint8_t> tint = selectedFaceTint(editor, *mesh_);
+  buffers_.upload(*mesh_, tint);
   rebuildSelectionOverlay(editor);
+
+  haveSelectionBounds_ = false;
+  auto grow = [&](const glm::vec3& p) {
+    selectionLo_ = haveSelectionBounds_ ? glm::min(selectionLo_, p) : p;
+    selectionHi_ = haveSelectionBounds_ ? glm::max(selectionHi_, p) : p;
+    haveSelectionBounds_ = true;
+  };
+  for (size_t f = 0; f < tint.size(); ++f)
+    if (tint[f] == kTintSelected)
+      for (uint32_t i = 0; i < mesh_->faceSize(f); ++i) grow(glm::vec3(mesh_->positions[mesh_->faceCorners(f)[i]]));
+  for (const glm::vec3& p : selectedPointPositions_) grow(p);
+}
+
+bool SceneView::selectionBounds(glm::vec3& lo, glm::vec3& hi) const {
+  lo = selectionLo_;
+  hi = selectionHi_;
+  return haveSelectionBounds_;
 }
 
 void SceneView::rebuildSelectionOverlay(const Editor& editor) {
@@ -60,6 +78,9 @@ void SceneView::rebuildSelectionOverlay(const Editor& editor) {
   }
   selectedPoints_.set(points);
   selectedLines_.set(lines);
+  selectedPointPositions_.clear();
+  for (const ColorVertex& v : points) selectedPointPositions_.push_back(v.pos);
+  for (const ColorVertex& v : lines) selectedPointPositions_.push_back(v.pos);
 }
 
 void SceneView::setHover(const Highlight& hover) {

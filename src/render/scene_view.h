@@ -32,6 +32,8 @@ class SceneView {
   bool hasGeometry() const { return mesh_ && mesh_->faceCount() > 0; }
   glm::vec3 bboxMin() const { return buffers_.bboxMin(); }
   glm::vec3 bboxMax() const { return buffers_.bboxMax(); }
+  // Bounds of what is selected (faces as drawn, vertices, edges); false when nothing is.
+  bool selectionBounds(glm::vec3& lo, glm::vec3& hi) const;
   // Bumps whenever the drawn mesh was replaced (for callers caching mesh-derived data).
   uint64_t meshGeneration() const { return meshGeneration_; }
 
@@ -41,6 +43,9 @@ class SceneView {
   TriangleBvh bvh_;
   ColorBatch selectedLines_, selectedPoints_, hoverTriangles_, hoverLines_, hoverPoints_;
   Highlight hover_;
+  std::vector<glm::vec3> selectedPointPositions_;  // selected vertices and edge ends
+  bool haveSelectionBounds_ = false;
+  glm::vec3 selectionLo_{0.0f}, selectionHi_{0.0f};
   const PolyMesh* mesh_ = nullptr;
   const Editor* editor_ = nullptr;
   uint64_t revision_ = 0, selectionRevision_ = 0, meshGeneration_ = 0;

@@ -109,6 +109,14 @@ void EditorUi::frameModel() {
     camera_.frame(glm::vec3(-2.0f, 0.0f, -2.0f), glm::vec3(2.0f, 1.0f, 2.0f));
 }
 
+void EditorUi::frameSelection() {
+  mainView_.sync(session_.editor);
+  glm::vec3 lo, hi;
+  if (!mainView_.selectionBounds(lo, hi)) return frameModel();
+  camera_.viewport = glm::vec2(viewRect_.w, viewRect_.h) * pixelScale_;
+  camera_.frame(lo - glm::vec3(0.5f), hi + glm::vec3(0.5f));  // a little room around a single face
+}
+
 Json EditorUi::openBytes(const std::string& name, const std::vector<uint8_t>& bytes) {
   Json result = session_.load(bytes, name);
   if (result.value("ok", false)) {
@@ -301,8 +309,11 @@ void EditorUi::menuBar() {
     ImGui::MenuItem("Subdivision edges (orange)", nullptr, &settings_.showSubdivEdges);
     record("view.subdiv_edges");
     ImGui::Separator();
-    if (ImGui::MenuItem("Frame model", "F")) frameModel();
+    if (ImGui::MenuItem("Frame selection", "F")) frameSelection();
     record("view.frame");
+    tipText("Centre the view on the selection (or the whole model when nothing is selected)");
+    if (ImGui::MenuItem("Frame whole model")) frameModel();
+    record("view.frame_all");
     if (ImGui::MenuItem("Swap main and preview", nullptr, swapped_)) swapped_ = !swapped_;
     record("view.swap");
     ImGui::EndMenu();
@@ -587,7 +598,7 @@ void EditorUi::dialogs() {
         row("Ctrl+Y", "Redo");
         row("Ctrl+S", "Save .brl");
         row("Ctrl+O", "Open");
-        row("F", "Frame the model");
+        row("F", "Frame the selection (or the model)");
         row("B", "Build mode on / off");
         row("Middle drag, Alt+left drag, right drag", "Orbit");
         row("Shift+middle drag", "Pan");
@@ -630,7 +641,7 @@ void EditorUi::onKey(const KeyPress& press) {
     run({{"op", "redo"}});
     return;
   }
-  if (matches("F", press)) return frameModel();
+  if (matches("F", press)) return frameSelection();
   if (matches("F1", press)) {
     showShortcuts_ = !showShortcuts_;
     return;

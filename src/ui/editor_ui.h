@@ -66,6 +66,7 @@ class EditorUi {
   // Writes the document in a format through PlatformFiles::save ("brl", "obj", "stl", "glb", ...).
   Json exportAs(const std::string& format);
   void frameModel();
+  void frameSelection();  // the selection if there is one, else the model (key F)
   void setStatus(const std::string& text, bool isError = false);
 
   render::Camera& camera() { return camera_; }

@@ -101,7 +101,7 @@ void EditorUi::previewPanel() {
   const FaceAttr attr = editor().newCubeAttr();
   const bool modelling = editor().phase() == Phase::Modelling;
   const float width = ImGui::GetContentRegionAvail().x;
-  const ImVec2 size(width, std::round(width * 0.62f));
+  const ImVec2 size(width, std::round(width * 0.55f));
   const ImVec2 at = ImGui::GetCursorScreenPos();
   previewRect_ = {at.x, at.y, size.x, size.y};
   if (previewTarget_.texture()) {
@@ -438,7 +438,7 @@ void EditorUi::contextMenu() {
   ImGui::Separator();
   if (ImGui::MenuItem("Select all", shortcut("selectAll"))) run({{"op", "selectAll"}});
   if (ImGui::MenuItem("Select none", shortcut("selectNone"))) run({{"op", "selectNone"}});
-  if (ImGui::MenuItem("Frame model", "F")) frameModel();
+  if (ImGui::MenuItem("Frame selection", "F")) frameSelection();
   ImGui::EndPopup();
 }
 

@@ -339,7 +339,10 @@ void EditorUi::handleViewInput(bool hovered) {
   const glm::vec2 pixel = toViewPixel(mouse.x, mouse.y);
   const bool touching = !fingers_.empty();
 
-  if (hovered && io.MouseWheel != 0.0f) camera_.zoom(std::pow(0.88f, io.MouseWheel));
+  // Swapped, the main view shows the next cube: it only turns and zooms.
+  render::Camera& camera = swapped_ ? previewCamera_ : camera_;
+  if (swapped_) camera.viewport = camera_.viewport;
+  if (hovered && io.MouseWheel != 0.0f) camera.zoom(std::pow(0.88f, io.MouseWheel));
 
   // Start of a press in the view.
   if (hovered && drag_ == Drag::None) {
@@ -361,18 +364,20 @@ void EditorUi::handleViewInput(bool hovered) {
         drag_ = io.KeyShift ? Drag::Pan : Drag::Orbit;
       else if (dragButton_ == 1)
         drag_ = io.KeyShift ? Drag::Pan : Drag::Orbit;
-      else if (io.KeyAlt || touching)
+      else if (io.KeyAlt || touching || swapped_)
         drag_ = io.KeyShift ? Drag::Pan : Drag::Orbit;
       else
         drag_ = Drag::Rect;
     }
     const glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
-    if (drag_ == Drag::Orbit && !touching) camera_.orbit(-delta.x * 0.008f, delta.y * 0.008f);
-    if (drag_ == Drag::Pan && !touching) camera_.pan(delta * pixelScale_);
+    if (drag_ == Drag::Orbit && !touching) camera.orbit(-delta.x * 0.008f, delta.y * 0.008f);
+    if (drag_ == Drag::Pan && !touching) camera.pan(delta * pixelScale_);
 
     if (!down) {
       if (drag_ == Drag::Pending) {  // a click
-        if (dragButton_ == 0 && !touching) {
+        if (swapped_) {
+          // nothing to pick on the next cube
+        } else if (dragButton_ == 0 && !touching) {
           if (buildMode_) buildAt(pixel);
           else clickSelect(pick(pixel), io.KeyCtrl || io.KeySuper);
         } else if (dragButton_ == 0 && touching) {

@@ -6,6 +6,30 @@
 
 namespace bl::ui {
 
+// Ids (a widget inside a closed menu or tab is not drawn, so it is absent until opened):
+//  menus     menu.File menu.Edit menu.View menu.Help
+//  File      file.new file.open file.save file.save_as file.import_obj file.export (submenu)
+//            file.export_obj file.export_stl file.export_glb
+//  Edit      edit.undo edit.redo edit.extrude edit.delete edit.mirror (submenu) edit.mirror_x/_y/_z
+//            edit.select_all edit.select_none edit.build_mode
+//  View      view.solid view.wireframe view.bbox view.grid view.axes view.cube_edges view.subdiv_edges
+//            view.frame view.frame_all view.swap; view.mode (draw-mode combo in the side panel)
+//  Help      help.shortcuts help.about shortcuts.window
+//  toolbars  addcube.x addcube.y addcube.z addcube.batch addcube.nx addcube.ny addcube.nz addcube.add
+//            mode.none mode.vertex mode.edge mode.face mode.body mode.all
+//            move.distance move.+x move.-x move.+y move.-y move.+z move.-z build.toggle extrude
+//  preview   preview.image preview.block preview.sphere preview.octahedron preview.face preview.edge
+//            preview.vertex preview.smooth preview.color preview.swap preview.level
+//  tabs      tab.faceform tab.colour tab.post
+//  Face form face.<dir>.shape face.<dir>.face face.<dir>.edge face.<dir>.vertex (dir: bottom front
+//            right back left top), face.all_block face.all_sphere face.all_octahedron
+//  Colour    colour.picker colour.apply colour.smooth
+//  Post      post.enter post.confirm post.cancel (confirm dialog) post.subdivide post.subdivide_selected
+//            post.x post.y post.z post.rel_x post.rel_y post.rel_z post.move
+//            post.scale_x post.scale_y post.scale_z post.scale
+//  view      view (the 3D view), context (its right-click menu) context.extrude context.delete
+//            context.mirror context.mirror_x/_y/_z
+//  dialogs   open.path open.ok (native Open), saveas.name saveas.ok; status (the status bar text)
 struct WidgetRect {
   std::string id;  // e.g. "menu.File", "file.export_glb", "addcube.x", "mode.face", "move.+x", "tab.colour"
   float x, y, w, h;
