@@ -34,14 +34,15 @@ struct Span {
   bool is(const char* s) const { return n == std::strlen(s) && std::memcmp(p, s, n) == 0; }
 };
 
+// Tokens as tinyobjloader sees them: separated by spaces and tabs; '#' starts a comment.
 void splitTokens(const char* b, const char* e, std::vector<Span>& out) {
   out.clear();
   const char* p = b;
   while (p < e) {
-    while (p < e && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\v' || *p == '\f')) ++p;
+    while (p < e && (*p == ' ' || *p == '\t')) ++p;
     if (p >= e || *p == '#') break;
     const char* s = p;
-    while (p < e && !(*p == ' ' || *p == '\t' || *p == '\r' || *p == '\v' || *p == '\f' || *p == '#')) ++p;
+    while (p < e && !(*p == ' ' || *p == '\t' || *p == '#')) ++p;
     out.push_back({s, size_t(p - s)});
   }
 }
@@ -62,7 +63,9 @@ bool faceVertexIndex(const Span& t, long long& idx) {
   return true;
 }
 
-Status prescan(const std::string& text, Prescan& out) {
+// Also gives the text tinyobjloader parses: the same lines ending in "\n", comments cut off
+// (tinyobjloader would read "f 1 2 3 # x" as a fourth, invalid vertex).
+Status prescan(const std::string& text, Prescan& out, std::string& clean) {
   std::vector<Span> tok;
   std::vector<uint32_t> faceVerts;
   size_t line = 0;
@@ -70,10 +73,22 @@ Status prescan(const std::string& text, Prescan& out) {
   const char* end = p + text.size();
   while (p < end) {
     ++line;
-    const char* e = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
-    if (!e) e = end;
+    // Lines end at "\n", "\r\n" or a lone "\r", as in tinyobjloader.
+    const char* e = p;
+    while (e < end && *e != '\n' && *e != '\r') ++e;
     splitTokens(p, e, tok);
-    p = e + (e < end ? 1 : 0);
+    const char* hash = static_cast<const char*>(std::memchr(p, '#', size_t(e - p)));
+    clean.append(p, hash ? hash : e);
+    clean += '\n';
+    p = e;
+    if (p < end) {
+      if (*p == '\r') {
+        ++p;
+        if (p < end && *p == '\n') ++p;
+      } else {
+        ++p;
+      }
+    }
     if (tok.empty()) continue;
     if (tok[0].is("v")) {
       if (tok.size() < 4) return Status::fail(at(line) + "expected 3 numbers after 'v', got " + std::to_string(tok.size() - 1));
@@ -131,16 +146,23 @@ Result<LoadedModel> readObjWithMtl(const Bytes& objBytes, const Bytes& mtlBytes)
   }
   std::string text(objBytes.begin(), objBytes.end());
   std::string mtl(mtlBytes.begin(), mtlBytes.end());
-  if (mtl.find('\0') != std::string::npos) return R::fail("mtl: NUL byte: not a text file");
+  if (size_t off = mtl.find('\0'); off != std::string::npos) {
+    size_t line = 1 + size_t(std::count(mtl.begin(), mtl.begin() + long(off), '\n'));
+    return R::fail("mtl " + at(line) + "NUL byte: not a text file");
+  }
   Prescan pre;
-  Status s = prescan(text, pre);
+  std::string clean;
+  clean.reserve(text.size() + 1);
+  Status s = prescan(text, pre, clean);
   if (!s.ok()) return R::fail(s.error);
+  text.clear();
+  text.shrink_to_fit();
 
   tinyobj::ObjReaderConfig cfg;
   cfg.triangulate = false;
   cfg.vertex_color = false;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromString(text, mtl, cfg)) {
+  if (!reader.ParseFromString(clean, mtl, cfg)) {
     std::string err = reader.Error();
     while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
     for (char& c : err)

@@ -1,15 +1,17 @@
 // libFuzzer target: the BRL reader must never crash, and what it accepts must survive
-// write -> read unchanged. Built by tools/lib/fuzz.sh.
+// write -> read unchanged; errors name the line; accepted models subdivide and export.
+// Built by tools/lib/fuzz.sh.
 #include <cstddef>
 #include <cstdint>
 
+#include "fuzz_common.h"
 #include "io/format.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   bl::io::Bytes bytes(data, data + size);
   auto r = bl::io::readBrl(bytes);
   if (!r.ok()) {
-    if (r.error().empty()) __builtin_trap();
+    bl::fuzz::requireLineMessage(r.error());
     return 0;
   }
   bl::io::ExportInput in;
@@ -23,5 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (r->mesh && (!again->mesh || again->mesh->positions != r->mesh->positions ||
                   again->mesh->corners != r->mesh->corners))
     __builtin_trap();
+  if (r->cubes) bl::fuzz::exerciseCubes(*r->cubes);
+  if (r->mesh) bl::fuzz::exerciseMesh(*r->mesh);
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "fuzz_common.h"
 #include "io/format.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -21,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (split < size) mtl.assign(data + split + sepLen, data + size);
   auto r = bl::io::readObjWithMtl(obj, mtl);
   if (!r.ok()) {
-    if (r.error().empty()) __builtin_trap();
+    bl::fuzz::requireLineMessage(r.error());
     return 0;
   }
   if (!r->mesh || r->mesh->faceCount() == 0) __builtin_trap();
@@ -32,5 +33,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   auto again = bl::io::readObjWithMtl((*w)[0].bytes, (*w)[1].bytes);
   if (!again.ok() || again->mesh->corners != r->mesh->corners || again->mesh->positions != r->mesh->positions)
     __builtin_trap();
+  bl::fuzz::exerciseMesh(*r->mesh);
   return 0;
 }

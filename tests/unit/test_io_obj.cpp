@@ -255,3 +255,14 @@ TEST_CASE("the OBJ + MTL fixture (chair exported by the CLI) reads with its colo
   REQUIRE(s.closed);
   REQUIRE(s.volume == Approx(48.0));
 }
+
+TEST_CASE("OBJ line endings and whitespace as tinyobjloader sees them", "[io][obj]") {
+  for (const char* text : {"v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n",
+                           "\tv 0 0 0\nv\t1 0 0\nv 0 1 0 # c\nv\f9 9 9\nf 1 2 3 # comment\n"}) {
+    auto r = io::readObj(bytesOf(text));
+    INFO(text << " -> " << r.error());
+    REQUIRE(r.ok());
+    REQUIRE(r->mesh->vertexCount() == 3);
+    REQUIRE(r->mesh->faceCount() == 1);
+  }
+}

@@ -2,6 +2,8 @@
 # Builds the libFuzzer targets (tests/fuzz/*.cpp) with clang and runs each for a bounded time.
 #   tools/lib/fuzz.sh [SECONDS]    (default 15 per target)
 # No CMake: the needed core + io sources are compiled directly into build/fuzz/.
+# Beyond "no crash" the targets check that errors name the line and that accepted models
+# survive write -> read and can be subdivided and exported (tests/fuzz/fuzz_common.h).
 # Seeds: examples/ and tests/data/. Exits non-zero when a target crashes (the input that
 # crashed is left in build/fuzz/artifacts/).
 set -euo pipefail
@@ -14,7 +16,10 @@ command -v "$CXX" >/dev/null || { echo "fuzz.sh: $CXX not found (Debian package 
 mkdir -p "$OUT/artifacts"
 
 FLAGS=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I"$ROOT/src")
-SOURCES=(core/types.cpp core/grid/cube_grid.cpp core/mesh/poly_mesh.cpp
+# FUZZ_STRICT_SHELL=1: also require every loaded cube model's shell to be closed and oriented.
+[ "${FUZZ_STRICT_SHELL:-0}" = 1 ] && FLAGS+=(-DBL_FUZZ_STRICT_SHELL)
+SOURCES=(core/types.cpp core/grid/cube_grid.cpp core/mesh/poly_mesh.cpp core/shell/shell.cpp
+         core/subdiv/topology.cpp core/subdiv/rules.cpp core/subdiv/refine.cpp
          io/brl.cpp io/obj.cpp io/stl.cpp io/gltf.cpp io/formats.cpp)
 
 # Compile the library sources once (objects without the fuzzer main).
@@ -22,7 +27,8 @@ OBJS=()
 for s in "${SOURCES[@]}"; do
   o="$OUT/obj/${s//\//_}.o"
   mkdir -p "$OUT/obj"
-  if [ ! -f "$o" ] || [ "$ROOT/src/$s" -nt "$o" ] || [ "$ROOT/src/io/io_util.h" -nt "$o" ] || [ "$ROOT/src/io/format.h" -nt "$o" ]; then
+  if [ ! -f "$o" ] || [ -n "$(find "$ROOT/src/core" "$ROOT/src/io" -name '*.h' -newer "$o" -print -quit)" ] \
+     || [ "$ROOT/src/$s" -nt "$o" ]; then
     echo "== compiling $s"
     nice "$CXX" "${FLAGS[@]/-fsanitize=fuzzer,/-fsanitize=fuzzer-no-link,}" -c "$ROOT/src/$s" -o "$o"
   fi

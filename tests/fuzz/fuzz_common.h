@@ -1,0 +1,47 @@
+// What the fuzz targets check beyond "no crash": messages name the line, and whatever a
+// reader accepts can be subdivided, analysed and exported without crashing.
+#pragma once
+#include <string>
+
+#include "core/shell/shell.h"
+#include "core/subdiv/refine.h"
+#include "io/format.h"
+
+namespace bl::fuzz {
+
+inline void requireLineMessage(const std::string& e) {
+  if (e.empty()) __builtin_trap();
+  if (e.find("line ") == std::string::npos && e.find("too large") == std::string::npos) __builtin_trap();
+}
+
+inline void exerciseMesh(const PolyMesh& m) {
+  if (!validateMesh(m).ok()) __builtin_trap();
+  if (m.faceCount() > 300 || m.corners.size() > 4000) return;  // keep runs fast
+  PolyMesh s = subdivide(m, 1);
+  analyze(s);
+  io::ExportInput in;
+  in.mesh = &s;
+  io::ExportOptions o;
+  for (auto fn : {&io::writeGlb, &io::writeStlBinary, &io::writeObj})
+    if (!fn(in, o).ok()) __builtin_trap();
+}
+
+inline void exerciseCubes(const CubeGrid& g) {
+  if (g.size() == 0 || g.size() > 64) return;
+  Shell shell;
+  shell.rebuild(g);
+  PolyMesh m;
+  std::vector<Shell::FaceSource> src;
+  shell.buildMesh(g, m, src);
+  MeshStats st = analyze(m);
+#ifdef BL_FUZZ_STRICT_SHELL
+  // The shell of any cube set must be closed and oriented (core/shell). Off by default: the
+  // readers are what these targets test; FUZZ_STRICT_SHELL=1 tools/lib/fuzz.sh turns it on.
+  if (!st.closed || !st.oriented) __builtin_trap();
+#else
+  (void)st;
+#endif
+  exerciseMesh(m);
+}
+
+}  // namespace bl::fuzz
