@@ -22,7 +22,7 @@
 #              is also in BL_WEB_START_FILE) and exports the JS API of src/app/web/js_api.h.
 #   bl_web_site(<target>)  (wasm only; called by the top-level CMakeLists.txt after src/):
 #              puts <target>.js/.wasm into ${CMAKE_BINARY_DIR} (build/web) next to index.html
-#              (from shell/) and web/*.js — that folder is the static site.
+#              (from shell/), web/*.js and examples/ — that folder is the static site.
 include_guard(GLOBAL)
 
 set(BL_DEPS_DIR ${PROJECT_SOURCE_DIR}/build/deps CACHE PATH "Third-party sources and builds (git-ignored)")
@@ -102,9 +102,10 @@ if(EMSCRIPTEN)
     set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${_bl_examples})
     # Always run (cheap): shell/* -> site root, web/* -> site/web/.
     add_custom_target(bl_web_assets ALL
-      COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_SOURCE_DIR}/shell ${PROJECT_SOURCE_DIR}/web
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_SOURCE_DIR}/shell ${PROJECT_SOURCE_DIR}/web ${PROJECT_SOURCE_DIR}/examples
       COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/shell ${CMAKE_BINARY_DIR}
       COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web
+      COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/examples ${CMAKE_BINARY_DIR}/examples
       COMMENT "Copying shell/ and web/ into the static site ${CMAKE_BINARY_DIR}"
       VERBATIM)
   endfunction()
