@@ -67,7 +67,8 @@ const char* appUsage() {
          "  --size WxH         window size in points (default 1280x800)\n"
          "  --frames N         frames rendered before the screenshot (default 6)\n"
          "  scripted input (one frame per step, before the screenshot; POS is X,Y in points or @widget.id):\n"
-         "  --click POS  --rclick POS  --ctrl-click POS  --hover POS  --key 'Ctrl+Z'  --wheel N  --wait FRAMES\n"
+         "  --click POS  --rclick POS  --ctrl-click POS  --hover POS  --key 'Ctrl+Z'  --type TEXT\n"
+         "  --wheel N  --wait FRAMES\n"
          "  --drag X1,Y1,X2,Y2 (left: rectangle)  --mdrag / --rdrag / --alt-drag (orbit)\n";
 }
 

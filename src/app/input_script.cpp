@@ -11,7 +11,7 @@ bool parsePoint(const std::string& text, float& x, float& y) { return std::sscan
 
 bool InputScript::isOption(const std::string& o) {
   return o == "--click" || o == "--rclick" || o == "--ctrl-click" || o == "--hover" || o == "--drag" ||
-         o == "--mdrag" || o == "--rdrag" || o == "--alt-drag" || o == "--key" || o == "--wheel" || o == "--wait";
+         o == "--mdrag" || o == "--rdrag" || o == "--alt-drag" || o == "--key" || o == "--type" || o == "--wheel" || o == "--wait";
 }
 
 void InputScript::click(const std::string& where, int button, bool ctrl) {
@@ -61,6 +61,13 @@ bool InputScript::addOption(const std::string& o, const std::string& v, std::str
     steps_.push_back(make(Step::Wait));
     return true;
   }
+  if (o == "--type") {
+    Step s = make(Step::Type);
+    s.key = v;
+    steps_.push_back(s);
+    steps_.push_back(make(Step::Wait));
+    return true;
+  }
   if (o == "--wheel") {
     Step s = make(Step::Wheel);
     s.amount = float(std::atof(v.c_str()));
@@ -78,6 +85,7 @@ bool InputScript::addOption(const std::string& o, const std::string& v, std::str
 const ui::SyntheticInput& InputScript::advance(const std::vector<ui::WidgetRect>& rects,
                                                std::optional<ui::KeyPress>& key, std::string& error) {
   state_.wheel = 0;
+  state_.text = nullptr;
   if (finished()) return state_;
   const Step& s = steps_[next_++];
   switch (s.kind) {
@@ -125,6 +133,9 @@ const ui::SyntheticInput& InputScript::advance(const std::vector<ui::WidgetRect>
     }
     case Step::Wheel:
       state_.wheel = s.amount;
+      break;
+    case Step::Type:
+      state_.text = s.key.c_str();  // the step outlives the frame
       break;
     case Step::Wait:
       state_.ctrl = state_.alt = false;

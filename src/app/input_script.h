@@ -26,7 +26,7 @@ class InputScript {
 
  private:
   struct Step {
-    enum Kind { Move, Press, Release, Key, Wheel, Wait } kind = Wait;
+    enum Kind { Move, Press, Release, Key, Wheel, Type, Wait } kind = Wait;
     std::string where;  // position or @id (Move)
     int button = 0;
     bool ctrl = false, shift = false, alt = false;

@@ -120,7 +120,8 @@ void EditorUi::frameSelection() {
 Json EditorUi::openBytes(const std::string& name, const std::vector<uint8_t>& bytes) {
   Json result = session_.load(bytes, name);
   if (result.value("ok", false)) {
-    setStatus("Opened " + name);
+    const size_t slash = name.find_last_of("/\\");
+    setStatus("Opened " + (slash == std::string::npos ? name : name.substr(slash + 1)));
     frameModel();
   } else {
     setStatus("Open " + name + ": " + result.value("error", std::string("failed")), true);
@@ -342,17 +343,27 @@ void EditorUi::toolbars() {
   const bool modelling = editor().phase() == Phase::Modelling;
   const float field = ImGui::GetFontSize() * 3.2f;
 
-  // Wraps the next toolbar group onto a new row when it does not fit.
-  auto group = [&](float width) {
-    const float used = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
-    if (used + width + 24.0f < ImGui::GetWindowContentRegionMax().x) {
-      ImGui::SameLine(0, 18);
-      ImGui::TextDisabled("|");
-      ImGui::SameLine(0, 18);
+  // Toolbar groups flow like words: a group that would not fit (by its width last frame)
+  // starts a new row.
+  int groupIndex = 0;
+  auto beginGroup = [&]() {
+    if (groupIndex > 0) {
+      const float used = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
+      if (used + 2 * 18.0f + 8.0f + toolbarGroupWidth_[groupIndex] < ImGui::GetWindowContentRegionMax().x) {
+        ImGui::SameLine(0, 18);
+        ImGui::TextDisabled("|");
+        ImGui::SameLine(0, 18);
+      }
     }
+    ImGui::BeginGroup();
+  };
+  auto endGroup = [&]() {
+    ImGui::EndGroup();
+    toolbarGroupWidth_[groupIndex++] = ImGui::GetItemRectSize().x;
   };
 
   // ---- AddCube ----
+  beginGroup();
   ImGui::BeginDisabled(!modelling);
   ImGui::TextUnformatted("Add cube");
   const char* axes[3] = {"x", "y", "z"};
@@ -394,9 +405,10 @@ void EditorUi::toolbars() {
   record("addcube.add");
   tip("addCube");
   ImGui::EndDisabled();
+  endGroup();
 
   // ---- SelectMode ----
-  group(6 * ImGui::GetFontSize() * 4.0f);
+  beginGroup();
   ImGui::TextUnformatted("Select");
   const int current = int(editor().selectMode());
   for (int m = 0; m < 6; ++m) {
@@ -419,8 +431,10 @@ void EditorUi::toolbars() {
     tipText(modeTips[m]);
   }
 
+  endGroup();
+
   // ---- Move ----
-  group(field + 6 * ImGui::GetFontSize() * 2.5f);
+  beginGroup();
   ImGui::BeginDisabled(!modelling);
   ImGui::TextUnformatted("Move");
   ImGui::SameLine();
@@ -437,7 +451,12 @@ void EditorUi::toolbars() {
     record((std::string("move.") + dirs[d]).c_str());
     tip("move");
   }
-  ImGui::SameLine(0, 18);
+  ImGui::EndDisabled();
+  endGroup();
+
+  // ---- Build ----
+  beginGroup();
+  ImGui::BeginDisabled(!modelling);
   if (buildMode_) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyle().Colors[ImGuiCol_ButtonActive]);
   if (ImGui::Button("Build")) buildMode_ = !buildMode_;
   if (buildMode_) ImGui::PopStyleColor();
@@ -448,6 +467,7 @@ void EditorUi::toolbars() {
   record("extrude");
   tip("extrude");
   ImGui::EndDisabled();
+  endGroup();
 
   toolbarBottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
   ImGui::End();

@@ -142,6 +142,7 @@ class EditorUi {
   ViewRect viewRect_, previewRect_;
   float pixelScale_ = 1.0f;
   float toolbarBottom_ = 60.0f, statusHeight_ = 26.0f;
+  float toolbarGroupWidth_[4] = {0, 0, 0, 0};
 
   // Toolbar fields
   int addPos_[3] = {0, 0, 0}, batchCount_[3] = {2, 2, 2};

@@ -52,6 +52,7 @@ void ImGuiHost::beginFrame(const SyntheticInput* input) {
     io.KeyShift = input->shift;
     io.KeyAlt = input->alt;
     io.MouseWheel = input->wheel;
+    if (input->text) io.AddInputCharactersUTF8(input->text);
   }
   // Headless browsers under virtual time can report a zero step; ImGui asserts on it.
   if (!(io.DeltaTime > 0.0f)) io.DeltaTime = 1.0f / 60.0f;

@@ -14,6 +14,7 @@ struct SyntheticInput {
   bool down[3] = {false, false, false};  // left, right, middle
   bool ctrl = false, shift = false, alt = false;
   float wheel = 0;
+  const char* text = nullptr;  // typed this frame (UTF-8)
 };
 
 class ImGuiHost {

@@ -138,15 +138,17 @@ void EditorUi::previewPanel() {
   }
   FaceFactors f = attr.factors;
   bool changed = false;
-  ImGui::SetNextItemWidth(width * 0.62f);
+  // Sliders take what their labels leave.
+  const float sliderWidth = std::max(60.0f, width - ImGui::CalcTextSize("Vertex factor").x - ImGui::GetStyle().ItemInnerSpacing.x - 4.0f);
+  ImGui::SetNextItemWidth(sliderWidth);
   changed |= ImGui::SliderFloat("Face factor", &f.face, 0.0f, 1.0f, "%.2f");
   record("preview.face");
   tipText("Face point: from the cube centre (0) to the face centroid (1)");
-  ImGui::SetNextItemWidth(width * 0.62f);
+  ImGui::SetNextItemWidth(sliderWidth);
   changed |= ImGui::SliderFloat("Edge factor", &f.edge, 0.0f, 1.0f, "%.2f");
   record("preview.edge");
   tipText("Edge point: from the mean of the face points (0) to the edge midpoint (1)");
-  ImGui::SetNextItemWidth(width * 0.62f);
+  ImGui::SetNextItemWidth(sliderWidth);
   changed |= ImGui::SliderFloat("Vertex factor", &f.vertex, 0.0f, 1.0f, "%.2f");
   record("preview.vertex");
   tipText("New vertex: from the face-point average F (0) to the old vertex V (1)");
@@ -171,10 +173,12 @@ void EditorUi::previewPanel() {
   tipText("Show the next cube in the main view and the model here (and back)");
 
   int level = editor().subdivLevel();
-  ImGui::SetNextItemWidth(width * 0.62f);
+  ImGui::BeginDisabled(!modelling);  // post-processing subdivides with "Apply subdivision"
+  ImGui::SetNextItemWidth(sliderWidth);
   if (ImGui::SliderInt("Subdivision", &level, 0, kMaxSubdivLevel)) run({{"op", "setSubdivLevel"}, {"level", level}});
   record("preview.level");
   tip("setSubdivLevel");
+  ImGui::EndDisabled();
   if (editor().subdivLevel() >= 4)
     ImGui::TextColored(kWarnColor, "Level 4: 256 faces per cube face - slow for big models");
 }
@@ -252,15 +256,17 @@ void EditorUi::faceFormTab() {
     }
     ImGui::EndTable();
   }
-  if (ImGui::Button("Whole cubes: block")) run({{"op", "setFaces"}, {"preset", "block"}});
+  ImGui::TextDisabled("Whole cubes:");
+  const float third = (ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
+  if (ImGui::Button("Block##all", ImVec2(third, 0))) run({{"op", "setFaces"}, {"preset", "block"}});
   record("face.all_block");
   tip("setFaces");
   ImGui::SameLine();
-  if (ImGui::Button("sphere")) run({{"op", "setFaces"}, {"preset", "sphere"}});
+  if (ImGui::Button("Sphere##all", ImVec2(third, 0))) run({{"op", "setFaces"}, {"preset", "sphere"}});
   record("face.all_sphere");
   tip("setFaces");
   ImGui::SameLine();
-  if (ImGui::Button("octahedron")) run({{"op", "setFaces"}, {"preset", "octahedron"}});
+  if (ImGui::Button("Octahedron##all", ImVec2(third, 0))) run({{"op", "setFaces"}, {"preset", "octahedron"}});
   record("face.all_octahedron");
   tip("setFaces");
   ImGui::EndDisabled();
