@@ -75,9 +75,10 @@ layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec4 aColor;
 uniform mat4 uViewProj;
 uniform float uPointSize;
+uniform float uAlphaScale;
 out vec4 vColor;
 void main() {
-  vColor = aColor;
+  vColor = vec4(aColor.rgb, aColor.a * uAlphaScale);
   gl_Position = uViewProj * vec4(aPos, 1.0);
   gl_PointSize = uPointSize;
 }
@@ -278,6 +279,13 @@ void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceT
   }
   cubeEdgeCount_ = cubeEdges.size();
   subdivEdgeCount_ = subdivEdges.size();
+  auto meanLength = [](const std::vector<ColorVertex>& lines) {
+    double sum = 0;
+    for (size_t i = 0; i + 1 < lines.size(); i += 2) sum += glm::length(lines[i + 1].pos - lines[i].pos);
+    return lines.empty() ? 0.0f : float(sum / double(lines.size() / 2));
+  };
+  meanCubeEdge_ = meanLength(cubeEdges);
+  meanSubdivEdge_ = meanLength(subdivEdges);
   cubeEdges.insert(cubeEdges.end(), subdivEdges.begin(), subdivEdges.end());
   if (!edgeVao_) {
     glGenVertexArrays(1, &edgeVao_);
@@ -368,6 +376,7 @@ bool Renderer::init() {
   flatViewProj_ = glGetUniformLocation(flatProgram_, "uViewProj");
   flatPointSize_ = glGetUniformLocation(flatProgram_, "uPointSize");
   flatRound_ = glGetUniformLocation(flatProgram_, "uRound");
+  flatAlphaScale_ = glGetUniformLocation(flatProgram_, "uAlphaScale");
 
   return true;
 }
@@ -441,6 +450,7 @@ void Renderer::drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4
   glUniformMatrix4fv(flatViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
   glUniform1f(flatPointSize_, pointSize);
   glUniform1i(flatRound_, mode == GL_POINTS ? 1 : 0);
+  glUniform1f(flatAlphaScale_, 1.0f);
   glBindVertexArray(batch.vao_);
   glDrawArrays(mode, 0, GLsizei(batch.size()));
 }
@@ -487,9 +497,21 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glUniform1f(flatPointSize_, 1.0f);
     glUniform1i(flatRound_, 0);
     glBindVertexArray(mesh->edgeVao_);
-    if (settings.showCubeEdges || wire) glDrawArrays(GL_LINES, 0, GLsizei(mesh->cubeEdgeCount_));
-    if (settings.showSubdivEdges || wire)
+    // Edges fade out as they get denser than a few pixels: a big model seen whole shows its
+    // shape, not a solid mesh of lines. Wireframe keeps them (they are all there is).
+    const float pixelsPerUnit = camera.viewport.y / (2.0f * camera.distance * std::tan(camera.fovY * 0.5f));
+    auto fade = [&](float meanLength, float from, float span, float floor) {
+      if (wire) return 1.0f;
+      return std::clamp((meanLength * pixelsPerUnit / pixelScale - from) / span, floor, 1.0f);
+    };
+    if (settings.showCubeEdges || wire) {
+      glUniform1f(flatAlphaScale_, fade(mesh->meanCubeEdge_, 3.0f, 6.0f, 0.15f));
+      glDrawArrays(GL_LINES, 0, GLsizei(mesh->cubeEdgeCount_));
+    }
+    if (settings.showSubdivEdges || wire) {
+      glUniform1f(flatAlphaScale_, fade(mesh->meanSubdivEdge_, 5.0f, 10.0f, 0.0f));
       glDrawArrays(GL_LINES, GLint(mesh->cubeEdgeCount_), GLsizei(mesh->subdivEdgeCount_));
+    }
     glEnable(GL_DEPTH_TEST);
   }
 

@@ -69,6 +69,7 @@ class MeshBuffers {
   unsigned edgeVao_ = 0, edgeVbo_ = 0;
   size_t opaqueCount_ = 0, transparentCount_ = 0;  // vertices (3 per triangle)
   size_t cubeEdgeCount_ = 0, subdivEdgeCount_ = 0;  // vertices (2 per edge): cube edges first
+  float meanCubeEdge_ = 1.0f, meanSubdivEdge_ = 1.0f;  // world length, for fading dense edges
   std::vector<glm::vec3> transparentCentroids_;     // one per transparent triangle
   std::vector<uint32_t> order_;
   glm::vec3 sortedFor_{NAN};
@@ -126,7 +127,7 @@ class Renderer {
   void drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4& viewProj, float pointSize = 1.0f);
   void updateGrid(const Camera& camera);
   unsigned litProgram_ = 0, flatProgram_ = 0;
-  int litViewProj_ = -1, litView_ = -1, litStripe_ = -1, flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1;
+  int litViewProj_ = -1, litView_ = -1, litStripe_ = -1, flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1, flatAlphaScale_ = -1;
   ColorBatch grid_, axes_, box_;
   int gridExtent_ = -1;
   glm::vec3 boxMinDrawn_{NAN}, boxMaxDrawn_{NAN};
