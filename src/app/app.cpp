@@ -253,6 +253,17 @@ void App::handleEvent(const SDL_Event& e) {
     case SDL_WINDOWEVENT:
       if (e.window.event == SDL_WINDOWEVENT_CLOSE && e.window.windowID == SDL_GetWindowID(window_)) quit_ = true;
       break;
+    case SDL_DROPFILE: {  // a file dropped on the window (native; the web has its own drop handler)
+      std::vector<uint8_t> bytes;
+      std::string error;
+      const std::string path = e.drop.file ? e.drop.file : "";
+      SDL_free(e.drop.file);
+      if (readWholeFile(path, bytes, error))
+        ui_->openBytes(path, bytes);
+      else
+        ui_->setStatus(error, true);
+      break;
+    }
     case SDL_KEYDOWN: {
       ui::KeyPress press;
       press.key = keyName(e.key.keysym.sym);
@@ -309,6 +320,13 @@ bool App::frame() {
   glViewport(0, 0, fbWidth, fbHeight);
   imgui_.draw();
 
+  // The window title names the document and the phase.
+  const std::string title = "Bricklayer - " + session_.documentName +
+                            (session_.editor.phase() == Phase::PostProcessing ? " (post-processing)" : "");
+  if (title != title_) {
+    title_ = title;
+    SDL_SetWindowTitle(window_, title_.c_str());
+  }
   ++frameCount_;
   if ((script_.empty() || script_.finished()) && !options_.screenshotPath.empty()) ++framesAfterScript_;
   if (!options_.screenshotPath.empty() && framesAfterScript_ >= options_.screenshotFrames) {

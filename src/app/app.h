@@ -62,6 +62,7 @@ class App {
   SDL_Window* window_ = nullptr;
   void* glContext_ = nullptr;
   bool quit_ = false;
+  std::string title_;
   int frameCount_ = 0, framesAfterScript_ = 0;
   int exitCode_ = 0;
   std::map<int64_t, std::pair<float, float>> fingers_;  // touch points in UI points
