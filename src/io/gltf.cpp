@@ -1,8 +1,9 @@
 // glTF 2.0, binary (.glb) and text (.gltf with the buffer embedded as a base64 data: URI).
-// One mesh with one primitive per distinct colour (material; alpha < 1 -> BLEND). Smooth faces
-// share one vertex per mesh vertex with the averaged normal; flat faces get their own vertices
-// with the face normal. Buffer: [POSITION | NORMAL | indices], each part 4-byte aligned.
+// One mesh with one primitive per distinct colour (material; alpha < 1 -> BLEND). Normals are
+// the renderer's shading normals (core/mesh/normals.h): smooth faces share vertices with the
+// averaged normal, flat faces get their own vertices with the face normal. Buffer: [POSITION | NORMAL | indices], each part 4-byte aligned.
 #include <map>
+#include <unordered_map>
 #include <tuple>
 
 #include <nlohmann/json.hpp>
@@ -40,23 +41,36 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
   if (!s.ok()) return Result<Built>::fail(s.error);
   const PolyMesh& m = *in.mesh;
 
-  // Vertices.
-  std::vector<char> usedBySmooth;
-  std::vector<glm::dvec3> smoothN = detail::smoothVertexNormals(m, usedBySmooth);
+  // Vertices: one per (mesh vertex, shading normal) pair, so smooth faces share vertices
+  // and flat faces (or corners across a crease) get their own.
+  std::vector<glm::vec3> cn = detail::shadingNormals(m);
   std::vector<glm::vec3> pos, nrm;
-  std::vector<uint32_t> smoothVertex(m.vertexCount(), UINT32_MAX);
-  for (size_t v = 0; v < m.vertexCount(); ++v)
-    if (usedBySmooth[v]) {
-      smoothVertex[v] = uint32_t(pos.size());
-      pos.emplace_back(m.positions[v] * o.scale);
-      nrm.emplace_back(smoothN[v]);
+  struct Key {
+    uint32_t vertex;
+    detail::Vec3Key n;
+    bool operator==(const Key& o) const { return vertex == o.vertex && n == o.n; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const { return detail::Vec3KeyHash()(k.n) ^ (size_t(k.vertex) * 0x9E3779B97F4A7C15ull); }
+  };
+  std::unordered_map<Key, uint32_t, KeyHash> glVertex;
+  glVertex.reserve(m.corners.size());
+  std::vector<uint32_t> cornerVertex(m.corners.size());
+  for (size_t c = 0; c < m.corners.size(); ++c) {
+    Key k{m.corners[c], detail::keyOf(cn[c])};
+    auto [it, fresh] = glVertex.emplace(k, uint32_t(pos.size()));
+    if (fresh) {
+      pos.emplace_back(m.positions[m.corners[c]] * o.scale);
+      nrm.push_back(cn[c]);
     }
+    cornerVertex[c] = it->second;
+  }
 
   // Primitives: one per distinct colour, in order of first use.
   std::map<std::tuple<float, float, float, float>, size_t> primOf;
   std::vector<Rgba> colours;
   std::vector<std::vector<uint32_t>> indices;
-  std::vector<uint32_t> tris, corner;
+  std::vector<uint32_t> tris;
   for (size_t f = 0; f < m.faceCount(); ++f) {
     const Rgba& c = m.faces[f].color;
     auto [it, fresh] = primOf.emplace(std::make_tuple(c.r, c.g, c.b, c.a), colours.size());
@@ -64,22 +78,8 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
       colours.push_back(c);
       indices.emplace_back();
     }
-    const uint32_t n = m.faceSize(f);
-    const uint32_t* v = m.faceCorners(f);
-    corner.resize(n);
-    if (m.faces[f].smooth) {
-      for (uint32_t i = 0; i < n; ++i) corner[i] = smoothVertex[v[i]];
-    } else {
-      glm::vec3 fn(detail::faceUnitNormal(m, f));
-      for (uint32_t i = 0; i < n; ++i) {
-        corner[i] = uint32_t(pos.size());
-        pos.emplace_back(m.positions[v[i]] * o.scale);
-        nrm.push_back(fn);
-      }
-    }
     detail::triangulateFace(m, f, tris);
-    for (uint32_t t : tris) indices[it->second].push_back(corner[t]);
-    if (pos.size() > 0xfffffff0u) return Result<Built>::fail("export: too many vertices for glTF");
+    for (uint32_t t : tris) indices[it->second].push_back(cornerVertex[m.faceStart[f] + t]);
   }
 
   Built out;

@@ -5,10 +5,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
+#include "core/mesh/normals.h"
 #include "io/format.h"
 
 namespace bl::io::detail {
@@ -99,26 +101,42 @@ inline glm::dvec3 unitOr(const glm::dvec3& v, const glm::dvec3& fallback) {
   return v / len;
 }
 
-// Per vertex: the normalized sum of the area-weighted normals of the smooth faces around it
-// (zero vector for vertices no smooth face uses). usedBySmooth marks those vertices.
-inline std::vector<glm::dvec3> smoothVertexNormals(const PolyMesh& m, std::vector<char>& usedBySmooth) {
-  std::vector<glm::dvec3> acc(m.vertexCount(), glm::dvec3(0.0));
-  usedBySmooth.assign(m.vertexCount(), 0);
-  for (size_t f = 0; f < m.faceCount(); ++f) {
-    if (!m.faces[f].smooth) continue;
-    glm::dvec3 n = newell(m, f);
-    const uint32_t* v = m.faceCorners(f);
-    for (uint32_t i = 0; i < m.faceSize(f); ++i) {
-      acc[v[i]] += n;
-      usedBySmooth[v[i]] = 1;
+inline glm::dvec3 faceUnitNormal(const PolyMesh& m, size_t f) { return unitOr(newell(m, f), glm::dvec3(0, 1, 0)); }
+
+// Shading normals per face corner, the same the renderer draws (core/mesh/normals.h: flat faces
+// flat, smooth faces averaged over the smooth faces around the vertex within the crease angle),
+// made safe for exporters: a corner without a usable normal (degenerate faces) gets its face's
+// normal or +y, so every exported normal has unit length.
+inline std::vector<glm::vec3> shadingNormals(const PolyMesh& m) {
+  std::vector<glm::vec3> n = cornerNormals(m);
+  for (size_t f = 0; f < m.faceCount(); ++f)
+    for (uint32_t c = m.faceStart[f]; c < m.faceStart[f + 1]; ++c) {
+      double len = glm::length(glm::dvec3(n[c]));
+      if (!(len > 0.99 && len < 1.01)) n[c] = glm::vec3(faceUnitNormal(m, f));
     }
-  }
-  for (size_t i = 0; i < acc.size(); ++i)
-    if (usedBySmooth[i]) acc[i] = unitOr(acc[i], glm::dvec3(0, 1, 0));
-  return acc;
+  return n;
 }
 
-inline glm::dvec3 faceUnitNormal(const PolyMesh& m, size_t f) { return unitOr(newell(m, f), glm::dvec3(0, 1, 0)); }
+struct Vec3Key {
+  uint32_t x, y, z;
+  bool operator==(const Vec3Key& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+inline Vec3Key keyOf(const glm::vec3& v) {
+  Vec3Key k;
+  glm::vec3 c = v + glm::vec3(0.0f);  // -0 -> +0
+  std::memcpy(&k.x, &c.x, 4);
+  std::memcpy(&k.y, &c.y, 4);
+  std::memcpy(&k.z, &c.z, 4);
+  return k;
+}
+struct Vec3KeyHash {
+  size_t operator()(const Vec3Key& k) const {
+    uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
+    h ^= (h >> 29) + k.y * 0xBF58476D1CE4E5B9ull;
+    h ^= (h >> 31) + k.z * 0x94D049BB133111EBull;
+    return size_t(h ^ (h >> 32));
+  }
+};
 
 // Triangles of face f as corner triples (indices into the face's corners): quads are cut
 // along the shorter diagonal, other polygons fanned from corner 0.

@@ -1,5 +1,5 @@
-// Wavefront OBJ + MTL. Export: quads stay quads, one material per distinct RGBA, smooth faces
-// share averaged vertex normals ("s 1"), flat faces get one normal each ("s off").
+// Wavefront OBJ + MTL. Export: quads stay quads, one material per distinct RGBA, normals per
+// corner as the renderer shades them (core/mesh/normals.h), "s 1" / "s off" for smooth / flat runs.
 // Import: tinyobjloader parses faces, materials and smoothing groups; a line-based pre-scan
 // checks what tinyobjloader accepts silently (indices out of range, bad numbers) and gives
 // the line of the problem. Positions come from the pre-scan (exact strtod).
@@ -252,21 +252,18 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
     line = "v " + fmtDouble(p.x * o.scale) + " " + fmtDouble(p.y * o.scale) + " " + fmtDouble(p.z * o.scale) + "\n";
     detail::append(obj.bytes, line);
   }
-  // Normals: smooth vertices first (in vertex order), then one per flat face.
-  std::vector<char> usedBySmooth;
-  std::vector<glm::dvec3> vn = detail::smoothVertexNormals(m, usedBySmooth);
-  std::vector<uint32_t> vertexNormal(m.vertexCount(), 0);
-  uint32_t next = 1;
-  auto writeNormal = [&](const glm::dvec3& n) {
-    glm::vec3 f(n);
-    detail::append(obj.bytes, "vn " + fmtFloat(f.x) + " " + fmtFloat(f.y) + " " + fmtFloat(f.z) + "\n");
-    return next++;
-  };
-  for (size_t v = 0; v < m.vertexCount(); ++v)
-    if (usedBySmooth[v]) vertexNormal[v] = writeNormal(vn[v]);
-  std::vector<uint32_t> faceNormal(m.faceCount(), 0);
-  for (size_t f = 0; f < m.faceCount(); ++f)
-    if (!m.faces[f].smooth) faceNormal[f] = writeNormal(detail::faceUnitNormal(m, f));
+  // Normals: the shading normal of every corner (as drawn), each distinct one written once.
+  std::vector<glm::vec3> cn = detail::shadingNormals(m);
+  std::unordered_map<detail::Vec3Key, uint32_t, detail::Vec3KeyHash> normalId;
+  std::vector<uint32_t> cornerNormal(m.corners.size());
+  for (size_t c = 0; c < m.corners.size(); ++c) {
+    auto [it, fresh] = normalId.emplace(detail::keyOf(cn[c]), uint32_t(normalId.size() + 1));
+    if (fresh) {
+      const glm::vec3& n = cn[c];
+      detail::append(obj.bytes, "vn " + fmtFloat(n.x) + " " + fmtFloat(n.y) + " " + fmtFloat(n.z) + "\n");
+    }
+    cornerNormal[c] = it->second;
+  }
 
   size_t curMat = SIZE_MAX;
   int curSmooth = -1;
@@ -282,10 +279,8 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
     }
     line = "f";
     const uint32_t* v = m.faceCorners(f);
-    for (uint32_t i = 0; i < m.faceSize(f); ++i) {
-      uint32_t n = sm ? vertexNormal[v[i]] : faceNormal[f];
-      line += " " + std::to_string(v[i] + 1) + "//" + std::to_string(n);
-    }
+    for (uint32_t i = 0; i < m.faceSize(f); ++i)
+      line += " " + std::to_string(v[i] + 1) + "//" + std::to_string(cornerNormal[m.faceStart[f] + i]);
     line += '\n';
     detail::append(obj.bytes, line);
   }

@@ -101,7 +101,7 @@ TEST_CASE("OBJ write -> read keeps faces, positions, colours and smooth flags", 
   REQUIRE(viaName.ok());
 }
 
-TEST_CASE("OBJ normals: smooth vertices averaged, flat faces their own", "[io][obj]") {
+TEST_CASE("OBJ normals: the shading normals, each distinct one written once", "[io][obj]") {
   // One cube: smooth top face, everything else flat.
   CubeGrid g;
   Cube c;
@@ -112,8 +112,16 @@ TEST_CASE("OBJ normals: smooth vertices averaged, flat faces their own", "[io][o
   std::string obj = textOf(write(&io::writeObj, &m)[0].bytes);
   size_t vn = 0;
   for (size_t p = 0; (p = obj.find("\nvn ", p)) != std::string::npos; ++p) ++vn;
-  REQUIRE(vn == 4 + 5);  // 4 vertices of the smooth face + 5 flat faces
+  REQUIRE(vn == 6);  // the smooth top face alone is flat too: six axis normals
   REQUIRE(obj.find("vn 0 1 0\n") != std::string::npos);
+  // A smooth sphere: corners at one vertex share one normal, pointing outwards.
+  PolyMesh ball = subdivide(shellOf(loadExample("sphere")), 2);
+  auto files = write(&io::writeObj, &ball);
+  std::string text = textOf(files[0].bytes);
+  size_t balls = 0;
+  for (size_t p = 0; (p = text.find("\nvn ", p)) != std::string::npos; ++p) ++balls;
+  REQUIRE(balls <= ball.vertexCount());
+  REQUIRE(balls > ball.vertexCount() / 2);
   REQUIRE(obj.find("s 1\n") != std::string::npos);
   REQUIRE(obj.find("s off\n") != std::string::npos);
 }
