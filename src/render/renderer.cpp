@@ -94,6 +94,34 @@ void main() {
 }
 )";
 
+struct ThickVertex {
+  glm::vec3 pos, other;
+  glm::vec4 color;
+  float side;  // -1 / +1: which side of the segment this corner of the quad lies on
+};
+
+const char* kThickVertex = R"(
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec3 aOther;
+layout(location = 2) in vec4 aColor;
+layout(location = 3) in float aSide;
+uniform mat4 uViewProj;
+uniform vec2 uViewport;
+uniform float uWidth;
+out vec4 vColor;
+void main() {
+  vec4 a = uViewProj * vec4(aPos, 1.0);
+  vec4 b = uViewProj * vec4(aOther, 1.0);
+  vec2 dir = (b.xy / b.w - a.xy / a.w) * uViewport;
+  float len = length(dir);
+  dir = len > 1e-6 ? dir / len : vec2(1.0, 0.0);
+  vec2 normal = vec2(-dir.y, dir.x);
+  a.xy += normal * aSide * uWidth / uViewport * a.w;  // uWidth pixels across (2 NDC = viewport)
+  gl_Position = a;
+  vColor = aColor;
+}
+)";
+
 unsigned compile(unsigned type, const char* body, std::string& error) {
   const unsigned shader = glCreateShader(type);
   const char* sources[2] = {glslHeader(), body};
@@ -165,6 +193,44 @@ void ColorBatch::set(const std::vector<ColorVertex>& vertices) {
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(ColorVertex)), vertices.data(), GL_DYNAMIC_DRAW);
   count_ = vertices.size();
+}
+
+// ---------------------------------------------------------------- ThickLines
+
+ThickLines::~ThickLines() {
+  if (vbo_) glDeleteBuffers(1, &vbo_);
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+}
+
+void ThickLines::set(const std::vector<ColorVertex>& segments) {
+  if (!vao_) {
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &vbo_);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(ThickVertex), (void*)offsetof(ThickVertex, pos));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(ThickVertex), (void*)offsetof(ThickVertex, other));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(ThickVertex), (void*)offsetof(ThickVertex, color));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(ThickVertex), (void*)offsetof(ThickVertex, side));
+    glBindVertexArray(0);
+  }
+  std::vector<ThickVertex> quads;
+  quads.reserve(segments.size() * 3);
+  for (size_t i = 0; i + 1 < segments.size(); i += 2) {
+    const ColorVertex& a = segments[i];
+    const ColorVertex& b = segments[i + 1];
+    // Seen from b, the sides swap: "other" points back, so b's side is negated.
+    const ThickVertex a0{a.pos, b.pos, a.color, -1.0f}, a1{a.pos, b.pos, a.color, 1.0f};
+    const ThickVertex b0{b.pos, a.pos, b.color, 1.0f}, b1{b.pos, a.pos, b.color, -1.0f};
+    for (const ThickVertex& v : {a0, a1, b1, a0, b1, b0}) quads.push_back(v);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(quads.size() * sizeof(ThickVertex)), quads.data(), GL_DYNAMIC_DRAW);
+  count_ = quads.size();
 }
 
 // ---------------------------------------------------------------- MeshBuffers
@@ -363,13 +429,18 @@ void RenderTarget::unbind() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
 Renderer::~Renderer() {
   if (litProgram_) glDeleteProgram(litProgram_);
   if (flatProgram_) glDeleteProgram(flatProgram_);
+  if (thickProgram_) glDeleteProgram(thickProgram_);
 }
 
 bool Renderer::init() {
   error_.clear();
   litProgram_ = link(kLitVertex, kLitFragment, error_);
   flatProgram_ = link(kFlatVertex, kFlatFragment, error_);
-  if (!litProgram_ || !flatProgram_) return false;
+  thickProgram_ = link(kThickVertex, kFlatFragment, error_);
+  if (!litProgram_ || !flatProgram_ || !thickProgram_) return false;
+  thickViewProj_ = glGetUniformLocation(thickProgram_, "uViewProj");
+  thickViewport_ = glGetUniformLocation(thickProgram_, "uViewport");
+  thickWidth_ = glGetUniformLocation(thickProgram_, "uWidth");
   litViewProj_ = glGetUniformLocation(litProgram_, "uViewProj");
   litView_ = glGetUniformLocation(litProgram_, "uView");
   litStripe_ = glGetUniformLocation(litProgram_, "uStripeWidth");
@@ -453,6 +524,21 @@ void Renderer::drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4
   glUniform1f(flatAlphaScale_, 1.0f);
   glBindVertexArray(batch.vao_);
   glDrawArrays(mode, 0, GLsizei(batch.size()));
+}
+
+void Renderer::drawThick(const ThickLines& lines, const glm::mat4& viewProj, const glm::vec2& viewport, float widthPixels) {
+  if (lines.size() == 0) return;
+  glUseProgram(thickProgram_);
+  glUniformMatrix4fv(thickViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
+  glUniform2f(thickViewport_, viewport.x, viewport.y);
+  glUniform1f(thickWidth_, widthPixels);
+  glUniform1i(glGetUniformLocation(thickProgram_, "uRound"), 0);
+  // Pulled towards the eye: half of each quad would otherwise sink into the faces it lies on.
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(-2.0f, -8.0f);
+  glBindVertexArray(lines.vao_);
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(lines.size()));
+  glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
 void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSettings& settings, float pixelScale) {
@@ -566,11 +652,11 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
   }
 
   if (settings.mode != DrawMode::Solid) glDisable(GL_DEPTH_TEST);
-  if (scene.hoverLines) drawBatch(*scene.hoverLines, GL_LINES, viewProj);
+  if (scene.hoverLines) drawThick(*scene.hoverLines, viewProj, camera.viewport, 4.0f * pixelScale);
   glEnable(GL_DEPTH_TEST);
   if (scene.selectedLines) {
     if (settings.mode != DrawMode::Solid) glDisable(GL_DEPTH_TEST);
-    drawBatch(*scene.selectedLines, GL_LINES, viewProj);
+    drawThick(*scene.selectedLines, viewProj, camera.viewport, 3.0f * pixelScale);
     glEnable(GL_DEPTH_TEST);
   }
   // Selected vertices stay visible through the surface: in a subdivided view the lattice

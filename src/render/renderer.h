@@ -45,6 +45,24 @@ class ColorBatch {
   size_t count_ = 0;
 };
 
+// Lines drawn several pixels wide (WebGL2 and GL core draw GL_LINES one pixel wide only):
+// each segment becomes a screen-aligned quad in the vertex shader. Selected and hovered edges.
+class ThickLines {
+ public:
+  ThickLines() = default;
+  ThickLines(const ThickLines&) = delete;
+  ThickLines& operator=(const ThickLines&) = delete;
+  ~ThickLines();
+  // Pairs of endpoints, as for GL_LINES.
+  void set(const std::vector<ColorVertex>& segments);
+  size_t size() const { return count_; }
+
+ private:
+  friend class Renderer;
+  unsigned vao_ = 0, vbo_ = 0;
+  size_t count_ = 0;  // vertices (6 per segment)
+};
+
 // Per-face tint baked into the mesh buffers.
 enum FaceTint : uint8_t { kTintNone = 0, kTintSelected = 1 };
 
@@ -99,9 +117,9 @@ class RenderTarget {
 struct Scene {
   MeshBuffers* mesh = nullptr;
   const ColorBatch* hoverTriangles = nullptr;  // drawn over the faces
-  const ColorBatch* hoverLines = nullptr;
+  const ThickLines* hoverLines = nullptr;
   const ColorBatch* hoverPoints = nullptr;
-  const ColorBatch* selectedLines = nullptr;
+  const ThickLines* selectedLines = nullptr;
   const ColorBatch* selectedPoints = nullptr;
   bool haveBox = false;
   glm::vec3 boxMin{0.0f}, boxMax{0.0f};
@@ -125,8 +143,10 @@ class Renderer {
 
  private:
   void drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4& viewProj, float pointSize = 1.0f);
+  void drawThick(const ThickLines& lines, const glm::mat4& viewProj, const glm::vec2& viewport, float widthPixels);
   void updateGrid(const Camera& camera);
-  unsigned litProgram_ = 0, flatProgram_ = 0;
+  unsigned litProgram_ = 0, flatProgram_ = 0, thickProgram_ = 0;
+  int thickViewProj_ = -1, thickViewport_ = -1, thickWidth_ = -1;
   int litViewProj_ = -1, litView_ = -1, litStripe_ = -1, flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1, flatAlphaScale_ = -1;
   ColorBatch grid_, axes_, box_;
   int gridExtent_ = -1;

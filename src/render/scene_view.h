@@ -41,7 +41,8 @@ class SceneView {
   void rebuildSelectionOverlay(const Editor& editor);
   MeshBuffers buffers_;
   TriangleBvh bvh_;
-  ColorBatch selectedLines_, selectedPoints_, hoverTriangles_, hoverLines_, hoverPoints_;
+  ColorBatch selectedPoints_, hoverTriangles_, hoverPoints_;
+  ThickLines selectedLines_, hoverLines_;
   Highlight hover_;
   std::vector<glm::vec3> selectedPointPositions_;  // selected vertices and edge ends
   bool haveSelectionBounds_ = false;

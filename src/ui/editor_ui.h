@@ -138,6 +138,7 @@ class EditorUi {
   bool graphicsReady_ = false;
   bool swapped_ = false;  // main view shows the next cube, the small window the model
   bool framedOnce_ = false;
+  Phase shownPhase_ = Phase::Modelling;  // the phase the tabs were last drawn for
 
   ViewRect viewRect_, previewRect_;
   float pixelScale_ = 1.0f;

@@ -70,8 +70,14 @@ void EditorUi::sidePanel() {
   tipText("How the model is drawn: solid faces, edges only, or its bounding box");
 
   refreshForm();
+  // Entering or leaving post-processing brings up the tab that works in that phase.
+  const Phase phase = editor().phase();
+  const bool phaseChanged = phase != shownPhase_;
+  shownPhase_ = phase;
+  const ImGuiTabItemFlags showPost = phaseChanged && phase == Phase::PostProcessing ? ImGuiTabItemFlags_SetSelected : 0;
+  const ImGuiTabItemFlags showForm = phaseChanged && phase == Phase::Modelling ? ImGuiTabItemFlags_SetSelected : 0;
   if (ImGui::BeginTabBar("tabs")) {
-    const bool faceForm = ImGui::BeginTabItem("Face form");
+    const bool faceForm = ImGui::BeginTabItem("Face form", nullptr, showForm);
     record("tab.faceform");
     tipText("Shape factors of each face of the selected cubes");
     if (faceForm) {
@@ -85,7 +91,7 @@ void EditorUi::sidePanel() {
       colourTab();
       ImGui::EndTabItem();
     }
-    const bool post = ImGui::BeginTabItem("Post-processing");
+    const bool post = ImGui::BeginTabItem("Post-processing", nullptr, showPost);
     record("tab.post");
     tipText("Free mesh editing: position, scale, subdivision");
     if (post) {
