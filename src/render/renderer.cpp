@@ -24,14 +24,13 @@ struct MeshVertex {
   glm::vec3 pos;
   glm::vec3 normal;
   uint8_t color[4];
-  float selected;  // 1: drawn striped red, readable on any face colour (also on red faces)
 };
 
 const char* kLitVertex = R"(
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec4 aColor;
-layout(location = 3) in float aSelected;
+layout(location = 3) in float aSelected;  // from its own buffer: the selection changes alone
 uniform mat4 uViewProj;
 uniform mat4 uView;
 out vec3 vNormal;
@@ -236,14 +235,14 @@ void ThickLines::set(const std::vector<ColorVertex>& segments) {
 // ---------------------------------------------------------------- MeshBuffers
 
 MeshBuffers::~MeshBuffers() {
-  const unsigned buffers[3] = {vbo_, ibo_, edgeVbo_};
+  const unsigned buffers[4] = {vbo_, ibo_, edgeVbo_, tintVbo_};
   for (unsigned b : buffers)
     if (b) glDeleteBuffers(1, &b);
   if (vao_) glDeleteVertexArrays(1, &vao_);
   if (edgeVao_) glDeleteVertexArrays(1, &edgeVao_);
 }
 
-void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceTint) {
+void MeshBuffers::upload(const PolyMesh& mesh) {
   const size_t nv = mesh.vertexCount(), nf = mesh.faceCount();
   // Area-weighted (Newell) normals: a face's own for flat shading, summed over the smooth
   // faces around a vertex for smooth shading.
@@ -263,6 +262,7 @@ void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceT
   }
 
   std::vector<MeshVertex> opaque, transparent;
+  std::vector<uint32_t> opaqueFaces, transparentFaces;  // the face of each vertex
   opaque.reserve(mesh.corners.size() * 3);
   transparentCentroids_.clear();
   bboxMin_ = glm::vec3(INFINITY);
@@ -276,9 +276,9 @@ void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceT
   for (size_t f = 0; f < nf; ++f) {
     const FaceData& data = mesh.faces[f];
     const glm::vec4 color(data.color.r, data.color.g, data.color.b, data.color.a);
-    const bool selected = f < faceTint.size() && faceTint[f] == kTintSelected;
-    const bool isTransparent = color.a < 0.999f && !selected;  // the shader makes selected faces opaque enough
+    const bool isTransparent = color.a < 0.999f;
     std::vector<MeshVertex>& out = isTransparent ? transparent : opaque;
+    std::vector<uint32_t>& outFaces = isTransparent ? transparentFaces : opaqueFaces;
     const uint32_t n = mesh.faceSize(f);
     const uint32_t* c = mesh.faceCorners(f);
     auto vertex = [&](uint32_t v) {
@@ -289,13 +289,13 @@ void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceT
       mv.color[1] = toByte(color.g);
       mv.color[2] = toByte(color.b);
       mv.color[3] = toByte(color.a);
-      mv.selected = selected ? 1.0f : 0.0f;
       return mv;
     };
     for (uint32_t i = 1; i + 1 < n; ++i) {
       out.push_back(vertex(c[0]));
       out.push_back(vertex(c[i]));
       out.push_back(vertex(c[i + 1]));
+      outFaces.insert(outFaces.end(), 3, uint32_t(f));
       if (isTransparent)
         transparentCentroids_.push_back((out[out.size() - 1].pos + out[out.size() - 2].pos + out[out.size() - 3].pos) / 3.0f);
     }
@@ -303,6 +303,8 @@ void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceT
   opaqueCount_ = opaque.size();
   transparentCount_ = transparent.size();
   opaque.insert(opaque.end(), transparent.begin(), transparent.end());
+  vertexFace_ = std::move(opaqueFaces);
+  vertexFace_.insert(vertexFace_.end(), transparentFaces.begin(), transparentFaces.end());
 
   if (!vao_) {
     glGenVertexArrays(1, &vao_);
@@ -316,14 +318,17 @@ void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceT
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, normal));
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, color));
+    glGenBuffers(1, &tintVbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
     glEnableVertexAttribArray(3);
-    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, selected));
+    glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);  // part of the VAO state
     glBindVertexArray(0);
   }
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(opaque.size() * sizeof(MeshVertex)), opaque.data(), GL_STATIC_DRAW);
   sortedFor_ = glm::vec3(NAN);
+  setTint({});
 
   // Edges, each once (a closed mesh lists every edge twice, once per side).
   std::vector<ColorVertex> cubeEdges, subdivEdges;
@@ -363,6 +368,14 @@ void MeshBuffers::upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceT
   }
   glBindBuffer(GL_ARRAY_BUFFER, edgeVbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(cubeEdges.size() * sizeof(ColorVertex)), cubeEdges.data(), GL_STATIC_DRAW);
+}
+
+void MeshBuffers::setTint(const std::vector<uint8_t>& faceTint) {
+  std::vector<uint8_t> perVertex(vertexFace_.size(), 0);
+  for (size_t v = 0; v < vertexFace_.size(); ++v)
+    if (vertexFace_[v] < faceTint.size() && faceTint[vertexFace_[v]] == kTintSelected) perVertex[v] = 255;
+  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(perVertex.size()), perVertex.data(), GL_DYNAMIC_DRAW);
 }
 
 void MeshBuffers::sortTransparent(const glm::vec3& eye) {

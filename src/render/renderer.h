@@ -74,8 +74,10 @@ class MeshBuffers {
   MeshBuffers(const MeshBuffers&) = delete;
   MeshBuffers& operator=(const MeshBuffers&) = delete;
   ~MeshBuffers();
-  // faceTint: one entry per face, or empty for no tint.
-  void upload(const PolyMesh& mesh, const std::vector<uint8_t>& faceTint);
+  // The mesh's geometry (clears the tint).
+  void upload(const PolyMesh& mesh);
+  // One FaceTint per face of the uploaded mesh (empty: none); cheap next to upload().
+  void setTint(const std::vector<uint8_t>& faceTint);
   bool empty() const { return opaqueCount_ + transparentCount_ == 0; }
   glm::vec3 bboxMin() const { return bboxMin_; }
   glm::vec3 bboxMax() const { return bboxMax_; }
@@ -83,7 +85,8 @@ class MeshBuffers {
  private:
   friend class Renderer;
   void sortTransparent(const glm::vec3& eye);
-  unsigned vao_ = 0, vbo_ = 0, ibo_ = 0;
+  unsigned vao_ = 0, vbo_ = 0, ibo_ = 0, tintVbo_ = 0;
+  std::vector<uint32_t> vertexFace_;  // face of each drawn vertex, for setTint
   unsigned edgeVao_ = 0, edgeVbo_ = 0;
   size_t opaqueCount_ = 0, transparentCount_ = 0;  // vertices (3 per triangle)
   size_t cubeEdgeCount_ = 0, subdivEdgeCount_ = 0;  // vertices (2 per edge): cube edges first

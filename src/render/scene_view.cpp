@@ -33,13 +33,14 @@ void SceneView::sync(const Editor& editor) {
   phase_ = editor.phase();
   mesh_ = &editor.displayMesh();
   if (modelChanged) {
+    buffers_.upload(*mesh_);
     bvh_.build(*mesh_);
     ++meshGeneration_;
     hover_ = Highlight();
     setHover(Highlight());
   }
   const std::vector<uint8_t> tint = selectedFaceTint(editor, *mesh_);
-  buffers_.upload(*mesh_, tint);
+  buffers_.setTint(tint);
   rebuildSelectionOverlay(editor);
 
   haveSelectionBounds_ = false;
