@@ -87,6 +87,13 @@ test('build a model with the mouse and keyboard', async () => {
     await press(page, 'Control+y');
     assert.deepEqual(cubeAt(parseBrl(await brlText(page)), 0, 2, 0).faces[TOP].color, after, 'Ctrl+Y redoes the colour');
 
+    // A subdivision level from the slider under the preview (a click near its middle): the
+    // sphere-shaped face rounds the top, so the volume drops below the 4 cubes' 4.
+    await click(page, 'preview.level', { dx: 0.45 });
+    s = await stats(page);
+    assert.ok(s.subdivLevel >= 1, `the slider set a subdivision level (${s.subdivLevel})`);
+    assert.ok(s.volume < 4 - 1e-3, `the sphere-shaped top face rounds the model (volume ${s.volume})`);
+
     s = await stats(page);
     assert.equal(s.cubes, 4);
     assert.equal(s.closed, true, 'closed');
@@ -96,7 +103,7 @@ test('build a model with the mouse and keyboard', async () => {
     const d = await debug(page);
     assert.equal(d.statusIsError, false, `no error in the status bar (${d.status})`);
     await press(page, 'Escape');  // select none: the colour shows
-    await screenshot(page, '07-model');
+    await screenshot(page, '07-model-subdivided');
     assert.deepEqual(errors, [], 'no console errors');
   } finally {
     await browser.close();
