@@ -214,6 +214,18 @@
     requestAnimationFrame(tick);
   });
 
+  // ---- the editor's Ctrl shortcuts are not the browser's (Ctrl+S would save the page, Ctrl+O open
+  // a file, Ctrl+A select the page text). SDL still sees the key: only the default is prevented.
+  // Ctrl+C/V/X (clipboard) and keys typed into the host page's own fields are left alone.
+  const editorKeys = new Set(['a', 'b', 'd', 'e', 'f', 'g', 'h', 'i', 'k', 'l', 'o', 'p', 'r', 's', 'u', 'y', 'z']);
+  window.addEventListener('keydown', function (e) {
+    if (!(e.ctrlKey || e.metaKey) || e.altKey || !e.key || !editorKeys.has(e.key.toLowerCase())) return;
+    const t = e.target;
+    if (t && t !== document.body && t !== document.documentElement && t !== Module.canvas && t !== window) return;
+    if (e.key.toLowerCase() === 'r' && !isReady) return;  // reload while loading stays possible
+    e.preventDefault();
+  }, true);
+
   // ---- drag and drop: a dropped file opens through the same path as a picked one ----
   function hasFiles(e) { return e.dataTransfer && Array.prototype.indexOf.call(e.dataTransfer.types || [], 'Files') >= 0; }
   window.addEventListener('dragover', function (e) {

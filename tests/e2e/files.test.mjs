@@ -173,3 +173,25 @@ test('a file dropped onto the page opens; a broken one shows an error', async ()
     await browser.close();
   }
 });
+
+test('Ctrl+S saves the model as a download, not the page', async () => {
+  const { browser, page, errors } = await openEditor();
+  try {
+    await page.evaluate(() => {
+      window.__lastKey = null;
+      window.addEventListener('keydown', (e) => { window.__lastKey = { key: e.key, prevented: e.defaultPrevented }; });
+    });
+    await page.mouse.click(400, 400, { button: 'middle' });  // focus the page without editing
+    const download = page.waitForEvent('download', { timeout: 15000 });
+    await page.keyboard.press('Control+s');
+    const d = await download;
+    assert.match(d.suggestedFilename(), /\.brl$/);
+    const text = fs.readFileSync(await saveDownload(d), 'utf8');
+    assert.match(text, /^(#.*\n)*type 1\n/, 'a BRL type 1 file');
+    const key = await page.evaluate(() => window.__lastKey);
+    assert.equal(key.prevented, true, 'the browser\'s own Ctrl+S is prevented');
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
