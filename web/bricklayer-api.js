@@ -214,6 +214,15 @@
     requestAnimationFrame(tick);
   });
 
+  // ---- a lost WebGL context (GPU reset, driver update, too many tabs) cannot be rebuilt by the
+  // app: say so instead of showing a frozen picture.
+  if (Module.canvas) {
+    Module.canvas.addEventListener('webglcontextlost', function (e) {
+      e.preventDefault();
+      emit('error', 'The graphics context was lost (GPU reset or low memory). Reload the page to continue.');
+    });
+  }
+
   // ---- the editor's Ctrl shortcuts are not the browser's (Ctrl+S would save the page, Ctrl+O open
   // a file, Ctrl+A select the page text). SDL still sees the key: only the default is prevented.
   // Ctrl+C/V/X (clipboard) and keys typed into the host page's own fields are left alone.

@@ -88,6 +88,19 @@ test('without WebGL2 the page says so clearly', async () => {
   }
 });
 
+test('a lost WebGL context is reported on the page', async () => {
+  const { browser, page } = await openEditor();
+  try {
+    await page.evaluate(() => document.getElementById('canvas').getContext('webgl2').getExtension('WEBGL_lose_context').loseContext());
+    await page.waitForFunction(() => /graphics context was lost/.test(document.getElementById('status').textContent));
+    assert.ok(await page.isVisible('#overlay'));
+    const s = await stats(page);
+    assert.ok(s.ok && s.cubes > 0, 'the model is still there (the API still answers)');
+  } finally {
+    await browser.close();
+  }
+});
+
 test('startup time and download size (build/web/metrics.json)', async () => {
   const web = path.join(root, 'build/web');
   const gz = (f) => zlib.gzipSync(fs.readFileSync(path.join(web, f)), { level: 9 }).length;
