@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -177,9 +178,11 @@ bool App::init(std::string& error) {
     std::string err;
     if (!app::saveFile(name, bytes, &err)) return name + " (failed: " + err + ")";
 #ifdef __EMSCRIPTEN__
-    return name;
+    return name;  // a download
 #else
-    return name + " in the current folder";
+    std::error_code ec;
+    const std::filesystem::path where = std::filesystem::absolute(name, ec);
+    return ec ? name : where.string();
 #endif
   };
 #ifdef __EMSCRIPTEN__

@@ -154,7 +154,6 @@ class EditorUi {
   float ppPos_[3] = {0, 0, 0};
   bool ppRelative_[3] = {true, true, true};
   float ppScale_[3] = {1, 1, 1};
-  int enterLevel_ = -1;
 
   // Face form and Colour tabs: edited copies of the first selected element's attributes,
   // refreshed from the model while no widget is being dragged.
