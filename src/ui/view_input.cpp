@@ -3,6 +3,7 @@
 // as drawn and maps the hit back to what the select command takes.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include <glm/geometric.hpp>
@@ -28,6 +29,34 @@ struct EditorUi::PickTarget {
 namespace {
 
 Json cellJson(const glm::ivec3& c) { return Json::array({c.x, c.y, c.z}); }
+
+// The twelve edges of the unit cube at a cell: where build mode will place the next cube.
+std::vector<std::pair<glm::vec3, glm::vec3>> cubeOutline(const glm::ivec3& cell) {
+  std::vector<std::pair<glm::vec3, glm::vec3>> lines;
+  const glm::vec3 lo(cell), hi = lo + glm::vec3(1.0f);
+  for (int axis = 0; axis < 3; ++axis)
+    for (int k = 0; k < 4; ++k) {
+      glm::vec3 a, b;
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      a[axis] = lo[axis];
+      b[axis] = hi[axis];
+      a[u] = b[u] = (k & 1) ? hi[u] : lo[u];
+      a[v] = b[v] = (k & 2) ? hi[v] : lo[v];
+      lines.push_back({a, b});
+    }
+  return lines;
+}
+
+// Build mode without a face under the pointer: the ground cell (y = 0) the ray meets.
+std::optional<glm::ivec3> groundCell(const render::Camera& camera, glm::vec2 viewPixel) {
+  glm::vec3 origin, dir;
+  camera.ray(viewPixel, origin, dir);
+  if (std::fabs(dir.y) < 1e-6f) return std::nullopt;
+  const float t = -origin.y / dir.y;
+  if (t <= 0) return std::nullopt;
+  const glm::vec3 p = origin + dir * t;
+  return glm::ivec3(int(std::floor(p.x)), 0, int(std::floor(p.z)));
+}
 
 float pointSegmentDistance(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
   const glm::vec2 ab = b - a;
@@ -274,13 +303,8 @@ void EditorUi::buildAt(glm::vec2 viewPixel) {
     return;
   }
   // Nothing under the pointer: place the cube on the ground grid (y = 0) where the ray meets it.
-  glm::vec3 origin, dir;
-  camera_.ray(viewPixel, origin, dir);
-  if (std::fabs(dir.y) < 1e-6f) return;
-  const float t = -origin.y / dir.y;
-  if (t <= 0) return;
-  const glm::vec3 p = origin + dir * t;
-  run({{"op", "addCube"}, {"x", int(std::floor(p.x))}, {"y", 0}, {"z", int(std::floor(p.z))}});
+  if (const auto cell = groundCell(camera_, viewPixel))
+    run({{"op", "addCube"}, {"x", cell->x}, {"y", cell->y}, {"z", cell->z}});
 }
 
 void EditorUi::updateHover(glm::vec2 viewPixel, bool inside) {
@@ -296,13 +320,18 @@ void EditorUi::updateHover(glm::vec2 viewPixel, bool inside) {
     return;
   }
   PickTarget target = pick(viewPixel);
-  if (buildMode_ && target.hit && target.dir >= 0) {
-    // Show the face the new cube will stand on.
-    indexDisplayFaces();
+  if (buildMode_ && editor().phase() == Phase::Modelling) {
+    // Show the face the new cube will stand on and the outline of that cube.
     render::Highlight h;
-    const auto& sources = editor().faceSources();
-    const int32_t src = mainView_.mesh().faces[target.displayFace].source;
-    if (src >= 0 && size_t(src) < sources.size()) h.faces = displayFacesOfSource_[src];
+    if (target.hit && target.dir >= 0) {
+      indexDisplayFaces();
+      const auto& sources = editor().faceSources();
+      const int32_t src = mainView_.mesh().faces[target.displayFace].source;
+      if (src >= 0 && size_t(src) < sources.size()) h.faces = displayFacesOfSource_[src];
+      h.lines = cubeOutline(target.cell + dirNormal(target.dir));
+    } else if (!target.hit) {
+      if (const auto cell = groundCell(camera_, viewPixel)) h.lines = cubeOutline(*cell);
+    }
     mainView_.setHover(h);
     return;
   }
