@@ -412,6 +412,26 @@ void EditorUi::viewWindow() {
     dl->AddRectFilled(lo, hi, IM_COL32(240, 60, 40, 40));
     dl->AddRect(lo, hi, IM_COL32(240, 80, 60, 220));
   }
+  // Orientation gizmo, bottom-left: where x, y and z point from this camera.
+  {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const render::Camera& cam = swapped_ ? previewCamera_ : camera_;
+    const glm::mat4 view = cam.view();
+    const ImVec2 centre(viewRect_.x + 42.0f, viewRect_.y + viewRect_.h - 42.0f);
+    const ImU32 colours[3] = {IM_COL32(230, 60, 60, 255), IM_COL32(70, 200, 70, 255), IM_COL32(70, 110, 240, 255)};
+    const char* names[3] = {"X", "Y", "Z"};
+    int order[3] = {0, 1, 2};
+    // Far axes first so the near ones are drawn over them.
+    std::sort(order, order + 3, [&](int a, int b) { return view[a][2] < view[b][2]; });
+    dl->AddCircleFilled(centre, 34.0f, IM_COL32(20, 20, 24, 110));
+    for (int k : order) {
+      const ImVec2 tip(centre.x + view[k][0] * 26.0f, centre.y - view[k][1] * 26.0f);
+      dl->AddLine(centre, tip, colours[k], 2.0f);
+      dl->AddCircleFilled(tip, 7.0f, colours[k]);
+      const ImVec2 size = ImGui::CalcTextSize(names[k]);
+      dl->AddText(ImVec2(tip.x - size.x * 0.5f, tip.y - size.y * 0.5f), IM_COL32(255, 255, 255, 255), names[k]);
+    }
+  }
   // View overlay: the mode of the mouse, top-left.
   ImGui::SetCursorPos(ImVec2(8, 6));
   if (buildMode_) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "BUILD MODE");
