@@ -160,6 +160,7 @@ class EditorUi {
   FaceFactors formFactors_[kDirCount];
   Rgba formColor_;
   bool formSmooth_ = true;
+  bool colourPending_ = false;  // the picker changed the colour; sent when it is let go
   uint64_t formRevision_ = 0, formSelectionRevision_ = 0;
   void refreshForm();
 

@@ -286,12 +286,15 @@ void EditorUi::colourTab() {
   float color[4] = {formColor_.r, formColor_.g, formColor_.b, formColor_.a};
   ImGui::SetNextItemWidth(std::min(ImGui::GetContentRegionAvail().x, 260.0f));
   if (ImGui::ColorPicker4("##colour", color, ImGuiColorEditFlags_AlphaBar | ImGuiColorEditFlags_AlphaPreviewHalf |
-                                                 ImGuiColorEditFlags_DisplayRGB))
+                                                 ImGuiColorEditFlags_DisplayRGB)) {
     formColor_ = {color[0], color[1], color[2], color[3]};
-  const bool released = ImGui::IsItemDeactivatedAfterEdit();
+    colourPending_ = true;
+  }
   record("colour.picker");
   tip(modelling ? "setFaces" : "ppColor");
-  if (released) {
+  // One undo step per pick: the colour is sent once the picker (any of its parts) is let go.
+  if (colourPending_ && !ImGui::IsAnyItemActive()) {
+    colourPending_ = false;
     if (modelling)
       run({{"op", "setFaces"}, {"color", colorJson(formColor_)}});
     else
