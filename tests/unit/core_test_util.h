@@ -1,6 +1,8 @@
 // Helpers shared by the core tests: building models and comparing meshes.
 #pragma once
 #include <algorithm>
+#include <map>
+#include <set>
 #include <random>
 
 #include <glm/geometric.hpp>
@@ -51,36 +53,36 @@ inline std::vector<glm::dvec3> sortedPositions(const std::vector<glm::dvec3>& p)
   return s;
 }
 
-// χ of the shell surface predicted from the cubes alone: the solid, with edge and corner
-// contacts kept apart, is the cubical complex cubes - face contacts + full edges - full points,
-// and a closed surface bounding a 3-manifold has twice its Euler characteristic.
-inline long predictedSurfaceEuler(const CubeGrid& g) {
-  long cubes = long(g.size()), faces = 0, edges = 0, points = 0;
-  for (const Cube& c : g.cubes()) {
-    for (int a = 0; a < 3; ++a) {
-      glm::ivec3 n = c.cell;
-      n[a] += 1;
-      faces += g.occupied(n);
+// Euler characteristic V - E + F of each connected shell. A closed orientable surface has
+// 2 - 2 * genus: even and at most 2.
+inline std::vector<long> shellEulerCharacteristics(const PolyMesh& m) {
+  std::vector<uint32_t> parent(m.vertexCount());
+  for (uint32_t v = 0; v < parent.size(); ++v) parent[v] = v;
+  auto find = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (size_t f = 0; f < m.faceCount(); ++f)
+    for (uint32_t i = 1; i < m.faceSize(f); ++i) parent[find(m.faceCorners(f)[i])] = find(m.faceCorners(f)[0]);
+  std::map<uint32_t, long> chi;
+  std::set<uint64_t> edges;
+  std::vector<uint8_t> used(m.vertexCount(), 0);
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    uint32_t n = m.faceSize(f);
+    const uint32_t* v = m.faceCorners(f);
+    chi[find(v[0])] += 1;
+    for (uint32_t i = 0; i < n; ++i) {
+      uint32_t a = v[i], b = v[(i + 1) % n];
+      if (edges.insert(a < b ? (uint64_t(a) << 32) | b : (uint64_t(b) << 32) | a).second) chi[find(a)] -= 1;
+      if (!used[a]) {
+        used[a] = 1;
+        chi[find(a)] += 1;
+      }
     }
-    // Edges along axis a at the cell's max corner in the other two axes, counted once per edge
-    // from the cell with the lowest coordinates of the four around it.
-    for (int a = 0; a < 3; ++a) {
-      int b = (a + 1) % 3, d = (a + 2) % 3;
-      bool full = true;
-      for (int u = 0; u < 2 && full; ++u)
-        for (int v = 0; v < 2 && full; ++v) {
-          glm::ivec3 n = c.cell;
-          n[b] += u;
-          n[d] += v;
-          full = g.occupied(n);
-        }
-      edges += full;
-    }
-    bool full = true;
-    for (int o = 0; o < 8 && full; ++o) full = g.occupied(c.cell + glm::ivec3(o & 1, (o >> 1) & 1, (o >> 2) & 1));
-    points += full;
   }
-  return 2 * (cubes - faces + edges - points);
+  std::vector<long> out;
+  for (auto& [root, x] : chi) out.push_back(x);
+  return out;
 }
 
 }  // namespace bl::test

@@ -22,53 +22,104 @@ int axisOfDir(int dir) {
   return n.x ? 0 : (n.y ? 1 : 2);
 }
 
-// Fan table. Around a lattice point P lie 8 cells, octant o = bx + 2by + 4bz, cell = P - 1 + (bx, by, bz).
-// An exposed face at P is a slot (octant o occupied, axis a) whose neighbour o ^ (1 << a) is empty.
-// Two slots are in the same fan when they meet at one of P's six half-edges and are paired there:
-// a cell with two exposed faces at the edge pairs its own (a convex edge, also when two cubes touch
-// only along that edge); otherwise the two single faces pair (flat or concave edge).
+// Fans around a lattice point P. The 8 cells around P are octants o = bx + 2by + 4bz,
+// cell = P - 1 + (bx, by, bz). An exposed face at P is a slot (octant o occupied, axis a) whose
+// neighbour o ^ (1 << a) is empty. At each of P's six half-edges the exposed faces around it are
+// paired; the faces linked by pairs form cycles, and each cycle is one fan: one shell vertex.
+// Pairing at a half-edge (axis b, side s: the four cells whose bit b is s):
+//  - a cell with two exposed faces there pairs its own two (a convex edge), and the two remaining
+//    single faces pair (flat or concave edge);
+//  - where two cubes touch only along the edge (diagonal occupancy) each cube keeps its own faces
+//    ("split"), unless the cubes are joined around both ends of the edge anyway: then splitting
+//    would give two edges between the same two vertices, so the faces that border the same empty
+//    cell pair instead ("join"). That choice depends on both ends, see Shell::fanAt.
+struct PointFans {
+  int8_t fan[8][3];
+};
+
+// Half-edges are numbered b * 2 + s.
+PointFans buildFans(int mask, int joinHalfEdges) {
+  auto occ = [&](int o) { return (mask >> o) & 1; };
+  auto exposed = [&](int o, int a) { return occ(o) && !occ(o ^ (1 << a)); };
+  int parent[24];
+  std::iota(parent, parent + 24, 0);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto join = [&](int x, int y) { parent[find(x)] = find(y); };
+  for (int b = 0; b < 3; ++b)
+    for (int s = 0; s < 2; ++s) {
+      int a1 = (b + 1) % 3, a2 = (b + 2) % 3;
+      if ((joinHalfEdges >> (b * 2 + s)) & 1) {
+        // Diagonal edge joined: each empty cell's two faces (one from each cube) pair.
+        for (int u = 0; u < 2; ++u)
+          for (int v = 0; v < 2; ++v) {
+            int e = (s << b) | (u << a1) | (v << a2);
+            if (occ(e)) continue;
+            join((e ^ (1 << a1)) * 3 + a1, (e ^ (1 << a2)) * 3 + a2);
+          }
+        continue;
+      }
+      int singles[4], count = 0;
+      for (int u = 0; u < 2; ++u)
+        for (int v = 0; v < 2; ++v) {
+          int o = (s << b) | (u << a1) | (v << a2);
+          if (!occ(o)) continue;
+          bool e1 = exposed(o, a1), e2 = exposed(o, a2);
+          if (e1 && e2)
+            join(o * 3 + a1, o * 3 + a2);
+          else if (e1)
+            singles[count++] = o * 3 + a1;
+          else if (e2)
+            singles[count++] = o * 3 + a2;
+        }
+      if (count == 2) join(singles[0], singles[1]);
+    }
+  PointFans out;
+  int label[24];
+  std::fill(label, label + 24, -1);
+  int next = 0;
+  for (int o = 0; o < 8; ++o)
+    for (int a = 0; a < 3; ++a) {
+      out.fan[o][a] = -1;
+      if (!exposed(o, a)) continue;
+      int r = find(o * 3 + a);
+      if (label[r] < 0) label[r] = next++;
+      out.fan[o][a] = int8_t(label[r]);
+    }
+  return out;
+}
+
+// The two occupied octants of a diagonal half-edge (b, s), or -1 if it is not diagonal.
+void diagonalCubes(int mask, int b, int s, int& oA, int& oB) {
+  int a1 = (b + 1) % 3, a2 = (b + 2) % 3;
+  int base = s << b;
+  int c00 = base, c11 = base | (1 << a1) | (1 << a2), c10 = base | (1 << a1), c01 = base | (1 << a2);
+  auto occ = [&](int o) { return (mask >> o) & 1; };
+  oA = oB = -1;
+  if (occ(c00) && occ(c11) && !occ(c10) && !occ(c01)) {
+    oA = c00;
+    oB = c11;
+  } else if (occ(c10) && occ(c01) && !occ(c00) && !occ(c11)) {
+    oA = c10;
+    oB = c01;
+  }
+}
+
+// Fans of every mask with every diagonal edge split, and which masks have a diagonal edge at all.
 struct FanTable {
-  int8_t fan[256][8][3];
+  PointFans split[256];
+  uint8_t diagonalHalfEdges[256];  // bit b * 2 + s
   FanTable() {
     for (int mask = 0; mask < 256; ++mask) {
-      auto occ = [&](int o) { return (mask >> o) & 1; };
-      auto exposed = [&](int o, int a) { return occ(o) && !occ(o ^ (1 << a)); };
-      int parent[24];
-      std::iota(parent, parent + 24, 0);
-      auto find = [&](int x) {
-        while (parent[x] != x) x = parent[x] = parent[parent[x]];
-        return x;
-      };
-      auto join = [&](int x, int y) { parent[find(x)] = find(y); };
-      // Half-edge along axis b on side s (cells whose bit b equals s).
+      split[mask] = buildFans(mask, 0);
+      diagonalHalfEdges[mask] = 0;
       for (int b = 0; b < 3; ++b)
         for (int s = 0; s < 2; ++s) {
-          int a1 = (b + 1) % 3, a2 = (b + 2) % 3;
-          std::vector<int> singles;
-          for (int u = 0; u < 2; ++u)
-            for (int v = 0; v < 2; ++v) {
-              int o = (s << b) | (u << a1) | (v << a2);
-              if (!occ(o)) continue;
-              bool e1 = exposed(o, a1), e2 = exposed(o, a2);
-              if (e1 && e2)
-                join(o * 3 + a1, o * 3 + a2);
-              else if (e1)
-                singles.push_back(o * 3 + a1);
-              else if (e2)
-                singles.push_back(o * 3 + a2);
-            }
-          if (singles.size() == 2) join(singles[0], singles[1]);
-        }
-      int label[24];
-      std::fill(label, label + 24, -1);
-      int next = 0;
-      for (int o = 0; o < 8; ++o)
-        for (int a = 0; a < 3; ++a) {
-          fan[mask][o][a] = -1;
-          if (!exposed(o, a)) continue;
-          int r = find(o * 3 + a);
-          if (label[r] < 0) label[r] = next++;
-          fan[mask][o][a] = int8_t(label[r]);
+          int oA, oB;
+          diagonalCubes(mask, b, s, oA, oB);
+          if (oA >= 0) diagonalHalfEdges[mask] |= uint8_t(1 << (b * 2 + s));
         }
     }
   }
@@ -86,6 +137,34 @@ int occupancyMask(const CubeGrid& grid, const glm::ivec3& p) {
     if (grid.occupied(cell)) mask |= 1 << o;
   }
   return mask;
+}
+
+// Whether the diagonal half-edge (b, s) at a point with `mask` joins its two cubes in one split fan.
+bool cubesShareSplitFan(int mask, int b, int s) {
+  int oA, oB;
+  diagonalCubes(mask, b, s, oA, oB);
+  int a = (b + 1) % 3;  // both cubes expose their faces across both other axes at this edge
+  const PointFans& f = fanTable().split[mask];
+  return f.fan[oA][a] == f.fan[oB][a];
+}
+
+// Fan of slot (octant, axis) at lattice point p.
+int fanAt(const CubeGrid& grid, const glm::ivec3& p, int octant, int axis) {
+  const FanTable& table = fanTable();
+  int mask = occupancyMask(grid, p);
+  int diagonal = table.diagonalHalfEdges[mask];
+  if (!diagonal) return table.split[mask].fan[octant][axis];
+  int joins = 0;
+  for (int b = 0; b < 3; ++b)
+    for (int s = 0; s < 2; ++s) {
+      int he = b * 2 + s;
+      if (!((diagonal >> he) & 1) || !cubesShareSplitFan(mask, b, s)) continue;
+      glm::ivec3 q = p;
+      q[b] += s ? 1 : -1;
+      if (cubesShareSplitFan(occupancyMask(grid, q), b, 1 - s)) joins |= 1 << he;
+    }
+  if (!joins) return table.split[mask].fan[octant][axis];
+  return buildFans(mask, joins).fan[octant][axis];
 }
 
 }  // namespace
@@ -108,13 +187,14 @@ void Shell::rebuild(const CubeGrid& grid) {
 }
 
 void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedCells) {
-  // Every lattice point at a corner of a changed cell may have a new fan structure, so every
-  // face with a corner there is redone: those are the faces of the 4x4x4 cells around each change.
+  // A changed cell changes the masks of its 8 corners; the fans of those points, and (through
+  // the split/join choice of diagonal edges) of the points next to them, may change. Every face
+  // with a corner there is redone: the faces of the 5x5x5 cells around each change.
   std::unordered_set<CellKey> cells;
   for (const glm::ivec3& c : changedCells)
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
+    for (int dz = -2; dz <= 2; ++dz)
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
           glm::ivec3 n = c + glm::ivec3(dx, dy, dz);
           if (CubeGrid::inBounds(n)) cells.insert(CubeGrid::key(n));
         }
@@ -145,12 +225,11 @@ void Shell::addFace(const CubeGrid& grid, const glm::ivec3& cell, int dir) {
   slot.cell = cell;
   slot.dir = int8_t(dir);
   int axis = axisOfDir(dir);
-  const FanTable& table = fanTable();
   for (int i = 0; i < 4; ++i) {
     glm::ivec3 off = kCorners[dir][i];
     glm::ivec3 p = cell + off;
     int octant = (1 - off.x) | ((1 - off.y) << 1) | ((1 - off.z) << 2);
-    int fan = table.fan[occupancyMask(grid, p)][octant][axis];
+    int fan = fanAt(grid, p, octant, axis);
     slot.verts[i] = acquireVertex(p, fan);
   }
   uint32_t index;
