@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
 # End-to-end tests of the web editor: serves build/web on a free 127.0.0.1 port and runs
 # tests/e2e/*.test.mjs with node's test runner (Playwright + Debian's Chromium).
-#   tests/e2e/run.sh [test files...]      (builds build/web first if it is missing)
+#   tests/e2e/run.sh [--no-build] [test files...]
+# First brings build/web up to date (tools/lib/build-web.sh, incremental: seconds when nothing
+# changed) unless --no-build is given.
 # Screenshots and downloads go to tests/e2e/artifacts/ (git-ignored).
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/../.." && pwd)"
-if [ ! -f "$ROOT/build/web/bricklayer.wasm" ]; then
-  bash "$ROOT/tools/lib/build-web.sh"
+mkdir -p "$HERE/artifacts"
+BUILD=1
+if [ "${1:-}" = "--no-build" ]; then BUILD=0; shift; fi
+if [ $BUILD -eq 1 ] || [ ! -f "$ROOT/build/web/bricklayer.wasm" ]; then
+  bash "$ROOT/tools/lib/build-web.sh" >"$HERE/artifacts/build-web.log" 2>&1 || { cat "$HERE/artifacts/build-web.log"; exit 1; }
+  tail -1 "$HERE/artifacts/build-web.log"
 fi
 if [ ! -d "$ROOT/tests/node_modules/playwright-core" ] || [ ! -d "$ROOT/tests/node_modules/gltf-validator" ]; then
   # shellcheck source=../../tools/lib/deps.sh
