@@ -54,23 +54,34 @@ void TriangleBvh::build(const PolyMesh& mesh) {
                        glm::vec3(mesh.positions[c[i + 1]]), uint32_t(f)});
   }
   if (tris_.empty()) return;
-  std::vector<glm::vec3> centroids(tris_.size());
-  for (size_t i = 0; i < tris_.size(); ++i) centroids[i] = (tris_[i].a + tris_[i].b + tris_[i].c) / 3.0f;
+  std::vector<glm::vec3> centroids(tris_.size()), boxes(2 * tris_.size());
+  for (size_t i = 0; i < tris_.size(); ++i) {
+    const Triangle& t = tris_[i];
+    centroids[i] = (t.a + t.b + t.c) / 3.0f;
+    boxes[2 * i] = glm::min(t.a, glm::min(t.b, t.c));
+    boxes[2 * i + 1] = glm::max(t.a, glm::max(t.b, t.c));
+  }
+  // Build over an index array partitioned in place, then put the triangles in leaf order once.
+  std::vector<uint32_t> ids(tris_.size());
+  std::iota(ids.begin(), ids.end(), 0u);
   nodes_.reserve(2 * tris_.size() / kLeafSize + 1);
-  buildNode(0, uint32_t(tris_.size()), centroids);
+  buildNode(0, uint32_t(tris_.size()), ids, centroids, boxes);
+  std::vector<Triangle> ordered(tris_.size());
+  for (size_t i = 0; i < ids.size(); ++i) ordered[i] = tris_[ids[i]];
+  tris_.swap(ordered);
 }
 
-uint32_t TriangleBvh::buildNode(uint32_t begin, uint32_t end, std::vector<glm::vec3>& centroids) {
+uint32_t TriangleBvh::buildNode(uint32_t begin, uint32_t end, std::vector<uint32_t>& ids,
+                                const std::vector<glm::vec3>& centroids, const std::vector<glm::vec3>& boxes) {
   const uint32_t index = uint32_t(nodes_.size());
   nodes_.push_back({});
   glm::vec3 lo(INFINITY), hi(-INFINITY), clo(INFINITY), chi(-INFINITY);
   for (uint32_t i = begin; i < end; ++i) {
-    for (const glm::vec3& p : {tris_[i].a, tris_[i].b, tris_[i].c}) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-    clo = glm::min(clo, centroids[i]);
-    chi = glm::max(chi, centroids[i]);
+    const uint32_t id = ids[i];
+    lo = glm::min(lo, boxes[2 * id]);
+    hi = glm::max(hi, boxes[2 * id + 1]);
+    clo = glm::min(clo, centroids[id]);
+    chi = glm::max(chi, centroids[id]);
   }
   nodes_[index].lo = lo;
   nodes_[index].hi = hi;
@@ -83,20 +94,10 @@ uint32_t TriangleBvh::buildNode(uint32_t begin, uint32_t end, std::vector<glm::v
   }
   // Median split on the longest axis of the centroids: balanced depth whatever the distribution.
   const uint32_t mid = begin + (end - begin) / 2;
-  std::vector<uint32_t> order(end - begin);
-  std::iota(order.begin(), order.end(), begin);
-  std::nth_element(order.begin(), order.begin() + (mid - begin), order.end(),
+  std::nth_element(ids.begin() + begin, ids.begin() + mid, ids.begin() + end,
                    [&](uint32_t x, uint32_t y) { return centroids[x][axis] < centroids[y][axis]; });
-  std::vector<Triangle> tris(order.size());
-  std::vector<glm::vec3> cents(order.size());
-  for (size_t i = 0; i < order.size(); ++i) {
-    tris[i] = tris_[order[i]];
-    cents[i] = centroids[order[i]];
-  }
-  std::copy(tris.begin(), tris.end(), tris_.begin() + begin);
-  std::copy(cents.begin(), cents.end(), centroids.begin() + begin);
-  const uint32_t left = buildNode(begin, mid, centroids);
-  const uint32_t right = buildNode(mid, end, centroids);
+  const uint32_t left = buildNode(begin, mid, ids, centroids, boxes);
+  const uint32_t right = buildNode(mid, end, ids, centroids, boxes);
   nodes_[index].left = left;  // after the recursion: nodes_ may have reallocated
   nodes_[index].right = right;
   nodes_[index].count = 0;

@@ -41,7 +41,9 @@ class TriangleBvh {
     uint32_t first = 0, count = 0;  // leaf: triangles [first, first + count)
     uint32_t left = 0, right = 0;   // inner node (count == 0): children
   };
-  uint32_t buildNode(uint32_t begin, uint32_t end, std::vector<glm::vec3>& centroids);
+  // boxes: per triangle its min and max corner.
+  uint32_t buildNode(uint32_t begin, uint32_t end, std::vector<uint32_t>& ids, const std::vector<glm::vec3>& centroids,
+                     const std::vector<glm::vec3>& boxes);
 
   std::vector<Triangle> tris_;
   std::vector<Node> nodes_;

@@ -371,7 +371,16 @@ void EditorUi::handleViewInput(bool hovered) {
   // Swapped, the main view shows the next cube: it only turns and zooms.
   render::Camera& camera = swapped_ ? previewCamera_ : camera_;
   if (swapped_) camera.viewport = camera_.viewport;
-  if (hovered && io.MouseWheel != 0.0f) camera.zoom(std::pow(0.88f, io.MouseWheel));
+  if (hovered && io.MouseWheel != 0.0f) {
+    const float factor = std::pow(0.88f, io.MouseWheel);
+    // Zoom towards the model point under the pointer (the eye and that point stay in line),
+    // or towards the centre when the pointer is over empty space.
+    glm::vec3 origin, dir;
+    camera.ray(pixel, origin, dir);
+    const auto hit = swapped_ ? std::nullopt : mainView_.bvh().raycast(origin, dir);
+    if (hit) camera.target += (hit->point - camera.target) * (1.0f - factor);
+    camera.zoom(factor);
+  }
 
   // Start of a press in the view.
   if (hovered && drag_ == Drag::None) {
