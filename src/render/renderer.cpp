@@ -244,9 +244,11 @@ MeshBuffers::~MeshBuffers() {
 
 void MeshBuffers::upload(const PolyMesh& mesh) {
   const size_t nv = mesh.vertexCount(), nf = mesh.faceCount();
-  // Area-weighted (Newell) normals: a face's own for flat shading, summed over the smooth
-  // faces around a vertex for smooth shading.
-  std::vector<glm::vec3> faceNormal(nf), vertexNormal(nv, glm::vec3(0.0f));
+  // Area-weighted (Newell) normals: a face's own for flat shading; for smooth shading summed
+  // over the smooth faces around the corner's vertex that meet this face at less than the
+  // crease angle, so the 90-degree corners of cubes stay crisp while subdivided surfaces
+  // shade smooth.
+  std::vector<glm::vec3> faceNormal(nf);
   for (size_t f = 0; f < nf; ++f) {
     const uint32_t n = mesh.faceSize(f);
     const uint32_t* c = mesh.faceCorners(f);
@@ -257,8 +259,38 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
       sum += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
     }
     faceNormal[f] = glm::vec3(sum);
-    if (mesh.faces[f].smooth)
-      for (uint32_t i = 0; i < n; ++i) vertexNormal[c[i]] += faceNormal[f];
+  }
+  // Faces around each vertex (compressed rows).
+  std::vector<uint32_t> firstFace(nv + 1, 0), facesAround(mesh.corners.size());
+  for (uint32_t v : mesh.corners) ++firstFace[v + 1];
+  for (size_t v = 0; v < nv; ++v) firstFace[v + 1] += firstFace[v];
+  {
+    std::vector<uint32_t> fill(firstFace.begin(), firstFace.end() - 1);
+    for (size_t f = 0; f < nf; ++f)
+      for (uint32_t i = 0; i < mesh.faceSize(f); ++i) facesAround[fill[mesh.faceCorners(f)[i]]++] = uint32_t(f);
+  }
+  constexpr float kCosCrease = 0.5f;  // 60 degrees
+  std::vector<glm::vec3> unitNormal(nf);
+  for (size_t f = 0; f < nf; ++f) {
+    const float len = glm::length(faceNormal[f]);
+    unitNormal[f] = len > 0 ? faceNormal[f] / len : glm::vec3(0.0f);
+  }
+  std::vector<glm::vec3> cornerNormal(mesh.corners.size());
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t start = mesh.faceStart[f];
+    for (uint32_t i = 0; i < mesh.faceSize(f); ++i) {
+      glm::vec3 normal = faceNormal[f];
+      if (mesh.faces[f].smooth) {
+        const uint32_t v = mesh.corners[start + i];
+        normal = glm::vec3(0.0f);
+        for (uint32_t k = firstFace[v]; k < firstFace[v + 1]; ++k) {
+          const uint32_t g = facesAround[k];
+          if (g == f || (mesh.faces[g].smooth && glm::dot(unitNormal[g], unitNormal[f]) >= kCosCrease))
+            normal += faceNormal[g];
+        }
+      }
+      cornerNormal[start + i] = normal;
+    }
   }
 
   std::vector<MeshVertex> opaque, transparent;
@@ -280,11 +312,11 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
     std::vector<MeshVertex>& out = isTransparent ? transparent : opaque;
     std::vector<uint32_t>& outFaces = isTransparent ? transparentFaces : opaqueFaces;
     const uint32_t n = mesh.faceSize(f);
-    const uint32_t* c = mesh.faceCorners(f);
-    auto vertex = [&](uint32_t v) {
+    const uint32_t start = mesh.faceStart[f];
+    auto vertex = [&](uint32_t corner) {
       MeshVertex mv;
-      mv.pos = glm::vec3(mesh.positions[v]);
-      mv.normal = data.smooth ? vertexNormal[v] : faceNormal[f];
+      mv.pos = glm::vec3(mesh.positions[mesh.corners[start + corner]]);
+      mv.normal = cornerNormal[start + corner];
       mv.color[0] = toByte(color.r);
       mv.color[1] = toByte(color.g);
       mv.color[2] = toByte(color.b);
@@ -292,9 +324,9 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
       return mv;
     };
     for (uint32_t i = 1; i + 1 < n; ++i) {
-      out.push_back(vertex(c[0]));
-      out.push_back(vertex(c[i]));
-      out.push_back(vertex(c[i + 1]));
+      out.push_back(vertex(0));
+      out.push_back(vertex(i));
+      out.push_back(vertex(i + 1));
       outFaces.insert(outFaces.end(), 3, uint32_t(f));
       if (isTransparent)
         transparentCentroids_.push_back((out[out.size() - 1].pos + out[out.size() - 2].pos + out[out.size() - 3].pos) / 3.0f);
