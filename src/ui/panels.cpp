@@ -134,7 +134,9 @@ void EditorUi::previewPanel() {
   const std::optional<Preset> preset = presetOf(attr.factors);
   const float third = (width - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
   const char* presetIds[3] = {"block", "sphere", "octahedron"};
-  const char* presetLabels[3] = {"Block", "Sphere", "Octahedron"};
+  // "Octahedron" does not fit a narrow panel.
+  const bool narrow = third < ImGui::CalcTextSize("Octahedron").x + 2 * ImGui::GetStyle().FramePadding.x;
+  const char* presetLabels[3] = {"Block", "Sphere", narrow ? "Octa" : "Octahedron"};
   for (int p = 0; p < 3; ++p) {
     if (p) ImGui::SameLine();
     if (activeButton(presetLabels[p], preset && int(*preset) == p, ImVec2(third, 0)))
@@ -272,7 +274,8 @@ void EditorUi::faceFormTab() {
   record("face.all_sphere");
   tip("setFaces");
   ImGui::SameLine();
-  if (ImGui::Button("Octahedron##all", ImVec2(third, 0))) run({{"op", "setFaces"}, {"preset", "octahedron"}});
+  const bool narrow = third < ImGui::CalcTextSize("Octahedron").x + 2 * ImGui::GetStyle().FramePadding.x;
+  if (ImGui::Button(narrow ? "Octa##all" : "Octahedron##all", ImVec2(third, 0))) run({{"op", "setFaces"}, {"preset", "octahedron"}});
   record("face.all_octahedron");
   tip("setFaces");
   ImGui::EndDisabled();
