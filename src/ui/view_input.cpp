@@ -397,29 +397,20 @@ void EditorUi::handleViewInput(bool hovered) {
     dragNow_ = mouse;
     const bool down = ImGui::IsMouseDown(dragButton_);
     if (drag_ == Drag::Pending && glm::length(mouse - dragStart_) > 4.0f) {
-      // Which drag this is, decided once it moves (Blender/Goxel habits).
-      if (dragButton_ == 2)
-        drag_ = io.KeyShift ? Drag::Pan : Drag::Orbit;
-      else if (dragButton_ == 1)
-        drag_ = io.KeyShift ? Drag::Pan : Drag::Orbit;
-      else if (io.KeyAlt || touching || swapped_)
-        drag_ = io.KeyShift ? Drag::Pan : Drag::Orbit;
-      else
-        drag_ = Drag::Rect;
+      // Which drag this is, decided once it moves (Blender/Goxel habits): a plain left drag
+      // selects a rectangle; middle, right, Alt+left and touch orbit, with Shift they pan.
+      const bool leftSelects = dragButton_ == 0 && !io.KeyAlt && !touching && !swapped_;
+      drag_ = leftSelects ? Drag::Rect : io.KeyShift ? Drag::Pan : Drag::Orbit;
     }
     const glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
     if (drag_ == Drag::Orbit && !touching) camera.orbit(-delta.x * 0.008f, delta.y * 0.008f);
     if (drag_ == Drag::Pan && !touching) camera.pan(delta * pixelScale_);
 
     if (!down) {
-      if (drag_ == Drag::Pending) {  // a click
-        if (swapped_) {
-          // nothing to pick on the next cube
-        } else if (dragButton_ == 0 && !touching) {
+      if (drag_ == Drag::Pending && !swapped_) {  // a click (the swapped view has nothing to pick)
+        if (dragButton_ == 0) {
           if (buildMode_) buildAt(pixel);
-          else clickSelect(pick(pixel), io.KeyCtrl || io.KeySuper);
-        } else if (dragButton_ == 0 && touching) {
-          clickSelect(pick(pixel), false);
+          else clickSelect(pick(pixel), !touching && (io.KeyCtrl || io.KeySuper));
         } else if (dragButton_ == 1) {
           // Right click on a face with nothing selected: select it first, so the menu acts on it.
           if (editor().selection().empty()) {
