@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include <imgui.h>
+#include <imgui_internal.h>  // the hover timer, for delayed tooltips (1.86 has no public one)
 
 #include "core/edit/commands.h"
 #include "render/gl.h"
@@ -69,7 +70,9 @@ void EditorUi::record(const char* id) {
 }
 
 void EditorUi::tipText(const char* text) {
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) hoverTip_ = text;
+  if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
+  hoverTip_ = text;
+  showDelayedTooltip();
 }
 
 void EditorUi::tip(const char* commandName) {
@@ -77,7 +80,16 @@ void EditorUi::tip(const char* commandName) {
   if (const CommandInfo* info = findCommand(commandName)) {
     hoverTip_ = info->help;
     if (info->shortcut[0]) hoverTip_ += std::string("   [") + info->shortcut + "]";
+    showDelayedTooltip();
   }
+}
+
+void EditorUi::showDelayedTooltip() {
+  // The status bar shows the tip at once; a tooltip follows after a moment of rest, except in
+  // menus (their items say what they do) and while a mouse button is down.
+  const ImGuiContext& g = *ImGui::GetCurrentContext();
+  const bool inPopup = g.CurrentWindow && (g.CurrentWindow->Flags & ImGuiWindowFlags_Popup);
+  if (!inPopup && g.HoveredIdTimer > 0.7f && !ImGui::IsAnyMouseDown()) ImGui::SetTooltip("%s", hoverTip_.c_str());
 }
 
 const char* EditorUi::shortcut(const char* commandName) const {

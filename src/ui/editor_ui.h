@@ -93,6 +93,7 @@ class EditorUi {
   void record(const char* id);
   void tip(const char* commandName);
   void tipText(const char* text);
+  void showDelayedTooltip();
   const char* shortcut(const char* commandName) const;
 
   // Panels (editor_ui.cpp, panels.cpp)
