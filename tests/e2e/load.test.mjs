@@ -34,7 +34,8 @@ test('page loads with WebGL2, draws the spaceship, no console errors', async () 
     assert.ok(gl.webgl2, 'the canvas has a WebGL2 context');
     const s = await stats(page);
     assert.equal(s.ok, true);
-    assert.ok(s.cubes > 0, 'the spaceship is open at start');
+    const shipCubes = fs.readFileSync(path.join(root, 'examples/spaceship.brl'), 'utf8').split('\n').filter((l) => l.startsWith('cube ')).length;
+    assert.equal(s.cubes, shipCubes, 'examples/spaceship.brl is open at start');
     const overlayHidden = await page.evaluate(() => document.getElementById('overlay').classList.contains('hidden'));
     assert.ok(overlayHidden, 'the loading indicator is gone');
     await nextFrames(page, 5);
