@@ -22,9 +22,9 @@ export const chromiumArgs = [
 
 // SwiftShader's performance notes (e.g. "GPU stall due to ReadPixels" after a screenshot) are
 // driver chatter, logged as warnings; everything at level "error" counts as a failure.
-export async function openEditor({ viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, extraArgs = [], waitReady = true } = {}) {
+export async function openEditor({ viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, extraArgs = [], waitReady = true, hasTouch = false } = {}) {
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: [...chromiumArgs, ...extraArgs] });
-  const context = await browser.newContext({ viewport, deviceScaleFactor, acceptDownloads: true });
+  const context = await browser.newContext({ viewport, deviceScaleFactor, hasTouch, acceptDownloads: true });
   const page = await context.newPage();
   const errors = [];
   const logs = [];

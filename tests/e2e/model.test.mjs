@@ -109,3 +109,39 @@ test('build a model with the mouse and keyboard', async () => {
     await browser.close();
   }
 });
+
+test('touch: taps press buttons, a one-finger drag orbits', async () => {
+  const { browser, page, errors } = await openEditor({ hasTouch: true });
+  try {
+    const tap = async (id) => {
+      const r = await waitForWidget(page, id);
+      await page.touchscreen.tap(r.x + r.w / 2, r.y + r.h / 2);
+      await nextFrames(page, 4);
+    };
+    await tap('menu.File');
+    await tap('file.new');
+    assert.equal((await stats(page)).cubes, 0, 'File > New by taps');
+    await tap('addcube.add');
+    assert.equal((await stats(page)).cubes, 1, 'Add by a tap');
+    const before = (await debug(page)).camera.yaw;
+    const vp = (await debug(page)).viewport;
+    const cdp = await page.context().newCDPSession(page);
+    const at = (x, y) => [{ x, y, id: 1 }];
+    const x0 = vp.x + vp.w * 0.3, y0 = vp.y + vp.h * 0.5;
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(x0, y0) });
+    for (let i = 1; i <= 10; ++i) {
+      await nextFrames(page, 1);
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(x0 + i * 20, y0) });
+    }
+    await nextFrames(page, 2);
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await nextFrames(page, 3);
+    const after = (await debug(page)).camera.yaw;
+    assert.notEqual(after, before, `a one-finger drag orbits (yaw ${before} -> ${after})`);
+    assert.equal((await stats(page)).cubes, 1, 'the drag did not edit the model');
+    await screenshot(page, '13-touch');
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
