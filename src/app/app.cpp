@@ -154,15 +154,19 @@ bool App::init(std::string& error) {
   SDL_GL_SetAttribute(SDL_GL_STENCIL_SIZE, 8);
   SDL_SetHint(SDL_HINT_TOUCH_MOUSE_EVENTS, "1");  // taps still press buttons
 
-  window_ = SDL_CreateWindow("Bricklayer", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, options_.width,
-                             options_.height, SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
-  if (!window_) {
-    error = std::string("SDL_CreateWindow: ") + SDL_GetError();
-    return false;
+  // 4x multisampling smooths the cube edges; without it if the platform cannot.
+  for (const int samples : {4, 0}) {
+    SDL_GL_SetAttribute(SDL_GL_MULTISAMPLEBUFFERS, samples > 0 ? 1 : 0);
+    SDL_GL_SetAttribute(SDL_GL_MULTISAMPLESAMPLES, samples);
+    window_ = SDL_CreateWindow("Bricklayer", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, options_.width,
+                               options_.height, SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
+    if (window_) glContext_ = SDL_GL_CreateContext(window_);
+    if (glContext_) break;
+    if (window_) SDL_DestroyWindow(window_);
+    window_ = nullptr;
   }
-  glContext_ = SDL_GL_CreateContext(window_);
-  if (!glContext_) {
-    error = std::string("SDL_GL_CreateContext: ") + SDL_GetError();
+  if (!window_ || !glContext_) {
+    error = std::string("cannot open a window with an OpenGL context: ") + SDL_GetError();
     return false;
   }
   SDL_GL_MakeCurrent(window_, glContext_);

@@ -438,6 +438,13 @@ void EditorUi::viewWindow() {
       dl->AddText(ImVec2(tip.x - size.x * 0.5f, tip.y - size.y * 0.5f), IM_COL32(255, 255, 255, 255), names[k]);
     }
   }
+  // An empty model says how to begin.
+  if (!swapped_ && !mainView_.hasGeometry()) {
+    const char* hint = "Empty model: \"Add" in the toolbar places a cube at x y z,\nor press B and click the grid to build.";
+    const ImVec2 size = ImGui::CalcTextSize(hint);
+    ImGui::SetCursorPos(ImVec2((viewRect_.w - size.x) * 0.5f, viewRect_.h * 0.25f));
+    ImGui::TextDisabled("%s", hint);
+  }
   // View overlay: the mode of the mouse, top-left.
   ImGui::SetCursorPos(ImVec2(8, 6));
   if (buildMode_) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "BUILD MODE");
