@@ -440,7 +440,7 @@ void EditorUi::viewWindow() {
   }
   // An empty model says how to begin.
   if (!swapped_ && !mainView_.hasGeometry()) {
-    const char* hint = "Empty model: \"Add" in the toolbar places a cube at x y z,\nor press B and click the grid to build.";
+    const char* hint = "Empty model: Add (toolbar) places a cube at x y z,\nor press B and click the grid to build.";
     const ImVec2 size = ImGui::CalcTextSize(hint);
     ImGui::SetCursorPos(ImVec2((viewRect_.w - size.x) * 0.5f, viewRect_.h * 0.25f));
     ImGui::TextDisabled("%s", hint);
