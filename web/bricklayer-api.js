@@ -99,12 +99,28 @@
     });
   });
 
+  // ---- unsaved changes: the revision when the model was last opened or saved as .brl ----
+  let savedRevision = null;
+  function revision() {
+    try { return takeJson(Module._bl_state()).revision; } catch (e) { return null; }
+  }
+  // Runs fn; if it replaced the model (an open), the new model counts as saved.
+  function opening(fn) {
+    const before = revision();
+    const result = fn();
+    const after = revision();
+    if (after !== before) savedRevision = after;
+    return result;
+  }
+
   // A file from the picker (fromPicker=1) or a drop (0) -> C++ (bl_file_picked).
   function deliverFile(bytes, name, fromPicker) {
     const nr = notReady();
     if (nr) return nr;
-    withString(name, function (np) {
-      withBytes(bytes, function (bp) { Module._bl_file_picked(bp, bytes.length, np, fromPicker ? 1 : 0); });
+    opening(function () {
+      withString(name, function (np) {
+        withBytes(bytes, function (bp) { Module._bl_file_picked(bp, bytes.length, np, fromPicker ? 1 : 0); });
+      });
     });
     return { ok: true };
   }
@@ -121,8 +137,10 @@
       const data = toBytes(bytes);
       if (!data) return err('load needs the file contents as a Uint8Array');
       if (typeof filename !== 'string' || !filename) return err('load needs a file name (its extension names the format)');
-      return withString(filename, function (np) {
-        return withBytes(data, function (bp) { return takeJson(Module._bl_load(bp, data.length, np)); });
+      return opening(function () {
+        return withString(filename, function (np) {
+          return withBytes(data, function (bp) { return takeJson(Module._bl_load(bp, data.length, np)); });
+        });
       });
     }),
     // export("glb", {scale: 1, subdiv: -1}) -> Uint8Array of the main file, or {ok:false,error}.
@@ -149,6 +167,15 @@
     // closed, manifold, oriented, volume, bbox.
     stats: guarded(function () { return takeJson(Module._bl_stats()); }),
     undo: guarded(function () { return takeJson(Module._bl_undo()); }),
+    // {ok, revision, canUndo, canRedo, undoLabel, redoLabel, document}
+    state: guarded(function () { return takeJson(Module._bl_state()); }),
+    // true when the model changed since it was opened or last saved as .brl (the page then asks
+    // before it is closed).
+    unsavedChanges: function () {
+      if (!isReady) return false;
+      const r = revision();
+      return r !== null && savedRevision !== null && r !== savedRevision;
+    },
     redo: guarded(function () { return takeJson(Module._bl_redo()); }),
     // Opens a file from bytes exactly like a dropped file (through the app's open handler).
     open: function (bytes, filename) {
@@ -165,6 +192,7 @@
     // The app's debug JSON (camera, viewport, status) + {jsApi: {status, ready}}.
     _debug: guarded(function () { return takeJson(Module._bl_debug()); }),
     _status: guarded(function () { return takeJson(Module._bl_status()).status; }),
+    _markSaved: function () { const r = revision(); if (r !== null) savedRevision = r; },
     _deliverFile: function (bytes, name, fromPicker) {
       try { return deliverFile(bytes, name, fromPicker); } catch (e) { return err(e.message || e); }
     },
@@ -204,6 +232,7 @@
       if (frames === 1) api._metrics.firstFrameIssuedMs = Math.round(performance.now());
       if ((jsApiReady && frames >= 2) || frames > 600) {
         isReady = true;
+        savedRevision = revision();
         api._metrics.startupMs = Math.round(Math.min(frameStart || performance.now(), performance.now()));
         api._metrics.jsApiReady = jsApiReady;
         resolveReady(api);
@@ -234,6 +263,13 @@
     if (e.key.toLowerCase() === 'r' && !isReady) return;  // reload while loading stays possible
     e.preventDefault();
   }, true);
+
+  // ---- closing the page with unsaved changes asks first ----
+  window.addEventListener('beforeunload', function (e) {
+    if (!api.unsavedChanges()) return;
+    e.preventDefault();
+    e.returnValue = '';
+  });
 
   // ---- drag and drop: a dropped file opens through the same path as a picked one ----
   function hasFiles(e) { return e.dataTransfer && Array.prototype.indexOf.call(e.dataTransfer.types || [], 'Files') >= 0; }

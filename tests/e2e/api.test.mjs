@@ -13,6 +13,8 @@ test('window.bricklayer: run, load, export, exportFiles, stats, undo, redo', asy
       const out = {};
       out.readyIsApi = (await window.bricklayerReady) === b;
       out.start = b.stats();
+      out.unsavedAtStart = b.unsavedChanges();
+      out.state0 = b.state();
       out.badJson = b.run('{nope');
       out.notObject = b.run('[1,2]');
       out.unknown = b.run({ op: 'fly' });
@@ -21,6 +23,8 @@ test('window.bricklayer: run, load, export, exportFiles, stats, undo, redo', asy
       out.newModel = b.run({ op: 'new' });
       out.add = b.run('{"op":"addCube","x":0,"y":0,"z":0,"nx":2,"ny":1,"nz":1}');
       out.afterAdd = b.stats();
+      out.unsavedAfterAdd = b.unsavedChanges();
+      out.state1 = b.state();
       out.undo = b.undo();
       out.afterUndo = b.stats().cubes;
       out.redo = b.redo();
@@ -50,6 +54,12 @@ test('window.bricklayer: run, load, export, exportFiles, stats, undo, redo', asy
       assert.equal(r[k].ok, false, `${k} is a failed result`);
       assert.equal(typeof r[k].error, 'string', `${k} has a message`);
     }
+    assert.equal(r.unsavedAtStart, false, 'the model as opened has no unsaved changes');
+    assert.equal(r.unsavedAfterAdd, true, 'an edit is an unsaved change');
+    assert.equal(r.state0.ok, true);
+    assert.ok(r.state1.revision > r.state0.revision, 'state().revision bumps on edits');
+    assert.equal(r.state1.canUndo, true);
+    assert.equal(r.state1.undoLabel.length > 0, true);
     assert.equal(r.add.ok, true);
     assert.equal(r.afterAdd.cubes, 2);
     assert.deepEqual(r.afterAdd.bbox, { min: [0, 0, 0], max: [2, 1, 1] });
@@ -70,6 +80,7 @@ test('window.bricklayer: run, load, export, exportFiles, stats, undo, redo', asy
     const loaded = await page.evaluate((bytes) => window.bricklayer.load(new Uint8Array(bytes), 'chair.brl'), [...chair]);
     assert.equal(loaded.ok, true, JSON.stringify(loaded));
     assert.equal((await page.evaluate(() => window.bricklayer.stats())).cubes, 48);
+    assert.equal(await page.evaluate(() => window.bricklayer.unsavedChanges()), false, 'a freshly loaded model is saved');
     assert.deepEqual(errors, [], 'no console errors');
   } finally {
     await browser.close();

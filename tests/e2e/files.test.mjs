@@ -8,7 +8,7 @@ import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import {
-  openEditor, click, hover, rects, stats, debug, screenshot, saveDownload, root, nextFrames, waitForWidget,
+  openEditor, click, hover, menu, rects, stats, debug, screenshot, saveDownload, root, nextFrames, waitForWidget,
 } from './helpers.mjs';
 
 const require = createRequire(import.meta.url);
@@ -181,6 +181,8 @@ test('Ctrl+S saves the model as a download, not the page', async () => {
       window.__lastKey = null;
       window.addEventListener('keydown', (e) => { window.__lastKey = { key: e.key, prevented: e.defaultPrevented }; });
     });
+    await menu(page, 'menu.File', 'file.new');  // an edit (undoable)
+    assert.equal(await page.evaluate(() => window.bricklayer.unsavedChanges()), true);
     await page.mouse.click(400, 400, { button: 'middle' });  // focus the page without editing
     const download = page.waitForEvent('download', { timeout: 15000 });
     await page.keyboard.press('Control+s');
@@ -190,6 +192,7 @@ test('Ctrl+S saves the model as a download, not the page', async () => {
     assert.match(text, /^(#.*\n)*type 1\n/, 'a BRL type 1 file');
     const key = await page.evaluate(() => window.__lastKey);
     assert.equal(key.prevented, true, 'the browser\'s own Ctrl+S is prevented');
+    assert.equal(await page.evaluate(() => window.bricklayer.unsavedChanges()), false, 'saved: no unsaved changes');
     assert.deepEqual(errors, [], 'no console errors');
   } finally {
     await browser.close();

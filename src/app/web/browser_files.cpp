@@ -21,6 +21,7 @@ EM_JS(void, bl_js_save_file, (const char* name, const uint8_t* data, size_t size
   document.body.appendChild(a);
   a.click();
   setTimeout(function() { URL.revokeObjectURL(url); a.remove(); }, 30000);
+  if (/\.brl$/i.test(fileName) && window.bricklayer && window.bricklayer._markSaved) window.bricklayer._markSaved();
 });
 
 EM_JS(void, bl_js_open_picker, (const char* accept), {

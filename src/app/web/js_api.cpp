@@ -180,6 +180,18 @@ EMSCRIPTEN_KEEPALIVE char* bl_debug() {
   return reply(d);
 }
 
+EMSCRIPTEN_KEEPALIVE char* bl_state() {
+  if (!g_session) return fail("the editor is not ready");
+  const bl::Editor& ed = g_session->editor;
+  return reply(Json{{"ok", true},
+                    {"revision", ed.revision()},
+                    {"canUndo", ed.canUndo()},
+                    {"canRedo", ed.canRedo()},
+                    {"undoLabel", ed.undoLabel()},
+                    {"redoLabel", ed.redoLabel()},
+                    {"document", g_session->documentName}});
+}
+
 EMSCRIPTEN_KEEPALIVE char* bl_status() { return reply(Json{{"status", g_lastMessage}}); }
 
 EMSCRIPTEN_KEEPALIVE void bl_free(void* p) { std::free(p); }

@@ -70,6 +70,9 @@ char* bl_redo();
 char* bl_widget_rects();
 // The app's debug JSON plus {"jsApi":{"status": last message}}.
 char* bl_debug();
+// {"ok", "revision" (bumps on every model change), "canUndo", "canRedo", "undoLabel", "redoLabel",
+//  "document" (name without extension)}.
+char* bl_state();
 // {"status": last message shown through the JS API}.
 char* bl_status();
 void bl_free(void* p);
