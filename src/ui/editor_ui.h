@@ -117,6 +117,7 @@ class EditorUi {
   void rectSelect(glm::vec2 a, glm::vec2 b, bool additive);
   void buildAt(glm::vec2 viewPixel);
   void updateHover(glm::vec2 viewPixel, bool inside);
+  std::string describe(const PickTarget& target) const;  // "Cube (1, 0, 2), top face"...
   void indexDisplayFaces();
   glm::vec2 toViewPixel(float x, float y) const;
 
@@ -189,6 +190,7 @@ class EditorUi {
   uint64_t hoverGeneration_ = ~uint64_t(0);
   SelectMode hoverMode_ = SelectMode::None;
   bool hoverBuild_ = false;
+  std::string hoverWhat_;  // what is under the pointer, for the status bar
 
   std::vector<WidgetRect> rects_, lastRects_;
 };

@@ -409,6 +409,7 @@ void EditorUi::viewWindow() {
                            : "Click selects, Ctrl+click adds, drag a rectangle; right/middle drag orbits, wheel zooms, "
                              "Shift+middle pans, F frames";
   handleViewInput(hovered);
+  if (hovered && !hoverWhat_.empty()) hoverTip_ = hoverWhat_ + "   -   " + hoverTip_;
 
   // Rubber band of a rectangle selection.
   if (drag_ == Drag::Rect) {

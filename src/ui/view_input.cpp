@@ -315,11 +315,13 @@ void EditorUi::updateHover(glm::vec2 viewPixel, bool inside) {
   hoverGeneration_ = mainView_.meshGeneration();
   hoverMode_ = editor().selectMode();
   hoverBuild_ = buildMode_;
+  hoverWhat_.clear();
   if (!inside) {
     mainView_.setHover({});
     return;
   }
   PickTarget target = pick(viewPixel);
+  hoverWhat_ = describe(target);
   if (buildMode_ && editor().phase() == Phase::Modelling) {
     // Show the face the new cube will stand on and the outline of that cube.
     render::Highlight h;
@@ -336,6 +338,39 @@ void EditorUi::updateHover(glm::vec2 viewPixel, bool inside) {
     return;
   }
   mainView_.setHover(target.hit ? target.highlight : render::Highlight());
+}
+
+std::string EditorUi::describe(const PickTarget& target) const {
+  if (!target.hit) return "";
+  char text[160];
+  auto vec = [](const Json& p) {
+    char b[96];
+    if (p[0].is_number_integer())
+      std::snprintf(b, sizeof b, "(%d, %d, %d)", p[0].get<int>(), p[1].get<int>(), p[2].get<int>());
+    else
+      std::snprintf(b, sizeof b, "(%.2f, %.2f, %.2f)", p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    return std::string(b);
+  };
+  if (session_.editor.phase() == Phase::Modelling) {
+    if (target.dir < 0) return "";
+    if (target.select.contains("vertices"))
+      return "Corner " + vec(target.select["vertices"][0]);
+    std::snprintf(text, sizeof text, "Cube (%d, %d, %d), %s face", target.cell.x, target.cell.y, target.cell.z,
+                  dirName(target.dir));
+    return text;
+  }
+  const PolyMesh& mesh = mainView_.mesh();
+  if (target.select.contains("vertices")) {
+    const uint32_t v = target.select["vertices"][0].get<uint32_t>();
+    const glm::dvec3& p = mesh.positions[v];
+    std::snprintf(text, sizeof text, "Vertex %u (%.2f, %.2f, %.2f)", v, p.x, p.y, p.z);
+  } else if (target.select.contains("edges")) {
+    std::snprintf(text, sizeof text, "Edge %u-%u", target.select["edges"][0][0].get<uint32_t>(),
+                  target.select["edges"][0][1].get<uint32_t>());
+  } else {
+    std::snprintf(text, sizeof text, "Face %u (%u corners)", target.displayFace, mesh.faceSize(target.displayFace));
+  }
+  return text;
 }
 
 void EditorUi::onFingers(const std::vector<Finger>& fingers) {
