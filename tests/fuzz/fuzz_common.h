@@ -34,13 +34,8 @@ inline void exerciseCubes(const CubeGrid& g) {
   std::vector<Shell::FaceSource> src;
   shell.buildMesh(g, m, src);
   MeshStats st = analyze(m);
-#ifdef BL_FUZZ_STRICT_SHELL
-  // The shell of any cube set must be closed and oriented (core/shell). Off by default: the
-  // readers are what these targets test; FUZZ_STRICT_SHELL=1 tools/lib/fuzz.sh turns it on.
-  if (!st.closed || !st.oriented) __builtin_trap();
-#else
-  (void)st;
-#endif
+  // The shell of any cube set must be closed, manifold and oriented (core/shell).
+  if (!st.closed || !st.manifold || !st.oriented) __builtin_trap();
   exerciseMesh(m);
 }
 

@@ -16,8 +16,6 @@ command -v "$CXX" >/dev/null || { echo "fuzz.sh: $CXX not found (Debian package 
 mkdir -p "$OUT/artifacts"
 
 FLAGS=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I"$ROOT/src")
-# FUZZ_STRICT_SHELL=1: also require every loaded cube model's shell to be closed and oriented.
-[ "${FUZZ_STRICT_SHELL:-0}" = 1 ] && FLAGS+=(-DBL_FUZZ_STRICT_SHELL)
 SOURCES=(core/types.cpp core/grid/cube_grid.cpp core/mesh/poly_mesh.cpp core/mesh/normals.cpp core/shell/shell.cpp
          core/subdiv/topology.cpp core/subdiv/rules.cpp core/subdiv/refine.cpp
          io/brl.cpp io/obj.cpp io/stl.cpp io/gltf.cpp io/formats.cpp)
