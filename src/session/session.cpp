@@ -9,9 +9,12 @@
 namespace bl {
 
 namespace {
-std::string stemOf(const std::string& fileName) {
+std::string baseNameOf(const std::string& fileName) {
   size_t s = fileName.find_last_of("/\\");
-  std::string name = s == std::string::npos ? fileName : fileName.substr(s + 1);
+  return s == std::string::npos ? fileName : fileName.substr(s + 1);
+}
+std::string stemOf(const std::string& fileName) {
+  std::string name = baseNameOf(fileName);
   size_t d = name.find_last_of('.');
   return d == std::string::npos || d == 0 ? name : name.substr(0, d);
 }
@@ -20,7 +23,7 @@ std::string stemOf(const std::string& fileName) {
 Json Session::load(const io::Bytes& bytes, const std::string& fileName) {
   Result<io::LoadedModel> r = io::readModel(bytes, fileName);
   if (!r.ok()) return {{"ok", false}, {"error", r.error()}};
-  const std::string label = "Open " + fileName;
+  const std::string label = "Open " + baseNameOf(fileName);
   Json out = {{"ok", true}};
   if (r->cubes) {
     out["kind"] = "cubes";

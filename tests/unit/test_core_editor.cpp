@@ -77,6 +77,13 @@ TEST_CASE("extrude from selected faces, repeatedly, and from a clicked face", "[
   CHECK(e.grid().occupied({0, 0, 1}));
   CHECK(e.grid().size() == 6);
   CHECK(failure(e, {{"op", "extrude"}, {"faces", {{0, 0, 0, "top"}}}}).find("occupied") != std::string::npos);
+  // In Body mode, extrude grows the selected cubes through every open face.
+  ok(e, {{"op", "setSelectMode"}, {"mode", "body"}});
+  ok(e, {{"op", "select"}, {"cubes", {{0, 2, 0}}}});
+  ok(e, {{"op", "extrude"}});
+  CHECK(e.grid().size() == 11);
+  CHECK(e.grid().occupied({0, 3, 0}));
+  CHECK(e.grid().occupied({-1, 2, 0}));
   CHECK(failure(e, {{"op", "select"}, {"faces", {{0, 0, 0, "top"}}}}).find("inside") != std::string::npos);
   requireSoundModel(e);
 }

@@ -256,7 +256,14 @@ Json extrude(CommandContext& c, const Json& a) {
   std::vector<uint64_t> faces;
   bool fromSelection = !a.contains("faces");
   if (fromSelection) {
-    faces.assign(c.sel().faces.begin(), c.sel().faces.end());
+    // Selected faces, and every open face of the selected cubes (Body mode grows them).
+    std::set<uint64_t> chosen(c.sel().faces.begin(), c.sel().faces.end());
+    for (CellKey k : c.sel().cubes)
+      for (int d = 0; d < kDirCount; ++d) {
+        glm::ivec3 cell = CubeGrid::cellOf(k);
+        if (!c.grid().occupied(cell + dirNormal(d))) chosen.insert(faceSelKey(cell, d));
+      }
+    faces.assign(chosen.begin(), chosen.end());
   } else {
     if (!a["faces"].is_array()) fail("faces must be a list of [x, y, z, dir]");
     for (const Json& f : a["faces"]) {
@@ -264,7 +271,7 @@ Json extrude(CommandContext& c, const Json& a) {
       faces.push_back(faceSelKey(parseCell(f), parseDir(f[3])));
     }
   }
-  if (faces.empty()) fail("Extrude needs selected faces: select faces in Face mode first");
+  if (faces.empty()) fail("Extrude needs selected faces (Face mode) or cubes (Body mode)");
   std::map<CellKey, CubeChange> targets;
   std::set<uint64_t> newSelection;
   for (uint64_t f : faces) {
