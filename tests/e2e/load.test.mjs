@@ -108,7 +108,7 @@ test('startup time and download size (build/web/metrics.json)', async () => {
   const wasmGz = gz('bricklayer.wasm'), jsGz = gz('bricklayer.js'), apiGz = gz('web/bricklayer-api.js'), htmlGz = gz('index.html');
   const runs = [];
   const load = [];
-  for (let i = 0; i < 3; ++i) {
+  for (let i = 0; i < 5; ++i) {
     load.push(os.loadavg()[0]);
     const { browser, page } = await openEditor();
     try {
@@ -119,7 +119,7 @@ test('startup time and download size (build/web/metrics.json)', async () => {
   }
   runs.sort((a, b) => a - b);
   const metrics = {
-    startupMs: runs[1],
+    startupMs: runs[2],  // median of 5 cold loads
     startupRunsMs: runs,
     startupMeasures: 'navigation start to the first drawn frame (window.bricklayerReady), headless Chromium, SwiftShader, 127.0.0.1',
     wasmBytes: fs.statSync(path.join(web, 'bricklayer.wasm')).size,
@@ -128,7 +128,7 @@ test('startup time and download size (build/web/metrics.json)', async () => {
     jsGzipBytes: jsGz,
     totalGzipBytes: wasmGz + jsGz + apiGz + htmlGz,
     targets: { startupMs: 2000, wasmPlusJsGzipBytes: 1.5e6 },
-    meetsStartupTarget: runs[1] < 2000,
+    meetsStartupTarget: runs[2] < 2000,
     loadAverage1min: Math.round(Math.max(...load) * 100) / 100,
     cpus: os.cpus().length,
     measuredAt: new Date().toISOString(),
