@@ -192,7 +192,7 @@
     // The app's debug JSON (camera, viewport, status) + {jsApi: {status, ready}}.
     _debug: guarded(function () { return takeJson(Module._bl_debug()); }),
     _status: guarded(function () { return takeJson(Module._bl_status()).status; }),
-    _markSaved: function () { const r = revision(); if (r !== null) savedRevision = r; },
+    _markSaved: function () { const r = revision(); if (r !== null) savedRevision = r; autosave(); },
     _deliverFile: function (bytes, name, fromPicker) {
       try { return deliverFile(bytes, name, fromPicker); } catch (e) { return err(e.message || e); }
     },
@@ -263,6 +263,66 @@
     if (e.key.toLowerCase() === 'r' && !isReady) return;  // reload while loading stays possible
     e.preventDefault();
   }, true);
+
+  // ---- autosave: unsaved work goes to IndexedDB every few seconds and comes back at the next start
+  // (as one undoable step: Ctrl+Z returns to the start model). Saving as .brl clears it.
+  const AUTOSAVE_MS = 2000;
+  function idb(mode, fn) {
+    return new Promise(function (resolve, reject) {
+      if (!window.indexedDB) { reject(new Error('no IndexedDB')); return; }
+      const open = indexedDB.open('bricklayer', 1);
+      open.onupgradeneeded = function () { open.result.createObjectStore('autosave'); };
+      open.onerror = function () { reject(open.error); };
+      open.onsuccess = function () {
+        const db = open.result;
+        const tx = db.transaction('autosave', mode);
+        const req = fn(tx.objectStore('autosave'));
+        tx.oncomplete = function () { db.close(); resolve(req && req.result); };
+        tx.onerror = tx.onabort = function () { db.close(); reject(tx.error); };
+      };
+    });
+  }
+  let autosavedRevision = null;
+  function autosave() {
+    if (!isReady) return;
+    let st;
+    try { st = takeJson(Module._bl_state()); } catch (e) { return; }
+    if (!st.ok) return;
+    if (!api.unsavedChanges()) {
+      if (autosavedRevision !== null) {
+        autosavedRevision = null;
+        idb('readwrite', function (s) { return s.delete('current'); }).catch(function () {});
+      }
+      return;
+    }
+    if (st.revision === autosavedRevision) return;
+    const phase = api.stats().phase;
+    const bytes = api.export('brl', phase === 'modelling' ? { subdiv: 0 } : {});
+    if (!(bytes instanceof Uint8Array)) return;
+    autosavedRevision = st.revision;
+    const record = { bytes: bytes, document: st.document || 'untitled', time: Date.now() };
+    idb('readwrite', function (s) { return s.put(record, 'current'); }).catch(function () {});
+  }
+  function restoreAutosave() {
+    return idb('readonly', function (s) { return s.get('current'); }).then(function (saved) {
+      if (!saved || !(saved.bytes instanceof Uint8Array)) return;
+      const before = revision();
+      api._deliverFile(saved.bytes, saved.document + '.brl', false);
+      if (revision() === before) {  // it did not open: keep the start model, forget the record
+        idb('readwrite', function (s) { return s.delete('current'); }).catch(function () {});
+        return;
+      }
+      savedRevision = before;  // restored work is still unsaved
+      autosavedRevision = revision();
+      const when = new Date(saved.time).toLocaleString();
+      Module._bl_show_message && withString('Restored your unsaved work from ' + when + ' (Ctrl+Z goes back)',
+        function (p) { Module._bl_show_message(p); });
+      api._metrics.restoredAutosave = true;
+    }).catch(function () {});
+  }
+  ready.then(function () {
+    restoreAutosave().then(function () { setInterval(autosave, AUTOSAVE_MS); });
+  }, function () {});
 
   // ---- closing the page with unsaved changes asks first ----
   window.addEventListener('beforeunload', function (e) {

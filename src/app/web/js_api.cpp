@@ -194,6 +194,8 @@ EMSCRIPTEN_KEEPALIVE char* bl_state() {
 
 EMSCRIPTEN_KEEPALIVE char* bl_status() { return reply(Json{{"status", g_lastMessage}}); }
 
+EMSCRIPTEN_KEEPALIVE void bl_show_message(const char* text) { show(text ? text : ""); }
+
 EMSCRIPTEN_KEEPALIVE void bl_free(void* p) { std::free(p); }
 
 }  // extern "C"

@@ -75,6 +75,8 @@ char* bl_debug();
 char* bl_state();
 // {"status": last message shown through the JS API}.
 char* bl_status();
+// Shows a message in the app's status bar (showMessage of installJsApi).
+void bl_show_message(const char* text);
 void bl_free(void* p);
 // Called by the browser side with a file from the picker (fromPicker=1) or a drop (0).
 // `bytes` is owned by the caller.

@@ -1,0 +1,55 @@
+// Unsaved work survives a reload (IndexedDB autosave), comes back as one undoable step, and a
+// save clears it. Closing with unsaved changes asks first (beforeunload).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { openEditor, click, menu, press, stats, debug, nextFrames, screenshot, waitForWidget } from './helpers.mjs';
+
+async function reload(page) {
+  await page.reload();
+  await page.evaluate(() => window.bricklayerReady);
+  await waitForWidget(page, 'menu.File');
+  await nextFrames(page, 5);
+}
+
+test('autosave: unsaved work comes back after a reload; saving clears it', async () => {
+  const { browser, page, errors } = await openEditor();
+  try {
+    const dialogs = [];
+    page.on('dialog', (d) => { dialogs.push(d.type()); d.accept(); });
+    const ship = (await stats(page)).cubes;
+    await menu(page, 'menu.File', 'file.new');
+    await click(page, 'addcube.add');
+    assert.equal((await stats(page)).cubes, 1);
+    await page.waitForTimeout(3000);  // the autosave runs every 2 s
+    await reload(page);
+    assert.ok(dialogs.includes('beforeunload'), 'leaving with unsaved changes asked first');
+    let d;
+    for (let i = 0; i < 40; ++i) {
+      d = await debug(page);
+      if (/Restored/.test(d.status)) break;
+      await nextFrames(page, 2);
+    }
+    assert.match(d.status, /Restored your unsaved work/);
+    assert.equal((await stats(page)).cubes, 1, 'the one-cube model is back');
+    assert.equal(await page.evaluate(() => window.bricklayer.unsavedChanges()), true, 'and still unsaved');
+    await screenshot(page, '14-restored');
+    await page.mouse.click(400, 400, { button: 'middle' });
+    await press(page, 'Control+z');
+    assert.equal((await stats(page)).cubes, ship, 'Ctrl+Z goes back to the start model');
+
+    // Save (Ctrl+S): the autosave is cleared, the next start is the spaceship again.
+    const download = page.waitForEvent('download');
+    await press(page, 'Control+s');
+    await download;
+    await nextFrames(page, 3);
+    dialogs.length = 0;
+    await reload(page);
+    assert.deepEqual(dialogs, [], 'nothing unsaved: no question');
+    await page.waitForTimeout(500);
+    assert.equal((await stats(page)).cubes, ship);
+    assert.doesNotMatch((await debug(page)).status, /Restored/);
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
