@@ -84,10 +84,7 @@ Model load(const std::string& path, int subdiv) {
   bl::PolyMesh base;
   if (m.loaded.cubes) {
     m.cubes = m.loaded.cubes->size();
-    bl::Shell shell;
-    shell.rebuild(*m.loaded.cubes);
-    std::vector<bl::Shell::FaceSource> sources;
-    shell.buildMesh(*m.loaded.cubes, base, sources);
+    base = bl::shellMeshOf(*m.loaded.cubes);
   } else {
     base = *m.loaded.mesh;
   }

@@ -681,16 +681,8 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
       boxMaxDrawn_ = scene.boxMax;
       std::vector<ColorVertex> lines;
       const glm::vec3 lo = scene.boxMin, hi = scene.boxMax;
-      for (int axis = 0; axis < 3; ++axis)
-        for (int k = 0; k < 4; ++k) {
-          glm::vec3 a, b;
-          const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-          a[axis] = lo[axis];
-          b[axis] = hi[axis];
-          a[u] = b[u] = (k & 1) ? hi[u] : lo[u];
-          a[v] = b[v] = (k & 2) ? hi[v] : lo[v];
-          addSegmentedLine(lines, a, b, palette::kBoundingBox, std::max(1.0f, glm::length(hi - lo) / 20.0f));
-        }
+      for (const auto& [a, b] : boxEdges(lo, hi))
+        addSegmentedLine(lines, a, b, palette::kBoundingBox, std::max(1.0f, glm::length(hi - lo) / 20.0f));
       box_.set(lines);
     }
     drawBatch(box_, GL_LINES, viewProj);

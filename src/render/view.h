@@ -1,6 +1,9 @@
 // What the 3D view shows and from where: shared by the renderer (draws it), the UI (changes it)
 // and picking (reads it). Plain data, no GL.
 #pragma once
+#include <utility>
+#include <vector>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -34,5 +37,21 @@ struct Camera {
   void zoom(float factor);     // < 1 comes closer
   void frame(const glm::vec3& bboxMin, const glm::vec3& bboxMax);
 };
+
+// The twelve edges of an axis-aligned box (bounding box view, build-mode outline).
+inline std::vector<std::pair<glm::vec3, glm::vec3>> boxEdges(const glm::vec3& lo, const glm::vec3& hi) {
+  std::vector<std::pair<glm::vec3, glm::vec3>> edges;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int k = 0; k < 4; ++k) {
+      glm::vec3 a, b;
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      a[axis] = lo[axis];
+      b[axis] = hi[axis];
+      a[u] = b[u] = (k & 1) ? hi[u] : lo[u];
+      a[v] = b[v] = (k & 2) ? hi[v] : lo[v];
+      edges.push_back({a, b});
+    }
+  return edges;
+}
 
 }  // namespace bl::render

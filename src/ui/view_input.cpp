@@ -32,19 +32,7 @@ Json cellJson(const glm::ivec3& c) { return Json::array({c.x, c.y, c.z}); }
 
 // The twelve edges of the unit cube at a cell: where build mode will place the next cube.
 std::vector<std::pair<glm::vec3, glm::vec3>> cubeOutline(const glm::ivec3& cell) {
-  std::vector<std::pair<glm::vec3, glm::vec3>> lines;
-  const glm::vec3 lo(cell), hi = lo + glm::vec3(1.0f);
-  for (int axis = 0; axis < 3; ++axis)
-    for (int k = 0; k < 4; ++k) {
-      glm::vec3 a, b;
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      a[axis] = lo[axis];
-      b[axis] = hi[axis];
-      a[u] = b[u] = (k & 1) ? hi[u] : lo[u];
-      a[v] = b[v] = (k & 2) ? hi[v] : lo[v];
-      lines.push_back({a, b});
-    }
-  return lines;
+  return render::boxEdges(glm::vec3(cell), glm::vec3(cell) + glm::vec3(1.0f));
 }
 
 // Build mode without a face under the pointer: the ground cell (y = 0) the ray meets.

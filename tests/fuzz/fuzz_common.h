@@ -28,11 +28,7 @@ inline void exerciseMesh(const PolyMesh& m) {
 
 inline void exerciseCubes(const CubeGrid& g) {
   if (g.size() == 0 || g.size() > 64) return;
-  Shell shell;
-  shell.rebuild(g);
-  PolyMesh m;
-  std::vector<Shell::FaceSource> src;
-  shell.buildMesh(g, m, src);
+  PolyMesh m = shellMeshOf(g);
   MeshStats st = analyze(m);
   // The shell of any cube set must be closed, manifold and oriented (core/shell).
   if (!st.closed || !st.manifold || !st.oriented) __builtin_trap();

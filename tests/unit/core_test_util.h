@@ -32,14 +32,7 @@ inline CubeGrid gridOf(const std::vector<glm::ivec3>& cells, Preset preset = Pre
   return g;
 }
 
-inline PolyMesh shellMesh(const CubeGrid& g) {
-  Shell s;
-  s.rebuild(g);
-  PolyMesh m;
-  std::vector<Shell::FaceSource> src;
-  s.buildMesh(g, m, src);
-  return m;
-}
+inline PolyMesh shellMesh(const CubeGrid& g) { return shellMeshOf(g); }
 
 // Positions sorted lexicographically: compares two meshes' vertex sets independently of numbering.
 inline std::vector<glm::dvec3> sortedPositions(const std::vector<glm::dvec3>& p) {

@@ -32,14 +32,7 @@ inline CubeGrid loadExample(const std::string& name) {
   return *r->cubes;
 }
 
-inline PolyMesh shellOf(const CubeGrid& g) {
-  Shell s;
-  s.rebuild(g);
-  PolyMesh m;
-  std::vector<Shell::FaceSource> src;
-  s.buildMesh(g, m, src);
-  return m;
-}
+inline PolyMesh shellOf(const CubeGrid& g) { return shellMeshOf(g); }
 
 inline std::vector<io::OutputFile> write(decltype(&io::writeBrl) fn, const PolyMesh* mesh, const CubeGrid* cubes = nullptr,
                                          double scale = 1.0, const std::string& base = "model") {

@@ -1,5 +1,6 @@
 #include "core/mesh/mesh_ops.h"
 
+#include "core/subdiv/refine.h"
 #include "core/subdiv/topology.h"
 
 namespace bl {
@@ -82,16 +83,7 @@ PolyMesh subdivideSelectedFaces(const PolyMesh& m, const std::vector<uint8_t>& s
     }
     for (uint32_t i = e0; i < e1; ++i) inside &= t.edgeInterior(t.vertEdges[i]);
     if (!inside) continue;
-    double n = double(e1 - e0);
-    glm::dvec3 F(0.0), R(0.0);
-    for (uint32_t i = c0; i < c1; ++i) F += facePoint[t.cornerFace[t.vertCorners[i]]];
-    F /= double(c1 - c0);
-    for (uint32_t i = e0; i < e1; ++i) {
-      const auto& ev = t.edgeVerts[t.vertEdges[i]];
-      R += 0.5 * (m.positions[ev[0]] + m.positions[ev[1]]);
-    }
-    R /= n;
-    out.positions[v] = (F + 2.0 * R + (n - 3.0) * m.positions[v]) / n;
+    out.positions[v] = catmullClarkVertex(m, t, facePoint.data(), v).CC;
   }
   for (size_t f = 0; f < nf; ++f) {
     uint32_t base = m.faceStart[f], n = m.faceSize(f);

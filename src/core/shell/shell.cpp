@@ -171,6 +171,15 @@ int fanAt(const CubeGrid& grid, const glm::ivec3& p, int octant, int axis) {
 
 const std::array<glm::ivec3, 4>& faceCornerOffsets(int dir) { return kCorners[dir]; }
 
+PolyMesh shellMeshOf(const CubeGrid& grid) {
+  Shell shell;
+  shell.rebuild(grid);
+  PolyMesh mesh;
+  std::vector<Shell::FaceSource> sources;
+  shell.buildMesh(grid, mesh, sources);
+  return mesh;
+}
+
 void Shell::rebuild(const CubeGrid& grid) {
   faces_.clear();
   freeFaces_.clear();

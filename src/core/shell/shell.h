@@ -59,6 +59,9 @@ class Shell {
   std::vector<uint64_t> vertexKeys_;  // per vertex slot, its key
 };
 
+// The shell of a whole cube model as a mesh (for one-off uses: CLI, exports, tests).
+PolyMesh shellMeshOf(const CubeGrid& grid);
+
 // Corner offsets of a cube face, counter-clockwise seen from outside.
 const std::array<glm::ivec3, 4>& faceCornerOffsets(int dir);
 

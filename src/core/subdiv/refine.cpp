@@ -6,6 +6,21 @@
 
 namespace bl {
 
+VertexStencil catmullClarkVertex(const PolyMesh& m, const Topology& t, const glm::dvec3* facePoint, uint32_t v) {
+  uint32_t e0 = t.vertEdgeStart[v], e1 = t.vertEdgeStart[v + 1];
+  uint32_t c0 = t.vertCornerStart[v], c1 = t.vertCornerStart[v + 1];
+  double n = double(e1 - e0);
+  glm::dvec3 F(0.0), R(0.0);
+  for (uint32_t i = c0; i < c1; ++i) F += facePoint[t.cornerFace[t.vertCorners[i]]];
+  F /= double(c1 - c0);
+  for (uint32_t i = e0; i < e1; ++i) {
+    const auto& ev = t.edgeVerts[t.vertEdges[i]];
+    R += 0.5 * (m.positions[ev[0]] + m.positions[ev[1]]);
+  }
+  R /= n;
+  return {F, (F + 2.0 * R + (n - 3.0) * m.positions[v]) / n};
+}
+
 PolyMesh refine(const PolyMesh& m, const Topology& t, int step) {
   const size_t nv = m.vertexCount(), ne = t.edgeCount(), nf = m.faceCount();
   std::vector<FaceRule> rules(nf);
@@ -68,16 +83,7 @@ PolyMesh refine(const PolyMesh& m, const Topology& t, int step) {
       vertexPoint[v] = (allSmooth && count == 2) ? (6.0 * V + sum) / 8.0 : V;
       continue;
     }
-    double n = double(e1 - e0);
-    glm::dvec3 F(0.0), R(0.0);
-    for (uint32_t i = c0; i < c1; ++i) F += facePoint[t.cornerFace[t.vertCorners[i]]];
-    F /= double(c1 - c0);
-    for (uint32_t i = e0; i < e1; ++i) {
-      const auto& ev = t.edgeVerts[t.vertEdges[i]];
-      R += 0.5 * (m.positions[ev[0]] + m.positions[ev[1]]);
-    }
-    R /= n;
-    glm::dvec3 CC = (F + 2.0 * R + (n - 3.0) * V) / n;
+    VertexStencil cc = catmullClarkVertex(m, t, facePoint, v);
     VertexWeights w;
     w.V = 0.0;
     for (uint32_t i = c0; i < c1; ++i) {
@@ -87,7 +93,7 @@ PolyMesh refine(const PolyMesh& m, const Topology& t, int step) {
       w.V += fw.V;
     }
     double k = 1.0 / double(c1 - c0);
-    vertexPoint[v] = k * (w.F * F + w.CC * CC + w.V * V);
+    vertexPoint[v] = k * (w.F * cc.F + w.CC * cc.CC + w.V * V);
   }
 
   // Child faces: corner i of an n-gon becomes the quad (V'_i, E_i, F, E_{i-1}), counter-clockwise as the parent.

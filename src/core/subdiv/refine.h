@@ -6,6 +6,13 @@
 
 namespace bl {
 
+// Textbook Catmull-Clark at an interior vertex v (4.3): F is the mean of the face points around v,
+// CC = (F + 2R + (n - 3) V) / n with R the mean of the midpoints of its n edges.
+struct VertexStencil {
+  glm::dvec3 F, CC;
+};
+VertexStencil catmullClarkVertex(const PolyMesh& mesh, const Topology& topo, const glm::dvec3* facePoints, uint32_t v);
+
 // Child vertices are laid out as [vertex points | edge points | face points].
 PolyMesh refine(const PolyMesh& mesh, const Topology& topo, int step);
 
