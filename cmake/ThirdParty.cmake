@@ -31,10 +31,13 @@ set(BL_SDL2_SRC ${BL_DEPS_DIR}/src/sdl2)
 
 if(EMSCRIPTEN)
   # The core reports command errors by throwing inside Editor::run and catching them there
-  # (commands.cpp). Emscripten's default (DISABLE_EXCEPTION_CATCHING=1) turns every throw into
-  # an abort, so every target of the web build is compiled and linked with -fexceptions
-  # (JS-based exceptions; the frozen Debian cache has libc++-except.a, no wasm-EH variant).
-  add_compile_options(-fexceptions)
+  # (commands.cpp); the JS API catches what escapes (js_api.cpp). Emscripten's default
+  # (DISABLE_EXCEPTION_CATCHING=1) turns every throw into an abort, so the web executable is
+  # linked with -fexceptions (JS-based exceptions; the frozen Debian cache has libc++-except.a,
+  # no wasm-EH variant). Only those two files are *compiled* with it (src/CMakeLists.txt,
+  # src/app/CMakeLists.txt): everywhere else it made the code 25-100 % slower and the wasm 40 %
+  # bigger (core benchmarks under node, measured). Nothing else throws; a throw passing through
+  # code built without it still reaches the catch, it only skips destructors on the way.
 
   # ---- SDL2 (wasm) ----
   set(BL_SDL2_WASM_DIR ${BL_DEPS_DIR}/sdl2-wasm)

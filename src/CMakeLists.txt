@@ -17,6 +17,10 @@ add_library(bl_core STATIC
   core/edit/commands.cpp
 )
 target_include_directories(bl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(EMSCRIPTEN)
+  # The command handlers throw and catch inside Editor::run (see cmake/ThirdParty.cmake).
+  set_source_files_properties(core/edit/commands.cpp PROPERTIES COMPILE_OPTIONS -fexceptions)
+endif()
 if(NOT EMSCRIPTEN)
   target_link_libraries(bl_core PUBLIC glm::glm nlohmann_json::nlohmann_json)
 endif()
