@@ -15,6 +15,20 @@
 #include "core/subdiv/refine.h"
 #include "io/format.h"
 
+// An error message from fn(text) that starts with / contains the expected text.
+#define CHECK_ERR(fn, text, prefix)             \
+  do {                                          \
+    std::string e_ = fn(text);                  \
+    INFO("error: " << e_);                      \
+    CHECK(e_.rfind(prefix, 0) == 0);            \
+  } while (0)
+#define CHECK_HAS(fn, text, part)               \
+  do {                                          \
+    std::string e_ = fn(text);                  \
+    INFO("error: " << e_);                      \
+    CHECK(e_.find(part) != std::string::npos);  \
+  } while (0)
+
 namespace bl::iotest {
 
 inline io::Bytes bytesOf(const std::string& s) { return io::Bytes(s.begin(), s.end()); }

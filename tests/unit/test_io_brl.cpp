@@ -7,19 +7,6 @@
 using namespace bl;
 using namespace bl::iotest;
 
-#define CHECK_ERR(fn, text, prefix)             \
-  do {                                          \
-    std::string e_ = fn(text);                  \
-    INFO("error: " << e_);                      \
-    CHECK(e_.rfind(prefix, 0) == 0);            \
-  } while (0)
-#define CHECK_HAS(fn, text, part)               \
-  do {                                          \
-    std::string e_ = fn(text);                  \
-    INFO("error: " << e_);                      \
-    CHECK(e_.find(part) != std::string::npos);  \
-  } while (0)
-
 static std::string readError(const std::string& text) {
   auto r = io::readBrl(bytesOf(text));
   INFO(text.substr(0, 200));
