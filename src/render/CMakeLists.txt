@@ -1,12 +1,21 @@
-# bl_render: the GL renderer and CPU picking. GL only - no ImGui, no SDL.
-add_library(bl_render STATIC
+# bl_view: camera and CPU picking — pure geometry, no GL (the unit tests link it).
+add_library(bl_view STATIC
   camera.cpp
   picking.cpp
+)
+target_include_directories(bl_view PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bl_view PUBLIC bl_core)
+
+if(NOT BL_BUILD_APP)
+  return()
+endif()
+
+# bl_render: the GL renderer. GL only - no ImGui, no SDL.
+add_library(bl_render STATIC
   renderer.cpp
   scene_view.cpp
 )
-target_include_directories(bl_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(bl_render PUBLIC bl_core)
+target_link_libraries(bl_render PUBLIC bl_view)
 if(NOT EMSCRIPTEN)
   if(TARGET bl::gl)
     target_link_libraries(bl_render PUBLIC bl::gl)

@@ -1,0 +1,86 @@
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include <glm/geometric.hpp>
+
+#include "core_test_util.h"
+#include "render/picking.h"
+#include "render/view.h"
+
+using namespace bl;
+using namespace bl::test;
+
+// Nearest hit by testing every fan triangle (Möller-Trumbore), the reference for the BVH.
+static std::optional<std::pair<uint32_t, float>> bruteForce(const PolyMesh& m, glm::vec3 o, glm::vec3 d) {
+  std::optional<std::pair<uint32_t, float>> best;
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    const uint32_t* v = m.faceCorners(f);
+    for (uint32_t i = 1; i + 1 < m.faceSize(f); ++i) {
+      glm::vec3 a(m.positions[v[0]]), b(m.positions[v[i]]), c(m.positions[v[i + 1]]);
+      glm::vec3 e1 = b - a, e2 = c - a, p = glm::cross(d, e2);
+      float det = glm::dot(e1, p);
+      if (std::abs(det) < 1e-12f) continue;
+      glm::vec3 s = o - a;
+      float u = glm::dot(s, p) / det;
+      glm::vec3 q = glm::cross(s, e1);
+      float w = glm::dot(d, q) / det;
+      float t = glm::dot(e2, q) / det;
+      if (u < 0 || w < 0 || u + w > 1 || t <= 0) continue;
+      if (!best || t < best->second) best = std::make_pair(uint32_t(f), t);
+    }
+  }
+  return best;
+}
+
+TEST_CASE("picking: the BVH finds the same nearest face as testing every triangle", "[view]") {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> coord(0, 4);
+  std::vector<glm::ivec3> cells;
+  for (int i = 0; i < 40; ++i) cells.push_back({coord(rng), coord(rng), coord(rng)});
+  PolyMesh m = subdivide(shellMesh(gridOf(cells, Preset::Sphere)), 2);
+  render::TriangleBvh bvh;
+  bvh.build(m);
+  REQUIRE(bvh.triangleCount() == analyze(m).triangles);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  int hits = 0;
+  for (int i = 0; i < 300; ++i) {
+    glm::vec3 origin = glm::vec3(2.5f) + 12.0f * glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)));
+    glm::vec3 aim = glm::vec3(2.5f) + 2.5f * glm::vec3(unit(rng), unit(rng), unit(rng));
+    glm::vec3 dir = glm::normalize(aim - origin);
+    auto expect = bruteForce(m, origin, dir);
+    auto got = bvh.raycast(origin, dir);
+    REQUIRE(bool(expect) == bool(got));
+    if (!got) continue;
+    ++hits;
+    CHECK(got->t == Approx(expect->second).margin(1e-4));
+    // The same face, or one at the same distance (a ray through a shared edge).
+    if (got->face != expect->first) CHECK(std::abs(got->t - expect->second) < 1e-4f);
+  }
+  CHECK(hits > 150);
+}
+
+TEST_CASE("picking: visibility of a point seen from the eye", "[view]") {
+  PolyMesh m = shellMesh(gridOf({{0, 0, 0}}));
+  render::TriangleBvh bvh;
+  bvh.build(m);
+  glm::vec3 eye(0.5f, 0.5f, 5.0f);
+  CHECK(bvh.visible(eye, {0.5f, 0.5f, 1.0f}));    // the front face's centre
+  CHECK(!bvh.visible(eye, {0.5f, 0.5f, 0.0f}));   // the back face's centre, behind the cube
+}
+
+TEST_CASE("camera: a projected point lies on the ray through its pixel", "[view]") {
+  render::Camera cam;
+  cam.viewport = {1280, 800};
+  cam.target = {1, 2, 3};
+  cam.orbit(0.3f, 0.2f);
+  for (glm::vec3 p : {glm::vec3(1, 2, 3), glm::vec3(4, 0, -2), glm::vec3(-3, 5, 1)}) {
+    glm::vec3 px = cam.project(p);
+    glm::vec3 o, d;
+    cam.ray({px.x, px.y}, o, d);
+    glm::vec3 toP = p - o;
+    float off = glm::length(toP - glm::dot(toP, d) * d);  // distance of p from the ray
+    INFO("point " << p.x << " " << p.y << " " << p.z);
+    CHECK(off < 1e-3f * glm::length(toP));
+  }
+}
