@@ -110,7 +110,7 @@ test('build a model with the mouse and keyboard', async () => {
   }
 });
 
-test('touch: taps press buttons, a one-finger drag orbits', async () => {
+test('touch: taps press buttons, one finger orbits, two fingers zoom and pan', async () => {
   const { browser, page, errors } = await openEditor({ hasTouch: true });
   try {
     const tap = async (id) => {
@@ -139,6 +139,31 @@ test('touch: taps press buttons, a one-finger drag orbits', async () => {
     const after = (await debug(page)).camera.yaw;
     assert.notEqual(after, before, `a one-finger drag orbits (yaw ${before} -> ${after})`);
     assert.equal((await stats(page)).cubes, 1, 'the drag did not edit the model');
+
+    // Two fingers: spreading them zooms in, moving them together pans.
+    const two = (ax, bx, y) => [{ x: ax, y, id: 1 }, { x: bx, y, id: 2 }];
+    const cx = vp.x + vp.w * 0.5, cy = vp.y + vp.h * 0.5;
+    const cam0 = (await debug(page)).camera;
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: two(cx - 40, cx + 40, cy) });
+    for (let i = 1; i <= 8; ++i) {
+      await nextFrames(page, 1);
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: two(cx - 40 - i * 15, cx + 40 + i * 15, cy) });
+    }
+    await nextFrames(page, 2);
+    const cam1 = (await debug(page)).camera;
+    assert.ok(cam1.distance < cam0.distance * 0.8, `a pinch apart zooms in (distance ${cam0.distance} -> ${cam1.distance})`);
+    for (let i = 1; i <= 8; ++i) {
+      await nextFrames(page, 1);
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: two(cx - 160, cx + 160, cy + i * 15).map((p) => ({ ...p, x: p.x + i * 10 })) });
+    }
+    await nextFrames(page, 2);
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await nextFrames(page, 3);
+    const cam2 = (await debug(page)).camera;
+    const moved = Math.hypot(...cam2.target.map((v, k) => v - cam1.target[k]));
+    assert.ok(moved > 0.05, `a two-finger drag pans (target moved ${moved})`);
+    assert.ok(Math.abs(cam2.distance - cam1.distance) < 0.05 * cam1.distance, 'panning keeps the distance');
+    assert.equal((await stats(page)).cubes, 1, 'gestures do not edit the model');
     await screenshot(page, '13-touch');
     assert.deepEqual(errors, [], 'no console errors');
   } finally {
