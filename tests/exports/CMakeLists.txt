@@ -8,7 +8,9 @@ set(BL_NODE_MODULES ${PROJECT_SOURCE_DIR}/tests/node_modules)
 set(BL_EXPORT_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_export.py)
 set(BL_EXPORT_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
 
+# ... and a model of edge and corner contacts, whose split vertices must survive every export.
 file(GLOB BL_EXAMPLE_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.brl)
+list(APPEND BL_EXAMPLE_MODELS ${PROJECT_SOURCE_DIR}/tests/data/contacts.brl)
 foreach(model_file ${BL_EXAMPLE_MODELS})
   get_filename_component(model ${model_file} NAME_WE)
   foreach(level 0 1 2)

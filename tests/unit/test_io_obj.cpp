@@ -261,3 +261,27 @@ TEST_CASE("OBJ line endings and whitespace as tinyobjloader sees them", "[io][ob
     REQUIRE(r->mesh->faceCount() == 1);
   }
 }
+
+TEST_CASE("exports keep the split vertices of cubes touching along an edge: nothing is re-welded", "[io][obj]") {
+  CubeGrid g;
+  for (glm::ivec3 cell : {glm::ivec3(0, 0, 0), glm::ivec3(1, 1, 0)}) {
+    Cube c;
+    c.cell = cell;
+    g.put(c);
+  }
+  PolyMesh m = shellOf(g);
+  REQUIRE(m.vertexCount() == 16);  // the two coincident pairs on the shared edge stay apart
+  const io::Bytes objBytes = write(&io::writeObj, &m)[0].bytes;
+  std::string obj(objBytes.begin(), objBytes.end());
+  size_t vLines = 0;
+  for (size_t p = obj.find("\nv "); p != std::string::npos; p = obj.find("\nv ", p + 1)) ++vLines;
+  CHECK(vLines == 16);
+  // Read back, the mesh is still two closed, manifold shells.
+  auto back = io::readObj(objBytes);
+  REQUIRE(back.ok());
+  MeshStats s = analyze(*back->mesh);
+  CHECK(s.vertices == 16);
+  CHECK(s.shells == 2);
+  CHECK(s.closed);
+  CHECK(s.manifold);
+}
