@@ -42,10 +42,16 @@ Json Session::load(const io::Bytes& bytes, const std::string& fileName) {
   return out;
 }
 
-void Session::newModel() {
-  editor.replaceWithCubes(CubeGrid(), "New model");
-  documentName = "untitled";
+Json Session::run(const Json& command) {
+  Json result = editor.run(command);
+  if (result["ok"] == true && command.is_object()) {
+    auto op = command.find("op");
+    if (op != command.end() && op->is_string() && *op == "new") documentName = "untitled";
+  }
+  return result;
 }
+
+void Session::newModel() { run({{"op", "new"}}); }
 
 Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& request) const {
   using R = Result<std::vector<io::OutputFile>>;

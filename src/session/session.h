@@ -24,6 +24,9 @@ class Session {
   // Reads a file into the editor as one undoable step, or returns {"ok":false,"error":...}
   // and leaves the open model untouched.
   Json load(const io::Bytes& bytes, const std::string& fileName);
+  // Runs an editor command; document-level effects (the name after "new") are kept here.
+  // Menus and the JS API run commands through this, not through the Editor directly.
+  Json run(const Json& command);
   // Starts a new empty model (undoable).
   void newModel();
   // The files an export writes (OBJ gives .obj and .mtl).

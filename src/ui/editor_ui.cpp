@@ -103,7 +103,7 @@ void EditorUi::setStatus(const std::string& text, bool isError) {
 }
 
 Json EditorUi::run(const Json& command) {
-  Json result = editor().run(command);
+  Json result = session_.run(command);
   if (!result.value("ok", false)) {
     setStatus(command.value("op", std::string("command")) + ": " + result.value("error", std::string("failed")), true);
   } else if (statusError_) {

@@ -118,6 +118,11 @@ TEST_CASE("Session loads a free mesh into post-processing and exports it", "[ses
   REQUIRE(s.editor.grid().empty());
   REQUIRE(s.editor.undo());
   REQUIRE(s.editor.postMesh().faceCount() == 146);
+  // "new" run as a command (the JS API's way) names the document too.
+  s.documentName = "chair";
+  REQUIRE(s.run({{"op", "new"}})["ok"] == true);
+  CHECK(s.documentName == "untitled");
+  CHECK(s.run({{"op", 5}})["ok"] == false);
 }
 
 TEST_CASE("export options from JSON", "[session]") {

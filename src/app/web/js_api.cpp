@@ -85,7 +85,7 @@ EMSCRIPTEN_KEEPALIVE char* bl_run(const char* commandJson) {
   if (cmd.is_discarded()) return fail("the command is not valid JSON");
   if (!cmd.is_object()) return fail("a command is a JSON object like {\"op\": \"addCube\", \"x\": 0, \"y\": 0, \"z\": 0}");
   try {
-    return reply(g_session->editor.run(cmd));
+    return reply(g_session->run(cmd));
   } catch (const std::exception& e) {
     return fail(std::string("internal error: ") + e.what());
   }
