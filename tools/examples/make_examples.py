@@ -55,8 +55,8 @@ class Model:
         self.box(-1 - x1, -1 - x0, y0, y1, z0, z1, rgba, preset)
 
     def check(self, name):
-        """Every cube set is a valid model; the examples also avoid cubes that touch only
-        along an edge, so that position-based checkers (admesh) see a 2-manifold surface."""
+        """Every cube set is a valid model; these showcase models are kept free of cubes that
+        touch only along an edge (tests/data/contacts.brl is the model that has them)."""
         occ = self.cubes
         for (x, y, z) in occ:
             c = (x, y, z)
