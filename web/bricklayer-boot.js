@@ -1,0 +1,24 @@
+// Starts the editor on its page (index.html, embed.html): the loading overlay, a plain message when
+// the browser has no WebGL2, then bricklayer.js. Load it after web/bricklayer-api.js.
+(function () {
+  var overlay = document.getElementById('overlay');
+  var statusEl = document.getElementById('status');
+  function fail(text) { overlay.classList.add('failed'); overlay.classList.remove('hidden'); statusEl.textContent = text; }
+  window.bricklayer.on('status', function (t) { if (t) statusEl.textContent = t; });
+  window.bricklayer.on('error', fail);
+  window.bricklayerReady.then(function () { overlay.classList.add('hidden'); }, function (e) { fail(String(e.message || e)); });
+  var probe = document.createElement('canvas').getContext('webgl2');
+  if (!probe) {
+    window.bricklayer._fail('Bricklayer needs WebGL 2, which this browser does not provide (or it is switched off). ' +
+         'Try a current Chrome, Firefox, Edge or Safari, and check that hardware acceleration is enabled.');
+    return;
+  }
+  var lose = probe.getExtension('WEBGL_lose_context');
+  if (lose) lose.loseContext();
+  var app = document.createElement('script');
+  app.src = 'bricklayer.js';
+  app.async = true;
+  app.onerror = function () { fail('Could not load bricklayer.js'); };
+  document.body.appendChild(app);
+  document.getElementById('canvas').addEventListener('mousedown', function () { this.focus(); });
+})();
