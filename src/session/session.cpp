@@ -22,7 +22,10 @@ std::string stemOf(const std::string& fileName) {
 
 Json Session::load(const io::Bytes& bytes, const std::string& fileName) {
   Result<io::LoadedModel> r = io::readModel(bytes, fileName);
-  if (!r.ok()) return {{"ok", false}, {"error", r.error()}};
+  if (!r.ok()) {
+    report("Open " + baseNameOf(fileName) + ": " + r.error(), true);
+    return {{"ok", false}, {"error", r.error()}};
+  }
   const std::string label = "Open " + baseNameOf(fileName);
   Json out = {{"ok", true}};
   if (r->cubes) {
@@ -39,16 +42,27 @@ Json Session::load(const io::Bytes& bytes, const std::string& fileName) {
   }
   documentName = stemOf(fileName);
   out["name"] = documentName;
+  report("Opened " + baseNameOf(fileName), false);
   return out;
 }
 
 Json Session::run(const Json& command) {
   Json result = editor.run(command);
-  if (result["ok"] == true && command.is_object()) {
-    auto op = command.find("op");
-    if (op != command.end() && op->is_string() && *op == "new") documentName = "untitled";
+  std::string op = "command";
+  if (command.is_object() && command.contains("op") && command["op"].is_string()) op = command["op"].get<std::string>();
+  if (result.value("ok", false)) {
+    if (op == "new") documentName = "untitled";
+    report(result.value("message", std::string()), false);
+  } else {
+    report(op + ": " + result.value("error", std::string("failed")), true);
   }
   return result;
+}
+
+void Session::report(std::string text, bool isError) {
+  report_.text = std::move(text);
+  report_.isError = isError;
+  ++report_.serial;
 }
 
 void Session::newModel() { run({{"op", "new"}}); }

@@ -29,8 +29,22 @@ class Session {
   Json run(const Json& command);
   // Starts a new empty model (undoable).
   void newModel();
+  // What the last command or load did, for the status bar: every caller (menus, keys, the JS
+  // API, the embed protocol) goes through run()/load(), so the editor's status bar follows edits
+  // made from outside too. `serial` bumps with each report.
+  struct Report {
+    std::string text;
+    bool isError = false;
+    uint64_t serial = 0;
+  };
+  const Report& lastReport() const { return report_; }
+  void report(std::string text, bool isError);
+
   // The files an export writes (OBJ gives .obj and .mtl).
   Result<std::vector<io::OutputFile>> exportFiles(const ExportRequest& request) const;
+
+ private:
+  Report report_;
 };
 
 // Parses {"format": "glb", "scale": 1, "subdiv": 2} (the JS API's export options).

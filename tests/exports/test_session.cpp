@@ -143,3 +143,22 @@ TEST_CASE("export options from JSON", "[session]") {
   REQUIRE_FALSE(exportRequestFromJson("glb", {{"colour", 1}}).ok());
   REQUIRE_FALSE(exportRequestFromJson("glb", Json::array()).ok());
 }
+
+TEST_CASE("Session reports what the last command or load did, whoever ran it", "[session]") {
+  Session s;
+  const uint64_t start = s.lastReport().serial;
+  s.run({{"op", "addCube"}, {"x", 1}, {"y", 2}, {"z", 3}});
+  CHECK(s.lastReport().text == "Added a cube at (1, 2, 3)");
+  CHECK(!s.lastReport().isError);
+  CHECK(s.lastReport().serial == start + 1);
+  s.run({{"op", "addCube"}, {"x", 1}, {"y", 2}, {"z", 3}});
+  CHECK(s.lastReport().isError);
+  CHECK(s.lastReport().text.rfind("addCube: cell (1, 2, 3) is already occupied", 0) == 0);
+  s.run({{"op", "undo"}});
+  CHECK(s.lastReport().text == "Undo: Add cube");
+  const std::string broken = "type 1\ncube 0 0\n";
+  s.load(io::Bytes(broken.begin(), broken.end()), "broken.brl");
+  CHECK(s.lastReport().isError);
+  CHECK(s.lastReport().text.rfind("Open broken.brl: ", 0) == 0);
+  CHECK(s.lastReport().serial == start + 4);
+}

@@ -88,6 +88,74 @@ TEST_CASE("extrude from selected faces, repeatedly, and from a clicked face", "[
   requireSoundModel(e);
 }
 
+TEST_CASE("mirror attaches the copy to the selection's own side by default", "[editor]") {
+  // The walk that found it: a cube at x = 3 mirrored about the world plane landed detached at x = -4.
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 3}, {"y", 0}, {"z", 0}});
+  ok(e, {{"op", "setSelectMode"}, {"mode", "body"}});
+  ok(e, {{"op", "select"}, {"cubes", {{3, 0, 0}}}});
+  Json r = run(e, {{"op", "mirror"}, {"axis", "x"}});
+  REQUIRE(r["ok"] == true);
+  CHECK(r["plane"] == 4);
+  CHECK(r["message"] == "Mirrored 1 cube about x = 4");
+  CHECK(e.grid().occupied({4, 0, 0}));
+  CHECK(e.stats()["shells"] == 1);
+  // The near side: the copy lands at x = 2; y and z work alike; the world plane stays available.
+  r = run(e, {{"op", "mirror"}, {"axis", "x"}, {"side", "-"}});
+  CHECK(r["plane"] == 3);
+  CHECK(e.grid().occupied({2, 0, 0}));
+  ok(e, {{"op", "mirror"}, {"axis", "y"}});
+  CHECK(e.grid().occupied({3, 1, 0}));
+  ok(e, {{"op", "mirror"}, {"axis", "z"}, {"plane", -2}});
+  CHECK(e.grid().occupied({3, 0, -5}));
+  // Selected faces count with their cubes; a cube next to the origin cell no longer collides with it.
+  Editor f;
+  ok(f, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 2}});
+  ok(f, {{"op", "select"}, {"faces", {{1, 0, 0, "top"}}}});
+  ok(f, {{"op", "mirror"}, {"axis", "x"}});
+  CHECK(f.grid().occupied({2, 0, 0}));
+  CHECK(f.grid().size() == 3);
+  CHECK(failure(f, {{"op", "mirror"}, {"axis", "x"}, {"side", "+"}, {"plane", 1}}).find("either") != std::string::npos);
+  CHECK(failure(f, {{"op", "mirror"}, {"axis", "x"}, {"side", "up"}}).find("side") != std::string::npos);
+  requireSoundModel(e);
+  requireSoundModel(f);
+}
+
+TEST_CASE("every command says what it did", "[editor]") {
+  Editor e;
+  auto message = [&](const Json& cmd) {
+    Json r = run(e, cmd);
+    REQUIRE(r["ok"] == true);
+    return r.value("message", std::string());
+  };
+  CHECK(message({{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}}) == "Added a cube at (0, 0, 0)");
+  CHECK(message({{"op", "addCube"}, {"x", 0}, {"y", 1}, {"z", 0}, {"nx", 2}, {"ny", 1}, {"nz", 3}}) ==
+        "Added 6 cubes (2 x 1 x 3) from (0, 1, 0)");
+  CHECK(message({{"op", "select"}, {"faces", {{0, 0, 0, "front"}, {0, 0, 0, "right"}}}}) == "2 selected");
+  CHECK(message({{"op", "extrude"}}) == "Extruded 2 faces: 2 cubes added");
+  CHECK(message({{"op", "setFaces"}, {"color", {1, 0, 0, 1}}}) == "Changed the colour of 2 faces");
+  CHECK(message({{"op", "setFaces"}, {"preset", "sphere"}, {"smooth", true}}) == "Changed the shape, smooth flag of 2 faces");
+  CHECK(message({{"op", "setSelectMode"}, {"mode", "body"}}) == "Select mode: Body");
+  CHECK(message({{"op", "select"}, {"cubes", {{0, 1, 0}, {1, 1, 0}, {0, 1, 1}}}}) == "3 selected");
+  CHECK(message({{"op", "move"}, {"direction", "+y"}, {"distance", 2}}) == "Moved 3 cubes +y by 2");
+  CHECK(message({{"op", "undo"}}) == "Undo: Move");
+  CHECK(message({{"op", "redo"}}) == "Redo: Move");
+  ok(e, {{"op", "select"}, {"cubes", {{0, 3, 0}, {1, 3, 0}, {0, 3, 1}}}});
+  CHECK(message({{"op", "delete"}}) == "Deleted 3 cubes");
+  CHECK(message({{"op", "setSubdivLevel"}, {"level", 1}}) == "Subdivision level 1");
+  CHECK(message({{"op", "selectNone"}}) == "Selection cleared");
+  CHECK(message({{"op", "enterPostProcessing"}, {"level", 0}}).rfind("Post-processing at level 0: ", 0) == 0);
+  ok(e, {{"op", "setSelectMode"}, {"mode", "face"}});
+  CHECK(message({{"op", "selectAll"}}).rfind("Selected all: ", 0) == 0);
+  CHECK(message({{"op", "ppMove"}, {"x", 1}}).rfind("Moved ", 0) == 0);
+  CHECK(message({{"op", "ppScale"}, {"x", 2}}).rfind("Scaled ", 0) == 0);
+  CHECK(message({{"op", "ppColor"}, {"color", {0, 1, 0, 1}}}).rfind("Coloured ", 0) == 0);
+  CHECK(message({{"op", "ppSmooth"}, {"smooth", false}}).rfind("Smooth off for ", 0) == 0);
+  CHECK(message({{"op", "ppSubdivideSelected"}}).rfind("Subdivided ", 0) == 0);
+  CHECK(message({{"op", "ppSubdivide"}}).rfind("Subdivided the mesh: ", 0) == 0);
+  CHECK(message({{"op", "new"}}) == "New model");
+}
+
 TEST_CASE("delete, move and mirror the selected cubes", "[editor]") {
   Editor e;
   ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 3}});
@@ -111,13 +179,13 @@ TEST_CASE("delete, move and mirror the selected cubes", "[editor]") {
   ok(m, {{"op", "setSelectMode"}, {"mode", "body"}});
   ok(m, {{"op", "select"}, {"cubes", {{0, 0, 0}, {1, 0, 0}}}});
   ok(m, {{"op", "setFaces"}, {"dir", "right"}, {"color", {0, 0, 1, 1}}});
-  ok(m, {{"op", "mirror"}, {"axis", "x"}});
+  ok(m, {{"op", "mirror"}, {"axis", "x"}, {"plane", 0}});
   CHECK(m.grid().size() == 4);
   REQUIRE(m.grid().find({-1, 0, 0}));
   REQUIRE(m.grid().find({-2, 0, 0}));
   CHECK(m.grid().find({-1, 0, 0})->faces[Left].color == Rgba{0, 0, 1, 1});
   CHECK(m.grid().find({-1, 0, 0})->faces[Right].color == Rgba{1, 0, 0, 1});
-  CHECK(failure(m, {{"op", "mirror"}, {"axis", "x"}}).find("occupied") != std::string::npos);
+  CHECK(failure(m, {{"op", "mirror"}, {"axis", "x"}, {"plane", 0}}).find("occupied") != std::string::npos);
   CHECK(failure(m, {{"op", "mirror"}, {"axis", "w"}}).find("axis") != std::string::npos);
   requireSoundModel(m);
   CHECK(m.stats()["volume"].get<double>() == Approx(4));

@@ -148,16 +148,12 @@ EMSCRIPTEN_KEEPALIVE char* bl_stats() {
 
 EMSCRIPTEN_KEEPALIVE char* bl_undo() {
   if (!g_session) return fail("the editor is not ready");
-  std::string label = g_session->editor.undoLabel();
-  if (!g_session->editor.undo()) return fail("nothing to undo");
-  return reply(Json{{"ok", true}, {"undone", label}});
+  return reply(g_session->run({{"op", "undo"}}));
 }
 
 EMSCRIPTEN_KEEPALIVE char* bl_redo() {
   if (!g_session) return fail("the editor is not ready");
-  std::string label = g_session->editor.redoLabel();
-  if (!g_session->editor.redo()) return fail("nothing to redo");
-  return reply(Json{{"ok", true}, {"redone", label}});
+  return reply(g_session->run({{"op", "redo"}}));
 }
 
 EMSCRIPTEN_KEEPALIVE char* bl_widget_rects() {

@@ -3,6 +3,7 @@
 // changes nothing.
 #include "core/edit/commands.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -24,6 +25,12 @@ struct CommandError : std::runtime_error {
 std::string cellText(const glm::ivec3& c) {
   return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
 }
+
+// "1 cube", "3 cubes", "2 vertices": the counts of the status-bar messages.
+std::string count(size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
+std::string nCubes(size_t n) { return count(n, "cube", "cubes"); }
+std::string nFaces(size_t n) { return count(n, "face", "faces"); }
+std::string nVertices(size_t n) { return count(n, "vertex", "vertices"); }
 
 // ---- argument parsing ----
 
@@ -221,8 +228,6 @@ namespace {
 
 using Handler = std::function<Json(CommandContext&, const Json&)>;
 
-Json okResult() { return Json{{"ok", true}}; }
-
 // ---- modelling ----
 
 Json addCube(CommandContext& c, const Json& a) {
@@ -248,7 +253,10 @@ Json addCube(CommandContext& c, const Json& a) {
         changes.push_back({cell, std::nullopt, cube});
       }
   c.commit(std::move(changes), total == 1 ? "Add cube" : "Add " + std::to_string(total) + " cubes");
-  return Json{{"ok", true}, {"added", total}};
+  const std::string message = total == 1 ? "Added a cube at " + cellText(origin)
+                                         : "Added " + nCubes(total) + " (" + std::to_string(n.x) + " x " + std::to_string(n.y) + " x " +
+                                               std::to_string(n.z) + ") from " + cellText(origin);
+  return Json{{"ok", true}, {"added", total}, {"message", message}};
 }
 
 Json extrude(CommandContext& c, const Json& a) {
@@ -288,14 +296,14 @@ Json extrude(CommandContext& c, const Json& a) {
   if (c.grid().size() + targets.size() > CubeGrid::kMaxCubes) fail("the model would exceed the maximum number of cubes");
   std::vector<CubeChange> changes;
   for (auto& [k, ch] : targets) changes.push_back(ch);
-  size_t count = changes.size();
+  const size_t added = changes.size();
   c.commit(std::move(changes), "Extrude");
   if (fromSelection) {
     // Keep extruding from the new faces (press E again to continue the row).
     c.sel().faces = newSelection;
     c.selectionChanged();
   }
-  return Json{{"ok", true}, {"added", count}};
+  return Json{{"ok", true}, {"added", added}, {"message", "Extruded " + nFaces(faces.size()) + ": " + nCubes(added) + " added"}};
 }
 
 std::vector<glm::ivec3> cellsArgOrSelection(CommandContext& c, const Json& a, const char* what) {
@@ -321,7 +329,7 @@ Json deleteCubes(CommandContext& c, const Json& a) {
     if (unique.insert(CubeGrid::key(cell)).second) changes.push_back({cell, *c.grid().find(cell), std::nullopt});
   size_t n = changes.size();
   c.commit(std::move(changes), n == 1 ? "Delete cube" : "Delete " + std::to_string(n) + " cubes");
-  return Json{{"ok", true}, {"deleted", n}};
+  return Json{{"ok", true}, {"deleted", n}, {"message", "Deleted " + nCubes(n)}};
 }
 
 // Moves or mirrors a set of cubes: `mapping` gives each source its new cube. With keepSources the
@@ -372,6 +380,7 @@ Json moveCubes(CommandContext& c, const Json& a) {
     m.cell += offset;
     return m;
   }, false, "Move");
+  r["message"] = "Moved " + nCubes(cells.size()) + " " + text(a, "direction") + " by " + std::to_string(distance);
   // The selection moves with the cubes.
   Selection moved;
   for (uint64_t k : oldSel.cubes) moved.cubes.insert(CubeGrid::key(CubeGrid::cellOf(k) + offset));
@@ -381,23 +390,47 @@ Json moveCubes(CommandContext& c, const Json& a) {
   return r;
 }
 
+// The mirror plane (axis = plane, a lattice plane): "plane" given = that coordinate (0 is the
+// world plane); otherwise the side of the cubes' bounding box, "+" (default: the face at its
+// maximum) or "-" (at its minimum), so that the copy attaches to the cubes it comes from.
+int mirrorPlane(const std::vector<glm::ivec3>& cells, int axis, const Json& a) {
+  if (a.contains("plane") && !a["plane"].is_null()) {
+    if (a.contains("side")) fail("give either plane or side, not both");
+    const int plane = integer(a, "plane");
+    if (std::abs(plane) > CubeGrid::kCoordLimit) fail("the mirror plane is outside the grid");
+    return plane;
+  }
+  const std::string side = text(a, "side", std::string("+"));
+  if (side != "+" && side != "-") fail("side must be \"+\" (the far side of the selection) or \"-\" (the near side)");
+  int lo = cells.front()[axis], hi = lo;
+  for (const glm::ivec3& cell : cells) {
+    lo = std::min(lo, cell[axis]);
+    hi = std::max(hi, cell[axis]);
+  }
+  return side == "+" ? hi + 1 : lo;
+}
+
 Json mirrorCubes(CommandContext& c, const Json& a) {
   c.requireModelling("Mirror");
-  auto axis = axisFromName(text(a, "axis", std::string("x")));
+  const std::string axisName = text(a, "axis", std::string("x"));
+  auto axis = axisFromName(axisName);
   if (!axis) fail("axis must be x, y or z");
-  int plane = integer(a, "plane", 0);
   std::vector<glm::ivec3> cells = cellsArgOrSelection(c, a, "Mirror");
+  const int plane = mirrorPlane(cells, *axis, a);
   // The faces on the mirrored axis trade places.
   int swapA = -1, swapB = -1;
   for (int d = 0; d < kDirCount; ++d)
     if (dirNormal(d)[*axis] == 1) swapA = d;
     else if (dirNormal(d)[*axis] == -1) swapB = d;
-  return relocate(c, cells, [&](const Cube& cube) {
+  Json r = relocate(c, cells, [&](const Cube& cube) {
     Cube m = cube;
     m.cell[*axis] = 2 * plane - cube.cell[*axis] - 1;
     std::swap(m.faces[swapA], m.faces[swapB]);
     return m;
   }, true, "Mirror");
+  r["plane"] = plane;
+  r["message"] = "Mirrored " + nCubes(cells.size()) + " about " + axisName + " = " + std::to_string(plane);
+  return r;
 }
 
 Json setFaces(CommandContext& c, const Json& a) {
@@ -432,13 +465,22 @@ Json setFaces(CommandContext& c, const Json& a) {
     if (ch.before != ch.after) list.push_back(ch);
   size_t n = list.size();
   c.commit(std::move(list), "Set faces");
-  return Json{{"ok", true}, {"cubes", n}, {"faces", targets.size()}};
+  std::string what;
+  auto add = [&](bool given, const char* name) {
+    if (given) what += (what.empty() ? "" : ", ") + std::string(name);
+  };
+  add(bool(patch.color), "colour");
+  add(patch.face || patch.edge || patch.vertex, "shape");
+  add(bool(patch.smooth), "smooth flag");
+  const std::string message = n == 0 ? "No change: the " + nFaces(targets.size()) + " already had that " + what
+                                     : "Changed the " + what + " of " + nFaces(targets.size());
+  return Json{{"ok", true}, {"cubes", n}, {"faces", targets.size()}, {"message", message}};
 }
 
 Json setNewCube(CommandContext& c, const Json& a) {
   AttrPatch patch = parsePatch(a);
   patch.applyTo(c.newCubeAttr());
-  return okResult();
+  return Json{{"ok", true}, {"message", "Next cube changed"}};
 }
 
 Json setSubdivLevel(CommandContext& c, const Json& a) {
@@ -446,7 +488,7 @@ Json setSubdivLevel(CommandContext& c, const Json& a) {
   if (level < 0 || level > kMaxSubdivLevel) fail("subdivision level must be 0 to " + std::to_string(kMaxSubdivLevel));
   c.subdivLevel() = level;
   c.selectionChanged();
-  return okResult();
+  return Json{{"ok", true}, {"message", "Subdivision level " + std::to_string(level)}};
 }
 
 Json enterPostProcessing(CommandContext& c, const Json& a) {
@@ -455,7 +497,9 @@ Json enterPostProcessing(CommandContext& c, const Json& a) {
   if (level < 0 || level > kMaxSubdivLevel) fail("subdivision level must be 0 to " + std::to_string(kMaxSubdivLevel));
   if (c.grid().empty()) fail("there is no model to post-process: add cubes first");
   c.enterPost(level);
-  return okResult();
+  return Json{{"ok", true},
+              {"message", "Post-processing at level " + std::to_string(level) + ": " + nVertices(c.post().vertexCount()) + ", " +
+                              nFaces(c.post().faceCount())}};
 }
 
 // ---- post-processing ----
@@ -486,7 +530,7 @@ Json ppMove(CommandContext& c, const Json& a) {
   PolyMesh mesh = c.post();
   moveVertices(mesh, verts, mode, value);
   c.commitPost(std::move(mesh), "Position");
-  return Json{{"ok", true}, {"vertices", verts.size()}};
+  return Json{{"ok", true}, {"vertices", verts.size()}, {"message", "Moved " + nVertices(verts.size()) + " (" + modeName + ")"}};
 }
 
 Json ppScale(CommandContext& c, const Json& a) {
@@ -498,7 +542,7 @@ Json ppScale(CommandContext& c, const Json& a) {
   PolyMesh mesh = c.post();
   scaleVertices(mesh, verts, f);
   c.commitPost(std::move(mesh), "Scale");
-  return Json{{"ok", true}, {"vertices", verts.size()}};
+  return Json{{"ok", true}, {"vertices", verts.size()}, {"message", "Scaled " + nVertices(verts.size())}};
 }
 
 Json ppFaces(CommandContext& c, const Json& a, bool colour) {
@@ -517,7 +561,9 @@ Json ppFaces(CommandContext& c, const Json& a, bool colour) {
     }
   }
   c.commitPost(std::move(mesh), colour ? "Face colour" : "Smooth");
-  return Json{{"ok", true}, {"faces", c.sel().faces.size()}};
+  const size_t n = c.sel().faces.size();
+  return Json{{"ok", true}, {"faces", n},
+              {"message", colour ? "Coloured " + nFaces(n) : (smooth ? "Smooth on for " : "Smooth off for ") + nFaces(n)}};
 }
 
 Json ppSubdivide(CommandContext& c, const Json& a) {
@@ -526,7 +572,7 @@ Json ppSubdivide(CommandContext& c, const Json& a) {
   if (level < 1 || level > 3) fail("apply 1 to 3 levels at a time");
   if ((c.post().corners.size() << (2 * (level - 1))) > kMaxEditorFaces) fail("the mesh would become too large (over " + std::to_string(kMaxEditorFaces) + " faces)");
   c.commitPost(subdivide(c.post(), level), "Apply subdivision", true);
-  return Json{{"ok", true}, {"faces", c.post().faceCount()}};
+  return Json{{"ok", true}, {"faces", c.post().faceCount()}, {"message", "Subdivided the mesh: " + nFaces(c.post().faceCount())}};
 }
 
 Json ppSubdivideSelected(CommandContext& c, const Json& a) {
@@ -534,8 +580,10 @@ Json ppSubdivideSelected(CommandContext& c, const Json& a) {
   if (c.sel().faces.empty()) fail("select the faces to subdivide first (Face mode)");
   std::vector<uint8_t> mark(c.post().faceCount(), 0);
   for (uint64_t f : c.sel().faces) mark[f] = 1;
+  const size_t selected = c.sel().faces.size();
   c.commitPost(subdivideSelectedFaces(c.post(), mark), "Subdivide selected faces", true);
-  return Json{{"ok", true}, {"faces", c.post().faceCount()}};
+  return Json{{"ok", true}, {"faces", c.post().faceCount()},
+              {"message", "Subdivided " + nFaces(selected) + ": the mesh has " + nFaces(c.post().faceCount())}};
 }
 
 // ---- selection ----
@@ -547,6 +595,8 @@ Json setSelectMode(CommandContext& c, const Json& a) {
   if (post && *mode == SelectMode::Body) fail("Body selection needs cubes and is not available in post-processing");
   if (!post && *mode == SelectMode::Edge) fail("Edge selection is available in post-processing only");
   c.selectMode() = *mode;
+  static const char* const modeLabels[] = {"None", "Vertex", "Edge", "Face", "Body", "All"};
+  const std::string message = std::string("Select mode: ") + modeLabels[int(*mode)];
   if (*mode == SelectMode::All) {
     // "All" selects the whole model at once.
     if (post)
@@ -555,7 +605,7 @@ Json setSelectMode(CommandContext& c, const Json& a) {
       for (const Cube& cube : c.grid().cubes()) c.sel().cubes.insert(CubeGrid::key(cube.cell));
   }
   c.selectionChanged();
-  return okResult();
+  return Json{{"ok", true}, {"message", message}};
 }
 
 bool postEdgeExists(const PolyMesh& m, uint32_t a, uint32_t b) {
@@ -631,7 +681,8 @@ Json select(CommandContext& c, const Json& a) {
   merge(s.vertices, picked.vertices);
   merge(s.edges, picked.edges);
   c.selectionChanged();
-  return Json{{"ok", true}, {"selected", s.faces.size() + s.cubes.size() + s.vertices.size() + s.edges.size()}};
+  const size_t n = s.faces.size() + s.cubes.size() + s.vertices.size() + s.edges.size();
+  return Json{{"ok", true}, {"selected", n}, {"message", std::to_string(n) + " selected"}};
 }
 
 Json selectAll(CommandContext& c, const Json&) {
@@ -653,28 +704,31 @@ Json selectAll(CommandContext& c, const Json&) {
     for (const Cube& cube : c.grid().cubes()) s.cubes.insert(CubeGrid::key(cube.cell));
   }
   c.selectionChanged();
-  return Json{{"ok", true}, {"selected", s.faces.size() + s.cubes.size() + s.vertices.size() + s.edges.size()}};
+  const size_t n = s.faces.size() + s.cubes.size() + s.vertices.size() + s.edges.size();
+  return Json{{"ok", true}, {"selected", n}, {"message", "Selected all: " + std::to_string(n)}};
 }
 
 Json selectNone(CommandContext& c, const Json&) {
   c.sel().clear();
   c.selectionChanged();
-  return okResult();
+  return Json{{"ok", true}, {"message", "Selection cleared"}};
 }
 
 Json newModel(CommandContext& c, const Json&) {
   c.editor().replaceWithCubes(CubeGrid(), "New model");
-  return okResult();
+  return Json{{"ok", true}, {"message", "New model"}};
 }
 
 Json undo(CommandContext& c, const Json&) {
+  const std::string label = c.editor().undoLabel();
   if (!c.editor().undo()) fail("nothing to undo");
-  return okResult();
+  return Json{{"ok", true}, {"undone", label}, {"message", "Undo: " + label}};
 }
 
 Json redo(CommandContext& c, const Json&) {
+  const std::string label = c.editor().redoLabel();
   if (!c.editor().redo()) fail("nothing to redo");
-  return okResult();
+  return Json{{"ok", true}, {"redone", label}, {"message", "Redo: " + label}};
 }
 
 struct Entry {
@@ -688,7 +742,7 @@ const std::vector<Entry>& registry() {
       {{"extrude", "Extrude", "Add one cube against each selected face", "E", true}, extrude},
       {{"delete", "Delete", "Delete the selected cubes", "Delete", true}, deleteCubes},
       {{"move", "Move", "Move the selected cubes by the distance", "", true}, moveCubes},
-      {{"mirror", "Mirror", "Copy the selected cubes mirrored about an axis plane", "", true}, mirrorCubes},
+      {{"mirror", "Mirror", "Copy the selected cubes mirrored: about their own side (attached), the world plane or a coordinate", "", true}, mirrorCubes},
       {{"setFaces", "Set faces", "Change colour, shape or smooth flag of the selected faces or cubes", "", true}, setFaces},
       {{"setNewCube", "Next cube", "Shape, colour and smooth flag of the next cube", "", false}, setNewCube},
       {{"setSubdivLevel", "Subdivision level", "How many times the shown model is subdivided (0-4)", "", false}, setSubdivLevel},

@@ -8,7 +8,12 @@
 //   extrude        faces=selection             one new cube against each selected face
 //   delete         cubes=selection             delete the selected cubes (or the cubes of selected faces)
 //   move           direction "+x".."-z", distance=1   move the selected cubes
-//   mirror         axis "x"|"y"|"z", plane=0   copy the selected cubes mirrored about the plane axis=plane
+//   mirror         axis "x"|"y"|"z", side "+"|"-" or plane N
+//                  copy the selected cubes mirrored about a lattice plane: by default (side "+")
+//                  the far face of their bounding box on that axis, so the copy attaches;
+//                  side "-" the near face; plane N the plane axis = N (0: the world plane)
+//  Every successful command's result carries "message": what it did, for the status bar
+//  ("Extruded 2 faces: 2 cubes added", "Deleted 3 cubes", "Undo: Move").
 //   setFaces       color [r,g,b,a], preset, factors {face,edge,vertex}, smooth, dir (one face of each cube)
 //                  set attributes of the selected faces, or of all faces of the selected cubes
 //   setNewCube     color, preset, factors, smooth    attributes of the next cube (preview window)
