@@ -22,7 +22,7 @@ endif()
 
 # Benchmarks (tools/bench): not a test, never timed in tests.
 add_executable(bl_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_core.cpp)
-target_link_libraries(bl_bench PRIVATE bl_core)
+target_link_libraries(bl_bench PRIVATE bl_core bl_io)
 if(OSD_CPU)
   target_link_libraries(bl_bench PRIVATE ${OSD_CPU})
   target_compile_definitions(bl_bench PRIVATE BL_HAVE_OPENSUBDIV=1)

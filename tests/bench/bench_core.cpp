@@ -1,15 +1,22 @@
 // Core benchmarks (tools/bench): shell build and local update, subdivision at levels 1-3, an edit
-// through the Editor with the live view, and OpenSubdiv's Far on the same meshes as the reference.
-// Prints one line per measurement: best of N wall-clock runs.
+// through the Editor with the live view, OpenSubdiv's Far on the same meshes as the reference,
+// and BRL/OBJ text writing and reading (what the browser's autosave does every 2 s).
+// Prints one line per measurement: best of N wall-clock runs (io: the median).
+//   bl_bench [RUNS] [all|core|io]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "../unit/core_test_util.h"
 #include "core/edit/editor.h"
 #include "core/shell/shell.h"
 #include "core/subdiv/refine.h"
+#include "io/format.h"
 
 #ifdef BL_HAVE_OPENSUBDIV
 #include <opensubdiv/far/primvarRefiner.h>
@@ -27,6 +34,71 @@ static double bestMs(int runs, const std::function<void()>& fn) {
     best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   return best;
+}
+
+static double medianMs(int runs, const std::function<void()>& fn) {
+  std::vector<double> t;
+  for (int i = 0; i < runs; ++i) {
+    auto t0 = std::chrono::steady_clock::now();
+    fn();
+    auto t1 = std::chrono::steady_clock::now();
+    t.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+// Half of the cells of a 27^3 block, chosen at random (fixed seed): 9842 cubes, every one with
+// its own colour from 8-bit channels (as the colour picker gives them), presets mixed.
+static CubeGrid sponge() {
+  std::mt19937 rng(20240607u);
+  std::vector<glm::ivec3> cells;
+  for (int z = 0; z < 27; ++z)
+    for (int y = 0; y < 27; ++y)
+      for (int x = 0; x < 27; ++x) cells.push_back({x, y, z});
+  for (size_t i = cells.size() - 1; i > 0; --i) std::swap(cells[i], cells[rng() % (i + 1)]);
+  cells.resize((cells.size() + 1) / 2);
+  CubeGrid g;
+  auto channel = [&] { return float(rng() % 256) / 255.0f; };
+  for (const glm::ivec3& c : cells) {
+    Rgba col{channel(), channel(), channel(), 1.0f};
+    Cube cube = test::cubeWith(c, rng() % 2 ? Preset::Sphere : Preset::Block, col);
+    cube.faces[rng() % 6].smooth = false;
+    g.put(cube);
+  }
+  return g;
+}
+
+static void benchIo(int runs) {
+  runs = std::max(runs, 11);
+  CubeGrid g = sponge();
+  const std::string what = std::to_string(g.size()) + "-cube random sponge";
+  io::ExportInput in;
+  in.cubes = &g;
+  io::ExportOptions o;
+  io::Bytes brl;
+  std::printf("%-52s %12.2f\n", ("BRL write, " + what).c_str(), medianMs(runs, [&] {
+                auto r = io::writeBrl(in, o);
+                if (!r.ok()) std::abort();
+                brl = std::move(r->front().bytes);
+              }));
+  std::printf("%-52s %12.2f\n", ("BRL read, " + what).c_str(), medianMs(runs, [&] {
+                auto r = io::readBrl(brl);
+                if (!r.ok() || !r->cubes || r->cubes->size() != g.size()) std::abort();
+              }));
+  PolyMesh shell = shellMeshOf(g);
+  io::ExportInput mi;
+  mi.mesh = &shell;
+  const std::string mwhat = "its shell (" + std::to_string(shell.faceCount()) + " quads)";
+  std::printf("%-52s %12.2f\n", ("BRL type 2 write, " + mwhat).c_str(), medianMs(runs, [&] {
+                if (!io::writeBrl(mi, o).ok()) std::abort();
+              }));
+  std::printf("%-52s %12.2f\n", ("OBJ write, " + mwhat).c_str(), medianMs(runs, [&] {
+                if (!io::writeObj(mi, o).ok()) std::abort();
+              }));
+  std::printf("%-52s %12.2f\n", ("ASCII STL write, " + mwhat).c_str(), medianMs(runs, [&] {
+                if (!io::writeStlAscii(mi, o).ok()) std::abort();
+              }));
 }
 
 static CubeGrid box(int n) {  // n x n x n solid block: 6 n^2 exposed quads
@@ -76,7 +148,10 @@ static void osdRefine(const PolyMesh& m, int levels) {
 
 int main(int argc, char** argv) {
   int runs = argc > 1 ? std::stoi(argv[1]) : 5;
-  std::printf("%-52s %12s\n", "benchmark (best of runs)", "ms");
+  const char* which = argc > 2 ? argv[2] : "all";
+  std::printf("%-52s %12s\n", "benchmark (best of runs; io: median)", "ms");
+  if (std::strcmp(which, "core") != 0) benchIo(runs);
+  if (std::strcmp(which, "io") == 0) return 0;
   for (int n : {32, 64}) {
     CubeGrid g = box(n);
     Shell shell;
