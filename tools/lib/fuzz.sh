@@ -15,7 +15,7 @@ command -v "$CXX" >/dev/null || { echo "fuzz.sh: $CXX not found (Debian package 
 [ -f /usr/include/tiny_obj_loader.h ] || { echo "fuzz.sh: tiny_obj_loader.h missing (libtinyobjloader-dev)" >&2; exit 1; }
 mkdir -p "$OUT/artifacts"
 
-FLAGS=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I"$ROOT/src")
+FLAGS=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -DFMT_HEADER_ONLY -I"$ROOT/src")
 SOURCES=(core/types.cpp core/grid/cube_grid.cpp core/mesh/poly_mesh.cpp core/mesh/normals.cpp core/shell/shell.cpp
          core/subdiv/topology.cpp core/subdiv/rules.cpp core/subdiv/refine.cpp
          io/brl.cpp io/obj.cpp io/stl.cpp io/gltf.cpp io/formats.cpp)
