@@ -17,7 +17,6 @@ namespace bl::io {
 namespace {
 
 using detail::fmtDouble;
-using detail::fmtFloat;
 
 struct Token {
   const char* p = nullptr;
@@ -284,12 +283,10 @@ Result<LoadedModel> readType2(Lexer& lx) {
   return m;
 }
 
-void appendFace(std::string& line, const FaceAttr& a) {
-  for (float v : {a.color.r, a.color.g, a.color.b, a.color.a, a.factors.face, a.factors.edge, a.factors.vertex}) {
-    line += ' ';
-    line += fmtFloat(v);
-  }
-  line += a.smooth ? " 1" : " 0";
+void appendFace(detail::TextOut& out, const FaceAttr& a) {
+  for (float v : {a.color.r, a.color.g, a.color.b, a.color.a, a.factors.face, a.factors.edge, a.factors.vertex})
+    out << ' ' << v;
+  out << (a.smooth ? " 1" : " 0");
 }
 
 const char* kHeader = "# BRL File Saved from Bricklayer\n";
@@ -314,41 +311,35 @@ Result<LoadedModel> readBrl(const Bytes& bytes) {
 Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOptions& o) {
   using R = Result<std::vector<OutputFile>>;
   OutputFile file{o.baseName + ".brl", {}};
-  std::string text = kHeader;
+  detail::TextOut out(file.bytes);
+  out << kHeader;
   if (in.cubes) {
     // Type 1: cells are integers, so the scale does not apply.
-    text += "type 1\n";
+    out << "type 1\n";
     std::vector<const Cube*> cubes;
     cubes.reserve(in.cubes->size());
     for (const Cube& c : in.cubes->cubes()) cubes.push_back(&c);
     std::sort(cubes.begin(), cubes.end(), [](const Cube* a, const Cube* b) {
       return std::tie(a->cell.x, a->cell.y, a->cell.z) < std::tie(b->cell.x, b->cell.y, b->cell.z);
     });
-    std::string line;
+    out.reserve(cubes.size() * 400);  // a cube with 8-bit colours and preset factors: ~300-450 bytes
     for (const Cube* c : cubes) {
-      line = "cube " + std::to_string(c->cell.x) + " " + std::to_string(c->cell.y) + " " + std::to_string(c->cell.z);
-      for (const FaceAttr& a : c->faces) appendFace(line, a);
-      line += '\n';
-      text += line;
+      out << "cube " << c->cell.x << ' ' << c->cell.y << ' ' << c->cell.z;
+      for (const FaceAttr& a : c->faces) appendFace(out, a);
+      out << '\n';
     }
-    detail::append(file.bytes, text);
     return std::vector<OutputFile>{std::move(file)};
   }
   Status s = detail::checkExportMesh(in, o);
   if (!s.ok()) return R::fail(s.error);
   const PolyMesh& m = *in.mesh;
-  text += "type 2\n";
-  detail::append(file.bytes, text);
-  std::string line;
-  for (const glm::dvec3& p : m.positions) {
-    line = "v " + fmtDouble(p.x * o.scale) + " " + fmtDouble(p.y * o.scale) + " " + fmtDouble(p.z * o.scale) + "\n";
-    detail::append(file.bytes, line);
-  }
+  out << "type 2\n";
+  out.reserve(m.positions.size() * 40 + m.corners.size() * 20 + m.faceCount() * 40);
+  for (const glm::dvec3& p : m.positions) out << "v " << p.x * o.scale << ' ' << p.y * o.scale << ' ' << p.z * o.scale << '\n';
   // Edges: unique undirected vertex pairs, numbered in the order the faces meet them.
   std::unordered_map<uint64_t, uint32_t> edgeId;
   edgeId.reserve(m.corners.size());
   std::vector<uint32_t> cornerEdge(m.corners.size());
-  std::string edgesText;
   for (size_t f = 0; f < m.faceCount(); ++f) {
     const uint32_t n = m.faceSize(f);
     const uint32_t* v = m.faceCorners(f);
@@ -356,23 +347,19 @@ Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOpti
       uint32_t a = v[i], b = v[(i + 1) % n];
       uint64_t key = (uint64_t(std::min(a, b)) << 32) | std::max(a, b);
       auto [it, fresh] = edgeId.emplace(key, uint32_t(edgeId.size()));
-      if (fresh) {
-        line = "e " + std::to_string(a) + " " + std::to_string(b) + "\n";
-        detail::append(file.bytes, line);
-      }
+      if (fresh) out << "e " << a << ' ' << b << '\n';
       cornerEdge[m.faceStart[f] + i] = it->second;
     }
   }
   for (size_t f = 0; f < m.faceCount(); ++f) {
     const uint32_t n = m.faceSize(f);
     const uint32_t* v = m.faceCorners(f);
-    line = "f";
-    for (uint32_t i = 0; i < n; ++i) line += " " + std::to_string(v[i]);
-    for (uint32_t i = 0; i < n; ++i) line += " " + std::to_string(cornerEdge[m.faceStart[f] + i]);
+    out << 'f';
+    for (uint32_t i = 0; i < n; ++i) out << ' ' << v[i];
+    for (uint32_t i = 0; i < n; ++i) out << ' ' << cornerEdge[m.faceStart[f] + i];
     const FaceData& d = m.faces[f];
-    for (float c : {d.color.r, d.color.g, d.color.b, d.color.a}) line += " " + fmtFloat(c);
-    line += d.smooth ? " 1\n" : " 0\n";
-    detail::append(file.bytes, line);
+    for (float c : {d.color.r, d.color.g, d.color.b, d.color.a}) out << ' ' << c;
+    out << (d.smooth ? " 1\n" : " 0\n");
   }
   return std::vector<OutputFile>{std::move(file)};
 }

@@ -1,13 +1,18 @@
 // Helpers shared by the format files (not part of the io interface).
 #pragma once
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
+#include <fmt/compile.h>
+#include <fmt/format.h>
 #include <glm/geometric.hpp>
 
 #include "core/mesh/normals.h"
@@ -15,25 +20,66 @@
 
 namespace bl::io::detail {
 
-// Shortest decimal text that reads back as exactly the same float / double.
-inline std::string fmtFloat(float v) {
-  char buf[48];
-  for (int digits = 6; digits <= 9; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
-    if (std::strtof(buf, nullptr) == v) break;
+// Numbers as text: {fmt} writes the shortest decimal that reads back as exactly the same
+// float / double (Dragonbox; header-only, FMT_HEADER_ONLY in src/io/CMakeLists.txt), e.g. "0.8",
+// "1e-20", "3e+38"; negative zero is written "0".
+constexpr size_t kNumberChars = 32;  // longest: "-2.2250738585072014e-308" (24)
+
+// Writes v at p (at least kNumberChars free) and returns the end.
+inline char* putFloat(char* p, float v) {
+  if (v == 0) {
+    *p = '0';
+    return p + 1;
   }
-  if (std::strcmp(buf, "-0") == 0) return "0";
-  return buf;
+  return fmt::format_to(p, FMT_COMPILE("{}"), v);
+}
+inline char* putDouble(char* p, double v) {
+  if (v == 0) {
+    *p = '0';
+    return p + 1;
+  }
+  return fmt::format_to(p, FMT_COMPILE("{}"), v);
+}
+inline std::string fmtFloat(float v) {
+  char buf[kNumberChars];
+  return std::string(buf, putFloat(buf, v));
 }
 inline std::string fmtDouble(double v) {
-  char buf[48];
-  for (int digits = 15; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  if (std::strcmp(buf, "-0") == 0) return "0";
-  return buf;
+  char buf[kNumberChars];
+  return std::string(buf, putDouble(buf, v));
 }
+
+// Text output straight into the file's bytes (the writers' hot loops: no temporary strings).
+class TextOut {
+ public:
+  explicit TextOut(Bytes& b) : b_(b) {}
+  TextOut& operator<<(char c) {
+    b_.push_back(uint8_t(c));
+    return *this;
+  }
+  TextOut& operator<<(std::string_view s) { return raw(s.data(), s.data() + s.size()); }
+  TextOut& operator<<(float v) {
+    char buf[kNumberChars];
+    return raw(buf, putFloat(buf, v));
+  }
+  TextOut& operator<<(double v) {
+    char buf[kNumberChars];
+    return raw(buf, putDouble(buf, v));
+  }
+  template <class Int, std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, char> && !std::is_same_v<Int, bool>, int> = 0>
+  TextOut& operator<<(Int v) {
+    char buf[24];
+    return raw(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+  }
+  void reserve(size_t more) { b_.reserve(b_.size() + more); }
+
+ private:
+  TextOut& raw(const char* p, const char* e) {
+    b_.insert(b_.end(), reinterpret_cast<const uint8_t*>(p), reinterpret_cast<const uint8_t*>(e));
+    return *this;
+  }
+  Bytes& b_;
+};
 
 inline void append(Bytes& out, const std::string& s) { out.insert(out.end(), s.begin(), s.end()); }
 

@@ -17,9 +17,6 @@
 namespace bl::io {
 namespace {
 
-using detail::fmtDouble;
-using detail::fmtFloat;
-
 std::string at(size_t line) { return "line " + std::to_string(line) + ": "; }
 
 struct Prescan {
@@ -226,8 +223,6 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
   const PolyMesh& m = *in.mesh;
   const std::string mtlName = o.baseName + ".mtl";
   OutputFile obj{o.baseName + ".obj", {}}, mtl{mtlName, {}};
-  std::string line;
-
   // Materials: one per distinct RGBA, numbered in order of first use.
   auto rgbaKey = [](const Rgba& c) { return std::make_tuple(c.r, c.g, c.b, c.a); };
   std::map<std::tuple<float, float, float, float>, size_t> matOf;
@@ -238,20 +233,17 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
     if (fresh) mats.push_back(m.faces[f].color);
     faceMat[f] = it->second;
   }
-  auto matName = [](size_t i) { return "material_" + std::to_string(i); };
-  detail::append(mtl.bytes, "# MTL File Exported from Bricklayer\n");
+  detail::TextOut mo(mtl.bytes), out(obj.bytes);
+  mo << "# MTL File Exported from Bricklayer\n";
   for (size_t i = 0; i < mats.size(); ++i) {
     const Rgba& c = mats[i];
-    line = "\nnewmtl " + matName(i) + "\nKa 0 0 0\nKd " + fmtFloat(c.r) + " " + fmtFloat(c.g) + " " + fmtFloat(c.b) +
-           "\nKs 0 0 0\nd " + fmtFloat(c.a) + "\nTr " + fmtFloat(1.0f - c.a) + "\nillum 2\n";
-    detail::append(mtl.bytes, line);
+    mo << "\nnewmtl material_" << i << "\nKa 0 0 0\nKd " << c.r << ' ' << c.g << ' ' << c.b << "\nKs 0 0 0\nd " << c.a
+       << "\nTr " << 1.0f - c.a << "\nillum 2\n";
   }
 
-  detail::append(obj.bytes, "# OBJ File Exported from Bricklayer\nmtllib " + mtlName + "\no " + o.baseName + "\n");
-  for (const glm::dvec3& p : m.positions) {
-    line = "v " + fmtDouble(p.x * o.scale) + " " + fmtDouble(p.y * o.scale) + " " + fmtDouble(p.z * o.scale) + "\n";
-    detail::append(obj.bytes, line);
-  }
+  out << "# OBJ File Exported from Bricklayer\nmtllib " << mtlName << "\no " << o.baseName << '\n';
+  out.reserve(m.positions.size() * 40 + m.corners.size() * 14);
+  for (const glm::dvec3& p : m.positions) out << "v " << p.x * o.scale << ' ' << p.y * o.scale << ' ' << p.z * o.scale << '\n';
   // Normals: the shading normal of every corner (as drawn), each distinct one written once.
   std::vector<glm::vec3> cn = detail::shadingNormals(m);
   std::unordered_map<detail::Vec3Key, uint32_t, detail::Vec3KeyHash> normalId;
@@ -260,7 +252,7 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
     auto [it, fresh] = normalId.emplace(detail::keyOf(cn[c]), uint32_t(normalId.size() + 1));
     if (fresh) {
       const glm::vec3& n = cn[c];
-      detail::append(obj.bytes, "vn " + fmtFloat(n.x) + " " + fmtFloat(n.y) + " " + fmtFloat(n.z) + "\n");
+      out << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
     }
     cornerNormal[c] = it->second;
   }
@@ -270,19 +262,17 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
   for (size_t f = 0; f < m.faceCount(); ++f) {
     if (faceMat[f] != curMat) {
       curMat = faceMat[f];
-      detail::append(obj.bytes, "usemtl " + matName(curMat) + "\n");
+      out << "usemtl material_" << curMat << '\n';
     }
     int sm = m.faces[f].smooth ? 1 : 0;
     if (sm != curSmooth) {
       curSmooth = sm;
-      detail::append(obj.bytes, sm ? "s 1\n" : "s off\n");
+      out << (sm ? "s 1\n" : "s off\n");
     }
-    line = "f";
+    out << 'f';
     const uint32_t* v = m.faceCorners(f);
-    for (uint32_t i = 0; i < m.faceSize(f); ++i)
-      line += " " + std::to_string(v[i] + 1) + "//" + std::to_string(cornerNormal[m.faceStart[f] + i]);
-    line += '\n';
-    detail::append(obj.bytes, line);
+    for (uint32_t i = 0; i < m.faceSize(f); ++i) out << ' ' << v[i] + 1 << "//" << cornerNormal[m.faceStart[f] + i];
+    out << '\n';
   }
   return std::vector<OutputFile>{std::move(obj), std::move(mtl)};
 }

@@ -74,18 +74,24 @@ Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const Expor
   std::string name = o.baseName.empty() ? std::string("model") : o.baseName;
   for (char& c : name)
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r') c = '_';
-  detail::append(file.bytes, "solid " + name + "\n");
-  std::string text;
-  auto f3 = [](const glm::vec3& v) {
-    return detail::fmtFloat(v.x) + " " + detail::fmtFloat(v.y) + " " + detail::fmtFloat(v.z);
-  };
+  detail::TextOut out(file.bytes);
+  out << "solid " << name << '\n';
+  size_t triCount = 0;
+  for (size_t f = 0; f < in.mesh->faceCount(); ++f) triCount += in.mesh->faceSize(f) - 2;
+  out.reserve(triCount * 260);
+  auto f3 = [&](const glm::vec3& v) { out << v.x << ' ' << v.y << ' ' << v.z; };
   forEachTriangle(*in.mesh, o.scale, [&](const Tri& t) {
-    text = "  facet normal " + f3(t.n) + "\n    outer loop\n";
-    for (const glm::vec3& v : t.v) text += "      vertex " + f3(v) + "\n";
-    text += "    endloop\n  endfacet\n";
-    detail::append(file.bytes, text);
+    out << "  facet normal ";
+    f3(t.n);
+    out << "\n    outer loop\n";
+    for (const glm::vec3& v : t.v) {
+      out << "      vertex ";
+      f3(v);
+      out << '\n';
+    }
+    out << "    endloop\n  endfacet\n";
   });
-  detail::append(file.bytes, "endsolid " + name + "\n");
+  out << "endsolid " << name << '\n';
   return std::vector<OutputFile>{std::move(file)};
 }
 
