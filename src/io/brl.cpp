@@ -78,10 +78,10 @@ class Lexer {
 std::string at(size_t line) { return "line " + std::to_string(line) + ": "; }
 
 // Reads the numbers after a keyword (until the next token that is not a number). Stores at
-// most `cap` of them (values and lines) and returns how many there were.
-size_t readNumbers(Lexer& lx, std::vector<double>& vals, std::vector<size_t>& lines, size_t cap) {
+// most `cap` of them (values and tokens) and returns how many there were.
+size_t readNumbers(Lexer& lx, std::vector<double>& vals, std::vector<Token>& toks, size_t cap) {
   vals.clear();
-  lines.clear();
+  toks.clear();
   size_t count = 0;
   for (;;) {
     const Token& t = lx.peek();
@@ -89,7 +89,7 @@ size_t readNumbers(Lexer& lx, std::vector<double>& vals, std::vector<size_t>& li
     if (t.eof() || !detail::parseNumber(t.p, t.n, v)) break;
     if (count < cap) {
       vals.push_back(v);
-      lines.push_back(t.line);
+      toks.push_back(t);
     }
     ++count;
     lx.next();
@@ -107,22 +107,22 @@ std::string unknownKeyword(const Token& t, const char* expected) {
 Result<LoadedModel> readType1(Lexer& lx) {
   CubeGrid grid;
   std::vector<double> vals;
-  std::vector<size_t> lines;
+  std::vector<Token> toks;
   vals.reserve(52);
-  lines.reserve(52);
+  toks.reserve(52);
   std::unordered_map<CellKey, size_t> firstLine;
   for (;;) {
     Token kw = lx.next();
     if (kw.eof()) break;
     if (!kw.is("cube")) return Result<LoadedModel>::fail(unknownKeyword(kw, "'cube'"));
-    size_t count = readNumbers(lx, vals, lines, 51);
+    size_t count = readNumbers(lx, vals, toks, 51);
     if (count != 51)
       return Result<LoadedModel>::fail(at(kw.line) + "expected 51 numbers after 'cube', got " + std::to_string(count));
     glm::ivec3 cell;
     for (int a = 0; a < 3; ++a) {
       double v = vals[a];
       if (v != std::floor(v) || std::fabs(v) > double(CubeGrid::kCoordLimit))
-        return Result<LoadedModel>::fail(at(lines[a]) + "cube coordinate " + fmtDouble(v) +
+        return Result<LoadedModel>::fail(at(toks[a].line) + "cube coordinate " + fmtDouble(v) +
                                          " is not an integer within the grid");
       cell[a] = int(v);
     }
@@ -137,17 +137,18 @@ Result<LoadedModel> readType1(Lexer& lx) {
       for (int i = 0; i < 7; ++i) {
         double v = vals[base + i];
         if (!(v >= 0.0 && v <= 1.0))
-          return Result<LoadedModel>::fail(at(lines[base + i]) + (i < 4 ? "colour" : "subdivision factor") +
+          return Result<LoadedModel>::fail(at(toks[base + i].line) + (i < 4 ? "colour" : "subdivision factor") +
                                            " of the " + dirName(d) + " face is " + fmtDouble(v) +
                                            ", must be in [0, 1]");
       }
       double s = vals[base + 7];
       if (s != 0.0 && s != 1.0)
-        return Result<LoadedModel>::fail(at(lines[base + 7]) + "smooth flag of the " + dirName(d) +
+        return Result<LoadedModel>::fail(at(toks[base + 7].line) + "smooth flag of the " + dirName(d) +
                                          " face is " + fmtDouble(s) + ", must be 0 or 1");
       FaceAttr& fa = cube.faces[d];
-      fa.color = {float(vals[base]), float(vals[base + 1]), float(vals[base + 2]), float(vals[base + 3])};
-      fa.factors = {float(vals[base + 4]), float(vals[base + 5]), float(vals[base + 6])};
+      auto f = [&](size_t i) { return detail::toFloat(vals[i], toks[i].p, toks[i].n); };
+      fa.color = {f(base), f(base + 1), f(base + 2), f(base + 3)};
+      fa.factors = {f(base + 4), f(base + 5), f(base + 6)};
       fa.smooth = s == 1.0;
     }
     CellKey key = CubeGrid::key(cell);
@@ -178,26 +179,26 @@ Result<LoadedModel> readType2(Lexer& lx) {
   std::vector<size_t> edgeLine, faceLine;
   std::vector<uint32_t> faceEdges;  // per corner, the edge id
   std::vector<double> vals;
-  std::vector<size_t> lines;
+  std::vector<Token> toks;
   std::vector<uint32_t> ids;
   auto fail = [](size_t line, const std::string& msg) { return Result<LoadedModel>::fail(at(line) + msg); };
   for (;;) {
     Token kw = lx.next();
     if (kw.eof()) break;
     if (kw.is("v")) {
-      size_t count = readNumbers(lx, vals, lines, 3);
+      size_t count = readNumbers(lx, vals, toks, 3);
       if (count != 3) return fail(kw.line, "expected 3 numbers after 'v', got " + std::to_string(count));
       for (int a = 0; a < 3; ++a)
-        if (!std::isfinite(vals[a])) return fail(lines[a], "vertex coordinate is not a finite number");
+        if (!std::isfinite(vals[a])) return fail(toks[a].line, "vertex coordinate is not a finite number");
       if (mesh.positions.size() >= kMaxMeshVertices)
         return fail(kw.line, "too many vertices (at most " + std::to_string(kMaxMeshVertices) + ")");
       mesh.addVertex({vals[0], vals[1], vals[2]});
     } else if (kw.is("e")) {
-      size_t count = readNumbers(lx, vals, lines, 2);
+      size_t count = readNumbers(lx, vals, toks, 2);
       if (count != 2) return fail(kw.line, "expected 2 numbers after 'e', got " + std::to_string(count));
       std::array<uint32_t, 2> e;
       for (int i = 0; i < 2; ++i)
-        if (!asIndex(vals[i], e[i])) return fail(lines[i], "edge vertex id " + fmtDouble(vals[i]) + " is not a valid id");
+        if (!asIndex(vals[i], e[i])) return fail(toks[i].line, "edge vertex id " + fmtDouble(vals[i]) + " is not a valid id");
       if (e[0] == e[1]) return fail(kw.line, "edge joins vertex " + std::to_string(e[0]) + " with itself");
       if (edges.size() >= 4 * kMaxMeshFaces)
         return fail(kw.line, "too many edges (at most " + std::to_string(4 * kMaxMeshFaces) + ")");
@@ -205,7 +206,7 @@ Result<LoadedModel> readType2(Lexer& lx) {
       edgeLine.push_back(kw.line);
     } else if (kw.is("f")) {
       const size_t cap = 2 * kMaxFaceVertices + 5;
-      size_t count = readNumbers(lx, vals, lines, cap);
+      size_t count = readNumbers(lx, vals, toks, cap);
       if (count < 11 || (count - 5) % 2 != 0)
         return fail(kw.line, "expected 2n+5 numbers after 'f' (n >= 3 vertex ids, n edge ids, r g b a smooth), got " +
                                  std::to_string(count));
@@ -215,7 +216,7 @@ Result<LoadedModel> readType2(Lexer& lx) {
       ids.resize(2 * n);
       for (size_t i = 0; i < 2 * n; ++i)
         if (!asIndex(vals[i], ids[i]))
-          return fail(lines[i], std::string(i < n ? "vertex" : "edge") + " id " + fmtDouble(vals[i]) +
+          return fail(toks[i].line, std::string(i < n ? "vertex" : "edge") + " id " + fmtDouble(vals[i]) +
                                     " is not a valid id");
       for (size_t i = 0; i < n; ++i)
         for (size_t j = i + 1; j < n; ++j)
@@ -231,13 +232,14 @@ Result<LoadedModel> readType2(Lexer& lx) {
       const size_t c = 2 * n;
       for (size_t i = 0; i < 4; ++i)
         if (!(vals[c + i] >= 0.0 && vals[c + i] <= 1.0))
-          return fail(lines[c + i], "face colour " + fmtDouble(vals[c + i]) + " must be in [0, 1]");
+          return fail(toks[c + i].line, "face colour " + fmtDouble(vals[c + i]) + " must be in [0, 1]");
       if (vals[c + 4] != 0.0 && vals[c + 4] != 1.0)
-        return fail(lines[c + 4], "face smooth flag " + fmtDouble(vals[c + 4]) + " must be 0 or 1");
+        return fail(toks[c + 4].line, "face smooth flag " + fmtDouble(vals[c + 4]) + " must be 0 or 1");
       if (mesh.faces.size() >= kMaxMeshFaces)
         return fail(kw.line, "too many faces (at most " + std::to_string(kMaxMeshFaces) + ")");
       FaceData fd;
-      fd.color = {float(vals[c]), float(vals[c + 1]), float(vals[c + 2]), float(vals[c + 3])};
+      auto f = [&](size_t i) { return detail::toFloat(vals[i], toks[i].p, toks[i].n); };
+      fd.color = {f(c), f(c + 1), f(c + 2), f(c + 3)};
       fd.smooth = vals[c + 4] == 1.0;
       fd.factors = presetFactors(fd.smooth ? Preset::Sphere : Preset::Block);
       fd.hasCube = false;
@@ -301,8 +303,8 @@ Result<LoadedModel> readBrl(const Bytes& bytes) {
   if (!t.is("type"))
     return Result<LoadedModel>::fail(at(t.line) + "expected 'type 1' or 'type 2', got " + detail::quoteToken(t.p, t.n));
   std::vector<double> vals;
-  std::vector<size_t> lines;
-  size_t count = readNumbers(lx, vals, lines, 1);
+  std::vector<Token> toks;
+  size_t count = readNumbers(lx, vals, toks, 1);
   if (count != 1 || (vals[0] != 1.0 && vals[0] != 2.0))
     return Result<LoadedModel>::fail(at(t.line) + "expected 'type 1' or 'type 2'");
   return vals[0] == 1.0 ? readType1(lx) : readType2(lx);

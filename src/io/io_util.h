@@ -7,10 +7,12 @@
 #include <cstring>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <type_traits>
 #include <unordered_map>
 #include <vector>
 
+#include <fast_float/fast_float.h>
 #include <fmt/compile.h>
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -22,7 +24,8 @@ namespace bl::io::detail {
 
 // Numbers as text: {fmt} writes the shortest decimal that reads back as exactly the same
 // float / double (Dragonbox; header-only, FMT_HEADER_ONLY in src/io/CMakeLists.txt), e.g. "0.8",
-// "1e-20", "3e+38"; negative zero is written "0".
+// "1e-20", "3e+38"; negative zero is written "0". fast_float reads them (correctly rounded,
+// as strtod, without the locale and without copying the token).
 constexpr size_t kNumberChars = 32;  // longest: "-2.2250738585072014e-308" (24)
 
 // Writes v at p (at least kNumberChars free) and returns the end.
@@ -101,24 +104,45 @@ inline std::string quoteToken(const char* p, size_t n) {
 }
 
 // Parses a whole token as a number (decimal; no hex, no inf/nan). False if it is not one.
-inline bool parseNumber(const char* p, size_t n, double& out) {
+// Accepts what strtod accepts of such a token (also a leading '+'); out of range gives
+// +-inf or (+-)0, as strtod does.
+template <class T>
+inline bool parseDecimal(const char* p, size_t n, T& out) {
   if (n == 0 || n > 64) return false;
-  char buf[72];
-  std::memcpy(buf, p, n);
-  buf[n] = 0;
   // Only characters of a decimal number: sign, digits, '.', exponent.
   bool digit = false;
   for (size_t i = 0; i < n; ++i) {
-    char c = buf[i];
+    char c = p[i];
     if (c >= '0' && c <= '9') digit = true;
     else if (!(c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E')) return false;
   }
   if (!digit) return false;
-  char* end = nullptr;
-  double v = std::strtod(buf, &end);
-  if (end != buf + n) return false;
+  const char* b = p;
+  const char* e = p + n;
+  if (*b == '+') {  // from_chars, as std::from_chars, takes no '+' (strtod does, once)
+    ++b;
+    if (b == e || *b == '+' || *b == '-') return false;
+  }
+  T v;
+  auto r = fast_float::from_chars(b, e, v);
+  if (r.ptr != e || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range)) return false;
   out = v;
   return true;
+}
+inline bool parseNumber(const char* p, size_t n, double& out) { return parseDecimal(p, n, out); }
+
+// The float nearest to the number text p..p+n, given d, the double parseNumber made of it.
+// float(d) rounds twice and is one off when d lies exactly halfway between two floats
+// although the text does not (e.g. "7.038531e-26", the shortest text of the float 0x15ae43fd):
+// then the text is read again, as a float.
+inline float toFloat(double d, const char* p, size_t n) {
+  float f = float(d);
+  if (double(f) == d || !std::isfinite(f)) return f;
+  float g = std::nextafter(f, d > double(f) ? HUGE_VALF : -HUGE_VALF);
+  if ((double(f) + double(g)) * 0.5 != d) return f;  // exact in double: floats have 24-bit mantissas
+  float exact = f;
+  parseDecimal(p, n, exact);
+  return exact;
 }
 
 inline Status checkScale(const ExportOptions& o) {
