@@ -1,5 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
 
 #include "io_test_util.h"
@@ -215,5 +220,164 @@ TEST_CASE("garbage and binary data are rejected with a line, never a crash", "[i
     auto r = io::readBrl(b);
     REQUIRE_FALSE(r.ok());
     REQUIRE(r.error().find("line ") == 0);
+  }
+}
+
+// Bits of a float / double, with -0 read as +0 (the writer writes "0").
+static uint32_t bitsOf(float v) {
+  uint32_t b;
+  v += 0.0f;
+  std::memcpy(&b, &v, 4);
+  return b;
+}
+static uint64_t bitsOf(double v) {
+  uint64_t b;
+  v += 0.0;
+  std::memcpy(&b, &v, 8);
+  return b;
+}
+static std::vector<std::string> tokensOf(const std::string& text) {
+  std::vector<std::string> t;
+  size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    size_t s = i;
+    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (i > s) t.push_back(text.substr(s, i - s));
+  }
+  return t;
+}
+
+TEST_CASE("BRL numbers are the shortest text that reads back as exactly the same float or double", "[io][brl]") {
+  std::mt19937 rng(12345);
+  auto floatOfBits = [](uint32_t b) {
+    float f;
+    std::memcpy(&f, &b, 4);
+    return f;
+  };
+  auto doubleOfBits = [](uint64_t b) {
+    double d;
+    std::memcpy(&d, &b, 8);
+    return d;
+  };
+  // Type 1: colours and factors are floats in [0, 1], among them denormals, 1e-20 and -0.
+  std::vector<float> fs = {0.0f, -0.0f, 1.0f, 0.5f, 0.1f, 1.0f / 3, 1e-20f, 1e-45f, std::numeric_limits<float>::denorm_min(),
+                           std::numeric_limits<float>::min(), floatOfBits(0x007fffffu), std::nextafter(1.0f, 0.0f),
+                           // "7.038531e-26": read as a double, it lies exactly halfway between two floats
+                           floatOfBits(0x15ae43fdu)};
+  for (int i = 0; i < 3000; ++i) fs.push_back(floatOfBits(uint32_t(rng() % 0x3f800001u)));  // [0, 1]
+  for (int i = 0; i < 500; ++i) fs.push_back(floatOfBits(uint32_t(rng() % 0x00800000u)));   // denormals
+  for (int i = 0; i < 255; ++i) fs.push_back(float(i) / 255.0f);
+  CubeGrid g;
+  size_t k = 0;
+  for (int x = 0; k < fs.size(); ++x) {
+    Cube c;
+    c.cell = {x, 0, 0};
+    for (FaceAttr& a : c.faces) {
+      float* slot[7] = {&a.color.r, &a.color.g, &a.color.b, &a.color.a, &a.factors.face, &a.factors.edge, &a.factors.vertex};
+      for (float* s : slot) *s = k < fs.size() ? fs[k++] : 0.25f;
+    }
+    g.put(c);
+  }
+  auto f1 = write(&io::writeBrl, nullptr, &g);
+  const std::string text = textOf(f1[0].bytes);
+  auto r = io::readBrl(f1[0].bytes);
+  INFO(r.error());
+  REQUIRE(r.ok());
+  REQUIRE(r->cubes);
+  REQUIRE(r->cubes->size() == g.size());
+  size_t checked = 0;
+  for (const Cube& c : g.cubes()) {
+    const Cube* b = r->cubes->find(c.cell);
+    REQUIRE(b);
+    for (int d = 0; d < 6; ++d) {
+      const FaceAttr &x = c.faces[d], &y = b->faces[d];
+      const float xs[7] = {x.color.r, x.color.g, x.color.b, x.color.a, x.factors.face, x.factors.edge, x.factors.vertex};
+      const float ys[7] = {y.color.r, y.color.g, y.color.b, y.color.a, y.factors.face, y.factors.edge, y.factors.vertex};
+      for (int i = 0; i < 7; ++i, ++checked) {
+        INFO(xs[i]);
+        REQUIRE(bitsOf(xs[i]) == bitsOf(ys[i]));
+      }
+    }
+  }
+  REQUIRE(checked >= fs.size());
+  auto tok = tokensOf(text);
+  CHECK(std::find(tok.begin(), tok.end(), "-0") == tok.end());
+  CHECK(std::find(tok.begin(), tok.end(), "1e-20") != tok.end());
+  CHECK(std::find(tok.begin(), tok.end(), "1e-45") != tok.end());  // the smallest denormal
+  CHECK(std::find(tok.begin(), tok.end(), "0.8") != tok.end());    // 204/255
+  for (const std::string& t : tok)  // shortest: no float needs more than 9 significant digits
+    CHECK(t.size() <= 15);
+
+  // Type 2: positions are doubles: floats of every magnitude (3e38, 1e-20, denormals), random
+  // doubles, -0; face colours floats in [0, 1].
+  std::vector<double> ds = {0.0, -0.0, 3e38, double(3e38f), 1e-20, double(1e-20f), 1e20, 1e16, 1e15, 1e-5,
+                            std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(),
+                            -std::numeric_limits<double>::max(), double(std::numeric_limits<float>::max()),
+                            double(std::numeric_limits<float>::denorm_min())};
+  for (int i = 0; i < 2000; ++i) {
+    float f = floatOfBits(uint32_t(rng()));
+    if (std::isfinite(f)) ds.push_back(f);
+  }
+  std::mt19937_64 rng64(777);
+  for (int i = 0; i < 2000; ++i) {
+    double d = doubleOfBits(rng64());
+    if (std::isfinite(d)) ds.push_back(d);
+  }
+  while (ds.size() % 9 != 0) ds.push_back(0.5);
+  PolyMesh m;
+  for (size_t i = 0; i < ds.size(); i += 3) m.addVertex({ds[i], ds[i + 1], ds[i + 2]});
+  for (uint32_t v = 0; v + 2 < m.positions.size(); v += 3) {
+    const uint32_t tri[3] = {v, v + 1, v + 2};
+    FaceData fd;
+    fd.color = {fs[v % fs.size()], fs[(v + 1) % fs.size()], fs[(v + 2) % fs.size()], -0.0f};
+    m.addFace(tri, 3, fd);
+  }
+  auto f2 = write(&io::writeBrl, &m);
+  auto r2 = io::readBrl(f2[0].bytes);
+  INFO(r2.error());
+  REQUIRE(r2.ok());
+  REQUIRE(r2->mesh);
+  REQUIRE(r2->mesh->positions.size() == m.positions.size());
+  for (size_t i = 0; i < m.positions.size(); ++i)
+    for (int a = 0; a < 3; ++a) {
+      INFO(m.positions[i][a]);
+      REQUIRE(bitsOf(m.positions[i][a]) == bitsOf(r2->mesh->positions[i][a]));
+    }
+  for (size_t f = 0; f < m.faceCount(); ++f)
+    for (int i = 0; i < 4; ++i) REQUIRE(bitsOf((&m.faces[f].color.r)[i]) == bitsOf((&r2->mesh->faces[f].color.r)[i]));
+  const std::string text2 = textOf(f2[0].bytes);
+  auto tok2 = tokensOf(text2);
+  CHECK(std::find(tok2.begin(), tok2.end(), "-0") == tok2.end());
+  CHECK(std::find(tok2.begin(), tok2.end(), "3e+38") != tok2.end());
+  CHECK(std::find(tok2.begin(), tok2.end(), "1e-20") != tok2.end());
+  CHECK(std::find(tok2.begin(), tok2.end(), "5e-324") != tok2.end());
+  for (const std::string& t : tok2) CHECK(t.size() <= 24);  // at most 17 significant digits
+}
+
+TEST_CASE("BRL numbers: what strtod reads of a decimal token, also with a leading '+'", "[io][brl]") {
+  // One vertex with the token as x; accepted or not, and the value, as strtod gives them.
+  std::mt19937 rng(99);
+  const char alphabet[] = "0123456789+-.eE";
+  for (int i = 0; i < 3000; ++i) {
+    std::string t;
+    size_t n = 1 + rng() % 8;
+    for (size_t j = 0; j < n; ++j) t += alphabet[rng() % (sizeof alphabet - 1)];
+    if (i < 40) t = std::vector<std::string>{"+1", "+.5", "+-1", "++1", "-+1", "+", "-", ".", "1e", "1e+", "1.e5", ".e5",
+                                             "5.", "-.5", "1E-3", "00012", "1e999", "-1e999", "1e-999", "+1e+1"}[size_t(i) % 20];
+    char* end = nullptr;
+    double want = std::strtod(t.c_str(), &end);
+    bool valid = end == t.c_str() + t.size() && t.find_first_of("0123456789") != std::string::npos;
+    auto r = io::readBrl(bytesOf("type 2\nv " + t + " 0 0\nv 1 0 0\nv 0 1 0\ne 0 1\ne 1 2\ne 2 0\nf 0 1 2 0 1 2 1 1 1 1 0\n"));
+    INFO(t);
+    if (!valid) {
+      CHECK_FALSE(r.ok());
+    } else if (!std::isfinite(want)) {
+      REQUIRE_FALSE(r.ok());
+      CHECK(r.error().find("not a finite number") != std::string::npos);
+    } else {
+      REQUIRE(r.ok());
+      CHECK(bitsOf(r->mesh->positions[0].x) == bitsOf(want));
+    }
   }
 }
