@@ -68,7 +68,10 @@ if(EMSCRIPTEN)
     ${BL_IMGUI_SRC}/backends/imgui_impl_sdl.cpp
     ${BL_IMGUI_SRC}/backends/imgui_impl_opengl3.cpp)
   target_include_directories(bl_imgui SYSTEM PUBLIC ${BL_IMGUI_SRC} ${BL_IMGUI_SRC}/backends)
-  target_compile_definitions(bl_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3)
+  # ImGui's checks (IM_ASSERT) stay on in the web build and report by name (src/ui/imgui_config.h);
+  # PUBLIC, so that ImGui and every file that includes imgui.h agree.
+  target_compile_definitions(bl_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3
+    "IMGUI_USER_CONFIG=\"${PROJECT_SOURCE_DIR}/src/ui/imgui_config.h\"")
   target_compile_options(bl_imgui PRIVATE -w)
   target_link_libraries(bl_imgui PUBLIC bl_sdl2)
   add_library(bl::imgui ALIAS bl_imgui)

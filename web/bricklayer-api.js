@@ -8,8 +8,15 @@
   const Module = (window.Module = window.Module || {});
   if (!Module.canvas) Module.canvas = document.getElementById('canvas');
   Module.print = Module.print || function (text) { console.log(text); };
-  // Emscripten's stderr is diagnostics, not page errors.
-  Module.printErr = Module.printErr || function (text) { console.warn(text); };
+  // Emscripten's stderr is diagnostics, not page errors, except a failed check of Dear ImGui
+  // (src/ui/imgui_config.h), which stops the editor: its text names the cause.
+  const recentStderr = [];
+  Module.printErr = Module.printErr || function (text) {
+    recentStderr.push(String(text));
+    if (recentStderr.length > 8) recentStderr.shift();
+    if (/check failed/.test(text)) console.error(text);
+    else console.warn(text);
+  };
 
   let resolveReady, rejectReady;
   const ready = new Promise(function (resolve, reject) { resolveReady = resolve; rejectReady = reject; });
@@ -22,7 +29,27 @@
 
   function err(message) { return { ok: false, error: String(message) }; }
 
-  function notReady() { return Module.calledRun ? null : err('the editor is still loading (await window.bricklayerReady)'); }
+  // Set when the editor stopped (an abort or a crash of the wasm): nothing calls into it again.
+  let stoppedReason = null;
+  function notReady() {
+    if (stoppedReason) return err('the editor stopped (' + stoppedReason + '); reload the page');
+    return Module.calledRun ? null : err('the editor is still loading (await window.bricklayerReady)');
+  }
+
+  // The editor cannot go on: say so in plain words over the canvas ('error' listeners, the page's
+  // overlay), stop the autosave (memory may be corrupt: the last good copy stays) and refuse
+  // further calls. Unsaved work up to the last autosave (every 2 s) comes back after a reload.
+  function stop(reason) {
+    if (stoppedReason) return;
+    let cause = String(reason || 'unknown error').replace(/^Aborted\((.*)\)$/s, '$1').trim();
+    const check = recentStderr.filter(function (l) { return /check failed/.test(l); }).pop();
+    if (check && cause.indexOf(check) < 0) cause = check + (cause && cause !== 'native code called abort()' ? ' - ' + cause : '');
+    stoppedReason = cause || 'unknown error';
+    const message = 'Bricklayer stopped: ' + stoppedReason + '. Reload to get your work back.';
+    api._metrics.stopped = message;
+    emit('error', message);
+    rejectReady(new Error(message));
+  }
 
   // ---- memory helpers: strings and bytes go through malloc'd buffers (no stack limits) ----
   function withString(str, fn) {
@@ -172,7 +199,7 @@
     // true when the model changed since it was opened or last saved as .brl (the page then asks
     // before it is closed).
     unsavedChanges: function () {
-      if (!isReady) return false;
+      if (!isReady || stoppedReason) return false;  // after a stop the autosave holds the work
       const r = revision();
       return r !== null && savedRevision !== null && r !== savedRevision;
     },
@@ -208,11 +235,15 @@
 
   // ---- start-up: ready = runtime up, main() ran (installJsApi), first frame drawn ----
   Module.setStatus = function (text) { emit('status', text); };
-  Module.onAbort = function (what) {
-    const message = 'Bricklayer stopped: ' + what;
-    emit('error', message);
-    rejectReady(new Error(message));
-  };
+  Module.onAbort = function (what) { stop(what); };
+  // A trap of the wasm (memory access out of bounds, unreachable, ...) thrown out of the main
+  // loop: the app draws no more frames.
+  window.addEventListener('error', function (e) {
+    const error = e.error;
+    const isWasm = (typeof WebAssembly !== 'undefined' && error instanceof WebAssembly.RuntimeError) ||
+      /^(RuntimeError|Aborted)/.test(String(e.message || '').replace(/^Uncaught /, ''));
+    if (isWasm) stop(error && error.message ? error.message : e.message);
+  });
   const userInit = Module.onRuntimeInitialized;
   Module.onRuntimeInitialized = function () {
     api._metrics.runtimeReadyMs = Math.round(performance.now());  // wasm compiled + instantiated
@@ -284,7 +315,7 @@
   }
   let autosavedRevision = null;
   function autosave() {
-    if (!isReady) return;
+    if (!isReady || stoppedReason) return;
     let st;
     try { st = takeJson(Module._bl_state()); } catch (e) { return; }
     if (!st.ok) return;

@@ -3,7 +3,18 @@
 (function () {
   var overlay = document.getElementById('overlay');
   var statusEl = document.getElementById('status');
-  function fail(text) { overlay.classList.add('failed'); overlay.classList.remove('hidden'); statusEl.textContent = text; }
+  function fail(text) {
+    overlay.classList.add('failed');
+    overlay.classList.remove('hidden');
+    statusEl.textContent = text;
+    if (/^Bricklayer stopped/.test(text) && !document.getElementById('bl-reload')) {
+      const button = document.createElement('button');
+      button.id = 'bl-reload';
+      button.textContent = 'Reload';
+      button.onclick = function () { location.reload(); };
+      overlay.appendChild(button);
+    }
+  }
   window.bricklayer.on('status', function (t) { if (t) statusEl.textContent = t; });
   window.bricklayer.on('error', fail);
   window.bricklayerReady.then(function () { overlay.classList.add('hidden'); }, function (e) { fail(String(e.message || e)); });

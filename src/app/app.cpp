@@ -199,7 +199,11 @@ bool App::init(std::string& error) {
   ui_ = std::make_unique<ui::EditorUi>(session_, std::move(files));
   if (!ui_->initGraphics(error)) return false;
 
-  app::installJsApi(&session_, [this](const std::string& msg) { ui_->setStatus(msg); });
+  // Messages from the page (e.g. "Restored your unsaved work") are reports like a command's.
+  app::installJsApi(&session_, [this](const std::string& msg) {
+    session_.report(msg, false);
+    ui_->followSessionReport();
+  });
   app::setOpenFileHandler([this](std::string name, std::vector<uint8_t> bytes) { ui_->openBytes(name, bytes); });
 
   openStartFile();

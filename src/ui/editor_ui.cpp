@@ -12,6 +12,7 @@
 
 #include "core/edit/commands.h"
 #include "render/gl.h"
+#include "ui/widgets.h"
 
 namespace bl::ui {
 
@@ -65,7 +66,13 @@ void EditorUi::applyStyle(float uiScale) {
 // ---------------------------------------------------------------- helpers
 
 void EditorUi::record(const char* id) {
-  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  // Only the part that can be seen (and clicked): a panel scrolled or too short for its
+  // content clips its widgets, and a widget out of sight is left out of the list.
+  ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  const ImVec2 clipMin = ImGui::GetWindowDrawList()->GetClipRectMin(), clipMax = ImGui::GetWindowDrawList()->GetClipRectMax();
+  a = ImVec2(std::max(a.x, clipMin.x), std::max(a.y, clipMin.y));
+  b = ImVec2(std::min(b.x, clipMax.x), std::min(b.y, clipMax.y));
+  if (b.x - a.x < 2.0f || b.y - a.y < 2.0f) return;
   rects_.push_back({id, a.x, a.y, b.x - a.x, b.y - a.y});
 }
 
@@ -104,12 +111,17 @@ void EditorUi::setStatus(const std::string& text, bool isError) {
 
 Json EditorUi::run(const Json& command) {
   Json result = session_.run(command);
-  if (!result.value("ok", false)) {
-    setStatus(command.value("op", std::string("command")) + ": " + result.value("error", std::string("failed")), true);
-  } else if (statusError_) {
-    setStatus("");  // a success clears an old warning
-  }
+  followSessionReport();
   return result;
+}
+
+void EditorUi::followSessionReport() {
+  // The Session reports every command and load, whoever ran it (this UI, the JS API, the embed
+  // protocol): the status bar says what the last one did, or why it failed (red).
+  const Session::Report& r = session_.lastReport();
+  if (r.serial == shownReport_) return;
+  shownReport_ = r.serial;
+  if (!r.text.empty() || r.isError) setStatus(r.text, r.isError);
 }
 
 void EditorUi::frameModel() {
@@ -187,11 +199,21 @@ void EditorUi::build() {
   rects_.clear();
   hoverTip_.clear();
 
+  followSessionReport();
+  if (closeDialogs_) {
+    closeDialogs_ = false;
+    showShortcuts_ = showAbout_ = false;
+    if (ImGui::GetCurrentContext()->OpenPopupStack.Size > 0) ImGui::ClosePopupToLevel(0, true);
+  }
   mainView_.sync(session_.editor);
   if (!framedOnce_ && viewRect_.w > 1) {
     framedOnce_ = true;
     frameModel();
   }
+
+  // The mirror plane hovered in a menu last frame is drawn in the view this frame.
+  mirrorPreviewShown_ = mirrorPreview_;
+  mirrorPreview_ = {};
 
   menuBar();
   toolbars();
@@ -279,12 +301,7 @@ void EditorUi::menuBar() {
     const bool mirrorOpen = ImGui::BeginMenu("Mirror", modelling && hasSelection);
     record("edit.mirror");
     if (mirrorOpen) {
-      for (const char* axis : {"x", "y", "z"}) {
-        const std::string label = std::string("About ") + char(std::toupper(axis[0])) + " = 0";
-        if (ImGui::MenuItem(label.c_str())) run({{"op", "mirror"}, {"axis", axis}});
-        record((std::string("edit.mirror_") + axis).c_str());
-        tip("mirror");
-      }
+      mirrorMenu("edit.mirror_");
       ImGui::EndMenu();
     }
     ImGui::Separator();
@@ -344,6 +361,92 @@ void EditorUi::menuBar() {
   ImGui::EndMainMenuBar();
 }
 
+// The selected cubes' cell range on one axis (cubes and the cubes of selected faces).
+bool EditorUi::selectedCellRange(int axis, int& lo, int& hi) const {
+  const Selection& sel = session_.editor.selection();
+  bool any = false;
+  auto take = [&](const glm::ivec3& cell) {
+    lo = any ? std::min(lo, cell[axis]) : cell[axis];
+    hi = any ? std::max(hi, cell[axis]) : cell[axis];
+    any = true;
+  };
+  for (uint64_t k : sel.cubes) take(CubeGrid::cellOf(k));
+  for (uint64_t f : sel.faces) take(faceSelCell(f));
+  return any;
+}
+
+// The items of a Mirror menu (Edit menu and the view's context menu): about the selection's
+// own sides (the copy attaches), the world planes, or a typed coordinate. The plane under the
+// pointer is drawn in the view while the menu is open.
+void EditorUi::mirrorMenu(const std::string& idPrefix) {
+  const char* axes[3] = {"x", "y", "z"};
+  const char* upper[3] = {"X", "Y", "Z"};
+  auto item = [&](const std::string& label, const std::string& id, int axis, int plane, Json command) {
+    if (ImGui::MenuItem(label.c_str())) run(command);
+    record((idPrefix + id).c_str());
+    tip("mirror");
+    if (ImGui::IsItemHovered()) mirrorPreview_ = {axis, plane};
+  };
+  for (int axis = 0; axis < 3; ++axis) {
+    int lo = 0, hi = 0;
+    selectedCellRange(axis, lo, hi);
+    item(std::string("+") + upper[axis] + " side  (" + axes[axis] + " = " + std::to_string(hi + 1) + ")",
+         std::string("plus_") + axes[axis], axis, hi + 1, {{"op", "mirror"}, {"axis", axes[axis]}, {"side", "+"}});
+    item(std::string("-") + upper[axis] + " side  (" + axes[axis] + " = " + std::to_string(lo) + ")",
+         std::string("minus_") + axes[axis], axis, lo, {{"op", "mirror"}, {"axis", axes[axis]}, {"side", "-"}});
+  }
+  ImGui::Separator();
+  for (int axis = 0; axis < 3; ++axis)
+    item(std::string("World plane ") + upper[axis] + " = 0", std::string("world_") + axes[axis], axis, 0,
+         {{"op", "mirror"}, {"axis", axes[axis]}, {"plane", 0}});
+  ImGui::Separator();
+  ImGui::TextUnformatted("About");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 3.5f);
+  ImGui::InputInt("##mirrorat", &mirrorAt_, 0, 0);
+  mirrorAt_ = std::clamp(mirrorAt_, -CubeGrid::kCoordLimit, CubeGrid::kCoordLimit);
+  record((idPrefix + "at").c_str());
+  tipText("The coordinate of the mirror plane; then choose its axis");
+  for (int axis = 0; axis < 3; ++axis) {
+    ImGui::SameLine(0, 3);
+    const std::string label = std::string(upper[axis]) + "##mirrorat";
+    if (ImGui::Button(label.c_str())) {
+      run({{"op", "mirror"}, {"axis", axes[axis]}, {"plane", mirrorAt_}});
+      ImGui::CloseCurrentPopup();
+    }
+    record((idPrefix + "at_" + axes[axis]).c_str());
+    tipText("Mirror about the plane at the typed coordinate on this axis");
+    if (ImGui::IsItemHovered()) mirrorPreview_ = {axis, mirrorAt_};
+  }
+}
+
+void EditorUi::drawMirrorPreview() {
+  const MirrorPreview p = mirrorPreviewShown_;
+  if (p.axis < 0 || !mainView_.hasGeometry() || swapped_) return;
+  // A square on the plane, a little larger than the model across the other two axes.
+  const int u = (p.axis + 1) % 3, v = (p.axis + 2) % 3;
+  const glm::vec3 lo = mainView_.bboxMin() - glm::vec3(1.0f), hi = mainView_.bboxMax() + glm::vec3(1.0f);
+  glm::vec3 corners[4];
+  for (int k = 0; k < 4; ++k) {
+    corners[k][p.axis] = float(p.plane);
+    corners[k][u] = (k == 1 || k == 2) ? hi[u] : lo[u];
+    corners[k][v] = (k >= 2) ? hi[v] : lo[v];
+  }
+  ImVec2 screen[4];
+  for (int k = 0; k < 4; ++k) {
+    const glm::vec3 s = camera_.project(corners[k]);
+    if (s.z < 0.0f || s.z > 1.0f) return;  // behind the camera: nothing sensible to draw
+    screen[k] = ImVec2(viewRect_.x + s.x / pixelScale_, viewRect_.y + s.y / pixelScale_);
+  }
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImU32 colours[3] = {IM_COL32(230, 60, 60, 70), IM_COL32(70, 200, 70, 70), IM_COL32(70, 110, 240, 70)};
+  dl->AddQuadFilled(screen[0], screen[1], screen[2], screen[3], colours[p.axis]);
+  dl->AddQuad(screen[0], screen[1], screen[2], screen[3], colours[p.axis] | IM_COL32(0, 0, 0, 255), 2.0f);
+  const char* names[3] = {"x", "y", "z"};
+  const std::string label = std::string(names[p.axis]) + " = " + std::to_string(p.plane);
+  dl->AddText(screen[2], IM_COL32(255, 255, 255, 255), label.c_str());
+}
+
 void EditorUi::toolbars() {
   const ImGuiIO& io = ImGui::GetIO();
   const float top = ImGui::GetFrameHeight();
@@ -388,9 +491,7 @@ void EditorUi::toolbars() {
     tipText(i == 0 ? "x of the new cube" : i == 1 ? "y of the new cube (up)" : "z of the new cube");
   }
   ImGui::SameLine();
-  if (batch_) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyle().Colors[ImGuiCol_ButtonActive]);
-  if (ImGui::Button("Batch")) batch_ = !batch_;
-  if (batch_) ImGui::PopStyleColor();
+  toggleButton("Batch", &batch_);
   record("addcube.batch");
   tipText("Batch mode: add nx x ny x nz cubes from x y z");
   if (batch_) {
@@ -426,12 +527,10 @@ void EditorUi::toolbars() {
   for (int m = 0; m < 6; ++m) {
     ImGui::SameLine(0, m == 0 ? -1.0f : 2.0f);
     const bool available = !(modelling && m == int(SelectMode::Edge)) && !(!modelling && m == int(SelectMode::Body));
-    const bool active = m == current;
-    if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyle().Colors[ImGuiCol_ButtonActive]);
-    ImGui::BeginDisabled(!available);
-    if (ImGui::Button(kModeLabels[m])) run({{"op", "setSelectMode"}, {"mode", kModeNames[m]}});
-    ImGui::EndDisabled();
-    if (active) ImGui::PopStyleColor();
+    {
+      ScopedDisabled disabled(!available);
+      if (activeButton(kModeLabels[m], m == current)) run({{"op", "setSelectMode"}, {"mode", kModeNames[m]}});
+    }
     record((std::string("mode.") + kModeNames[m]).c_str());
     static const char* const modeTips[6] = {
         "No selection: clicks only orbit   [1]",
@@ -469,9 +568,8 @@ void EditorUi::toolbars() {
   // ---- Build ----
   beginGroup();
   ImGui::BeginDisabled(!modelling);
-  if (buildMode_) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyle().Colors[ImGuiCol_ButtonActive]);
-  if (ImGui::Button("Build")) buildMode_ = !buildMode_;
-  if (buildMode_) ImGui::PopStyleColor();
+  if (toggleButton("Build", &buildMode_))
+    setStatus(buildMode_ ? "Build mode: click a face to place a cube against it (B to leave)" : "Build mode off");
   record("build.toggle");
   tipText("Build mode: a click on a face places a cube against it   [B]");
   ImGui::SameLine(0, 2);
@@ -495,7 +593,6 @@ void EditorUi::statusBar() {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollbar);
   const Editor& ed = session_.editor;
-  char info[256];
   const Selection& sel = ed.selection();
   std::string selText;
   if (ed.phase() == Phase::Modelling && sel.vertices.size() == 1) {
@@ -505,24 +602,40 @@ void EditorUi::statusBar() {
     const size_t n = sel.faces.size() + sel.cubes.size() + sel.vertices.size() + sel.edges.size();
     selText = std::to_string(n) + " selected";
   }
-  if (ed.phase() == Phase::Modelling)
-    std::snprintf(info, sizeof info, "%s   |   %zu cubes   %zu faces shown   level %d   |   modelling%s", selText.c_str(),
-                  ed.grid().size(), ed.displayMesh().faceCount(), ed.subdivLevel(), buildMode_ ? "   BUILD" : "");
-  else
-    std::snprintf(info, sizeof info, "%s   |   %zu vertices   %zu faces   |   post-processing", selText.c_str(),
+  // The model's numbers on the right, in a long and a short form; the message or tip on the
+  // left. The tip wins: when it does not fit beside the long counters the short ones are
+  // shown, and when not even those fit, none.
+  char full[256], brief[128];
+  if (ed.phase() == Phase::Modelling) {
+    std::snprintf(full, sizeof full, "%s  |  %zu cubes  %zu faces  level %d  |  %s", selText.c_str(), ed.grid().size(),
+                  ed.displayMesh().faceCount(), ed.subdivLevel(), buildMode_ ? "BUILD" : "modelling");
+    std::snprintf(brief, sizeof brief, "%zu cubes  L%d%s", ed.grid().size(), ed.subdivLevel(), buildMode_ ? "  BUILD" : "");
+  } else {
+    std::snprintf(full, sizeof full, "%s  |  %zu vertices  %zu faces  |  post-processing", selText.c_str(),
                   ed.postMesh().vertexCount(), ed.postMesh().faceCount());
-  // The model's numbers on the right; the message or tip on the left, cut short before them.
-  const float infoWidth = ImGui::CalcTextSize(info).x;
-  const float infoX = display.x - infoWidth - 12.0f;
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  ImGui::PushClipRect(ImVec2(0, origin.y - 4), ImVec2(infoX - 16.0f, origin.y + statusHeight_), true);
-  ImGui::BeginGroup();
+    std::snprintf(brief, sizeof brief, "%zu faces  post", ed.postMesh().faceCount());
+  }
   // A warning (red) stays until the next success; the tip of the control under the pointer
   // comes before an info message.
+  const std::string& message = statusError_ || hoverTip_.empty() ? status_ : hoverTip_;
+  const bool showTipAfterError = statusError_ && !hoverTip_.empty();
+  const float gap = 24.0f;
+  const float leftWidth = ImGui::CalcTextSize(message.c_str()).x +
+                          (showTipAfterError ? gap + ImGui::CalcTextSize(hoverTip_.c_str()).x : 0.0f);
+  const float room = display.x - 2 * 8.0f - gap;
+  const char* info = full;
+  if (leftWidth + ImGui::CalcTextSize(full).x > room) info = brief;
+  if (leftWidth + ImGui::CalcTextSize(info).x > room) info = "";
+  const float infoWidth = ImGui::CalcTextSize(info).x;
+  const float infoX = display.x - infoWidth - 8.0f;
+  statusClipped_ = leftWidth > infoX - gap - 8.0f;
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  ImGui::PushClipRect(ImVec2(0, origin.y - 4), ImVec2(infoX - gap * 0.5f, origin.y + statusHeight_), true);
+  ImGui::BeginGroup();
   if (statusError_) {
     ImGui::TextColored(kErrorColor, "%s", status_.c_str());
-    if (!hoverTip_.empty()) {
-      ImGui::SameLine(0, 24);
+    if (showTipAfterError) {
+      ImGui::SameLine(0, gap);
       ImGui::TextDisabled("%s", hoverTip_.c_str());
     }
   } else if (!hoverTip_.empty()) {
@@ -533,8 +646,10 @@ void EditorUi::statusBar() {
   ImGui::EndGroup();
   ImGui::PopClipRect();
   record("status");
-  ImGui::SameLine(infoX);
-  ImGui::TextDisabled("%s", info);
+  if (info[0]) {
+    ImGui::SameLine(infoX - ImGui::GetWindowPos().x);
+    ImGui::TextDisabled("%s", info);
+  }
   ImGui::End();
   ImGui::PopStyleVar();
 }
@@ -660,6 +775,16 @@ void EditorUi::dialogs() {
 
 void EditorUi::onKey(const KeyPress& press) {
   if (ImGui::GetIO().WantTextInput) return;
+  // While a menu, popup, dialog or help window is open, Escape closes it (next frame) and the
+  // editor's shortcuts wait.
+  const bool popupOpen = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  if (popupOpen || showShortcuts_ || showAbout_) {
+    if (matches("Escape", press)) {
+      closeDialogs_ = true;
+      return;
+    }
+    if (popupOpen) return;
+  }
   const bool modelling = editor().phase() == Phase::Modelling;
   // Keys of the application itself (no command behind them).
   if (matches("Ctrl+S", press)) return saveDocument();
@@ -726,8 +851,23 @@ Json EditorUi::debugState() const {
       {"drawMode", render::drawModeLabel(settings_.mode)},
       {"swapped", swapped_},
       {"buildMode", buildMode_},
+      // A menu, popup, dialog or help window is open; a text field has the keyboard.
+      {"popupOpen", ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel) || showShortcuts_ ||
+                        showAbout_},
+      {"textInput", ImGui::GetIO().WantTextInput},
+      {"batch", batch_},
+      // The Post-processing tab's Position fields: values, relative flags, the selection's centre.
+      {"postFields",
+       {{"values", {ppPos_[0], ppPos_[1], ppPos_[2]}},
+        {"relative", {ppRelative_[0], ppRelative_[1], ppRelative_[2]}},
+        {"centre", {ppCentre_[0], ppCentre_[1], ppCentre_[2]}}}},
       {"status", status_},
       {"statusIsError", statusError_},
+      {"statusShown", statusError_ || hoverTip_.empty() ? status_ : hoverTip_},
+      {"statusClipped", statusClipped_},
+      {"mirrorPreview", mirrorPreviewShown_.axis < 0 ? Json(nullptr)
+                                                      : Json{{"axis", std::string(1, "xyz"[mirrorPreviewShown_.axis])},
+                                                             {"plane", mirrorPreviewShown_.plane}}},
   };
 }
 

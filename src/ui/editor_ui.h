@@ -68,6 +68,7 @@ class EditorUi {
   void frameModel();
   void frameSelection();  // the selection if there is one, else the model (key F)
   void setStatus(const std::string& text, bool isError = false);
+  void followSessionReport();  // shows what the Session's last command or load did
 
   render::Camera& camera() { return camera_; }
   const render::Camera& camera() const { return camera_; }
@@ -109,6 +110,9 @@ class EditorUi {
   void dialogs();
   void viewWindow();
   void contextMenu();
+  void mirrorMenu(const std::string& idPrefix);
+  void drawMirrorPreview();
+  bool selectedCellRange(int axis, int& lo, int& hi) const;
 
   // The main view's input and picking (view_input.cpp)
   void handleViewInput(bool hovered);
@@ -147,6 +151,13 @@ class EditorUi {
   float toolbarBottom_ = 60.0f, statusHeight_ = 26.0f;
   float toolbarGroupWidth_[4] = {0, 0, 0, 0};
 
+  // Mirror: the plane under the pointer in a Mirror menu (this frame, and shown from last frame)
+  struct MirrorPreview {
+    int axis = -1, plane = 0;
+  };
+  MirrorPreview mirrorPreview_, mirrorPreviewShown_;
+  int mirrorAt_ = 0;
+
   // Toolbar fields
   int addPos_[3] = {0, 0, 0}, batchCount_[3] = {2, 2, 2};
   bool batch_ = false;
@@ -155,6 +166,9 @@ class EditorUi {
   // Post-processing fields
   float ppPos_[3] = {0, 0, 0};
   bool ppRelative_[3] = {true, true, true};
+  double ppCentre_[3] = {0, 0, 0};  // the selection's centre, shown in the absolute fields
+  uint64_t ppFieldsRevision_ = 0;
+  void refreshPostFields();
   float ppScale_[3] = {1, 1, 1};
 
   // Face form and Colour tabs: edited copies of the first selected element's attributes,
@@ -169,8 +183,11 @@ class EditorUi {
   // Status bar
   std::string status_, hoverTip_;
   bool statusError_ = false;
+  bool statusClipped_ = false;  // the message or tip did not fit beside the counters
+  uint64_t shownReport_ = 0;
 
   // Dialogs
+  bool closeDialogs_ = false;  // Escape: close every popup, dialog and help window
   bool showShortcuts_ = false, showAbout_ = false, wantOpenPath_ = false, wantSaveAs_ = false,
        wantConfirmPost_ = false;
   std::string openAccept_;

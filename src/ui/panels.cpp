@@ -7,9 +7,11 @@
 #include <imgui.h>
 
 #include "core/edit/commands.h"
+#include "core/mesh/mesh_ops.h"
 #include "core/subdiv/refine.h"
 #include "render/gl.h"
 #include "ui/editor_ui.h"
+#include "ui/widgets.h"
 
 namespace bl::ui {
 
@@ -33,13 +35,6 @@ const Cube* firstSelectedCube(const Editor& ed, int* dir) {
   return nullptr;
 }
 
-bool activeButton(const char* label, bool active, const ImVec2& size = ImVec2(0, 0)) {
-  if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyle().Colors[ImGuiCol_ButtonActive]);
-  const bool pressed = ImGui::Button(label, size);
-  if (active) ImGui::PopStyleColor();
-  return pressed;
-}
-
 // ImGui 1.86 has no SeparatorText.
 void sectionTitle(const char* text) {
   ImGui::Spacing();
@@ -55,9 +50,11 @@ void EditorUi::sidePanel() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(viewRect_.w, toolbarBottom_));
   ImGui::SetNextWindowSize(ImVec2(display.x - viewRect_.w, viewRect_.h));
+  // Scrolls (with a scrollbar) when its content is taller than the window, e.g. on an 800 px
+  // high screen in post-processing.
   ImGui::Begin("##side", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+               ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
   previewPanel();
   ImGui::Spacing();
 
@@ -100,6 +97,7 @@ void EditorUi::sidePanel() {
     }
     ImGui::EndTabBar();
   }
+  ImGui::Dummy(ImVec2(0, ImGui::GetFrameHeight()));  // room below the last control
   ImGui::End();
 }
 
@@ -212,6 +210,21 @@ void EditorUi::refreshForm() {
       formColor_ = d.color;
       formSmooth_ = d.smooth;
     }
+  }
+}
+
+void EditorUi::refreshPostFields() {
+  // The absolute fields show where the selection is, following it as it changes (not while a
+  // field is being typed into).
+  const Editor& ed = session_.editor;
+  const uint64_t rev = ed.revision() * 1000003u + ed.selectionRevision();
+  if (rev == ppFieldsRevision_ || ImGui::IsAnyItemActive()) return;
+  ppFieldsRevision_ = rev;
+  const std::vector<uint32_t> verts = ed.selectedPostVertices();
+  const glm::dvec3 c = verts.empty() ? glm::dvec3(0.0) : centreOf(ed.postMesh(), verts);
+  for (int i = 0; i < 3; ++i) {
+    ppCentre_[i] = c[i];
+    if (!ppRelative_[i]) ppPos_[i] = float(c[i]);
   }
 }
 
@@ -347,19 +360,24 @@ void EditorUi::postProcessingTab() {
   sectionTitle("Position");
   const bool hasSelection = !editor().selection().empty();
   ImGui::BeginDisabled(!hasSelection);
+  refreshPostFields();
   const char* axes[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     ImGui::PushID(i);
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
     ImGui::InputFloat(axes[i], &ppPos_[i], 0.1f, 1.0f, "%.3f");
     record((std::string("post.") + axes[i]).c_str());
-    tipText("Relative: move by this much; absolute: move every selected vertex to this coordinate");
+    tipText(ppRelative_[i] ? "Relative: move the selection by this much along the axis"
+                           : "Absolute: every selected vertex goes to this coordinate (shown: the selection's centre)");
     ImGui::SameLine();
-    ImGui::Checkbox("relative", &ppRelative_[i]);
+    if (ImGui::Checkbox("relative", &ppRelative_[i]))
+      ppPos_[i] = ppRelative_[i] ? 0.0f : float(ppCentre_[i]);  // an absolute field starts at the centre
     record((std::string("post.rel_") + axes[i]).c_str());
     tipText("Relative (keeps the shape) or absolute (flattens onto the coordinate)");
     ImGui::PopID();
   }
+  if (hasSelection)
+    ImGui::TextDisabled("Selection centre  %.2f  %.2f  %.2f", ppCentre_[0], ppCentre_[1], ppCentre_[2]);
   if (ImGui::Button("Move selection")) {
     // The command takes one mode for the axes it is given: relative and absolute axes go separately.
     Json relative = {{"op", "ppMove"}, {"mode", "relative"}}, absolute = {{"op", "ppMove"}, {"mode", "absolute"}};
@@ -369,6 +387,10 @@ void EditorUi::postProcessingTab() {
     }
     if (relative.size() > 2) run(relative);
     if (absolute.size() > 2) run(absolute);
+    // The offsets are used up; the absolute fields show the new centre.
+    for (int i = 0; i < 3; ++i)
+      if (ppRelative_[i]) ppPos_[i] = 0.0f;
+    ppFieldsRevision_ = 0;
   }
   record("post.move");
   tip("ppMove");
@@ -419,6 +441,7 @@ void EditorUi::viewWindow() {
     dl->AddRectFilled(lo, hi, IM_COL32(240, 60, 40, 40));
     dl->AddRect(lo, hi, IM_COL32(240, 80, 60, 220));
   }
+  drawMirrorPreview();
   // Orientation gizmo, bottom-left: where x, y and z point from this camera.
   {
     ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -473,12 +496,7 @@ void EditorUi::contextMenu() {
   const bool mirrorOpen = ImGui::BeginMenu("Mirror", modelling && hasSelection);
   record("context.mirror");
   if (mirrorOpen) {
-    for (const char* axis : {"x", "y", "z"}) {
-      const std::string label = std::string(1, char(std::toupper(axis[0]))) + " axis";
-      if (ImGui::MenuItem(label.c_str())) run({{"op", "mirror"}, {"axis", axis}});
-      record((std::string("context.mirror_") + axis).c_str());
-      tip("mirror");
-    }
+    mirrorMenu("context.mirror_");
     ImGui::EndMenu();
   }
   ImGui::Separator();

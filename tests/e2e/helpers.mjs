@@ -4,6 +4,7 @@ import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import zlib from 'node:zlib';
 
 const require = createRequire(import.meta.url);
 const { chromium } = require('../node_modules/playwright-core');
@@ -176,4 +177,58 @@ export async function saveDownload(download, name) {
   const file = path.join(artifacts, name || download.suggestedFilename());
   await download.saveAs(file);
   return file;
+}
+
+// ---- pixels: a PNG screenshot decoded with node's zlib (8-bit RGB/RGBA, no interlace, as
+// Chromium writes them), to check colours the user sees.
+export function decodePng(buf) {
+  let pos = 8, width = 0, height = 0, colorType = 0;
+  const idat = [];
+  while (pos < buf.length) {
+    const len = buf.readUInt32BE(pos), type = buf.toString('latin1', pos + 4, pos + 8);
+    const body = buf.subarray(pos + 8, pos + 8 + len);
+    if (type === 'IHDR') {
+      width = body.readUInt32BE(0); height = body.readUInt32BE(4); colorType = body[9];
+      if (body[8] !== 8 || body[12] !== 0 || (colorType !== 2 && colorType !== 6)) throw new Error('unsupported PNG');
+    } else if (type === 'IDAT') idat.push(body);
+    pos += 12 + len;
+  }
+  const bpp = colorType === 6 ? 4 : 3, stride = width * bpp;
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const out = Buffer.alloc(width * height * 4);
+  let prev = Buffer.alloc(stride);
+  for (let y = 0; y < height; ++y) {
+    const filter = raw[y * (stride + 1)];
+    const line = Buffer.from(raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1)));
+    for (let i = 0; i < stride; ++i) {
+      const a = i >= bpp ? line[i - bpp] : 0, b = prev[i], c = i >= bpp ? prev[i - bpp] : 0;
+      let p = 0;
+      if (filter === 1) p = a; else if (filter === 2) p = b; else if (filter === 3) p = (a + b) >> 1;
+      else if (filter === 4) { const q = a + b - c, pa = Math.abs(q - a), pb = Math.abs(q - b), pc = Math.abs(q - c); p = pa <= pb && pa <= pc ? a : pb <= pc ? b : c; }
+      line[i] = (line[i] + p) & 255;
+    }
+    for (let x = 0; x < width; ++x) {
+      for (let k = 0; k < 3; ++k) out[(y * width + x) * 4 + k] = line[x * bpp + k];
+      out[(y * width + x) * 4 + 3] = bpp === 4 ? line[x * bpp + 3] : 255;
+    }
+    prev = line;
+  }
+  return { width, height, data: out };
+}
+
+// The mean colour [r, g, b] (0-255) of a rectangle of the page as drawn.
+export async function meanColour(page, r) {
+  const png = await page.screenshot({ clip: { x: r.x, y: r.y, width: Math.max(1, r.w), height: Math.max(1, r.h) } });
+  const { width, height, data } = decodePng(png);
+  const sum = [0, 0, 0];
+  for (let i = 0; i < width * height; ++i) for (let k = 0; k < 3; ++k) sum[k] += data[i * 4 + k];
+  return sum.map((v) => v / (width * height));
+}
+
+// A tap on a widget (touch emulation: the context needs hasTouch).
+export async function tap(page, id) {
+  const r = await waitForWidget(page, id);
+  await page.touchscreen.tap(r.x + r.w / 2, r.y + r.h / 2);
+  await nextFrames(page, 3);
+  return r;
 }

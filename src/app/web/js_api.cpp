@@ -181,6 +181,7 @@ EMSCRIPTEN_KEEPALIVE char* bl_state() {
   const bl::Editor& ed = g_session->editor;
   return reply(Json{{"ok", true},
                     {"revision", ed.revision()},
+                    {"selectionRevision", ed.selectionRevision()},
                     {"canUndo", ed.canUndo()},
                     {"canRedo", ed.canRedo()},
                     {"undoLabel", ed.undoLabel()},

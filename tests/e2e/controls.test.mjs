@@ -1,0 +1,179 @@
+// Presses every control of the editor, by mouse and by touch tap, in the modelling phase and in
+// post-processing, with and without a selection (the states whose panels differ). The controls are whatever
+// `_widgetRects()` lists, plus whatever appears after pressing one (menu items, submenus,
+// dialogs, batch fields): a new widget is covered without touching this test.
+// After each press: frames keep coming, no page or console error, no "Bricklayer stopped", and
+// stats() answers with a closed, manifold, oriented model. One page for everything; a fresh page
+// only after a failure.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { openEditor, rects, nextFrames, root, artifacts } from './helpers.mjs';
+
+const chair = fs.readFileSync(path.join(root, 'examples/chair.brl'), 'utf8');
+
+// The states whose panels differ: each set up through the JS API before every press that changed
+// it. Within a phase the two states split the inputs between them: a control pressed by mouse in
+// one is tapped by finger in the other, so every control gets both in each phase (and each state
+// costs one walk, not two).
+const states = [
+  { name: 'modelling, Face mode, a face selected', parity: 0, commands: [
+    { op: 'setSelectMode', mode: 'face' }, { op: 'select', faces: [[0, 0, 0, 'bottom']] }] },
+  { name: 'modelling, None mode, nothing selected', parity: 1, commands: [{ op: 'setSelectMode', mode: 'none' }] },
+  { name: 'post-processing, Face mode, faces selected', parity: 0, commands: [
+    { op: 'enterPostProcessing', level: 0 }, { op: 'setSelectMode', mode: 'face' }, { op: 'select', faces: [0, 1] }] },
+  { name: 'post-processing, Vertex mode, a vertex selected', parity: 1, commands: [
+    { op: 'enterPostProcessing', level: 0 }, { op: 'setSelectMode', mode: 'vertex' }, { op: 'select', vertices: [0] }] },
+];
+function inputFor(id, state) {
+  let h = 0;
+  for (const ch of id) h = (h * 31 + ch.charCodeAt(0)) >>> 0;
+  return (h + state.parity) % 2 ? 'touch' : 'mouse';
+}
+const MAX_DEPTH = 3;
+// Progress, one line a press (the test runner shows output only at the end).
+const progress = path.join(artifacts, 'controls-progress.log');
+fs.writeFileSync(progress, '');
+const log = (line) => fs.appendFileSync(progress, `${line}\n`);
+
+// What a press may have changed: the model, the selection, an open popup or text field.
+async function look(page) {
+  return page.evaluate(() => {
+    const bl = window.bricklayer, d = bl._debug(), st = bl.state(), s = bl.stats();
+    return {
+      frame: d.frame, popupOpen: d.popupOpen, textInput: d.textInput, stopped: bl._metrics.stopped || null,
+      model: `${st.revision}/${st.selectionRevision}/${s.phase}/${s.subdivLevel}`, stats: s,
+      rects: bl._widgetRects(),
+    };
+  });
+}
+
+function visibleOf(seen) {
+  const map = new Map();
+  for (const r of seen.rects) if (r.w >= 2 && r.h >= 2 && !map.has(r.id)) map.set(r.id, r);
+  return map;
+}
+
+// Brings the page back to the state (only what a press changed): Escape leaves a text field and
+// closes menus, popups, dialogs and help windows; the model and selection come from the JS API.
+async function setUp(page, state, baseline, last = null) {
+  let seen = last || (await look(page));
+  for (let i = 0; i < 3 && (seen.popupOpen || seen.textInput); ++i) {
+    await page.keyboard.press('Escape');
+    await nextFrames(page, 1);
+    seen = await look(page);
+  }
+  if (baseline && seen.model === baseline.model) return seen;
+  const failed = await page.evaluate(([text, commands]) => {
+    const bl = window.bricklayer;
+    const out = [bl.run({ op: 'setSubdivLevel', level: 0 }), bl.load(text, 'chair.brl')];
+    for (const c of commands) out.push(bl.run(c));
+    return out.filter((r) => !r.ok);
+  }, [chair, state.commands]);
+  assert.deepEqual(failed, [], `setting up "${state.name}"`);
+  await nextFrames(page, 1);
+  return look(page);
+}
+
+// ImGui sees the pointer move and the button go down in one frame and takes it as a press.
+async function press(page, r, input, button = 'left') {
+  const x = r.x + r.w / 2, y = r.y + r.h / 2;
+  if (input === 'touch' && button === 'left') {
+    await page.touchscreen.tap(x, y);
+    await nextFrames(page, 2);
+  } else {
+    await page.mouse.move(x, y);
+    await page.mouse.down({ button });
+    await nextFrames(page, 1);
+    await page.mouse.up({ button });
+    // A right click opens the view's context menu on the frame after the release.
+    await nextFrames(page, button === 'right' ? 2 : 1);
+  }
+}
+
+// Frames still come, nothing went wrong, and the model is sound.
+function problemOf(seen, frameBefore, errors) {
+  if (seen.stopped) return seen.stopped;
+  if (errors.length) return errors.join(' | ');
+  if (!(seen.frame > frameBefore)) return `no new frame (frame ${seen.frame}, was ${frameBefore})`;
+  const s = seen.stats;
+  if (!s.ok || !s.closed || !s.manifold || !s.oriented) return `model not sound: ${JSON.stringify(s)}`;
+  return null;
+}
+
+test('every control, pressed by mouse and by touch, in both phases and every select mode', async () => {
+  let session = await openEditor({ viewport: { width: 1280, height: 800 }, hasTouch: true });
+  const failures = [];
+  const pressedIds = new Set();
+  const coverage = new Map();  // control -> "modelling by mouse", "post-processing by touch", ...
+  let presses = 0;
+  const start = Date.now();
+  try {
+    for (const state of states) {
+      {
+        const baseline = await setUp(session.page, state, null);
+        const baseIds = visibleOf(baseline);
+        const queue = [...baseIds.keys()].map((id) => ({ id, path: [] }));
+        // The view also has a right-click action (its context menu: Extrude, Delete, Mirror); first,
+        // before a press of Swap views leaves the view showing the next cube (nothing to pick).
+        if (baseIds.has('view')) queue.unshift({ id: 'view', path: [], button: 'right' });
+        const known = new Set(baseIds.keys());
+        let lastSeen = baseline;
+        while (queue.length) {
+          const { id, path: via, button = 'left' } = queue.shift();
+          const input = button === 'right' ? 'mouse' : inputFor(id, state);
+          const step = button === 'right' ? `${id} (right click)` : id;
+          const where = `${state.name}, ${input}: ${[...via.map((p) => p.id), step].join(' > ')}`;
+          try {
+            let seen = await setUp(session.page, state, baseline, lastSeen);
+            lastSeen = null;
+            // Open what reveals it (a menu, a submenu, a toggle), unless it is already there.
+            let now = visibleOf(seen);
+            for (const parent of via) {
+              if (now.has(id) || !now.has(parent.id)) break;
+              await press(session.page, now.get(parent.id), input, parent.button);
+              seen = await look(session.page);
+              now = visibleOf(seen);
+            }
+            const r = now.get(id);
+            if (!r) continue;  // only reachable through a state this walk does not rebuild
+            await press(session.page, r, input, button);
+            ++presses;
+            pressedIds.add(step);
+            const phase = state.name.split(',')[0];
+            if (!coverage.has(step)) coverage.set(step, new Set());
+            coverage.get(step).add(`${phase} by ${input}`);
+            const after = await look(session.page);
+            lastSeen = after;
+            const problem = problemOf(after, seen.frame, session.errors);
+            if (problem) throw new Error(problem);
+            log(`${((Date.now() - start) / 1000).toFixed(1)} s  ${where}`);
+            if (via.length + 1 < MAX_DEPTH) {
+              for (const next of visibleOf(after).keys()) {
+                if (known.has(next)) continue;
+                known.add(next);
+                queue.push({ id: next, path: [...via, { id, button }] });
+              }
+            }
+          } catch (e) {
+            failures.push(`${where}: ${e.message.split('\n')[0]}`);
+            log(`FAILED ${where}: ${e.message.split('\n')[0]}`);
+            lastSeen = null;
+            await session.browser.close().catch(() => {});
+            session = await openEditor({ viewport: { width: 1280, height: 800 }, hasTouch: true });
+          }
+        }
+      }
+    }
+  } finally {
+    await session.browser.close();
+  }
+  const both = [...coverage.values()].filter((c) => [...c].some((x) => x.endsWith('mouse')) && [...c].some((x) => x.endsWith('touch'))).length;
+  console.log(`# pressed ${pressedIds.size} distinct controls (${both} by mouse and by touch), ${presses} presses, in ${Math.round((Date.now() - start) / 1000)} s`);
+  assert.deepEqual(failures, [], 'controls that broke the editor');
+  // The walk reached the controls that once crashed and the ones behind menus and dialogs.
+  for (const id of ['addcube.batch', 'addcube.nx', 'build.toggle', 'file.export_glb', 'edit.mirror_plus_x',
+    'context.extrude', 'post.confirm', 'post.scale', 'post.move', 'saveas.ok', 'mode.edge', 'colour.picker'])
+    assert.ok(pressedIds.has(id), `the walk pressed ${id}`);
+});
