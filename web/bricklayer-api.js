@@ -41,9 +41,11 @@
   // further calls. Unsaved work up to the last autosave (every 2 s) comes back after a reload.
   function stop(reason) {
     if (stoppedReason) return;
-    let cause = String(reason || 'unknown error').replace(/^Aborted\((.*)\)$/s, '$1').trim();
+    // The cause: a failed check on stderr names it best; abort() itself says little.
+    let cause = String(reason || '').replace(/^Aborted\((.*)\)$/s, '$1').trim();
+    if (/^(native code called abort\(\))?$/.test(cause)) cause = '';
     const check = recentStderr.filter(function (l) { return /check failed/.test(l); }).pop();
-    if (check && cause.indexOf(check) < 0) cause = check + (cause && cause !== 'native code called abort()' ? ' - ' + cause : '');
+    if (check && cause.indexOf(check) < 0) cause = check + (cause ? ' - ' + cause : '');
     stoppedReason = cause || 'unknown error';
     const message = 'Bricklayer stopped: ' + stoppedReason + '. Reload to get your work back.';
     api._metrics.stopped = message;
@@ -327,8 +329,8 @@
       return;
     }
     if (st.revision === autosavedRevision) return;
-    const phase = api.stats().phase;
-    const bytes = api.export('brl', phase === 'modelling' ? { subdiv: 0 } : {});
+    // state() is cheap; stats() analyses the whole mesh (edges sorted), which an autosave needs not.
+    const bytes = api.export('brl', st.phase === 'modelling' ? { subdiv: 0 } : {});
     if (!(bytes instanceof Uint8Array)) return;
     autosavedRevision = st.revision;
     const record = { bytes: bytes, document: st.document || 'untitled', time: Date.now() };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -307,7 +308,30 @@ void App::handleEvent(const SDL_Event& e) {
 
 bool App::frame() {
   SDL_Event e;
-  while (SDL_PollEvent(&e)) handleEvent(e);
+  bool input = false;
+  while (SDL_PollEvent(&e)) {
+    handleEvent(e);
+    input = true;
+  }
+  // An idle editor draws nothing (a tablet showing a still model does no work): it draws on input,
+  // on a change from anywhere (a command, a load, a message: the Session's report), while a finger
+  // is down, while a script or screenshot runs, and for a moment after each of these (ImGui's
+  // hover timers, tooltips, popups that open a frame later). Skipping the frame leaves the canvas
+  // showing the last one.
+  const Editor& ed = session_.editor;
+  const uint64_t state[3] = {ed.revision(), ed.selectionRevision(), session_.lastReport().serial};
+  const bool changed = std::memcmp(state, lastState_, sizeof state) != 0;
+  std::memcpy(lastState_, state, sizeof state);
+  const uint32_t now = SDL_GetTicks();
+  if (input || changed || !fingers_.empty() || !script_.empty() || !options_.screenshotPath.empty() || frameCount_ < 3)
+    busyUntilMs_ = now + kSettleMs;
+  if (int32_t(now - busyUntilMs_) > 0) {
+    ++idleTicks_;
+#ifndef __EMSCRIPTEN__
+    SDL_WaitEventTimeout(nullptr, 50);  // natively nothing paces the loop without a buffer swap
+#endif
+    return !quit_;
+  }
 
   const ui::SyntheticInput* synthetic = nullptr;
   // The script starts once a frame has been built: "@widget" positions need its rectangles.
@@ -321,15 +345,22 @@ bool App::frame() {
     }
     if (key) ui_->onKey(*key);
   }
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
   imgui_.beginFrame(synthetic);
   ui_->build();
   imgui_.endFrame();
+  const Clock::time_point t1 = Clock::now();
 
   int fbWidth = 1, fbHeight = 1;
   SDL_GL_GetDrawableSize(window_, &fbWidth, &fbHeight);
   ui_->renderViews(fbWidth, fbHeight);
   glViewport(0, 0, fbWidth, fbHeight);
   imgui_.draw();
+  const Clock::time_point t2 = Clock::now();
+  auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  // Shown in the next frame's overlay (GL calls are queued: "draw" is the CPU side of drawing).
+  ui_->setFrameTiming(ms(t0, t2), ms(t0, t1), ms(t1, t2));
 
   // The window title names the document and the phase.
   const std::string title = "Bricklayer - " + session_.documentName +
@@ -376,7 +407,8 @@ bool App::saveScreenshot(const std::string& path, int w, int h, std::string& err
 
 std::string App::debugJson() const {
   Json j = ui_ ? ui_->debugState() : Json::object();
-  j["frame"] = frameCount_;
+  j["frame"] = frameCount_;       // frames drawn
+  j["idleTicks"] = idleTicks_;    // main-loop ticks that drew nothing (idle)
   return j.dump();
 }
 

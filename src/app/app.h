@@ -64,6 +64,11 @@ class App {
   bool quit_ = false;
   std::string title_;
   int frameCount_ = 0, framesAfterScript_ = 0;
+  // Idle: no frame is drawn once nothing happened for kSettleMs (see frame()).
+  static constexpr uint32_t kSettleMs = 1000;
+  uint32_t busyUntilMs_ = 0;
+  uint64_t lastState_[3] = {0, 0, 0};
+  uint64_t idleTicks_ = 0;
   int exitCode_ = 0;
   std::map<int64_t, std::pair<float, float>> fingers_;  // touch points in UI points
 };

@@ -1,5 +1,7 @@
 #include "render/scene_view.h"
 
+#include <chrono>
+
 namespace bl::render {
 
 std::vector<uint8_t> selectedFaceTint(const Editor& editor, const PolyMesh& display) {
@@ -31,14 +33,22 @@ void SceneView::sync(const Editor& editor) {
   selectionRevision_ = editor.selectionRevision();
   level_ = editor.subdivLevel();
   phase_ = editor.phase();
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  const Clock::time_point t0 = Clock::now();
   mesh_ = &editor.displayMesh();
+  const Clock::time_point t1 = Clock::now();
+  Clock::time_point t2 = t1, t3 = t1;
   if (modelChanged) {
     buffers_.upload(*mesh_);
+    t2 = Clock::now();
     bvh_.build(*mesh_);
+    t3 = Clock::now();
     ++meshGeneration_;
     hover_ = Highlight();
     setHover(Highlight());
   }
+  const Clock::time_point t4 = Clock::now();
   const std::vector<uint8_t> tint = selectedFaceTint(editor, *mesh_);
   buffers_.setTint(tint);
   rebuildSelectionOverlay(editor);
@@ -53,6 +63,7 @@ void SceneView::sync(const Editor& editor) {
     if (tint[f] == kTintSelected)
       for (uint32_t i = 0; i < mesh_->faceSize(f); ++i) grow(glm::vec3(mesh_->positions[mesh_->faceCorners(f)[i]]));
   for (const glm::vec3& p : selectedPointPositions_) grow(p);
+  times_ = {ms(t0, t1), ms(t1, t2), ms(t2, t3), ms(t4, Clock::now()), modelChanged};
 }
 
 bool SceneView::selectionBounds(glm::vec3& lo, glm::vec3& hi) const {

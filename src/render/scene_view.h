@@ -20,6 +20,15 @@ struct Highlight {
   bool empty() const { return faces.empty() && lines.empty() && points.empty(); }
 };
 
+// Where the last sync that did anything spent its time (the frame-time overlay), in ms.
+struct SyncTimes {
+  double mesh = 0;       // the display mesh: shell and subdivision (Editor::displayMesh)
+  double buffers = 0;    // GPU buffers (positions, normals, colours) uploaded
+  double picking = 0;    // the picking BVH rebuilt
+  double selection = 0;  // selection tint and overlays
+  bool modelChanged = false;
+};
+
 class SceneView {
  public:
   // Re-uploads whatever changed since the last call; cheap when nothing did.
@@ -36,6 +45,7 @@ class SceneView {
   bool selectionBounds(glm::vec3& lo, glm::vec3& hi) const;
   // Bumps whenever the drawn mesh was replaced (for callers caching mesh-derived data).
   uint64_t meshGeneration() const { return meshGeneration_; }
+  const SyncTimes& lastSyncTimes() const { return times_; }
 
  private:
   void rebuildSelectionOverlay(const Editor& editor);
@@ -52,6 +62,7 @@ class SceneView {
   uint64_t revision_ = 0, selectionRevision_ = 0, meshGeneration_ = 0;
   int level_ = -1;
   Phase phase_ = Phase::Modelling;
+  SyncTimes times_;
 };
 
 // Per display face: is it selected? (modelling: its cube face or its cube; post-processing: itself)

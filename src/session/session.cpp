@@ -2,6 +2,7 @@
 // editor), exporting picks the cubes or the right mesh for the phase and level asked for.
 #include "session/session.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "core/subdiv/refine.h"
@@ -47,7 +48,9 @@ Json Session::load(const io::Bytes& bytes, const std::string& fileName) {
 }
 
 Json Session::run(const Json& command) {
+  const auto start = std::chrono::steady_clock::now();
   Json result = editor.run(command);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::string op = "command";
   if (command.is_object() && command.contains("op") && command["op"].is_string()) op = command["op"].get<std::string>();
   if (result.value("ok", false)) {
@@ -56,6 +59,7 @@ Json Session::run(const Json& command) {
   } else {
     report(op + ": " + result.value("error", std::string("failed")), true);
   }
+  report_.ms = ms;
   return result;
 }
 
@@ -63,6 +67,7 @@ void Session::report(std::string text, bool isError) {
   report_.text = std::move(text);
   report_.isError = isError;
   ++report_.serial;
+  report_.ms = 0;
 }
 
 void Session::newModel() { run({{"op", "new"}}); }

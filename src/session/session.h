@@ -36,6 +36,7 @@ class Session {
     std::string text;
     bool isError = false;
     uint64_t serial = 0;
+    double ms = 0;  // how long the command or load took (the frame-time overlay)
   };
   const Report& lastReport() const { return report_; }
   void report(std::string text, bool isError);

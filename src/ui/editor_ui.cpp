@@ -206,6 +206,7 @@ void EditorUi::build() {
     if (ImGui::GetCurrentContext()->OpenPopupStack.Size > 0) ImGui::ClosePopupToLevel(0, true);
   }
   mainView_.sync(session_.editor);
+  noteEditTimes();
   if (!framedOnce_ && viewRect_.w > 1) {
     framedOnce_ = true;
     frameModel();
@@ -346,6 +347,10 @@ void EditorUi::menuBar() {
     record("view.frame_all");
     if (ImGui::MenuItem("Swap main and preview", nullptr, swapped_)) swapped_ = !swapped_;
     record("view.swap");
+    ImGui::Separator();
+    ImGui::MenuItem("Frame times", nullptr, &showFrameTimes_);
+    record("view.frame_times");
+    tipText("Milliseconds per frame, and the last edit's time by stage");
     ImGui::EndMenu();
   }
 
@@ -771,6 +776,39 @@ void EditorUi::dialogs() {
   }
 }
 
+// ---------------------------------------------------------------- frame times
+
+void EditorUi::setFrameTiming(double frameMs, double widgetsMs, double drawMs) {
+  frameMs_ = frameMs;
+  widgetsMs_ = widgetsMs;
+  drawMs_ = drawMs;
+  frameMsAverage_ = frameMsAverage_ == 0 ? frameMs : frameMsAverage_ * 0.9 + frameMs * 0.1;
+}
+
+void EditorUi::noteEditTimes() {
+  // A new drawn mesh: the edit (or level change) that made it, by stage.
+  if (mainView_.meshGeneration() == timedGeneration_) return;
+  timedGeneration_ = mainView_.meshGeneration();
+  const render::SyncTimes& t = mainView_.lastSyncTimes();
+  lastEdit_ = {session_.lastReport().ms, t.mesh, t.buffers, t.picking, t.selection, mainView_.mesh().faceCount()};
+}
+
+void EditorUi::frameTimesOverlay() {
+  if (!showFrameTimes_) return;
+  const EditTimes& e = lastEdit_;
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "frame %.1f ms (avg %.1f): widgets %.1f, draw %.1f\n"
+                "last edit: command %.1f, mesh %.1f, buffers %.1f, picking %.1f, selection %.1f ms\n"
+                "%zu faces drawn",
+                frameMs_, frameMsAverage_, widgetsMs_, drawMs_, e.command, e.mesh, e.buffers, e.picking, e.selection, e.faces);
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  const ImVec2 at(viewRect_.x + viewRect_.w - size.x - 14.0f, viewRect_.y + 8.0f);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(ImVec2(at.x - 6, at.y - 4), ImVec2(at.x + size.x + 6, at.y + size.y + 4), IM_COL32(15, 15, 18, 190), 4.0f);
+  dl->AddText(at, IM_COL32(230, 230, 230, 255), text);
+}
+
 // ---------------------------------------------------------------- keys
 
 void EditorUi::onKey(const KeyPress& press) {
@@ -856,6 +894,12 @@ Json EditorUi::debugState() const {
                         showAbout_},
       {"textInput", ImGui::GetIO().WantTextInput},
       {"batch", batch_},
+      {"frameTimes",
+       {{"shown", showFrameTimes_},
+        {"frameMs", frameMs_},
+        {"lastEdit",
+         {{"command", lastEdit_.command}, {"mesh", lastEdit_.mesh}, {"buffers", lastEdit_.buffers},
+          {"picking", lastEdit_.picking}, {"selection", lastEdit_.selection}, {"faces", lastEdit_.faces}}}}},
       // The Post-processing tab's Position fields: values, relative flags, the selection's centre.
       {"postFields",
        {{"values", {ppPos_[0], ppPos_[1], ppPos_[2]}},

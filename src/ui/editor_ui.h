@@ -85,6 +85,8 @@ class EditorUi {
   bool statusIsError() const { return statusError_; }
   // Camera, viewport and view state as JSON (for the tests' coordinate maths).
   Json debugState() const;
+  // The app's timing of the last frame drawn (ms): the whole frame, building the widgets, drawing.
+  void setFrameTiming(double frameMs, double widgetsMs, double drawMs);
 
  private:
   struct PickTarget;
@@ -179,6 +181,17 @@ class EditorUi {
   bool colourPending_ = false;  // the picker changed the colour; sent when it is let go
   uint64_t formRevision_ = 0, formSelectionRevision_ = 0;
   void refreshForm();
+
+  // Frame-time overlay (View > Frame times): the last frame and the last edit, by stage (ms).
+  bool showFrameTimes_ = false;
+  double frameMs_ = 0, widgetsMs_ = 0, drawMs_ = 0, frameMsAverage_ = 0;
+  struct EditTimes {
+    double command = 0, mesh = 0, buffers = 0, picking = 0, selection = 0;
+    size_t faces = 0;
+  } lastEdit_;
+  uint64_t timedGeneration_ = 0;
+  void noteEditTimes();
+  void frameTimesOverlay();
 
   // Status bar
   std::string status_, hoverTip_;

@@ -54,6 +54,23 @@ void ImGuiHost::beginFrame(const SyntheticInput* input) {
     io.MouseWheel = input->wheel;
     if (input->text) io.AddInputCharactersUTF8(input->text);
   }
+  // A press that arrives together with a jump of the pointer (a finger tap, a pen, a test's click)
+  // is delivered one frame later: ImGui then sees the pointer over the widget first. Without that,
+  // widgets that allow overlap (tabs) ignore a tap that follows a tap elsewhere, as they hover
+  // only what was hovered the frame before.
+  const bool jumped = std::abs(io.MousePos.x - lastMousePos_[0]) > 1.0f || std::abs(io.MousePos.y - lastMousePos_[1]) > 1.0f;
+  for (int b = 0; b < 3; ++b) {
+    if (heldPress_[b]) {
+      io.MouseDown[b] = true;  // the held press, even if the finger is already up (a tap)
+      heldPress_[b] = false;
+    } else if (io.MouseDown[b] && !lastMouseDown_[b] && jumped && !input) {
+      io.MouseDown[b] = false;
+      heldPress_[b] = true;
+    }
+    lastMouseDown_[b] = io.MouseDown[b];
+  }
+  lastMousePos_[0] = io.MousePos.x;
+  lastMousePos_[1] = io.MousePos.y;
   // Headless browsers under virtual time can report a zero step; ImGui asserts on it.
   if (!(io.DeltaTime > 0.0f)) io.DeltaTime = 1.0f / 60.0f;
   io.DeltaTime = std::min(io.DeltaTime, 0.25f);

@@ -31,6 +31,9 @@ class ImGuiHost {
 
  private:
   bool initialised_ = false;
+  float lastMousePos_[2] = {-1e9f, -1e9f};
+  bool lastMouseDown_[3] = {false, false, false};
+  bool heldPress_[3] = {false, false, false};  // a press delivered on the next frame (see beginFrame)
 };
 
 }  // namespace bl::ui

@@ -442,6 +442,7 @@ void EditorUi::viewWindow() {
     dl->AddRect(lo, hi, IM_COL32(240, 80, 60, 220));
   }
   drawMirrorPreview();
+  frameTimesOverlay();
   // Orientation gizmo, bottom-left: where x, y and z point from this camera.
   {
     ImDrawList* dl = ImGui::GetWindowDrawList();

@@ -110,7 +110,9 @@ test('every control, pressed by mouse and by touch, in both phases and every sel
   let presses = 0;
   const start = Date.now();
   try {
-    for (const state of states) {
+    // BL_CONTROLS_STATES=0,2 walks only those states (for a quick look while working on the UI).
+    const only = process.env.BL_CONTROLS_STATES ? process.env.BL_CONTROLS_STATES.split(',').map(Number) : null;
+    for (const state of states.filter((_, i) => !only || only.includes(i))) {
       {
         const baseline = await setUp(session.page, state, null);
         const baseIds = visibleOf(baseline);
@@ -133,29 +135,42 @@ test('every control, pressed by mouse and by touch, in both phases and every sel
             for (const parent of via) {
               if (now.has(id) || !now.has(parent.id)) break;
               await press(session.page, now.get(parent.id), input, parent.button);
+              await nextFrames(session.page, 1);  // as after every press: results a frame later
               seen = await look(session.page);
               now = visibleOf(seen);
             }
             const r = now.get(id);
-            if (!r) continue;  // only reachable through a state this walk does not rebuild
+            if (!r) {  // only reachable through a state this walk does not rebuild
+              log(`unreachable ${where} (visible: ${[...now.keys()].filter((k) => !baseIds.has(k)).join(' ')}; popup ${seen.popupOpen})`);
+              continue;
+            }
             await press(session.page, r, input, button);
             ++presses;
             pressedIds.add(step);
             const phase = state.name.split(',')[0];
             if (!coverage.has(step)) coverage.set(step, new Set());
             coverage.get(step).add(`${phase} by ${input}`);
+            // One frame more: ImGui shows some results a frame later (a tab's content, a popup
+            // that is hidden for its first frame while it is sized).
+            await nextFrames(session.page, 1);
             const after = await look(session.page);
             lastSeen = after;
             const problem = problemOf(after, seen.frame, session.errors);
             if (problem) throw new Error(problem);
-            log(`${((Date.now() - start) / 1000).toFixed(1)} s  ${where}`);
+
+            // What the press revealed comes next, while the state that shows it (a toggle such as
+            // Batch, Build or Swap views stays as pressed) is still there.
             if (via.length + 1 < MAX_DEPTH) {
+              const revealed = [];
+              log(`   visible after: ${[...visibleOf(after).keys()].filter((k) => !baseIds.has(k)).join(' ')}`);
               for (const next of visibleOf(after).keys()) {
                 if (known.has(next)) continue;
                 known.add(next);
-                queue.push({ id: next, path: [...via, { id, button }] });
+                revealed.push({ id: next, path: [...via, { id, button }] });
               }
+              queue.unshift(...revealed);
             }
+            log(`${((Date.now() - start) / 1000).toFixed(1)} s  ${where}${via.length + 1 < MAX_DEPTH ? '' : ' (deepest)'}`);
           } catch (e) {
             failures.push(`${where}: ${e.message.split('\n')[0]}`);
             log(`FAILED ${where}: ${e.message.split('\n')[0]}`);

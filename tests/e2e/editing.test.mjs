@@ -222,7 +222,7 @@ test('at 800 px height the side panel scrolls and Scale selection is fully reach
     const button = await waitForWidget(page, 'post.scale');
     const full = (await rects(page)).find((r) => r.id === 'post.scale');
     assert.ok(full.h >= 15, `the button is not cut (h ${full.h})`);
-    assert.ok(full.y + full.h <= statusBar.y - 6, `room between the button (bottom ${full.y + full.h}) and the status bar (${statusBar.y})`);
+    assert.ok(full.y + full.h <= statusBar.y - 12, `room between the button (bottom ${full.y + full.h}) and the status bar (${statusBar.y})`);
     await screenshot(page, 'editing-panel-800');
     const before = (await stats(page)).bbox;
     await typeIntoField(page, 'post.scale_x', 2);

@@ -7,7 +7,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import os from 'node:os';
-import { openEditor, screenshot, nextFrames, root, stats, debug } from './helpers.mjs';
+import { openEditor, screenshot, nextFrames, root, stats, debug, menu } from './helpers.mjs';
 
 // Distinct colours of a screenshot, counted in the page (no PNG decoder needed in node).
 async function distinctColours(page, png) {
@@ -141,4 +141,48 @@ test('startup time and download size (build/web/metrics.json)', async () => {
     console.log(`startup ${metrics.startupMs} ms is over the 2000 ms target (load average ${metrics.loadAverage1min} on ${metrics.cpus} CPUs)`);
   assert.ok(metrics.startupMs < 5000, `startup ${metrics.startupMs} ms < 5000 ms`);
   assert.ok(wasmGz + jsGz < 1.5e6, `gzipped wasm + js ${wasmGz + jsGz} B < 1.5 MB`);
+});
+
+test('an idle editor draws no frames; input and changes from the JS API draw again', async () => {
+  const { browser, page, errors } = await openEditor();
+  try {
+    const frameNow = () => page.evaluate(() => window.bricklayer._debug());
+    await page.waitForTimeout(1600);  // past the settle time after start-up
+    const a = await frameNow();
+    await page.waitForTimeout(1000);
+    const b = await frameNow();
+    assert.equal(b.frame, a.frame, 'no frame drawn while idle');
+    assert.ok(b.idleTicks > a.idleTicks, 'the main loop still ticks, drawing nothing');
+    await page.mouse.move(300, 300);
+    await page.waitForTimeout(300);
+    const c = await frameNow();
+    assert.ok(c.frame > b.frame, 'a mouse move draws');
+    await page.waitForTimeout(1600);
+    const d = await frameNow();
+    await page.evaluate(() => window.bricklayer.run({ op: 'addCube', x: 40, y: 0, z: 0 }));
+    await page.waitForTimeout(300);
+    const e = await frameNow();
+    assert.ok(e.frame > d.frame, 'a command from the JS API draws');
+    assert.deepEqual(errors, []);
+  } finally {
+    await browser.close();
+  }
+});
+
+test('View > Frame times shows the frame time and the last edit by stage', async () => {
+  const { browser, page, errors } = await openEditor();
+  try {
+    await menu(page, 'menu.View', 'view.frame_times');
+    await page.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 2 }));
+    await nextFrames(page, 4);
+    const t = (await debug(page)).frameTimes;
+    assert.equal(t.shown, true);
+    assert.ok(t.frameMs > 0, 'a frame time');
+    assert.ok(t.lastEdit.faces > 1000, 'the level-2 spaceship is what was timed');
+    assert.ok(t.lastEdit.mesh > 0 && t.lastEdit.buffers > 0 && t.lastEdit.picking > 0, `stages timed: ${JSON.stringify(t.lastEdit)}`);
+    await screenshot(page, 'frame-times');
+    assert.deepEqual(errors, []);
+  } finally {
+    await browser.close();
+  }
 });

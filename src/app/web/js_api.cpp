@@ -182,6 +182,7 @@ EMSCRIPTEN_KEEPALIVE char* bl_state() {
   return reply(Json{{"ok", true},
                     {"revision", ed.revision()},
                     {"selectionRevision", ed.selectionRevision()},
+                    {"phase", ed.phase() == bl::Phase::Modelling ? "modelling" : "post-processing"},
                     {"canUndo", ed.canUndo()},
                     {"canRedo", ed.canRedo()},
                     {"undoLabel", ed.undoLabel()},
