@@ -8,7 +8,7 @@
     overlay.classList.remove('hidden');
     statusEl.textContent = text;
     if (/^Bricklayer stopped/.test(text) && !document.getElementById('bl-reload')) {
-      const button = document.createElement('button');
+      var button = document.createElement('button');
       button.id = 'bl-reload';
       button.textContent = 'Reload';
       button.onclick = function () { location.reload(); };

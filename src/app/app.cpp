@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 
 #include "app/web/browser_files.h"
 #include "app/web/js_api.h"
+#include "core/stopwatch.h"
 #include "render/gl.h"
 #include "ui/editor_ui.h"
 
@@ -345,22 +345,19 @@ bool App::frame() {
     }
     if (key) ui_->onKey(*key);
   }
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point t0 = Clock::now();
+  Stopwatch frameTime, stage;
   imgui_.beginFrame(synthetic);
   ui_->build();
   imgui_.endFrame();
-  const Clock::time_point t1 = Clock::now();
+  const double widgetsMs = stage.lapMs();
 
   int fbWidth = 1, fbHeight = 1;
   SDL_GL_GetDrawableSize(window_, &fbWidth, &fbHeight);
   ui_->renderViews(fbWidth, fbHeight);
   glViewport(0, 0, fbWidth, fbHeight);
   imgui_.draw();
-  const Clock::time_point t2 = Clock::now();
-  auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   // Shown in the next frame's overlay (GL calls are queued: "draw" is the CPU side of drawing).
-  ui_->setFrameTiming(ms(t0, t2), ms(t0, t1), ms(t1, t2));
+  ui_->setFrameTiming(frameTime.elapsedMs(), widgetsMs, stage.lapMs());
 
   // The window title names the document and the phase.
   const std::string title = "Bricklayer - " + session_.documentName +

@@ -28,21 +28,17 @@ namespace bl::io::detail {
 // as strtod, without the locale and without copying the token).
 constexpr size_t kNumberChars = 32;  // longest: "-2.2250738585072014e-308" (24)
 
-// Writes v at p (at least kNumberChars free) and returns the end.
-inline char* putFloat(char* p, float v) {
+// Writes v (float or double) at p (at least kNumberChars free) and returns the end.
+template <class T>
+inline char* putNumber(char* p, T v) {
   if (v == 0) {
     *p = '0';
     return p + 1;
   }
   return fmt::format_to(p, FMT_COMPILE("{}"), v);
 }
-inline char* putDouble(char* p, double v) {
-  if (v == 0) {
-    *p = '0';
-    return p + 1;
-  }
-  return fmt::format_to(p, FMT_COMPILE("{}"), v);
-}
+inline char* putFloat(char* p, float v) { return putNumber(p, v); }
+inline char* putDouble(char* p, double v) { return putNumber(p, v); }
 inline std::string fmtFloat(float v) {
   char buf[kNumberChars];
   return std::string(buf, putFloat(buf, v));

@@ -1,6 +1,6 @@
 #include "render/scene_view.h"
 
-#include <chrono>
+#include "core/stopwatch.h"
 
 namespace bl::render {
 
@@ -33,22 +33,21 @@ void SceneView::sync(const Editor& editor) {
   selectionRevision_ = editor.selectionRevision();
   level_ = editor.subdivLevel();
   phase_ = editor.phase();
-  using Clock = std::chrono::steady_clock;
-  auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-  const Clock::time_point t0 = Clock::now();
+  Stopwatch stage;
+  times_ = SyncTimes();
+  times_.modelChanged = modelChanged;
   mesh_ = &editor.displayMesh();
-  const Clock::time_point t1 = Clock::now();
-  Clock::time_point t2 = t1, t3 = t1;
+  times_.mesh = stage.lapMs();
   if (modelChanged) {
     buffers_.upload(*mesh_);
-    t2 = Clock::now();
+    times_.buffers = stage.lapMs();
     bvh_.build(*mesh_);
-    t3 = Clock::now();
+    times_.picking = stage.lapMs();
     ++meshGeneration_;
     hover_ = Highlight();
     setHover(Highlight());
+    stage.lapMs();
   }
-  const Clock::time_point t4 = Clock::now();
   const std::vector<uint8_t> tint = selectedFaceTint(editor, *mesh_);
   buffers_.setTint(tint);
   rebuildSelectionOverlay(editor);
@@ -63,7 +62,7 @@ void SceneView::sync(const Editor& editor) {
     if (tint[f] == kTintSelected)
       for (uint32_t i = 0; i < mesh_->faceSize(f); ++i) grow(glm::vec3(mesh_->positions[mesh_->faceCorners(f)[i]]));
   for (const glm::vec3& p : selectedPointPositions_) grow(p);
-  times_ = {ms(t0, t1), ms(t1, t2), ms(t2, t3), ms(t4, Clock::now()), modelChanged};
+  times_.selection = stage.lapMs();
 }
 
 bool SceneView::selectionBounds(glm::vec3& lo, glm::vec3& hi) const {

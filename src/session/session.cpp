@@ -2,9 +2,9 @@
 // editor), exporting picks the cubes or the right mesh for the phase and level asked for.
 #include "session/session.h"
 
-#include <chrono>
 #include <cmath>
 
+#include "core/stopwatch.h"
 #include "core/subdiv/refine.h"
 
 namespace bl {
@@ -48,9 +48,9 @@ Json Session::load(const io::Bytes& bytes, const std::string& fileName) {
 }
 
 Json Session::run(const Json& command) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch timer;
   Json result = editor.run(command);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms = timer.elapsedMs();
   std::string op = "command";
   if (command.is_object() && command.contains("op") && command["op"].is_string()) op = command["op"].get<std::string>();
   if (result.value("ok", false)) {

@@ -104,6 +104,19 @@ const char* EditorUi::shortcut(const char* commandName) const {
   return info && info->shortcut[0] ? info->shortcut : nullptr;
 }
 
+void EditorUi::toggleBuildMode() {
+  buildMode_ = !buildMode_;
+  setStatus(buildMode_ ? "Build mode: click a face to place a cube against it (B to leave)" : "Build mode off");
+}
+
+// A warning (red) stays until the next success; the tip of the control under the pointer comes
+// before an info message.
+const std::string& EditorUi::shownStatus() const { return statusError_ || hoverTip_.empty() ? status_ : hoverTip_; }
+
+bool EditorUi::dialogOpen() const {
+  return ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel) || showShortcuts_ || showAbout_;
+}
+
 void EditorUi::setStatus(const std::string& text, bool isError) {
   status_ = text;
   statusError_ = isError;
@@ -313,7 +326,7 @@ void EditorUi::menuBar() {
     record("edit.select_none");
     tip("selectNone");
     ImGui::Separator();
-    if (ImGui::MenuItem("Build mode", "B", buildMode_, modelling)) buildMode_ = !buildMode_;
+    if (ImGui::MenuItem("Build mode", "B", buildMode_, modelling)) toggleBuildMode();
     record("edit.build_mode");
     tipText("Click a face to place a cube against it (Minecraft-like)");
     ImGui::EndMenu();
@@ -499,10 +512,14 @@ void EditorUi::toolbars() {
   toggleButton("Batch", &batch_);
   record("addcube.batch");
   tipText("Batch mode: add nx x ny x nz cubes from x y z");
+  // On a narrow screen the batch counts and Add go on a second row rather than off the edge.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float countsWidth = 3 * (field + style.ItemSpacing.x) + ImGui::CalcTextSize("Add").x + 2 * style.FramePadding.x;
+  const bool wrap = batch_ && ImGui::GetItemRectMax().x + style.ItemSpacing.x + countsWidth > ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
   if (batch_) {
     const char* counts[3] = {"nx", "ny", "nz"};
     for (int i = 0; i < 3; ++i) {
-      ImGui::SameLine();
+      if (!(wrap && i == 0)) ImGui::SameLine();
       ImGui::SetNextItemWidth(field);
       ImGui::InputInt((std::string("##") + counts[i]).c_str(), &batchCount_[i], 0, 0);
       batchCount_[i] = std::clamp(batchCount_[i], 1, 1000);
@@ -573,8 +590,7 @@ void EditorUi::toolbars() {
   // ---- Build ----
   beginGroup();
   ImGui::BeginDisabled(!modelling);
-  if (toggleButton("Build", &buildMode_))
-    setStatus(buildMode_ ? "Build mode: click a face to place a cube against it (B to leave)" : "Build mode off");
+  if (activeButton("Build", buildMode_)) toggleBuildMode();
   record("build.toggle");
   tipText("Build mode: a click on a face places a cube against it   [B]");
   ImGui::SameLine(0, 2);
@@ -620,9 +636,7 @@ void EditorUi::statusBar() {
                   ed.postMesh().vertexCount(), ed.postMesh().faceCount());
     std::snprintf(brief, sizeof brief, "%zu faces  post", ed.postMesh().faceCount());
   }
-  // A warning (red) stays until the next success; the tip of the control under the pointer
-  // comes before an info message.
-  const std::string& message = statusError_ || hoverTip_.empty() ? status_ : hoverTip_;
+  const std::string& message = shownStatus();
   const bool showTipAfterError = statusError_ && !hoverTip_.empty();
   const float gap = 24.0f;
   const float leftWidth = ImGui::CalcTextSize(message.c_str()).x +
@@ -815,13 +829,12 @@ void EditorUi::onKey(const KeyPress& press) {
   if (ImGui::GetIO().WantTextInput) return;
   // While a menu, popup, dialog or help window is open, Escape closes it (next frame) and the
   // editor's shortcuts wait.
-  const bool popupOpen = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
-  if (popupOpen || showShortcuts_ || showAbout_) {
+  if (dialogOpen()) {
     if (matches("Escape", press)) {
       closeDialogs_ = true;
       return;
     }
-    if (popupOpen) return;
+    if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) return;  // help windows let keys through
   }
   const bool modelling = editor().phase() == Phase::Modelling;
   // Keys of the application itself (no command behind them).
@@ -841,11 +854,7 @@ void EditorUi::onKey(const KeyPress& press) {
     showShortcuts_ = !showShortcuts_;
     return;
   }
-  if (matches("B", press) && modelling) {
-    buildMode_ = !buildMode_;
-    setStatus(buildMode_ ? "Build mode: click a face to place a cube against it (B to leave)" : "Build mode off");
-    return;
-  }
+  if (matches("B", press) && modelling) return toggleBuildMode();
   if (press.key.size() == 1 && press.key[0] >= '1' && press.key[0] <= '6' && !press.ctrl && !press.alt) {
     run({{"op", "setSelectMode"}, {"mode", kModeNames[press.key[0] - '1']}});
     return;
@@ -890,8 +899,7 @@ Json EditorUi::debugState() const {
       {"swapped", swapped_},
       {"buildMode", buildMode_},
       // A menu, popup, dialog or help window is open; a text field has the keyboard.
-      {"popupOpen", ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel) || showShortcuts_ ||
-                        showAbout_},
+      {"popupOpen", dialogOpen()},
       {"textInput", ImGui::GetIO().WantTextInput},
       {"batch", batch_},
       {"frameTimes",
@@ -907,7 +915,7 @@ Json EditorUi::debugState() const {
         {"centre", {ppCentre_[0], ppCentre_[1], ppCentre_[2]}}}},
       {"status", status_},
       {"statusIsError", statusError_},
-      {"statusShown", statusError_ || hoverTip_.empty() ? status_ : hoverTip_},
+      {"statusShown", shownStatus()},
       {"statusClipped", statusClipped_},
       {"mirrorPreview", mirrorPreviewShown_.axis < 0 ? Json(nullptr)
                                                       : Json{{"axis", std::string(1, "xyz"[mirrorPreviewShown_.axis])},

@@ -69,6 +69,7 @@ class EditorUi {
   void frameSelection();  // the selection if there is one, else the model (key F)
   void setStatus(const std::string& text, bool isError = false);
   void followSessionReport();  // shows what the Session's last command or load did
+  void toggleBuildMode();      // key B, the Build button and Edit > Build mode
 
   render::Camera& camera() { return camera_; }
   const render::Camera& camera() const { return camera_; }
@@ -169,7 +170,7 @@ class EditorUi {
   float ppPos_[3] = {0, 0, 0};
   bool ppRelative_[3] = {true, true, true};
   double ppCentre_[3] = {0, 0, 0};  // the selection's centre, shown in the absolute fields
-  uint64_t ppFieldsRevision_ = 0;
+  uint64_t ppFieldsRevision_ = 0, ppFieldsSelection_ = 0;  // what the centre was computed for
   void refreshPostFields();
   float ppScale_[3] = {1, 1, 1};
 
@@ -198,6 +199,8 @@ class EditorUi {
   bool statusError_ = false;
   bool statusClipped_ = false;  // the message or tip did not fit beside the counters
   uint64_t shownReport_ = 0;
+  const std::string& shownStatus() const;  // what the status bar's left side says
+  bool dialogOpen() const;                 // a menu, popup, dialog or help window is open
 
   // Dialogs
   bool closeDialogs_ = false;  // Escape: close every popup, dialog and help window

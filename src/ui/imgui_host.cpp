@@ -58,7 +58,10 @@ void ImGuiHost::beginFrame(const SyntheticInput* input) {
   // is delivered one frame later: ImGui then sees the pointer over the widget first. Without that,
   // widgets that allow overlap (tabs) ignore a tap that follows a tap elsewhere, as they hover
   // only what was hovered the frame before.
-  const bool jumped = std::abs(io.MousePos.x - lastMousePos_[0]) > 1.0f || std::abs(io.MousePos.y - lastMousePos_[1]) > 1.0f;
+  // Not while a menu or popup is open: a submenu opens on hover, and on a narrow screen it may open
+  // under the finger, which the held press would then click.
+  const bool jumped = (std::abs(io.MousePos.x - lastMousePos_[0]) > 1.0f || std::abs(io.MousePos.y - lastMousePos_[1]) > 1.0f) &&
+                      !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
   for (int b = 0; b < 3; ++b) {
     if (heldPress_[b]) {
       io.MouseDown[b] = true;  // the held press, even if the finger is already up (a tap)

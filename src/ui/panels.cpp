@@ -217,9 +217,9 @@ void EditorUi::refreshPostFields() {
   // The absolute fields show where the selection is, following it as it changes (not while a
   // field is being typed into).
   const Editor& ed = session_.editor;
-  const uint64_t rev = ed.revision() * 1000003u + ed.selectionRevision();
-  if (rev == ppFieldsRevision_ || ImGui::IsAnyItemActive()) return;
-  ppFieldsRevision_ = rev;
+  if ((ed.revision() == ppFieldsRevision_ && ed.selectionRevision() == ppFieldsSelection_) || ImGui::IsAnyItemActive()) return;
+  ppFieldsRevision_ = ed.revision();
+  ppFieldsSelection_ = ed.selectionRevision();
   const std::vector<uint32_t> verts = ed.selectedPostVertices();
   const glm::dvec3 c = verts.empty() ? glm::dvec3(0.0) : centreOf(ed.postMesh(), verts);
   for (int i = 0; i < 3; ++i) {
@@ -377,7 +377,7 @@ void EditorUi::postProcessingTab() {
     ImGui::PopID();
   }
   if (hasSelection)
-    ImGui::TextDisabled("Selection centre  %.2f  %.2f  %.2f", ppCentre_[0], ppCentre_[1], ppCentre_[2]);
+    ImGui::TextDisabled("Centre  %.2f  %.2f  %.2f", ppCentre_[0], ppCentre_[1], ppCentre_[2]);
   if (ImGui::Button("Move selection")) {
     // The command takes one mode for the axes it is given: relative and absolute axes go separately.
     Json relative = {{"op", "ppMove"}, {"mode", "relative"}}, absolute = {{"op", "ppMove"}, {"mode", "absolute"}};

@@ -354,8 +354,9 @@ Json relocate(CommandContext& c, const std::vector<glm::ivec3>& sources, const s
     c.checkCell(moved.cell);
     CellKey k = CubeGrid::key(moved.cell);
     bool freed = !keepSources && sourceKeys.count(k);
-    if (c.grid().occupied(moved.cell) && !freed) fail(label + ": cell " + cellText(moved.cell) + " is occupied");
-    if (!targetKeys.insert(k).second) fail(label + ": two cubes would land in " + cellText(moved.cell));
+    // No "Mirror: " in front: the caller knows the command, and the status bar names it.
+    if (c.grid().occupied(moved.cell) && !freed) fail("cell " + cellText(moved.cell) + " is occupied");
+    if (!targetKeys.insert(k).second) fail("two cubes would land in " + cellText(moved.cell));
     change(moved.cell).after = moved;
   }
   if (keepSources && c.grid().size() + sources.size() > CubeGrid::kMaxCubes) fail("the model would exceed the maximum number of cubes");
