@@ -40,6 +40,7 @@ void Editor::applyCubeChanges(const std::vector<CubeChange>& changes, bool forwa
   else
     for (auto it = changes.rbegin(); it != changes.rend(); ++it) apply(*it);
   shell_.update(grid_, cells);
+  if (!surfaceStale_) surface_.update(shell_, grid_);
   touchModel();
   pruneSelection();
 }
@@ -72,6 +73,7 @@ void Editor::applySnapshot(const ModelSnapshot& s) {
   if (s.grid) {
     grid_ = *s.grid;
     shell_.rebuild(grid_);
+    surfaceStale_ = true;
   }
   phase_ = s.phase;
   setPostMesh(s.mesh);
@@ -186,11 +188,19 @@ const PolyMesh& Editor::displayMesh() const {
   const PolyMesh& base = baseMesh();
   if (subdivLevel_ == 0) return base;
   if (displayRevision_ != revision_ || displayLevel_ != subdivLevel_) {
-    display_ = subdivide(base, subdivLevel_);
+    surface().toPolyMesh(display_);
     displayRevision_ = revision_;
     displayLevel_ = subdivLevel_;
   }
   return display_;
+}
+
+const LiveSurface& Editor::surface() const {
+  if (surfaceStale_ || surface_.level() != subdivLevel_) {
+    surface_.build(shell_, grid_, subdivLevel_);
+    surfaceStale_ = false;
+  }
+  return surface_;
 }
 
 Json Editor::stats() const {

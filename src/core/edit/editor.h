@@ -15,6 +15,7 @@
 #include "core/mesh/poly_mesh.h"
 #include "core/result.h"
 #include "core/shell/shell.h"
+#include "core/subdiv/live_surface.h"
 
 namespace bl {
 
@@ -60,8 +61,12 @@ class Editor {
   // In the modelling phase, base face i is face sources()[i] of a cube.
   const std::vector<Shell::FaceSource>& faceSources() const;
   // What is shown: the base mesh subdivided to subdivLevel() (modelling phase) or the
-  // post-processing mesh as it is.
+  // post-processing mesh as it is. A compact copy of surface() in the modelling phase.
   const PolyMesh& displayMesh() const;
+  // Modelling phase: the shell subdivided to subdivLevel(), in shell slots, updated locally by
+  // every cube edit; views draw and pick it and follow its changedBaseSlots().
+  const LiveSurface& surface() const;
+  const Shell& shell() const { return shell_; }
   // The fields of `bricklayer-cli info`.
   Json stats() const;
 
@@ -95,6 +100,8 @@ class Editor {
   mutable uint64_t baseRevision_ = 0, displayRevision_ = 0;
   mutable int displayLevel_ = -1;
   mutable PolyMesh base_, display_;
+  mutable LiveSurface surface_;
+  mutable bool surfaceStale_ = true;  // the shell was rebuilt: the next surface() builds
   mutable std::vector<Shell::FaceSource> sources_;
 };
 

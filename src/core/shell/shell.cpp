@@ -188,59 +188,112 @@ void Shell::rebuild(const CubeGrid& grid) {
   freeVerts_.clear();
   vertexSlotOf_.clear();
   vertexKeys_.clear();
+  cornerOfEdge_.clear();
   faceSlotOf_.reserve(grid.size() * 2);
   vertexSlotOf_.reserve(grid.size() * 2);
+  cornerOfEdge_.reserve(grid.size() * 8);
   for (const Cube& c : grid.cubes())
     for (int d = 0; d < kDirCount; ++d)
       if (!grid.occupied(c.cell + dirNormal(d))) addFace(grid, c.cell, d);
+  changed_.clear();
+  for (uint32_t s = 0; s < faces_.size(); ++s)
+    if (faces_[s].dir >= 0) changed_.push_back(s);
 }
 
 void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedCells) {
   // A changed cell changes the masks of its 8 corners; the fans of those points, and (through
   // the split/join choice of diagonal edges) of the points next to them, may change. Every face
-  // with a corner there is redone: the faces of the 5x5x5 cells around each change.
-  std::unordered_set<CellKey> cells;
-  for (const glm::ivec3& c : changedCells)
+  // with a corner there is looked at again: the faces of the 5x5x5 cells around each change.
+  // A face that still exists with the same corners keeps its slot, so that what is built on
+  // the shell (the live subdivision, the GPU buffers) redoes only what really changed.
+  std::unordered_set<CellKey> cells, edited;
+  for (const glm::ivec3& c : changedCells) {
+    edited.insert(CubeGrid::key(c));
     for (int dz = -2; dz <= 2; ++dz)
       for (int dy = -2; dy <= 2; ++dy)
         for (int dx = -2; dx <= 2; ++dx) {
           glm::ivec3 n = c + glm::ivec3(dx, dy, dz);
           if (CubeGrid::inBounds(n)) cells.insert(CubeGrid::key(n));
         }
-  for (CellKey k : cells) {
-    glm::ivec3 cell = CubeGrid::cellOf(k);
-    for (int d = 0; d < kDirCount; ++d) removeFace(faceKey(cell, d));
   }
+  changed_.clear();
+  struct Redo {
+    glm::ivec3 cell;
+    int dir;
+  };
+  std::vector<Redo> toAdd;
   for (CellKey k : cells) {
-    glm::ivec3 cell = CubeGrid::cellOf(k);
-    if (!grid.occupied(cell)) continue;
-    for (int d = 0; d < kDirCount; ++d)
-      if (!grid.occupied(cell + dirNormal(d))) addFace(grid, cell, d);
+    const glm::ivec3 cell = CubeGrid::cellOf(k);
+    const bool occupied = grid.occupied(cell);
+    for (int d = 0; d < kDirCount; ++d) {
+      const bool wanted = occupied && !grid.occupied(cell + dirNormal(d));
+      auto it = faceSlotOf_.find(faceKey(cell, d));
+      const bool exists = it != faceSlotOf_.end();
+      if (!wanted && !exists) continue;
+      if (wanted && exists) {
+        const std::array<uint64_t, 4> keys = cornerKeys(grid, cell, d);
+        const FaceSlot& f = faces_[it->second];
+        bool same = true;
+        for (int i = 0; i < 4; ++i) same &= vertexKeys_[f.verts[i]] == keys[i];
+        if (same) {
+          if (edited.count(k)) changed_.push_back(it->second);  // same corners, new attributes
+          continue;
+        }
+      }
+      if (exists) {
+        changed_.push_back(it->second);
+        removeFace(faceKey(cell, d));
+      }
+      if (wanted) toAdd.push_back({cell, d});
+    }
   }
+  for (const Redo& r : toAdd) {
+    addFace(grid, r.cell, r.dir);
+    changed_.push_back(faceSlotOf_.at(faceKey(r.cell, r.dir)));
+  }
+  std::sort(changed_.begin(), changed_.end());
+  changed_.erase(std::unique(changed_.begin(), changed_.end()), changed_.end());
+}
+
+uint32_t Shell::faceSlot(const glm::ivec3& cell, int dir) const {
+  auto it = faceSlotOf_.find(faceKey(cell, dir));
+  return it == faceSlotOf_.end() ? kNone : it->second;
+}
+
+uint32_t Shell::cornerFromTo(uint32_t a, uint32_t b) const {
+  auto it = cornerOfEdge_.find(edgeKey(a, b));
+  return it == cornerOfEdge_.end() ? kNone : it->second;
 }
 
 void Shell::removeFace(uint64_t key) {
   auto it = faceSlotOf_.find(key);
   if (it == faceSlotOf_.end()) return;
   FaceSlot& f = faces_[it->second];
+  for (int i = 0; i < 4; ++i) cornerOfEdge_.erase(edgeKey(f.verts[i], f.verts[(i + 1) % 4]));
   for (uint32_t v : f.verts) releaseVertex(v);
   f.dir = -1;
   freeFaces_.push_back(it->second);
   faceSlotOf_.erase(it);
 }
 
+std::array<uint64_t, 4> Shell::cornerKeys(const CubeGrid& grid, const glm::ivec3& cell, int dir) const {
+  std::array<uint64_t, 4> keys;
+  const int axis = axisOfDir(dir);
+  for (int i = 0; i < 4; ++i) {
+    const glm::ivec3 off = kCorners[dir][i];
+    const glm::ivec3 p = cell + off;
+    const int octant = (1 - off.x) | ((1 - off.y) << 1) | ((1 - off.z) << 2);
+    keys[i] = vertexKey(p, fanAt(grid, p, octant, axis));
+  }
+  return keys;
+}
+
 void Shell::addFace(const CubeGrid& grid, const glm::ivec3& cell, int dir) {
   FaceSlot slot;
   slot.cell = cell;
   slot.dir = int8_t(dir);
-  int axis = axisOfDir(dir);
-  for (int i = 0; i < 4; ++i) {
-    glm::ivec3 off = kCorners[dir][i];
-    glm::ivec3 p = cell + off;
-    int octant = (1 - off.x) | ((1 - off.y) << 1) | ((1 - off.z) << 2);
-    int fan = fanAt(grid, p, octant, axis);
-    slot.verts[i] = acquireVertex(p, fan);
-  }
+  const std::array<uint64_t, 4> keys = cornerKeys(grid, cell, dir);
+  for (int i = 0; i < 4; ++i) slot.verts[i] = acquireVertex(keys[i], cell + kCorners[dir][i]);
   uint32_t index;
   if (!freeFaces_.empty()) {
     index = freeFaces_.back();
@@ -251,10 +304,10 @@ void Shell::addFace(const CubeGrid& grid, const glm::ivec3& cell, int dir) {
     faces_.push_back(slot);
   }
   faceSlotOf_[faceKey(cell, dir)] = index;
+  for (int i = 0; i < 4; ++i) cornerOfEdge_[edgeKey(slot.verts[i], slot.verts[(i + 1) % 4])] = 4 * index + uint32_t(i);
 }
 
-uint32_t Shell::acquireVertex(const glm::ivec3& point, int fan) {
-  uint64_t key = vertexKey(point, fan);
+uint32_t Shell::acquireVertex(uint64_t key, const glm::ivec3& point) {
   auto [it, inserted] = vertexSlotOf_.try_emplace(key, 0u);
   if (!inserted) {
     ++verts_[it->second].refs;

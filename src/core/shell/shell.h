@@ -19,10 +19,28 @@ class Shell {
   // Rebuild from scratch (used on load and by tests as the reference).
   void rebuild(const CubeGrid& grid);
   // Recompute the faces around the given cells after they were added, removed or changed.
+  // A face whose corners stay the same keeps its slot.
   void update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedCells);
 
   size_t faceCount() const { return faceSlotOf_.size(); }
   size_t vertexCount() const { return vertexSlotOf_.size(); }
+
+  // ---- slot layout (what the live subdivision reads) ----
+  // Faces and vertices live in slots that keep their index while they exist; freed slots are reused.
+  // Corner i of face slot s is corner 4 * s + i.
+  size_t faceSlotCount() const { return faces_.size(); }
+  size_t vertexSlotCount() const { return verts_.size(); }
+  bool faceAlive(uint32_t slot) const { return faces_[slot].dir >= 0; }
+  const std::array<uint32_t, 4>& faceVerts(uint32_t slot) const { return faces_[slot].verts; }
+  glm::ivec3 vertexPoint(uint32_t slot) const { return verts_[slot].point; }
+  // The slot of the shell face of `cell` facing `dir`, or kNone.
+  static constexpr uint32_t kNone = UINT32_MAX;
+  uint32_t faceSlot(const glm::ivec3& cell, int dir) const;
+  // The corner whose edge runs from vertex slot a to vertex slot b, or kNone.
+  uint32_t cornerFromTo(uint32_t a, uint32_t b) const;
+  // Face slots added, removed, redone or whose cube changed by the last rebuild() or update(),
+  // each once. After rebuild() it lists every live slot.
+  const std::vector<uint32_t>& changedFaceSlots() const { return changed_; }
 
   // The shell as a compact mesh (level 0): faces carry their cube face's attributes,
   // FaceData::source indexes faceSources().
@@ -30,6 +48,7 @@ class Shell {
     glm::ivec3 cell;
     int dir;
   };
+  FaceSource faceSource(uint32_t slot) const { return {faces_[slot].cell, faces_[slot].dir}; }
   void buildMesh(const CubeGrid& grid, PolyMesh& out, std::vector<FaceSource>& sources) const;
 
  private:
@@ -45,9 +64,12 @@ class Shell {
   static uint64_t faceKey(const glm::ivec3& cell, int dir) { return (CubeGrid::key(cell) << 3) | uint64_t(dir); }
   static uint64_t vertexKey(const glm::ivec3& point, int fan) { return (CubeGrid::key(point) << 3) | uint64_t(fan); }
 
+  static uint64_t edgeKey(uint32_t a, uint32_t b) { return (uint64_t(a) << 32) | b; }
   void removeFace(uint64_t key);
   void addFace(const CubeGrid& grid, const glm::ivec3& cell, int dir);
-  uint32_t acquireVertex(const glm::ivec3& point, int fan);
+  // The (point, fan) keys of the corners face (cell, dir) has in the current grid.
+  std::array<uint64_t, 4> cornerKeys(const CubeGrid& grid, const glm::ivec3& cell, int dir) const;
+  uint32_t acquireVertex(uint64_t key, const glm::ivec3& point);
   void releaseVertex(uint32_t slot);
 
   std::vector<FaceSlot> faces_;
@@ -57,6 +79,8 @@ class Shell {
   std::vector<uint32_t> freeVerts_;
   std::unordered_map<uint64_t, uint32_t> vertexSlotOf_;
   std::vector<uint64_t> vertexKeys_;  // per vertex slot, its key
+  std::unordered_map<uint64_t, uint32_t> cornerOfEdge_;  // directed edge (vertex slots) -> corner
+  std::vector<uint32_t> changed_;
 };
 
 // The shell of a whole cube model as a mesh (for one-off uses: CLI, exports, tests).

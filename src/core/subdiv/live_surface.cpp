@@ -1,0 +1,376 @@
+#include "core/subdiv/live_surface.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace bl {
+
+namespace {
+// Rings longer than this mean broken twins; stop instead of looping (never happens on a shell).
+constexpr uint32_t kMaxValence = 64;
+}  // namespace
+
+void LiveSurface::allocate(const Shell& shell, int level) {
+  level_ = level;
+  levels_.assign(size_t(level) + 1, Level());
+  // Room to grow before the layout must be rebuilt (slots of added faces come after the live ones).
+  levels_[0].faceCap = uint32_t(shell.faceSlotCount() + shell.faceSlotCount() / 4 + 64);
+  levels_[0].vertCap = uint32_t(shell.vertexSlotCount() + shell.vertexSlotCount() / 4 + 64);
+  for (int k = 1; k <= level; ++k) {
+    levels_[k].faceCap = 4 * levels_[k - 1].faceCap;
+    levels_[k].vertCap = levels_[k - 1].vertCap + 5 * levels_[k - 1].faceCap;
+  }
+  for (Level& l : levels_) {
+    l.cornerVert.assign(4 * size_t(l.faceCap), 0);
+    l.twin.assign(4 * size_t(l.faceCap), kNone);
+    l.vertCorner.assign(l.vertCap, kNone);
+    l.pos.assign(l.vertCap, glm::dvec3(0.0));
+  }
+  const uint32_t cap = levels_[0].faceCap;
+  baseAlive_.assign(cap, 0);
+  baseData_.assign(cap, FaceData());
+  ruleFirst_.assign(cap, FaceRule());
+  ruleLater_.assign(cap, FaceRule());
+  faceArea_.assign(top().faceCap, glm::dvec3(0.0));
+  cornerNormal_.assign(4 * size_t(top().faceCap), glm::vec3(0.0f));
+  aliveBase_ = 0;
+}
+
+void LiveSurface::setBaseFace(const Shell& shell, const CubeGrid& grid, uint32_t slot) {
+  Level& l0 = levels_[0];
+  const bool alive = slot < shell.faceSlotCount() && shell.faceAlive(slot);
+  aliveBase_ += uint32_t(alive) - uint32_t(baseAlive_[slot]);
+  baseAlive_[slot] = alive;
+  if (!alive) {
+    for (int i = 0; i < 4; ++i) l0.twin[4 * slot + i] = kNone;
+    return;
+  }
+  const auto& verts = shell.faceVerts(slot);
+  for (int i = 0; i < 4; ++i) {
+    l0.cornerVert[4 * slot + i] = verts[i];
+    l0.pos[verts[i]] = glm::dvec3(shell.vertexPoint(verts[i]));
+  }
+  // As Shell::buildMesh gives it.
+  const Shell::FaceSource src = shell.faceSource(slot);
+  FaceData data;
+  if (const Cube* cube = grid.find(src.cell)) {
+    const FaceAttr& a = cube->faces[src.dir];
+    data.color = a.color;
+    data.factors = a.factors;
+    data.smooth = a.smooth;
+  }
+  data.hasCube = true;
+  data.cubeCentre = glm::dvec3(src.cell) + glm::dvec3(0.5);
+  baseData_[slot] = data;
+  ruleFirst_[slot] = faceRule(data, 1);
+  ruleLater_[slot] = faceRule(data, 2);
+}
+
+void LiveSurface::build(const Shell& shell, const CubeGrid& grid, int level) {
+  allocate(shell, level);
+  Level& l0 = levels_[0];
+  std::vector<uint32_t> faces;
+  for (uint32_t s = 0; s < shell.faceSlotCount(); ++s) {
+    setBaseFace(shell, grid, s);
+    if (baseAlive_[s]) faces.push_back(s);
+  }
+  for (uint32_t s : faces)
+    for (uint32_t i = 0; i < 4; ++i) {
+      const uint32_t c = 4 * s + i;
+      l0.twin[c] = shell.cornerFromTo(l0.cornerVert[next(c)], l0.cornerVert[c]);
+      l0.vertCorner[l0.cornerVert[c]] = c;
+    }
+  for (int k = 0; k < level; ++k) {
+    refineFaces(k, faces, nullptr);
+    std::vector<uint32_t> children;
+    children.reserve(faces.size() * 4);
+    for (uint32_t f : faces)
+      for (uint32_t i = 0; i < 4; ++i) children.push_back(4 * f + i);
+    faces.swap(children);
+  }
+  computeFaceNormals(faces);
+  computeNormals(faces);
+  changedBase_.resize(baseAlive_.size());
+  for (uint32_t s = 0; s < changedBase_.size(); ++s) changedBase_[s] = s;
+  lastWasBuild_ = true;
+}
+
+void LiveSurface::update(const Shell& shell, const CubeGrid& grid) {
+  if (!built() || shell.faceSlotCount() > levels_[0].faceCap || shell.vertexSlotCount() > levels_[0].vertCap) {
+    build(shell, grid, built() ? level_ : 0);
+    return;
+  }
+  lastWasBuild_ = false;
+  for (Level& l : levels_)
+    if (l.faceMark.empty()) {
+      l.faceMark.assign(l.faceCap, 0);
+      l.vertMark.assign(l.vertCap, 0);
+    }
+  if (stamp_ > UINT32_MAX - 8) {
+    stamp_ = 0;
+    for (Level& l : levels_) {
+      std::fill(l.faceMark.begin(), l.faceMark.end(), 0);
+      std::fill(l.vertMark.begin(), l.vertMark.end(), 0);
+    }
+  }
+  ++stamp_;
+  // At each level: `topo` are the faces whose corners, twins or rules changed (the changed
+  // shell faces and their edge neighbours, then their children); `faces` are those plus every
+  // face with a vertex that moved. Only `faces` are refined. A vertex moved when its recomputed
+  // position differs from the old one, so the region grows no further than the change reaches.
+  Level& l0 = levels_[0];
+  std::vector<uint32_t> topo, faces, moved, dead;
+  auto add = [&](Level& l, std::vector<uint32_t>& list, uint32_t f) {
+    if (l.faceMark[f] != stamp_) {
+      l.faceMark[f] = stamp_;
+      list.push_back(f);
+    }
+  };
+  for (uint32_t s : shell.changedFaceSlots()) {
+    setBaseFace(shell, grid, s);
+    if (baseAlive_[s])
+      add(l0, topo, s);
+    else
+      dead.push_back(s);
+  }
+  // Twins both ways (a new face relinks its old neighbours), and a live corner for every vertex
+  // whose ring changed: every live vertex of a removed face is a vertex of some added face.
+  const size_t changedAlive = topo.size();
+  for (size_t j = 0; j < changedAlive; ++j)
+    for (uint32_t i = 0; i < 4; ++i) {
+      const uint32_t c = 4 * topo[j] + i, v = l0.cornerVert[c];
+      const uint32_t t = shell.cornerFromTo(l0.cornerVert[next(c)], v);
+      l0.twin[c] = t;
+      l0.vertCorner[v] = c;
+      if (t == kNone) continue;
+      l0.twin[t] = c;
+      add(l0, topo, t >> 2);
+    }
+  faces = topo;
+  for (int k = 0; k < level_; ++k) {
+    refineFaces(k, faces, &moved);
+    Level& child = levels_[k + 1];
+    std::vector<uint32_t> childTopo;
+    childTopo.reserve(topo.size() * 4);
+    for (uint32_t f : topo)
+      for (uint32_t i = 0; i < 4; ++i) add(child, childTopo, 4 * f + i);
+    topo.swap(childTopo);
+    faces = topo;
+    addRingFaces(k + 1, moved, faces);
+  }
+  // `faces` changed shape or topology; shading normals change at every vertex of theirs.
+  computeFaceNormals(faces);
+  Level& t = levels_.back();
+  ++stamp_;
+  std::vector<uint32_t> verts;
+  for (uint32_t f : faces) {
+    t.faceMark[f] = stamp_;
+    for (uint32_t i = 0; i < 4; ++i) {
+      const uint32_t v = t.cornerVert[4 * f + i];
+      if (t.vertMark[v] != stamp_) {
+        t.vertMark[v] = stamp_;
+        verts.push_back(v);
+      }
+    }
+  }
+  addRingFaces(level_, verts, faces);
+  computeNormals(faces);
+  markChangedSlots(faces, dead);
+}
+
+// The lowest corner in the ring around the start vertex of `corner`: sums start there, so that
+// a local update adds in the same order as a build and both agree to the last bit.
+uint32_t LiveSurface::lowestCornerAround(const Level& l, uint32_t corner) {
+  uint32_t lowest = corner, walk = corner, n = 0;
+  do {
+    lowest = std::min(lowest, walk);
+    walk = next(l.twin[walk]);
+  } while (walk != corner && ++n < kMaxValence);
+  return lowest;
+}
+
+void LiveSurface::addRingFaces(int k, const std::vector<uint32_t>& verts, std::vector<uint32_t>& faces) {
+  Level& l = levels_[k];
+  for (uint32_t v : verts) {
+    const uint32_t c0 = l.vertCorner[v];
+    uint32_t c = c0, n = 0;
+    do {
+      const uint32_t f = c >> 2;
+      if (l.faceMark[f] != stamp_) {
+        l.faceMark[f] = stamp_;
+        faces.push_back(f);
+      }
+      c = next(l.twin[c]);
+    } while (c != c0 && ++n < kMaxValence);
+  }
+}
+
+void LiveSurface::refineFaces(int k, const std::vector<uint32_t>& faces, std::vector<uint32_t>* recomputed) {
+  const Level& p = levels_[k];
+  Level& c = levels_[k + 1];
+  const uint32_t edgeBase = p.vertCap, faceBase = p.vertCap + 4 * p.faceCap;
+  if (recomputed) recomputed->clear();
+  // Writes child vertex v; in an update, a vertex whose position changed is listed once.
+  auto store = [&](uint32_t v, const glm::dvec3& p) {
+    if (recomputed && c.pos[v] != p) recomputed->push_back(v);
+    c.pos[v] = p;
+  };
+  // Face points (4.13), as refine(): the centroid, pulled toward the cube centre by fF.
+  for (uint32_t f : faces) {
+    const uint32_t* cv = &p.cornerVert[4 * size_t(f)];
+    glm::dvec3 centroid = p.pos[cv[0]];
+    for (int i = 1; i < 4; ++i) centroid += p.pos[cv[i]];
+    centroid /= 4.0;
+    const FaceRule& r = ruleOf(f, k);
+    store(faceBase + f, r.useCentre ? r.face * centroid + (1.0 - r.face) * r.centre : centroid);
+    c.vertCorner[faceBase + f] = 4 * (4 * f) + 2;
+  }
+  // Edge points (4.11 with 6.1).
+  for (uint32_t f : faces)
+    for (uint32_t i = 0; i < 4; ++i) {
+      const uint32_t corner = 4 * f + i, twin = p.twin[corner], e = std::min(corner, twin);
+      // Each edge once: a build meets it from both sides, an update may too (stamped).
+      if (recomputed ? c.vertMark[edgeBase + e] == stamp_ : corner != e) continue;
+      if (recomputed) c.vertMark[edgeBase + e] = stamp_;
+      const glm::dvec3 mid = 0.5 * (p.pos[p.cornerVert[corner]] + p.pos[p.cornerVert[next(corner)]]);
+      const uint32_t g = twin >> 2;
+      const glm::dvec3 faceMean = 0.5 * (c.pos[faceBase + f] + c.pos[faceBase + g]);
+      const double fE = 0.5 * (ruleOf(f, k).edge + ruleOf(g, k).edge);
+      store(edgeBase + e, fE * mid + (1.0 - fE) * faceMean);
+      c.vertCorner[edgeBase + e] = 4 * e + 1;
+    }
+  // Vertex points: each face's contribution on F -> CC -> V by its vertex factor (refine()).
+  // The ring is summed from its lowest corner, so a local update and a build agree to the bit.
+  for (uint32_t f : faces)
+    for (uint32_t i = 0; i < 4; ++i) {
+      const uint32_t v = p.cornerVert[4 * f + i];
+      // Once per vertex: stamped in an update; in a build, done once its child corner is set.
+      if (recomputed ? c.vertMark[v] == stamp_ : c.vertCorner[v] != kNone) continue;
+      if (recomputed) c.vertMark[v] = stamp_;
+      const uint32_t start = lowestCornerAround(p, p.vertCorner[v]);
+      const glm::dvec3& V = p.pos[v];
+      glm::dvec3 F(0.0), R(0.0);
+      VertexWeights w;
+      w.V = 0.0;
+      uint32_t valence = 0, walk = start;
+      do {
+        const uint32_t g = walk >> 2;
+        F += c.pos[faceBase + g];
+        R += 0.5 * (V + p.pos[p.cornerVert[next(walk)]]);
+        const VertexWeights fw = vertexWeights(ruleOf(g, k).vertex);
+        w.F += fw.F;
+        w.CC += fw.CC;
+        w.V += fw.V;
+        ++valence;
+        walk = next(p.twin[walk]);
+      } while (walk != start && valence < kMaxValence);
+      const double n = double(valence);
+      F /= n;
+      R /= n;
+      const glm::dvec3 cc = (F + 2.0 * R + (n - 3.0) * V) / n;
+      store(v, (1.0 / n) * (w.F * F + w.CC * cc + w.V * V));
+      c.vertCorner[v] = 4 * p.vertCorner[v];
+    }
+  // Child topology: corner c's quad is (V'_c, E_c, F, E_prev(c)).
+  for (uint32_t f : faces)
+    for (uint32_t i = 0; i < 4; ++i) {
+      const uint32_t corner = 4 * f + i, pc = prev(corner);
+      const uint32_t twin = p.twin[corner], twinPrev = p.twin[pc];
+      uint32_t* cv = &c.cornerVert[4 * size_t(corner)];
+      uint32_t* ct = &c.twin[4 * size_t(corner)];
+      cv[0] = p.cornerVert[corner];
+      cv[1] = edgeBase + std::min(corner, twin);
+      cv[2] = faceBase + f;
+      cv[3] = edgeBase + std::min(pc, twinPrev);
+      ct[0] = 4 * next(twin) + 3;
+      ct[1] = 4 * next(corner) + 2;
+      ct[2] = 4 * pc + 1;
+      ct[3] = 4 * twinPrev + 0;
+    }
+}
+
+void LiveSurface::computeFaceNormals(const std::vector<uint32_t>& faces) {
+  const Level& t = top();
+  for (uint32_t f : faces) {
+    const uint32_t* cv = &t.cornerVert[4 * size_t(f)];
+    glm::dvec3 n(0.0);
+    for (int i = 0; i < 4; ++i) n += glm::cross(t.pos[cv[i]], t.pos[cv[(i + 1) & 3]]);
+    faceArea_[f] = 0.5 * n;
+  }
+}
+
+void LiveSurface::computeNormals(const std::vector<uint32_t>& faces) {
+  // As cornerNormals() (normals.cpp): smooth corners sum the area vectors of the smooth faces
+  // around their vertex that meet their own face within the crease angle.
+  const Level& t = top();
+  const double cosCrease = std::cos(kCreaseDegrees * M_PI / 180.0);
+  auto unit = [&](uint32_t f) {
+    const double len = glm::length(faceArea_[f]);
+    return len > 0 ? faceArea_[f] / len : glm::dvec3(0.0);
+  };
+  for (uint32_t f : faces) {
+    const glm::dvec3 own = unit(f);
+    const bool smooth = baseData_[baseSlotOf(f)].smooth;
+    for (uint32_t i = 0; i < 4; ++i) {
+      const uint32_t corner = 4 * f + i;
+      if (!smooth) {
+        cornerNormal_[corner] = glm::vec3(own);
+        continue;
+      }
+      const uint32_t start = lowestCornerAround(t, corner);
+      glm::dvec3 sum(0.0);
+      uint32_t walk = start, n = 0;
+      do {
+        const uint32_t g = walk >> 2;
+        if (baseData_[baseSlotOf(g)].smooth && glm::dot(own, unit(g)) >= cosCrease) sum += faceArea_[g];
+        walk = next(t.twin[walk]);
+      } while (walk != start && ++n < kMaxValence);
+      const double len = glm::length(sum);
+      cornerNormal_[corner] = glm::vec3(len > 0 ? sum / len : own);
+    }
+  }
+}
+
+void LiveSurface::markChangedSlots(const std::vector<uint32_t>& topFaces, const std::vector<uint32_t>& deadSlots) {
+  changedBase_ = deadSlots;
+  for (uint32_t f : topFaces) changedBase_.push_back(baseSlotOf(f));
+  std::sort(changedBase_.begin(), changedBase_.end());
+  changedBase_.erase(std::unique(changedBase_.begin(), changedBase_.end()), changedBase_.end());
+}
+
+bool LiveSurface::cornerOnBaseEdge(uint32_t corner) const {
+  for (int k = level_; k > 0; --k) {
+    const uint32_t i = corner & 3u, parent = corner >> 2;
+    if (i == 1 || i == 2) return false;  // inside the parent face
+    corner = i == 3 ? prev(parent) : parent;
+  }
+  return true;
+}
+
+void LiveSurface::toPolyMesh(PolyMesh& out) const {
+  out.clear();
+  const Level& t = top();
+  const uint32_t per = facesPerBaseSlot();
+  out.reserve(0, aliveFaceCount(), aliveFaceCount() * 4);
+  std::vector<uint32_t> remap(t.vertCap, kNone);
+  int32_t source = 0;
+  for (uint32_t s = 0; s < baseAlive_.size(); ++s) {
+    if (!baseAlive_[s]) continue;
+    FaceData data = baseData_[s];
+    data.source = source++;
+    for (uint32_t f = s * per; f < (s + 1) * per; ++f) {
+      uint32_t v[4];
+      for (int i = 0; i < 4; ++i) {
+        uint32_t& r = remap[t.cornerVert[4 * f + i]];
+        if (r == kNone) r = out.addVertex(t.pos[t.cornerVert[4 * f + i]]);
+        v[i] = r;
+      }
+      out.addFace(v, 4, data);
+      for (int i = 0; i < 4; ++i) out.cornerOnBaseEdge[out.corners.size() - 4 + i] = cornerOnBaseEdge(4 * f + i);
+    }
+  }
+}
+
+}  // namespace bl

@@ -1,0 +1,109 @@
+// The cube model's shell subdivided to the current level, kept up to date locally.
+//
+// Every shell face is a quad and the shell is closed and manifold, so each level is stored as
+// halfedge-style flat arrays whose indices follow from the level above by arithmetic (the
+// refinement rule of Dupuy and Vanhoey, "A Halfedge Refinement Rule for Parallel Catmull-Clark
+// Subdivision", HPG 2021), in the same slot layout as the shell:
+//   - corner i of face f is corner 4 f + i; corner c's child quad is face c of the next level,
+//     so the level-L faces of shell face slot s are the contiguous block [s 4^L, (s + 1) 4^L);
+//   - the vertices of level k + 1 are [vertex points | edge points (indexed by the lower corner
+//     of the edge) | face points], each placed by its parent's index;
+//   - twin(c) is the corner of the neighbouring face along c's edge, in the other direction.
+// An edit marks the shell slots it changed; each level then recomputes the faces those reach
+// (one ring further per level) and nothing else. The positions, rules and arithmetic are those
+// of refine() (refine.cpp), so both give the same mesh; tests compare them after random edits.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/grid/cube_grid.h"
+#include "core/mesh/poly_mesh.h"
+#include "core/shell/shell.h"
+#include "core/subdiv/rules.h"
+
+namespace bl {
+
+class LiveSurface {
+ public:
+  static constexpr uint32_t kNone = UINT32_MAX;
+
+  // Everything from scratch at `level` (load, level change, or when the shell outgrew the layout).
+  void build(const Shell& shell, const CubeGrid& grid, int level);
+  // After shell.update(): redo what shell.changedFaceSlots() reaches. Falls back to build()
+  // when the shell has more slots than the layout holds.
+  void update(const Shell& shell, const CubeGrid& grid);
+
+  int level() const { return level_; }
+  bool built() const { return !levels_.empty(); }
+  // ---- the surface at level(): quads in slots (dead slots belong to no shell face) ----
+  size_t faceSlots() const { return top().faceCap; }
+  uint32_t facesPerBaseSlot() const { return 1u << (2 * level_); }
+  uint32_t baseSlotOf(uint32_t face) const { return face >> (2 * level_); }
+  bool faceAlive(uint32_t face) const { return baseAlive_[baseSlotOf(face)] != 0; }
+  size_t baseSlots() const { return baseAlive_.size(); }
+  bool baseAlive(uint32_t slot) const { return baseAlive_[slot] != 0; }
+  const FaceData& faceData(uint32_t face) const { return baseData_[baseSlotOf(face)]; }
+  const uint32_t* faceCorners(uint32_t face) const { return top().cornerVert.data() + 4 * size_t(face); }
+  const glm::dvec3& position(uint32_t vertex) const { return top().pos[vertex]; }
+  const glm::dvec3& cornerPosition(uint32_t corner) const { return top().pos[top().cornerVert[corner]]; }
+  uint32_t twin(uint32_t corner) const { return top().twin[corner]; }
+  // Shading normals per corner (unit; crease angle kCreaseDegrees, flat faces their own normal).
+  const glm::vec3& cornerNormal(uint32_t corner) const { return cornerNormal_[corner]; }
+  // Whether corner c's edge lies on an edge of the shell (a cube edge, drawn black).
+  bool cornerOnBaseEdge(uint32_t corner) const;
+  size_t aliveFaceCount() const { return size_t(aliveBase_) << (2 * level_); }
+
+  // Shell slots whose faces at level() changed in the last build() or update() (positions,
+  // normals, attributes, or the slot died), each once, ascending; and whether it was a build.
+  const std::vector<uint32_t>& changedBaseSlots() const { return changedBase_; }
+  bool lastWasBuild() const { return lastWasBuild_; }
+
+  // The live faces as a compact PolyMesh (the display mesh for exports, stats and commands).
+  // Faces come in slot order, so base face i is the i-th live shell slot (as Shell::buildMesh).
+  void toPolyMesh(PolyMesh& out) const;
+
+  static constexpr double kCreaseDegrees = 60.0;
+
+ private:
+  struct Level {
+    uint32_t faceCap = 0, vertCap = 0;
+    std::vector<uint32_t> cornerVert;  // 4 per face slot
+    std::vector<uint32_t> twin;        // 4 per face slot (kNone in dead slots)
+    std::vector<uint32_t> vertCorner;  // per vertex: one live corner starting there
+    std::vector<glm::dvec3> pos;       // per vertex
+    std::vector<uint32_t> faceMark, vertMark;  // visit stamps of local updates
+  };
+  const Level& top() const { return levels_.back(); }
+  static uint32_t next(uint32_t c) { return (c & ~3u) | ((c + 1) & 3u); }
+  static uint32_t prev(uint32_t c) { return (c & ~3u) | ((c + 3) & 3u); }
+  const FaceRule& ruleOf(uint32_t face, int k) const {  // rule of a level-k face at step k + 1
+    const uint32_t base = face >> (2 * k);
+    return k == 0 ? ruleFirst_[base] : ruleLater_[base];
+  }
+  void allocate(const Shell& shell, int level);
+  void setBaseFace(const Shell& shell, const CubeGrid& grid, uint32_t slot);
+  // Recompute level k + 1 from level k for `faces` (live level-k faces, each once); in an update,
+  // `recomputed` receives the level-(k + 1) vertices it wrote (nullptr in a build).
+  void refineFaces(int k, const std::vector<uint32_t>& faces, std::vector<uint32_t>* recomputed);
+  static uint32_t lowestCornerAround(const Level& l, uint32_t corner);
+  // Live faces of level k with a vertex among `verts`, added to `faces` (stamped, each once).
+  void addRingFaces(int k, const std::vector<uint32_t>& verts, std::vector<uint32_t>& faces);
+  void computeNormals(const std::vector<uint32_t>& faces);
+  void computeFaceNormals(const std::vector<uint32_t>& faces);
+  void markChangedSlots(const std::vector<uint32_t>& topFaces, const std::vector<uint32_t>& deadSlots);
+
+  int level_ = 0;
+  uint32_t aliveBase_ = 0, stamp_ = 0;
+  std::vector<Level> levels_;
+  std::vector<uint8_t> baseAlive_;
+  std::vector<FaceData> baseData_;
+  std::vector<FaceRule> ruleFirst_, ruleLater_;
+  std::vector<glm::dvec3> faceArea_;  // top level: half the Newell vector per face
+  std::vector<glm::vec3> cornerNormal_;
+  std::vector<uint32_t> changedBase_;
+  bool lastWasBuild_ = true;
+};
+
+}  // namespace bl
