@@ -2,12 +2,14 @@
 // through the Editor with the live view, OpenSubdiv's Far on the same meshes as the reference,
 // and BRL/OBJ text writing and reading (what the browser's autosave does every 2 s).
 // Prints one line per measurement: best of N wall-clock runs (io: the median).
-//   bl_bench [RUNS] [all|core|io]
+//   bl_bench [RUNS] [all|core|io|pipeline]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <cmath>
 #include <functional>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "../unit/core_test_util.h"
 #include "core/edit/editor.h"
 #include "core/shell/shell.h"
+#include "core/subdiv/live_surface.h"
 #include "core/subdiv/refine.h"
 #include "io/format.h"
 
@@ -114,6 +117,93 @@ static CubeGrid box(int n) {  // n x n x n solid block: 6 n^2 exposed quads
   return g;
 }
 
+// A 100 x 100 heightfield of smooth hills (1 to 6 cubes high): about 30k cubes, a big shell.
+static CubeGrid terrain() {
+  CubeGrid g;
+  for (int z = 0; z < 100; ++z)
+    for (int x = 0; x < 100; ++x) {
+      const int h = 1 + int(2.5 * (1.0 + std::sin(x * 0.13) * std::cos(z * 0.11)));
+      for (int y = 0; y < h; ++y) g.put(test::cubeWith({x, y, z}, y + 1 == h ? Preset::Sphere : Preset::Block));
+    }
+  return g;
+}
+
+// The editor's pipeline without the GPU: cubes -> shell -> live surface, built whole and
+// updated by single edits (median of 21 edits of each kind, each undone untimed).
+static void benchPipeline(int runs) {
+  struct Model {
+    const char* name;
+    CubeGrid grid;
+  };
+  for (Model m : {Model{"sponge", sponge()}, Model{"terrain", terrain()}}) {
+    for (int level = 1; level <= 3; ++level) {
+      Shell shell;
+      shell.rebuild(m.grid);
+      LiveSurface surface;
+      const std::string what = std::string(m.name) + " " + std::to_string(m.grid.size()) + " cubes, level " +
+                               std::to_string(level);
+      std::printf("%-52s %12.2f\n", ("full build (shell + surface), " + what).c_str(), bestMs(std::min(runs, 3), [&] {
+                    shell.rebuild(m.grid);
+                    surface.build(shell, m.grid, level);
+                  }));
+      std::mt19937 rng(5);
+      const auto& cubes = m.grid.cubes();
+      auto edit = [&](const char* kind, const std::function<Cube(const Cube&, glm::ivec3&)>& change) {
+        std::vector<double> times;
+        for (int i = 0; i < 21; ++i) {
+          const Cube picked = cubes[rng() % cubes.size()];
+          glm::ivec3 cell = picked.cell;
+          std::optional<Cube> before;
+          const Cube after = change(picked, cell);
+          if (const Cube* c = m.grid.find(cell)) before = *c;
+          auto t0 = std::chrono::steady_clock::now();
+          if (after.faces[0].color.a < 0)
+            m.grid.remove(cell);
+          else
+            m.grid.put(after);
+          shell.update(m.grid, {cell});
+          surface.update(shell, m.grid);
+          auto t1 = std::chrono::steady_clock::now();
+          times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+          if (before)
+            m.grid.put(*before);
+          else
+            m.grid.remove(cell);
+          shell.update(m.grid, {cell});
+          surface.update(shell, m.grid);
+        }
+        std::sort(times.begin(), times.end());
+        std::printf("%-52s %12.3f\n", ("  edit: " + std::string(kind) + ", " + what).c_str(), times[times.size() / 2]);
+      };
+      edit("add a cube", [&](const Cube& c, glm::ivec3& cell) {
+        for (int d = 0; d < kDirCount; ++d)
+          if (!m.grid.occupied(c.cell + dirNormal(d))) {
+            cell = c.cell + dirNormal(d);
+            break;
+          }
+        Cube n = c;
+        n.cell = cell;
+        return n;
+      });
+      edit("delete a cube", [&](const Cube& c, glm::ivec3&) {
+        Cube gone = c;
+        gone.faces[0].color.a = -1;  // marks a removal
+        return gone;
+      });
+      edit("one face's factors", [&](const Cube& c, glm::ivec3&) {
+        Cube n = c;
+        n.faces[rng() % 6].factors = {0.25f, 0.25f, 0.25f};
+        return n;
+      });
+      edit("one face's colour", [&](const Cube& c, glm::ivec3&) {
+        Cube n = c;
+        n.faces[rng() % 6].color = {0.9f, 0.1f, 0.1f, 1.0f};
+        return n;
+      });
+    }
+  }
+}
+
 #ifdef BL_HAVE_OPENSUBDIV
 struct OsdVertex {
   float p[3] = {0, 0, 0};
@@ -152,6 +242,8 @@ int main(int argc, char** argv) {
   std::printf("%-52s %12s\n", "benchmark (best of runs; io: median)", "ms");
   if (std::strcmp(which, "core") != 0) benchIo(runs);
   if (std::strcmp(which, "io") == 0) return 0;
+  benchPipeline(runs);
+  if (std::strcmp(which, "pipeline") == 0) return 0;
   for (int n : {32, 64}) {
     CubeGrid g = box(n);
     Shell shell;
@@ -172,6 +264,9 @@ int main(int argc, char** argv) {
     for (int level = 1; level <= 3; ++level) {
       std::string what = std::to_string(base.faceCount()) + " quads, level " + std::to_string(level);
       std::printf("%-52s %12.2f\n", ("subdivide (ours), " + what).c_str(), bestMs(runs, [&] { subdivide(base, level); }));
+      LiveSurface surface;
+      std::printf("%-52s %12.2f\n", ("live surface build (ours), " + what).c_str(),
+                  bestMs(runs, [&] { surface.build(shell, g, level); }));
 #ifdef BL_HAVE_OPENSUBDIV
       std::printf("%-52s %12.2f\n", ("subdivide (OpenSubdiv Far), " + what).c_str(), bestMs(runs, [&] { osdRefine(base, level); }));
 #endif
