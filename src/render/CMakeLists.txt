@@ -12,6 +12,7 @@ endif()
 
 # bl_render: the GL renderer. GL only - no ImGui, no SDL.
 add_library(bl_render STATIC
+  mesh_buffers.cpp
   renderer.cpp
   scene_view.cpp
 )

@@ -41,6 +41,15 @@ bool rayTriangle(const glm::vec3& o, const glm::vec3& d, const glm::vec3& a, con
   return t > 0.0f;
 }
 
+// Whether `point` is seen from `eye`: nothing is hit before it, except within `slack`.
+template <class Bvh>
+bool visibleIn(const Bvh& bvh, const glm::vec3& eye, const glm::vec3& point, float slack) {
+  const glm::vec3 d = point - eye;
+  const float len = glm::length(d);
+  if (len <= slack) return true;
+  return !bvh.raycast(eye, d / len, len - slack * std::max(1.0f, len)).has_value();
+}
+
 }  // namespace
 
 void TriangleBvh::build(const PolyMesh& mesh) {
@@ -132,10 +141,139 @@ std::optional<RayHit> TriangleBvh::raycast(const glm::vec3& origin, const glm::v
 }
 
 bool TriangleBvh::visible(const glm::vec3& eye, const glm::vec3& point, float slack) const {
-  const glm::vec3 d = point - eye;
-  const float len = glm::length(d);
-  if (len <= slack) return true;
-  return !raycast(eye, d / len, len - slack * std::max(1.0f, len)).has_value();
+  return visibleIn(*this, eye, point, slack);
+}
+
+// ---------------------------------------------------------------- SurfaceBvh
+
+void SurfaceBvh::slotBox(uint32_t slot) {
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  if (surface_->baseAlive(slot)) {
+    const uint32_t per = surface_->facesPerBaseSlot();
+    for (uint32_t c = 4 * slot * per; c < 4 * (slot + 1) * per; ++c) {
+      const glm::vec3 p(surface_->cornerPosition(c));
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  }
+  slotLo_[slot] = lo;
+  slotHi_[slot] = hi;
+}
+
+void SurfaceBvh::fitNode(uint32_t index) {
+  Node& n = nodes_[index];
+  n.lo = glm::vec3(INFINITY);
+  n.hi = glm::vec3(-INFINITY);
+  if (n.count > 0) {
+    for (uint32_t i = n.first; i < n.first + n.count; ++i) {
+      n.lo = glm::min(n.lo, slotLo_[order_[i]]);
+      n.hi = glm::max(n.hi, slotHi_[order_[i]]);
+    }
+  } else {
+    n.lo = glm::min(nodes_[n.left].lo, nodes_[n.right].lo);
+    n.hi = glm::max(nodes_[n.left].hi, nodes_[n.right].hi);
+  }
+}
+
+void SurfaceBvh::build(const LiveSurface& surface) {
+  clear();
+  surface_ = &surface;
+  const uint32_t slots = uint32_t(surface.baseSlots());
+  slotLo_.resize(slots);
+  slotHi_.resize(slots);
+  leafOf_.assign(slots, kNone);
+  std::vector<glm::vec3> centres(slots);
+  for (uint32_t s = 0; s < slots; ++s) {
+    slotBox(s);
+    centres[s] = surface.baseAlive(s) ? 0.5f * (slotLo_[s] + slotHi_[s]) : glm::vec3(0.0f);
+  }
+  order_.resize(slots);
+  std::iota(order_.begin(), order_.end(), 0u);
+  if (slots == 0) return;
+  nodes_.reserve(slots);
+  buildNode(0, slots, kNone, centres);
+}
+
+uint32_t SurfaceBvh::buildNode(uint32_t begin, uint32_t end, uint32_t parent, const std::vector<glm::vec3>& centres) {
+  const uint32_t index = uint32_t(nodes_.size());
+  nodes_.push_back({});
+  nodes_[index].parent = parent;
+  glm::vec3 clo(INFINITY), chi(-INFINITY);
+  for (uint32_t i = begin; i < end; ++i) {
+    clo = glm::min(clo, centres[order_[i]]);
+    chi = glm::max(chi, centres[order_[i]]);
+  }
+  const glm::vec3 ext = chi - clo;
+  const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
+  if (end - begin <= 2) {
+    nodes_[index].first = begin;
+    nodes_[index].count = end - begin;
+    for (uint32_t i = begin; i < end; ++i) leafOf_[order_[i]] = index;
+    fitNode(index);
+    return index;
+  }
+  const uint32_t mid = begin + (end - begin) / 2;
+  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+                   [&](uint32_t x, uint32_t y) { return centres[x][axis] < centres[y][axis]; });
+  const uint32_t left = buildNode(begin, mid, index, centres);
+  const uint32_t right = buildNode(mid, end, index, centres);
+  nodes_[index].left = left;
+  nodes_[index].right = right;
+  nodes_[index].count = 0;
+  fitNode(index);
+  return index;
+}
+
+void SurfaceBvh::refit(const LiveSurface& surface, const std::vector<uint32_t>& slots) {
+  surface_ = &surface;
+  for (uint32_t s : slots) {
+    if (s >= leafOf_.size()) continue;
+    slotBox(s);
+    for (uint32_t n = leafOf_[s]; n != kNone; n = nodes_[n].parent) fitNode(n);
+  }
+  refitted_ += slots.size();
+}
+
+std::optional<RayHit> SurfaceBvh::raycast(const glm::vec3& origin, const glm::vec3& dir, float tMax) const {
+  if (empty()) return std::nullopt;
+  const glm::vec3 invDir(1.0f / dir.x, 1.0f / dir.y, 1.0f / dir.z);
+  const uint32_t per = surface_->facesPerBaseSlot();
+  std::optional<RayHit> best;
+  float bestT = tMax;
+  uint32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (!rayBox(origin, invDir, node.lo, node.hi, bestT)) continue;
+    if (node.count == 0) {
+      stack[top++] = node.left;
+      stack[top++] = node.right;
+      continue;
+    }
+    for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+      const uint32_t slot = order_[i];
+      if (!surface_->baseAlive(slot) || !rayBox(origin, invDir, slotLo_[slot], slotHi_[slot], bestT)) continue;
+      for (uint32_t f = slot * per; f < (slot + 1) * per; ++f) {
+        const glm::vec3 a(surface_->cornerPosition(4 * f)), b(surface_->cornerPosition(4 * f + 1)),
+            c(surface_->cornerPosition(4 * f + 2)), d(surface_->cornerPosition(4 * f + 3));
+        float t;
+        if (rayTriangle(origin, dir, a, b, c, t) && t < bestT) {
+          bestT = t;
+          best = RayHit{f, t, origin + dir * t};
+        }
+        if (rayTriangle(origin, dir, a, c, d, t) && t < bestT) {
+          bestT = t;
+          best = RayHit{f, t, origin + dir * t};
+        }
+      }
+    }
+  }
+  return best;
+}
+
+bool SurfaceBvh::visible(const glm::vec3& eye, const glm::vec3& point, float slack) const {
+  return visibleIn(*this, eye, point, slack);
 }
 
 }  // namespace bl::render

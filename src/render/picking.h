@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/mesh/poly_mesh.h"
+#include "core/subdiv/live_surface.h"
 
 namespace bl::render {
 
@@ -47,6 +48,43 @@ class TriangleBvh {
 
   std::vector<Triangle> tris_;
   std::vector<Node> nodes_;
+};
+
+// Ray casting against the live surface: a BVH over its shell slots (each leaf tests the quads
+// of its slots, two triangles each, as drawn). An edit refits the boxes of the slots it changed
+// and their ancestors; the tree is rebuilt when the layout changes or after many refits.
+class SurfaceBvh {
+ public:
+  void build(const LiveSurface& surface);
+  void refit(const LiveSurface& surface, const std::vector<uint32_t>& slots);
+  void clear() { *this = SurfaceBvh(); }
+  bool empty() const { return nodes_.empty() || !(nodes_[0].lo.x <= nodes_[0].hi.x); }
+  // Bounds of every live face (zero when there are none).
+  glm::vec3 lo() const { return empty() ? glm::vec3(0.0f) : nodes_[0].lo; }
+  glm::vec3 hi() const { return empty() ? glm::vec3(0.0f) : nodes_[0].hi; }
+  size_t refitsSinceBuild() const { return refitted_; }
+
+  // As TriangleBvh; RayHit::face is a face of the surface.
+  std::optional<RayHit> raycast(const glm::vec3& origin, const glm::vec3& dir,
+                                float tMax = std::numeric_limits<float>::infinity()) const;
+  bool visible(const glm::vec3& eye, const glm::vec3& point, float slack = 1e-3f) const;
+
+ private:
+  static constexpr uint32_t kNone = UINT32_MAX;
+  struct Node {
+    glm::vec3 lo, hi;
+    uint32_t first = 0, count = 0;  // leaf: slots order_[first, first + count)
+    uint32_t left = 0, right = 0, parent = kNone;
+  };
+  void slotBox(uint32_t slot);
+  void fitNode(uint32_t node);
+  uint32_t buildNode(uint32_t begin, uint32_t end, uint32_t parent, const std::vector<glm::vec3>& centres);
+
+  const LiveSurface* surface_ = nullptr;
+  std::vector<Node> nodes_;
+  std::vector<uint32_t> order_, leafOf_;  // slots in leaf order; per slot its leaf
+  std::vector<glm::vec3> slotLo_, slotHi_;
+  size_t refitted_ = 0;
 };
 
 }  // namespace bl::render

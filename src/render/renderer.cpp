@@ -20,12 +20,6 @@ const char* glslHeader() {
 
 namespace {
 
-struct MeshVertex {
-  glm::vec3 pos;
-  glm::vec3 normal;
-  uint8_t color[4];
-};
-
 const char* kLitVertex = R"(
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
@@ -50,8 +44,10 @@ in vec3 vNormal;
 in vec4 vColor;
 in float vSelected;
 uniform float uStripeWidth;
+uniform int uOpaquePass;  // the opaque pass leaves translucent faces to the sorted pass
 out vec4 fragColor;
 void main() {
+  if (uOpaquePass != 0 && vColor.a < 0.998) discard;  // below 255/255, with room for interpolation
   float len = length(vNormal);
   vec3 n = len > 1e-6 ? vNormal / len : vec3(0.0, 0.0, 1.0);
   if (!gl_FrontFacing) n = -n;
@@ -159,8 +155,6 @@ unsigned link(const char* vs, const char* fs, std::string& error) {
   return program;
 }
 
-uint8_t toByte(float v) { return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
-
 void setupColorVertexLayout() {
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(ColorVertex), (void*)offsetof(ColorVertex, pos));
@@ -232,203 +226,6 @@ void ThickLines::set(const std::vector<ColorVertex>& segments) {
   count_ = quads.size();
 }
 
-// ---------------------------------------------------------------- MeshBuffers
-
-MeshBuffers::~MeshBuffers() {
-  const unsigned buffers[4] = {vbo_, ibo_, edgeVbo_, tintVbo_};
-  for (unsigned b : buffers)
-    if (b) glDeleteBuffers(1, &b);
-  if (vao_) glDeleteVertexArrays(1, &vao_);
-  if (edgeVao_) glDeleteVertexArrays(1, &edgeVao_);
-}
-
-void MeshBuffers::upload(const PolyMesh& mesh) {
-  const size_t nv = mesh.vertexCount(), nf = mesh.faceCount();
-  // Area-weighted (Newell) normals: a face's own for flat shading; for smooth shading summed
-  // over the smooth faces around the corner's vertex that meet this face at less than the
-  // crease angle, so the 90-degree corners of cubes stay crisp while subdivided surfaces
-  // shade smooth.
-  std::vector<glm::vec3> faceNormal(nf);
-  for (size_t f = 0; f < nf; ++f) {
-    const uint32_t n = mesh.faceSize(f);
-    const uint32_t* c = mesh.faceCorners(f);
-    glm::dvec3 sum(0.0);
-    for (uint32_t i = 0; i < n; ++i) {
-      const glm::dvec3& a = mesh.positions[c[i]];
-      const glm::dvec3& b = mesh.positions[c[(i + 1) % n]];
-      sum += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-    }
-    faceNormal[f] = glm::vec3(sum);
-  }
-  // Faces around each vertex (compressed rows).
-  std::vector<uint32_t> firstFace(nv + 1, 0), facesAround(mesh.corners.size());
-  for (uint32_t v : mesh.corners) ++firstFace[v + 1];
-  for (size_t v = 0; v < nv; ++v) firstFace[v + 1] += firstFace[v];
-  {
-    std::vector<uint32_t> fill(firstFace.begin(), firstFace.end() - 1);
-    for (size_t f = 0; f < nf; ++f)
-      for (uint32_t i = 0; i < mesh.faceSize(f); ++i) facesAround[fill[mesh.faceCorners(f)[i]]++] = uint32_t(f);
-  }
-  constexpr float kCosCrease = 0.5f;  // 60 degrees
-  std::vector<glm::vec3> unitNormal(nf);
-  for (size_t f = 0; f < nf; ++f) {
-    const float len = glm::length(faceNormal[f]);
-    unitNormal[f] = len > 0 ? faceNormal[f] / len : glm::vec3(0.0f);
-  }
-  std::vector<glm::vec3> cornerNormal(mesh.corners.size());
-  for (size_t f = 0; f < nf; ++f) {
-    const uint32_t start = mesh.faceStart[f];
-    for (uint32_t i = 0; i < mesh.faceSize(f); ++i) {
-      glm::vec3 normal = faceNormal[f];
-      if (mesh.faces[f].smooth) {
-        const uint32_t v = mesh.corners[start + i];
-        normal = glm::vec3(0.0f);
-        for (uint32_t k = firstFace[v]; k < firstFace[v + 1]; ++k) {
-          const uint32_t g = facesAround[k];
-          if (g == f || (mesh.faces[g].smooth && glm::dot(unitNormal[g], unitNormal[f]) >= kCosCrease))
-            normal += faceNormal[g];
-        }
-      }
-      cornerNormal[start + i] = normal;
-    }
-  }
-
-  std::vector<MeshVertex> opaque, transparent;
-  std::vector<uint32_t> opaqueFaces, transparentFaces;  // the face of each vertex
-  opaque.reserve(mesh.corners.size() * 3);
-  transparentCentroids_.clear();
-  bboxMin_ = glm::vec3(INFINITY);
-  bboxMax_ = glm::vec3(-INFINITY);
-  for (const glm::dvec3& p : mesh.positions) {
-    bboxMin_ = glm::min(bboxMin_, glm::vec3(p));
-    bboxMax_ = glm::max(bboxMax_, glm::vec3(p));
-  }
-  if (nv == 0) bboxMin_ = bboxMax_ = glm::vec3(0.0f);
-
-  for (size_t f = 0; f < nf; ++f) {
-    const FaceData& data = mesh.faces[f];
-    const glm::vec4 color(data.color.r, data.color.g, data.color.b, data.color.a);
-    const bool isTransparent = color.a < 0.999f;
-    std::vector<MeshVertex>& out = isTransparent ? transparent : opaque;
-    std::vector<uint32_t>& outFaces = isTransparent ? transparentFaces : opaqueFaces;
-    const uint32_t n = mesh.faceSize(f);
-    const uint32_t start = mesh.faceStart[f];
-    auto vertex = [&](uint32_t corner) {
-      MeshVertex mv;
-      mv.pos = glm::vec3(mesh.positions[mesh.corners[start + corner]]);
-      mv.normal = cornerNormal[start + corner];
-      mv.color[0] = toByte(color.r);
-      mv.color[1] = toByte(color.g);
-      mv.color[2] = toByte(color.b);
-      mv.color[3] = toByte(color.a);
-      return mv;
-    };
-    for (uint32_t i = 1; i + 1 < n; ++i) {
-      out.push_back(vertex(0));
-      out.push_back(vertex(i));
-      out.push_back(vertex(i + 1));
-      outFaces.insert(outFaces.end(), 3, uint32_t(f));
-      if (isTransparent)
-        transparentCentroids_.push_back((out[out.size() - 1].pos + out[out.size() - 2].pos + out[out.size() - 3].pos) / 3.0f);
-    }
-  }
-  opaqueCount_ = opaque.size();
-  transparentCount_ = transparent.size();
-  opaque.insert(opaque.end(), transparent.begin(), transparent.end());
-  vertexFace_ = std::move(opaqueFaces);
-  vertexFace_.insert(vertexFace_.end(), transparentFaces.begin(), transparentFaces.end());
-
-  if (!vao_) {
-    glGenVertexArrays(1, &vao_);
-    glGenBuffers(1, &vbo_);
-    glGenBuffers(1, &ibo_);
-    glBindVertexArray(vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, pos));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, normal));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, color));
-    glGenBuffers(1, &tintVbo_);
-    glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
-    glEnableVertexAttribArray(3);
-    glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);  // part of the VAO state
-    glBindVertexArray(0);
-  }
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(opaque.size() * sizeof(MeshVertex)), opaque.data(), GL_STATIC_DRAW);
-  sortedFor_ = glm::vec3(NAN);
-  setTint({});
-
-  // Edges, each once (a closed mesh lists every edge twice, once per side).
-  std::vector<ColorVertex> cubeEdges, subdivEdges;
-  std::unordered_set<uint64_t> seen;
-  seen.reserve(mesh.corners.size());
-  for (size_t f = 0; f < nf; ++f) {
-    const uint32_t n = mesh.faceSize(f);
-    const uint32_t start = mesh.faceStart[f];
-    const uint32_t* c = mesh.faceCorners(f);
-    for (uint32_t i = 0; i < n; ++i) {
-      const uint32_t a = c[i], b = c[(i + 1) % n];
-      if (!seen.insert(a < b ? (uint64_t(a) << 32) | b : (uint64_t(b) << 32) | a).second) continue;
-      const bool onBase = start + i >= mesh.cornerOnBaseEdge.size() || mesh.cornerOnBaseEdge[start + i];
-      auto& out = onBase ? cubeEdges : subdivEdges;
-      const glm::vec4 color = onBase ? palette::kCubeEdge : palette::kSubdivEdge;
-      out.push_back({glm::vec3(mesh.positions[a]), color});
-      out.push_back({glm::vec3(mesh.positions[b]), color});
-    }
-  }
-  cubeEdgeCount_ = cubeEdges.size();
-  subdivEdgeCount_ = subdivEdges.size();
-  auto meanLength = [](const std::vector<ColorVertex>& lines) {
-    double sum = 0;
-    for (size_t i = 0; i + 1 < lines.size(); i += 2) sum += glm::length(lines[i + 1].pos - lines[i].pos);
-    return lines.empty() ? 0.0f : float(sum / double(lines.size() / 2));
-  };
-  meanCubeEdge_ = meanLength(cubeEdges);
-  meanSubdivEdge_ = meanLength(subdivEdges);
-  cubeEdges.insert(cubeEdges.end(), subdivEdges.begin(), subdivEdges.end());
-  if (!edgeVao_) {
-    glGenVertexArrays(1, &edgeVao_);
-    glGenBuffers(1, &edgeVbo_);
-    glBindVertexArray(edgeVao_);
-    glBindBuffer(GL_ARRAY_BUFFER, edgeVbo_);
-    setupColorVertexLayout();
-    glBindVertexArray(0);
-  }
-  glBindBuffer(GL_ARRAY_BUFFER, edgeVbo_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(cubeEdges.size() * sizeof(ColorVertex)), cubeEdges.data(), GL_STATIC_DRAW);
-}
-
-void MeshBuffers::setTint(const std::vector<uint8_t>& faceTint) {
-  std::vector<uint8_t> perVertex(vertexFace_.size(), 0);
-  for (size_t v = 0; v < vertexFace_.size(); ++v)
-    if (vertexFace_[v] < faceTint.size() && faceTint[vertexFace_[v]] == kTintSelected) perVertex[v] = 255;
-  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(perVertex.size()), perVertex.data(), GL_DYNAMIC_DRAW);
-}
-
-void MeshBuffers::sortTransparent(const glm::vec3& eye) {
-  if (transparentCount_ == 0 || eye == sortedFor_) return;
-  sortedFor_ = eye;
-  const size_t tris = transparentCentroids_.size();
-  std::vector<std::pair<float, uint32_t>> byDistance(tris);
-  for (size_t i = 0; i < tris; ++i) {
-    const glm::vec3 d = transparentCentroids_[i] - eye;
-    byDistance[i] = {-glm::dot(d, d), uint32_t(i)};  // farthest first
-  }
-  std::sort(byDistance.begin(), byDistance.end());
-  order_.resize(tris * 3);
-  const uint32_t base = uint32_t(opaqueCount_);
-  for (size_t i = 0; i < tris; ++i)
-    for (uint32_t k = 0; k < 3; ++k) order_[i * 3 + k] = base + byDistance[i].second * 3 + k;
-  glBindVertexArray(vao_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(order_.size() * sizeof(uint32_t)), order_.data(), GL_DYNAMIC_DRAW);
-  glBindVertexArray(0);
-}
-
 // ---------------------------------------------------------------- RenderTarget
 
 RenderTarget::~RenderTarget() {
@@ -489,6 +286,7 @@ bool Renderer::init() {
   litViewProj_ = glGetUniformLocation(litProgram_, "uViewProj");
   litView_ = glGetUniformLocation(litProgram_, "uView");
   litStripe_ = glGetUniformLocation(litProgram_, "uStripeWidth");
+  litOpaquePass_ = glGetUniformLocation(litProgram_, "uOpaquePass");
   flatViewProj_ = glGetUniformLocation(flatProgram_, "uViewProj");
   flatPointSize_ = glGetUniformLocation(flatProgram_, "uPointSize");
   flatRound_ = glGetUniformLocation(flatProgram_, "uRound");
@@ -606,7 +404,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
 
   MeshBuffers* mesh = scene.mesh;
   const bool haveMesh = mesh && !mesh->empty();
-  if (haveMesh && settings.mode == DrawMode::Solid && mesh->opaqueCount_ > 0) {
+  if (haveMesh && settings.mode == DrawMode::Solid && mesh->triangleIndexCount_ > 0) {
     glDisable(GL_BLEND);
     glEnable(GL_POLYGON_OFFSET_FILL);  // faces a little behind, so their edges stay on top
     glPolygonOffset(1.0f, 1.0f);
@@ -614,8 +412,9 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glUniformMatrix4fv(litViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
     glUniformMatrix4fv(litView_, 1, GL_FALSE, glm::value_ptr(view));
     glUniform1f(litStripe_, 10.0f * pixelScale);
+    glUniform1i(litOpaquePass_, 1);
     glBindVertexArray(mesh->vao_);
-    glDrawArrays(GL_TRIANGLES, 0, GLsizei(mesh->opaqueCount_));
+    glDrawElements(GL_TRIANGLES, GLsizei(mesh->triangleIndexCount_), GL_UNSIGNED_INT, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glEnable(GL_BLEND);
   }
@@ -627,7 +426,6 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glUniformMatrix4fv(flatViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
     glUniform1f(flatPointSize_, 1.0f);
     glUniform1i(flatRound_, 0);
-    glBindVertexArray(mesh->edgeVao_);
     // Edges fade out as they get denser than a few pixels: a big model seen whole shows its
     // shape, not a solid mesh of lines. Wireframe keeps them (they are all there is).
     const float pixelsPerUnit = camera.viewport.y / (2.0f * camera.distance * std::tan(camera.fovY * 0.5f));
@@ -635,13 +433,18 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
       if (wire) return 1.0f;
       return std::clamp((meanLength * pixelsPerUnit / pixelScale - from) / span, floor, 1.0f);
     };
-    if (settings.showCubeEdges || wire) {
-      glUniform1f(flatAlphaScale_, fade(mesh->meanCubeEdge_, 3.0f, 6.0f, 0.15f));
-      glDrawArrays(GL_LINES, 0, GLsizei(mesh->cubeEdgeCount_));
+    // Edge colours come as a constant attribute: the edge VAOs read positions only.
+    if ((settings.showCubeEdges || wire) && mesh->cubeEdgeIndexCount_ > 0) {
+      glUniform1f(flatAlphaScale_, fade(mesh->meanCubeEdge(), 3.0f, 6.0f, 0.15f));
+      glBindVertexArray(mesh->cubeEdgeVao_);
+      glVertexAttrib4fv(1, glm::value_ptr(palette::kCubeEdge));
+      glDrawElements(GL_LINES, GLsizei(mesh->cubeEdgeIndexCount_), GL_UNSIGNED_INT, nullptr);
     }
-    if (settings.showSubdivEdges || wire) {
-      glUniform1f(flatAlphaScale_, fade(mesh->meanSubdivEdge_, 5.0f, 10.0f, 0.0f));
-      glDrawArrays(GL_LINES, GLint(mesh->cubeEdgeCount_), GLsizei(mesh->subdivEdgeCount_));
+    if ((settings.showSubdivEdges || wire) && mesh->subdivEdgeIndexCount_ > 0) {
+      glUniform1f(flatAlphaScale_, fade(mesh->meanSubdivEdge(), 5.0f, 10.0f, 0.0f));
+      glBindVertexArray(mesh->subdivEdgeVao_);
+      glVertexAttrib4fv(1, glm::value_ptr(palette::kSubdivEdge));
+      glDrawElements(GL_LINES, GLsizei(mesh->subdivEdgeIndexCount_), GL_UNSIGNED_INT, nullptr);
     }
     glEnable(GL_DEPTH_TEST);
   }
@@ -660,7 +463,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
   }
 
   // Transparent faces last, back to front, reading but not writing depth.
-  if (haveMesh && settings.mode == DrawMode::Solid && mesh->transparentCount_ > 0) {
+  if (haveMesh && settings.mode == DrawMode::Solid && !mesh->transparentTris_.empty()) {
     mesh->sortTransparent(camera.eye());
     glDepthMask(GL_FALSE);
     glEnable(GL_POLYGON_OFFSET_FILL);
@@ -669,7 +472,8 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glUniformMatrix4fv(litViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
     glUniformMatrix4fv(litView_, 1, GL_FALSE, glm::value_ptr(view));
     glUniform1f(litStripe_, 10.0f * pixelScale);
-    glBindVertexArray(mesh->vao_);
+    glUniform1i(litOpaquePass_, 0);
+    glBindVertexArray(mesh->transparentVao_);
     glDrawElements(GL_TRIANGLES, GLsizei(mesh->order_.size()), GL_UNSIGNED_INT, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDepthMask(GL_TRUE);

@@ -9,6 +9,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/mesh/poly_mesh.h"
+#include "render/mesh_buffers.h"
 #include "render/view.h"
 
 namespace bl::render {
@@ -61,40 +62,6 @@ class ThickLines {
   friend class Renderer;
   unsigned vao_ = 0, vbo_ = 0;
   size_t count_ = 0;  // vertices (6 per segment)
-};
-
-// Per-face tint baked into the mesh buffers.
-enum FaceTint : uint8_t { kTintNone = 0, kTintSelected = 1 };
-
-// The GPU copy of one PolyMesh: triangles (opaque ones, then transparent ones drawn sorted
-// back to front), and the edges coloured by cornerOnBaseEdge.
-class MeshBuffers {
- public:
-  MeshBuffers() = default;
-  MeshBuffers(const MeshBuffers&) = delete;
-  MeshBuffers& operator=(const MeshBuffers&) = delete;
-  ~MeshBuffers();
-  // The mesh's geometry (clears the tint).
-  void upload(const PolyMesh& mesh);
-  // One FaceTint per face of the uploaded mesh (empty: none); cheap next to upload().
-  void setTint(const std::vector<uint8_t>& faceTint);
-  bool empty() const { return opaqueCount_ + transparentCount_ == 0; }
-  glm::vec3 bboxMin() const { return bboxMin_; }
-  glm::vec3 bboxMax() const { return bboxMax_; }
-
- private:
-  friend class Renderer;
-  void sortTransparent(const glm::vec3& eye);
-  unsigned vao_ = 0, vbo_ = 0, ibo_ = 0, tintVbo_ = 0;
-  std::vector<uint32_t> vertexFace_;  // face of each drawn vertex, for setTint
-  unsigned edgeVao_ = 0, edgeVbo_ = 0;
-  size_t opaqueCount_ = 0, transparentCount_ = 0;  // vertices (3 per triangle)
-  size_t cubeEdgeCount_ = 0, subdivEdgeCount_ = 0;  // vertices (2 per edge): cube edges first
-  float meanCubeEdge_ = 1.0f, meanSubdivEdge_ = 1.0f;  // world length, for fading dense edges
-  std::vector<glm::vec3> transparentCentroids_;     // one per transparent triangle
-  std::vector<uint32_t> order_;
-  glm::vec3 sortedFor_{NAN};
-  glm::vec3 bboxMin_{0.0f}, bboxMax_{0.0f};
 };
 
 // An offscreen colour + depth target (the preview window), shown by the UI as a texture.
@@ -150,7 +117,7 @@ class Renderer {
   void updateGrid(const Camera& camera);
   unsigned litProgram_ = 0, flatProgram_ = 0, thickProgram_ = 0;
   int thickViewProj_ = -1, thickViewport_ = -1, thickWidth_ = -1;
-  int litViewProj_ = -1, litView_ = -1, litStripe_ = -1, flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1, flatAlphaScale_ = -1;
+  int litViewProj_ = -1, litView_ = -1, litStripe_ = -1, litOpaquePass_ = -1, flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1, flatAlphaScale_ = -1;
   ColorBatch grid_, axes_, box_;
   int gridExtent_ = -1;
   glm::vec3 boxMinDrawn_{NAN}, boxMaxDrawn_{NAN};

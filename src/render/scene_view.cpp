@@ -4,21 +4,27 @@
 
 namespace bl::render {
 
+namespace {
+const PolyMesh kNoMesh;
+}  // namespace
+
 std::vector<uint8_t> selectedFaceTint(const Editor& editor, const PolyMesh& display) {
   const Selection& sel = editor.selection();
   std::vector<uint8_t> tint(display.faceCount(), kTintNone);
+  for (uint64_t f : sel.faces)
+    if (f < tint.size()) tint[f] = kTintSelected;
+  return tint;
+}
+
+std::vector<uint8_t> selectedSlotTint(const Editor& editor, const LiveSurface& surface) {
+  const Selection& sel = editor.selection();
+  std::vector<uint8_t> tint(surface.baseSlots(), kTintNone);
   if (sel.faces.empty() && sel.cubes.empty()) return tint;
-  if (editor.phase() == Phase::PostProcessing) {
-    for (uint64_t f : sel.faces)
-      if (f < tint.size()) tint[f] = kTintSelected;
-    return tint;
-  }
-  const auto& sources = editor.faceSources();
-  for (size_t f = 0; f < display.faceCount(); ++f) {
-    const int32_t src = display.faces[f].source;
-    if (src < 0 || size_t(src) >= sources.size()) continue;
-    const Shell::FaceSource& s = sources[src];
-    if (sel.faces.count(faceSelKey(s.cell, s.dir)) || sel.cubes.count(CubeGrid::key(s.cell))) tint[f] = kTintSelected;
+  const Shell& shell = editor.shell();
+  for (uint32_t s = 0; s < tint.size(); ++s) {
+    if (!surface.baseAlive(s)) continue;
+    const Shell::FaceSource src = shell.faceSource(s);
+    if (sel.faces.count(faceSelKey(src.cell, src.dir)) || sel.cubes.count(CubeGrid::key(src.cell))) tint[s] = kTintSelected;
   }
   return tint;
 }
@@ -33,9 +39,69 @@ void SceneView::sync(const Editor& editor) {
   selectionRevision_ = editor.selectionRevision();
   level_ = editor.subdivLevel();
   phase_ = editor.phase();
-  Stopwatch stage;
   times_ = SyncTimes();
   times_.modelChanged = modelChanged;
+  if (editor.phase() == Phase::Modelling)
+    syncSurface(editor, selectionChanged);
+  else
+    syncPostMesh(editor, modelChanged);
+  if (modelChanged) {
+    ++meshGeneration_;
+    hover_ = Highlight();
+    setHover(Highlight());
+  }
+}
+
+void SceneView::syncSurface(const Editor& editor, bool selectionChanged) {
+  Stopwatch stage;
+  const LiveSurface& s = editor.surface();
+  times_.mesh = stage.lapMs();
+  const bool fresh = surface_ != &s || !buffers_.holdsSurface();
+  LiveSurface::Changes changes;
+  if (fresh)
+    changes.everything = true;
+  else
+    changes = s.changesSince(surfaceSerial_);
+  surface_ = &s;
+  mesh_ = &kNoMesh;
+  surfaceSerial_ = s.serial();
+  if (!changes.empty()) {
+    times_.bytesUploaded = buffers_.uploadSurface(s, changes);
+    times_.slotsRedone = changes.everything ? s.baseSlots() : changes.slots.size();
+    times_.buffers = stage.lapMs();
+    // Refitting keeps the tree's shape; after many edits (slots reused far from where the tree
+    // put them) a rebuild restores it.
+    if (changes.everything || surfaceBvh_.refitsSinceBuild() > s.baseSlots() / 4 + 64)
+      surfaceBvh_.build(s);
+    else
+      surfaceBvh_.refit(s, changes.slots);
+    buffers_.setBounds(surfaceBvh_.lo(), surfaceBvh_.hi());
+    times_.picking = stage.lapMs();
+  }
+  if (!selectionChanged) return;
+  // The tint: only slots whose tint differs from what the buffer holds are rewritten.
+  std::vector<uint8_t> tint = selectedSlotTint(editor, s);
+  if (changes.everything) slotTint_.assign(tint.size(), kTintNone);  // the upload cleared it
+  std::vector<uint32_t> rewrite;
+  for (uint32_t slot = 0; slot < tint.size(); ++slot)
+    if (tint[slot] != slotTint_[slot]) rewrite.push_back(slot);
+  buffers_.setSurfaceTint(tint, rewrite);
+  slotTint_.swap(tint);
+  rebuildSelectionOverlay(editor);
+  haveSelectionBounds_ = false;
+  const uint32_t per = s.facesPerBaseSlot();
+  for (uint32_t slot = 0; slot < slotTint_.size(); ++slot)
+    if (slotTint_[slot] == kTintSelected)
+      for (uint32_t c = 4 * slot * per; c < 4 * (slot + 1) * per; ++c) growSelectionBounds(glm::vec3(s.cornerPosition(c)));
+  for (const glm::vec3& p : selectedPointPositions_) growSelectionBounds(p);
+  times_.selection = stage.lapMs();
+}
+
+void SceneView::syncPostMesh(const Editor& editor, bool modelChanged) {
+  Stopwatch stage;
+  surface_ = nullptr;
+  surfaceBvh_.clear();
+  slotTint_.clear();
   mesh_ = &editor.displayMesh();
   times_.mesh = stage.lapMs();
   if (modelChanged) {
@@ -43,26 +109,23 @@ void SceneView::sync(const Editor& editor) {
     times_.buffers = stage.lapMs();
     bvh_.build(*mesh_);
     times_.picking = stage.lapMs();
-    ++meshGeneration_;
-    hover_ = Highlight();
-    setHover(Highlight());
-    stage.lapMs();
+    times_.slotsRedone = mesh_->faceCount();
   }
   const std::vector<uint8_t> tint = selectedFaceTint(editor, *mesh_);
   buffers_.setTint(tint);
   rebuildSelectionOverlay(editor);
-
   haveSelectionBounds_ = false;
-  auto grow = [&](const glm::vec3& p) {
-    selectionLo_ = haveSelectionBounds_ ? glm::min(selectionLo_, p) : p;
-    selectionHi_ = haveSelectionBounds_ ? glm::max(selectionHi_, p) : p;
-    haveSelectionBounds_ = true;
-  };
   for (size_t f = 0; f < tint.size(); ++f)
     if (tint[f] == kTintSelected)
-      for (uint32_t i = 0; i < mesh_->faceSize(f); ++i) grow(glm::vec3(mesh_->positions[mesh_->faceCorners(f)[i]]));
-  for (const glm::vec3& p : selectedPointPositions_) grow(p);
+      for (uint32_t i = 0; i < mesh_->faceSize(f); ++i) growSelectionBounds(glm::vec3(mesh_->positions[mesh_->faceCorners(f)[i]]));
+  for (const glm::vec3& p : selectedPointPositions_) growSelectionBounds(p);
   times_.selection = stage.lapMs();
+}
+
+void SceneView::growSelectionBounds(const glm::vec3& p) {
+  selectionLo_ = haveSelectionBounds_ ? glm::min(selectionLo_, p) : p;
+  selectionHi_ = haveSelectionBounds_ ? glm::max(selectionHi_, p) : p;
+  haveSelectionBounds_ = true;
 }
 
 bool SceneView::selectionBounds(glm::vec3& lo, glm::vec3& hi) const {
@@ -70,6 +133,52 @@ bool SceneView::selectionBounds(glm::vec3& lo, glm::vec3& hi) const {
   hi = selectionHi_;
   return haveSelectionBounds_;
 }
+
+// ---- display faces ----
+
+size_t SceneView::faceSlots() const {
+  if (surface_) return surface_->faceSlots();
+  return mesh_ ? mesh_->faceCount() : 0;
+}
+
+size_t SceneView::liveFaceCount() const {
+  if (surface_) return surface_->aliveFaceCount();
+  return mesh_ ? mesh_->faceCount() : 0;
+}
+
+bool SceneView::faceAlive(uint32_t f) const { return f < faceSlots() && (!surface_ || surface_->faceAlive(f)); }
+
+uint32_t SceneView::faceSize(uint32_t f) const { return surface_ ? 4 : mesh_->faceSize(f); }
+
+glm::vec3 SceneView::faceCorner(uint32_t f, uint32_t i) const {
+  if (surface_) return glm::vec3(surface_->cornerPosition(4 * f + i));
+  return glm::vec3(mesh_->positions[mesh_->faceCorners(f)[i]]);
+}
+
+glm::vec3 SceneView::faceCentroid(uint32_t f) const {
+  glm::vec3 sum(0.0f);
+  const uint32_t n = faceSize(f);
+  for (uint32_t i = 0; i < n; ++i) sum += faceCorner(f, i);
+  return sum / float(n);
+}
+
+std::vector<uint32_t> SceneView::facesOfSlot(uint32_t slot) const {
+  std::vector<uint32_t> faces;
+  if (!surface_ || slot >= surface_->baseSlots() || !surface_->baseAlive(slot)) return faces;
+  const uint32_t per = surface_->facesPerBaseSlot();
+  for (uint32_t f = slot * per; f < (slot + 1) * per; ++f) faces.push_back(f);
+  return faces;
+}
+
+std::optional<RayHit> SceneView::raycast(const glm::vec3& origin, const glm::vec3& dir, float tMax) const {
+  return surface_ ? surfaceBvh_.raycast(origin, dir, tMax) : bvh_.raycast(origin, dir, tMax);
+}
+
+bool SceneView::visible(const glm::vec3& eye, const glm::vec3& point, float slack) const {
+  return surface_ ? surfaceBvh_.visible(eye, point, slack) : bvh_.visible(eye, point, slack);
+}
+
+// ---- overlays ----
 
 void SceneView::rebuildSelectionOverlay(const Editor& editor) {
   const Selection& sel = editor.selection();
@@ -98,14 +207,11 @@ void SceneView::setHover(const Highlight& hover) {
   if (hover == hover_ && hoverTriangles_.size() + hoverLines_.size() + hoverPoints_.size() > 0) return;
   hover_ = hover;
   std::vector<ColorVertex> tris, lines, points;
-  if (mesh_) {
-    for (uint32_t f : hover.faces) {
-      if (f >= mesh_->faceCount()) continue;
-      const uint32_t n = mesh_->faceSize(f);
-      const uint32_t* c = mesh_->faceCorners(f);
-      for (uint32_t i = 1; i + 1 < n; ++i)
-        for (uint32_t v : {c[0], c[i], c[i + 1]}) tris.push_back({glm::vec3(mesh_->positions[v]), palette::kHover});
-    }
+  for (uint32_t f : hover.faces) {
+    if (!faceAlive(f)) continue;
+    const uint32_t n = faceSize(f);
+    for (uint32_t i = 1; i + 1 < n; ++i)
+      for (uint32_t k : {0u, i, i + 1}) tris.push_back({faceCorner(f, k), palette::kHover});
   }
   const glm::vec4 strong(palette::kHover.r, palette::kHover.g, palette::kHover.b, 1.0f);
   for (const auto& [a, b] : hover.lines) {

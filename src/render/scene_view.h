@@ -1,7 +1,12 @@
-// The editor's model as a view draws and picks it. GPU buffers and the picking BVH follow
-// editor.revision(), the selection tint follows selectionRevision(); hover is an overlay.
+// The editor's model as a view draws and picks it. GPU buffers and the picking BVH follow the
+// model, the selection tint follows selectionRevision(); hover is an overlay.
+//  - Modelling: the view reads the editor's live surface and, after an edit, rewrites only the
+//    shell slots the surface reports changed (buffers, picking boxes, tint). Display faces are
+//    surface faces: face f belongs to shell slot f / 4^level.
+//  - Post-processing: the free mesh, uploaded and indexed whole (users edit it by hand).
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -11,7 +16,7 @@
 
 namespace bl::render {
 
-// Elements to highlight, in world space (faces are faces of the display mesh).
+// Elements to highlight, in world space (faces are display faces, see above).
 struct Highlight {
   std::vector<uint32_t> faces;
   std::vector<std::pair<glm::vec3, glm::vec3>> lines;
@@ -22,35 +27,58 @@ struct Highlight {
 
 // Where the last sync that did anything spent its time (the frame-time overlay), in ms.
 struct SyncTimes {
-  double mesh = 0;       // the display mesh: shell and subdivision (Editor::displayMesh)
-  double buffers = 0;    // GPU buffers (positions, normals, colours) uploaded
-  double picking = 0;    // the picking BVH rebuilt
+  double mesh = 0;       // the displayed surface brought up to date (a build after a level change)
+  double buffers = 0;    // GPU buffers written (positions, normals, colours, edges)
+  double picking = 0;    // picking boxes refitted or rebuilt
   double selection = 0;  // selection tint and overlays
   bool modelChanged = false;
+  size_t slotsRedone = 0;  // shell slots rewritten (all of them after a build)
+  size_t bytesUploaded = 0;
 };
 
 class SceneView {
  public:
-  // Re-uploads whatever changed since the last call; cheap when nothing did.
+  // Brings buffers and picking up to date with the editor; cheap when nothing changed.
   void sync(const Editor& editor);
   void setHover(const Highlight& hover);
   Scene scene();
 
-  const PolyMesh& mesh() const { return *mesh_; }  // the display mesh as drawn and picked
-  const TriangleBvh& bvh() const { return bvh_; }
-  bool hasGeometry() const { return mesh_ && mesh_->faceCount() > 0; }
+  bool hasGeometry() const { return liveFaceCount() > 0; }
   glm::vec3 bboxMin() const { return buffers_.bboxMin(); }
   glm::vec3 bboxMax() const { return buffers_.bboxMax(); }
   // Bounds of what is selected (faces as drawn, vertices, edges); false when nothing is.
   bool selectionBounds(glm::vec3& lo, glm::vec3& hi) const;
-  // Bumps whenever the drawn mesh was replaced (for callers caching mesh-derived data).
+  // Bumps whenever the drawn model changed (for callers caching model-derived data).
   uint64_t meshGeneration() const { return meshGeneration_; }
   const SyncTimes& lastSyncTimes() const { return times_; }
 
+  // ---- display faces ----
+  bool modelling() const { return surface_ != nullptr; }
+  const LiveSurface* surface() const { return surface_; }
+  const PolyMesh& mesh() const { return *mesh_; }  // post-processing: the mesh as drawn
+  size_t faceSlots() const;                        // ids run over [0, faceSlots())
+  size_t liveFaceCount() const;
+  bool faceAlive(uint32_t f) const;
+  uint32_t faceSize(uint32_t f) const;
+  glm::vec3 faceCorner(uint32_t f, uint32_t i) const;
+  glm::vec3 faceCentroid(uint32_t f) const;
+  // Modelling: the shell slot of display face f, and the faces of a slot.
+  uint32_t baseSlotOf(uint32_t f) const { return surface_->baseSlotOf(f); }
+  std::vector<uint32_t> facesOfSlot(uint32_t slot) const;
+
+  std::optional<RayHit> raycast(const glm::vec3& origin, const glm::vec3& dir,
+                                float tMax = std::numeric_limits<float>::infinity()) const;
+  bool visible(const glm::vec3& eye, const glm::vec3& point, float slack = 1e-3f) const;
+
  private:
+  void syncSurface(const Editor& editor, bool selectionChanged);
+  void syncPostMesh(const Editor& editor, bool modelChanged);
   void rebuildSelectionOverlay(const Editor& editor);
+  void growSelectionBounds(const glm::vec3& p);
+
   MeshBuffers buffers_;
-  TriangleBvh bvh_;
+  TriangleBvh bvh_;         // post-processing
+  SurfaceBvh surfaceBvh_;   // modelling
   ColorBatch selectedPoints_, hoverTriangles_, hoverPoints_;
   ThickLines selectedLines_, hoverLines_;
   Highlight hover_;
@@ -58,6 +86,9 @@ class SceneView {
   bool haveSelectionBounds_ = false;
   glm::vec3 selectionLo_{0.0f}, selectionHi_{0.0f};
   const PolyMesh* mesh_ = nullptr;
+  const LiveSurface* surface_ = nullptr;
+  uint64_t surfaceSerial_ = 0;
+  std::vector<uint8_t> slotTint_;  // per shell slot, as uploaded
   const Editor* editor_ = nullptr;
   uint64_t revision_ = 0, selectionRevision_ = 0, meshGeneration_ = 0;
   int level_ = -1;
@@ -65,7 +96,9 @@ class SceneView {
   SyncTimes times_;
 };
 
-// Per display face: is it selected? (modelling: its cube face or its cube; post-processing: itself)
+// Per display face of a post-processing mesh: is it selected?
 std::vector<uint8_t> selectedFaceTint(const Editor& editor, const PolyMesh& display);
+// Per shell slot of the live surface: is its cube face (or its cube) selected?
+std::vector<uint8_t> selectedSlotTint(const Editor& editor, const LiveSurface& surface);
 
 }  // namespace bl::render

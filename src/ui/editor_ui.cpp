@@ -629,7 +629,7 @@ void EditorUi::statusBar() {
   char full[256], brief[128];
   if (ed.phase() == Phase::Modelling) {
     std::snprintf(full, sizeof full, "%s  |  %zu cubes  %zu faces  level %d  |  %s", selText.c_str(), ed.grid().size(),
-                  ed.displayMesh().faceCount(), ed.subdivLevel(), buildMode_ ? "BUILD" : "modelling");
+                  ed.surface().aliveFaceCount(), ed.subdivLevel(), buildMode_ ? "BUILD" : "modelling");
     std::snprintf(brief, sizeof brief, "%zu cubes  L%d%s", ed.grid().size(), ed.subdivLevel(), buildMode_ ? "  BUILD" : "");
   } else {
     std::snprintf(full, sizeof full, "%s  |  %zu vertices  %zu faces  |  post-processing", selText.c_str(),
@@ -804,7 +804,7 @@ void EditorUi::noteEditTimes() {
   if (mainView_.meshGeneration() == timedGeneration_) return;
   timedGeneration_ = mainView_.meshGeneration();
   const render::SyncTimes& t = mainView_.lastSyncTimes();
-  lastEdit_ = {session_.lastReport().ms, t.mesh, t.buffers, t.picking, t.selection, mainView_.mesh().faceCount()};
+  lastEdit_ = {session_.lastReport().ms, t.mesh, t.buffers, t.picking, t.selection, mainView_.liveFaceCount()};
 }
 
 void EditorUi::frameTimesOverlay() {

@@ -94,6 +94,7 @@ class EditorUi {
   enum class Drag { None, Pending, Orbit, Pan, Rect, PreviewOrbit };
 
   Editor& editor() { return session_.editor; }
+  const Editor& editor() const { return session_.editor; }
   void record(const char* id);
   void tip(const char* commandName);
   void tipText(const char* text);
@@ -125,7 +126,7 @@ class EditorUi {
   void buildAt(glm::vec2 viewPixel);
   void updateHover(glm::vec2 viewPixel, bool inside);
   std::string describe(const PickTarget& target) const;  // "Cube (1, 0, 2), top face"...
-  void indexDisplayFaces();
+  std::vector<uint32_t> displayFacesOfCell(const glm::ivec3& cell) const;
   glm::vec2 toViewPixel(float x, float y) const;
 
   void syncPreview();
@@ -216,9 +217,6 @@ class EditorUi {
   int dragButton_ = -1;
   bool wantContextMenu_ = false;
   std::vector<Finger> fingers_;
-  uint64_t indexedGeneration_ = ~uint64_t(0);
-  std::map<int32_t, std::vector<uint32_t>> displayFacesOfSource_;
-  std::map<uint64_t, std::vector<uint32_t>> displayFacesOfCell_;
   glm::vec2 lastHoverPixel_{-1.0f};
   uint64_t hoverGeneration_ = ~uint64_t(0);
   SelectMode hoverMode_ = SelectMode::None;

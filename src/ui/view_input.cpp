@@ -59,56 +59,48 @@ glm::vec2 EditorUi::toViewPixel(float x, float y) const {
   return glm::vec2(x - viewRect_.x, y - viewRect_.y) * pixelScale_;
 }
 
-void EditorUi::indexDisplayFaces() {
-  if (indexedGeneration_ == mainView_.meshGeneration()) return;
-  indexedGeneration_ = mainView_.meshGeneration();
-  displayFacesOfSource_.clear();
-  displayFacesOfCell_.clear();
-  const PolyMesh& mesh = mainView_.mesh();
-  const bool modelling = editor().phase() == Phase::Modelling;
-  const auto& sources = editor().faceSources();
-  for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
-    const int32_t src = mesh.faces[f].source;
-    displayFacesOfSource_[src].push_back(f);
-    if (modelling && src >= 0 && size_t(src) < sources.size())
-      displayFacesOfCell_[CubeGrid::key(sources[src].cell)].push_back(f);
+// Modelling: the display faces of the shell faces of a cube.
+std::vector<uint32_t> EditorUi::displayFacesOfCell(const glm::ivec3& cell) const {
+  std::vector<uint32_t> faces;
+  for (int d = 0; d < kDirCount; ++d) {
+    const uint32_t slot = editor().shell().faceSlot(cell, d);
+    if (slot == Shell::kNone) continue;
+    const std::vector<uint32_t> some = mainView_.facesOfSlot(slot);
+    faces.insert(faces.end(), some.begin(), some.end());
   }
+  return faces;
 }
 
 EditorUi::PickTarget EditorUi::pick(glm::vec2 viewPixel) {
   PickTarget target;
   if (swapped_ || !mainView_.hasGeometry()) return target;
-  indexDisplayFaces();
   glm::vec3 origin, dir;
   camera_.ray(viewPixel, origin, dir);
-  const auto hit = mainView_.bvh().raycast(origin, dir);
+  const auto hit = mainView_.raycast(origin, dir);
   if (!hit) return target;
   target.hit = true;
   target.displayFace = hit->face;
   target.point = hit->point;
 
-  const PolyMesh& mesh = mainView_.mesh();
   const SelectMode mode = editor().selectMode();
   const uint32_t f = hit->face;
-  const uint32_t n = mesh.faceSize(f);
-  const uint32_t* corners = mesh.faceCorners(f);
   auto screen = [&](const glm::vec3& p) { return glm::vec2(camera_.project(p)); };
 
-  if (editor().phase() == Phase::Modelling) {
-    const int32_t src = mesh.faces[f].source;
-    const auto& sources = editor().faceSources();
-    if (src < 0 || size_t(src) >= sources.size()) return target;
-    target.cell = sources[src].cell;
-    target.dir = sources[src].dir;
+  if (mainView_.modelling()) {
+    const uint32_t slot = mainView_.baseSlotOf(f);
+    if (slot >= editor().shell().faceSlotCount() || !editor().shell().faceAlive(slot)) return target;
+    const Shell::FaceSource src = editor().shell().faceSource(slot);
+    target.cell = src.cell;
+    target.dir = src.dir;
     switch (mode) {
       case SelectMode::Face:
         target.select = {{"faces", Json::array({Json::array({target.cell.x, target.cell.y, target.cell.z, dirName(target.dir)})})}};
-        target.highlight.faces = displayFacesOfSource_[src];
+        target.highlight.faces = mainView_.facesOfSlot(slot);
         break;
       case SelectMode::Body:
       case SelectMode::All:
         target.select = {{"cubes", Json::array({cellJson(target.cell)})}};
-        target.highlight.faces = displayFacesOfCell_[CubeGrid::key(target.cell)];
+        target.highlight.faces = displayFacesOfCell(target.cell);
         break;
       case SelectMode::Vertex: {
         // The corner of the cube face nearest to the pointer on screen.
@@ -131,6 +123,9 @@ EditorUi::PickTarget EditorUi::pick(glm::vec2 viewPixel) {
   }
 
   // Post-processing: indices of the free mesh (drawn as it is).
+  const PolyMesh& mesh = mainView_.mesh();
+  const uint32_t n = mesh.faceSize(f);
+  const uint32_t* corners = mesh.faceCorners(f);
   switch (mode) {
     case SelectMode::Face:
     case SelectMode::All:
@@ -203,45 +198,41 @@ void EditorUi::rectSelect(glm::vec2 a, glm::vec2 b, bool additive) {
   // In solid mode only what is seen counts; in wireframe and box mode hidden elements too.
   const bool needVisible = settings_.mode == render::DrawMode::Solid;
   const glm::vec3 eye = camera_.eye();
-  const render::TriangleBvh& bvh = mainView_.bvh();
-  const PolyMesh& mesh = mainView_.mesh();
   auto faceVisible = [&](uint32_t f, const glm::vec3& c) {
     if (!needVisible) return true;
     const glm::vec3 d = c - eye;
     const float len = glm::length(d);
-    const auto hit = bvh.raycast(eye, d / len, len * 1.001f + 1e-4f);
+    const auto hit = mainView_.raycast(eye, d / len, len * 1.001f + 1e-4f);
     return !hit || hit->face == f || hit->t >= len * 0.999f - 1e-4f;
   };
-  auto pointVisible = [&](const glm::vec3& p) { return !needVisible || bvh.visible(eye, p, 2e-3f); };
+  auto pointVisible = [&](const glm::vec3& p) { return !needVisible || mainView_.visible(eye, p, 2e-3f); };
 
   Json list = Json::array();
   const char* key = "faces";
-  if (editor().phase() == Phase::Modelling) {
-    const auto& sources = editor().faceSources();
+  if (mainView_.modelling()) {
+    const Shell& shell = editor().shell();
+    const LiveSurface& surface = *mainView_.surface();
     if (mode == SelectMode::Vertex) {
       key = "vertices";
-      // Base vertices come first at every subdivision level, so display vertex i is where
-      // lattice point i of the shell ended up: use it for visibility.
-      const PolyMesh& base = editor().baseMesh();
+      // A shell vertex keeps its index at every level (vertex points first), so display vertex
+      // v is where lattice point v of the shell ended up: use it for visibility.
       std::set<uint64_t> seen;
-      for (size_t v = 0; v < base.vertexCount(); ++v) {
-        const glm::vec3 lattice(base.positions[v]);
-        const glm::vec3 shown = v < mesh.vertexCount() ? glm::vec3(mesh.positions[v]) : lattice;
-        if (!inside(lattice) || !pointVisible(shown)) continue;
-        const glm::ivec3 p = glm::ivec3(glm::round(lattice));
+      for (uint32_t v = 0; v < shell.vertexSlotCount(); ++v) {
+        if (!shell.vertexAlive(v)) continue;
+        const glm::ivec3 p = shell.vertexPoint(v);
+        if (!inside(glm::vec3(p)) || !pointVisible(glm::vec3(surface.position(v)))) continue;
         if (seen.insert(CubeGrid::key(p)).second) list.push_back(cellJson(p));
       }
     } else {
-      std::set<int32_t> sourcesIn;
-      for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
-        const int32_t src = mesh.faces[f].source;
-        if (src < 0 || size_t(src) >= sources.size() || sourcesIn.count(src)) continue;
-        const glm::vec3 c(mesh.centroid(f));
-        if (inside(c) && faceVisible(f, c)) sourcesIn.insert(src);
+      std::set<uint32_t> slotsIn;
+      for (uint32_t f = 0; f < mainView_.faceSlots(); ++f) {
+        if (!mainView_.faceAlive(f) || slotsIn.count(mainView_.baseSlotOf(f))) continue;
+        const glm::vec3 c = mainView_.faceCentroid(f);
+        if (inside(c) && faceVisible(f, c)) slotsIn.insert(mainView_.baseSlotOf(f));
       }
       std::set<uint64_t> cells;
-      for (int32_t src : sourcesIn) {
-        const Shell::FaceSource& s = sources[src];
+      for (uint32_t slot : slotsIn) {
+        const Shell::FaceSource s = shell.faceSource(slot);
         if (mode == SelectMode::Body) {
           key = "cubes";
           if (cells.insert(CubeGrid::key(s.cell)).second) list.push_back(cellJson(s.cell));
@@ -251,6 +242,7 @@ void EditorUi::rectSelect(glm::vec2 a, glm::vec2 b, bool additive) {
       }
     }
   } else {
+    const PolyMesh& mesh = mainView_.mesh();
     if (mode == SelectMode::Vertex) {
       key = "vertices";
       for (uint32_t v = 0; v < mesh.vertexCount(); ++v) {
@@ -314,10 +306,7 @@ void EditorUi::updateHover(glm::vec2 viewPixel, bool inside) {
     // Show the face the new cube will stand on and the outline of that cube.
     render::Highlight h;
     if (target.hit && target.dir >= 0) {
-      indexDisplayFaces();
-      const auto& sources = editor().faceSources();
-      const int32_t src = mainView_.mesh().faces[target.displayFace].source;
-      if (src >= 0 && size_t(src) < sources.size()) h.faces = displayFacesOfSource_[src];
+      h.faces = mainView_.facesOfSlot(mainView_.baseSlotOf(target.displayFace));
       h.lines = cubeOutline(target.cell + dirNormal(target.dir));
     } else if (!target.hit) {
       if (const auto cell = groundCell(camera_, viewPixel)) h.lines = cubeOutline(*cell);
@@ -400,7 +389,7 @@ void EditorUi::handleViewInput(bool hovered) {
     // or towards the centre when the pointer is over empty space.
     glm::vec3 origin, dir;
     camera.ray(pixel, origin, dir);
-    const auto hit = swapped_ ? std::nullopt : mainView_.bvh().raycast(origin, dir);
+    const auto hit = swapped_ ? std::nullopt : mainView_.raycast(origin, dir);
     if (hit) camera.target += (hit->point - camera.target) * (1.0f - factor);
     camera.zoom(factor);
   }

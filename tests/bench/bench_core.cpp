@@ -3,6 +3,7 @@
 // and BRL/OBJ text writing and reading (what the browser's autosave does every 2 s).
 // Prints one line per measurement: best of N wall-clock runs (io: the median).
 //   bl_bench [RUNS] [all|core|io|pipeline]
+//   bl_bench models DIR     writes sponge.brl and terrain.brl there (for tests/bench/browser.mjs)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -146,6 +147,8 @@ static void benchPipeline(int runs) {
                     shell.rebuild(m.grid);
                     surface.build(shell, m.grid, level);
                   }));
+      std::printf("%-52s %12.1f\n", ("  live surface bytes per output quad, " + what).c_str(),
+                  double(surface.memoryBytes()) / double(surface.aliveFaceCount()));
       std::mt19937 rng(5);
       const auto& cubes = m.grid.cubes();
       auto edit = [&](const char* kind, const std::function<Cube(const Cube&, glm::ivec3&)>& change) {
@@ -236,7 +239,27 @@ static void osdRefine(const PolyMesh& m, int levels) {
 }
 #endif
 
+// Writes the benchmark models as .brl files (the browser benchmark opens them as a user would).
+static int writeModels(const std::string& dir) {
+  struct Model {
+    const char* file;
+    CubeGrid grid;
+  };
+  for (const Model& m : {Model{"sponge.brl", sponge()}, Model{"terrain.brl", terrain()}}) {
+    io::ExportInput in;
+    in.cubes = &m.grid;
+    auto r = io::writeBrl(in, io::ExportOptions());
+    if (!r.ok()) return 1;
+    const io::Bytes& bytes = r->front().bytes;
+    FILE* f = std::fopen((dir + "/" + m.file).c_str(), "wb");
+    if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) return 1;
+    std::fclose(f);
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc > 2 && std::strcmp(argv[1], "models") == 0) return writeModels(argv[2]);
   int runs = argc > 1 ? std::stoi(argv[1]) : 5;
   const char* which = argc > 2 ? argv[2] : "all";
   std::printf("%-52s %12s\n", "benchmark (best of runs; io: median)", "ms");

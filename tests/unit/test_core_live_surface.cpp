@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/edit/editor.h"
 #include "core/mesh/normals.h"
 #include "core/subdiv/live_surface.h"
 #include "core_test_util.h"
@@ -60,6 +61,7 @@ void requireSameSurface(const LiveSurface& updated, const LiveSurface& built) {
     for (uint32_t i = 0; i < 4; ++i) {
       const uint32_t c = 4 * f + i;
       REQUIRE(updated.twin(c) == built.twin(c));
+      if (!built.cornerOnBaseEdge(c)) REQUIRE(built.innerTwin(c) == built.twin(c));
       REQUIRE(updated.cornerPosition(c) == built.cornerPosition(c));
       REQUIRE(updated.cornerNormal(c) == built.cornerNormal(c));
     }
@@ -183,4 +185,206 @@ TEST_CASE("a local update reports only the shell slots it reached", "[subdiv][li
   CHECK(reached > 5);
   CHECK(reached < 60);  // of about 1680 shell faces
   for (uint32_t s : live.changedBaseSlots()) REQUIRE(s < live.baseSlots());
+}
+
+// Pinned before the live surface replaced refine() in the editor (values of refine() then): an L
+// of three cubes, every face with one shape, at levels 2 and 3. Volume, the bounding box's upper
+// corner, and where the lattice point (0, 0, 0) ends up. Octahedron keeps its level-1 shape
+// from level 2 on (the block rule), the other factors keep smoothing.
+TEST_CASE("reference positions for every preset and intermediate factors at levels 2 and 3", "[subdiv][live][reference]") {
+  struct Reference {
+    const char* name;
+    FaceFactors factors;
+    int level;
+    double volume;
+    glm::dvec3 corner, bboxMax;
+  };
+  const FaceFactors block = presetFactors(Preset::Block), sphere = presetFactors(Preset::Sphere),
+                    octahedron = presetFactors(Preset::Octahedron), quarter{0.25f, 0.25f, 0.25f}, mixed{0.75f, 0.4f, 0.6f};
+  const Reference references[] = {
+      {"block", block, 2, 3, {0, 0, 0}, {2, 2, 1}},
+      {"block", block, 3, 3, {0, 0, 0}, {2, 2, 1}},
+      {"sphere", sphere, 2, 1.7858856928179554, glm::dvec3(0.24537037037037035), {1.96875, 1.9392361111111112, 0.97999999999999998}},
+      {"sphere", sphere, 3, 1.7428571212826265, glm::dvec3(0.24922839506172839), {1.9609375, 1.9245876736111112, 0.97754177517361107}},
+      {"octahedron", octahedron, 2, 1.3, glm::dvec3(1.0 / 3.0), {2, 2, 1}},
+      {"octahedron", octahedron, 3, 1.3, glm::dvec3(1.0 / 3.0), {2, 2, 1}},
+      {"0.25", quarter, 2, 0.42830577132509351, glm::dvec3(0.34895833333333331), {1.728759765625, 1.66650390625, 0.75921875000000005}},
+      {"0.25", quarter, 3, 0.42492748342052372, glm::dvec3(0.35465494791666663), {1.7202720642089844, 1.6641400655110676, 0.74907409667968761}},
+      {"0.75 0.4 0.6", mixed, 2, 1.4535090933801598, glm::dvec3(0.19833332409461324), {1.9141015643347055, 1.8603125016111881, 0.92157500160224726}},
+      {"0.75 0.4 0.6", mixed, 3, 1.4294349731753335, glm::dvec3(0.21466665845612659), {1.909479982523044, 1.8554335957370931, 0.91782486873917879}},
+  };
+  for (const Reference& r : references) {
+    INFO(r.name << " at level " << r.level);
+    CubeGrid grid;
+    for (glm::ivec3 cell : {glm::ivec3(0, 0, 0), glm::ivec3(1, 0, 0), glm::ivec3(1, 1, 0)}) {
+      Cube cube = test::cubeWith(cell, Preset::Block);
+      for (FaceAttr& f : cube.faces) f.factors = r.factors;
+      grid.put(cube);
+    }
+    Shell shell;
+    shell.rebuild(grid);
+    LiveSurface live;
+    live.build(shell, grid, r.level);
+    PolyMesh shown;
+    live.toPolyMesh(shown);
+    for (const PolyMesh& m : {shown, subdivide(test::shellMesh(grid), r.level)}) {
+      const MeshStats s = analyze(m);
+      CHECK(s.volume == Approx(r.volume).margin(1e-12));
+      CHECK(glm::length(s.bboxMax - r.bboxMax) < 1e-12);
+    }
+    // The lattice point (0, 0, 0) is one shell vertex; vertex points keep its index.
+    uint32_t origin = UINT32_MAX;
+    for (uint32_t v = 0; v < shell.vertexSlotCount(); ++v)
+      if (shell.vertexAlive(v) && shell.vertexPoint(v) == glm::ivec3(0)) origin = v;
+    REQUIRE(origin != UINT32_MAX);
+    CHECK(glm::length(live.position(origin) - r.corner) < 1e-12);
+  }
+}
+
+// What the renderer uploads in the modelling phase: LiveSurface::cornerNormal.
+TEST_CASE("shading normals of the live surface: smooth where faces meet within 60 degrees, crisp beyond", "[normals][live]") {
+  auto corners = [](const LiveSurface& s) {
+    // Normals of all corners at each vertex.
+    std::map<uint32_t, std::vector<glm::vec3>> at;
+    for (uint32_t f = 0; f < s.faceSlots(); ++f)
+      if (s.faceAlive(f))
+        for (uint32_t i = 0; i < 4; ++i) at[s.faceCorners(f)[i]].push_back(s.cornerNormal(4 * f + i));
+    return at;
+  };
+  {
+    // A sphere-preset cube at level 2: neighbouring quads meet at 20-30 degrees, so every
+    // vertex has one normal (a crease angle of 18 degrees would split them).
+    CubeGrid grid = test::gridOf({{0, 0, 0}}, Preset::Sphere);
+    Shell shell;
+    shell.rebuild(grid);
+    LiveSurface live;
+    live.build(shell, grid, 2);
+    double worst = 0;
+    for (const auto& [v, normals] : corners(live))
+      for (const glm::vec3& n : normals) worst = std::max(worst, double(glm::length(n - normals[0])));
+    CHECK(worst < 1e-6);
+  }
+  {
+    // Smooth block faces at level 1: the cube's 90-degree edges stay crisp. At a cube corner
+    // the three faces keep their own normals.
+    CubeGrid grid = test::gridOf({{0, 0, 0}}, Preset::Block);
+    Shell shell;
+    shell.rebuild(grid);
+    LiveSurface live;
+    live.build(shell, grid, 1);
+    for (uint32_t f = 0; f < live.faceSlots(); ++f) {
+      if (!live.faceAlive(f)) continue;
+      const glm::dvec3 a = live.cornerPosition(4 * f), b = live.cornerPosition(4 * f + 1), c = live.cornerPosition(4 * f + 2);
+      const glm::vec3 own(glm::normalize(glm::cross(b - a, c - a)));
+      for (uint32_t i = 0; i < 4; ++i) CHECK(glm::length(live.cornerNormal(4 * f + i) - own) < 1e-6);
+    }
+  }
+}
+
+TEST_CASE("views learn what changed since they last looked, over several edits or a rebuild", "[subdiv][live]") {
+  CubeGrid grid = test::gridOf({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}, {5, 0, 0}, {6, 0, 0}, {7, 0, 0}});
+  Shell shell;
+  shell.rebuild(grid);
+  LiveSurface live;
+  live.build(shell, grid, 1);
+  const uint64_t seen = live.serial();
+  CHECK(live.changesSince(seen).empty());
+  grid.put(test::cubeWith({0, 1, 0}, Preset::Sphere));
+  shell.update(grid, {{0, 1, 0}});
+  live.update(shell, grid);
+  const std::vector<uint32_t> first = live.changedBaseSlots();
+  grid.put(test::cubeWith({7, 1, 0}, Preset::Sphere));
+  shell.update(grid, {{7, 1, 0}});
+  live.update(shell, grid);
+  const LiveSurface::Changes both = live.changesSince(seen);
+  REQUIRE_FALSE(both.everything);
+  for (uint32_t s : first) CHECK(std::binary_search(both.slots.begin(), both.slots.end(), s));
+  for (uint32_t s : live.changedBaseSlots()) CHECK(std::binary_search(both.slots.begin(), both.slots.end(), s));
+  CHECK(std::is_sorted(both.slots.begin(), both.slots.end()));
+  // A build (level change) means everything; and another surface's serial is never taken for ours.
+  const uint64_t beforeBuild = live.serial();
+  live.build(shell, grid, 2);
+  CHECK(live.changesSince(beforeBuild).everything);
+  LiveSurface other;
+  other.build(shell, grid, 2);
+  CHECK(other.serial() != live.serial());
+  CHECK(other.changesSince(live.serial()).everything == (live.serial() < other.serial()));
+}
+
+// The same through the editor's commands, as the UI and the JS API drive it: adds, batch adds,
+// deletes, moves, mirrors, shape and colour changes, undo and redo, level changes.
+TEST_CASE("the editor's shown surface equals a rebuild after random commands, undo and redo", "[subdiv][live][random][editor]") {
+  std::mt19937 rng(2026);
+  std::uniform_int_distribution<int> coord(0, 5), pick(0, 99);
+  Editor editor;
+  std::map<std::string, int> succeeded;
+  auto someCube = [&] {  // an existing cube (a selection needs one)
+    const auto& cubes = editor.grid().cubes();
+    const glm::ivec3 c = cubes.empty() ? glm::ivec3(0) : cubes[size_t(pick(rng)) % cubes.size()].cell;
+    return Json::array({c.x, c.y, c.z});
+  };
+  std::string last;
+  for (int step = 0; step < 300; ++step) {
+    const int a = pick(rng);
+    Json cmd;
+    if (last == "undo" && a < 40)
+      cmd = {{"op", "redo"}};  // redo follows undo often enough to be tested
+    else if (a < 30)
+      cmd = {{"op", "addCube"}, {"x", coord(rng)}, {"y", coord(rng)}, {"z", coord(rng)}};
+    else if (a < 34)
+      cmd = {{"op", "addCube"}, {"x", coord(rng)}, {"y", coord(rng)}, {"z", coord(rng)}, {"nx", 2}, {"ny", 1}, {"nz", 2}};
+    else if (a < 48)
+      cmd = {{"op", "select"}, {"cubes", Json::array({someCube(), someCube()})}};
+    else if (a < 56)
+      cmd = {{"op", "delete"}};
+    else if (a < 62)
+      cmd = {{"op", "move"}, {"direction", pick(rng) % 2 ? "+x" : "-z"}, {"distance", 1 + pick(rng) % 2}};
+    else if (a < 65)
+      cmd = {{"op", "mirror"}, {"axis", "x"}};
+    else if (a < 72)
+      cmd = {{"op", "setFaces"}, {"preset", pick(rng) % 2 ? "sphere" : "octahedron"}};
+    else if (a < 76)
+      cmd = {{"op", "setFaces"}, {"color", {0.1, 0.2, 0.9, pick(rng) % 2 ? 1.0 : 0.5}}};
+    else if (a < 79)
+      cmd = {{"op", "setFaces"}, {"smooth", pick(rng) % 2 == 0}};
+    else if (a < 88)
+      cmd = {{"op", "undo"}};
+    else if (a < 95)
+      cmd = {{"op", "redo"}};
+    else
+      cmd = {{"op", "setSubdivLevel"}, {"level", pick(rng) % 4}};
+    const Json result = editor.run(cmd);
+    last = cmd["op"].get<std::string>();
+    if (result.value("ok", false)) ++succeeded[cmd["op"].get<std::string>()];  // some fail (occupied cell, nothing selected): a failed command changes nothing
+    const int level = editor.subdivLevel();
+    const LiveSurface& shown = editor.surface();
+    LiveSurface fresh;
+    fresh.build(editor.shell(), editor.grid(), level);
+    requireSameSurface(shown, fresh);
+    if (step % 15 == 14) {
+      INFO("step " << step << " level " << level << " after " << cmd.dump());
+      requireSameMesh(editor.displayMesh(), subdivide(editor.baseMesh(), level), 1e-12);
+      const MeshStats s = analyze(editor.displayMesh()), kept = shown.stats();
+      CHECK(s.closed);
+      CHECK(s.manifold);
+      CHECK(s.oriented);
+      // stats() from the surface's own figures: the same as analysing the whole mesh.
+      CHECK(kept.vertices == s.vertices);
+      CHECK(kept.edges == s.edges);
+      CHECK(kept.faces == s.faces);
+      CHECK(kept.triangles == s.triangles);
+      CHECK(kept.shells == s.shells);
+      CHECK(kept.closed == s.closed);
+      CHECK(kept.manifold == s.manifold);
+      CHECK(kept.oriented == s.oriented);
+      CHECK(kept.volume == Approx(s.volume).margin(1e-9));
+      CHECK(glm::length(kept.bboxMin - s.bboxMin) < 1e-12);
+      CHECK(glm::length(kept.bboxMax - s.bboxMax) < 1e-12);
+    }
+  }
+  // Every kind of command took effect several times (the test is not passing on refusals).
+  for (const char* op : {"addCube", "select", "delete", "move", "mirror", "setFaces", "undo", "redo", "setSubdivLevel"}) {
+    INFO(op);
+    CHECK(succeeded[op] >= 3);
+  }
 }

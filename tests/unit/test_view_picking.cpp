@@ -84,3 +84,49 @@ TEST_CASE("camera: a projected point lies on the ray through its pixel", "[view]
     CHECK(off < 1e-3f * glm::length(toP));
   }
 }
+
+TEST_CASE("picking the live surface: the slot BVH finds what testing every triangle finds, after local edits",
+          "[view][live]") {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> coord(0, 5);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  CubeGrid grid;
+  for (int i = 0; i < 60; ++i) grid.put(cubeWith({coord(rng), coord(rng), coord(rng)}, i % 2 ? Preset::Sphere : Preset::Block));
+  Shell shell;
+  shell.rebuild(grid);
+  LiveSurface live;
+  live.build(shell, grid, 2);
+  render::SurfaceBvh bvh;
+  bvh.build(live);
+  for (int round = 0; round < 12; ++round) {
+    // A local edit, then the boxes of the slots it changed are refitted (as the view does).
+    const glm::ivec3 cell(coord(rng), coord(rng), coord(rng));
+    if (grid.occupied(cell))
+      grid.remove(cell);
+    else
+      grid.put(cubeWith(cell, Preset::Sphere));
+    shell.update(grid, {cell});
+    live.update(shell, grid);
+    if (live.lastWasBuild())
+      bvh.build(live);
+    else
+      bvh.refit(live, live.changedBaseSlots());
+    PolyMesh shown;
+    live.toPolyMesh(shown);
+    // Surface faces in slot order are the compact mesh's faces in order.
+    std::vector<uint32_t> compactOf(live.faceSlots(), UINT32_MAX);
+    for (uint32_t f = 0, k = 0; f < live.faceSlots(); ++f)
+      if (live.faceAlive(f)) compactOf[f] = k++;
+    for (int ray = 0; ray < 40; ++ray) {
+      const glm::vec3 origin(3.0f + 9.0f * unit(rng), 3.0f + 9.0f * unit(rng), 3.0f + 9.0f * unit(rng));
+      const glm::vec3 dir = glm::normalize(glm::vec3(3.0f) + 2.0f * glm::vec3(unit(rng), unit(rng), unit(rng)) - origin);
+      const auto expected = bruteForce(shown, origin, dir);
+      const auto hit = bvh.raycast(origin, dir);
+      REQUIRE(hit.has_value() == expected.has_value());
+      if (!hit) continue;
+      CHECK(hit->t == Approx(expected->second).margin(1e-4));
+      if (std::abs(hit->t - expected->second) < 1e-6f) CHECK(compactOf[hit->face] == expected->first);
+    }
+  }
+  CHECK(bvh.refitsSinceBuild() > 0);
+}

@@ -204,8 +204,7 @@ const LiveSurface& Editor::surface() const {
 }
 
 Json Editor::stats() const {
-  const PolyMesh& m = displayMesh();
-  MeshStats s = analyze(m);
+  MeshStats s = phase_ == Phase::Modelling ? surface().stats() : analyze(displayMesh());
   Json j;
   j["cubes"] = phase_ == Phase::Modelling ? grid_.size() : 0;
   j["vertices"] = s.vertices;

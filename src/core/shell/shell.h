@@ -33,6 +33,7 @@ class Shell {
   bool faceAlive(uint32_t slot) const { return faces_[slot].dir >= 0; }
   const std::array<uint32_t, 4>& faceVerts(uint32_t slot) const { return faces_[slot].verts; }
   glm::ivec3 vertexPoint(uint32_t slot) const { return verts_[slot].point; }
+  bool vertexAlive(uint32_t slot) const { return verts_[slot].refs > 0; }
   // The slot of the shell face of `cell` facing `dir`, or kNone.
   static constexpr uint32_t kNone = UINT32_MAX;
   uint32_t faceSlot(const glm::ivec3& cell, int dir) const;

@@ -2,12 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <numeric>
 
 #include <glm/geometric.hpp>
 
 namespace bl {
 
 namespace {
+// Serials are unique across all surfaces: a view that meets a new surface at the address of
+// an old one (the preview's editor is made anew) never takes it for the one it drew.
+uint64_t nextSerial() {
+  static uint64_t last = 0;
+  return ++last;
+}
 // Rings longer than this mean broken twins; stop instead of looping (never happens on a shell).
 constexpr uint32_t kMaxValence = 64;
 }  // namespace
@@ -33,8 +41,8 @@ void LiveSurface::allocate(const Shell& shell, int level) {
   baseData_.assign(cap, FaceData());
   ruleFirst_.assign(cap, FaceRule());
   ruleLater_.assign(cap, FaceRule());
-  faceArea_.assign(top().faceCap, glm::dvec3(0.0));
-  cornerNormal_.assign(4 * size_t(top().faceCap), glm::vec3(0.0f));
+  faceArea_.assign(top().faceCap, glm::vec3(0.0f));
+  slotFigures_.assign(cap, SlotFigures());
   aliveBase_ = 0;
 }
 
@@ -91,10 +99,27 @@ void LiveSurface::build(const Shell& shell, const CubeGrid& grid, int level) {
     faces.swap(children);
   }
   computeFaceNormals(faces);
-  computeNormals(faces);
   changedBase_.resize(baseAlive_.size());
   for (uint32_t s = 0; s < changedBase_.size(); ++s) changedBase_[s] = s;
+  updateSlotFigures(changedBase_);
   lastWasBuild_ = true;
+  buildSerial_ = serial_ = nextSerial();
+  journal_.clear();
+  journalSlots_ = 0;
+}
+
+LiveSurface::Changes LiveSurface::changesSince(uint64_t serial) const {
+  Changes out;
+  if (serial == serial_) return out;
+  if (serial < buildSerial_ || journal_.empty() || journal_.front().first > serial + 1) {
+    out.everything = true;
+    return out;
+  }
+  for (const auto& [when, slots] : journal_)
+    if (when > serial) out.slots.insert(out.slots.end(), slots.begin(), slots.end());
+  std::sort(out.slots.begin(), out.slots.end());
+  out.slots.erase(std::unique(out.slots.begin(), out.slots.end()), out.slots.end());
+  return out;
 }
 
 void LiveSurface::update(const Shell& shell, const CubeGrid& grid) {
@@ -176,8 +201,15 @@ void LiveSurface::update(const Shell& shell, const CubeGrid& grid) {
     }
   }
   addRingFaces(level_, verts, faces);
-  computeNormals(faces);
   markChangedSlots(faces, dead);
+  updateSlotFigures(changedBase_);
+  journal_.emplace_back(serial_ = nextSerial(), changedBase_);
+  journalSlots_ += changedBase_.size();
+  // Past a few dozen edits (or a fair part of the model) a view redraws everything anyway.
+  while (journal_.size() > 64 || (journal_.size() > 1 && journalSlots_ > baseAlive_.size() / 2)) {
+    journalSlots_ -= journal_.front().second.size();
+    journal_.pop_front();
+  }
 }
 
 // The lowest corner in the ring around the start vertex of `corner`: sums start there, so that
@@ -297,40 +329,32 @@ void LiveSurface::computeFaceNormals(const std::vector<uint32_t>& faces) {
     const uint32_t* cv = &t.cornerVert[4 * size_t(f)];
     glm::dvec3 n(0.0);
     for (int i = 0; i < 4; ++i) n += glm::cross(t.pos[cv[i]], t.pos[cv[(i + 1) & 3]]);
-    faceArea_[f] = 0.5 * n;
+    faceArea_[f] = glm::vec3(0.5 * n);
   }
 }
 
-void LiveSurface::computeNormals(const std::vector<uint32_t>& faces) {
-  // As cornerNormals() (normals.cpp): smooth corners sum the area vectors of the smooth faces
-  // around their vertex that meet their own face within the crease angle.
-  const Level& t = top();
-  const double cosCrease = std::cos(kCreaseDegrees * M_PI / 180.0);
+glm::vec3 LiveSurface::cornerNormal(uint32_t corner) const {
+  // As cornerNormals(): a smooth corner sums the area vectors of the smooth faces around its
+  // vertex that meet its own face within the crease angle.
+  static const float cosCrease = float(std::cos(kCreaseDegrees * M_PI / 180.0));
   auto unit = [&](uint32_t f) {
-    const double len = glm::length(faceArea_[f]);
-    return len > 0 ? faceArea_[f] / len : glm::dvec3(0.0);
+    const float len = glm::length(faceArea_[f]);
+    return len > 0 ? faceArea_[f] / len : glm::vec3(0.0f);
   };
-  for (uint32_t f : faces) {
-    const glm::dvec3 own = unit(f);
-    const bool smooth = baseData_[baseSlotOf(f)].smooth;
-    for (uint32_t i = 0; i < 4; ++i) {
-      const uint32_t corner = 4 * f + i;
-      if (!smooth) {
-        cornerNormal_[corner] = glm::vec3(own);
-        continue;
-      }
-      const uint32_t start = lowestCornerAround(t, corner);
-      glm::dvec3 sum(0.0);
-      uint32_t walk = start, n = 0;
-      do {
-        const uint32_t g = walk >> 2;
-        if (baseData_[baseSlotOf(g)].smooth && glm::dot(own, unit(g)) >= cosCrease) sum += faceArea_[g];
-        walk = next(t.twin[walk]);
-      } while (walk != start && ++n < kMaxValence);
-      const double len = glm::length(sum);
-      cornerNormal_[corner] = glm::vec3(len > 0 ? sum / len : own);
-    }
-  }
+  const uint32_t f = corner >> 2;
+  const glm::vec3 own = unit(f);
+  if (!baseData_[baseSlotOf(f)].smooth) return own;
+  const Level& t = top();
+  const uint32_t start = lowestCornerAround(t, corner);
+  glm::vec3 sum(0.0f);
+  uint32_t walk = start, n = 0;
+  do {
+    const uint32_t g = walk >> 2;
+    if (baseData_[baseSlotOf(g)].smooth && glm::dot(own, unit(g)) >= cosCrease) sum += faceArea_[g];
+    walk = next(t.twin[walk]);
+  } while (walk != start && ++n < kMaxValence);
+  const float len = glm::length(sum);
+  return len > 0 ? sum / len : own;
 }
 
 void LiveSurface::markChangedSlots(const std::vector<uint32_t>& topFaces, const std::vector<uint32_t>& deadSlots) {
@@ -338,6 +362,106 @@ void LiveSurface::markChangedSlots(const std::vector<uint32_t>& topFaces, const 
   for (uint32_t f : topFaces) changedBase_.push_back(baseSlotOf(f));
   std::sort(changedBase_.begin(), changedBase_.end());
   changedBase_.erase(std::unique(changedBase_.begin(), changedBase_.end()), changedBase_.end());
+}
+
+void LiveSurface::updateSlotFigures(const std::vector<uint32_t>& slots) {
+  const uint32_t per = facesPerBaseSlot();
+  for (uint32_t slot : slots) {
+    SlotFigures fig;
+    if (baseAlive_[slot]) {
+      fig.lo = fig.hi = cornerPosition(4 * slot * per);
+      for (uint32_t f = slot * per; f < (slot + 1) * per; ++f) {
+        const glm::dvec3 &a = cornerPosition(4 * f), &b = cornerPosition(4 * f + 1), &c = cornerPosition(4 * f + 2),
+                         &d = cornerPosition(4 * f + 3);
+        fig.volume += glm::dot(a, glm::cross(b, c)) + glm::dot(a, glm::cross(c, d));  // as analyze(): fan of the quad
+        for (const glm::dvec3* p : {&a, &b, &c, &d}) {
+          fig.lo = glm::min(fig.lo, *p);
+          fig.hi = glm::max(fig.hi, *p);
+        }
+      }
+    }
+    slotFigures_[slot] = fig;
+  }
+}
+
+MeshStats LiveSurface::stats() const {
+  MeshStats st;
+  const Level& l0 = levels_[0];
+  const size_t f0 = aliveBase_;
+  std::vector<uint32_t> cornersAt(l0.vertCap, 0), parent(l0.vertCap);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto root = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  bool closed = true, oriented = true, manifold = true;
+  bool first = true;
+  double volume = 0;
+  for (uint32_t s = 0; s < baseAlive_.size(); ++s) {
+    if (!baseAlive_[s]) continue;
+    for (uint32_t i = 0; i < 4; ++i) {
+      const uint32_t c = 4 * s + i, v = l0.cornerVert[c], t = l0.twin[c];
+      ++cornersAt[v];
+      parent[root(v)] = root(l0.cornerVert[4 * s]);
+      if (t == kNone || !baseAlive_[t >> 2]) {
+        closed = oriented = manifold = false;
+        continue;
+      }
+      oriented &= l0.twin[t] == c && l0.cornerVert[t] == l0.cornerVert[next(c)];
+    }
+    const SlotFigures& fig = slotFigures_[s];
+    volume += fig.volume;
+    st.bboxMin = first ? fig.lo : glm::min(st.bboxMin, fig.lo);
+    st.bboxMax = first ? fig.hi : glm::max(st.bboxMax, fig.hi);
+    first = false;
+  }
+  size_t v0 = 0;
+  for (uint32_t v = 0; v < l0.vertCap; ++v) {
+    if (!cornersAt[v]) continue;
+    ++v0;
+    if (root(v) == v) ++st.shells;
+    // One fan per vertex: the ring from its corner meets every corner at it.
+    if (closed) {
+      uint32_t walk = l0.vertCorner[v], n = 0;
+      do {
+        ++n;
+        walk = next(l0.twin[walk]);
+      } while (walk != l0.vertCorner[v] && n <= cornersAt[v]);
+      manifold &= n == cornersAt[v];
+    }
+  }
+  st.faces = aliveFaceCount();
+  st.triangles = 2 * st.faces;
+  st.edges = 2 * st.faces;                  // closed quads: four edges each, each shared by two
+  st.vertices = v0 + st.faces - f0;         // V - E + F is the shell's at every level
+  st.closed = closed;
+  st.manifold = manifold && closed;
+  st.oriented = oriented && closed;
+  st.volume = volume / 6.0;
+  return st;
+}
+
+size_t LiveSurface::memoryBytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  size_t total = bytes(baseAlive_) + bytes(baseData_) + bytes(ruleFirst_) + bytes(ruleLater_) + bytes(faceArea_) +
+                 bytes(changedBase_);
+  for (const Level& l : levels_)
+    total += bytes(l.cornerVert) + bytes(l.twin) + bytes(l.vertCorner) + bytes(l.pos) + bytes(l.faceMark) + bytes(l.vertMark);
+  return total;
+}
+
+uint32_t LiveSurface::innerTwin(uint32_t corner) const {
+  // The child twin rules of refineFaces(), read backwards: corners 1 and 2 of a child quad pair
+  // inside their parent; corners 0 and 3 lie on halves of a parent edge, inner as well.
+  std::function<uint32_t(uint32_t, int)> twinAt = [&](uint32_t c, int k) -> uint32_t {
+    const uint32_t i = c & 3u, p = c >> 2;
+    if (k == 0) return kNone;  // a shell edge: not inner
+    if (i == 1) return 4 * next(p) + 2;
+    if (i == 2) return 4 * prev(p) + 1;
+    if (i == 0) return 4 * next(twinAt(p, k - 1)) + 3;
+    return 4 * twinAt(prev(p), k - 1) + 0;
+  };
+  return twinAt(corner, level_);
 }
 
 bool LiveSurface::cornerOnBaseEdge(uint32_t corner) const {

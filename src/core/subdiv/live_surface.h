@@ -14,6 +14,8 @@
 // of refine() (refine.cpp), so both give the same mesh; tests compare them after random edits.
 #pragma once
 #include <cstdint>
+#include <deque>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -49,8 +51,13 @@ class LiveSurface {
   const glm::dvec3& position(uint32_t vertex) const { return top().pos[vertex]; }
   const glm::dvec3& cornerPosition(uint32_t corner) const { return top().pos[top().cornerVert[corner]]; }
   uint32_t twin(uint32_t corner) const { return top().twin[corner]; }
-  // Shading normals per corner (unit; crease angle kCreaseDegrees, flat faces their own normal).
-  const glm::vec3& cornerNormal(uint32_t corner) const { return cornerNormal_[corner]; }
+  // The twin of a corner whose edge lies inside its shell face (!cornerOnBaseEdge): it follows
+  // from the layout alone, so it holds for dead slots too.
+  uint32_t innerTwin(uint32_t corner) const;
+  // The shading normal at a corner (unit; crease angle kCreaseDegrees, flat faces their own
+  // normal), as cornerNormals() (normals.cpp) gives it. Computed when asked: only the GPU
+  // upload needs it, once per changed corner.
+  glm::vec3 cornerNormal(uint32_t corner) const;
   // Whether corner c's edge lies on an edge of the shell (a cube edge, drawn black).
   bool cornerOnBaseEdge(uint32_t corner) const;
   size_t aliveFaceCount() const { return size_t(aliveBase_) << (2 * level_); }
@@ -60,11 +67,29 @@ class LiveSurface {
   const std::vector<uint32_t>& changedBaseSlots() const { return changedBase_; }
   bool lastWasBuild() const { return lastWasBuild_; }
 
+  // What changed since a view last looked (several edits may come between two frames):
+  // the shell slots to redo, or everything (a build since, or too long ago).
+  struct Changes {
+    bool everything = false;
+    std::vector<uint32_t> slots;  // ascending, each once
+    bool empty() const { return !everything && slots.empty(); }
+  };
+  uint64_t serial() const { return serial_; }  // new on every build() and update(), unique across surfaces
+  Changes changesSince(uint64_t serial) const;
+
+  // The figures of analyze(toPolyMesh()) without building that mesh: counts follow from the
+  // shell's by Euler's formula (every level is a closed quad mesh of the same topology), the
+  // sidedness checks run on the shell's twins, volume and bounds are kept per shell slot and
+  // updated with the slots an edit changes. O(shell faces), not O(shown faces).
+  MeshStats stats() const;
+
   // The live faces as a compact PolyMesh (the display mesh for exports, stats and commands).
   // Faces come in slot order, so base face i is the i-th live shell slot (as Shell::buildMesh).
   void toPolyMesh(PolyMesh& out) const;
 
   static constexpr double kCreaseDegrees = 60.0;
+  // Bytes held by all levels (the benchmark's bytes per output quad).
+  size_t memoryBytes() const;
 
  private:
   struct Level {
@@ -90,7 +115,6 @@ class LiveSurface {
   static uint32_t lowestCornerAround(const Level& l, uint32_t corner);
   // Live faces of level k with a vertex among `verts`, added to `faces` (stamped, each once).
   void addRingFaces(int k, const std::vector<uint32_t>& verts, std::vector<uint32_t>& faces);
-  void computeNormals(const std::vector<uint32_t>& faces);
   void computeFaceNormals(const std::vector<uint32_t>& faces);
   void markChangedSlots(const std::vector<uint32_t>& topFaces, const std::vector<uint32_t>& deadSlots);
 
@@ -100,10 +124,18 @@ class LiveSurface {
   std::vector<uint8_t> baseAlive_;
   std::vector<FaceData> baseData_;
   std::vector<FaceRule> ruleFirst_, ruleLater_;
-  std::vector<glm::dvec3> faceArea_;  // top level: half the Newell vector per face
-  std::vector<glm::vec3> cornerNormal_;
+  std::vector<glm::vec3> faceArea_;  // top level: half the Newell vector per face
+  struct SlotFigures {
+    double volume = 0;  // six times the signed volume under the slot's faces
+    glm::dvec3 lo{0.0}, hi{0.0};
+  };
+  std::vector<SlotFigures> slotFigures_;
+  void updateSlotFigures(const std::vector<uint32_t>& slots);
   std::vector<uint32_t> changedBase_;
   bool lastWasBuild_ = true;
+  uint64_t serial_ = 0, buildSerial_ = 0;
+  std::deque<std::pair<uint64_t, std::vector<uint32_t>>> journal_;  // the last updates' slots
+  size_t journalSlots_ = 0;
 };
 
 }  // namespace bl

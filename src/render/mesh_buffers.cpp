@@ -1,0 +1,356 @@
+#include "render/mesh_buffers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+#include <glm/geometric.hpp>
+
+#include "core/mesh/normals.h"
+#include "render/gl.h"
+
+namespace bl::render {
+
+namespace {
+
+struct MeshVertex {
+  glm::vec3 pos;
+  glm::vec3 normal;
+  uint8_t color[4];
+};
+
+uint8_t channelByte(float v) { return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+
+void setColor(MeshVertex& v, const Rgba& c) {
+  v.color[0] = channelByte(c.r);
+  v.color[1] = channelByte(c.g);
+  v.color[2] = channelByte(c.b);
+  v.color[3] = channelByte(c.a);
+}
+
+// Calls fn(first, count) for runs of ascending `slots`, merging runs closer than `gap` (one
+// bigger write costs less than many small ones).
+template <class Fn>
+void forEachRun(const std::vector<uint32_t>& slots, uint32_t gap, Fn fn) {
+  size_t i = 0;
+  while (i < slots.size()) {
+    const uint32_t first = slots[i];
+    uint32_t last = first;
+    while (i + 1 < slots.size() && slots[i + 1] <= last + gap) last = slots[++i];
+    fn(first, last - first + 1);
+    ++i;
+  }
+}
+
+void bindMeshVertexLayout() {
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, pos));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, normal));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, color));
+}
+
+// Index buffers are written through GL_COPY_WRITE_BUFFER: the element array binding belongs to
+// whatever VAO is bound (ours, or the UI's), and writing through it would rebind that VAO's.
+unsigned bindForWrite(unsigned target, unsigned buffer) {
+  if (target == GL_ELEMENT_ARRAY_BUFFER) target = GL_COPY_WRITE_BUFFER;
+  glBindBuffer(target, buffer);
+  return target;
+}
+
+template <class T>
+void bufferData(unsigned target, unsigned buffer, const std::vector<T>& data, unsigned usage) {
+  target = bindForWrite(target, buffer);
+  glBufferData(target, GLsizeiptr(data.size() * sizeof(T)), data.empty() ? nullptr : data.data(), usage);
+}
+
+template <class T>
+void bufferSubData(unsigned target, unsigned buffer, size_t firstElement, const std::vector<T>& data) {
+  target = bindForWrite(target, buffer);
+  glBufferSubData(target, GLintptr(firstElement * sizeof(T)), GLsizeiptr(data.size() * sizeof(T)), data.data());
+}
+
+}  // namespace
+
+MeshBuffers::~MeshBuffers() {
+  for (unsigned b : {vbo_, tintVbo_, triangleIbo_, orderIbo_, cubeEdgeIbo_, subdivEdgeIbo_})
+    if (b) glDeleteBuffers(1, &b);
+  for (unsigned a : {vao_, transparentVao_, cubeEdgeVao_, subdivEdgeVao_})
+    if (a) glDeleteVertexArrays(1, &a);
+}
+
+void MeshBuffers::ensureObjects() {
+  if (vao_) return;
+  unsigned buffers[6];
+  glGenBuffers(6, buffers);
+  vbo_ = buffers[0];
+  tintVbo_ = buffers[1];
+  triangleIbo_ = buffers[2];
+  orderIbo_ = buffers[3];
+  cubeEdgeIbo_ = buffers[4];
+  subdivEdgeIbo_ = buffers[5];
+  unsigned arrays[4];
+  glGenVertexArrays(4, arrays);
+  vao_ = arrays[0];
+  transparentVao_ = arrays[1];
+  cubeEdgeVao_ = arrays[2];
+  subdivEdgeVao_ = arrays[3];
+  // Faces: position, normal, colour and tint; the element buffer is part of each VAO.
+  for (auto [vao, ibo] : {std::pair{vao_, triangleIbo_}, std::pair{transparentVao_, orderIbo_}}) {
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    bindMeshVertexLayout();
+    glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+  }
+  // Edges: positions only (the flat shader's colour comes as a constant attribute).
+  for (auto [vao, ibo] : {std::pair{cubeEdgeVao_, cubeEdgeIbo_}, std::pair{subdivEdgeVao_, subdivEdgeIbo_}}) {
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, pos));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+  }
+  glBindVertexArray(0);
+}
+
+// ---------------------------------------------------------------- whole PolyMesh
+
+void MeshBuffers::upload(const PolyMesh& mesh) {
+  ensureObjects();
+  surfaceMode_ = false;
+  const size_t nf = mesh.faceCount(), nc = mesh.corners.size();
+  const std::vector<glm::vec3> normals = cornerNormals(mesh, LiveSurface::kCreaseDegrees);
+  std::vector<MeshVertex> vertices(nc);
+  std::vector<uint32_t> triangles, cubeEdges, subdivEdges;
+  triangles.reserve(nc * 3);
+  vertexFace_.resize(nc);
+  transparentTris_.clear();
+  transparentCentroids_.clear();
+  cubeEdgeLength_ = subdivEdgeLength_ = 0;
+  cubeEdgeCount_ = subdivEdgeCount_ = 0;
+  bboxMin_ = glm::vec3(INFINITY);
+  bboxMax_ = glm::vec3(-INFINITY);
+  for (const glm::dvec3& p : mesh.positions) {
+    bboxMin_ = glm::min(bboxMin_, glm::vec3(p));
+    bboxMax_ = glm::max(bboxMax_, glm::vec3(p));
+  }
+  if (mesh.positions.empty()) bboxMin_ = bboxMax_ = glm::vec3(0.0f);
+  std::unordered_set<uint64_t> seen;
+  seen.reserve(nc);
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t start = mesh.faceStart[f], n = mesh.faceSize(f);
+    MeshVertex v;
+    setColor(v, mesh.faces[f].color);
+    for (uint32_t c = start; c < start + n; ++c) {
+      v.pos = glm::vec3(mesh.positions[mesh.corners[c]]);
+      v.normal = normals[c];
+      vertices[c] = v;
+      vertexFace_[c] = uint32_t(f);
+    }
+    std::vector<uint32_t>& tris = v.color[3] < 255 ? transparentTris_ : triangles;
+    for (uint32_t i = 1; i + 1 < n; ++i) {
+      tris.insert(tris.end(), {start, start + i, start + i + 1});
+      if (v.color[3] < 255)
+        transparentCentroids_.push_back((vertices[start].pos + vertices[start + i].pos + vertices[start + i + 1].pos) / 3.0f);
+    }
+    // Edges once each (a closed mesh lists every edge twice, once per side).
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t a = mesh.corners[start + i], b = mesh.corners[start + (i + 1) % n];
+      if (!seen.insert(a < b ? (uint64_t(a) << 32) | b : (uint64_t(b) << 32) | a).second) continue;
+      const bool onBase = start + i >= mesh.cornerOnBaseEdge.size() || mesh.cornerOnBaseEdge[start + i];
+      const float length = glm::length(vertices[start + i].pos - vertices[start + (i + 1) % n].pos);
+      (onBase ? cubeEdges : subdivEdges).insert((onBase ? cubeEdges : subdivEdges).end(), {start + i, start + (i + 1) % n});
+      (onBase ? cubeEdgeLength_ : subdivEdgeLength_) += length;
+      ++(onBase ? cubeEdgeCount_ : subdivEdgeCount_);
+    }
+  }
+  // Translucent triangles go in the order buffer only; the opaque list skips them.
+  faces_ = nf;
+  vertexCount_ = nc;
+  triangleIndexCount_ = triangles.size();
+  cubeEdgeIndexCount_ = cubeEdges.size();
+  subdivEdgeIndexCount_ = subdivEdges.size();
+  bufferData(GL_ARRAY_BUFFER, vbo_, vertices, GL_STATIC_DRAW);
+  bufferData(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_, triangles, GL_STATIC_DRAW);
+  bufferData(GL_ELEMENT_ARRAY_BUFFER, cubeEdgeIbo_, cubeEdges, GL_STATIC_DRAW);
+  bufferData(GL_ELEMENT_ARRAY_BUFFER, subdivEdgeIbo_, subdivEdges, GL_STATIC_DRAW);
+  sortedFor_ = glm::vec3(NAN);
+  order_.clear();
+  setTint({});
+}
+
+void MeshBuffers::setTint(const std::vector<uint8_t>& faceTint) {
+  std::vector<uint8_t> perVertex(vertexFace_.size(), 0);
+  for (size_t v = 0; v < vertexFace_.size(); ++v)
+    if (vertexFace_[v] < faceTint.size() && faceTint[vertexFace_[v]] == kTintSelected) perVertex[v] = 255;
+  bufferData(GL_ARRAY_BUFFER, tintVbo_, perVertex, GL_DYNAMIC_DRAW);
+}
+
+// ---------------------------------------------------------------- live surface
+
+size_t MeshBuffers::uploadSurface(const LiveSurface& s, const LiveSurface::Changes& changes) {
+  ensureObjects();
+  const uint32_t per = s.facesPerBaseSlot();
+  const size_t slots = s.baseSlots();
+  const bool whole = changes.everything || !surfaceMode_ || surfaceSlots_ != slots || surfacePer_ != per;
+  // Per slot: 4 vertices and 6 triangle indices per face; its cube edges (the 4 * 2^level
+  // segments of the shell face's sides; the neighbouring slot draws the same segments) and its
+  // inner subdivision edges (each once). The index lists depend on the layout only, so they
+  // are written once per layout; an edit rewrites vertices (a dead slot's are all zero: its
+  // triangles and lines are empty).
+  const uint32_t side = 1u << s.level();
+  cubeLinesPerSlot_ = 4 * side;
+  subdivLinesPerSlot_ = 2 * per - 2 * side;
+  size_t bytes = 0;
+  if (whole) {
+    surfaceMode_ = true;
+    surfaceSlots_ = slots;
+    surfacePer_ = per;
+    const size_t faces = slots * per;
+    vertexCount_ = 4 * faces;
+    triangleIndexCount_ = 6 * faces;
+    cubeEdgeIndexCount_ = 2 * cubeLinesPerSlot_ * slots;
+    subdivEdgeIndexCount_ = 2 * subdivLinesPerSlot_ * slots;
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_ * sizeof(MeshVertex)), nullptr, GL_DYNAMIC_DRAW);
+    std::vector<uint32_t> triangles(triangleIndexCount_), cube, subdiv;
+    cube.reserve(cubeEdgeIndexCount_);
+    subdiv.reserve(subdivEdgeIndexCount_);
+    for (uint32_t f = 0; f < faces; ++f) {
+      const uint32_t c0 = 4 * f;
+      const uint32_t quad[6] = {c0, c0 + 1, c0 + 2, c0, c0 + 2, c0 + 3};
+      std::copy(quad, quad + 6, &triangles[6 * size_t(f)]);
+      for (uint32_t i = 0; i < 4; ++i) {
+        const uint32_t c = c0 + i, other = c0 + ((i + 1) & 3);
+        if (s.cornerOnBaseEdge(c))
+          cube.insert(cube.end(), {c, other});
+        else if (c < s.innerTwin(c))
+          subdiv.insert(subdiv.end(), {c, other});
+      }
+    }
+    bufferData(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_, triangles, GL_STATIC_DRAW);
+    bufferData(GL_ELEMENT_ARRAY_BUFFER, cubeEdgeIbo_, cube, GL_STATIC_DRAW);
+    bufferData(GL_ELEMENT_ARRAY_BUFFER, subdivEdgeIbo_, subdiv, GL_STATIC_DRAW);
+    bufferData(GL_ARRAY_BUFFER, tintVbo_, std::vector<uint8_t>(vertexCount_, 0), GL_DYNAMIC_DRAW);
+    slotTranslucent_.assign(slots, 0);
+    slotAlive_.assign(slots, 0);
+    slotEdges_.assign(slots, SlotEdges());
+    translucentSlots_ = 0;
+    faces_ = 0;
+    cubeEdgeLength_ = subdivEdgeLength_ = 0;
+    cubeEdgeCount_ = subdivEdgeCount_ = 0;
+    vertexFace_.clear();
+    // In pieces, so that the staging copy stays small for a big model.
+    const uint32_t chunk = std::max<uint32_t>(1, 65536 / per);
+    for (uint32_t first = 0; first < slots; first += chunk)
+      writeSurfaceSlots(s, first, std::min<uint32_t>(chunk, uint32_t(slots - first)));
+    bytes = vertexCount_ * (sizeof(MeshVertex) + 1) + (triangleIndexCount_ + cubeEdgeIndexCount_ + subdivEdgeIndexCount_) * 4;
+    collectSurfaceTransparent(s);
+    return bytes;
+  }
+  const size_t translucentBefore = translucentSlots_;
+  bool translucentTouched = false;
+  for (uint32_t slot : changes.slots) translucentTouched |= slotTranslucent_[slot] != 0;
+  forEachRun(changes.slots, 8, [&](uint32_t first, uint32_t count) {
+    writeSurfaceSlots(s, first, count);
+    bytes += size_t(count) * per * 4 * sizeof(MeshVertex);
+  });
+  for (uint32_t slot : changes.slots) translucentTouched |= slotTranslucent_[slot] != 0;
+  if (translucentTouched || translucentSlots_ != translucentBefore) collectSurfaceTransparent(s);
+  return bytes;
+}
+
+void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32_t count) {
+  const uint32_t per = surfacePer_;
+  std::vector<MeshVertex> vertices(4 * size_t(count) * per);
+  for (uint32_t slot = first; slot < first + count; ++slot) {
+    const bool alive = s.baseAlive(slot);
+    SlotEdges edges;
+    MeshVertex v{};
+    if (alive) setColor(v, s.faceData(slot * per).color);
+    const bool translucent = alive && v.color[3] < 255;
+    if (alive)
+      for (uint32_t c = 4 * slot * per; c < 4 * (slot + 1) * per; ++c) {
+        v.pos = glm::vec3(s.cornerPosition(c));
+        v.normal = s.cornerNormal(c);
+        vertices[c - 4 * size_t(first) * per] = v;
+        // Edge lengths (for fading dense edges), each edge once: from its lower corner.
+        if (c > s.twin(c)) continue;
+        const float length = float(glm::length(s.cornerPosition((c & ~3u) | ((c + 1) & 3u)) - s.cornerPosition(c)));
+        if (s.cornerOnBaseEdge(c)) {
+          edges.cubeLength += length;
+          ++edges.cubeCount;
+        } else {
+          edges.subdivLength += length;
+          ++edges.subdivCount;
+        }
+      }
+    // Running totals: take out what the slot held, add what it holds now.
+    const SlotEdges& old = slotEdges_[slot];
+    cubeEdgeLength_ += double(edges.cubeLength) - double(old.cubeLength);
+    subdivEdgeLength_ += double(edges.subdivLength) - double(old.subdivLength);
+    cubeEdgeCount_ = cubeEdgeCount_ + edges.cubeCount - old.cubeCount;
+    subdivEdgeCount_ = subdivEdgeCount_ + edges.subdivCount - old.subdivCount;
+    slotEdges_[slot] = edges;
+    faces_ = faces_ + (alive ? per : 0) - (slotAlive_[slot] ? per : 0);
+    slotAlive_[slot] = alive;
+    translucentSlots_ = translucentSlots_ + translucent - slotTranslucent_[slot];
+    slotTranslucent_[slot] = translucent;
+  }
+  bufferSubData(GL_ARRAY_BUFFER, vbo_, 4 * size_t(first) * per, vertices);
+}
+
+void MeshBuffers::collectSurfaceTransparent(const LiveSurface& s) {
+  transparentTris_.clear();
+  transparentCentroids_.clear();
+  sortedFor_ = glm::vec3(NAN);
+  order_.clear();
+  if (!translucentSlots_) return;
+  const uint32_t per = surfacePer_;
+  for (uint32_t slot = 0; slot < surfaceSlots_; ++slot) {
+    if (!slotTranslucent_[slot]) continue;
+    for (uint32_t f = slot * per; f < (slot + 1) * per; ++f) {
+      const uint32_t c = 4 * f;
+      const uint32_t tris[2][3] = {{c, c + 1, c + 2}, {c, c + 2, c + 3}};
+      for (const auto& t : tris) {
+        transparentTris_.insert(transparentTris_.end(), t, t + 3);
+        transparentCentroids_.push_back(
+            glm::vec3((s.cornerPosition(t[0]) + s.cornerPosition(t[1]) + s.cornerPosition(t[2])) / 3.0));
+      }
+    }
+  }
+}
+
+void MeshBuffers::setSurfaceTint(const std::vector<uint8_t>& slotTint, const std::vector<uint32_t>& slots) {
+  if (!surfaceMode_) return;
+  const uint32_t per = surfacePer_;
+  forEachRun(slots, 8, [&](uint32_t first, uint32_t count) {
+    std::vector<uint8_t> bytes(size_t(count) * per * 4, 0);
+    for (uint32_t slot = first; slot < first + count; ++slot)
+      if (slot < slotTint.size() && slotTint[slot] == kTintSelected)
+        std::fill_n(bytes.begin() + (size_t(slot - first) * per * 4), per * 4, uint8_t(255));
+    bufferSubData(GL_ARRAY_BUFFER, tintVbo_, size_t(first) * per * 4, bytes);
+  });
+}
+
+void MeshBuffers::sortTransparent(const glm::vec3& eye) {
+  if (transparentTris_.empty() || eye == sortedFor_) return;
+  sortedFor_ = eye;
+  const size_t tris = transparentCentroids_.size();
+  std::vector<std::pair<float, uint32_t>> byDistance(tris);
+  for (size_t i = 0; i < tris; ++i) {
+    const glm::vec3 d = transparentCentroids_[i] - eye;
+    byDistance[i] = {-glm::dot(d, d), uint32_t(i)};  // farthest first
+  }
+  std::sort(byDistance.begin(), byDistance.end());
+  order_.resize(tris * 3);
+  for (size_t i = 0; i < tris; ++i)
+    for (uint32_t k = 0; k < 3; ++k) order_[i * 3 + k] = transparentTris_[byDistance[i].second * 3 + k];
+  bufferData(GL_ELEMENT_ARRAY_BUFFER, orderIbo_, order_, GL_DYNAMIC_DRAW);
+}
+
+}  // namespace bl::render

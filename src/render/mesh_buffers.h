@@ -1,0 +1,86 @@
+// The GPU copy of the drawn mesh, one layout for both kinds of mesh: a vertex per face corner
+// (position, shading normal, colour), triangles and edges as index lists into those vertices,
+// and the selection tint per vertex in a buffer of its own (the selection changes alone).
+//  - The live surface (modelling) keeps its slot layout on the GPU: corner c is vertex c, so an
+//    edit rewrites only the byte ranges of the shell slots it changed (glBufferSubData).
+//  - The post-processing mesh is uploaded whole.
+// Opaque faces are drawn from the triangle list (the opaque pass drops translucent fragments);
+// translucent triangles are drawn after, sorted back to front.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/mesh/poly_mesh.h"
+#include "core/subdiv/live_surface.h"
+
+namespace bl::render {
+
+// Per-face tint baked into the mesh buffers.
+enum FaceTint : uint8_t { kTintNone = 0, kTintSelected = 1 };
+
+class MeshBuffers {
+ public:
+  MeshBuffers() = default;
+  MeshBuffers(const MeshBuffers&) = delete;
+  MeshBuffers& operator=(const MeshBuffers&) = delete;
+  ~MeshBuffers();
+
+  // A whole PolyMesh (clears the tint). Shading normals from cornerNormals() (core/mesh/normals.h).
+  void upload(const PolyMesh& mesh);
+  // One FaceTint per face of the uploaded PolyMesh (empty: none).
+  void setTint(const std::vector<uint8_t>& faceTint);
+
+  // The live surface: everything, or only the slots in `changes`. Returns the bytes written.
+  size_t uploadSurface(const LiveSurface& surface, const LiveSurface::Changes& changes);
+  // One FaceTint per shell slot; rewrites the given slots (ascending).
+  void setSurfaceTint(const std::vector<uint8_t>& slotTint, const std::vector<uint32_t>& slots);
+  bool holdsSurface() const { return surfaceMode_; }
+
+  bool empty() const { return faces_ == 0; }
+  glm::vec3 bboxMin() const { return bboxMin_; }
+  glm::vec3 bboxMax() const { return bboxMax_; }
+  void setBounds(const glm::vec3& lo, const glm::vec3& hi) {
+    bboxMin_ = lo;
+    bboxMax_ = hi;
+  }
+
+ private:
+  friend class Renderer;
+  struct SlotEdges {
+    float cubeLength = 0, subdivLength = 0;
+    uint32_t cubeCount = 0, subdivCount = 0;
+  };
+  void ensureObjects();
+  void sortTransparent(const glm::vec3& eye);
+  void writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32_t count);
+  void collectSurfaceTransparent(const LiveSurface& s);
+  float meanCubeEdge() const { return cubeEdgeCount_ ? float(cubeEdgeLength_ / double(cubeEdgeCount_)) : 1.0f; }
+  float meanSubdivEdge() const { return subdivEdgeCount_ ? float(subdivEdgeLength_ / double(subdivEdgeCount_)) : 1.0f; }
+
+  unsigned vao_ = 0, transparentVao_ = 0, cubeEdgeVao_ = 0, subdivEdgeVao_ = 0;
+  unsigned vbo_ = 0, tintVbo_ = 0, triangleIbo_ = 0, orderIbo_ = 0, cubeEdgeIbo_ = 0, subdivEdgeIbo_ = 0;
+  size_t faces_ = 0;  // live faces
+  size_t vertexCount_ = 0, triangleIndexCount_ = 0, cubeEdgeIndexCount_ = 0, subdivEdgeIndexCount_ = 0;
+  double cubeEdgeLength_ = 0, subdivEdgeLength_ = 0;  // summed world lengths, for fading dense edges
+  size_t cubeEdgeCount_ = 0, subdivEdgeCount_ = 0;
+  std::vector<uint32_t> transparentTris_;         // 3 vertex indices per translucent triangle
+  std::vector<glm::vec3> transparentCentroids_;   // one per translucent triangle
+  std::vector<uint32_t> order_;
+  glm::vec3 sortedFor_{NAN};
+  glm::vec3 bboxMin_{0.0f}, bboxMax_{0.0f};
+
+  std::vector<uint32_t> vertexFace_;  // PolyMesh: the face of each vertex, for setTint
+  // Live surface: its layout and what each slot holds.
+  bool surfaceMode_ = false;
+  size_t surfaceSlots_ = 0;
+  uint32_t surfacePer_ = 0;
+  std::vector<uint8_t> slotTranslucent_, slotAlive_;
+  std::vector<SlotEdges> slotEdges_;
+  size_t translucentSlots_ = 0;
+  uint32_t cubeLinesPerSlot_ = 0, subdivLinesPerSlot_ = 0;
+};
+
+}  // namespace bl::render

@@ -1,0 +1,75 @@
+// The editor's pipeline measured in the browser (tools/bench browser): headless Chromium opens
+// the benchmark models as a user would (bricklayer.open, like a dropped file), shows them at
+// levels 1 and 2, and makes 20 single-cube edits (add, then undo) through the JS API.
+// Per edit it prints the median main-thread time of the call itself (the command: cubes, shell,
+// live surface) and of the frame's sync (GPU buffers, picking, selection), from the editor's
+// own stage timings (View > Frame times keeps them), and the wall time until the second
+// animation frame after the call minus an idle one. SwiftShader's raster is in that last figure
+// only: it is the software GPU's, not the editor's.
+//   BL_E2E_URL=http://127.0.0.1:PORT/ node tests/bench/browser.mjs MODEL_DIR
+import fs from 'node:fs';
+import path from 'node:path';
+import { openEditor } from '../e2e/helpers.mjs';
+
+const dir = process.argv[2];
+if (!dir) throw new Error('usage: browser.mjs MODEL_DIR (written by bl_bench models DIR)');
+const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s.length ? s[Math.floor(s.length / 2)] : NaN; };
+const line = (what, ms) => console.log(`${what.padEnd(64)} ${ms.toFixed(2).padStart(10)}`);
+
+// Wall time from now until two animation frames have passed (the first frame that shows a change).
+async function untilDrawn(page, fn) {
+  return page.evaluate(async (src) => {
+    const run = new Function('api', src);
+    const two = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    const t0 = performance.now();
+    const result = run(window.bricklayer);
+    await two();
+    return { ms: performance.now() - t0, result };
+  }, fn);
+}
+
+const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+console.log(`${'browser benchmark (median of 20 edits; ms)'.padEnd(64)} ${'ms'.padStart(10)}`);
+for (const name of ['sponge.brl', 'terrain.brl']) {
+  const bytes = [...fs.readFileSync(path.join(dir, name))];
+  const opened = await page.evaluate(async (b) => {
+    const t0 = performance.now();
+    const r = window.bricklayer.open(new Uint8Array(b), 'model.brl');
+    await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+    return { ms: performance.now() - t0, r, cubes: window.bricklayer.state().document };
+  }, bytes);
+  const cubes = (await page.evaluate(() => window.bricklayer.stats())).cubes;
+  line(`open ${name} (${cubes} cubes), until drawn`, opened.ms);
+  for (const level of [1, 2]) {
+    const shown = await untilDrawn(page, `return api.run({op: 'setSubdivLevel', level: ${level}})`);
+    if (!shown.result.ok) throw new Error(JSON.stringify(shown.result));
+    line(`  level ${level}: switch, until drawn`, shown.ms);
+    const idle = [];
+    for (let i = 0; i < 5; ++i) idle.push((await untilDrawn(page, 'return null')).ms);
+    const call = [], sync = [], drawn = [], stages = { mesh: [], buffers: [], picking: [], selection: [] };
+    let seed = 12345;
+    const rnd = (n) => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed % n; };
+    for (let edit = 0; edit < 20; ++edit) {
+      // An empty cell inside the model's box: the hard case (contacts all around).
+      let r;
+      for (let tries = 0; tries < 200; ++tries) {
+        const x = rnd(27), y = rnd(name.startsWith('terrain') ? 7 : 27), z = rnd(27);
+        r = await untilDrawn(page, `const t0 = performance.now(); const r = api.run({op: 'addCube', x: ${x}, y: ${y}, z: ${z}}); return {r, ms: performance.now() - t0};`);
+        if (r.result.r.ok) break;
+      }
+      if (!r.result.r.ok) throw new Error('no free cell found');
+      const t = (await page.evaluate(() => window.bricklayer._debug())).frameTimes.lastEdit;
+      call.push(r.result.ms);
+      drawn.push(r.ms - median(idle));
+      sync.push(t.mesh + t.buffers + t.picking + t.selection);
+      for (const k of Object.keys(stages)) stages[k].push(t[k]);
+      await untilDrawn(page, 'return api.undo()');
+    }
+    line(`  level ${level}: edit, JS call (command: cubes, shell, surface)`, median(call));
+    line(`  level ${level}: edit, frame sync (buffers ${median(stages.buffers).toFixed(2)}, picking ${median(stages.picking).toFixed(2)}, tint ${median(stages.selection).toFixed(2)})`, median(sync));
+    line(`  level ${level}: edit, until drawn minus an idle frame (with raster)`, median(drawn));
+  }
+  await page.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 0 }));
+}
+if (errors.length) console.log('page errors:', errors.join('\n'));
+await browser.close();
