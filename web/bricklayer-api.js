@@ -300,6 +300,7 @@
   // ---- autosave: unsaved work goes to IndexedDB every few seconds and comes back at the next start
   // (as one undoable step: Ctrl+Z returns to the start model). Saving as .brl clears it.
   const AUTOSAVE_MS = 2000;
+  const AUTOSAVE_SLICE_MS = 1.0;  // the file is written a slice per frame: never a long hold
   function idb(mode, fn) {
     return new Promise(function (resolve, reject) {
       if (!window.indexedDB) { reject(new Error('no IndexedDB')); return; }
@@ -316,8 +317,9 @@
     });
   }
   let autosavedRevision = null;
+  let autosaveJob = null;  // the file being written: {revision, document, steps, longestMs, totalMs}
   function autosave() {
-    if (!isReady || stoppedReason) return;
+    if (!isReady || stoppedReason || autosaveJob) return;
     let st;
     try { st = takeJson(Module._bl_state()); } catch (e) { return; }
     if (!st.ok) return;
@@ -329,18 +331,56 @@
       return;
     }
     if (st.revision === autosavedRevision) return;
-    // state() is cheap; stats() analyses the whole mesh (edges sorted), which an autosave needs not.
-    const bytes = api.export('brl', st.phase === 'modelling' ? { subdiv: 0 } : {});
-    if (!(bytes instanceof Uint8Array)) return;
-    autosavedRevision = st.revision;
-    const record = { bytes: bytes, document: st.document || 'untitled', time: Date.now() };
+    let begun;
+    const t0 = performance.now();
+    try { begun = takeJson(Module._bl_autosave_begin()); } catch (e) { return; }
+    const beginMs = performance.now() - t0;
+    if (!begun.ok) return;
+    autosaveJob = { revision: begun.revision, document: begun.document, steps: 1, longestMs: beginMs, totalMs: beginMs,
+      beginMs: beginMs, parts: [] };
+    nextAutosaveSlice();  // begin copied the cubes: that was this frame's share
+  }
+  function nextAutosaveSlice() {
+    if (document.hidden) setTimeout(autosaveSlice, 16); else requestAnimationFrame(autosaveSlice);
+  }
+  // One slice now, the next at the next frame (or soon, in a hidden tab), until the file is whole.
+  function autosaveSlice() {
+    const job = autosaveJob;
+    if (!job || stoppedReason) { autosaveJob = null; return; }
+    const t0 = performance.now();
+    let done;
+    try { done = Module._bl_autosave_step(AUTOSAVE_SLICE_MS) === 1; } catch (e) { autosaveJob = null; return; }
+    const ptr = Module._bl_autosave_data(), size = Module._bl_autosave_size();
+    job.parts.push(Module.HEAPU8.slice(ptr, ptr + size));  // this slice's piece of the file
+    const ms = performance.now() - t0;
+    job.steps += 1;
+    job.totalMs += ms;
+    job.longestMs = Math.max(job.longestMs, ms);
+    if (!done) {
+      nextAutosaveSlice();
+      return;
+    }
+    autosaveJob = null;
+    autosavedRevision = job.revision;
+    // The pieces become one Blob: no big copy on the main thread.
+    const file = new Blob(job.parts);
+    api._metrics.autosave = { steps: job.steps, longestMs: job.longestMs, totalMs: job.totalMs, bytes: file.size,
+      beginMs: job.beginMs };
+    const record = { bytes: file, document: job.document || 'untitled', time: Date.now() };
     idb('readwrite', function (s) { return s.put(record, 'current'); }).catch(function () {});
   }
   function restoreAutosave() {
     return idb('readonly', function (s) { return s.get('current'); }).then(function (saved) {
-      if (!saved || !(saved.bytes instanceof Uint8Array)) return;
+      if (!saved) return null;
+      // A Blob of the file's pieces (older records hold the bytes themselves).
+      if (saved.bytes instanceof Blob)
+        return saved.bytes.arrayBuffer().then(function (b) { return { saved: saved, bytes: new Uint8Array(b) }; });
+      return saved.bytes instanceof Uint8Array ? { saved: saved, bytes: saved.bytes } : null;
+    }).then(function (found) {
+      if (!found) return;
+      const saved = found.saved;
       const before = revision();
-      api._deliverFile(saved.bytes, saved.document + '.brl', false);
+      api._deliverFile(found.bytes, saved.document + '.brl', false);
       if (revision() === before) {  // it did not open: keep the start model, forget the record
         idb('readwrite', function (s) { return s.delete('current'); }).catch(function () {});
         return;

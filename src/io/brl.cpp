@@ -11,6 +11,8 @@
 #include <unordered_map>
 
 #include "io/format.h"
+
+#include "core/stopwatch.h"
 #include "io/io_util.h"
 
 namespace bl::io {
@@ -293,6 +295,12 @@ void appendFace(detail::TextOut& out, const FaceAttr& a) {
 
 const char* kHeader = "# BRL File Saved from Bricklayer\n";
 
+void appendCube(detail::TextOut& out, const Cube& c) {
+  out << "cube " << c.cell.x << ' ' << c.cell.y << ' ' << c.cell.z;
+  for (const FaceAttr& a : c.faces) appendFace(out, a);
+  out << '\n';
+}
+
 }  // namespace
 
 Result<LoadedModel> readBrl(const Bytes& bytes) {
@@ -325,11 +333,7 @@ Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOpti
       return std::tie(a->cell.x, a->cell.y, a->cell.z) < std::tie(b->cell.x, b->cell.y, b->cell.z);
     });
     out.reserve(cubes.size() * 400);  // a cube with 8-bit colours and preset factors: ~300-450 bytes
-    for (const Cube* c : cubes) {
-      out << "cube " << c->cell.x << ' ' << c->cell.y << ' ' << c->cell.z;
-      for (const FaceAttr& a : c->faces) appendFace(out, a);
-      out << '\n';
-    }
+    for (const Cube* c : cubes) appendCube(out, *c);
     return std::vector<OutputFile>{std::move(file)};
   }
   Status s = detail::checkExportMesh(in, o);
@@ -364,6 +368,51 @@ Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOpti
     out << (d.smooth ? " 1\n" : " 0\n");
   }
   return std::vector<OutputFile>{std::move(file)};
+}
+
+// ---- BrlCubeWriter ----
+
+void BrlCubeWriter::begin(const CubeGrid& grid) {
+  cubes_ = grid.cubes();
+  next_ = 0;
+  writing_ = true;
+  ++pass_;
+  out_.clear();
+  detail::TextOut out(out_);
+  out << kHeader << "type 1\n";
+}
+
+bool BrlCubeWriter::step(double budgetMs) {
+  if (!writing_) return true;
+  Stopwatch clock;
+  detail::TextOut out(out_);
+  Bytes scratch;
+  while (next_ < cubes_.size()) {
+    const Cube& c = cubes_[next_++];
+    Line& line = lines_[CubeGrid::key(c.cell)];
+    if (line.text.empty() || line.cube != c) {
+      scratch.clear();
+      detail::TextOut text(scratch);
+      appendCube(text, c);
+      line.cube = c;
+      line.text.assign(scratch.begin(), scratch.end());
+    }
+    line.pass = pass_;
+    out << std::string_view(line.text);
+    if ((next_ & 15) == 0 && clock.elapsedMs() > budgetMs) return false;
+  }
+  // Forget the lines of cubes that are gone, once they are many (a pass over all lines costs a
+  // slice of its own).
+  if (lines_.size() > cubes_.size() + cubes_.size() / 2 + 1024)
+    for (auto it = lines_.begin(); it != lines_.end();) it = it->second.pass == pass_ ? std::next(it) : lines_.erase(it);
+  writing_ = false;
+  return true;
+}
+
+Bytes BrlCubeWriter::takeWritten() {
+  Bytes piece;
+  piece.swap(out_);
+  return piece;
 }
 
 }  // namespace bl::io

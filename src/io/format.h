@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/grid/cube_grid.h"
@@ -64,6 +65,33 @@ Result<std::vector<OutputFile>> writeStlBinary(const ExportInput& in, const Expo
 Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const ExportOptions& o);
 Result<std::vector<OutputFile>> writeGlb(const ExportInput& in, const ExportOptions& o);
 Result<std::vector<OutputFile>> writeGltf(const ExportInput& in, const ExportOptions& o);
+
+// A BRL type 1 file written a piece at a time (the browser's autosave: a slice per frame, so a
+// big model never holds the page). begin() takes a copy of the cubes, so edits made while it
+// writes do not mix into the file; the line of a cube unchanged since the previous file is
+// copied, not printed again. Cubes come in storage order, not sorted as writeBrl() sorts them.
+// The file comes in pieces too: takeWritten() gives what was written since it was last called.
+class BrlCubeWriter {
+ public:
+  void begin(const CubeGrid& grid);
+  // Writes cubes for about `budgetMs`; true when the file is complete.
+  bool step(double budgetMs);
+  bool writing() const { return writing_; }
+  Bytes takeWritten();
+
+ private:
+  struct Line {
+    Cube cube;
+    std::string text;
+    uint32_t pass = 0;
+  };
+  std::vector<Cube> cubes_;
+  size_t next_ = 0;
+  bool writing_ = false;
+  Bytes out_;
+  std::unordered_map<CellKey, Line> lines_;
+  uint32_t pass_ = 0;
+};
 
 // Limits against absurd files (a clear message, not an out-of-memory crash).
 constexpr size_t kMaxFileBytes = size_t(512) << 20;

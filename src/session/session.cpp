@@ -138,4 +138,27 @@ Result<ExportRequest> exportRequestFromJson(const std::string& format, const Jso
   return req;
 }
 
+void Session::beginAutosave() {
+  autosaveMeshPending_ = false;
+  if (editor.phase() == Phase::Modelling) {
+    autosaveCubes_.begin(editor.grid());
+    return;
+  }
+  io::ExportInput in;
+  in.mesh = &editor.postMesh();
+  auto files = io::writeBrl(in, io::ExportOptions());
+  autosaveMesh_ = files.ok() ? std::move(files->front().bytes) : io::Bytes();
+  autosaveMeshPending_ = true;
+}
+
+io::Bytes Session::stepAutosave(double budgetMs, bool& done) {
+  if (autosaveMeshPending_) {
+    autosaveMeshPending_ = false;
+    done = true;
+    return std::move(autosaveMesh_);
+  }
+  done = autosaveCubes_.step(budgetMs);
+  return autosaveCubes_.takeWritten();
+}
+
 }  // namespace bl

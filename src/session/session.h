@@ -44,8 +44,18 @@ class Session {
   // The files an export writes (OBJ gives .obj and .mtl).
   Result<std::vector<io::OutputFile>> exportFiles(const ExportRequest& request) const;
 
+  // The browser's autosave: a BRL file of the model as it is now, written a slice at a time
+  // (io::BrlCubeWriter) so that a big model never holds a frame for long. A post-processing
+  // mesh is written whole by beginAutosave(). Each step gives the bytes written in it (the
+  // pieces of the file in order); `done` is set by the last.
+  void beginAutosave();
+  io::Bytes stepAutosave(double budgetMs, bool& done);
+
  private:
   Report report_;
+  io::BrlCubeWriter autosaveCubes_;
+  io::Bytes autosaveMesh_;
+  bool autosaveMeshPending_ = false;
 };
 
 // Parses {"format": "glb", "scale": 1, "subdiv": 2} (the JS API's export options).

@@ -295,14 +295,20 @@ int main(int argc, char** argv) {
 #endif
     }
   }
-  // One edit through the Editor, then the view at level 1 and 2 (what a user waits for).
+  // One edit through the Editor, up to the surface the view draws (the GPU upload is the
+  // browser benchmark's), and the compact display mesh that exports and stats() used to need.
   for (int level : {0, 1, 2}) {
     Editor e;
     e.replaceWithCubes(box(32), "bench");
     e.run({{"op", "setSubdivLevel"}, {"level", level}});
-    e.displayMesh();
+    e.surface();
     int i = 0;
-    std::printf("%-52s %12.2f\n", ("edit + live view, 32768 cubes, level " + std::to_string(level)).c_str(), bestMs(runs, [&] {
+    std::printf("%-52s %12.2f\n", ("edit + live surface, 32768 cubes, level " + std::to_string(level)).c_str(), bestMs(runs, [&] {
+                  e.run({{"op", "addCube"}, {"x", 40 + i++}, {"y", 0}, {"z", 0}});
+                  e.surface();
+                }));
+    std::printf("%-52s %12.2f\n", ("  then stats(), level " + std::to_string(level)).c_str(), bestMs(runs, [&] { e.stats(); }));
+    std::printf("%-52s %12.2f\n", ("  compact display mesh (exports), level " + std::to_string(level)).c_str(), bestMs(runs, [&] {
                   e.run({{"op", "addCube"}, {"x", 40 + i++}, {"y", 0}, {"z", 0}});
                   e.displayMesh();
                 }));

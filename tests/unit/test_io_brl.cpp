@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "core_test_util.h"
 #include "io_test_util.h"
 
 using namespace bl;
@@ -378,6 +379,48 @@ TEST_CASE("BRL numbers: what strtod reads of a decimal token, also with a leadin
     } else {
       REQUIRE(r.ok());
       CHECK(bitsOf(r->mesh->positions[0].x) == bitsOf(want));
+    }
+  }
+}
+
+TEST_CASE("the autosave's BRL writer: a slice at a time, unchanged lines reused, the model as it was at the start",
+          "[io][brl]") {
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> coord(0, 20);
+  CubeGrid grid;
+  for (int i = 0; i < 3000; ++i) {
+    Cube c = bl::test::cubeWith({coord(rng), coord(rng), coord(rng)}, i % 3 ? Preset::Sphere : Preset::Block,
+                                {float(i % 256) / 255.0f, 0.25f, 0.5f, 1.0f});
+    grid.put(c);
+  }
+  io::BrlCubeWriter writer;
+  for (int pass = 0; pass < 3; ++pass) {
+    const CubeGrid atStart = grid;
+    writer.begin(grid);
+    int steps = 0;
+    io::Bytes bytes;
+    for (bool done = false; !done;) {
+      done = writer.step(0.0);  // the smallest slices: 16 cubes each
+      const io::Bytes piece = writer.takeWritten();
+      bytes.insert(bytes.end(), piece.begin(), piece.end());
+      if (done) break;
+      ++steps;
+      // Edits while the file is being written do not reach it.
+      grid.remove(grid.cubes().front().cell);
+      Cube late = bl::test::cubeWith({30 + steps, 0, 0}, Preset::Octahedron);
+      grid.put(late);
+    }
+    CHECK(steps >= int(atStart.size() / 16) - 1);
+    auto read = io::readBrl(bytes);
+    REQUIRE(read.ok());
+    REQUIRE(read->cubes);
+    CHECK(read->cubes->sameModel(atStart));
+    CHECK(writer.takeWritten().empty());  // every piece taken once
+    // Change some cubes' colours: their lines are printed anew, the others copied.
+    for (int i = 0; i < 50; ++i) {
+      Cube c = grid.cubes()[size_t(i * 7) % grid.size()];
+      c.faces[2].color = {0.9f, 0.1f, float(pass) / 3.0f, 0.5f};
+      grid.put(c);
     }
   }
 }

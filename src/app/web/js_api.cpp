@@ -30,6 +30,7 @@ ShowMessageFn g_showMessage;
 OpenFileFn g_openFile;
 std::string g_lastMessage;
 std::vector<io::OutputFile> g_exported;
+io::Bytes g_autosaved;
 
 char* dupString(const std::string& s) {
   char* out = static_cast<char*>(std::malloc(s.size() + 1));
@@ -134,6 +135,22 @@ EMSCRIPTEN_KEEPALIVE size_t bl_export_size(int i) {
   if (i < 0 || size_t(i) >= g_exported.size()) return 0;
   return g_exported[size_t(i)].bytes.size();
 }
+
+EMSCRIPTEN_KEEPALIVE char* bl_autosave_begin() {
+  g_autosaved.clear();
+  if (!g_session) return fail("the editor is not ready");
+  g_session->beginAutosave();
+  return bl_state();
+}
+
+EMSCRIPTEN_KEEPALIVE int bl_autosave_step(double budgetMs) {
+  bool done = true;
+  g_autosaved = g_session ? g_session->stepAutosave(budgetMs, done) : bl::io::Bytes();
+  return done ? 1 : 0;
+}
+
+EMSCRIPTEN_KEEPALIVE const uint8_t* bl_autosave_data() { return g_autosaved.data(); }
+EMSCRIPTEN_KEEPALIVE size_t bl_autosave_size() { return g_autosaved.size(); }
 
 EMSCRIPTEN_KEEPALIVE char* bl_stats() {
   if (!g_session) return fail("the editor is not ready");
