@@ -804,7 +804,9 @@ void EditorUi::noteEditTimes() {
   if (mainView_.meshGeneration() == timedGeneration_) return;
   timedGeneration_ = mainView_.meshGeneration();
   const render::SyncTimes& t = mainView_.lastSyncTimes();
-  lastEdit_ = {session_.lastReport().ms, t.mesh, t.buffers, t.picking, t.selection, mainView_.liveFaceCount()};
+  const size_t slotsTotal = mainView_.surface() ? mainView_.surface()->baseSlots() : t.slotsRedone;
+  lastEdit_ = {session_.lastReport().ms, t.mesh, t.buffers, t.picking, t.selection, mainView_.liveFaceCount(),
+               t.slotsRedone, slotsTotal, t.bytesUploaded};
 }
 
 void EditorUi::frameTimesOverlay() {
@@ -814,8 +816,9 @@ void EditorUi::frameTimesOverlay() {
   std::snprintf(text, sizeof text,
                 "frame %.1f ms (avg %.1f): widgets %.1f, draw %.1f\n"
                 "last edit: command %.1f, mesh %.1f, buffers %.1f, picking %.1f, selection %.1f ms\n"
-                "%zu faces drawn",
-                frameMs_, frameMsAverage_, widgetsMs_, drawMs_, e.command, e.mesh, e.buffers, e.picking, e.selection, e.faces);
+                "%zu faces drawn; the edit redid %zu of %zu shell slots, %.0f KB to the GPU",
+                frameMs_, frameMsAverage_, widgetsMs_, drawMs_, e.command, e.mesh, e.buffers, e.picking, e.selection, e.faces,
+                e.slots, e.slotsTotal, double(e.bytes) / 1024.0);
   const ImVec2 size = ImGui::CalcTextSize(text);
   const ImVec2 at(viewRect_.x + viewRect_.w - size.x - 14.0f, viewRect_.y + 8.0f);
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -907,7 +910,8 @@ Json EditorUi::debugState() const {
         {"frameMs", frameMs_},
         {"lastEdit",
          {{"command", lastEdit_.command}, {"mesh", lastEdit_.mesh}, {"buffers", lastEdit_.buffers},
-          {"picking", lastEdit_.picking}, {"selection", lastEdit_.selection}, {"faces", lastEdit_.faces}}}}},
+          {"picking", lastEdit_.picking}, {"selection", lastEdit_.selection}, {"faces", lastEdit_.faces},
+          {"slots", lastEdit_.slots}, {"slotsTotal", lastEdit_.slotsTotal}, {"bytes", lastEdit_.bytes}}}}},
       // The Post-processing tab's Position fields: values, relative flags, the selection's centre.
       {"postFields",
        {{"values", {ppPos_[0], ppPos_[1], ppPos_[2]}},

@@ -190,6 +190,7 @@ class EditorUi {
   struct EditTimes {
     double command = 0, mesh = 0, buffers = 0, picking = 0, selection = 0;
     size_t faces = 0;
+    size_t slots = 0, slotsTotal = 0, bytes = 0;  // shell slots redone of all, bytes sent to the GPU
   } lastEdit_;
   uint64_t timedGeneration_ = 0;
   void noteEditTimes();

@@ -70,6 +70,15 @@ for (const name of ['sponge.brl', 'terrain.brl']) {
     line(`  level ${level}: edit, until drawn minus an idle frame (with raster)`, median(drawn));
   }
   await page.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 0 }));
+  // The autosave of unsaved work (every 2 s): written a slice per frame. Two rounds: the second
+  // reuses the text of unchanged cubes.
+  for (let round = 1; round <= 2; ++round) {
+    await page.evaluate(() => window.bricklayer.run({ op: 'addCube', x: 60, y: 0, z: 0 }));
+    await page.waitForTimeout(3500);
+    const a = await page.evaluate(() => window.bricklayer._metrics.autosave);
+    line(`  autosave ${round}: longest slice (of ${a.steps}; ${a.totalMs.toFixed(1)} ms in all)`, a.longestMs);
+    await page.evaluate(() => window.bricklayer.undo());
+  }
 }
 if (errors.length) console.log('page errors:', errors.join('\n'));
 await browser.close();

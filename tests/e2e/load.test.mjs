@@ -180,6 +180,14 @@ test('View > Frame times shows the frame time and the last edit by stage', async
     assert.ok(t.frameMs > 0, 'a frame time');
     assert.ok(t.lastEdit.faces > 1000, 'the level-2 spaceship is what was timed');
     assert.ok(t.lastEdit.mesh > 0 && t.lastEdit.buffers > 0 && t.lastEdit.picking > 0, `stages timed: ${JSON.stringify(t.lastEdit)}`);
+    assert.equal(t.lastEdit.slots, t.lastEdit.slotsTotal, 'a level change redoes every shell slot');
+    const whole = t.lastEdit.bytes;
+    // One cube added away from the model: only the slots it reached are redone and uploaded.
+    await page.evaluate(() => window.bricklayer.run({ op: 'addCube', x: 40, y: 0, z: 0 }));
+    await nextFrames(page, 4);
+    const edit = (await debug(page)).frameTimes.lastEdit;
+    assert.ok(edit.slots >= 6 && edit.slots < edit.slotsTotal / 4, `a local edit: ${JSON.stringify(edit)}`);
+    assert.ok(edit.bytes > 0 && edit.bytes < whole / 4, `only the changed ranges uploaded: ${edit.bytes} of ${whole} bytes`);
     await screenshot(page, 'frame-times');
     assert.deepEqual(errors, []);
   } finally {

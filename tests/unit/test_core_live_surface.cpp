@@ -301,6 +301,22 @@ TEST_CASE("views learn what changed since they last looked, over several edits o
   for (uint32_t s : first) CHECK(std::binary_search(both.slots.begin(), both.slots.end(), s));
   for (uint32_t s : live.changedBaseSlots()) CHECK(std::binary_search(both.slots.begin(), both.slots.end(), s));
   CHECK(std::is_sorted(both.slots.begin(), both.slots.end()));
+  // Another surface updated in between (the preview's) takes serials too: still only what changed.
+  {
+    CubeGrid otherGrid = test::gridOf({{0, 0, 0}});
+    Shell otherShell;
+    otherShell.rebuild(otherGrid);
+    LiveSurface other;
+    other.build(otherShell, otherGrid, 1);
+    const uint64_t before = live.serial();
+    other.build(otherShell, otherGrid, 2);
+    grid.remove({7, 1, 0});
+    shell.update(grid, {{7, 1, 0}});
+    live.update(shell, grid);
+    const LiveSurface::Changes one = live.changesSince(before);
+    CHECK_FALSE(one.everything);
+    CHECK(one.slots == live.changedBaseSlots());
+  }
   // A build (level change) means everything; and another surface's serial is never taken for ours.
   const uint64_t beforeBuild = live.serial();
   live.build(shell, grid, 2);

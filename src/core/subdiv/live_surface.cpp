@@ -103,7 +103,7 @@ void LiveSurface::build(const Shell& shell, const CubeGrid& grid, int level) {
   for (uint32_t s = 0; s < changedBase_.size(); ++s) changedBase_[s] = s;
   updateSlotFigures(changedBase_);
   lastWasBuild_ = true;
-  buildSerial_ = serial_ = nextSerial();
+  buildSerial_ = serial_ = journalFrom_ = nextSerial();
   journal_.clear();
   journalSlots_ = 0;
 }
@@ -111,7 +111,9 @@ void LiveSurface::build(const Shell& shell, const CubeGrid& grid, int level) {
 LiveSurface::Changes LiveSurface::changesSince(uint64_t serial) const {
   Changes out;
   if (serial == serial_) return out;
-  if (serial < buildSerial_ || journal_.empty() || journal_.front().first > serial + 1) {
+  // Serials are shared by all surfaces: one from before our last build, from before what the
+  // journal still holds, or from another surface made after ours means: redo everything.
+  if (serial < buildSerial_ || serial < journalFrom_ || serial > serial_) {
     out.everything = true;
     return out;
   }
@@ -208,6 +210,7 @@ void LiveSurface::update(const Shell& shell, const CubeGrid& grid) {
   // Past a few dozen edits (or a fair part of the model) a view redraws everything anyway.
   while (journal_.size() > 64 || (journal_.size() > 1 && journalSlots_ > baseAlive_.size() / 2)) {
     journalSlots_ -= journal_.front().second.size();
+    journalFrom_ = journal_.front().first;
     journal_.pop_front();
   }
 }

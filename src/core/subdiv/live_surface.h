@@ -134,6 +134,7 @@ class LiveSurface {
   std::vector<uint32_t> changedBase_;
   bool lastWasBuild_ = true;
   uint64_t serial_ = 0, buildSerial_ = 0;
+  uint64_t journalFrom_ = 0;  // the journal holds every update after this serial
   std::deque<std::pair<uint64_t, std::vector<uint32_t>>> journal_;  // the last updates' slots
   size_t journalSlots_ = 0;
 };
