@@ -41,6 +41,42 @@ bool rayTriangle(const glm::vec3& o, const glm::vec3& d, const glm::vec3& a, con
   return t > 0.0f;
 }
 
+// Nearest hit in a BVH whose nodes have lo, hi, first, count (leaf when count > 0), left and
+// right. testLeaf(node, ray) tests the leaf's items and calls ray.hit(face, t) for each hit.
+struct Ray {
+  glm::vec3 origin, dir, invDir;
+  float bestT;
+  std::optional<RayHit> best;
+  void triangle(uint32_t face, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+    float t;
+    if (rayTriangle(origin, dir, a, b, c, t) && t < bestT) {
+      bestT = t;
+      best = RayHit{face, t, origin + dir * t};
+    }
+  }
+};
+
+template <class Node, class TestLeaf>
+std::optional<RayHit> raycastBvh(const std::vector<Node>& nodes, const glm::vec3& origin, const glm::vec3& dir, float tMax,
+                                 TestLeaf testLeaf) {
+  if (nodes.empty()) return std::nullopt;
+  Ray ray{origin, dir, glm::vec3(1.0f / dir.x, 1.0f / dir.y, 1.0f / dir.z), tMax, std::nullopt};
+  uint32_t stack[128];  // depth <= 2*log2(n): 128 entries cover any mesh that fits in memory
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes[stack[--top]];
+    if (!rayBox(origin, ray.invDir, node.lo, node.hi, ray.bestT)) continue;
+    if (node.count > 0) {
+      testLeaf(node, ray);
+    } else {
+      stack[top++] = node.left;
+      stack[top++] = node.right;
+    }
+  }
+  return ray.best;
+}
+
 // Whether `point` is seen from `eye`: nothing is hit before it, except within `slack`.
 template <class Bvh>
 bool visibleIn(const Bvh& bvh, const glm::vec3& eye, const glm::vec3& point, float slack) {
@@ -114,30 +150,9 @@ uint32_t TriangleBvh::buildNode(uint32_t begin, uint32_t end, std::vector<uint32
 }
 
 std::optional<RayHit> TriangleBvh::raycast(const glm::vec3& origin, const glm::vec3& dir, float tMax) const {
-  if (nodes_.empty()) return std::nullopt;
-  const glm::vec3 invDir(1.0f / dir.x, 1.0f / dir.y, 1.0f / dir.z);
-  std::optional<RayHit> best;
-  float bestT = tMax;
-  uint32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (!rayBox(origin, invDir, node.lo, node.hi, bestT)) continue;
-    if (node.count > 0) {
-      for (uint32_t i = node.first; i < node.first + node.count; ++i) {
-        float t;
-        if (rayTriangle(origin, dir, tris_[i].a, tris_[i].b, tris_[i].c, t) && t < bestT) {
-          bestT = t;
-          best = RayHit{tris_[i].face, t, origin + dir * t};
-        }
-      }
-    } else {
-      stack[top++] = node.left;  // depth <= 2*log2(n): 128 entries cover any mesh that fits in memory
-      stack[top++] = node.right;
-    }
-  }
-  return best;
+  return raycastBvh(nodes_, origin, dir, tMax, [&](const Node& node, Ray& ray) {
+    for (uint32_t i = node.first; i < node.first + node.count; ++i) ray.triangle(tris_[i].face, tris_[i].a, tris_[i].b, tris_[i].c);
+  });
 }
 
 bool TriangleBvh::visible(const glm::vec3& eye, const glm::vec3& point, float slack) const {
@@ -236,40 +251,19 @@ void SurfaceBvh::refit(const LiveSurface& surface, const std::vector<uint32_t>& 
 
 std::optional<RayHit> SurfaceBvh::raycast(const glm::vec3& origin, const glm::vec3& dir, float tMax) const {
   if (empty()) return std::nullopt;
-  const glm::vec3 invDir(1.0f / dir.x, 1.0f / dir.y, 1.0f / dir.z);
   const uint32_t per = surface_->facesPerBaseSlot();
-  std::optional<RayHit> best;
-  float bestT = tMax;
-  uint32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (!rayBox(origin, invDir, node.lo, node.hi, bestT)) continue;
-    if (node.count == 0) {
-      stack[top++] = node.left;
-      stack[top++] = node.right;
-      continue;
-    }
+  return raycastBvh(nodes_, origin, dir, tMax, [&](const Node& node, Ray& ray) {
     for (uint32_t i = node.first; i < node.first + node.count; ++i) {
       const uint32_t slot = order_[i];
-      if (!surface_->baseAlive(slot) || !rayBox(origin, invDir, slotLo_[slot], slotHi_[slot], bestT)) continue;
+      if (!surface_->baseAlive(slot) || !rayBox(origin, ray.invDir, slotLo_[slot], slotHi_[slot], ray.bestT)) continue;
       for (uint32_t f = slot * per; f < (slot + 1) * per; ++f) {
         const glm::vec3 a(surface_->cornerPosition(4 * f)), b(surface_->cornerPosition(4 * f + 1)),
             c(surface_->cornerPosition(4 * f + 2)), d(surface_->cornerPosition(4 * f + 3));
-        float t;
-        if (rayTriangle(origin, dir, a, b, c, t) && t < bestT) {
-          bestT = t;
-          best = RayHit{f, t, origin + dir * t};
-        }
-        if (rayTriangle(origin, dir, a, c, d, t) && t < bestT) {
-          bestT = t;
-          best = RayHit{f, t, origin + dir * t};
-        }
+        ray.triangle(f, a, b, c);  // the two triangles the renderer draws
+        ray.triangle(f, a, c, d);
       }
     }
-  }
-  return best;
+  });
 }
 
 bool SurfaceBvh::visible(const glm::vec3& eye, const glm::vec3& point, float slack) const {

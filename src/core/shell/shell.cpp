@@ -335,13 +335,28 @@ void Shell::releaseVertex(uint32_t slot) {
   }
 }
 
+FaceData Shell::faceData(const CubeGrid& grid, uint32_t slot) const {
+  const FaceSlot& f = faces_[slot];
+  FaceData data;
+  if (const Cube* cube = grid.find(f.cell)) {
+    const FaceAttr& a = cube->faces[f.dir];
+    data.color = a.color;
+    data.factors = a.factors;
+    data.smooth = a.smooth;
+  }
+  data.hasCube = true;
+  data.cubeCentre = glm::dvec3(f.cell) + glm::dvec3(0.5);
+  return data;
+}
+
 void Shell::buildMesh(const CubeGrid& grid, PolyMesh& out, std::vector<FaceSource>& sources) const {
   out.clear();
   sources.clear();
   out.reserve(vertexSlotOf_.size(), faceSlotOf_.size(), faceSlotOf_.size() * 4);
   sources.reserve(faceSlotOf_.size());
   std::vector<uint32_t> remap(verts_.size(), UINT32_MAX);
-  for (const FaceSlot& f : faces_) {
+  for (uint32_t slot = 0; slot < faces_.size(); ++slot) {
+    const FaceSlot& f = faces_[slot];
     if (f.dir < 0) continue;
     uint32_t v[4];
     for (int i = 0; i < 4; ++i) {
@@ -349,16 +364,7 @@ void Shell::buildMesh(const CubeGrid& grid, PolyMesh& out, std::vector<FaceSourc
       if (r == UINT32_MAX) r = out.addVertex(glm::dvec3(verts_[f.verts[i]].point));
       v[i] = r;
     }
-    const Cube* cube = grid.find(f.cell);
-    FaceData data;
-    if (cube) {
-      const FaceAttr& a = cube->faces[f.dir];
-      data.color = a.color;
-      data.factors = a.factors;
-      data.smooth = a.smooth;
-    }
-    data.hasCube = true;
-    data.cubeCentre = glm::dvec3(f.cell) + glm::dvec3(0.5);
+    FaceData data = faceData(grid, slot);
     data.source = int32_t(sources.size());
     out.addFace(v, 4, data);
     sources.push_back({f.cell, f.dir});

@@ -50,6 +50,8 @@ class Shell {
     int dir;
   };
   FaceSource faceSource(uint32_t slot) const { return {faces_[slot].cell, faces_[slot].dir}; }
+  // What the face in `slot` carries into subdivision: its cube face's attributes and centre.
+  FaceData faceData(const CubeGrid& grid, uint32_t slot) const;
   void buildMesh(const CubeGrid& grid, PolyMesh& out, std::vector<FaceSource>& sources) const;
 
  private:

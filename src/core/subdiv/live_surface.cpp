@@ -60,17 +60,7 @@ void LiveSurface::setBaseFace(const Shell& shell, const CubeGrid& grid, uint32_t
     l0.cornerVert[4 * slot + i] = verts[i];
     l0.pos[verts[i]] = glm::dvec3(shell.vertexPoint(verts[i]));
   }
-  // As Shell::buildMesh gives it.
-  const Shell::FaceSource src = shell.faceSource(slot);
-  FaceData data;
-  if (const Cube* cube = grid.find(src.cell)) {
-    const FaceAttr& a = cube->faces[src.dir];
-    data.color = a.color;
-    data.factors = a.factors;
-    data.smooth = a.smooth;
-  }
-  data.hasCube = true;
-  data.cubeCentre = glm::dvec3(src.cell) + glm::dvec3(0.5);
+  const FaceData data = shell.faceData(grid, slot);
   baseData_[slot] = data;
   ruleFirst_[slot] = faceRule(data, 1);
   ruleLater_[slot] = faceRule(data, 2);
