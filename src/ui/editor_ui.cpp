@@ -819,11 +819,13 @@ void EditorUi::frameTimesOverlay() {
                 "%zu faces drawn; the edit redid %zu of %zu shell slots, %.0f KB to the GPU",
                 frameMs_, frameMsAverage_, widgetsMs_, drawMs_, e.command, e.mesh, e.buffers, e.picking, e.selection, e.faces,
                 e.slots, e.slotsTotal, double(e.bytes) / 1024.0);
-  const ImVec2 size = ImGui::CalcTextSize(text);
-  const ImVec2 at(viewRect_.x + viewRect_.w - size.x - 14.0f, viewRect_.y + 8.0f);
+  // Top right of the view; wrapped to the view's width on a narrow screen (a phone).
+  const float wrap = std::max(viewRect_.w - 28.0f, 60.0f);
+  const ImVec2 size = ImGui::CalcTextSize(text, nullptr, false, wrap);
+  const ImVec2 at(viewRect_.x + std::max(viewRect_.w - size.x - 14.0f, 14.0f), viewRect_.y + 8.0f);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(ImVec2(at.x - 6, at.y - 4), ImVec2(at.x + size.x + 6, at.y + size.y + 4), IM_COL32(15, 15, 18, 190), 4.0f);
-  dl->AddText(at, IM_COL32(230, 230, 230, 255), text);
+  dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), at, IM_COL32(230, 230, 230, 255), text, nullptr, wrap);
 }
 
 // ---------------------------------------------------------------- keys
