@@ -3,7 +3,7 @@
 // and BRL/OBJ text writing and reading (what the browser's autosave does every 2 s).
 // Prints one line per measurement: best of N wall-clock runs (io: the median).
 //   bl_bench [RUNS] [all|core|io|pipeline]
-//   bl_bench models DIR     writes sponge.brl and terrain.brl there (for tests/bench/browser.mjs)
+//   bl_bench models DIR     writes sponge.brl, terrain.brl and their 100k-cube kin there (for tests/bench/browser.mjs)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -52,14 +52,15 @@ static double medianMs(int runs, const std::function<void()>& fn) {
   return t[t.size() / 2];
 }
 
-// Half of the cells of a 27^3 block, chosen at random (fixed seed): 9842 cubes, every one with
-// its own colour from 8-bit channels (as the colour picker gives them), presets mixed.
-static CubeGrid sponge() {
+// Half of the cells of a side^3 block, chosen at random (fixed seed): 9842 cubes for side 27,
+// every one with its own colour from 8-bit channels (as the colour picker gives them), presets
+// mixed; full of edge- and corner-only contacts.
+static CubeGrid sponge(int side = 27) {
   std::mt19937 rng(20240607u);
   std::vector<glm::ivec3> cells;
-  for (int z = 0; z < 27; ++z)
-    for (int y = 0; y < 27; ++y)
-      for (int x = 0; x < 27; ++x) cells.push_back({x, y, z});
+  for (int z = 0; z < side; ++z)
+    for (int y = 0; y < side; ++y)
+      for (int x = 0; x < side; ++x) cells.push_back({x, y, z});
   for (size_t i = cells.size() - 1; i > 0; --i) std::swap(cells[i], cells[rng() % (i + 1)]);
   cells.resize((cells.size() + 1) / 2);
   CubeGrid g;
@@ -118,11 +119,12 @@ static CubeGrid box(int n) {  // n x n x n solid block: 6 n^2 exposed quads
   return g;
 }
 
-// A 100 x 100 heightfield of smooth hills (1 to 6 cubes high): about 30k cubes, a big shell.
-static CubeGrid terrain() {
+// A side x side heightfield of smooth hills (1 to 6 cubes high): about 30k cubes for side 100,
+// a big shell.
+static CubeGrid terrain(int side = 100) {
   CubeGrid g;
-  for (int z = 0; z < 100; ++z)
-    for (int x = 0; x < 100; ++x) {
+  for (int z = 0; z < side; ++z)
+    for (int x = 0; x < side; ++x) {
       const int h = 1 + int(2.5 * (1.0 + std::sin(x * 0.13) * std::cos(z * 0.11)));
       for (int y = 0; y < h; ++y) g.put(test::cubeWith({x, y, z}, y + 1 == h ? Preset::Sphere : Preset::Block));
     }
@@ -130,23 +132,29 @@ static CubeGrid terrain() {
 }
 
 // The editor's pipeline without the GPU: cubes -> shell -> live surface, built whole and
-// updated by single edits (median of 21 edits of each kind, each undone untimed).
+// updated by single edits (median of 21 edits of each kind, each undone untimed), on models of
+// about 1k, 10k and 100k cubes (the 100k ones at levels 1 and 2: level 3 would not fit a browser).
 static void benchPipeline(int runs) {
   struct Model {
     const char* name;
     CubeGrid grid;
+    int maxLevel;
   };
-  for (Model m : {Model{"sponge", sponge()}, Model{"terrain", terrain()}}) {
-    for (int level = 1; level <= 3; ++level) {
+  for (Model m : {Model{"sponge", sponge(13), 3}, Model{"sponge", sponge(27), 3}, Model{"sponge", sponge(58), 2},
+                  Model{"terrain", terrain(18), 3}, Model{"terrain", terrain(100), 3},
+                  Model{"terrain", terrain(183), 2}}) {
+    for (int level = 1; level <= m.maxLevel; ++level) {
       Shell shell;
       shell.rebuild(m.grid);
       LiveSurface surface;
       const std::string what = std::string(m.name) + " " + std::to_string(m.grid.size()) + " cubes, level " +
                                std::to_string(level);
+      double shellMs = 1e30;
       std::printf("%-52s %12.2f\n", ("full build (shell + surface), " + what).c_str(), bestMs(std::min(runs, 3), [&] {
-                    shell.rebuild(m.grid);
+                    shellMs = std::min(shellMs, bestMs(1, [&] { shell.rebuild(m.grid); }));
                     surface.build(shell, m.grid, level);
                   }));
+      std::printf("%-52s %12.2f\n", ("  of which the shell, " + what).c_str(), shellMs);
       std::printf("%-52s %12.1f\n", ("  live surface bytes per output quad, " + what).c_str(),
                   double(surface.memoryBytes()) / double(surface.aliveFaceCount()));
       std::mt19937 rng(5);
@@ -245,7 +253,8 @@ static int writeModels(const std::string& dir) {
     const char* file;
     CubeGrid grid;
   };
-  for (const Model& m : {Model{"sponge.brl", sponge()}, Model{"terrain.brl", terrain()}}) {
+  for (const Model& m : {Model{"sponge.brl", sponge()}, Model{"terrain.brl", terrain()},
+                         Model{"sponge100k.brl", sponge(58)}, Model{"terrain100k.brl", terrain(183)}}) {
     io::ExportInput in;
     in.cubes = &m.grid;
     auto r = io::writeBrl(in, io::ExportOptions());

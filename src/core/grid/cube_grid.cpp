@@ -23,26 +23,25 @@ glm::ivec3 CubeGrid::cellOf(CellKey k) {
 }
 
 const Cube* CubeGrid::find(const glm::ivec3& cell) const {
-  auto it = index_.find(key(cell));
-  return it == index_.end() ? nullptr : &cubes_[it->second];
+  const uint32_t i = index_.find(key(cell));
+  return i == FlatMap64::kNone ? nullptr : &cubes_[i];
 }
 
 void CubeGrid::put(const Cube& cube) {
-  auto [it, inserted] = index_.try_emplace(key(cube.cell), uint32_t(cubes_.size()));
+  auto [index, inserted] = index_.tryEmplace(key(cube.cell), uint32_t(cubes_.size()));
   if (inserted)
     cubes_.push_back(cube);
   else
-    cubes_[it->second] = cube;
+    cubes_[index] = cube;
 }
 
 void CubeGrid::remove(const glm::ivec3& cell) {
-  auto it = index_.find(key(cell));
-  if (it == index_.end()) return;
-  uint32_t slot = it->second;
-  index_.erase(it);
+  const uint32_t slot = index_.find(key(cell));
+  if (slot == FlatMap64::kNone) return;
+  index_.erase(key(cell));
   if (slot + 1 != cubes_.size()) {
     cubes_[slot] = cubes_.back();
-    index_[key(cubes_[slot].cell)] = slot;
+    index_.set(key(cubes_[slot].cell), slot);
   }
   cubes_.pop_back();
 }

@@ -3,11 +3,11 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "core/flat_map.h"
 #include "core/types.h"
 
 namespace bl {
@@ -35,7 +35,7 @@ class CubeGrid {
 
   size_t size() const { return cubes_.size(); }
   bool empty() const { return cubes_.empty(); }
-  bool occupied(const glm::ivec3& cell) const { return index_.count(key(cell)) != 0; }
+  bool occupied(const glm::ivec3& cell) const { return index_.contains(key(cell)); }
   const Cube* find(const glm::ivec3& cell) const;
   // Cubes in storage order (not sorted; order depends on edit history).
   const std::vector<Cube>& cubes() const { return cubes_; }
@@ -51,7 +51,7 @@ class CubeGrid {
 
  private:
   std::vector<Cube> cubes_;
-  std::unordered_map<CellKey, uint32_t> index_;
+  FlatMap64 index_;  // cell key -> index in cubes_
 };
 
 }  // namespace bl

@@ -227,21 +227,21 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
     const bool occupied = grid.occupied(cell);
     for (int d = 0; d < kDirCount; ++d) {
       const bool wanted = occupied && !grid.occupied(cell + dirNormal(d));
-      auto it = faceSlotOf_.find(faceKey(cell, d));
-      const bool exists = it != faceSlotOf_.end();
+      const uint32_t slot = faceSlotOf_.find(faceKey(cell, d));
+      const bool exists = slot != kNone;
       if (!wanted && !exists) continue;
       if (wanted && exists) {
         const std::array<uint64_t, 4> keys = cornerKeys(grid, cell, d);
-        const FaceSlot& f = faces_[it->second];
+        const FaceSlot& f = faces_[slot];
         bool same = true;
         for (int i = 0; i < 4; ++i) same &= vertexKeys_[f.verts[i]] == keys[i];
         if (same) {
-          if (edited.count(k)) changed_.push_back(it->second);  // same corners, new attributes
+          if (edited.count(k)) changed_.push_back(slot);  // same corners, new attributes
           continue;
         }
       }
       if (exists) {
-        changed_.push_back(it->second);
+        changed_.push_back(slot);
         removeFace(faceKey(cell, d));
       }
       if (wanted) toAdd.push_back({cell, d});
@@ -249,31 +249,29 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
   }
   for (const Redo& r : toAdd) {
     addFace(grid, r.cell, r.dir);
-    changed_.push_back(faceSlotOf_.at(faceKey(r.cell, r.dir)));
+    changed_.push_back(faceSlotOf_.find(faceKey(r.cell, r.dir)));
   }
   std::sort(changed_.begin(), changed_.end());
   changed_.erase(std::unique(changed_.begin(), changed_.end()), changed_.end());
 }
 
 uint32_t Shell::faceSlot(const glm::ivec3& cell, int dir) const {
-  auto it = faceSlotOf_.find(faceKey(cell, dir));
-  return it == faceSlotOf_.end() ? kNone : it->second;
+  return faceSlotOf_.find(faceKey(cell, dir));
 }
 
 uint32_t Shell::cornerFromTo(uint32_t a, uint32_t b) const {
-  auto it = cornerOfEdge_.find(edgeKey(a, b));
-  return it == cornerOfEdge_.end() ? kNone : it->second;
+  return cornerOfEdge_.find(edgeKey(a, b));
 }
 
 void Shell::removeFace(uint64_t key) {
-  auto it = faceSlotOf_.find(key);
-  if (it == faceSlotOf_.end()) return;
-  FaceSlot& f = faces_[it->second];
+  const uint32_t slot = faceSlotOf_.find(key);
+  if (slot == kNone) return;
+  FaceSlot& f = faces_[slot];
   for (int i = 0; i < 4; ++i) cornerOfEdge_.erase(edgeKey(f.verts[i], f.verts[(i + 1) % 4]));
   for (uint32_t v : f.verts) releaseVertex(v);
   f.dir = -1;
-  freeFaces_.push_back(it->second);
-  faceSlotOf_.erase(it);
+  freeFaces_.push_back(slot);
+  faceSlotOf_.erase(key);
 }
 
 std::array<uint64_t, 4> Shell::cornerKeys(const CubeGrid& grid, const glm::ivec3& cell, int dir) const {
@@ -303,15 +301,15 @@ void Shell::addFace(const CubeGrid& grid, const glm::ivec3& cell, int dir) {
     index = uint32_t(faces_.size());
     faces_.push_back(slot);
   }
-  faceSlotOf_[faceKey(cell, dir)] = index;
-  for (int i = 0; i < 4; ++i) cornerOfEdge_[edgeKey(slot.verts[i], slot.verts[(i + 1) % 4])] = 4 * index + uint32_t(i);
+  faceSlotOf_.set(faceKey(cell, dir), index);
+  for (int i = 0; i < 4; ++i) cornerOfEdge_.set(edgeKey(slot.verts[i], slot.verts[(i + 1) % 4]), 4 * index + uint32_t(i));
 }
 
 uint32_t Shell::acquireVertex(uint64_t key, const glm::ivec3& point) {
-  auto [it, inserted] = vertexSlotOf_.try_emplace(key, 0u);
+  auto [stored, inserted] = vertexSlotOf_.tryEmplace(key, 0u);
   if (!inserted) {
-    ++verts_[it->second].refs;
-    return it->second;
+    ++verts_[stored].refs;
+    return stored;
   }
   uint32_t index;
   if (!freeVerts_.empty()) {
@@ -324,7 +322,7 @@ uint32_t Shell::acquireVertex(uint64_t key, const glm::ivec3& point) {
   }
   verts_[index] = {point, 1};
   vertexKeys_[index] = key;
-  it->second = index;
+  stored = index;
   return index;
 }
 

@@ -6,9 +6,9 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
+#include "core/flat_map.h"
 #include "core/grid/cube_grid.h"
 #include "core/mesh/poly_mesh.h"
 
@@ -77,12 +77,12 @@ class Shell {
 
   std::vector<FaceSlot> faces_;
   std::vector<uint32_t> freeFaces_;
-  std::unordered_map<uint64_t, uint32_t> faceSlotOf_;
+  FlatMap64 faceSlotOf_;  // face key -> face slot
   std::vector<VertexSlot> verts_;
   std::vector<uint32_t> freeVerts_;
-  std::unordered_map<uint64_t, uint32_t> vertexSlotOf_;
+  FlatMap64 vertexSlotOf_;  // vertex key -> vertex slot
   std::vector<uint64_t> vertexKeys_;  // per vertex slot, its key
-  std::unordered_map<uint64_t, uint32_t> cornerOfEdge_;  // directed edge (vertex slots) -> corner
+  FlatMap64 cornerOfEdge_;  // directed edge (vertex slots) -> corner
   std::vector<uint32_t> changed_;
 };
 
