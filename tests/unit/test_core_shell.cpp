@@ -177,3 +177,21 @@ TEST_CASE("two cubes touching along an edge but joined around both its ends", "[
   CubeGrid grid = gridOf({{0, 0, 1}, {0, 1, 1}, {0, 1, 2}, {1, 0, 1}, {1, 1, 2}, {2, 0, 1}, {2, 1, 1}, {2, 1, 2}});
   requireSound(shellMesh(grid), 8);
 }
+
+TEST_CASE("a model spread over a huge box (the rebuild's sparse lookups) has the shells of its parts", "[shell]") {
+  // The same cluster with edge and corner contacts, once near the origin and once far away:
+  // a box of about 10^16 cells, too big for the rebuild's bit per cell.
+  const std::vector<glm::ivec3> cluster{{0, 0, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1, 0}, {2, 2, 2}, {3, 2, 2}};
+  CubeGrid one, both;
+  for (const glm::ivec3& c : cluster) {
+    one.put(cubeWith(c, Preset::Block));
+    both.put(cubeWith(c, Preset::Block));
+    both.put(cubeWith(c + glm::ivec3(200000, -200000, 100000), Preset::Block));
+  }
+  const MeshStats a = analyze(shellMesh(one)), b = analyze(shellMesh(both));
+  CHECK(b.faces == 2 * a.faces);
+  CHECK(b.vertices == 2 * a.vertices);
+  CHECK(b.closed);
+  CHECK(b.manifold);
+  CHECK(b.volume == Approx(2.0 * double(cluster.size())));
+}

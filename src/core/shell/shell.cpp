@@ -4,6 +4,8 @@
 #include <numeric>
 #include <unordered_set>
 
+#include <glm/common.hpp>
+
 namespace bl {
 
 namespace {
@@ -130,11 +132,11 @@ const FanTable& fanTable() {
   return table;
 }
 
-int occupancyMask(const CubeGrid& grid, const glm::ivec3& p) {
+int occupancyMask(const Occupancy& occupied, const glm::ivec3& p) {
   int mask = 0;
   for (int o = 0; o < 8; ++o) {
     glm::ivec3 cell = p - glm::ivec3(1) + glm::ivec3(o & 1, (o >> 1) & 1, (o >> 2) & 1);
-    if (grid.occupied(cell)) mask |= 1 << o;
+    if (occupied(cell)) mask |= 1 << o;
   }
   return mask;
 }
@@ -149,9 +151,9 @@ bool cubesShareSplitFan(int mask, int b, int s) {
 }
 
 // Fan of slot (octant, axis) at lattice point p.
-int fanAt(const CubeGrid& grid, const glm::ivec3& p, int octant, int axis) {
+int fanAt(const Occupancy& occupied, const glm::ivec3& p, int octant, int axis) {
   const FanTable& table = fanTable();
-  int mask = occupancyMask(grid, p);
+  int mask = occupancyMask(occupied, p);
   int diagonal = table.diagonalHalfEdges[mask];
   if (!diagonal) return table.split[mask].fan[octant][axis];
   int joins = 0;
@@ -161,13 +163,44 @@ int fanAt(const CubeGrid& grid, const glm::ivec3& p, int octant, int axis) {
       if (!((diagonal >> he) & 1) || !cubesShareSplitFan(mask, b, s)) continue;
       glm::ivec3 q = p;
       q[b] += s ? 1 : -1;
-      if (cubesShareSplitFan(occupancyMask(grid, q), b, 1 - s)) joins |= 1 << he;
+      if (cubesShareSplitFan(occupancyMask(occupied, q), b, 1 - s)) joins |= 1 << he;
     }
   if (!joins) return table.split[mask].fan[octant][axis];
   return buildFans(mask, joins).fan[octant][axis];
 }
 
 }  // namespace
+
+// A bit per cell of the model's box, when that box is not much bigger than the model (a
+// rebuild asks for each shell vertex's 8 cells and often their neighbours': tens of millions
+// of lookups for a 100k-cube model); else the grid's own index.
+Occupancy::Occupancy(const CubeGrid& grid, bool dense) : grid_(&grid) {
+  if (!dense || grid.empty()) return;
+  glm::ivec3 lo(INT32_MAX), hi(INT32_MIN);
+  for (const Cube& c : grid.cubes()) {
+    lo = glm::min(lo, c.cell);
+    hi = glm::max(hi, c.cell);
+  }
+  int64_t cells = 1;
+  for (int a = 0; a < 3; ++a) cells *= int64_t(hi[a]) - lo[a] + 1;
+  if (cells > (int64_t(1) << 27) || cells > 512 * int64_t(grid.size()) + (int64_t(1) << 20)) return;
+  lo_ = lo;
+  size_ = hi - lo + glm::ivec3(1);
+  bits_.assign(size_t((cells + 63) / 64), 0);
+  for (const Cube& c : grid.cubes()) {
+    const size_t i = index(c.cell);
+    bits_[i >> 6] |= uint64_t(1) << (i & 63);
+  }
+}
+
+bool Occupancy::operator()(const glm::ivec3& cell) const {
+  if (bits_.empty()) return grid_->occupied(cell);
+  const glm::ivec3 d = cell - lo_;
+  if (uint32_t(d.x) >= uint32_t(size_.x) || uint32_t(d.y) >= uint32_t(size_.y) || uint32_t(d.z) >= uint32_t(size_.z))
+    return false;
+  const size_t i = index(cell);
+  return (bits_[i >> 6] >> (i & 63)) & 1;
+}
 
 const std::array<glm::ivec3, 4>& faceCornerOffsets(int dir) { return kCorners[dir]; }
 
@@ -192,9 +225,10 @@ void Shell::rebuild(const CubeGrid& grid) {
   faceSlotOf_.reserve(grid.size() * 2);
   vertexSlotOf_.reserve(grid.size() * 2);
   cornerOfEdge_.reserve(grid.size() * 8);
+  const Occupancy occupied(grid, true);
   for (const Cube& c : grid.cubes())
     for (int d = 0; d < kDirCount; ++d)
-      if (!grid.occupied(c.cell + dirNormal(d))) addFace(grid, c.cell, d);
+      if (!occupied(c.cell + dirNormal(d))) addFace(occupied, c.cell, d);
   changed_.clear();
   for (uint32_t s = 0; s < faces_.size(); ++s)
     if (faces_[s].dir >= 0) changed_.push_back(s);
@@ -222,16 +256,17 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
     int dir;
   };
   std::vector<Redo> toAdd;
+  const Occupancy occupied(grid, false);
   for (CellKey k : cells) {
     const glm::ivec3 cell = CubeGrid::cellOf(k);
-    const bool occupied = grid.occupied(cell);
+    const bool filled = occupied(cell);
     for (int d = 0; d < kDirCount; ++d) {
-      const bool wanted = occupied && !grid.occupied(cell + dirNormal(d));
+      const bool wanted = filled && !occupied(cell + dirNormal(d));
       const uint32_t slot = faceSlotOf_.find(faceKey(cell, d));
       const bool exists = slot != kNone;
       if (!wanted && !exists) continue;
       if (wanted && exists) {
-        const std::array<uint64_t, 4> keys = cornerKeys(grid, cell, d);
+        const std::array<uint64_t, 4> keys = cornerKeys(occupied, cell, d);
         const FaceSlot& f = faces_[slot];
         bool same = true;
         for (int i = 0; i < 4; ++i) same &= vertexKeys_[f.verts[i]] == keys[i];
@@ -248,7 +283,7 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
     }
   }
   for (const Redo& r : toAdd) {
-    addFace(grid, r.cell, r.dir);
+    addFace(occupied, r.cell, r.dir);
     changed_.push_back(faceSlotOf_.find(faceKey(r.cell, r.dir)));
   }
   std::sort(changed_.begin(), changed_.end());
@@ -274,23 +309,23 @@ void Shell::removeFace(uint64_t key) {
   faceSlotOf_.erase(key);
 }
 
-std::array<uint64_t, 4> Shell::cornerKeys(const CubeGrid& grid, const glm::ivec3& cell, int dir) const {
+std::array<uint64_t, 4> Shell::cornerKeys(const Occupancy& occupied, const glm::ivec3& cell, int dir) const {
   std::array<uint64_t, 4> keys;
   const int axis = axisOfDir(dir);
   for (int i = 0; i < 4; ++i) {
     const glm::ivec3 off = kCorners[dir][i];
     const glm::ivec3 p = cell + off;
     const int octant = (1 - off.x) | ((1 - off.y) << 1) | ((1 - off.z) << 2);
-    keys[i] = vertexKey(p, fanAt(grid, p, octant, axis));
+    keys[i] = vertexKey(p, fanAt(occupied, p, octant, axis));
   }
   return keys;
 }
 
-void Shell::addFace(const CubeGrid& grid, const glm::ivec3& cell, int dir) {
+void Shell::addFace(const Occupancy& occupied, const glm::ivec3& cell, int dir) {
   FaceSlot slot;
   slot.cell = cell;
   slot.dir = int8_t(dir);
-  const std::array<uint64_t, 4> keys = cornerKeys(grid, cell, dir);
+  const std::array<uint64_t, 4> keys = cornerKeys(occupied, cell, dir);
   for (int i = 0; i < 4; ++i) slot.verts[i] = acquireVertex(keys[i], cell + kCorners[dir][i]);
   uint32_t index;
   if (!freeFaces_.empty()) {

@@ -14,6 +14,23 @@
 
 namespace bl {
 
+// Which cells hold a cube, as the fan rules ask it (shell.cpp).
+class Occupancy {
+ public:
+  // dense: a bit per cell of the model's box when that is not too big (for a rebuild).
+  Occupancy(const CubeGrid& grid, bool dense);
+  bool operator()(const glm::ivec3& cell) const;
+
+ private:
+  size_t index(const glm::ivec3& cell) const {
+    const glm::ivec3 d = cell - lo_;
+    return (size_t(d.z) * size_t(size_.y) + size_t(d.y)) * size_t(size_.x) + size_t(d.x);
+  }
+  const CubeGrid* grid_;
+  glm::ivec3 lo_{0}, size_{0};
+  std::vector<uint64_t> bits_;
+};
+
 class Shell {
  public:
   // Rebuild from scratch (used on load and by tests as the reference).
@@ -69,9 +86,9 @@ class Shell {
 
   static uint64_t edgeKey(uint32_t a, uint32_t b) { return (uint64_t(a) << 32) | b; }
   void removeFace(uint64_t key);
-  void addFace(const CubeGrid& grid, const glm::ivec3& cell, int dir);
+  void addFace(const Occupancy& occupied, const glm::ivec3& cell, int dir);
   // The (point, fan) keys of the corners face (cell, dir) has in the current grid.
-  std::array<uint64_t, 4> cornerKeys(const CubeGrid& grid, const glm::ivec3& cell, int dir) const;
+  std::array<uint64_t, 4> cornerKeys(const Occupancy& occupied, const glm::ivec3& cell, int dir) const;
   uint32_t acquireVertex(uint64_t key, const glm::ivec3& point);
   void releaseVertex(uint32_t slot);
 
