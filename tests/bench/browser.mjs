@@ -1,15 +1,15 @@
 // The editor's pipeline measured in the browser (tools/bench browser): headless Chromium opens
 // the benchmark models as a user would (bricklayer.open, like a dropped file), shows them at
-// levels 1 and 2, and makes 20 single-cube edits (add, then undo) through the JS API.
+// levels 1 and 2 (the 100k-cube ones at level 1), and makes 20 single-cube edits (add, then undo)
+// through the JS API.
 // Per edit it prints the median main-thread time of the call itself (the command: cubes, shell,
 // live surface) and of the frame's sync (GPU buffers, picking, selection), from the editor's
 // own stage timings (View > Frame times keeps them), and the wall time until the second
 // animation frame after the call minus an idle one. SwiftShader's raster is in that last figure
 // only: it is the software GPU's, not the editor's.
-//   BL_E2E_URL=http://127.0.0.1:PORT/ node tests/bench/browser.mjs MODEL_DIR
-import fs from 'node:fs';
+//   BL_E2E_URL=http://127.0.0.1:PORT/ node tests/bench/browser.mjs MODEL_DIR [MODEL.brl ...]
 import path from 'node:path';
-import { openEditor } from '../e2e/helpers.mjs';
+import { menu, openEditor } from '../e2e/helpers.mjs';
 
 const dir = process.argv[2];
 if (!dir) throw new Error('usage: browser.mjs MODEL_DIR (written by bl_bench models DIR)');
@@ -30,17 +30,33 @@ async function untilDrawn(page, fn) {
 
 const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
 console.log(`${'browser benchmark (median of 20 edits; ms)'.padEnd(64)} ${'ms'.padStart(10)}`);
-for (const name of ['sponge.brl', 'terrain.brl']) {
-  const bytes = [...fs.readFileSync(path.join(dir, name))];
-  const opened = await page.evaluate(async (b) => {
+// Each model with its levels and the box its edits fall in (the model's own, so that the added
+// cubes land among others: the hard case, contacts all around).
+const models = [
+  { name: 'sponge.brl', levels: [1, 2], box: [27, 27, 27] },
+  { name: 'terrain.brl', levels: [1, 2], box: [100, 7, 100] },
+  // SwiftShader takes seconds per frame for a million quads: these are drawn as their bounding
+  // box (View > Bounding box), so that "until drawn" is the editor's own time.
+  { name: 'sponge100k.brl', levels: [1], box: [58, 58, 58], boundingBox: true },
+  { name: 'terrain100k.brl', levels: [1], box: [183, 7, 183], boundingBox: true },
+];
+const only = process.argv.slice(3);  // optional: the model files to measure
+for (const { name, levels, box, boundingBox } of models.filter((m) => !only.length || only.includes(m.name))) {
+  await menu(page, 'menu.View', boundingBox ? 'view.bbox' : 'view.solid');
+  // The page fetches the file (a 29 MB model is too big to pass through evaluate()); the
+  // timing starts once its bytes are in memory, as after a drop.
+  await page.route(`**/bench-models/${name}`, (route) => route.fulfill({ path: path.join(dir, name), contentType: 'application/octet-stream' }));
+  const opened = await page.evaluate(async (file) => {
+    const b = new Uint8Array(await (await fetch(`bench-models/${file}`)).arrayBuffer());
     const t0 = performance.now();
-    const r = window.bricklayer.open(new Uint8Array(b), 'model.brl');
+    const r = window.bricklayer.open(b, 'model.brl');
     await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
-    return { ms: performance.now() - t0, r, cubes: window.bricklayer.state().document };
-  }, bytes);
+    return { ms: performance.now() - t0, r };
+  }, name);
+  if (!opened.r.ok) throw new Error(`${name}: ${JSON.stringify(opened.r)}`);
   const cubes = (await page.evaluate(() => window.bricklayer.stats())).cubes;
-  line(`open ${name} (${cubes} cubes), until drawn`, opened.ms);
-  for (const level of [1, 2]) {
+  line(`open ${name} (${cubes} cubes${boundingBox ? ', drawn as its box' : ''}), until drawn`, opened.ms);
+  for (const level of levels) {
     const shown = await untilDrawn(page, `return api.run({op: 'setSubdivLevel', level: ${level}})`);
     if (!shown.result.ok) throw new Error(JSON.stringify(shown.result));
     line(`  level ${level}: switch, until drawn`, shown.ms);
@@ -53,7 +69,7 @@ for (const name of ['sponge.brl', 'terrain.brl']) {
       // An empty cell inside the model's box: the hard case (contacts all around).
       let r;
       for (let tries = 0; tries < 200; ++tries) {
-        const x = rnd(27), y = rnd(name.startsWith('terrain') ? 7 : 27), z = rnd(27);
+        const x = rnd(box[0]), y = rnd(box[1]), z = rnd(box[2]);
         r = await untilDrawn(page, `const t0 = performance.now(); const r = api.run({op: 'addCube', x: ${x}, y: ${y}, z: ${z}}); return {r, ms: performance.now() - t0};`);
         if (r.result.r.ok) break;
       }
@@ -70,6 +86,7 @@ for (const name of ['sponge.brl', 'terrain.brl']) {
     line(`  level ${level}: edit, until drawn minus an idle frame (with raster)`, median(drawn));
   }
   await page.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 0 }));
+  if (name.includes('100k')) continue;  // the autosave is measured on the 10k-cube models
   // The autosave of unsaved work (every 2 s): written a slice per frame. Two rounds: the second
   // reuses the text of unchanged cubes.
   for (let round = 1; round <= 2; ++round) {

@@ -248,7 +248,7 @@ TEST_CASE("shading normals of the live surface: smooth where faces meet within 6
     std::map<uint32_t, std::vector<glm::vec3>> at;
     for (uint32_t f = 0; f < s.faceSlots(); ++f)
       if (s.faceAlive(f))
-        for (uint32_t i = 0; i < 4; ++i) at[s.faceCorners(f)[i]].push_back(s.cornerNormal(4 * f + i));
+        for (uint32_t i = 0; i < 4; ++i) at[s.cornerVertex(4 * f + i)].push_back(s.cornerNormal(4 * f + i));
     return at;
   };
   {

@@ -24,15 +24,19 @@ void LiveSurface::allocate(const Shell& shell, int level) {
   level_ = level;
   levels_.assign(size_t(level) + 1, Level());
   // Room to grow before the layout must be rebuilt (slots of added faces come after the live ones).
-  levels_[0].faceCap = uint32_t(shell.faceSlotCount() + shell.faceSlotCount() / 4 + 64);
-  levels_[0].vertCap = uint32_t(shell.vertexSlotCount() + shell.vertexSlotCount() / 4 + 64);
+  // An eighth more: past that the next edit rebuilds (tens of milliseconds at 10k cubes).
+  levels_[0].faceCap = uint32_t(shell.faceSlotCount() + shell.faceSlotCount() / 8 + 64);
+  levels_[0].vertCap = uint32_t(shell.vertexSlotCount() + shell.vertexSlotCount() / 8 + 64);
   for (int k = 1; k <= level; ++k) {
     levels_[k].faceCap = 4 * levels_[k - 1].faceCap;
     levels_[k].vertCap = levels_[k - 1].vertCap + 5 * levels_[k - 1].faceCap;
   }
-  for (Level& l : levels_) {
-    l.cornerVert.assign(4 * size_t(l.faceCap), 0);
-    l.twin.assign(4 * size_t(l.faceCap), kNone);
+  for (size_t k = 0; k < levels_.size(); ++k) {
+    Level& l = levels_[k];
+    if (k == 0 || int(k) < level) {  // the top level's topology is derived (vertAt, twinAt)
+      l.cornerVert.assign(4 * size_t(l.faceCap), 0);
+      l.twin.assign(4 * size_t(l.faceCap), kNone);
+    }
     l.vertCorner.assign(l.vertCap, kNone);
     l.pos.assign(l.vertCap, glm::dvec3(0.0));
   }
@@ -185,7 +189,7 @@ void LiveSurface::update(const Shell& shell, const CubeGrid& grid) {
   for (uint32_t f : faces) {
     t.faceMark[f] = stamp_;
     for (uint32_t i = 0; i < 4; ++i) {
-      const uint32_t v = t.cornerVert[4 * f + i];
+      const uint32_t v = vertAt(level_, 4 * f + i);
       if (t.vertMark[v] != stamp_) {
         t.vertMark[v] = stamp_;
         verts.push_back(v);
@@ -207,11 +211,11 @@ void LiveSurface::update(const Shell& shell, const CubeGrid& grid) {
 
 // The lowest corner in the ring around the start vertex of `corner`: sums start there, so that
 // a local update adds in the same order as a build and both agree to the last bit.
-uint32_t LiveSurface::lowestCornerAround(const Level& l, uint32_t corner) {
+uint32_t LiveSurface::lowestCornerAround(int k, uint32_t corner) const {
   uint32_t lowest = corner, walk = corner, n = 0;
   do {
     lowest = std::min(lowest, walk);
-    walk = next(l.twin[walk]);
+    walk = next(twinAt(k, walk));
   } while (walk != corner && ++n < kMaxValence);
   return lowest;
 }
@@ -227,7 +231,7 @@ void LiveSurface::addRingFaces(int k, const std::vector<uint32_t>& verts, std::v
         l.faceMark[f] = stamp_;
         faces.push_back(f);
       }
-      c = next(l.twin[c]);
+      c = next(twinAt(k, c));
     } while (c != c0 && ++n < kMaxValence);
   }
 }
@@ -274,7 +278,7 @@ void LiveSurface::refineFaces(int k, const std::vector<uint32_t>& faces, std::ve
       // Once per vertex: stamped in an update; in a build, done once its child corner is set.
       if (recomputed ? c.vertMark[v] == stamp_ : c.vertCorner[v] != kNone) continue;
       if (recomputed) c.vertMark[v] = stamp_;
-      const uint32_t start = lowestCornerAround(p, p.vertCorner[v]);
+      const uint32_t start = lowestCornerAround(k, p.vertCorner[v]);
       const glm::dvec3& V = p.pos[v];
       glm::dvec3 F(0.0), R(0.0);
       VertexWeights w;
@@ -298,7 +302,8 @@ void LiveSurface::refineFaces(int k, const std::vector<uint32_t>& faces, std::ve
       store(v, (1.0 / n) * (w.F * F + w.CC * cc + w.V * V));
       c.vertCorner[v] = 4 * p.vertCorner[v];
     }
-  // Child topology: corner c's quad is (V'_c, E_c, F, E_prev(c)).
+  // Child topology: corner c's quad is (V'_c, E_c, F, E_prev(c)) (at the top level, derived).
+  if (c.cornerVert.empty()) return;
   for (uint32_t f : faces)
     for (uint32_t i = 0; i < 4; ++i) {
       const uint32_t corner = 4 * f + i, pc = prev(corner);
@@ -319,7 +324,8 @@ void LiveSurface::refineFaces(int k, const std::vector<uint32_t>& faces, std::ve
 void LiveSurface::computeFaceNormals(const std::vector<uint32_t>& faces) {
   const Level& t = top();
   for (uint32_t f : faces) {
-    const uint32_t* cv = &t.cornerVert[4 * size_t(f)];
+    uint32_t cv[4];
+    for (uint32_t i = 0; i < 4; ++i) cv[i] = vertAt(level_, 4 * f + i);
     glm::dvec3 n(0.0);
     for (int i = 0; i < 4; ++i) n += glm::cross(t.pos[cv[i]], t.pos[cv[(i + 1) & 3]]);
     faceArea_[f] = glm::vec3(0.5 * n);
@@ -337,14 +343,13 @@ glm::vec3 LiveSurface::cornerNormal(uint32_t corner) const {
   const uint32_t f = corner >> 2;
   const glm::vec3 own = unit(f);
   if (!baseData_[baseSlotOf(f)].smooth) return own;
-  const Level& t = top();
-  const uint32_t start = lowestCornerAround(t, corner);
+  const uint32_t start = lowestCornerAround(level_, corner);
   glm::vec3 sum(0.0f);
   uint32_t walk = start, n = 0;
   do {
     const uint32_t g = walk >> 2;
     if (baseData_[baseSlotOf(g)].smooth && glm::dot(own, unit(g)) >= cosCrease) sum += faceArea_[g];
-    walk = next(t.twin[walk]);
+    walk = next(twinAt(level_, walk));
   } while (walk != start && ++n < kMaxValence);
   const float len = glm::length(sum);
   return len > 0 ? sum / len : own;
@@ -480,8 +485,9 @@ void LiveSurface::toPolyMesh(PolyMesh& out) const {
     for (uint32_t f = s * per; f < (s + 1) * per; ++f) {
       uint32_t v[4];
       for (int i = 0; i < 4; ++i) {
-        uint32_t& r = remap[t.cornerVert[4 * f + i]];
-        if (r == kNone) r = out.addVertex(t.pos[t.cornerVert[4 * f + i]]);
+        const uint32_t vertex = vertAt(level_, 4 * f + i);
+        uint32_t& r = remap[vertex];
+        if (r == kNone) r = out.addVertex(t.pos[vertex]);
         v[i] = r;
       }
       out.addFace(v, 4, data);

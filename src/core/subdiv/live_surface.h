@@ -13,6 +13,7 @@
 // (one ring further per level) and nothing else. The positions, rules and arithmetic are those
 // of refine() (refine.cpp), so both give the same mesh; tests compare them after random edits.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <utility>
@@ -47,10 +48,11 @@ class LiveSurface {
   size_t baseSlots() const { return baseAlive_.size(); }
   bool baseAlive(uint32_t slot) const { return baseAlive_[slot] != 0; }
   const FaceData& faceData(uint32_t face) const { return baseData_[baseSlotOf(face)]; }
-  const uint32_t* faceCorners(uint32_t face) const { return top().cornerVert.data() + 4 * size_t(face); }
+  uint32_t cornerVertex(uint32_t corner) const { return vertAt(level_, corner); }
   const glm::dvec3& position(uint32_t vertex) const { return top().pos[vertex]; }
-  const glm::dvec3& cornerPosition(uint32_t corner) const { return top().pos[top().cornerVert[corner]]; }
-  uint32_t twin(uint32_t corner) const { return top().twin[corner]; }
+  const glm::dvec3& cornerPosition(uint32_t corner) const { return top().pos[vertAt(level_, corner)]; }
+  // The corner along the same edge in the neighbouring face (meaningless in dead slots).
+  uint32_t twin(uint32_t corner) const { return twinAt(level_, corner); }
   // The twin of a corner whose edge lies inside its shell face (!cornerOnBaseEdge): it follows
   // from the layout alone, so it holds for dead slots too.
   uint32_t innerTwin(uint32_t corner) const;
@@ -94,8 +96,8 @@ class LiveSurface {
  private:
   struct Level {
     uint32_t faceCap = 0, vertCap = 0;
-    std::vector<uint32_t> cornerVert;  // 4 per face slot
-    std::vector<uint32_t> twin;        // 4 per face slot (kNone in dead slots)
+    std::vector<uint32_t> cornerVert;  // 4 per face slot; empty at the top level (see vertAt)
+    std::vector<uint32_t> twin;        // 4 per face slot (kNone in dead slots); empty at the top level
     std::vector<uint32_t> vertCorner;  // per vertex: one live corner starting there
     std::vector<glm::dvec3> pos;       // per vertex
     std::vector<uint32_t> faceMark, vertMark;  // visit stamps of local updates
@@ -103,6 +105,33 @@ class LiveSurface {
   const Level& top() const { return levels_.back(); }
   static uint32_t next(uint32_t c) { return (c & ~3u) | ((c + 1) & 3u); }
   static uint32_t prev(uint32_t c) { return (c & ~3u) | ((c + 3) & 3u); }
+  // Corner c's vertex and twin at level k. Stored, except at the top level above 0: there
+  // they follow from level k - 1 by the child rules of refineFaces() (corner c's quad is
+  // (V'_c, E_c, F, E_prev(c))), which saves a third of the finest level's memory.
+  uint32_t vertAt(int k, uint32_t c) const {
+    const Level& l = levels_[size_t(k)];
+    if (!l.cornerVert.empty()) return l.cornerVert[c];
+    const Level& p = levels_[size_t(k) - 1];
+    const uint32_t pc = c >> 2;
+    switch (c & 3u) {
+      case 0: return p.cornerVert[pc];
+      case 1: return p.vertCap + std::min(pc, p.twin[pc]);
+      case 2: return p.vertCap + 4 * p.faceCap + (pc >> 2);
+      default: return p.vertCap + std::min(prev(pc), p.twin[prev(pc)]);
+    }
+  }
+  uint32_t twinAt(int k, uint32_t c) const {
+    const Level& l = levels_[size_t(k)];
+    if (!l.twin.empty()) return l.twin[c];
+    const Level& p = levels_[size_t(k) - 1];
+    const uint32_t pc = c >> 2;
+    switch (c & 3u) {
+      case 0: return 4 * next(p.twin[pc]) + 3;
+      case 1: return 4 * next(pc) + 2;
+      case 2: return 4 * prev(pc) + 1;
+      default: return 4 * p.twin[prev(pc)];
+    }
+  }
   const FaceRule& ruleOf(uint32_t face, int k) const {  // rule of a level-k face at step k + 1
     const uint32_t base = face >> (2 * k);
     return k == 0 ? ruleFirst_[base] : ruleLater_[base];
@@ -112,7 +141,7 @@ class LiveSurface {
   // Recompute level k + 1 from level k for `faces` (live level-k faces, each once); in an update,
   // `recomputed` receives the level-(k + 1) vertices it wrote (nullptr in a build).
   void refineFaces(int k, const std::vector<uint32_t>& faces, std::vector<uint32_t>* recomputed);
-  static uint32_t lowestCornerAround(const Level& l, uint32_t corner);
+  uint32_t lowestCornerAround(int k, uint32_t corner) const;
   // Live faces of level k with a vertex among `verts`, added to `faces` (stamped, each once).
   void addRingFaces(int k, const std::vector<uint32_t>& verts, std::vector<uint32_t>& faces);
   void computeFaceNormals(const std::vector<uint32_t>& faces);
