@@ -85,7 +85,7 @@ if(EMSCRIPTEN)
   set(BL_WEB_EXPORTED_FUNCTIONS
     _main _malloc _free
     _bl_run _bl_load _bl_export _bl_export_data _bl_export_size _bl_stats _bl_undo _bl_redo
-    _bl_widget_rects _bl_debug _bl_free _bl_file_picked _bl_status _bl_state _bl_show_message
+    _bl_widget_rects _bl_debug _bl_set_build_step_cap _bl_free _bl_file_picked _bl_status _bl_state _bl_show_message
     _bl_autosave_begin _bl_autosave_step _bl_autosave_data _bl_autosave_size)
   string(REPLACE ";" "," _bl_exp "${BL_WEB_EXPORTED_FUNCTIONS}")
   set(BL_WEB_LINK_FLAGS
@@ -98,6 +98,12 @@ if(EMSCRIPTEN)
     "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/examples@/examples")
   if(NOT EXISTS ${PROJECT_SOURCE_DIR}/examples)
     list(REMOVE_ITEM BL_WEB_LINK_FLAGS "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/examples@/examples")
+  endif()
+  # -DBL_WASM_PROFILING=ON keeps function names in the wasm, for Chromium's profiler
+  # (tools/bench profile; tests/bench/profile.mjs).
+  option(BL_WASM_PROFILING "keep function names in the wasm (--profiling-funcs)" OFF)
+  if(BL_WASM_PROFILING)
+    list(APPEND BL_WEB_LINK_FLAGS --profiling-funcs)
   endif()
 
   # The static site: <target>.js + .wasm, index.html, web/*.js in ${CMAKE_BINARY_DIR}.

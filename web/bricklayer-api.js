@@ -218,6 +218,8 @@
     // ---- for tests ----
     // [{id, x, y, w, h}]: ImGui widgets of the last frame, CSS pixels from the canvas' top-left.
     _widgetRects: guarded(function () { return takeJson(Module._bl_widget_rects()); }),
+    // Tests: at most `ms` of surface building per frame (0: the default), to press Cancel in time.
+    _setBuildStepCap: guarded(function (ms) { Module._bl_set_build_step_cap(ms); }),
     // The app's debug JSON (camera, viewport, status) + {jsApi: {status, ready}}.
     _debug: guarded(function () { return takeJson(Module._bl_debug()); }),
     _status: guarded(function () { return takeJson(Module._bl_status()).status; }),

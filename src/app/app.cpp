@@ -314,7 +314,8 @@ bool App::frame() {
     input = true;
   }
   // An idle editor draws nothing (a tablet showing a still model does no work): it draws on input,
-  // on a change from anywhere (a command, a load, a message: the Session's report), while a finger
+  // on a change from anywhere (a command, a load, a message: the Session's report), while the
+  // surface of a big model is being built over several frames, while a finger
   // is down, while a script or screenshot runs, and for a moment after each of these (ImGui's
   // hover timers, tooltips, popups that open a frame later). Skipping the frame leaves the canvas
   // showing the last one.
@@ -323,7 +324,8 @@ bool App::frame() {
   const bool changed = std::memcmp(state, lastState_, sizeof state) != 0;
   std::memcpy(lastState_, state, sizeof state);
   const uint32_t now = SDL_GetTicks();
-  if (input || changed || !fingers_.empty() || !script_.empty() || !options_.screenshotPath.empty() || frameCount_ < 3)
+  if (input || changed || ed.surfaceBuilding() || !ed.surfaceReady() || !fingers_.empty() || !script_.empty() ||
+      !options_.screenshotPath.empty() || frameCount_ < 3)
     busyUntilMs_ = now + kSettleMs;
   if (int32_t(now - busyUntilMs_) > 0) {
     ++idleTicks_;
@@ -419,6 +421,9 @@ namespace ui {
 const std::vector<WidgetRect>& lastFrameWidgetRects() {
   static const std::vector<WidgetRect> none;
   return theApp() ? theApp()->ui().widgetRects() : none;
+}
+void setSurfaceBuildStepCapForTests(double ms) {
+  if (theApp()) theApp()->ui().setSurfaceBuildStepCap(ms);
 }
 }  // namespace ui
 

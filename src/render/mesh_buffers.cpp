@@ -42,14 +42,20 @@ void forEachRun(const std::vector<uint32_t>& slots, uint32_t gap, Fn fn) {
   }
 }
 
-void bindMeshVertexLayout() {
+// Attribute pointers of the vertex buffer, from vertex `first` on.
+void bindMeshVertexLayout(uint32_t first, bool positionOnly) {
+  const uintptr_t base = uintptr_t(first) * sizeof(MeshVertex);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, pos));
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, pos)));
+  if (positionOnly) return;
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, normal));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, normal)));
   glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, color));
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, color)));
 }
+
+// Faces of a surface chunk: 16-bit indices reach 65,536 vertices.
+constexpr uint32_t kChunkFaces = 16384;
 
 // Index buffers are written through GL_COPY_WRITE_BUFFER: the element array binding belongs to
 // whatever VAO is bound (ours, or the UI's), and writing through it would rebind that VAO's.
@@ -59,10 +65,18 @@ unsigned bindForWrite(unsigned target, unsigned buffer) {
   return target;
 }
 
+// Allocated empty, then written in pieces: Chromium's WebGL takes about 6 ms per MB for
+// bufferData with data (a million-quad surface stalled a level change by a second) and a
+// thirtieth of that for bufferSubData.
 template <class T>
 void bufferData(unsigned target, unsigned buffer, const std::vector<T>& data, unsigned usage) {
   target = bindForWrite(target, buffer);
-  glBufferData(target, GLsizeiptr(data.size() * sizeof(T)), data.empty() ? nullptr : data.data(), usage);
+  const size_t bytes = data.size() * sizeof(T);
+  glBufferData(target, GLsizeiptr(bytes), nullptr, usage);
+  constexpr size_t kPiece = size_t(4) << 20;
+  const auto* src = reinterpret_cast<const uint8_t*>(data.data());
+  for (size_t at = 0; at < bytes; at += kPiece)
+    glBufferSubData(target, GLintptr(at), GLsizeiptr(std::min(kPiece, bytes - at)), src + at);
 }
 
 template <class T>
@@ -74,14 +88,75 @@ void bufferSubData(unsigned target, unsigned buffer, size_t firstElement, const 
 }  // namespace
 
 MeshBuffers::~MeshBuffers() {
+  clearRanges();
   for (unsigned b : {vbo_, tintVbo_, triangleIbo_, orderIbo_, cubeEdgeIbo_, subdivEdgeIbo_})
     if (b) glDeleteBuffers(1, &b);
-  for (unsigned a : {vao_, transparentVao_, cubeEdgeVao_, subdivEdgeVao_})
-    if (a) glDeleteVertexArrays(1, &a);
+  if (transparentVao_) glDeleteVertexArrays(1, &transparentVao_);
+}
+
+void MeshBuffers::addRange(uint32_t first, uint32_t triangleIndices, uint32_t cubeEdgeIndices, uint32_t subdivEdgeIndices) {
+  DrawRange r;
+  r.triangleIndices = triangleIndices;
+  r.cubeEdgeIndices = cubeEdgeIndices;
+  r.subdivEdgeIndices = subdivEdgeIndices;
+  unsigned arrays[3];
+  glGenVertexArrays(3, arrays);
+  r.faceVao = arrays[0];
+  r.cubeEdgeVao = arrays[1];
+  r.subdivEdgeVao = arrays[2];
+  // Faces: position, normal, colour and tint; the element buffer is part of each VAO.
+  glBindVertexArray(r.faceVao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  bindMeshVertexLayout(first, false);
+  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, (void*)uintptr_t(first));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_);
+  // Edges: positions only (the flat shader's colour comes as a constant attribute).
+  for (auto [vao, ibo] : {std::pair{r.cubeEdgeVao, cubeEdgeIbo_}, std::pair{r.subdivEdgeVao, subdivEdgeIbo_}}) {
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    bindMeshVertexLayout(first, true);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+  }
+  glBindVertexArray(0);
+  ranges_.push_back(r);
+}
+
+void MeshBuffers::clearRanges() {
+  for (const DrawRange& r : ranges_) {
+    const unsigned arrays[3] = {r.faceVao, r.cubeEdgeVao, r.subdivEdgeVao};
+    glDeleteVertexArrays(3, arrays);
+  }
+  ranges_.clear();
+}
+
+void MeshBuffers::drawTriangles() const {
+  for (const DrawRange& r : ranges_) {
+    if (!r.triangleIndices) continue;
+    glBindVertexArray(r.faceVao);
+    glDrawElements(GL_TRIANGLES, GLsizei(r.triangleIndices), indexType_, nullptr);
+  }
+}
+
+void MeshBuffers::drawCubeEdges() const {
+  for (const DrawRange& r : ranges_) {
+    if (!r.cubeEdgeIndices) continue;
+    glBindVertexArray(r.cubeEdgeVao);
+    glDrawElements(GL_LINES, GLsizei(r.cubeEdgeIndices), indexType_, nullptr);
+  }
+}
+
+void MeshBuffers::drawSubdivEdges() const {
+  for (const DrawRange& r : ranges_) {
+    if (!r.subdivEdgeIndices) continue;
+    glBindVertexArray(r.subdivEdgeVao);
+    glDrawElements(GL_LINES, GLsizei(r.subdivEdgeIndices), indexType_, nullptr);
+  }
 }
 
 void MeshBuffers::ensureObjects() {
-  if (vao_) return;
+  if (vbo_) return;
   unsigned buffers[6];
   glGenBuffers(6, buffers);
   vbo_ = buffers[0];
@@ -90,30 +165,18 @@ void MeshBuffers::ensureObjects() {
   orderIbo_ = buffers[3];
   cubeEdgeIbo_ = buffers[4];
   subdivEdgeIbo_ = buffers[5];
-  unsigned arrays[4];
-  glGenVertexArrays(4, arrays);
-  vao_ = arrays[0];
-  transparentVao_ = arrays[1];
-  cubeEdgeVao_ = arrays[2];
-  subdivEdgeVao_ = arrays[3];
-  // Faces: position, normal, colour and tint; the element buffer is part of each VAO.
-  for (auto [vao, ibo] : {std::pair{vao_, triangleIbo_}, std::pair{transparentVao_, orderIbo_}}) {
-    glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    bindMeshVertexLayout();
-    glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
-    glEnableVertexAttribArray(3);
-    glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-  }
-  // Edges: positions only (the flat shader's colour comes as a constant attribute).
-  for (auto [vao, ibo] : {std::pair{cubeEdgeVao_, cubeEdgeIbo_}, std::pair{subdivEdgeVao_, subdivEdgeIbo_}}) {
-    glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)offsetof(MeshVertex, pos));
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-  }
+  // Translucent triangles: the whole vertex buffer, sorted 32-bit indices.
+  glGenVertexArrays(1, &transparentVao_);
+  glBindVertexArray(transparentVao_);
+  // WebGL fixes a buffer's kind at its first binding: make the index buffers element arrays
+  // before bufferData() writes them through GL_COPY_WRITE_BUFFER.
+  for (unsigned ibo : {triangleIbo_, cubeEdgeIbo_, subdivEdgeIbo_}) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  bindMeshVertexLayout(0, false);
+  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, orderIbo_);
   glBindVertexArray(0);
 }
 
@@ -171,9 +234,9 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
   // Translucent triangles go in the order buffer only; the opaque list skips them.
   faces_ = nf;
   vertexCount_ = nc;
-  triangleIndexCount_ = triangles.size();
-  cubeEdgeIndexCount_ = cubeEdges.size();
-  subdivEdgeIndexCount_ = subdivEdges.size();
+  clearRanges();
+  indexType_ = GL_UNSIGNED_INT;
+  addRange(0, uint32_t(triangles.size()), uint32_t(cubeEdges.size()), uint32_t(subdivEdges.size()));
   bufferData(GL_ARRAY_BUFFER, vbo_, vertices, GL_STATIC_DRAW);
   bufferData(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_, triangles, GL_STATIC_DRAW);
   bufferData(GL_ELEMENT_ARRAY_BUFFER, cubeEdgeIbo_, cubeEdges, GL_STATIC_DRAW);
@@ -212,30 +275,35 @@ size_t MeshBuffers::uploadSurface(const LiveSurface& s, const LiveSurface::Chang
     surfacePer_ = per;
     const size_t faces = slots * per;
     vertexCount_ = 4 * faces;
-    triangleIndexCount_ = 6 * faces;
-    cubeEdgeIndexCount_ = 2 * cubeLinesPerSlot_ * slots;
-    subdivEdgeIndexCount_ = 2 * subdivLinesPerSlot_ * slots;
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_ * sizeof(MeshVertex)), nullptr, GL_DYNAMIC_DRAW);
-    std::vector<uint32_t> triangles(triangleIndexCount_), cube, subdiv;
-    cube.reserve(cubeEdgeIndexCount_);
-    subdiv.reserve(subdivEdgeIndexCount_);
-    for (uint32_t f = 0; f < faces; ++f) {
+    glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);  // WebGL zero-fills: no tint
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_), nullptr, GL_DYNAMIC_DRAW);
+    // One chunk's index lists, slot after slot (so that the first n slots' lines are a prefix);
+    // the layout is the same in every slot, so they serve every chunk.
+    const uint32_t chunkSlots = std::max<uint32_t>(1, kChunkFaces / per), chunkFaces = chunkSlots * per;
+    std::vector<uint16_t> triangles(6 * size_t(chunkFaces)), cube, subdiv;
+    for (uint32_t f = 0; f < chunkFaces; ++f) {
       const uint32_t c0 = 4 * f;
       const uint32_t quad[6] = {c0, c0 + 1, c0 + 2, c0, c0 + 2, c0 + 3};
       std::copy(quad, quad + 6, &triangles[6 * size_t(f)]);
       for (uint32_t i = 0; i < 4; ++i) {
         const uint32_t c = c0 + i, other = c0 + ((i + 1) & 3);
         if (s.cornerOnBaseEdge(c))
-          cube.insert(cube.end(), {c, other});
+          cube.insert(cube.end(), {uint16_t(c), uint16_t(other)});
         else if (c < s.innerTwin(c))
-          subdiv.insert(subdiv.end(), {c, other});
+          subdiv.insert(subdiv.end(), {uint16_t(c), uint16_t(other)});
       }
     }
     bufferData(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_, triangles, GL_STATIC_DRAW);
     bufferData(GL_ELEMENT_ARRAY_BUFFER, cubeEdgeIbo_, cube, GL_STATIC_DRAW);
     bufferData(GL_ELEMENT_ARRAY_BUFFER, subdivEdgeIbo_, subdiv, GL_STATIC_DRAW);
-    bufferData(GL_ARRAY_BUFFER, tintVbo_, std::vector<uint8_t>(vertexCount_, 0), GL_DYNAMIC_DRAW);
+    clearRanges();
+    indexType_ = GL_UNSIGNED_SHORT;
+    for (uint32_t first = 0; first < slots; first += chunkSlots) {
+      const uint32_t n = std::min<uint32_t>(chunkSlots, uint32_t(slots - first));
+      addRange(4 * first * per, 6 * n * per, 2 * cubeLinesPerSlot_ * n, 2 * subdivLinesPerSlot_ * n);
+    }
     slotTranslucent_.assign(slots, 0);
     slotAlive_.assign(slots, 0);
     slotEdges_.assign(slots, SlotEdges());
@@ -248,7 +316,7 @@ size_t MeshBuffers::uploadSurface(const LiveSurface& s, const LiveSurface::Chang
     const uint32_t chunk = std::max<uint32_t>(1, 65536 / per);
     for (uint32_t first = 0; first < slots; first += chunk)
       writeSurfaceSlots(s, first, std::min<uint32_t>(chunk, uint32_t(slots - first)));
-    bytes = vertexCount_ * (sizeof(MeshVertex) + 1) + (triangleIndexCount_ + cubeEdgeIndexCount_ + subdivEdgeIndexCount_) * 4;
+    bytes = vertexCount_ * (sizeof(MeshVertex) + 1) + (triangles.size() + cube.size() + subdiv.size()) * 2;
     collectSurfaceTransparent(s);
     return bytes;
   }

@@ -6,6 +6,9 @@
 //  - The post-processing mesh is uploaded whole.
 // Opaque faces are drawn from the triangle list (the opaque pass drops translucent fragments);
 // translucent triangles are drawn after, sorted back to front.
+// The surface is drawn in chunks of whole slots whose vertex arrays start at the chunk's first
+// vertex: every slot has the same pattern of triangles and edges, so all chunks share one short
+// set of 16-bit index lists and a level change uploads vertices only.
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -39,6 +42,14 @@ class MeshBuffers {
   void setSurfaceTint(const std::vector<uint8_t>& slotTint, const std::vector<uint32_t>& slots);
   bool holdsSurface() const { return surfaceMode_; }
 
+  // Draw calls with the current program (vertex layout: 0 position, 1 normal, 2 colour, 3 tint).
+  void drawTriangles() const;
+  void drawCubeEdges() const;    // position only
+  void drawSubdivEdges() const;  // position only
+  bool hasTriangles() const { return !ranges_.empty() && ranges_[0].triangleIndices > 0; }
+  bool hasCubeEdges() const { return !ranges_.empty() && ranges_[0].cubeEdgeIndices > 0; }
+  bool hasSubdivEdges() const { return !ranges_.empty() && ranges_[0].subdivEdgeIndices > 0; }
+
   bool empty() const { return faces_ == 0; }
   glm::vec3 bboxMin() const { return bboxMin_; }
   glm::vec3 bboxMax() const { return bboxMax_; }
@@ -54,16 +65,25 @@ class MeshBuffers {
     uint32_t cubeCount = 0, subdivCount = 0;
   };
   void ensureObjects();
+  // One draw call's vertex arrays, starting at vertex `first`, and its index counts.
+  struct DrawRange {
+    unsigned faceVao = 0, cubeEdgeVao = 0, subdivEdgeVao = 0;
+    uint32_t triangleIndices = 0, cubeEdgeIndices = 0, subdivEdgeIndices = 0;
+  };
+  void addRange(uint32_t first, uint32_t triangleIndices, uint32_t cubeEdgeIndices, uint32_t subdivEdgeIndices);
+  void clearRanges();
   void sortTransparent(const glm::vec3& eye);
   void writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32_t count);
   void collectSurfaceTransparent(const LiveSurface& s);
   float meanCubeEdge() const { return cubeEdgeCount_ ? float(cubeEdgeLength_ / double(cubeEdgeCount_)) : 1.0f; }
   float meanSubdivEdge() const { return subdivEdgeCount_ ? float(subdivEdgeLength_ / double(subdivEdgeCount_)) : 1.0f; }
 
-  unsigned vao_ = 0, transparentVao_ = 0, cubeEdgeVao_ = 0, subdivEdgeVao_ = 0;
+  unsigned transparentVao_ = 0;
   unsigned vbo_ = 0, tintVbo_ = 0, triangleIbo_ = 0, orderIbo_ = 0, cubeEdgeIbo_ = 0, subdivEdgeIbo_ = 0;
+  std::vector<DrawRange> ranges_;
+  unsigned indexType_ = 0;  // GL_UNSIGNED_SHORT (surface chunks) or GL_UNSIGNED_INT (PolyMesh)
   size_t faces_ = 0;  // live faces
-  size_t vertexCount_ = 0, triangleIndexCount_ = 0, cubeEdgeIndexCount_ = 0, subdivEdgeIndexCount_ = 0;
+  size_t vertexCount_ = 0;
   double cubeEdgeLength_ = 0, subdivEdgeLength_ = 0;  // summed world lengths, for fading dense edges
   size_t cubeEdgeCount_ = 0, subdivEdgeCount_ = 0;
   std::vector<uint32_t> transparentTris_;         // 3 vertex indices per translucent triangle

@@ -330,7 +330,9 @@ void Renderer::updateGrid(const Camera& camera) {
   const int extent = std::clamp(int(std::ceil(reach / 10.0f)) * 10, 10, 2000);
   if (extent == gridExtent_) return;
   gridExtent_ = extent;
-  const int step = extent > 400 ? 10 : 1;
+  // Unit lines while they lie a few pixels apart; past that every tenth (a unit grid 300 wide
+  // is a grey moire of 600 lines, and 200k line vertices cost a software GPU 0.2 s a frame).
+  const int step = extent > 200 ? 10 : 1;
   const float piece = std::max(float(step), extent / 40.0f);
   const float e = float(extent);
   std::vector<ColorVertex> lines;
@@ -404,7 +406,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
 
   MeshBuffers* mesh = scene.mesh;
   const bool haveMesh = mesh && !mesh->empty();
-  if (haveMesh && settings.mode == DrawMode::Solid && mesh->triangleIndexCount_ > 0) {
+  if (haveMesh && settings.mode == DrawMode::Solid && mesh->hasTriangles()) {
     glDisable(GL_BLEND);
     glEnable(GL_POLYGON_OFFSET_FILL);  // faces a little behind, so their edges stay on top
     glPolygonOffset(1.0f, 1.0f);
@@ -413,8 +415,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glUniformMatrix4fv(litView_, 1, GL_FALSE, glm::value_ptr(view));
     glUniform1f(litStripe_, 10.0f * pixelScale);
     glUniform1i(litOpaquePass_, 1);
-    glBindVertexArray(mesh->vao_);
-    glDrawElements(GL_TRIANGLES, GLsizei(mesh->triangleIndexCount_), GL_UNSIGNED_INT, nullptr);
+    mesh->drawTriangles();
     glDisable(GL_POLYGON_OFFSET_FILL);
     glEnable(GL_BLEND);
   }
@@ -434,17 +435,15 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
       return std::clamp((meanLength * pixelsPerUnit / pixelScale - from) / span, floor, 1.0f);
     };
     // Edge colours come as a constant attribute: the edge VAOs read positions only.
-    if ((settings.showCubeEdges || wire) && mesh->cubeEdgeIndexCount_ > 0) {
+    if ((settings.showCubeEdges || wire) && mesh->hasCubeEdges()) {
       glUniform1f(flatAlphaScale_, fade(mesh->meanCubeEdge(), 3.0f, 6.0f, 0.15f));
-      glBindVertexArray(mesh->cubeEdgeVao_);
       glVertexAttrib4fv(1, glm::value_ptr(palette::kCubeEdge));
-      glDrawElements(GL_LINES, GLsizei(mesh->cubeEdgeIndexCount_), GL_UNSIGNED_INT, nullptr);
+      mesh->drawCubeEdges();
     }
-    if ((settings.showSubdivEdges || wire) && mesh->subdivEdgeIndexCount_ > 0) {
+    if ((settings.showSubdivEdges || wire) && mesh->hasSubdivEdges()) {
       glUniform1f(flatAlphaScale_, fade(mesh->meanSubdivEdge(), 5.0f, 10.0f, 0.0f));
-      glBindVertexArray(mesh->subdivEdgeVao_);
       glVertexAttrib4fv(1, glm::value_ptr(palette::kSubdivEdge));
-      glDrawElements(GL_LINES, GLsizei(mesh->subdivEdgeIndexCount_), GL_UNSIGNED_INT, nullptr);
+      mesh->drawSubdivEdges();
     }
     glEnable(GL_DEPTH_TEST);
   }

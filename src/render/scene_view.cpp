@@ -30,6 +30,8 @@ std::vector<uint8_t> selectedSlotTint(const Editor& editor, const LiveSurface& s
 }
 
 void SceneView::sync(const Editor& editor) {
+  // While the editor builds a new surface over several frames, the view keeps what it uploaded.
+  if (editor.phase() == Phase::Modelling && editor.surfaceBuilding()) return;
   const bool modelChanged = editor_ != &editor || editor.revision() != revision_ ||
                             editor.subdivLevel() != level_ || editor.phase() != phase_;
   const bool selectionChanged = modelChanged || editor.selectionRevision() != selectionRevision_;

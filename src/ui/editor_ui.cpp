@@ -138,6 +138,12 @@ void EditorUi::followSessionReport() {
 }
 
 void EditorUi::frameModel() {
+  // A model whose surface is still being built is framed once it is whole (its bounds are not
+  // known before).
+  if (editor().phase() == Phase::Modelling && !editor().stepSurface(surfaceBuildBudgetMs_)) {
+    frameWhenBuilt_ = true;
+    return;
+  }
   mainView_.sync(session_.editor);
   camera_.viewport = glm::vec2(viewRect_.w, viewRect_.h) * pixelScale_;
   if (mainView_.hasGeometry())
@@ -217,6 +223,20 @@ void EditorUi::build() {
     closeDialogs_ = false;
     showShortcuts_ = showAbout_ = false;
     if (ImGui::GetCurrentContext()->OpenPopupStack.Size > 0) ImGui::ClosePopupToLevel(0, true);
+  }
+  // A big model's new surface is built a frame's share at a time (the progress shows over the
+  // view); the view keeps showing the last one until it is whole.
+  // Its share is 25 ms at first, then half the time between two frames of the build (up to
+  // 100 ms): where drawing a frame is slow (a software GPU) the build takes no longer than it must.
+  const double sinceLastFrame = betweenFrames_.lapMs();
+  surfaceBuildBudgetMs_ = session_.editor.surfaceBuilding()
+                              ? std::clamp(0.5 * sinceLastFrame, kSurfaceBuildBudgetMs, 100.0)
+                              : kSurfaceBuildBudgetMs;
+  if (surfaceBuildStepCapMs_ > 0) surfaceBuildBudgetMs_ = std::min(surfaceBuildBudgetMs_, surfaceBuildStepCapMs_);
+  if (session_.editor.phase() == Phase::Modelling && session_.editor.stepSurface(surfaceBuildBudgetMs_) &&
+      frameWhenBuilt_) {
+    frameWhenBuilt_ = false;
+    frameModel();
   }
   mainView_.sync(session_.editor);
   noteEditTimes();
@@ -629,7 +649,8 @@ void EditorUi::statusBar() {
   char full[256], brief[128];
   if (ed.phase() == Phase::Modelling) {
     std::snprintf(full, sizeof full, "%s  |  %zu cubes  %zu faces  level %d  |  %s", selText.c_str(), ed.grid().size(),
-                  ed.surface().aliveFaceCount(), ed.subdivLevel(), buildMode_ ? "BUILD" : "modelling");
+                  ed.surfaceReady() ? ed.surface().aliveFaceCount() : mainView_.liveFaceCount(), ed.subdivLevel(),
+                  buildMode_ ? "BUILD" : "modelling");
     std::snprintf(brief, sizeof brief, "%zu cubes  L%d%s", ed.grid().size(), ed.subdivLevel(), buildMode_ ? "  BUILD" : "");
   } else {
     std::snprintf(full, sizeof full, "%s  |  %zu vertices  %zu faces  |  post-processing", selText.c_str(),
@@ -809,6 +830,30 @@ void EditorUi::noteEditTimes() {
                t.slotsRedone, slotsTotal, t.bytesUploaded};
 }
 
+void EditorUi::surfaceBuildOverlay() {
+  const Editor& ed = editor();
+  if (ed.phase() != Phase::Modelling || !ed.surfaceBuilding()) return;
+  // Over the middle of the view (a narrow view on a phone: kept on the screen, in front of the
+  // panels): what is being built, how far, and a way back to what is shown.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float pad = ImGui::GetStyle().WindowPadding.x, margin = 8.0f;
+  const float bar = std::max(std::min(18.0f * ImGui::GetFontSize(), display.x - 2 * (margin + pad)), 60.0f);
+  const float w = bar + 2 * pad;
+  const float x = std::clamp(viewRect_.x + 0.5f * (viewRect_.w - w), margin, std::max(margin, display.x - w - margin));
+  ImGui::SetNextWindowPos(ImVec2(x, viewRect_.y + viewRect_.h * 0.5f), ImGuiCond_Always, ImVec2(0.0f, 0.5f));
+  ImGui::Begin("##surfacebuild", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());
+  ImGui::Text("Subdividing to level %d ...", ed.subdivLevel());
+  ImGui::ProgressBar(float(ed.surfaceBuildProgress()), ImVec2(bar, 0.0f));
+  record("view.build_progress");
+  if (ImGui::Button("Cancel")) run({{"op", "setSubdivLevel"}, {"level", ed.shownLevel()}});
+  record("view.cancel_build");
+  tipText(("Stay at level " + std::to_string(ed.shownLevel())).c_str());
+  ImGui::End();
+}
+
 void EditorUi::frameTimesOverlay() {
   if (!showFrameTimes_) return;
   const EditTimes& e = lastEdit_;
@@ -907,6 +952,7 @@ Json EditorUi::debugState() const {
       {"popupOpen", dialogOpen()},
       {"textInput", ImGui::GetIO().WantTextInput},
       {"batch", batch_},
+      {"surfaceBuild", {{"building", editor().surfaceBuilding()}, {"progress", editor().surfaceBuildProgress()}}},
       {"frameTimes",
        {{"shown", showFrameTimes_},
         {"frameMs", frameMs_},

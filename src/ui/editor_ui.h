@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/stopwatch.h"
 #include "render/renderer.h"
 #include "render/scene_view.h"
 #include "render/view.h"
@@ -82,6 +83,7 @@ class EditorUi {
   float pixelScale() const { return pixelScale_; }
   bool buildMode() const { return buildMode_; }
   const std::vector<WidgetRect>& widgetRects() const { return lastRects_; }
+  void setSurfaceBuildStepCap(double ms) { surfaceBuildStepCapMs_ = ms; }
   const std::string& statusText() const { return status_; }
   bool statusIsError() const { return statusError_; }
   // Camera, viewport and view state as JSON (for the tests' coordinate maths).
@@ -148,6 +150,12 @@ class EditorUi {
   bool graphicsReady_ = false;
   bool swapped_ = false;  // main view shows the next cube, the small window the model
   bool framedOnce_ = false;
+  bool frameWhenBuilt_ = false;  // frame the model once its surface is whole
+  // A frame's share of building a big model's surface (the rest of the frame stays responsive).
+  static constexpr double kSurfaceBuildBudgetMs = 25.0;
+  double surfaceBuildBudgetMs_ = kSurfaceBuildBudgetMs;
+  double surfaceBuildStepCapMs_ = 0;  // tests: at most this per frame (0: no cap)
+  Stopwatch betweenFrames_;
   Phase shownPhase_ = Phase::Modelling;  // the phase the tabs were last drawn for
 
   ViewRect viewRect_, previewRect_;
@@ -195,6 +203,7 @@ class EditorUi {
   uint64_t timedGeneration_ = 0;
   void noteEditTimes();
   void frameTimesOverlay();
+  void surfaceBuildOverlay();  // progress of a surface built over several frames, with Cancel
 
   // Status bar
   std::string status_, hoverTip_;

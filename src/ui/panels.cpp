@@ -443,6 +443,7 @@ void EditorUi::viewWindow() {
   }
   drawMirrorPreview();
   frameTimesOverlay();
+  surfaceBuildOverlay();
   // Orientation gizmo, bottom-left: where x, y and z point from this camera.
   {
     ImDrawList* dl = ImGui::GetWindowDrawList();

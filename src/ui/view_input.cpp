@@ -375,6 +375,12 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
 }
 
 void EditorUi::handleViewInput(bool hovered) {
+  // While a new surface is being built, what the view shows no longer matches the shell: it
+  // picks nothing (the progress window over it has a Cancel).
+  if (editor().phase() == Phase::Modelling && editor().surfaceBuilding()) {
+    hoverWhat_.clear();
+    return;
+  }
   ImGuiIO& io = ImGui::GetIO();
   const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
   const glm::vec2 pixel = toViewPixel(mouse.x, mouse.y);

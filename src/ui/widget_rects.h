@@ -38,4 +38,8 @@ struct WidgetRect {
 // The rectangles of the one editor window (defined by the app, which owns it).
 const std::vector<WidgetRect>& lastFrameWidgetRects();
 
+// For tests: the most time a frame gives to building a new surface (normally 25-100 ms), so
+// that a browser test can press Cancel while a build is under way. 0 restores the default.
+void setSurfaceBuildStepCapForTests(double ms);
+
 }  // namespace bl::ui

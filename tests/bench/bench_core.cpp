@@ -304,6 +304,21 @@ int main(int argc, char** argv) {
 #endif
     }
   }
+  // A 47^3 batch (103,823 cubes) added to an empty model shown at level 1, and its undo, up to
+  // the surface the view draws.
+  {
+    Editor e;
+    e.run({{"op", "setSubdivLevel"}, {"level", 1}});
+    e.surface();
+    std::printf("%-52s %12.2f\n", "batch add of 47^3 cubes, level 1", bestMs(1, [&] {
+                  e.run({{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 47}, {"ny", 47}, {"nz", 47}});
+                  e.surface();
+                }));
+    std::printf("%-52s %12.2f\n", "  its undo", bestMs(1, [&] {
+                  e.undo();
+                  e.surface();
+                }));
+  }
   // One edit through the Editor, up to the surface the view draws (the GPU upload is the
   // browser benchmark's), and the compact display mesh that exports and stats() used to need.
   for (int level : {0, 1, 2}) {

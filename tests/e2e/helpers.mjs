@@ -32,6 +32,8 @@ export async function openEditor({ viewport = { width: 1280, height: 800 }, devi
   page.on('console', (m) => {
     logs.push(`${m.type()}: ${m.text()}`);
     if (m.type() === 'error') errors.push(m.text());
+    // A WebGL error is a warning on the console, and a draw call it hits draws nothing.
+    else if (/WebGL: INVALID|GL_INVALID/.test(m.text())) errors.push(`WebGL: ${m.text()}`);
   });
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()} ${r.failure() && r.failure().errorText}`));

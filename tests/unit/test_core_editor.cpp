@@ -341,3 +341,108 @@ TEST_CASE("the history keeps to its memory bound and always keeps the last edit"
   REQUIRE(e.undo());
   CHECK(e.grid().size() == 199);
 }
+
+TEST_CASE("a batch past a sixteenth of the model (shell and surface built anew) shows what a fresh editor shows", "[editor]") {
+  // A diagonal staircase (edge contacts everywhere), then a 10 x 6 x 10 batch against it:
+  // 600 changed cells against about 700 cubes, so the editor rebuilds instead of updating.
+  Editor e;
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 1}});
+  for (int i = 0; i < 100; ++i) ok(e, {{"op", "addCube"}, {"x", i % 10}, {"y", i / 10}, {"z", (i % 10) + (i / 10)}});
+  const Json before = e.stats();
+  ok(e, {{"op", "addCube"}, {"x", 10}, {"y", 0}, {"z", 5}, {"nx", 10}, {"ny", 6}, {"nz", 10}});
+  REQUIRE(e.stats()["shells"].get<int>() < before["shells"].get<int>() + 1);  // it joined the staircase
+  Editor fresh;
+  fresh.replaceWithCubes(e.grid(), "copy");
+  ok(fresh, {{"op", "setSubdivLevel"}, {"level", 1}});
+  const Json after = e.stats(), expected = fresh.stats();
+  for (const char* key : {"faces", "vertices", "edges", "shells", "closed", "manifold", "oriented"}) CHECK(after[key] == expected[key]);
+  CHECK(after["volume"].get<double>() == Approx(expected["volume"].get<double>()).epsilon(1e-12));
+  REQUIRE(e.undo());
+  const Json undone = e.stats();
+  for (const char* key : {"faces", "vertices", "edges", "shells", "cubes"}) CHECK(undone[key] == before[key]);
+  CHECK(undone["volume"].get<double>() == Approx(before["volume"].get<double>()).epsilon(1e-12));
+  // A small edit after the rebuild goes the local way again and still agrees.
+  ok(e, {{"op", "addCube"}, {"x", 30}, {"y", 0}, {"z", 0}});
+  fresh.replaceWithCubes(e.grid(), "copy");
+  ok(fresh, {{"op", "setSubdivLevel"}, {"level", 1}});
+  CHECK(e.stats()["faces"] == fresh.stats()["faces"]);
+  CHECK(e.stats()["volume"].get<double>() == Approx(fresh.stats()["volume"].get<double>()).epsilon(1e-12));
+}
+
+namespace {
+CubeGrid halfBlock(int side, unsigned seed) {  // half the cells of a block: edge and corner contacts
+  std::mt19937 rng(seed);
+  CubeGrid g;
+  for (int z = 0; z < side; ++z)
+    for (int y = 0; y < side; ++y)
+      for (int x = 0; x < side; ++x)
+        if (rng() % 2) g.put(cubeWith({x, y, z}, rng() % 2 ? Preset::Sphere : Preset::Block));
+  return g;
+}
+Json freshStats(const CubeGrid& grid, int level) {
+  Editor fresh;
+  fresh.replaceWithCubes(grid, "copy");
+  fresh.run({{"op", "setSubdivLevel"}, {"level", level}});
+  return fresh.stats();
+}
+void requireSameStats(const Json& a, const Json& b) {
+  for (const char* key : {"cubes", "faces", "vertices", "edges", "shells", "closed", "manifold", "oriented", "subdivLevel"})
+    REQUIRE(a[key] == b[key]);
+  // Slots differ after local edits (new faces take free slots), so sums may differ in the last bit.
+  REQUIRE(a["volume"].get<double>() == Approx(b["volume"].get<double>()).epsilon(1e-12));
+}
+}  // namespace
+
+TEST_CASE("a level change built over several steps: the last surface stays whole until the new one is", "[editor][live]") {
+  Editor e;
+  e.replaceWithCubes(halfBlock(9, 3), "half block");
+  const LiveSurface* shown = &e.surface();  // what a view holds
+  const size_t level0Faces = shown->aliveFaceCount();
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 2}});
+  CHECK_FALSE(e.surfaceReady());
+
+  SECTION("stepped to the end") {
+    int steps = 0;
+    double progress = 0;
+    while (!e.stepSurface(0.0)) {
+      ++steps;
+      REQUIRE(e.surfaceBuilding());
+      REQUIRE(e.surfaceBuildProgress() >= progress);
+      progress = e.surfaceBuildProgress();
+      REQUIRE(e.shownLevel() == 0);
+      REQUIRE(shown->level() == 0);
+      REQUIRE(shown->aliveFaceCount() == level0Faces);
+    }
+    CHECK(steps > 5);
+    CHECK(e.surfaceReady());
+    CHECK_FALSE(e.surfaceBuilding());
+    CHECK(&e.surface() == shown);
+    CHECK(e.shownLevel() == 2);
+    requireSameStats(e.stats(), freshStats(e.grid(), 2));
+  }
+  SECTION("a cube edit on the way finishes the build, then edits it locally") {
+    REQUIRE_FALSE(e.stepSurface(0.0));
+    REQUIRE_FALSE(e.stepSurface(0.0));
+    ok(e, {{"op", "addCube"}, {"x", 9}, {"y", 0}, {"z", 0}});
+    CHECK_FALSE(e.surfaceBuilding());
+    CHECK(e.surfaceReady());
+    requireSameStats(e.stats(), freshStats(e.grid(), 2));
+    REQUIRE(e.undo());
+    requireSameStats(e.stats(), freshStats(e.grid(), 2));
+  }
+  SECTION("going back to the shown level (cancel) drops the build at once") {
+    REQUIRE_FALSE(e.stepSurface(0.0));
+    ok(e, {{"op", "setSubdivLevel"}, {"level", e.shownLevel()}});
+    CHECK(e.stepSurface(0.0));
+    CHECK_FALSE(e.surfaceBuilding());
+    CHECK(e.surface().aliveFaceCount() == level0Faces);
+  }
+  SECTION("a new model on the way starts the build anew") {
+    REQUIRE_FALSE(e.stepSurface(0.0));
+    const CubeGrid other = halfBlock(7, 4);
+    e.replaceWithCubes(other, "other");
+    while (!e.stepSurface(0.0)) {
+    }
+    requireSameStats(e.stats(), freshStats(other, e.subdivLevel()));
+  }
+}

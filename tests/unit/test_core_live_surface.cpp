@@ -109,6 +109,53 @@ TEST_CASE("the live surface equals the shell subdivided by refine() at levels 0-
   }
 }
 
+TEST_CASE("a build spread over many small steps equals a build in one go, to the bit", "[subdiv][live]") {
+  // Half of a 9^3 block at random: edge and corner contacts everywhere, several thousand
+  // shell faces, so every stage takes several steps.
+  std::mt19937 rng(11);
+  CubeGrid grid;
+  for (int z = 0; z < 9; ++z)
+    for (int y = 0; y < 9; ++y)
+      for (int x = 0; x < 9; ++x)
+        if (rng() % 2) grid.put(randomCube(rng, {x, y, z}));
+  Shell shell;
+  shell.rebuild(grid);
+  for (int level = 0; level <= 3; ++level) {
+    LiveSurface whole, stepped;
+    whole.build(shell, grid, level);
+    stepped.beginBuild(shell, level);
+    int steps = 0;
+    double progress = 0;
+    while (!stepped.continueBuild(shell, grid, 0.0)) {  // no time at all: one chunk per call
+      ++steps;
+      REQUIRE(stepped.building());
+      REQUIRE(stepped.buildProgress() >= progress);
+      REQUIRE(stepped.buildProgress() < 1.0);
+      progress = stepped.buildProgress();
+    }
+    INFO("level " << level << ", " << steps << " steps");
+    CHECK(steps >= 2 + 4 * level);
+    CHECK(progress > 0.5);
+    CHECK_FALSE(stepped.building());
+    CHECK(stepped.buildProgress() == 1.0);
+    requireSameSurface(stepped, whole);
+    CHECK(stepped.stats().volume == whole.stats().volume);
+    // And both equal refine(), which knows nothing of chunks.
+    PolyMesh out;
+    stepped.toPolyMesh(out);
+    requireSameMesh(out, subdivide(test::shellMesh(grid), level), 1e-12);
+    CHECK(stepped.changesSince(0).everything);
+    // Both go on the same way: a local update after the stepped build equals one after the whole.
+    grid.put(randomCube(rng, {9, 4, 4}));
+    shell.update(grid, {{9, 4, 4}});
+    stepped.update(shell, grid);
+    whole.update(shell, grid);
+    requireSameSurface(stepped, whole);
+    grid.remove({9, 4, 4});
+    shell.update(grid, {{9, 4, 4}});
+  }
+}
+
 TEST_CASE("local updates of the live surface equal a build after random edits, undo-like removals and recolouring",
           "[subdiv][live][random]") {
   for (int level = 0; level <= 3; ++level) {

@@ -182,6 +182,14 @@ EMSCRIPTEN_KEEPALIVE char* bl_widget_rects() {
   return reply(list);
 }
 
+EMSCRIPTEN_KEEPALIVE void bl_set_build_step_cap(double ms) {
+#ifdef BL_HAVE_WIDGET_RECTS
+  bl::ui::setSurfaceBuildStepCapForTests(ms);
+#else
+  (void)ms;
+#endif
+}
+
 EMSCRIPTEN_KEEPALIVE char* bl_debug() {
   Json d = Json::object();
   if (&bl::app::appDebugJson) {

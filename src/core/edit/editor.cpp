@@ -1,6 +1,7 @@
 #include "core/edit/editor.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "core/mesh/mesh_ops.h"
 #include "core/subdiv/refine.h"
@@ -25,6 +26,7 @@ void Editor::touchModel() {
 // ---- cube edits ----
 
 void Editor::applyCubeChanges(const std::vector<CubeChange>& changes, bool forward) {
+  if (pending_) surface();  // a build under way reads the shell and grid as they are: finish it
   std::vector<glm::ivec3> cells;
   cells.reserve(changes.size());
   auto apply = [&](const CubeChange& c) {
@@ -39,8 +41,16 @@ void Editor::applyCubeChanges(const std::vector<CubeChange>& changes, bool forwa
     for (const CubeChange& c : changes) apply(c);
   else
     for (auto it = changes.rbegin(); it != changes.rend(); ++it) apply(*it);
-  shell_.update(grid_, cells);
-  if (!surfaceStale_) surface_.update(shell_, grid_);
+  // A local update looks at the 125 cells around each changed one; past a sixteenth of the
+  // model (a big batch, its undo) building both anew costs less.
+  if (cells.size() > 256 && cells.size() * 16 > grid_.size()) {
+    shell_.rebuild(grid_);
+    surfaceStale_ = true;
+    pending_.reset();
+  } else {
+    shell_.update(grid_, cells);
+    if (!surfaceStale_) surface_.update(shell_, grid_);
+  }
   touchModel();
   pruneSelection();
 }
@@ -74,6 +84,7 @@ void Editor::applySnapshot(const ModelSnapshot& s) {
     grid_ = *s.grid;
     shell_.rebuild(grid_);
     surfaceStale_ = true;
+    pending_.reset();  // it was reading the old shell
   }
   phase_ = s.phase;
   setPostMesh(s.mesh);
@@ -196,11 +207,25 @@ const PolyMesh& Editor::displayMesh() const {
 }
 
 const LiveSurface& Editor::surface() const {
-  if (surfaceStale_ || surface_.level() != subdivLevel_) {
-    surface_.build(shell_, grid_, subdivLevel_);
-    surfaceStale_ = false;
-  }
+  if (!surfaceReady()) stepSurface(std::numeric_limits<double>::infinity());
   return surface_;
+}
+
+bool Editor::stepSurface(double budgetMs) const {
+  if (pending_ && pending_->level() != subdivLevel_) pending_.reset();  // the level changed again
+  if (surfaceReady()) {
+    pending_.reset();
+    return true;
+  }
+  if (!pending_) {
+    pending_ = std::make_unique<LiveSurface>();
+    pending_->beginBuild(shell_, subdivLevel_);
+  }
+  if (!pending_->continueBuild(shell_, grid_, budgetMs)) return false;
+  surface_ = std::move(*pending_);  // same address: views see a new build serial
+  pending_.reset();
+  surfaceStale_ = false;
+  return true;
 }
 
 Json Editor::stats() const {

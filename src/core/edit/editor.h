@@ -67,6 +67,16 @@ class Editor {
   // every cube edit; views draw and pick it and follow its changedBaseSlots().
   const LiveSurface& surface() const;
   const Shell& shell() const { return shell_; }
+  // A big model's new surface (a level change, a load) can be built over several frames:
+  // stepSurface() works on it for about budgetMs and returns true once surface() is up to
+  // date. Meanwhile the last surface stays whole (views keep drawing what they uploaded, and
+  // pick nothing: the shell may no longer match it); surface() or a cube edit finishes the
+  // build at once, a load or level change starts it anew.
+  bool stepSurface(double budgetMs) const;
+  bool surfaceReady() const { return !surfaceStale_ && surface_.built() && surface_.level() == subdivLevel_; }
+  bool surfaceBuilding() const { return pending_ != nullptr; }
+  double surfaceBuildProgress() const { return pending_ ? pending_->buildProgress() : 1.0; }
+  int shownLevel() const { return surface_.built() ? surface_.level() : 0; }  // of the last whole surface
   // The fields of `bricklayer-cli info`.
   Json stats() const;
 
@@ -102,6 +112,7 @@ class Editor {
   mutable PolyMesh base_, display_;
   mutable LiveSurface surface_;
   mutable bool surfaceStale_ = true;  // the shell was rebuilt: the next surface() builds
+  mutable std::unique_ptr<LiveSurface> pending_;  // the surface stepSurface() is building
   mutable std::vector<Shell::FaceSource> sources_;
 };
 

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numeric>
 
 #include <glm/geometric.hpp>
+
+#include "core/stopwatch.h"
 
 namespace bl {
 
@@ -71,35 +74,110 @@ void LiveSurface::setBaseFace(const Shell& shell, const CubeGrid& grid, uint32_t
 }
 
 void LiveSurface::build(const Shell& shell, const CubeGrid& grid, int level) {
+  beginBuild(shell, level);
+  continueBuild(shell, grid, std::numeric_limits<double>::infinity());
+}
+
+void LiveSurface::beginBuild(const Shell& shell, int level) {
   allocate(shell, level);
+  job_ = BuildJob();
+  job_.stage = BuildJob::kBaseFaces;
+  // Work items, for the progress: the shell's slots (faces), its faces (twins), four
+  // passes over the faces of every level below the top, the top's faces (normals), the
+  // layout's slots (figures).
+  const double slots = double(shell.faceSlotCount()), faces = double(shell.faceCount());
+  double work = slots + faces + double(baseAlive_.size()), levelFaces = faces;
+  for (int k = 0; k < level; ++k, levelFaces *= 4) work += 4 * levelFaces;
+  job_.total = work + levelFaces;
+}
+
+bool LiveSurface::continueBuild(const Shell& shell, const CubeGrid& grid, double budgetMs) {
+  // Items between two looks at the clock: about a tenth of a millisecond of work.
+  constexpr size_t kChunk = 2048;
+  const Stopwatch clock;
+  BuildJob& j = job_;
   Level& l0 = levels_[0];
-  std::vector<uint32_t> faces;
-  for (uint32_t s = 0; s < shell.faceSlotCount(); ++s) {
-    setBaseFace(shell, grid, s);
-    if (baseAlive_[s]) faces.push_back(s);
-  }
-  for (uint32_t s : faces)
-    for (uint32_t i = 0; i < 4; ++i) {
-      const uint32_t c = 4 * s + i;
-      l0.twin[c] = shell.cornerFromTo(l0.cornerVert[next(c)], l0.cornerVert[c]);
-      l0.vertCorner[l0.cornerVert[c]] = c;
+  while (j.stage != BuildJob::kNone) {
+    switch (j.stage) {
+      case BuildJob::kBaseFaces: {
+        const size_t end = std::min(shell.faceSlotCount(), j.cursor + kChunk);
+        for (uint32_t s = uint32_t(j.cursor); s < end; ++s) {
+          setBaseFace(shell, grid, s);
+          if (baseAlive_[s]) j.faces.push_back(s);
+        }
+        j.done += double(end - j.cursor);
+        j.cursor = end;
+        if (end == shell.faceSlotCount()) j.next(BuildJob::kTwins);
+        break;
+      }
+      case BuildJob::kTwins: {
+        const size_t end = std::min(j.faces.size(), j.cursor + kChunk);
+        for (size_t n = j.cursor; n < end; ++n)
+          for (uint32_t i = 0; i < 4; ++i) {
+            const uint32_t c = 4 * j.faces[n] + i;
+            l0.twin[c] = shell.cornerFromTo(l0.cornerVert[next(c)], l0.cornerVert[c]);
+            l0.vertCorner[l0.cornerVert[c]] = c;
+          }
+        j.done += double(end - j.cursor);
+        j.cursor = end;
+        if (end == j.faces.size()) j.next(level_ > 0 ? BuildJob::kRefine : BuildJob::kNormals);
+        break;
+      }
+      case BuildJob::kRefine: {
+        // Four passes per level (face, edge and vertex points, then the children's topology),
+        // each over every face: a pass reads only what the passes before it wrote.
+        const size_t end = std::min(j.faces.size(), j.cursor + kChunk);
+        refineFaces(j.level, {j.faces.data() + j.cursor, j.faces.data() + end}, RefinePass(j.pass), nullptr);
+        j.done += double(end - j.cursor);
+        j.cursor = end;
+        if (end < j.faces.size()) break;
+        j.cursor = 0;
+        if (++j.pass < 4) break;
+        j.pass = 0;
+        std::vector<uint32_t> children;
+        children.reserve(j.faces.size() * 4);
+        for (uint32_t f : j.faces)
+          for (uint32_t i = 0; i < 4; ++i) children.push_back(4 * f + i);
+        j.faces.swap(children);
+        if (++j.level == level_) j.next(BuildJob::kNormals);
+        break;
+      }
+      case BuildJob::kNormals: {
+        const size_t end = std::min(j.faces.size(), j.cursor + kChunk);
+        computeFaceNormals({j.faces.data() + j.cursor, j.faces.data() + end});
+        j.done += double(end - j.cursor);
+        j.cursor = end;
+        if (end == j.faces.size()) {
+          j.faces = std::vector<uint32_t>();
+          j.next(BuildJob::kFigures);
+        }
+        break;
+      }
+      case BuildJob::kFigures: {
+        const size_t end = std::min(baseAlive_.size(), j.cursor + std::max<size_t>(1, kChunk >> (2 * level_)));
+        changedBase_.resize(end);
+        for (size_t s = j.cursor; s < end; ++s) changedBase_[s] = uint32_t(s);
+        updateSlotFigures({changedBase_.data() + j.cursor, changedBase_.data() + end});
+        j.done += double(end - j.cursor);
+        j.cursor = end;
+        if (end < baseAlive_.size()) break;
+        lastWasBuild_ = true;
+        buildSerial_ = serial_ = journalFrom_ = nextSerial();
+        journal_.clear();
+        journalSlots_ = 0;
+        j = BuildJob();
+        return true;
+      }
+      case BuildJob::kNone: break;
     }
-  for (int k = 0; k < level; ++k) {
-    refineFaces(k, faces, nullptr);
-    std::vector<uint32_t> children;
-    children.reserve(faces.size() * 4);
-    for (uint32_t f : faces)
-      for (uint32_t i = 0; i < 4; ++i) children.push_back(4 * f + i);
-    faces.swap(children);
+    if (clock.elapsedMs() >= budgetMs) return false;
   }
-  computeFaceNormals(faces);
-  changedBase_.resize(baseAlive_.size());
-  for (uint32_t s = 0; s < changedBase_.size(); ++s) changedBase_[s] = s;
-  updateSlotFigures(changedBase_);
-  lastWasBuild_ = true;
-  buildSerial_ = serial_ = journalFrom_ = nextSerial();
-  journal_.clear();
-  journalSlots_ = 0;
+  return true;
+}
+
+double LiveSurface::buildProgress() const {
+  if (job_.stage == BuildJob::kNone) return 1.0;
+  return std::min(job_.done / std::max(job_.total, 1.0), 0.999);
 }
 
 LiveSurface::Changes LiveSurface::changesSince(uint64_t serial) const {
@@ -237,16 +315,23 @@ void LiveSurface::addRingFaces(int k, const std::vector<uint32_t>& verts, std::v
 }
 
 void LiveSurface::refineFaces(int k, const std::vector<uint32_t>& faces, std::vector<uint32_t>* recomputed) {
+  if (recomputed) recomputed->clear();
+  const FaceSpan all{faces.data(), faces.data() + faces.size()};
+  for (RefinePass pass : {RefinePass::FacePoints, RefinePass::EdgePoints, RefinePass::VertexPoints, RefinePass::Topology})
+    refineFaces(k, all, pass, recomputed);
+}
+
+void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vector<uint32_t>* recomputed) {
   const Level& p = levels_[k];
   Level& c = levels_[k + 1];
   const uint32_t edgeBase = p.vertCap, faceBase = p.vertCap + 4 * p.faceCap;
-  if (recomputed) recomputed->clear();
   // Writes child vertex v; in an update, a vertex whose position changed is listed once.
   auto store = [&](uint32_t v, const glm::dvec3& p) {
     if (recomputed && c.pos[v] != p) recomputed->push_back(v);
     c.pos[v] = p;
   };
   // Face points (4.13), as refine(): the centroid, pulled toward the cube centre by fF.
+  if (pass == RefinePass::FacePoints)
   for (uint32_t f : faces) {
     const uint32_t* cv = &p.cornerVert[4 * size_t(f)];
     glm::dvec3 centroid = p.pos[cv[0]];
@@ -257,6 +342,7 @@ void LiveSurface::refineFaces(int k, const std::vector<uint32_t>& faces, std::ve
     c.vertCorner[faceBase + f] = 4 * (4 * f) + 2;
   }
   // Edge points (4.11 with 6.1).
+  if (pass == RefinePass::EdgePoints)
   for (uint32_t f : faces)
     for (uint32_t i = 0; i < 4; ++i) {
       const uint32_t corner = 4 * f + i, twin = p.twin[corner], e = std::min(corner, twin);
@@ -272,6 +358,7 @@ void LiveSurface::refineFaces(int k, const std::vector<uint32_t>& faces, std::ve
     }
   // Vertex points: each face's contribution on F -> CC -> V by its vertex factor (refine()).
   // The ring is summed from its lowest corner, so a local update and a build agree to the bit.
+  if (pass == RefinePass::VertexPoints)
   for (uint32_t f : faces)
     for (uint32_t i = 0; i < 4; ++i) {
       const uint32_t v = p.cornerVert[4 * f + i];
@@ -303,7 +390,7 @@ void LiveSurface::refineFaces(int k, const std::vector<uint32_t>& faces, std::ve
       c.vertCorner[v] = 4 * p.vertCorner[v];
     }
   // Child topology: corner c's quad is (V'_c, E_c, F, E_prev(c)) (at the top level, derived).
-  if (c.cornerVert.empty()) return;
+  if (pass != RefinePass::Topology || c.cornerVert.empty()) return;
   for (uint32_t f : faces)
     for (uint32_t i = 0; i < 4; ++i) {
       const uint32_t corner = 4 * f + i, pc = prev(corner);
@@ -321,7 +408,7 @@ void LiveSurface::refineFaces(int k, const std::vector<uint32_t>& faces, std::ve
     }
 }
 
-void LiveSurface::computeFaceNormals(const std::vector<uint32_t>& faces) {
+void LiveSurface::computeFaceNormals(FaceSpan faces) {
   const Level& t = top();
   for (uint32_t f : faces) {
     uint32_t cv[4];
@@ -362,7 +449,7 @@ void LiveSurface::markChangedSlots(const std::vector<uint32_t>& topFaces, const 
   changedBase_.erase(std::unique(changedBase_.begin(), changedBase_.end()), changedBase_.end());
 }
 
-void LiveSurface::updateSlotFigures(const std::vector<uint32_t>& slots) {
+void LiveSurface::updateSlotFigures(FaceSpan slots) {
   const uint32_t per = facesPerBaseSlot();
   for (uint32_t slot : slots) {
     SlotFigures fig;

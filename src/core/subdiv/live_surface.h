@@ -34,6 +34,14 @@ class LiveSurface {
 
   // Everything from scratch at `level` (load, level change, or when the shell outgrew the layout).
   void build(const Shell& shell, const CubeGrid& grid, int level);
+  // The same build spread over several calls (a big model's level change, a frame's share at a
+  // time): beginBuild() lays it out, each continueBuild() works about budgetMs and returns
+  // true when the surface is whole. The shell and grid must stay the same in between; nothing
+  // else may be asked of the surface until it is whole.
+  void beginBuild(const Shell& shell, int level);
+  bool continueBuild(const Shell& shell, const CubeGrid& grid, double budgetMs);
+  bool building() const { return job_.stage != BuildJob::kNone; }
+  double buildProgress() const;  // 0..1
   // After shell.update(): redo what shell.changedFaceSlots() reaches. Falls back to build()
   // when the shell has more slots than the layout holds.
   void update(const Shell& shell, const CubeGrid& grid);
@@ -102,6 +110,28 @@ class LiveSurface {
     std::vector<glm::dvec3> pos;       // per vertex
     std::vector<uint32_t> faceMark, vertMark;  // visit stamps of local updates
   };
+  // A run of face (or slot) indices.
+  struct FaceSpan {
+    const uint32_t* first;
+    const uint32_t* last;
+    FaceSpan(const uint32_t* a, const uint32_t* b) : first(a), last(b) {}
+    FaceSpan(const std::vector<uint32_t>& v) : first(v.data()), last(v.data() + v.size()) {}  // NOLINT: implicit on purpose
+    const uint32_t* begin() const { return first; }
+    const uint32_t* end() const { return last; }
+  };
+  // Where a resumable build stands (beginBuild / continueBuild).
+  struct BuildJob {
+    enum Stage { kNone, kBaseFaces, kTwins, kRefine, kNormals, kFigures } stage = kNone;
+    int level = 0, pass = 0;  // kRefine: the level being refined and its pass
+    size_t cursor = 0;        // the next item of the stage
+    std::vector<uint32_t> faces;  // the live faces of the level at hand
+    double done = 0, total = 1;   // work items, for the progress
+    void next(Stage s) {
+      stage = s;
+      cursor = 0;
+    }
+  };
+  enum class RefinePass { FacePoints, EdgePoints, VertexPoints, Topology };
   const Level& top() const { return levels_.back(); }
   static uint32_t next(uint32_t c) { return (c & ~3u) | ((c + 1) & 3u); }
   static uint32_t prev(uint32_t c) { return (c & ~3u) | ((c + 3) & 3u); }
@@ -141,10 +171,13 @@ class LiveSurface {
   // Recompute level k + 1 from level k for `faces` (live level-k faces, each once); in an update,
   // `recomputed` receives the level-(k + 1) vertices it wrote (nullptr in a build).
   void refineFaces(int k, const std::vector<uint32_t>& faces, std::vector<uint32_t>* recomputed);
+  // One of the four passes of that over some of the faces (each pass reads what the passes
+  // before it wrote for every face, so a build runs each pass over all faces in turn).
+  void refineFaces(int k, FaceSpan faces, RefinePass pass, std::vector<uint32_t>* recomputed);
   uint32_t lowestCornerAround(int k, uint32_t corner) const;
   // Live faces of level k with a vertex among `verts`, added to `faces` (stamped, each once).
   void addRingFaces(int k, const std::vector<uint32_t>& verts, std::vector<uint32_t>& faces);
-  void computeFaceNormals(const std::vector<uint32_t>& faces);
+  void computeFaceNormals(FaceSpan faces);
   void markChangedSlots(const std::vector<uint32_t>& topFaces, const std::vector<uint32_t>& deadSlots);
 
   int level_ = 0;
@@ -159,13 +192,14 @@ class LiveSurface {
     glm::dvec3 lo{0.0}, hi{0.0};
   };
   std::vector<SlotFigures> slotFigures_;
-  void updateSlotFigures(const std::vector<uint32_t>& slots);
+  void updateSlotFigures(FaceSpan slots);
   std::vector<uint32_t> changedBase_;
   bool lastWasBuild_ = true;
   uint64_t serial_ = 0, buildSerial_ = 0;
   uint64_t journalFrom_ = 0;  // the journal holds every update after this serial
   std::deque<std::pair<uint64_t, std::vector<uint32_t>>> journal_;  // the last updates' slots
   size_t journalSlots_ = 0;
+  BuildJob job_;
 };
 
 }  // namespace bl

@@ -1,0 +1,124 @@
+// A level change on a big model is built over several frames: the page keeps drawing, a progress
+// bar with Cancel shows over the view, the view picks nothing meanwhile, and the result is the
+// same surface a synchronous build gives. Cancel (by mouse and by finger) goes back to the level
+// that was shown (these builds are slowed down through a test hook, so that Cancel is pressed
+// while they run).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { openEditor, menu, screenshot, stats, debug, nextFrames, click, tap, waitForWidget } from './helpers.mjs';
+
+// Half the cells of a side^3 block (a fixed pattern: edge and corner contacts everywhere) as
+// BRL text, the way a file would bring it.
+function halfBlockBrl(side) {
+  const face = '0.6 0.6 0.7 1 1 0.5 0.333333343 1';
+  const lines = ['# BRL File Saved from Bricklayer', 'type 1'];
+  let seed = 7;
+  for (let z = 0; z < side; ++z)
+    for (let y = 0; y < side; ++y)
+      for (let x = 0; x < side; ++x) {
+        seed = (Math.imul(seed, 1664525) + 1013904223) >>> 0;
+        if ((seed >>> 16) & 1) lines.push(`cube ${x} ${y} ${z} ${Array(6).fill(face).join(' ')}`);
+      }
+  return lines.join('\n') + '\n';
+}
+
+// Opens the model and asks for `level`; returns what each following frame showed until the
+// build was done (or `maxFrames`).
+async function switchLevel(page, level, maxFrames = 400) {
+  return page.evaluate(async ({ level, maxFrames }) => {
+    const frame = () => new Promise((r) => requestAnimationFrame(r));
+    const result = window.bricklayer.run({ op: 'setSubdivLevel', level });
+    const frames = [];
+    for (let i = 0; i < maxFrames; ++i) {
+      await frame();
+      const d = window.bricklayer._debug();
+      const ids = window.bricklayer._widgetRects().map((w) => w.id);
+      frames.push({ building: d.surfaceBuild.building, progress: d.surfaceBuild.progress,
+        bar: ids.includes('view.build_progress'), cancel: ids.includes('view.cancel_build') });
+      if (!d.surfaceBuild.building) break;
+    }
+    return { ok: result.ok, frames };
+  }, { level, maxFrames });
+}
+
+async function openHalfBlock(page, side) {
+  const text = halfBlockBrl(side);
+  const r = await page.evaluate((t) => window.bricklayer.open(new TextEncoder().encode(t), 'half.brl'), text);
+  assert.equal(r.ok, true, JSON.stringify(r));
+  await nextFrames(page, 3);
+}
+
+test('a big level change is built over frames with a progress bar, and gives the surface a direct build gives', async () => {
+  const { browser, page, errors } = await openEditor();
+  try {
+    await menu(page, 'menu.View', 'view.bbox');  // SwiftShader's raster stays out of the way
+    await openHalfBlock(page, 26);
+    const cubes = (await stats(page)).cubes;
+    assert.ok(cubes > 5000, `${cubes} cubes`);
+    // A look at the progress window (whatever frame the screenshot catches), then level 0 again.
+    await page.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 3 }));
+    await nextFrames(page, 2);
+    await screenshot(page, 'progress-building');
+    await page.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 0 }));
+    await nextFrames(page, 2);
+    const run = await switchLevel(page, 3);
+    assert.equal(run.ok, true);
+    const during = run.frames.filter((f) => f.building);
+    console.log(`# level 3 of ${cubes} cubes built over ${run.frames.length} frames`);
+    assert.ok(during.length >= 2, `built over ${run.frames.length} frames: ${JSON.stringify(run.frames.slice(0, 5))}`);
+    assert.ok(during.slice(1).every((f) => f.bar && f.cancel), 'the progress bar and Cancel show while it builds');
+    for (let i = 1; i < during.length; ++i) assert.ok(during[i].progress >= during[i - 1].progress, 'progress only grows');
+    assert.equal(run.frames.at(-1).building, false, 'the build ends');
+    assert.equal(run.frames.at(-1).bar, false, 'and the bar goes');
+    const stepped = await stats(page);
+    assert.equal(stepped.subdivLevel, 3);
+    // The same model and level through stats() alone (which builds at once) in a fresh page.
+    const { browser: b2, page: p2 } = await openEditor();
+    try {
+      await openHalfBlock(p2, 26);
+      await p2.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 3 }));
+      const direct = await stats(p2);
+      for (const k of ['faces', 'vertices', 'edges', 'shells', 'closed', 'manifold', 'oriented'])
+        assert.equal(stepped[k], direct[k], k);
+      assert.ok(Math.abs(stepped.volume - direct.volume) < 1e-9 * direct.volume, 'volume');
+    } finally {
+      await b2.close();
+    }
+    await screenshot(page, 'progress-done');
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
+
+for (const { name, viewport, hasTouch } of [
+  { name: 'mouse, 1280 x 800', viewport: { width: 1280, height: 800 }, hasTouch: false },
+  { name: 'finger, phone 390 x 844', viewport: { width: 390, height: 844 }, hasTouch: true },
+]) {
+  test(`Cancel goes back to the level shown (${name})`, async () => {
+    const { browser, page, errors } = await openEditor({ viewport, hasTouch });
+    try {
+      await menu(page, 'menu.View', 'view.bbox');
+      await openHalfBlock(page, 26);
+      const before = await stats(page);
+      // Builds go slowly here (2 ms of work a frame), so that Cancel can be pressed in time.
+      await page.evaluate(() => window.bricklayer._setBuildStepCap(2));
+      await page.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 3 }));
+      await waitForWidget(page, 'view.cancel_build');
+      await nextFrames(page, 2);
+      await screenshot(page, `progress-${viewport.width}`);
+      assert.equal((await debug(page)).surfaceBuild.building, true, 'still building');
+      if (hasTouch) await tap(page, 'view.cancel_build');
+      else await click(page, 'view.cancel_build');
+      await screenshot(page, `progress-cancelled-${viewport.width}`);
+      const d = await debug(page);
+      assert.equal(d.surfaceBuild.building, false, 'no build left');
+      const after = await stats(page);
+      assert.equal(after.subdivLevel, before.subdivLevel, 'back at the level shown');
+      assert.equal(after.faces, before.faces);
+      assert.deepEqual(errors, [], 'no console errors');
+    } finally {
+      await browser.close();
+    }
+  });
+}
