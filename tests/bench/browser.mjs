@@ -24,6 +24,8 @@ async function untilDrawn(page, fn) {
     const t0 = performance.now();
     const result = run(window.bricklayer);
     await two();
+    // A big level change is built over several frames: until it is whole and drawn.
+    while (window.bricklayer._debug().surfaceBuild.building) await two();
     return { ms: performance.now() - t0, result };
   }, fn);
 }
@@ -50,7 +52,9 @@ for (const { name, levels, box, boundingBox } of models.filter((m) => !only.leng
     const b = new Uint8Array(await (await fetch(`bench-models/${file}`)).arrayBuffer());
     const t0 = performance.now();
     const r = window.bricklayer.open(b, 'model.brl');
-    await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+    const two = () => new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+    await two();
+    while (window.bricklayer._debug().surfaceBuild.building) await two();
     return { ms: performance.now() - t0, r };
   }, name);
   if (!opened.r.ok) throw new Error(`${name}: ${JSON.stringify(opened.r)}`);
