@@ -324,7 +324,8 @@ bool App::frame() {
   const bool changed = std::memcmp(state, lastState_, sizeof state) != 0;
   std::memcpy(lastState_, state, sizeof state);
   const uint32_t now = SDL_GetTicks();
-  if (input || changed || ed.surfaceBuilding() || !ed.surfaceReady() || !fingers_.empty() || !script_.empty() ||
+  const bool surfaceToBuild = ed.phase() == Phase::Modelling && (ed.surfaceBuilding() || !ed.surfaceReady());
+  if (input || changed || surfaceToBuild || !fingers_.empty() || !script_.empty() ||
       !options_.screenshotPath.empty() || frameCount_ < 3)
     busyUntilMs_ = now + kSettleMs;
   if (int32_t(now - busyUntilMs_) > 0) {

@@ -233,10 +233,17 @@ void EditorUi::build() {
                               ? std::clamp(0.5 * sinceLastFrame, kSurfaceBuildBudgetMs, 100.0)
                               : kSurfaceBuildBudgetMs;
   if (surfaceBuildStepCapMs_ > 0) surfaceBuildBudgetMs_ = std::min(surfaceBuildBudgetMs_, surfaceBuildStepCapMs_);
-  if (session_.editor.phase() == Phase::Modelling && session_.editor.stepSurface(surfaceBuildBudgetMs_) &&
-      frameWhenBuilt_) {
-    frameWhenBuilt_ = false;
-    frameModel();
+  if (session_.editor.phase() == Phase::Modelling) {
+    if (!session_.editor.surfaceReady() || session_.editor.surfaceBuilding()) {  // (a cancelled build ends here)
+      // The frame-time overlay counts the build, over all its frames, as the mesh stage.
+      const Stopwatch step;
+      session_.editor.stepSurface(surfaceBuildBudgetMs_);
+      surfaceBuildMs_ += step.elapsedMs();
+    }
+    if (frameWhenBuilt_ && session_.editor.surfaceReady()) {
+      frameWhenBuilt_ = false;
+      frameModel();
+    }
   }
   mainView_.sync(session_.editor);
   noteEditTimes();
@@ -826,8 +833,9 @@ void EditorUi::noteEditTimes() {
   timedGeneration_ = mainView_.meshGeneration();
   const render::SyncTimes& t = mainView_.lastSyncTimes();
   const size_t slotsTotal = mainView_.surface() ? mainView_.surface()->baseSlots() : t.slotsRedone;
-  lastEdit_ = {session_.lastReport().ms, t.mesh, t.buffers, t.picking, t.selection, mainView_.liveFaceCount(),
-               t.slotsRedone, slotsTotal, t.bytesUploaded};
+  lastEdit_ = {session_.lastReport().ms, t.mesh + surfaceBuildMs_, t.buffers, t.picking, t.selection,
+               mainView_.liveFaceCount(), t.slotsRedone, slotsTotal, t.bytesUploaded};
+  surfaceBuildMs_ = 0;
 }
 
 void EditorUi::surfaceBuildOverlay() {

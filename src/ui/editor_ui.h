@@ -155,6 +155,7 @@ class EditorUi {
   static constexpr double kSurfaceBuildBudgetMs = 25.0;
   double surfaceBuildBudgetMs_ = kSurfaceBuildBudgetMs;
   double surfaceBuildStepCapMs_ = 0;  // tests: at most this per frame (0: no cap)
+  double surfaceBuildMs_ = 0;  // building the surface since the last timed mesh (all its frames)
   Stopwatch betweenFrames_;
   Phase shownPhase_ = Phase::Modelling;  // the phase the tabs were last drawn for
 

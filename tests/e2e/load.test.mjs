@@ -163,6 +163,14 @@ test('an idle editor draws no frames; input and changes from the JS API draw aga
     await page.waitForTimeout(300);
     const e = await frameNow();
     assert.ok(e.frame > d.frame, 'a command from the JS API draws');
+    // The post-processing phase idles too (the cube surface it no longer shows is not waited for).
+    const entered = await page.evaluate(() => window.bricklayer.run({ op: 'enterPostProcessing', level: 1 }));
+    assert.equal(entered.ok, true, JSON.stringify(entered));
+    await page.waitForTimeout(1600);
+    const f = await frameNow();
+    await page.waitForTimeout(1000);
+    const g = await frameNow();
+    assert.equal(g.frame, f.frame, 'no frame drawn while idle in post-processing');
     assert.deepEqual(errors, []);
   } finally {
     await browser.close();
