@@ -324,7 +324,7 @@ bool App::frame() {
   const bool changed = std::memcmp(state, lastState_, sizeof state) != 0;
   std::memcpy(lastState_, state, sizeof state);
   const uint32_t now = SDL_GetTicks();
-  const bool surfaceToBuild = ed.phase() == Phase::Modelling && (ed.surfaceBuilding() || !ed.surfaceReady());
+  const bool surfaceToBuild = ed.phase() == Phase::Modelling && !ed.surfaceReady();
   if (input || changed || surfaceToBuild || !fingers_.empty() || !script_.empty() ||
       !options_.screenshotPath.empty() || frameCount_ < 3)
     busyUntilMs_ = now + kSettleMs;

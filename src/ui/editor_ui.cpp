@@ -234,7 +234,7 @@ void EditorUi::build() {
                               : kSurfaceBuildBudgetMs;
   if (surfaceBuildStepCapMs_ > 0) surfaceBuildBudgetMs_ = std::min(surfaceBuildBudgetMs_, surfaceBuildStepCapMs_);
   if (session_.editor.phase() == Phase::Modelling) {
-    if (!session_.editor.surfaceReady() || session_.editor.surfaceBuilding()) {  // (a cancelled build ends here)
+    if (!session_.editor.surfaceReady()) {
       // The frame-time overlay counts the build, over all its frames, as the mesh stage.
       const Stopwatch step;
       session_.editor.stepSurface(surfaceBuildBudgetMs_);
@@ -656,7 +656,8 @@ void EditorUi::statusBar() {
   char full[256], brief[128];
   if (ed.phase() == Phase::Modelling) {
     std::snprintf(full, sizeof full, "%s  |  %zu cubes  %zu faces  level %d  |  %s", selText.c_str(), ed.grid().size(),
-                  ed.surfaceReady() ? ed.surface().aliveFaceCount() : mainView_.liveFaceCount(), ed.subdivLevel(),
+                  ed.surfaceReady() ? ed.surface().aliveFaceCount() : mainView_.liveFaceCount(),
+                  ed.surfaceReady() ? ed.subdivLevel() : ed.shownLevel(),  // what the view shows
                   buildMode_ ? "BUILD" : "modelling");
     std::snprintf(brief, sizeof brief, "%zu cubes  L%d%s", ed.grid().size(), ed.subdivLevel(), buildMode_ ? "  BUILD" : "");
   } else {

@@ -93,6 +93,7 @@ test('a big level change is built over frames with a progress bar, and gives the
 
 for (const { name, viewport, hasTouch } of [
   { name: 'mouse, 1280 x 800', viewport: { width: 1280, height: 800 }, hasTouch: false },
+  { name: 'finger, tablet 1024 x 768', viewport: { width: 1024, height: 768 }, hasTouch: true },
   { name: 'finger, phone 390 x 844', viewport: { width: 390, height: 844 }, hasTouch: true },
 ]) {
   test(`Cancel goes back to the level shown (${name})`, async () => {

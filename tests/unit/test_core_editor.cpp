@@ -433,6 +433,8 @@ TEST_CASE("a level change built over several steps: the last surface stays whole
   SECTION("going back to the shown level (cancel) drops the build at once") {
     REQUIRE_FALSE(e.stepSurface(0.0));
     ok(e, {{"op", "setSubdivLevel"}, {"level", e.shownLevel()}});
+    CHECK_FALSE(e.surfaceBuilding());  // dropped by the command itself: its memory is free
+    CHECK(e.surfaceReady());
     CHECK(e.stepSurface(0.0));
     CHECK_FALSE(e.surfaceBuilding());
     CHECK(e.surface().aliveFaceCount() == level0Faces);

@@ -220,7 +220,8 @@ struct CommandContext {
   }
   Editor& editor() { return e; }
   FaceAttr& newCubeAttr() { return e.newCubeAttr_; }
-  int& subdivLevel() { return e.subdivLevel_; }
+  int subdivLevel() const { return e.subdivLevel_; }
+  void setSubdivLevel(int level) { e.setSubdivLevel(level); }
   SelectMode& selectMode() { return e.selectMode_; }
 };
 
@@ -487,7 +488,7 @@ Json setNewCube(CommandContext& c, const Json& a) {
 Json setSubdivLevel(CommandContext& c, const Json& a) {
   int level = integer(a, "level");
   if (level < 0 || level > kMaxSubdivLevel) fail("subdivision level must be 0 to " + std::to_string(kMaxSubdivLevel));
-  c.subdivLevel() = level;
+  c.setSubdivLevel(level);
   c.selectionChanged();
   return Json{{"ok", true}, {"message", "Subdivision level " + std::to_string(level)}};
 }

@@ -211,12 +211,13 @@ const LiveSurface& Editor::surface() const {
   return surface_;
 }
 
+void Editor::setSubdivLevel(int level) {
+  subdivLevel_ = level;
+  if (pending_ && pending_->level() != level) pending_.reset();
+}
+
 bool Editor::stepSurface(double budgetMs) const {
-  if (pending_ && pending_->level() != subdivLevel_) pending_.reset();  // the level changed again
-  if (surfaceReady()) {
-    pending_.reset();
-    return true;
-  }
+  if (surfaceReady()) return true;
   if (!pending_) {
     pending_ = std::make_unique<LiveSurface>();
     pending_->beginBuild(shell_, subdivLevel_);

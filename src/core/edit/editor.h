@@ -95,6 +95,8 @@ class Editor {
   void pruneSelection();
   void touchModel();
   void touchSelection() { ++selectionRevision_; }
+  // A build under way for another level is dropped at once (Cancel frees its memory).
+  void setSubdivLevel(int level);
 
   Phase phase_ = Phase::Modelling;
   CubeGrid grid_;
