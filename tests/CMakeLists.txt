@@ -2,7 +2,7 @@
 find_package(Catch2 REQUIRED)
 file(GLOB BL_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(bl_tests ${BL_UNIT_TEST_SOURCES})
-target_link_libraries(bl_tests PRIVATE bl_core bl_io bl_view Catch2::Catch2)
+target_link_libraries(bl_tests PRIVATE bl_core bl_io bl_session bl_view Catch2::Catch2)
 target_compile_definitions(bl_tests PRIVATE BL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
                                             BL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 include(Catch)

@@ -6,6 +6,8 @@
   'use strict';
 
   const Module = (window.Module = window.Module || {});
+  // Files beside this one (the autosave worker) are found from its own address, whatever page loads it.
+  const apiScriptUrl = (document.currentScript && document.currentScript.src) || location.href;
   if (!Module.canvas) Module.canvas = document.getElementById('canvas');
   Module.print = Module.print || function (text) { console.log(text); };
   // Emscripten's stderr is diagnostics, not page errors, except a failed check of Dear ImGui
@@ -300,35 +302,50 @@
   }, true);
 
   // ---- autosave: unsaved work goes to IndexedDB every few seconds and comes back at the next start
-  // (as one undoable step: Ctrl+Z returns to the start model). Saving as .brl clears it.
+  // (as one undoable step: Ctrl+Z returns to the start model). Saving as .brl clears it. The file
+  // is written here a slice per frame and stored by a worker (web/bricklayer-autosave.js).
   const AUTOSAVE_MS = 2000;
-  const AUTOSAVE_SLICE_MS = 1.0;  // the file is written a slice per frame: never a long hold
-  function idb(mode, fn) {
-    return new Promise(function (resolve, reject) {
-      if (!window.indexedDB) { reject(new Error('no IndexedDB')); return; }
-      const open = indexedDB.open('bricklayer', 1);
-      open.onupgradeneeded = function () { open.result.createObjectStore('autosave'); };
-      open.onerror = function () { reject(open.error); };
-      open.onsuccess = function () {
-        const db = open.result;
-        const tx = db.transaction('autosave', mode);
-        const req = fn(tx.objectStore('autosave'));
-        tx.oncomplete = function () { db.close(); resolve(req && req.result); };
-        tx.onerror = tx.onabort = function () { db.close(); reject(tx.error); };
-      };
-    });
+  const AUTOSAVE_SLICE_MS = 1.0;  // the file is written a slice per frame: never a long hold,
+  const AUTOSAVE_SLICE_BYTES = 128 << 10;  // and each slice's piece is small enough to copy out at once
+  let store = null;  // the worker; null where workers or IndexedDB are missing: no autosave
+  let storeGot = null;  // resolves the pending 'get'
+  const freeBuffers = [];  // the autosave's pieces' buffers, back from the worker
+  function openStore() {
+    if (!window.Worker || !window.indexedDB) return;
+    try { store = new Worker(new URL('bricklayer-autosave.js', apiScriptUrl)); } catch (e) { store = null; return; }
+    store.onmessage = function (e) {
+      const m = e.data || {};
+      if (m.op === 'got' || m.op === 'failed') {
+        if (storeGot) { const got = storeGot; storeGot = null; got(m.op === 'got' ? m.record : null); }
+        if (m.op === 'failed') console.warn('autosave: ' + m.error);
+      } else if (m.op === 'buffer') {
+        if (freeBuffers.length < 8) freeBuffers.push(m.bytes);
+      } else if (m.op === 'saved' && api._metrics.autosave && api._metrics.autosave.revision === m.revision) {
+        api._metrics.autosave.stored = true;
+      }
+    };
+    store.onerror = function (e) {  // no worker (a missing file, a strict page): no autosave
+      console.warn('autosave worker: ' + (e.message || e));
+      store = null;
+      if (storeGot) { const got = storeGot; storeGot = null; got(null); }
+    };
   }
+  function stored() {
+    if (!store) return Promise.resolve(null);
+    return new Promise(function (resolve) { storeGot = resolve; store.postMessage({ op: 'get' }); });
+  }
+  function forgetStored() { if (store) store.postMessage({ op: 'delete' }); }
   let autosavedRevision = null;
   let autosaveJob = null;  // the file being written: {revision, document, steps, longestMs, totalMs}
   function autosave() {
-    if (!isReady || stoppedReason || autosaveJob) return;
+    if (!isReady || stoppedReason || autosaveJob || !store) return;
     let st;
     try { st = takeJson(Module._bl_state()); } catch (e) { return; }
     if (!st.ok) return;
     if (!api.unsavedChanges()) {
       if (autosavedRevision !== null) {
         autosavedRevision = null;
-        idb('readwrite', function (s) { return s.delete('current'); }).catch(function () {});
+        forgetStored();
       }
       return;
     }
@@ -339,7 +356,7 @@
     const beginMs = performance.now() - t0;
     if (!begun.ok) return;
     autosaveJob = { revision: begun.revision, document: begun.document, steps: 1, longestMs: beginMs, totalMs: beginMs,
-      beginMs: beginMs, parts: [] };
+      beginMs: beginMs, bytes: 0, slices: [beginMs] };
     nextAutosaveSlice();  // begin copied the cubes: that was this frame's share
   }
   function nextAutosaveSlice() {
@@ -348,43 +365,45 @@
   // One slice now, the next at the next frame (or soon, in a hidden tab), until the file is whole.
   function autosaveSlice() {
     const job = autosaveJob;
-    if (!job || stoppedReason) { autosaveJob = null; return; }
+    if (!job || stoppedReason || !store) {
+      autosaveJob = null;
+      if (store) store.postMessage({ op: 'discard' });
+      return;
+    }
     const t0 = performance.now();
     let done;
-    try { done = Module._bl_autosave_step(AUTOSAVE_SLICE_MS) === 1; } catch (e) { autosaveJob = null; return; }
+    try { done = Module._bl_autosave_step(AUTOSAVE_SLICE_MS, AUTOSAVE_SLICE_BYTES) === 1; } catch (e) { autosaveJob = null; return; }
     const ptr = Module._bl_autosave_data(), size = Module._bl_autosave_size();
-    job.parts.push(Module.HEAPU8.slice(ptr, ptr + size));  // this slice's piece of the file
+    // This slice's piece of the file, copied into a buffer that the worker hands back once it has
+    // taken the bytes: no fresh memory per slice (allocations here cost garbage collections).
+    let piece = freeBuffers.pop();
+    if (!piece || piece.byteLength < size) piece = new ArrayBuffer(Math.max(size, AUTOSAVE_SLICE_BYTES + 8192));
+    new Uint8Array(piece, 0, size).set(Module.HEAPU8.subarray(ptr, ptr + size));
+    store.postMessage({ op: 'piece', bytes: piece, size: size }, [piece]);
+    if (done) store.postMessage({ op: 'commit', document: job.document || 'untitled', time: Date.now(), revision: job.revision });
     const ms = performance.now() - t0;
     job.steps += 1;
     job.totalMs += ms;
+    job.bytes += size;
     job.longestMs = Math.max(job.longestMs, ms);
+    job.slices.push(ms);
     if (!done) {
       nextAutosaveSlice();
       return;
     }
     autosaveJob = null;
     autosavedRevision = job.revision;
-    // The pieces become one Blob: no big copy on the main thread.
-    const file = new Blob(job.parts);
-    api._metrics.autosave = { steps: job.steps, longestMs: job.longestMs, totalMs: job.totalMs, bytes: file.size,
-      beginMs: job.beginMs };
-    const record = { bytes: file, document: job.document || 'untitled', time: Date.now() };
-    idb('readwrite', function (s) { return s.put(record, 'current'); }).catch(function () {});
+    api._metrics.autosave = { steps: job.steps, longestMs: job.longestMs, totalMs: job.totalMs, bytes: job.bytes,
+      beginMs: job.beginMs, revision: job.revision, stored: false,
+      medianMs: job.slices.sort(function (a, b) { return a - b; })[job.slices.length >> 1] };
   }
   function restoreAutosave() {
-    return idb('readonly', function (s) { return s.get('current'); }).then(function (saved) {
-      if (!saved) return null;
-      // A Blob of the file's pieces (older records hold the bytes themselves).
-      if (saved.bytes instanceof Blob)
-        return saved.bytes.arrayBuffer().then(function (b) { return { saved: saved, bytes: new Uint8Array(b) }; });
-      return saved.bytes instanceof Uint8Array ? { saved: saved, bytes: saved.bytes } : null;
-    }).then(function (found) {
-      if (!found) return;
-      const saved = found.saved;
+    return stored().then(function (saved) {
+      if (!saved) return;
       const before = revision();
-      api._deliverFile(found.bytes, saved.document + '.brl', false);
+      api._deliverFile(new Uint8Array(saved.bytes), saved.document + '.brl', false);
       if (revision() === before) {  // it did not open: keep the start model, forget the record
-        idb('readwrite', function (s) { return s.delete('current'); }).catch(function () {});
+        forgetStored();
         return;
       }
       savedRevision = before;  // restored work is still unsaved
@@ -396,6 +415,7 @@
     }).catch(function () {});
   }
   ready.then(function () {
+    openStore();
     restoreAutosave().then(function () { setInterval(autosave, AUTOSAVE_MS); });
   }, function () {});
 

@@ -382,7 +382,7 @@ void BrlCubeWriter::begin(const CubeGrid& grid) {
   out << kHeader << "type 1\n";
 }
 
-bool BrlCubeWriter::step(double budgetMs) {
+bool BrlCubeWriter::step(double budgetMs, size_t maxBytes) {
   if (!writing_) return true;
   Stopwatch clock;
   detail::TextOut out(out_);
@@ -399,7 +399,7 @@ bool BrlCubeWriter::step(double budgetMs) {
     }
     line.pass = pass_;
     out << std::string_view(line.text);
-    if ((next_ & 15) == 0 && clock.elapsedMs() > budgetMs) return false;
+    if (out_.size() >= maxBytes || ((next_ & 15) == 0 && clock.elapsedMs() > budgetMs)) return false;
   }
   // Forget the lines of cubes that are gone, once they are many (a pass over all lines costs a
   // slice of its own).
@@ -413,6 +413,11 @@ Bytes BrlCubeWriter::takeWritten() {
   Bytes piece;
   piece.swap(out_);
   return piece;
+}
+
+void BrlCubeWriter::takeWritten(Bytes& piece) {
+  piece.clear();
+  piece.swap(out_);
 }
 
 }  // namespace bl::io

@@ -74,10 +74,13 @@ Result<std::vector<OutputFile>> writeGltf(const ExportInput& in, const ExportOpt
 class BrlCubeWriter {
  public:
   void begin(const CubeGrid& grid);
-  // Writes cubes for about `budgetMs`; true when the file is complete.
-  bool step(double budgetMs);
+  // Writes cubes for about `budgetMs`, or until about `maxBytes` are written (the caller copies
+  // each piece out; a big piece costs its copy); true when the file is complete.
+  bool step(double budgetMs, size_t maxBytes = SIZE_MAX);
   bool writing() const { return writing_; }
   Bytes takeWritten();
+  // The same into `piece`, whose memory is then reused for the next slice: no allocation per slice.
+  void takeWritten(Bytes& piece);
 
  private:
   struct Line {

@@ -2,6 +2,7 @@
 // editor), exporting picks the cubes or the right mesh for the phase and level asked for.
 #include "session/session.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/stopwatch.h"
@@ -140,6 +141,7 @@ Result<ExportRequest> exportRequestFromJson(const std::string& format, const Jso
 
 void Session::beginAutosave() {
   autosaveMeshPending_ = false;
+  autosavePiece_.clear();
   if (editor.phase() == Phase::Modelling) {
     autosaveCubes_.begin(editor.grid());
     return;
@@ -148,17 +150,26 @@ void Session::beginAutosave() {
   in.mesh = &editor.postMesh();
   auto files = io::writeBrl(in, io::ExportOptions());
   autosaveMesh_ = files.ok() ? std::move(files->front().bytes) : io::Bytes();
+  autosaveMeshSent_ = 0;
   autosaveMeshPending_ = true;
 }
 
-io::Bytes Session::stepAutosave(double budgetMs, bool& done) {
+const io::Bytes& Session::stepAutosave(double budgetMs, size_t maxBytes, bool& done) {
   if (autosaveMeshPending_) {
-    autosaveMeshPending_ = false;
-    done = true;
-    return std::move(autosaveMesh_);
+    const size_t n = std::min(std::max<size_t>(maxBytes, 1), autosaveMesh_.size() - autosaveMeshSent_);
+    autosavePiece_.assign(autosaveMesh_.begin() + std::ptrdiff_t(autosaveMeshSent_),
+                          autosaveMesh_.begin() + std::ptrdiff_t(autosaveMeshSent_ + n));
+    autosaveMeshSent_ += n;
+    done = autosaveMeshSent_ == autosaveMesh_.size();
+    if (done) {
+      autosaveMeshPending_ = false;
+      io::Bytes().swap(autosaveMesh_);
+    }
+    return autosavePiece_;
   }
-  done = autosaveCubes_.step(budgetMs);
-  return autosaveCubes_.takeWritten();
+  done = autosaveCubes_.step(budgetMs, maxBytes);
+  autosaveCubes_.takeWritten(autosavePiece_);
+  return autosavePiece_;
 }
 
 }  // namespace bl

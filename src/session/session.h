@@ -46,15 +46,18 @@ class Session {
 
   // The browser's autosave: a BRL file of the model as it is now, written a slice at a time
   // (io::BrlCubeWriter) so that a big model never holds a frame for long. A post-processing
-  // mesh is written whole by beginAutosave(). Each step gives the bytes written in it (the
-  // pieces of the file in order); `done` is set by the last.
+  // mesh is written whole by beginAutosave() and handed out in pieces. Each step gives the
+  // bytes written in it, at most about `maxBytes` (the pieces of the file in order; the caller
+  // copies each out before the next step); `done` is set by the last.
   void beginAutosave();
-  io::Bytes stepAutosave(double budgetMs, bool& done);
+  const io::Bytes& stepAutosave(double budgetMs, size_t maxBytes, bool& done);
 
  private:
   Report report_;
   io::BrlCubeWriter autosaveCubes_;
+  io::Bytes autosavePiece_;  // the last step's piece; its memory serves every slice
   io::Bytes autosaveMesh_;
+  size_t autosaveMeshSent_ = 0;
   bool autosaveMeshPending_ = false;
 };
 

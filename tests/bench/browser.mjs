@@ -91,13 +91,14 @@ for (const { name, levels, box, boundingBox } of models.filter((m) => !only.leng
   }
   await page.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 0 }));
   if (name.includes('100k')) continue;  // the autosave is measured on the 10k-cube models
-  // The autosave of unsaved work (every 2 s): written a slice per frame. Two rounds: the second
-  // reuses the text of unchanged cubes.
+  // The autosave of unsaved work (every 2 s): written a slice per frame, stored by a worker. Two
+  // rounds: the second reuses the text of unchanged cubes.
   for (let round = 1; round <= 2; ++round) {
     await page.evaluate(() => window.bricklayer.run({ op: 'addCube', x: 60, y: 0, z: 0 }));
     await page.waitForTimeout(3500);
     const a = await page.evaluate(() => window.bricklayer._metrics.autosave);
-    line(`  autosave ${round}: longest slice (of ${a.steps}; ${a.totalMs.toFixed(1)} ms in all)`, a.longestMs);
+    line(`  autosave ${round}: median slice (of ${a.steps}; ${a.totalMs.toFixed(1)} ms in all)`, a.medianMs);
+    line(`  autosave ${round}: longest slice (the 2-core VM's scheduling and GC in it)`, a.longestMs);
     await page.evaluate(() => window.bricklayer.undo());
   }
 }

@@ -398,10 +398,12 @@ TEST_CASE("the autosave's BRL writer: a slice at a time, unchanged lines reused,
     const CubeGrid atStart = grid;
     writer.begin(grid);
     int steps = 0;
-    io::Bytes bytes;
+    io::Bytes bytes, piece;
+    const bool byBytes = pass == 1;  // slices cut by size instead of by time
     for (bool done = false; !done;) {
-      done = writer.step(0.0);  // the smallest slices: 16 cubes each
-      const io::Bytes piece = writer.takeWritten();
+      done = byBytes ? writer.step(1e9, 2000) : writer.step(0.0);  // the smallest slices: 16 cubes each
+      writer.takeWritten(piece);
+      if (byBytes) CHECK(piece.size() < 2000 + 1000);  // the cap and at most one cube's line
       bytes.insert(bytes.end(), piece.begin(), piece.end());
       if (done) break;
       ++steps;
@@ -410,7 +412,7 @@ TEST_CASE("the autosave's BRL writer: a slice at a time, unchanged lines reused,
       Cube late = bl::test::cubeWith({30 + steps, 0, 0}, Preset::Octahedron);
       grid.put(late);
     }
-    CHECK(steps >= int(atStart.size() / 16) - 1);
+    CHECK(steps >= (byBytes ? int(bytes.size() / 3000) : int(atStart.size() / 16) - 1));
     auto read = io::readBrl(bytes);
     REQUIRE(read.ok());
     REQUIRE(read->cubes);

@@ -2,6 +2,7 @@
 // results; nothing throws across the JS boundary.
 #include "app/web/js_api.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 
@@ -30,7 +31,7 @@ ShowMessageFn g_showMessage;
 OpenFileFn g_openFile;
 std::string g_lastMessage;
 std::vector<io::OutputFile> g_exported;
-io::Bytes g_autosaved;
+const io::Bytes* g_autosaved = nullptr;  // the session's last autosave piece
 
 char* dupString(const std::string& s) {
   char* out = static_cast<char*>(std::malloc(s.size() + 1));
@@ -137,20 +138,22 @@ EMSCRIPTEN_KEEPALIVE size_t bl_export_size(int i) {
 }
 
 EMSCRIPTEN_KEEPALIVE char* bl_autosave_begin() {
-  g_autosaved.clear();
+  g_autosaved = nullptr;
   if (!g_session) return fail("the editor is not ready");
   g_session->beginAutosave();
   return bl_state();
 }
 
-EMSCRIPTEN_KEEPALIVE int bl_autosave_step(double budgetMs) {
+// One slice of at most about `maxBytes`: the page copies each piece out, and a big piece costs
+// its copy on the main thread.
+EMSCRIPTEN_KEEPALIVE int bl_autosave_step(double budgetMs, double maxBytes) {
   bool done = true;
-  g_autosaved = g_session ? g_session->stepAutosave(budgetMs, done) : bl::io::Bytes();
+  g_autosaved = g_session ? &g_session->stepAutosave(budgetMs, size_t(std::max(maxBytes, 1.0)), done) : nullptr;
   return done ? 1 : 0;
 }
 
-EMSCRIPTEN_KEEPALIVE const uint8_t* bl_autosave_data() { return g_autosaved.data(); }
-EMSCRIPTEN_KEEPALIVE size_t bl_autosave_size() { return g_autosaved.size(); }
+EMSCRIPTEN_KEEPALIVE const uint8_t* bl_autosave_data() { return g_autosaved ? g_autosaved->data() : nullptr; }
+EMSCRIPTEN_KEEPALIVE size_t bl_autosave_size() { return g_autosaved ? g_autosaved->size() : 0; }
 
 EMSCRIPTEN_KEEPALIVE char* bl_stats() {
   if (!g_session) return fail("the editor is not ready");

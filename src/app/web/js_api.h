@@ -63,11 +63,12 @@ char* bl_export(const char* format, const char* optionsJson);
 const uint8_t* bl_export_data(int fileIndex);
 size_t bl_export_size(int fileIndex);
 // The autosave, a slice per call: bl_autosave_begin() answers as bl_state() and starts a BRL
-// file of the model as it is; bl_autosave_step(ms) writes for about that long and is 1 when the
+// file of the model as it is; bl_autosave_step(ms, maxBytes) writes for about that long, or about
+// that many bytes, and is 1 when the
 // file is complete; after each step bl_autosave_data() / bl_autosave_size() hold the bytes it
 // wrote (the file's next piece).
 char* bl_autosave_begin();
-int bl_autosave_step(double budgetMs);
+int bl_autosave_step(double budgetMs, double maxBytes);
 const uint8_t* bl_autosave_data();
 size_t bl_autosave_size();
 // The fields of `bricklayer-cli info`.
