@@ -26,4 +26,7 @@ target_link_libraries(bl_bench PRIVATE bl_core bl_io)
 if(OSD_CPU)
   target_link_libraries(bl_bench PRIVATE ${OSD_CPU})
   target_compile_definitions(bl_bench PRIVATE BL_HAVE_OPENSUBDIV=1)
+  # The CLI's yardstick: the same OBJ-to-OBJ conversion on OpenSubdiv (tools/bench 5 cli).
+  add_executable(bl_osd_convert ${CMAKE_CURRENT_SOURCE_DIR}/bench/osd_convert.cpp)
+  target_link_libraries(bl_osd_convert PRIVATE ${OSD_CPU})
 endif()

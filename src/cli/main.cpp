@@ -15,6 +15,7 @@
 
 #include "core/mesh/poly_mesh.h"
 #include "core/shell/shell.h"
+#include "core/subdiv/live_surface.h"
 #include "core/subdiv/refine.h"
 #include "io/format.h"
 
@@ -81,14 +82,12 @@ Model load(const std::string& path, int subdiv) {
   if (!r.ok()) fail(path + ": " + r.error());
   Model m;
   m.loaded = std::move(r.value());
-  bl::PolyMesh base;
-  if (m.loaded.cubes) {
+  if (m.loaded.cubes) {  // cubes: the editor's own surface
     m.cubes = m.loaded.cubes->size();
-    base = bl::shellMeshOf(*m.loaded.cubes);
-  } else {
-    base = *m.loaded.mesh;
+    m.mesh = bl::subdividedSurface(*m.loaded.cubes, std::max(subdiv, 0));
+  } else {  // a free mesh (OBJ, type 2)
+    m.mesh = subdiv > 0 ? bl::subdivide(*m.loaded.mesh, subdiv) : *m.loaded.mesh;
   }
-  m.mesh = subdiv > 0 ? bl::subdivide(base, subdiv) : std::move(base);
   return m;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/stopwatch.h"
+#include "core/subdiv/live_surface.h"
 #include "core/subdiv/refine.h"
 
 namespace bl {
@@ -93,7 +94,7 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
     } else if (level == editor.subdivLevel()) {
       in.mesh = &editor.displayMesh();
     } else {
-      owned = subdivide(editor.baseMesh(), level);
+      owned = subdividedSurface(editor.shell(), editor.grid(), level);
       in.mesh = &owned;
     }
   } else {

@@ -267,8 +267,66 @@ static int writeModels(const std::string& dir) {
   return 0;
 }
 
+// The box surface of an n^3 block as a free mesh in an OBJ file, every face smooth: what
+// `bricklayer-cli convert` and bl_osd_convert both read.
+static bool writeBoxObj(int n, const std::string& path) {
+  PolyMesh m = shellMeshOf(box(n));
+  for (FaceData& d : m.faces) d.smooth = true;
+  io::ExportInput in;
+  in.mesh = &m;
+  auto r = io::writeObj(in, io::ExportOptions());
+  if (!r.ok()) return false;
+  const io::Bytes& bytes = r->front().bytes;
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) return false;
+  return std::fclose(f) == 0;
+}
+
+static size_t objVertexLines(const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return 0;
+  size_t n = 0;
+  char line[256];
+  while (std::fgets(line, sizeof line, f))
+    if (line[0] == 'v' && line[1] == ' ') ++n;
+  std::fclose(f);
+  return n;
+}
+
+// Whole processes, each run from the shell: `bricklayer-cli convert box.obj out.obj --subdiv L`
+// against bl_osd_convert (tinyobjloader, OpenSubdiv Far, {fmt}) on the same file. Medians.
+static int benchCli(int runs, const std::string& cli, const std::string& osd, const std::string& dir) {
+  std::printf("%-64s %10s %10s %6s\n", "whole process, OBJ in, OBJ out (median; ms)", "ours", "OSD", "ratio");
+  auto wallMs = [&](const std::string& command) {
+    std::vector<double> ms;
+    for (int i = 0; i < runs; ++i) {
+      auto t0 = std::chrono::steady_clock::now();
+      if (std::system(command.c_str()) != 0) return -1.0;
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    return ms[ms.size() / 2];
+  };
+  for (int n : {32, 64}) {
+    const std::string in = dir + "/box" + std::to_string(n) + ".obj";
+    if (!writeBoxObj(n, in)) return 1;
+    for (int level : {2, 3}) {
+      const std::string ours = dir + "/ours.obj", theirs = dir + "/osd.obj";
+      const double a = wallMs(cli + " convert " + in + " " + ours + " --subdiv " + std::to_string(level));
+      const double b = wallMs(osd + " " + in + " " + theirs + " " + std::to_string(level));
+      if (a < 0 || b < 0) return 1;
+      const size_t va = objVertexLines(ours), vb = objVertexLines(theirs);
+      std::printf("%-64s %10.1f %10.1f %6.2f%s\n",
+                  (std::to_string(6 * n * n) + " quads, level " + std::to_string(level) + " (" + std::to_string(va) + " vertices)").c_str(),
+                  a, b, a / b, va == vb ? "" : "  VERTEX COUNTS DIFFER");
+    }
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   if (argc > 2 && std::strcmp(argv[1], "models") == 0) return writeModels(argv[2]);
+  if (argc > 5 && std::strcmp(argv[1], "cli") == 0) return benchCli(std::stoi(argv[2]), argv[3], argv[4], argv[5]);
   int runs = argc > 1 ? std::stoi(argv[1]) : 5;
   const char* which = argc > 2 ? argv[2] : "all";
   std::printf("%-52s %12s\n", "benchmark (best of runs; io: median)", "ms");

@@ -105,7 +105,10 @@ TEST_CASE("the live surface equals the shell subdivided by refine() at levels 0-
     live.build(shell, grid, level);
     PolyMesh out;
     live.toPolyMesh(out);
-    requireSameMesh(out, subdivide(base, level), 1e-12);
+    const PolyMesh reference = subdivide(base, level);
+    requireSameMesh(out, reference, 1e-12);
+    // What exports, the CLI and post-processing take: the same through a surface of its own.
+    requireSameMesh(subdividedSurface(grid, level), reference, 1e-12);
   }
 }
 

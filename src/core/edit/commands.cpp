@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/mesh/mesh_ops.h"
+#include "core/subdiv/live_surface.h"
 #include "core/subdiv/refine.h"
 
 namespace bl {
@@ -214,8 +215,9 @@ struct CommandContext {
     ModelSnapshot before = e.snapshotNow(false);
     ModelSnapshot after;
     after.phase = Phase::PostProcessing;
-    const PolyMesh& base = e.baseMesh();
-    after.mesh = std::make_shared<const PolyMesh>(toPostProcessing(level == 0 ? base : subdivide(base, level)));
+    // The shown surface when it is the level asked for; else one built for it.
+    after.mesh = std::make_shared<const PolyMesh>(toPostProcessing(
+        level == e.subdivLevel_ ? e.displayMesh() : subdividedSurface(e.shell(), e.grid(), level)));
     e.commitSnapshot(std::move(before), std::move(after), "Enter post-processing");
   }
   Editor& editor() { return e; }

@@ -583,4 +583,23 @@ void LiveSurface::toPolyMesh(PolyMesh& out) const {
   }
 }
 
+PolyMesh subdividedSurface(const Shell& shell, const CubeGrid& grid, int level) {
+  PolyMesh out;
+  if (level <= 0) {
+    std::vector<Shell::FaceSource> sources;
+    shell.buildMesh(grid, out, sources);
+    return out;
+  }
+  LiveSurface surface;
+  surface.build(shell, grid, level);
+  surface.toPolyMesh(out);
+  return out;
+}
+
+PolyMesh subdividedSurface(const CubeGrid& grid, int level) {
+  Shell shell;
+  shell.rebuild(grid);
+  return subdividedSurface(shell, grid, level);
+}
+
 }  // namespace bl

@@ -202,4 +202,11 @@ class LiveSurface {
   BuildJob job_;
 };
 
+// A cube model's subdivided surface at `level` as a PolyMesh, through a LiveSurface built for it
+// and freed before returning: about 100 bytes per output quad at its peak plus the mesh, where
+// subdivide() on the shell mesh takes several hundred. Level 0 is the shell mesh. Exports, the
+// CLI and entering post-processing use this for cube models; subdivide() stays for free meshes.
+PolyMesh subdividedSurface(const Shell& shell, const CubeGrid& grid, int level);
+PolyMesh subdividedSurface(const CubeGrid& grid, int level);
+
 }  // namespace bl
