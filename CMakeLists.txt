@@ -41,6 +41,11 @@ endif()
 add_subdirectory(src)
 if(BL_BUILD_APP AND EMSCRIPTEN AND TARGET bricklayer)
   bl_web_site(bricklayer)  # build/web: bricklayer.js/.wasm + index.html + web/*.js
+  # The benchmark compiled to wasm and run under node (tools/bench pipeline): the same code as the
+  # native bl_bench, so that wasm / native compares the same work. Built only on request.
+  add_executable(bl_bench_wasm EXCLUDE_FROM_ALL tests/bench/bench_core.cpp)
+  target_link_libraries(bl_bench_wasm PRIVATE bl_core bl_io)
+  target_link_options(bl_bench_wasm PRIVATE -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sENVIRONMENT=node)
 endif()
 if(BL_BUILD_TESTS)
   enable_testing()
