@@ -44,6 +44,8 @@ class Lexer {
     hasPeek_ = false;
     return t;
   }
+  // Lines left to read: an upper bound of the cubes of a type 1 file, which writes one per line.
+  size_t linesLeft() const { return size_t(std::count(p_, end_, '\n')) + 1; }
   size_t line() const { return line_; }
 
  private:
@@ -112,7 +114,12 @@ Result<LoadedModel> readType1(Lexer& lx) {
   std::vector<Token> toks;
   vals.reserve(52);
   toks.reserve(52);
-  std::unordered_map<CellKey, size_t> firstLine;
+  // Room for every cube at once: growing the grid's arrays step by step cost a third of opening
+  // a 100k-cube file in the browser (copies and rehashes of fresh memory).
+  const size_t expected = std::min(lx.linesLeft(), CubeGrid::kMaxCubes);
+  grid.reserve(expected);
+  std::vector<uint32_t> lineOf;  // per cube in reading order (the grid's storage order), its line
+  lineOf.reserve(expected);
   for (;;) {
     Token kw = lx.next();
     if (kw.eof()) break;
@@ -153,16 +160,15 @@ Result<LoadedModel> readType1(Lexer& lx) {
       fa.factors = {f(base + 4), f(base + 5), f(base + 6)};
       fa.smooth = s == 1.0;
     }
-    CellKey key = CubeGrid::key(cell);
-    auto [it, fresh] = firstLine.emplace(key, kw.line);
-    if (!fresh)
+    if (const Cube* first = grid.find(cell))
       return Result<LoadedModel>::fail(at(kw.line) + "duplicate cube at " + std::to_string(cell.x) + " " +
                                        std::to_string(cell.y) + " " + std::to_string(cell.z) +
-                                       " (first on line " + std::to_string(it->second) + ")");
+                                       " (first on line " + std::to_string(lineOf[size_t(first - grid.cubes().data())]) + ")");
     if (grid.size() >= CubeGrid::kMaxCubes)
       return Result<LoadedModel>::fail(at(kw.line) + "too many cubes (at most " +
                                        std::to_string(CubeGrid::kMaxCubes) + ")");
     grid.put(cube);
+    lineOf.push_back(uint32_t(kw.line));
   }
   LoadedModel m;
   m.cubes = std::move(grid);

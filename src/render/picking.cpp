@@ -205,7 +205,7 @@ void SurfaceBvh::build(const LiveSurface& surface) {
   order_.resize(slots);
   std::iota(order_.begin(), order_.end(), 0u);
   if (slots == 0) return;
-  nodes_.reserve(slots);
+  nodes_.reserve(2 * size_t(slots));  // leaves of one or two slots: up to 2n - 1 nodes, never a regrowth
   buildNode(0, slots, kNone, centres);
 }
 

@@ -66,4 +66,20 @@ const total = [...self.values()].reduce((a, b) => a + b, 0);
 console.log(`${phase} of ${path.basename(file)}${phase === 'open' ? '' : ` at level ${level}`}: ${wall} ms wall, ${total.toFixed(0)} ms sampled`);
 for (const [name, ms] of [...self.entries()].sort((a, b) => b[1] - a[1]).slice(0, 25))
   console.log(`${ms.toFixed(1).padStart(9)} ms  ${(100 * ms / total).toFixed(1).padStart(5)} %  ${name.slice(0, 110)}`);
+// Memory primitives are hot but say nothing alone: who called them (the nearest named caller).
+const parent = new Map();
+for (const n of profile.nodes) for (const c of n.children || []) parent.set(c, n);
+const nameOf = (n) => n.callFrame.functionName || `(${n.callFrame.url.split('/').pop() || 'program'})`;
+const primitives = /^(memset|_emscripten_memcpy_big|__memcpy|memcpy|memmove|dlmalloc|dlfree|sbrk|emscripten_resize_heap|wasm-to-js|js-to-wasm)$/;
+const callers = new Map();
+for (let i = 0; i < profile.samples.length; ++i) {
+  let n = byId.get(profile.samples[i]);
+  if (!primitives.test(nameOf(n))) continue;
+  while (n && primitives.test(nameOf(n))) n = parent.get(n.id);
+  const key = n ? nameOf(n) : '(root)';
+  callers.set(key, (callers.get(key) || 0) + (profile.timeDeltas[i] || 0) / 1000);
+}
+if (callers.size) console.log('memory primitives (memset, memcpy, malloc) by caller:');
+for (const [name, ms] of [...callers.entries()].sort((a, b) => b[1] - a[1]).slice(0, 10))
+  console.log(`${ms.toFixed(1).padStart(9)} ms  ${name.slice(0, 120)}`);
 await browser.close();

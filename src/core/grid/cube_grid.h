@@ -45,6 +45,11 @@ class CubeGrid {
   // Removes the cube at cell if there is one.
   void remove(const glm::ivec3& cell);
   void clear();
+  // Room for n cubes without growing (a reader that knows the count).
+  void reserve(size_t n) {
+    cubes_.reserve(n);
+    index_.reserve(n);
+  }
 
   // Same cubes with the same attributes, regardless of storage order.
   bool sameModel(const CubeGrid& other) const;

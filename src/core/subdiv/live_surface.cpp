@@ -46,8 +46,6 @@ void LiveSurface::allocate(const Shell& shell, int level) {
   const uint32_t cap = levels_[0].faceCap;
   baseAlive_.assign(cap, 0);
   baseData_.assign(cap, FaceData());
-  ruleFirst_.assign(cap, FaceRule());
-  ruleLater_.assign(cap, FaceRule());
   faceArea_.assign(top().faceCap, glm::vec3(0.0f));
   slotFigures_.assign(cap, SlotFigures());
   aliveBase_ = 0;
@@ -67,10 +65,7 @@ void LiveSurface::setBaseFace(const Shell& shell, const CubeGrid& grid, uint32_t
     l0.cornerVert[4 * slot + i] = verts[i];
     l0.pos[verts[i]] = glm::dvec3(shell.vertexPoint(verts[i]));
   }
-  const FaceData data = shell.faceData(grid, slot);
-  baseData_[slot] = data;
-  ruleFirst_[slot] = faceRule(data, 1);
-  ruleLater_[slot] = faceRule(data, 2);
+  baseData_[slot] = shell.faceData(grid, slot);
 }
 
 void LiveSurface::build(const Shell& shell, const CubeGrid& grid, int level) {
@@ -337,7 +332,7 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
     glm::dvec3 centroid = p.pos[cv[0]];
     for (int i = 1; i < 4; ++i) centroid += p.pos[cv[i]];
     centroid /= 4.0;
-    const FaceRule& r = ruleOf(f, k);
+    const FaceRule r = ruleOf(f, k);
     store(faceBase + f, r.useCentre ? r.face * centroid + (1.0 - r.face) * r.centre : centroid);
     c.vertCorner[faceBase + f] = 4 * (4 * f) + 2;
   }
@@ -528,7 +523,7 @@ MeshStats LiveSurface::stats() const {
 
 size_t LiveSurface::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  size_t total = bytes(baseAlive_) + bytes(baseData_) + bytes(ruleFirst_) + bytes(ruleLater_) + bytes(faceArea_) +
+  size_t total = bytes(baseAlive_) + bytes(baseData_) + bytes(faceArea_) +
                  bytes(changedBase_);
   for (const Level& l : levels_)
     total += bytes(l.cornerVert) + bytes(l.twin) + bytes(l.vertCorner) + bytes(l.pos) + bytes(l.faceMark) + bytes(l.vertMark);

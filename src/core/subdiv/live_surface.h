@@ -162,10 +162,9 @@ class LiveSurface {
       default: return 4 * p.twin[prev(pc)];
     }
   }
-  const FaceRule& ruleOf(uint32_t face, int k) const {  // rule of a level-k face at step k + 1
-    const uint32_t base = face >> (2 * k);
-    return k == 0 ? ruleFirst_[base] : ruleLater_[base];
-  }
+  // The rule of a level-k face at step k + 1, from its base face's data: a few comparisons, where
+  // storing the rules of both kinds took 112 bytes per base face (a fifth of the level-1 surface).
+  FaceRule ruleOf(uint32_t face, int k) const { return faceRule(baseData_[face >> (2 * k)], k == 0 ? 1 : 2); }
   void allocate(const Shell& shell, int level);
   void setBaseFace(const Shell& shell, const CubeGrid& grid, uint32_t slot);
   // Recompute level k + 1 from level k for `faces` (live level-k faces, each once); in an update,
@@ -185,7 +184,6 @@ class LiveSurface {
   std::vector<Level> levels_;
   std::vector<uint8_t> baseAlive_;
   std::vector<FaceData> baseData_;
-  std::vector<FaceRule> ruleFirst_, ruleLater_;
   std::vector<glm::vec3> faceArea_;  // top level: half the Newell vector per face
   struct SlotFigures {
     double volume = 0;  // six times the signed volume under the slot's faces
