@@ -13,11 +13,18 @@ namespace bl::render {
 
 namespace {
 
+// 20 bytes a vertex: the normal packed as signed 10-bit x, y, z (GL_INT_2_10_10_10_REV; 1/511
+// steps, finer than shading can show), where three floats made a level change upload 40% more.
 struct MeshVertex {
   glm::vec3 pos;
-  glm::vec3 normal;
+  uint32_t normal;
   uint8_t color[4];
 };
+
+uint32_t packNormal(const glm::vec3& n) {
+  auto q = [](float v) { return uint32_t(int32_t(std::lround(std::clamp(v, -1.0f, 1.0f) * 511.0f))) & 0x3FFu; };
+  return q(n.x) | (q(n.y) << 10) | (q(n.z) << 20);
+}
 
 uint8_t channelByte(float v) { return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
 
@@ -49,7 +56,7 @@ void bindMeshVertexLayout(uint32_t first, bool positionOnly) {
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, pos)));
   if (positionOnly) return;
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, normal)));
+  glVertexAttribPointer(1, 4, GL_INT_2_10_10_10_REV, GL_TRUE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, normal)));
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, color)));
 }
@@ -210,7 +217,7 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
     setColor(v, mesh.faces[f].color);
     for (uint32_t c = start; c < start + n; ++c) {
       v.pos = glm::vec3(mesh.positions[mesh.corners[c]]);
-      v.normal = normals[c];
+      v.normal = packNormal(normals[c]);
       vertices[c] = v;
       vertexFace_[c] = uint32_t(f);
     }
@@ -344,7 +351,7 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
     if (alive)
       for (uint32_t c = 4 * slot * per; c < 4 * (slot + 1) * per; ++c) {
         v.pos = glm::vec3(s.cornerPosition(c));
-        v.normal = s.cornerNormal(c);
+        v.normal = packNormal(s.cornerNormal(c));
         vertices[c - 4 * size_t(first) * per] = v;
         // Edge lengths (for fading dense edges), each edge once: from its lower corner.
         if (c > s.twin(c)) continue;

@@ -22,13 +22,18 @@ const twoFrames = () => new Promise((r) => requestAnimationFrame(() => requestAn
 const cdp = await page.context().newCDPSession(page);
 await cdp.send('Profiler.enable');
 await cdp.send('Profiler.setSamplingInterval', { interval: 200 });
+// Each until drawn: two frames, and more while a surface is built over several frames.
 const open = () => page.evaluate(async () => {
+  const two = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
   window.bricklayer.open(window.benchBytes, 'model.brl');
-  await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  await two();
+  while (window.bricklayer._debug().surfaceBuild.building) await two();
 });
 const setLevel = (l) => page.evaluate(async (l) => {
+  const two = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
   window.bricklayer.run({ op: 'setSubdivLevel', level: l });
-  await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  await two();
+  while (window.bricklayer._debug().surfaceBuild.building) await two();
 }, l);
 if (phase !== 'open') await open();
 if (phase === 'edits') await setLevel(level);
