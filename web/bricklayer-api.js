@@ -214,6 +214,11 @@
       if (!data) return err('open needs the file contents as a Uint8Array');
       try { return deliverFile(data, String(filename || ''), false); } catch (e) { return err(e.message || e); }
     },
+    // Shows a line in the editor's status bar (an embedding page's own notices).
+    showMessage: guarded(function (text) {
+      withString(String(text), function (p) { Module._bl_show_message(p); });
+      return { ok: true };
+    }),
     // Subscribe to 'status' (loading text) or 'error' (fatal: abort, no WebGL2).
     on: function (kind, fn) { if (listeners[kind]) listeners[kind].push(fn); return api; },
     get ready() { return isReady; },
