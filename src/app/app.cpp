@@ -199,6 +199,10 @@ bool App::init(std::string& error) {
 #endif
   ui_ = std::make_unique<ui::EditorUi>(session_, std::move(files));
   if (!ui_->initGraphics(error)) return false;
+#ifdef __EMSCRIPTEN__
+  // A coarse pointer (a finger) as the main one: a tablet or phone, keyboard or not.
+  ui_->setTouchScreen(EM_ASM_INT({ return window.matchMedia && matchMedia('(pointer: coarse)').matches ? 1 : 0; }) != 0);
+#endif
 
   // Messages from the page (e.g. "Restored your unsaved work") are reports like a command's.
   app::installJsApi(&session_, [this](const std::string& msg) {

@@ -128,6 +128,16 @@ Json EditorUi::run(const Json& command) {
   return result;
 }
 
+void EditorUi::scrollPanelByFinger(const Finger& now, const Finger& before) {
+  // The window under the finger, or the nearest one around it that can scroll.
+  ImGuiWindow* w = ImGui::GetCurrentContext()->HoveredWindow;
+  while (w && w->ScrollMax.y <= 0.0f && (w->Flags & ImGuiWindowFlags_ChildWindow)) w = w->ParentWindow;
+  if (!w || w->ScrollMax.y <= 0.0f) return;
+  ImGui::SetScrollY(w, std::clamp(w->Scroll.y - (now.y - before.y), 0.0f, w->ScrollMax.y));
+  // The press that began the drag is no click: the widget under it lets go.
+  ImGui::ClearActiveID();
+}
+
 void EditorUi::followSessionReport() {
   // The Session reports every command and load, whoever ran it (this UI, the JS API, the embed
   // protocol): the status bar says what the last one did, or why it failed (red).
@@ -626,6 +636,23 @@ void EditorUi::toolbars() {
   tip("extrude");
   ImGui::EndDisabled();
   endGroup();
+
+  // ---- Undo / Redo, on a touch screen (no Ctrl+Z there; a two-finger tap undoes too) ----
+  if (touchScreen_) {
+    beginGroup();
+    ImGui::BeginDisabled(!editor().canUndo());
+    if (ImGui::Button("Undo")) run({{"op", "undo"}});
+    record("toolbar.undo");
+    tip("undo");
+    ImGui::EndDisabled();
+    ImGui::SameLine(0, 2);
+    ImGui::BeginDisabled(!editor().canRedo());
+    if (ImGui::Button("Redo")) run({{"op", "redo"}});
+    record("toolbar.redo");
+    tip("redo");
+    ImGui::EndDisabled();
+    endGroup();
+  }
 
   toolbarBottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
   ImGui::End();

@@ -59,6 +59,12 @@ class EditorUi {
   void onKey(const KeyPress& press);
   // Touch: fingers down now (empty when all are up). One finger orbits, two pinch and pan.
   void onFingers(const std::vector<Finger>& fingers);
+  // A touch screen: the toolbar then carries Undo and Redo (no keyboard for Ctrl+Z). Set by the
+  // platform when the pointer is coarse, and by the first finger.
+  void setTouchScreen(bool on) { touchScreen_ = on; }
+  // One finger dragged over a panel scrolls it, as a touch screen's lists do.
+  void scrollPanelByFinger(const Finger& now, const Finger& before);
+  bool touchScreen() const { return touchScreen_; }
 
   // Runs a command; a failure is shown (red) in the status bar. The result is returned.
   Json run(const Json& command);
@@ -162,7 +168,7 @@ class EditorUi {
   ViewRect viewRect_, previewRect_;
   float pixelScale_ = 1.0f;
   float toolbarBottom_ = 60.0f, statusHeight_ = 26.0f;
-  float toolbarGroupWidth_[4] = {0, 0, 0, 0};
+  float toolbarGroupWidth_[5] = {0, 0, 0, 0, 0};
 
   // Mirror: the plane under the pointer in a Mirror menu (this frame, and shown from last frame)
   struct MirrorPreview {
@@ -228,6 +234,21 @@ class EditorUi {
   int dragButton_ = -1;
   bool wantContextMenu_ = false;
   std::vector<Finger> fingers_;
+  // One touch gesture, from the first finger down to the last finger up: a tap of two fingers
+  // undoes, of three redoes; one finger held still opens the context menu (a long press).
+  struct TouchGesture {
+    double start = 0;           // ImGui time when the first finger came down
+    int maxFingers = 0;         // most fingers down at once
+    bool moved = false;         // a finger went further than a tap allows from where it came down
+    bool startedInView = false;
+    bool longPressed = false;   // the menu opened: the release is no click
+    bool scrolling = false;     // one finger drags a panel's contents (ImGui 1.86 scrolls by wheel only)
+    std::vector<Finger> down;   // where each finger came down
+  } gesture_;
+  bool dragByTouch_ = false;    // the view's press came from a finger
+  bool contextAtFinger_ = false;  // the context menu opens beside the finger, not under it
+  glm::vec2 contextFinger_{0.0f};
+  bool touchScreen_ = false;
   glm::vec2 lastHoverPixel_{-1.0f};
   uint64_t hoverGeneration_ = ~uint64_t(0);
   SelectMode hoverMode_ = SelectMode::None;

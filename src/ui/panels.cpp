@@ -483,7 +483,11 @@ void EditorUi::viewWindow() {
 void EditorUi::contextMenu() {
   if (wantContextMenu_) {
     ImGui::OpenPopup("viewcontext");
+    // Opened by a long press: beside the finger, so that lifting it presses no item (menu items
+    // act on release).
+    if (contextAtFinger_) ImGui::SetNextWindowPos(ImVec2(contextFinger_.x + 16.0f, contextFinger_.y + 16.0f));
     wantContextMenu_ = false;
+    contextAtFinger_ = false;
   }
   if (!ImGui::BeginPopup("viewcontext")) return;
   record("context");

@@ -350,7 +350,41 @@ std::string EditorUi::describe(const PickTarget& target) const {
   return text;
 }
 
+namespace {
+constexpr float kTapSlopPx = 12.0f;        // a finger that stays this close taps or presses
+constexpr double kTapSeconds = 0.6;        // a multi-finger tap is shorter than this
+constexpr double kLongPressSeconds = 0.55; // a finger held still this long opens the menu
+}  // namespace
+
 void EditorUi::onFingers(const std::vector<Finger>& fingers) {
+  touchScreen_ = true;
+  const double now = ImGui::GetTime();
+  const auto inViewRect = [&](const Finger& f) {
+    return f.x >= viewRect_.x && f.x < viewRect_.x + viewRect_.w && f.y >= viewRect_.y && f.y < viewRect_.y + viewRect_.h;
+  };
+  // The gesture: begun by the first finger, ended by the last.
+  if (fingers_.empty() && !fingers.empty()) {
+    gesture_ = TouchGesture();
+    gesture_.start = now;
+    gesture_.startedInView = inViewRect(fingers[0]) && !dialogOpen();
+  }
+  for (const Finger& f : fingers) {
+    auto at = std::find_if(gesture_.down.begin(), gesture_.down.end(), [&](const Finger& d) { return d.id == f.id; });
+    if (at == gesture_.down.end()) gesture_.down.push_back(f);
+    else if (glm::length(glm::vec2(f.x - at->x, f.y - at->y)) > kTapSlopPx) gesture_.moved = true;
+  }
+  gesture_.maxFingers = std::max(gesture_.maxFingers, int(fingers.size()));
+  // One finger that began over a panel and moves: the panel scrolls under it.
+  if (!gesture_.startedInView && gesture_.moved && gesture_.maxFingers == 1 && fingers.size() == 1 &&
+      fingers_.size() == 1 && fingers_[0].id == fingers[0].id) {
+    gesture_.scrolling = true;
+    scrollPanelByFinger(fingers[0], fingers_[0]);
+  }
+  if (!fingers_.empty() && fingers.empty() && gesture_.startedInView && !gesture_.moved &&
+      now - gesture_.start < kTapSeconds && !swapped_) {
+    if (gesture_.maxFingers == 2) run({{"op", "undo"}});       // two-finger tap
+    else if (gesture_.maxFingers == 3) run({{"op", "redo"}});  // three-finger tap
+  }
   // Deltas between successive finger sets with the same ids.
   if (fingers.size() == fingers_.size() && !fingers.empty() && !swapped_) {
     bool sameIds = true;
@@ -358,7 +392,7 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
     const auto inView = [&](const Finger& f) {
       return f.x >= viewRect_.x && f.x < viewRect_.x + viewRect_.w && f.y >= viewRect_.y && f.y < viewRect_.y + viewRect_.h;
     };
-    if (sameIds && inView(fingers_[0])) {
+    if (sameIds && inView(fingers_[0]) && !gesture_.longPressed) {
       if (fingers.size() == 1) {
         camera_.orbit(-(fingers[0].x - fingers_[0].x) * 0.01f, (fingers[0].y - fingers_[0].y) * 0.01f);
       } else if (fingers.size() >= 2) {
@@ -407,8 +441,26 @@ void EditorUi::handleViewInput(bool hovered) {
       dragButton_ = button;
       dragStart_ = dragNow_ = mouse;
       drag_ = Drag::Pending;
+      dragByTouch_ = touching;
       break;
     }
+  }
+
+  // A long press of one finger held still: the context menu at the finger, acting on the face
+  // under it when nothing is selected (a right click's behaviour). Its release is no click.
+  if (touching && fingers_.size() == 1 && gesture_.maxFingers == 1 && gesture_.startedInView && !gesture_.moved &&
+      !gesture_.longPressed && !swapped_ && ImGui::GetTime() - gesture_.start >= kLongPressSeconds) {
+    gesture_.longPressed = true;
+    const glm::vec2 at = toViewPixel(fingers_[0].x, fingers_[0].y);
+    if (editor().selection().empty()) {
+      const PickTarget t = pick(at);
+      if (t.hit && !t.select.is_null()) clickSelect(t, false);
+    }
+    wantContextMenu_ = true;
+    contextAtFinger_ = true;
+    contextFinger_ = glm::vec2(fingers_[0].x, fingers_[0].y);
+    drag_ = Drag::None;
+    dragButton_ = -1;
   }
 
   if (drag_ == Drag::Pending || drag_ == Drag::Orbit || drag_ == Drag::Pan || drag_ == Drag::Rect) {
@@ -425,7 +477,8 @@ void EditorUi::handleViewInput(bool hovered) {
     if (drag_ == Drag::Pan && !touching) camera.pan(delta * pixelScale_);
 
     if (!down) {
-      if (drag_ == Drag::Pending && !swapped_) {  // a click (the swapped view has nothing to pick)
+      // A click (the swapped view has nothing to pick); a tap of several fingers is a gesture.
+      if (drag_ == Drag::Pending && !swapped_ && !(dragByTouch_ && gesture_.maxFingers > 1)) {
         if (dragButton_ == 0) {
           if (buildMode_) buildAt(pixel);
           else clickSelect(pick(pixel), !touching && (io.KeyCtrl || io.KeySuper));

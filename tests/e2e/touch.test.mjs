@@ -1,0 +1,99 @@
+// Touch gestures of a tablet and a phone (multi-touch through the DevTools protocol's
+// Input.dispatchTouchEvent): a two-finger tap undoes, a three-finger tap redoes, a long press on a
+// face opens the context menu beside the finger and a tap on Extrude extrudes, and the toolbar
+// carries Undo and Redo when there is no keyboard.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { openEditor, tap, menu, nextFrames, stats, project, screenshot, waitForWidget, rects } from './helpers.mjs';
+
+for (const { name, viewport } of [
+  { name: 'tablet 1024 x 768', viewport: { width: 1024, height: 768 } },
+  { name: 'phone 390 x 844', viewport: { width: 390, height: 844 } },
+]) {
+  test(`touch gestures, ${name}`, async () => {
+    const { browser, page, errors } = await openEditor({ viewport, hasTouch: true });
+    try {
+      const cdp = await page.context().newCDPSession(page);
+      const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points });
+      // A tap of n fingers side by side around (x, y), all still.
+      const tapFingers = async (n, x, y) => {
+        const points = Array.from({ length: n }, (_, i) => ({ x: x + (i - (n - 1) / 2) * 40, y, id: i + 1 }));
+        await touch('touchStart', points);
+        await nextFrames(page, 1);
+        await touch('touchEnd', []);
+        await nextFrames(page, 4);
+      };
+      await tap(page, 'menu.File');
+      await tap(page, 'file.new');
+      await tap(page, 'addcube.add');
+      assert.equal((await stats(page)).cubes, 1, 'a cube added by a tap');
+      const vp = (await page.evaluate(() => window.bricklayer._debug())).viewport;
+      const empty = { x: vp.x + vp.w * 0.5, y: vp.y + vp.h * 0.85 };  // below the cube, room for three fingers
+
+      await tapFingers(2, empty.x, empty.y);
+      assert.equal((await stats(page)).cubes, 0, 'a two-finger tap undid the add');
+      await tapFingers(3, empty.x, empty.y);
+      assert.equal((await stats(page)).cubes, 1, 'a three-finger tap redid it');
+      assert.equal((await page.evaluate(() => window.bricklayer.state())).canRedo, false);
+
+      // Long press on the cube's top face: the menu, and the face under the finger selected.
+      const top = await project(page, [0.5, 1, 0.5]);
+      await touch('touchStart', [{ x: top.x, y: top.y, id: 1 }]);
+      for (let i = 0; i < 40 && !(await rects(page)).some((r) => r.id === 'context.extrude'); ++i) await nextFrames(page, 2);
+      await touch('touchEnd', []);
+      await nextFrames(page, 3);
+      const extrude = await waitForWidget(page, 'context.extrude');
+      assert.ok(extrude.x > top.x && extrude.y > top.y, 'the menu opens beside the finger, not under it');
+      assert.equal((await stats(page)).cubes, 1, 'lifting the finger pressed nothing');
+      await screenshot(page, `17-long-press-${viewport.width}`);
+      await tap(page, 'context.extrude');
+      assert.equal((await stats(page)).cubes, 2, 'Extrude from the long-press menu made a cube');
+
+      // The toolbar's Undo and Redo, there for a finger.
+      await tap(page, 'toolbar.undo');
+      assert.equal((await stats(page)).cubes, 1, 'the toolbar Undo');
+      await tap(page, 'toolbar.redo');
+      assert.equal((await stats(page)).cubes, 2, 'the toolbar Redo');
+      // A one-finger tap still selects (it is no gesture): on the new cube's top.
+      const top2 = await project(page, [0.5, 2, 0.5]);
+      await page.touchscreen.tap(top2.x, top2.y);
+      await nextFrames(page, 4);
+      assert.equal((await stats(page)).cubes, 2);
+      await screenshot(page, `18-touch-toolbar-${viewport.width}`);
+      assert.deepEqual(errors, [], 'no console errors');
+    } finally {
+      await browser.close();
+    }
+  });
+}
+
+test('touch: a finger drag over the side panel scrolls it (landscape phone 844 x 390)', async () => {
+  const { browser, page, errors } = await openEditor({ viewport: { width: 844, height: 390 }, hasTouch: true });
+  try {
+    const cdp = await page.context().newCDPSession(page);
+    const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points });
+    const level = await waitForWidget(page, 'preview.level');
+    const factor = await waitForWidget(page, 'preview.face');
+    const before = await page.evaluate(() => window.bricklayer.stats());
+    // On the "Face factor" label, right of its slider: text, not a control.
+    const x = factor.x + factor.w + 40, y0 = factor.y + factor.h / 2;
+    await touch('touchStart', [{ x, y: y0, id: 1 }]);
+    for (let i = 1; i <= 10; ++i) {
+      await nextFrames(page, 1);
+      await touch('touchMove', [{ x, y: y0 - i * 15, id: 1 }]);
+    }
+    await nextFrames(page, 2);
+    await touch('touchEnd', []);
+    await nextFrames(page, 4);
+    const after = (await rects(page)).find((r) => r.id === 'preview.face');
+    assert.ok(!after || after.y < factor.y - 40, `the panel scrolled up (Face factor at y ${factor.y} -> ${after && after.y})`);
+    const levelAfter = (await rects(page)).find((r) => r.id === 'preview.level');
+    assert.ok(levelAfter && levelAfter.y < level.y - 40, 'what was below came into view');
+    assert.deepEqual(await page.evaluate(() => window.bricklayer.stats()), before, 'scrolling changed nothing');
+    await screenshot(page, '19-panel-scrolled-844x390');
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
+void menu;
