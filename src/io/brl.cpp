@@ -44,8 +44,16 @@ class Lexer {
     hasPeek_ = false;
     return t;
   }
-  // Lines left to read: an upper bound of the cubes of a type 1 file, which writes one per line.
-  size_t linesLeft() const { return size_t(std::count(p_, end_, '\n')) + 1; }
+  // How often `word` occurs in what is left to read: an upper bound of the records to come.
+  size_t occurrencesLeft(std::string_view word) const {
+    size_t n = 0;
+    for (std::string_view rest(p_, size_t(end_ - p_));;) {
+      const size_t at = rest.find(word);
+      if (at == std::string_view::npos) return n;
+      ++n;
+      rest.remove_prefix(at + word.size());
+    }
+  }
   size_t line() const { return line_; }
 
  private:
@@ -116,7 +124,7 @@ Result<LoadedModel> readType1(Lexer& lx) {
   toks.reserve(52);
   // Room for every cube at once: growing the grid's arrays step by step cost a third of opening
   // a 100k-cube file in the browser (copies and rehashes of fresh memory).
-  const size_t expected = std::min(lx.linesLeft(), CubeGrid::kMaxCubes);
+  const size_t expected = std::min(lx.occurrencesLeft("cube"), CubeGrid::kMaxCubes);
   grid.reserve(expected);
   std::vector<uint32_t> lineOf;  // per cube in reading order (the grid's storage order), its line
   lineOf.reserve(expected);

@@ -829,6 +829,9 @@ void EditorUi::dialogs() {
         row("Left drag", "Select inside a rectangle");
         row("Right click", "Extrude, Delete, Mirror");
         row("One finger / two fingers", "Orbit / pinch zoom and pan");
+        row("Tap / long press", "Select / Extrude, Delete, Mirror menu");
+        row("Two-finger tap / three-finger tap", "Undo / redo");
+        row("Finger drag on a panel", "Scroll it");
         ImGui::EndTable();
       }
     }
