@@ -214,6 +214,14 @@
       if (!data) return err('open needs the file contents as a Uint8Array');
       try { return deliverFile(data, String(filename || ''), false); } catch (e) { return err(e.message || e); }
     },
+    // The size of the controls: 'auto' (finger-sized, 44 px, where the main pointer is coarse),
+    // 'mouse' or 'finger' (View > Control size).
+    setControlSize: guarded(function (kind) {
+      const k = { auto: 0, mouse: 1, finger: 2 }[kind];
+      if (k === undefined) return err("setControlSize takes 'auto', 'mouse' or 'finger'");
+      Module._bl_set_control_size(k);
+      return { ok: true };
+    }),
     // Shows a line in the editor's status bar (an embedding page's own notices).
     showMessage: guarded(function (text) {
       withString(String(text), function (p) { Module._bl_show_message(p); });

@@ -201,7 +201,7 @@ bool App::init(std::string& error) {
   if (!ui_->initGraphics(error)) return false;
 #ifdef __EMSCRIPTEN__
   // A coarse pointer (a finger) as the main one: a tablet or phone, keyboard or not.
-  ui_->setTouchScreen(EM_ASM_INT({ return window.matchMedia && matchMedia('(pointer: coarse)').matches ? 1 : 0; }) != 0);
+  ui_->setCoarsePointer(EM_ASM_INT({ return window.matchMedia && matchMedia('(pointer: coarse)').matches ? 1 : 0; }) != 0);
 #endif
 
   // Messages from the page (e.g. "Restored your unsaved work") are reports like a command's.
@@ -429,6 +429,10 @@ const std::vector<WidgetRect>& lastFrameWidgetRects() {
 }
 void setSurfaceBuildStepCapForTests(double ms) {
   if (theApp()) theApp()->ui().setSurfaceBuildStepCap(ms);
+}
+void setControlSize(int kind) {
+  using C = EditorUi::ControlSize;
+  if (theApp()) theApp()->ui().setControlSize(kind == 1 ? C::Mouse : kind == 2 ? C::Finger : C::Auto);
 }
 }  // namespace ui
 

@@ -63,6 +63,36 @@ void EditorUi::applyStyle(float uiScale) {
   if (uiScale != 1.0f) style.ScaleAllSizes(uiScale);
 }
 
+void EditorUi::applyFingerStyle() {
+  applyStyle(1.0f);
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.FramePadding = ImVec2(10, 14);  // 16 px text + 2 x 14: 44 px, Apple's and Google's minimum
+  style.WindowPadding = ImVec2(10, 16);  // room for the first and last menu item's whole height
+  style.ItemSpacing = ImVec2(8, 8);
+  style.ItemInnerSpacing = ImVec2(8, 6);
+  style.ScrollbarSize = 22;
+  style.GrabMinSize = 24;
+  style.TouchExtraPadding = ImVec2(2, 2);
+}
+
+FingerSpacing::FingerSpacing(bool on) : on_(on) {
+  if (on_) ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(ImGui::GetStyle().ItemSpacing.x, 44.0f - ImGui::GetFontSize()));
+}
+FingerSpacing::~FingerSpacing() {
+  if (on_) ImGui::PopStyleVar();
+}
+
+void EditorUi::applyControlSize() {
+  const int want = fingerSized() ? 1 : 0;
+  if (want == appliedFingerSized_) return;
+  ImGuiIO& io = ImGui::GetIO();
+  if (mouseFontScale_ == 0) mouseFontScale_ = io.FontGlobalScale;
+  if (want) applyFingerStyle();
+  else applyStyle(1.0f);
+  io.FontGlobalScale = mouseFontScale_ * (want ? 16.0f / 14.0f : 1.0f);
+  appliedFingerSized_ = want;
+}
+
 // ---------------------------------------------------------------- helpers
 
 void EditorUi::record(const char* id) {
@@ -129,10 +159,15 @@ Json EditorUi::run(const Json& command) {
 }
 
 void EditorUi::scrollPanelByFinger(const Finger& now, const Finger& before) {
-  // The window under the finger, or the nearest one around it that can scroll.
-  ImGuiWindow* w = ImGui::GetCurrentContext()->HoveredWindow;
-  while (w && w->ScrollMax.y <= 0.0f && (w->Flags & ImGuiWindowFlags_ChildWindow)) w = w->ParentWindow;
-  if (!w || w->ScrollMax.y <= 0.0f) return;
+  // The window under the finger when the drag began (or the nearest one around it that can
+  // scroll): it keeps scrolling when the finger leaves it, as a list does.
+  ImGuiWindow* w = gesture_.scrollWindow ? ImGui::FindWindowByID(gesture_.scrollWindow) : nullptr;
+  if (!w) {
+    w = ImGui::GetCurrentContext()->HoveredWindow;
+    while (w && w->ScrollMax.y <= 0.0f && (w->Flags & ImGuiWindowFlags_ChildWindow)) w = w->ParentWindow;
+    if (!w || w->ScrollMax.y <= 0.0f) return;
+    gesture_.scrollWindow = w->ID;
+  }
   ImGui::SetScrollY(w, std::clamp(w->Scroll.y - (now.y - before.y), 0.0f, w->ScrollMax.y));
   // The press that began the drag is no click: the widget under it lets go.
   ImGui::ClearActiveID();
@@ -227,6 +262,7 @@ void EditorUi::build() {
   pixelScale_ = io.DisplayFramebufferScale.x > 0 ? io.DisplayFramebufferScale.x : 1.0f;
   rects_.clear();
   hoverTip_.clear();
+  applyControlSize();  // from the next frame on (the font's size is fixed for this one)
 
   followSessionReport();
   if (closeDialogs_) {
@@ -279,7 +315,10 @@ void EditorUi::build() {
 
 void EditorUi::layout() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float panelWidth = std::min(360.0f, std::max(260.0f, display.x * 0.28f));
+  // Wider for a finger: its controls are larger and the face table needs the room.
+  // (A phone keeps the narrower panel: the view needs the width more.)
+  const float panelWidth = fingerSized() && display.x >= 700.0f ? std::min(420.0f, std::max(330.0f, display.x * 0.32f))
+                                                                : std::min(360.0f, std::max(260.0f, display.x * 0.28f));
   viewRect_.x = 0;
   viewRect_.y = toolbarBottom_;
   viewRect_.w = std::max(display.x - panelWidth, 1.0f);
@@ -288,6 +327,9 @@ void EditorUi::layout() {
 
 void EditorUi::menuBar() {
   if (!ImGui::BeginMainMenuBar()) return;
+  // For a finger, menu entries (and the menus' items) are 44 px high: the spacing is part of an
+  // entry's hit area.
+  const FingerSpacing spacing(fingerSized());
   const bool modelling = editor().phase() == Phase::Modelling;
   const bool hasSelection = !editor().selection().empty();
 
@@ -401,6 +443,17 @@ void EditorUi::menuBar() {
     ImGui::MenuItem("Frame times", nullptr, &showFrameTimes_);
     record("view.frame_times");
     tipText("Milliseconds per frame, and the last edit's time by stage");
+    ImGui::Separator();
+    if (ImGui::BeginMenu("Control size")) {
+      if (ImGui::MenuItem("Automatic (finger on a touch screen)", nullptr, controlSize_ == ControlSize::Auto)) controlSize_ = ControlSize::Auto;
+      record("view.controls_auto");
+      if (ImGui::MenuItem("Mouse", nullptr, controlSize_ == ControlSize::Mouse)) controlSize_ = ControlSize::Mouse;
+      record("view.controls_mouse");
+      if (ImGui::MenuItem("Finger (44 px)", nullptr, controlSize_ == ControlSize::Finger)) controlSize_ = ControlSize::Finger;
+      record("view.controls_finger");
+      ImGui::EndMenu();
+    }
+    record("view.controls");
     ImGui::EndMenu();
   }
 

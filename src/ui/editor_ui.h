@@ -37,6 +37,18 @@ struct Finger {
   float x, y;
 };
 
+// Menu items 44 px high for a finger while it lives (their height is the text plus the spacing).
+class FingerSpacing {
+ public:
+  explicit FingerSpacing(bool on);
+  ~FingerSpacing();
+  FingerSpacing(const FingerSpacing&) = delete;
+  FingerSpacing& operator=(const FingerSpacing&) = delete;
+
+ private:
+  bool on_;
+};
+
 class EditorUi {
  public:
   EditorUi(Session& session, PlatformFiles files);
@@ -48,6 +60,8 @@ class EditorUi {
   bool initGraphics(std::string& error);
   // Applies the app's look to the ImGui style (after ImGui::CreateContext()).
   static void applyStyle(float uiScale);
+  // Finger-sized controls: 16 px text in 44 px frames, wider spacing and scrollbars.
+  static void applyFingerStyle();
 
   // One frame of widgets: between ImGui::NewFrame() and ImGui::Render().
   void build();
@@ -60,11 +74,18 @@ class EditorUi {
   // Touch: fingers down now (empty when all are up). One finger orbits, two pinch and pan.
   void onFingers(const std::vector<Finger>& fingers);
   // A touch screen: the toolbar then carries Undo and Redo (no keyboard for Ctrl+Z). Set by the
-  // platform when the pointer is coarse, and by the first finger.
+  // platform when the main pointer is coarse, and by the first finger.
   void setTouchScreen(bool on) { touchScreen_ = on; }
+  bool touchScreen() const { return touchScreen_; }
+  // The main pointer is a finger (the page's `pointer: coarse`): controls sized for it.
+  void setCoarsePointer(bool on) { coarsePointer_ = on; touchScreen_ = touchScreen_ || on; }
   // One finger dragged over a panel scrolls it, as a touch screen's lists do.
   void scrollPanelByFinger(const Finger& now, const Finger& before);
-  bool touchScreen() const { return touchScreen_; }
+  // Controls sized for a finger (at least 44 CSS px high): where the main pointer is coarse,
+  // unless the View menu (or the JS API's setControlSize) says otherwise.
+  enum class ControlSize { Auto, Mouse, Finger };
+  void setControlSize(ControlSize c) { controlSize_ = c; }
+  bool fingerSized() const { return controlSize_ == ControlSize::Finger || (controlSize_ == ControlSize::Auto && coarsePointer_); }
 
   // Runs a command; a failure is shown (red) in the status bar. The result is returned.
   Json run(const Json& command);
@@ -243,12 +264,18 @@ class EditorUi {
     bool startedInView = false;
     bool longPressed = false;   // the menu opened: the release is no click
     bool scrolling = false;     // one finger drags a panel's contents (ImGui 1.86 scrolls by wheel only)
+    unsigned scrollWindow = 0;  // the ImGui window it drags, fixed when the drag starts
     std::vector<Finger> down;   // where each finger came down
   } gesture_;
   bool dragByTouch_ = false;    // the view's press came from a finger
   bool contextAtFinger_ = false;  // the context menu opens beside the finger, not under it
   glm::vec2 contextFinger_{0.0f};
   bool touchScreen_ = false;
+  bool coarsePointer_ = false;
+  ControlSize controlSize_ = ControlSize::Auto;
+  int appliedFingerSized_ = -1;  // the style in use: 0 mouse, 1 finger
+  float mouseFontScale_ = 0;     // ImGui's font scale for the mouse style (set by ImGuiHost)
+  void applyControlSize();
   glm::vec2 lastHoverPixel_{-1.0f};
   uint64_t hoverGeneration_ = ~uint64_t(0);
   SelectMode hoverMode_ = SelectMode::None;

@@ -489,6 +489,7 @@ void EditorUi::contextMenu() {
     wantContextMenu_ = false;
     contextAtFinger_ = false;
   }
+  const FingerSpacing spacing(fingerSized());
   if (!ImGui::BeginPopup("viewcontext")) return;
   record("context");
   const bool modelling = editor().phase() == Phase::Modelling;

@@ -42,4 +42,8 @@ const std::vector<WidgetRect>& lastFrameWidgetRects();
 // that a browser test can press Cancel while a build is under way. 0 restores the default.
 void setSurfaceBuildStepCapForTests(double ms);
 
+// The size of the controls: 0 automatic (finger-sized where the main pointer is coarse), 1 mouse,
+// 2 finger (View > Control size; the JS API's setControlSize).
+void setControlSize(int kind);
+
 }  // namespace bl::ui

@@ -58,6 +58,17 @@ function visibleOf(seen) {
 // Brings the page back to the state (only what a press changed): Escape leaves a text field and
 // closes menus, popups, dialogs and help windows; the model and selection come from the JS API.
 async function setUp(page, state, baseline, last = null) {
+  // Mouse-sized controls throughout (a press of View > Control size > Finger is undone here):
+  // finger-sized ones push panel controls out of sight, and the walk does not scroll.
+  const resized = await page.evaluate(() => {
+    const was = window.bricklayer._widgetRects().find((r) => r.id === 'menu.File');
+    window.bricklayer.setControlSize('mouse');
+    return !was || was.h > 30;
+  });
+  if (resized) {
+    await nextFrames(page, 2);
+    last = null;
+  }
   let seen = last || (await look(page));
   for (let i = 0; i < 3 && (seen.popupOpen || seen.textInput); ++i) {
     await page.keyboard.press('Escape');
@@ -102,8 +113,10 @@ function problemOf(seen, frameBefore, errors) {
   return null;
 }
 
+// 900 px high: with a touch screen's Undo and Redo the toolbar takes two rows, and the walk does
+// not scroll the side panel to the Post-processing tab's last controls.
 test('every control, pressed by mouse and by touch, in both phases and every select mode', async () => {
-  let session = await openEditor({ viewport: { width: 1280, height: 800 }, hasTouch: true });
+  let session = await openEditor({ viewport: { width: 1280, height: 900 }, hasTouch: true });
   const failures = [];
   const pressedIds = new Set();
   const coverage = new Map();  // control -> "modelling by mouse", "post-processing by touch", ...
@@ -176,7 +189,7 @@ test('every control, pressed by mouse and by touch, in both phases and every sel
             log(`FAILED ${where}: ${e.message.split('\n')[0]}`);
             lastSeen = null;
             await session.browser.close().catch(() => {});
-            session = await openEditor({ viewport: { width: 1280, height: 800 }, hasTouch: true });
+            session = await openEditor({ viewport: { width: 1280, height: 900 }, hasTouch: true });
           }
         }
       }

@@ -72,11 +72,13 @@ test('touch: a finger drag over the side panel scrolls it (landscape phone 844 x
   try {
     const cdp = await page.context().newCDPSession(page);
     const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points });
-    const level = await waitForWidget(page, 'preview.level');
-    const factor = await waitForWidget(page, 'preview.face');
+    await page.touchscreen.tap(200, 300);  // a finger in the view: finger-sized controls from now on
+    await nextFrames(page, 4);
+    // On the preview picture (a picture, not a control); the controls below it are out of sight.
+    const image = await waitForWidget(page, 'preview.image');
+    assert.ok(!(await rects(page)).some((r) => r.id === 'preview.block'), 'the preset buttons are out of sight at first');
     const before = await page.evaluate(() => window.bricklayer.stats());
-    // On the "Face factor" label, right of its slider: text, not a control.
-    const x = factor.x + factor.w + 40, y0 = factor.y + factor.h / 2;
+    const x = image.x + image.w / 2, y0 = image.y + image.h / 2;
     await touch('touchStart', [{ x, y: y0, id: 1 }]);
     for (let i = 1; i <= 10; ++i) {
       await nextFrames(page, 1);
@@ -85,10 +87,9 @@ test('touch: a finger drag over the side panel scrolls it (landscape phone 844 x
     await nextFrames(page, 2);
     await touch('touchEnd', []);
     await nextFrames(page, 4);
-    const after = (await rects(page)).find((r) => r.id === 'preview.face');
-    assert.ok(!after || after.y < factor.y - 40, `the panel scrolled up (Face factor at y ${factor.y} -> ${after && after.y})`);
-    const levelAfter = (await rects(page)).find((r) => r.id === 'preview.level');
-    assert.ok(levelAfter && levelAfter.y < level.y - 40, 'what was below came into view');
+    const after = (await rects(page)).find((r) => r.id === 'preview.image');
+    assert.ok(!after || after.y + after.h < image.y + image.h - 40, `the panel scrolled up (picture bottom ${image.y + image.h} -> ${after && after.y + after.h})`);
+    assert.ok((await rects(page)).some((r) => r.id === 'preview.block'), 'what was below came into view');
     assert.deepEqual(await page.evaluate(() => window.bricklayer.stats()), before, 'scrolling changed nothing');
     await screenshot(page, '19-panel-scrolled-844x390');
     assert.deepEqual(errors, [], 'no console errors');
@@ -97,3 +98,34 @@ test('touch: a finger drag over the side panel scrolls it (landscape phone 844 x
   }
 });
 void menu;
+
+// Hit targets for a finger: at least 44 CSS px high on a touch screen (tablet landscape and
+// portrait), and the mouse size again when View > Control size says Mouse.
+test('touch: controls are at least 44 px high for a finger; View > Control size > Mouse shrinks them', async () => {
+  for (const viewport of [{ width: 1024, height: 768 }, { width: 768, height: 1024 }]) {
+    const { browser, page, errors } = await openEditor({ viewport, hasTouch: true });
+    try {
+      await page.touchscreen.tap(viewport.width / 2, viewport.height / 2);  // a finger: a touch screen
+      await nextFrames(page, 4);
+      const vp = (await page.evaluate(() => window.bricklayer._debug())).viewport;
+      // What a panel's edge clips shows only in part: leave it out.
+      const whole = (list) => list.filter((r) => r.id !== 'status' && r.y + r.h < vp.y + vp.h - 1);
+      const small = (list) => whole(list).filter((r) => r.h < 43.5).map((r) => `${r.id} ${r.h}`);
+      const listed = whole(await rects(page));
+      assert.ok(listed.length > 25, `many controls listed (${listed.length})`);
+      assert.deepEqual(small(listed), [], `every control is 44 px high at ${viewport.width} x ${viewport.height}`);
+      await tap(page, 'menu.File');
+      assert.deepEqual(small((await rects(page)).filter((r) => r.id.startsWith('file.'))), [], 'and the File menu\'s items');
+      await screenshot(page, `20-finger-sized-${viewport.width}x${viewport.height}`);
+      await tap(page, 'menu.View');
+      await tap(page, 'view.controls');
+      await tap(page, 'view.controls_mouse');
+      await nextFrames(page, 4);
+      const add = (await rects(page)).find((r) => r.id === 'addcube.add');
+      assert.ok(add && add.h < 30, `View > Control size > Mouse: mouse-sized again (Add ${add && add.h} px)`);
+      assert.deepEqual(errors, [], 'no console errors');
+    } finally {
+      await browser.close();
+    }
+  }
+});

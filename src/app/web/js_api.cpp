@@ -185,6 +185,14 @@ EMSCRIPTEN_KEEPALIVE char* bl_widget_rects() {
   return reply(list);
 }
 
+EMSCRIPTEN_KEEPALIVE void bl_set_control_size(int kind) {
+#ifdef BL_HAVE_WIDGET_RECTS
+  bl::ui::setControlSize(kind);
+#else
+  (void)kind;
+#endif
+}
+
 EMSCRIPTEN_KEEPALIVE void bl_set_build_step_cap(double ms) {
 #ifdef BL_HAVE_WIDGET_RECTS
   bl::ui::setSurfaceBuildStepCapForTests(ms);

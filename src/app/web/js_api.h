@@ -77,6 +77,8 @@ char* bl_undo();
 char* bl_redo();
 // [{"id","x","y","w","h"}] of the last frame (CSS pixels, canvas top-left origin).
 char* bl_widget_rects();
+// View > Control size: 0 automatic, 1 mouse, 2 finger.
+void bl_set_control_size(int kind);
 // The app's debug JSON plus {"jsApi":{"status": last message}}.
 char* bl_debug();
 // {"ok", "revision" (bumps on every model change), "canUndo", "canRedo", "undoLabel", "redoLabel",
