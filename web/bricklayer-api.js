@@ -156,6 +156,30 @@
     return { ok: true };
   }
 
+  // A file the user dropped or picked. A big one says so over the page first and opens two frames
+  // later, once that is painted: reading it holds the main thread for a while, but the spinner turns
+  // on the compositor and the page says what it is doing. (The surface is then built over frames
+  // with its own progress bar.)
+  const BIG_FILE_BYTES = 4 << 20;
+  function deliverUserFile(bytes, name, fromPicker) {
+    const overlay = document.getElementById('overlay'), status = document.getElementById('status');
+    if (bytes.length < BIG_FILE_BYTES || !overlay || !status || !isReady) return deliverFile(bytes, name, fromPicker);
+    status.textContent = 'Opening ' + name + ' (' + Math.round(bytes.length / 1048576) + ' MB)…';
+    overlay.classList.add('opening');
+    overlay.classList.remove('hidden');
+    requestAnimationFrame(function () {
+      requestAnimationFrame(function () {
+        try {
+          deliverFile(bytes, name, fromPicker);
+        } finally {
+          overlay.classList.add('hidden');
+          overlay.classList.remove('opening');
+        }
+      });
+    });
+    return { ok: true };
+  }
+
   const api = {
     // run({op: "addCube", x: 0, y: 0, z: 0}) or run('{"op":"undo"}') -> result object.
     run: guarded(function (command) {
@@ -241,6 +265,10 @@
     _markSaved: function () { const r = revision(); if (r !== null) savedRevision = r; autosave(); },
     _deliverFile: function (bytes, name, fromPicker) {
       try { return deliverFile(bytes, name, fromPicker); } catch (e) { return err(e.message || e); }
+    },
+    // The drop and the file picker: big files say "Opening ..." first (deliverUserFile).
+    _deliverUserFile: function (bytes, name, fromPicker) {
+      try { return deliverUserFile(bytes, name, fromPicker); } catch (e) { return err(e.message || e); }
     },
     _metrics: {},
     // The page calls this when the editor cannot start (e.g. no WebGL2): ready rejects.
@@ -456,6 +484,6 @@
     e.preventDefault();
     const file = e.dataTransfer.files[0];
     if (!file) return;
-    file.arrayBuffer().then(function (buf) { api._deliverFile(new Uint8Array(buf), file.name, 0); });
+    file.arrayBuffer().then(function (buf) { api._deliverUserFile(new Uint8Array(buf), file.name, 0); });
   });
 })();

@@ -123,3 +123,32 @@ for (const { name, viewport, hasTouch } of [
     }
   });
 }
+
+// A big file dropped on the page: "Opening NAME (N MB)…" shows over the page (painted before
+// the file is read), then the model opens and the notice goes.
+test('a big dropped file says it is opening before it is read, then opens', async () => {
+  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  try {
+    const text = halfBlockBrl(38);  // about 27,000 cubes, 6 MB
+    const seen = await page.evaluate(async (brl) => {
+      const overlay = document.getElementById('overlay'), status = document.getElementById('status');
+      const log = [];
+      const note = () => log.push({ text: status.textContent, shown: !overlay.classList.contains('hidden') });
+      new MutationObserver(note).observe(overlay, { attributes: true, subtree: true, childList: true, characterData: true });
+      const file = new File([brl], 'big.brl');
+      const dt = new DataTransfer();
+      dt.items.add(file);
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+      for (let i = 0; i < 300 && window.bricklayer.stats().cubes === 188; ++i) await new Promise((r) => setTimeout(r, 50));
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      return { log, size: file.size, cubes: window.bricklayer.stats().cubes, hidden: overlay.classList.contains('hidden') };
+    }, text);
+    assert.ok(seen.size > 4 << 20, `a big file (${seen.size} bytes)`);
+    assert.ok(seen.log.some((l) => l.shown && /^Opening big\.brl \(\d+ MB\)…$/.test(l.text)), JSON.stringify(seen.log));
+    assert.ok(seen.cubes > 10000, `the file opened (${seen.cubes} cubes)`);
+    assert.equal(seen.hidden, true, 'the notice went');
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});

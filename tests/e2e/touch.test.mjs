@@ -60,6 +60,8 @@ for (const { name, viewport } of [
       await nextFrames(page, 4);
       assert.equal((await stats(page)).cubes, 2);
       await screenshot(page, `18-touch-toolbar-${viewport.width}`);
+      // The page itself never scrolled or zoomed under the fingers.
+      assert.deepEqual(await page.evaluate(() => [scrollX, scrollY, visualViewport.scale]), [0, 0, 1]);
       assert.deepEqual(errors, [], 'no console errors');
     } finally {
       await browser.close();

@@ -40,8 +40,8 @@ EM_JS(void, bl_js_open_picker, (const char* accept), {
       input.value = "";
       if (!file) return;
       file.arrayBuffer().then(function(buf) {
-        if (window.bricklayer && window.bricklayer._deliverFile)
-          window.bricklayer._deliverFile(new Uint8Array(buf), file.name, 1);
+        if (window.bricklayer && window.bricklayer._deliverUserFile)
+          window.bricklayer._deliverUserFile(new Uint8Array(buf), file.name, 1);
       });
     });
   }
