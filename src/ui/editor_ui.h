@@ -263,8 +263,7 @@ class EditorUi {
     bool moved = false;         // a finger went further than a tap allows from where it came down
     bool startedInView = false;
     bool longPressed = false;   // the menu opened: the release is no click
-    bool scrolling = false;     // one finger drags a panel's contents (ImGui 1.86 scrolls by wheel only)
-    unsigned scrollWindow = 0;  // the ImGui window it drags, fixed when the drag starts
+    unsigned scrollWindow = 0;  // the panel a one-finger drag scrolls (ImGui 1.86 scrolls by wheel only)
     std::vector<Finger> down;   // where each finger came down
   } gesture_;
   bool dragByTouch_ = false;    // the view's press came from a finger

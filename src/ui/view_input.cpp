@@ -377,7 +377,6 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
   // One finger that began over a panel and moves: the panel scrolls under it.
   if (!gesture_.startedInView && gesture_.moved && gesture_.maxFingers == 1 && fingers.size() == 1 &&
       fingers_.size() == 1 && fingers_[0].id == fingers[0].id) {
-    gesture_.scrolling = true;
     scrollPanelByFinger(fingers[0], fingers_[0]);
   }
   if (!fingers_.empty() && fingers.empty() && gesture_.startedInView && !gesture_.moved &&
@@ -389,10 +388,7 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
   if (fingers.size() == fingers_.size() && !fingers.empty() && !swapped_) {
     bool sameIds = true;
     for (size_t i = 0; i < fingers.size(); ++i) sameIds &= fingers[i].id == fingers_[i].id;
-    const auto inView = [&](const Finger& f) {
-      return f.x >= viewRect_.x && f.x < viewRect_.x + viewRect_.w && f.y >= viewRect_.y && f.y < viewRect_.y + viewRect_.h;
-    };
-    if (sameIds && inView(fingers_[0]) && !gesture_.longPressed) {
+    if (sameIds && inViewRect(fingers_[0]) && !gesture_.longPressed) {
       if (fingers.size() == 1) {
         camera_.orbit(-(fingers[0].x - fingers_[0].x) * 0.01f, (fingers[0].y - fingers_[0].y) * 0.01f);
       } else if (fingers.size() >= 2) {

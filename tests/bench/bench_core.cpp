@@ -23,8 +23,7 @@
 #include "io/format.h"
 
 #ifdef BL_HAVE_OPENSUBDIV
-#include <opensubdiv/far/primvarRefiner.h>
-#include <opensubdiv/far/topologyDescriptor.h>
+#include "osd_uniform.h"
 #endif
 
 using namespace bl;
@@ -216,34 +215,13 @@ static void benchPipeline(int runs) {
 }
 
 #ifdef BL_HAVE_OPENSUBDIV
-struct OsdVertex {
-  float p[3] = {0, 0, 0};
-  void Clear(void* = nullptr) { p[0] = p[1] = p[2] = 0; }
-  void AddWithWeight(const OsdVertex& s, float w) {
-    for (int i = 0; i < 3; ++i) p[i] += w * s.p[i];
-  }
-};
 static void osdRefine(const PolyMesh& m, int levels) {
-  using namespace OpenSubdiv;
   std::vector<int> counts(m.faceCount(), 4), indices(m.corners.begin(), m.corners.end());
-  Far::TopologyDescriptor desc;
-  desc.numVertices = int(m.vertexCount());
-  desc.numFaces = int(m.faceCount());
-  desc.numVertsPerFace = counts.data();
-  desc.vertIndicesPerFace = indices.data();
-  using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-  std::unique_ptr<Far::TopologyRefiner> r(Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, Sdc::Options())));
-  r->RefineUniform(Far::TopologyRefiner::UniformOptions(levels));
-  std::vector<OsdVertex> v(r->GetNumVerticesTotal());
-  for (size_t i = 0; i < m.vertexCount(); ++i)
-    for (int k = 0; k < 3; ++k) v[i].p[k] = float(m.positions[i][k]);
-  Far::PrimvarRefiner pr(*r);
-  OsdVertex* src = v.data();
-  for (int l = 1; l <= levels; ++l) {
-    OsdVertex* dst = src + r->GetLevel(l - 1).GetNumVertices();
-    pr.Interpolate(l, src, dst);
-    src = dst;
-  }
+  std::vector<float> positions;
+  positions.reserve(3 * m.vertexCount());
+  for (const glm::dvec3& p : m.positions)
+    for (int k = 0; k < 3; ++k) positions.push_back(float(p[k]));
+  bench::osdRefineUniform(counts, indices, positions, levels);
 }
 #endif
 

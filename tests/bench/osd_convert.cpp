@@ -11,18 +11,8 @@
 #include <tiny_obj_loader.h>
 #define FMT_HEADER_ONLY
 #include <fmt/format.h>
-#include <opensubdiv/far/primvarRefiner.h>
-#include <opensubdiv/far/topologyDescriptor.h>
 
-namespace {
-struct Vertex {
-  float p[3] = {0, 0, 0};
-  void Clear(void* = nullptr) { p[0] = p[1] = p[2] = 0; }
-  void AddWithWeight(const Vertex& s, float w) {
-    for (int i = 0; i < 3; ++i) p[i] += w * s.p[i];
-  }
-};
-}  // namespace
+#include "osd_uniform.h"
 
 int main(int argc, char** argv) {
   if (argc != 4) {
@@ -44,26 +34,9 @@ int main(int argc, char** argv) {
     for (unsigned char n : shape.mesh.num_face_vertices) counts.push_back(n);
     for (const auto& i : shape.mesh.indices) indices.push_back(i.vertex_index);
   }
-  Far::TopologyDescriptor desc;
-  desc.numVertices = int(positions.size() / 3);
-  desc.numFaces = int(counts.size());
-  desc.numVertsPerFace = counts.data();
-  desc.vertIndicesPerFace = indices.data();
-  using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-  std::unique_ptr<Far::TopologyRefiner> refiner(
-      Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, Sdc::Options())));
-  refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(levels));
-  std::vector<Vertex> v(size_t(refiner->GetNumVerticesTotal()));
-  for (int i = 0; i < desc.numVertices; ++i)
-    for (int k = 0; k < 3; ++k) v[size_t(i)].p[k] = positions[size_t(3 * i + k)];
-  Far::PrimvarRefiner primvars(*refiner);
-  Vertex* src = v.data();
-  for (int l = 1; l <= levels; ++l) {
-    Vertex* dst = src + refiner->GetLevel(l - 1).GetNumVertices();
-    primvars.Interpolate(l, src, dst);
-    src = dst;
-  }
-  const Far::TopologyLevel& last = refiner->GetLevel(levels);
+  const bl::bench::OsdRefined refined = bl::bench::osdRefineUniform(counts, indices, positions, levels);
+  const Far::TopologyLevel& last = refined.refiner->GetLevel(levels);
+  const bl::bench::OsdVertex* src = refined.finest;
   fmt::memory_buffer out;
   for (int i = 0; i < last.GetNumVertices(); ++i)
     fmt::format_to(std::back_inserter(out), "v {} {} {}\n", src[i].p[0], src[i].p[1], src[i].p[2]);
