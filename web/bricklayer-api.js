@@ -257,6 +257,12 @@
     // ---- for tests ----
     // [{id, x, y, w, h}]: ImGui widgets of the last frame, CSS pixels from the canvas' top-left.
     _widgetRects: guarded(function () { return takeJson(Module._bl_widget_rects()); }),
+    // The page's text field over an editor field typed `text` (web/bricklayer-keyboard.js).
+    _fieldEdit: guarded(function (id, text, done) {
+      withString(String(id), function (ip) {
+        withString(String(text), function (tp) { Module._bl_field_edit(ip, tp, done ? 1 : 0); });
+      });
+    }),
     // Tests: at most `ms` of surface building per frame (0: the default), to press Cancel in time.
     _setBuildStepCap: guarded(function (ms) { Module._bl_set_build_step_cap(ms); }),
     // The app's debug JSON (camera, viewport, status) + {jsApi: {status, ready}}.

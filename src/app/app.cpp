@@ -430,6 +430,14 @@ const std::vector<WidgetRect>& lastFrameWidgetRects() {
 void setSurfaceBuildStepCapForTests(double ms) {
   if (theApp()) theApp()->ui().setSurfaceBuildStepCap(ms);
 }
+void editFieldFromPage(const std::string& id, const std::string& text, bool done) {
+  if (!theApp()) return;
+  theApp()->ui().editField(id, text, done);
+  // The loop may be idle: an event wakes it to draw the field with its new text.
+  SDL_Event wake{};
+  wake.type = SDL_USEREVENT;
+  SDL_PushEvent(&wake);
+}
 void setControlSize(int kind) {
   using C = EditorUi::ControlSize;
   if (theApp()) theApp()->ui().setControlSize(kind == 1 ? C::Mouse : kind == 2 ? C::Finger : C::Auto);

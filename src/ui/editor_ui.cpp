@@ -24,8 +24,16 @@ const ImVec4 kErrorColor(1.0f, 0.32f, 0.28f, 1.0f);
 
 std::string widgetRectsJson(const std::vector<WidgetRect>& rects) {
   Json out = Json::array();
-  for (const WidgetRect& r : rects) out.push_back({{"id", r.id}, {"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h}});
-  return out.dump();
+  for (const WidgetRect& r : rects) {
+    Json j = {{"id", r.id}, {"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h}};
+    if (!r.field.empty()) {
+      j["field"] = r.field;
+      j["fieldW"] = r.fieldW > 0 ? r.fieldW : r.w;
+      j["value"] = r.value;
+    }
+    out.push_back(std::move(j));
+  }
+  return out.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
 EditorUi::EditorUi(Session& session, PlatformFiles files) : session_(session), files_(std::move(files)) {
@@ -104,6 +112,74 @@ void EditorUi::record(const char* id) {
   b = ImVec2(std::min(b.x, clipMax.x), std::min(b.y, clipMax.y));
   if (b.x - a.x < 2.0f || b.y - a.y < 2.0f) return;
   rects_.push_back({id, a.x, a.y, b.x - a.x, b.y - a.y});
+}
+
+void EditorUi::recordField(const char* id, const char* kind, std::string value, float fieldW) {
+  const size_t before = rects_.size();
+  record(id);
+  if (rects_.size() == before) return;  // out of sight
+  rects_.back().field = kind;
+  rects_.back().fieldW = fieldW > 0 ? std::min(fieldW, rects_.back().w) : 0;
+  rects_.back().value = std::move(value);
+}
+
+bool EditorUi::takeFieldEdit(const char* id, std::string& text, bool& done) {
+  const auto it = fieldEdits_.find(id);
+  if (it == fieldEdits_.end()) return false;
+  text = std::move(it->second.text);
+  done = it->second.done;
+  fieldEdits_.erase(it);
+  // ImGui's own editing of the field (begun by the same tap) gives way to the page's, which
+  // would otherwise keep ImGui's copy of the text and write it back.
+  if (ImGui::GetIO().WantTextInput) ImGui::ClearActiveID();
+  return true;
+}
+
+bool EditorUi::intField(const char* label, const char* id, int* value, bool count) {
+  std::string text;
+  bool done = false, changed = false;
+  if (takeFieldEdit(id, text, done)) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (end != text.c_str()) changed = *value != int(v), *value = int(std::clamp(v, -2147483647L, 2147483647L));
+  }
+  ImGui::PushID(id);
+  changed |= ImGui::InputInt(label, value, 0, 0);
+  ImGui::PopID();
+  recordField(id, count ? "count" : "int", std::to_string(*value));
+  return changed;
+}
+
+bool EditorUi::floatField(const char* label, const char* id, float* value, float step, float stepFast) {
+  std::string text;
+  bool done = false, changed = false;
+  if (takeFieldEdit(id, text, done)) {
+    char* end = nullptr;
+    const float v = std::strtof(text.c_str(), &end);
+    if (end != text.c_str() && std::isfinite(v)) changed = *value != v, *value = v;
+  }
+  // The text part is what the steppers (two square buttons) and the label leave.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float textW = ImGui::CalcItemWidth() - 2 * (ImGui::GetFrameHeight() + style.ItemInnerSpacing.x);
+  ImGui::PushID(id);
+  changed |= ImGui::InputFloat(label, value, step, stepFast, "%.3f");
+  ImGui::PopID();
+  char shown[32];
+  std::snprintf(shown, sizeof shown, "%.3f", *value);
+  recordField(id, "float", shown, textW);
+  return changed;
+}
+
+bool EditorUi::textField(const char* label, const char* id, char* buffer, size_t size, bool enterReturns) {
+  std::string text;
+  bool done = false;
+  const bool edited = takeFieldEdit(id, text, done);
+  if (edited) std::snprintf(buffer, size, "%s", text.c_str());
+  ImGui::PushID(id);
+  const bool enter = ImGui::InputText(label, buffer, size, enterReturns ? ImGuiInputTextFlags_EnterReturnsTrue : 0);
+  ImGui::PopID();
+  recordField(id, "text", buffer);
+  return enter || (edited && (done || !enterReturns));
 }
 
 void EditorUi::tipText(const char* text) {
@@ -263,6 +339,8 @@ void EditorUi::build() {
   rects_.clear();
   hoverTip_.clear();
   applyControlSize();  // from the next frame on (the font's size is fixed for this one)
+  // A phone (either way up) or a small window: nothing fits beside the view.
+  compact_ = io.DisplaySize.x < 700.0f || io.DisplaySize.y < 500.0f;
 
   followSessionReport();
   if (closeDialogs_) {
@@ -315,14 +393,28 @@ void EditorUi::build() {
 
 void EditorUi::layout() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  // Wider for a finger: its controls are larger and the face table needs the room.
-  // (A phone keeps the narrower panel: the view needs the width more.)
-  const float panelWidth = fingerSized() && display.x >= 700.0f ? std::min(420.0f, std::max(330.0f, display.x * 0.32f))
-                                                                : std::min(360.0f, std::max(260.0f, display.x * 0.28f));
-  viewRect_.x = 0;
-  viewRect_.y = toolbarBottom_;
-  viewRect_.w = std::max(display.x - panelWidth, 1.0f);
-  viewRect_.h = std::max(display.y - toolbarBottom_ - statusHeight_, 1.0f);
+  const float top = toolbarBottom_, height = std::max(display.y - toolbarBottom_ - statusHeight_, 1.0f);
+  viewRect_ = {0, top, display.x, height};
+  if (!compact_) {
+    // The side panel on the right. Wider for a finger: its controls are larger and the face
+    // table needs the room.
+    const float panelWidth = fingerSized() ? std::min(420.0f, std::max(330.0f, display.x * 0.32f))
+                                           : std::min(360.0f, std::max(260.0f, display.x * 0.28f));
+    viewRect_.w = std::max(display.x - panelWidth, 1.0f);
+    panelRect_ = {viewRect_.w, top, display.x - viewRect_.w, height};
+  } else if (!panelOpen_) {
+    panelRect_ = {display.x, top, 0, 0};  // folded away: the view has the whole screen
+  } else if (display.y >= display.x) {
+    // Portrait: a bottom sheet under the view, about half the height.
+    const float sheet = std::round(height * 0.5f);
+    viewRect_.h = std::max(height - sheet, 1.0f);
+    panelRect_ = {0, top + viewRect_.h, display.x, sheet};
+  } else {
+    // Landscape: a drawer on the right.
+    const float drawer = std::clamp(display.x * 0.45f, std::min(280.0f, display.x), 380.0f);
+    viewRect_.w = std::max(display.x - drawer, 1.0f);
+    panelRect_ = {viewRect_.w, top, display.x - viewRect_.w, height};
+  }
 }
 
 void EditorUi::menuBar() {
@@ -330,6 +422,8 @@ void EditorUi::menuBar() {
   // For a finger, menu entries (and the menus' items) are 44 px high: the spacing is part of an
   // entry's hit area.
   const FingerSpacing spacing(fingerSized());
+  // A phone's menu bar also carries Undo, Redo and Panel: its entries sit closer.
+  const ScopedStyleVar closer(compact_, ImGuiStyleVar_ItemSpacing, ImVec2(5.0f, ImGui::GetStyle().ItemSpacing.y));
   const bool modelling = editor().phase() == Phase::Modelling;
   const bool hasSelection = !editor().selection().empty();
 
@@ -466,7 +560,32 @@ void EditorUi::menuBar() {
     record("help.about");
     ImGui::EndMenu();
   }
+  if (compact_) compactMenuBarItems();
   ImGui::EndMainMenuBar();
+}
+
+void EditorUi::compactMenuBarItems() {
+  // At the right end when there is room: the toolbar has no room left for them.
+  // On the narrowest phones Undo and Redo go to the toolbar instead.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  auto itemWidth = [&](const char* label) { return ImGui::CalcTextSize(label).x + 2 * style.ItemSpacing.x + 2.0f; };
+  const float room = ImGui::GetWindowContentRegionMax().x - ImGui::GetCursorPosX();
+  const float undoRedo = itemWidth("Undo") + itemWidth("Redo");
+  undoInToolbar_ = touchScreen_ && undoRedo + itemWidth("Panel") > room;
+  const bool here = touchScreen_ && !undoInToolbar_;
+  const float width = itemWidth("Panel") + (here ? undoRedo : 0.0f);
+  if (width < room) ImGui::SetCursorPosX(ImGui::GetWindowContentRegionMax().x - width);
+  if (here) {
+    if (ImGui::MenuItem("Undo", nullptr, false, editor().canUndo())) run({{"op", "undo"}});
+    record("toolbar.undo");
+    tip("undo");
+    if (ImGui::MenuItem("Redo", nullptr, false, editor().canRedo())) run({{"op", "redo"}});
+    record("toolbar.redo");
+    tip("redo");
+  }
+  if (ImGui::MenuItem("Panel", nullptr, panelOpen_)) panelOpen_ = !panelOpen_;
+  record("layout.panel");
+  tipText("Show or hide the panel: the next cube, face form, colour, post-processing");
 }
 
 // The selected cubes' cell range on one axis (cubes and the cubes of selected faces).
@@ -511,9 +630,8 @@ void EditorUi::mirrorMenu(const std::string& idPrefix) {
   ImGui::TextUnformatted("About");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 3.5f);
-  ImGui::InputInt("##mirrorat", &mirrorAt_, 0, 0);
+  intField("##mirrorat", (idPrefix + "at").c_str(), &mirrorAt_);
   mirrorAt_ = std::clamp(mirrorAt_, -CubeGrid::kCoordLimit, CubeGrid::kCoordLimit);
-  record((idPrefix + "at").c_str());
   tipText("The coordinate of the mirror plane; then choose its axis");
   for (int axis = 0; axis < 3; ++axis) {
     ImGui::SameLine(0, 3);
@@ -560,42 +678,104 @@ void EditorUi::toolbars() {
   const float top = ImGui::GetFrameHeight();
   ImGui::SetNextWindowPos(ImVec2(0, top));
   ImGui::SetNextWindowSizeConstraints(ImVec2(io.DisplaySize.x, 0), ImVec2(io.DisplaySize.x, 400));
+  // A phone keeps the toolbar's rim thin: the screen's height is scarce, in landscape above all.
+  if (compact_) ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(ImGui::GetStyle().WindowPadding.x, 6.0f));
   ImGui::Begin("##toolbars", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
-  const bool modelling = editor().phase() == Phase::Modelling;
-  const float field = ImGui::GetFontSize() * 3.2f;
-
+  if (compact_) ImGui::PopStyleVar();  // Begin has taken it; the lists keep the usual padding
   // Toolbar groups flow like words: a group that would not fit (by its width last frame)
   // starts a new row.
   int groupIndex = 0;
-  auto beginGroup = [&]() {
+  const float gap = compact_ ? 6.0f : 18.0f;
+  auto group = [&](auto&& controls) {
     if (groupIndex > 0) {
       const float used = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
-      if (used + 2 * 18.0f + 8.0f + toolbarGroupWidth_[groupIndex] < ImGui::GetWindowContentRegionMax().x) {
-        ImGui::SameLine(0, 18);
-        ImGui::TextDisabled("|");
-        ImGui::SameLine(0, 18);
+      const float need = compact_ ? gap : 2 * gap + 8.0f;
+      if (used + need + toolbarGroupWidth_[groupIndex] <= ImGui::GetWindowContentRegionMax().x) {
+        ImGui::SameLine(0, gap);
+        if (!compact_) {
+          ImGui::TextDisabled("|");
+          ImGui::SameLine(0, gap);
+        }
       }
     }
     ImGui::BeginGroup();
-  };
-  auto endGroup = [&]() {
+    controls();
     ImGui::EndGroup();
     toolbarGroupWidth_[groupIndex++] = ImGui::GetItemRectSize().x;
   };
+  if (compact_) {
+    // A phone: Add, Select and Move open their controls in a list below their button. Narrower
+    // padding keeps the row on a 390 px screen (the buttons stay 44 px high).
+    const ScopedStyleVar narrower(true, ImGuiStyleVar_FramePadding, ImVec2(7.0f, ImGui::GetStyle().FramePadding.y));
+    const bool modelling = editor().phase() == Phase::Modelling;
+    auto dropdown = [&](const char* label, const char* id, const char* popup, const char* tipLine, bool enabled,
+                        auto&& controls) {
+      ImVec2 below;
+      {
+        ScopedDisabled disabled(!enabled);
+        if (dropdownButton(label, ImGui::IsPopupOpen(popup))) ImGui::OpenPopup(popup);
+        below = ImVec2(ImGui::GetItemRectMin().x, ImGui::GetItemRectMax().y + 2.0f);
+      }
+      record(id);
+      tipText(tipLine);
+      ImGui::SetNextWindowPos(below, ImGuiCond_Appearing);
+      if (ImGui::BeginPopup(popup)) {
+        controls();
+        ImGui::EndPopup();
+      }
+    };
+    group([&] {
+      dropdown("Add", "toolbar.add", "##addmenu", "Add a cube (or a batch of cubes) at x y z", modelling, [&] {
+        ImGui::TextDisabled("Add a cube at x, y, z");
+        addCubeControls(true);
+      });
+    });
+    group([&] {
+      dropdown(kModeLabels[int(editor().selectMode())], "toolbar.select", "##selectmenu",
+               "What a tap selects (faces, cubes, corners...)", true, [&] { selectModeItems(); });
+    });
+    group([&] {
+      dropdown("Move", "toolbar.move", "##movemenu", "Move the selected cubes", modelling, [&] {
+        ImGui::TextDisabled("Move the selection by");
+        moveControls();
+      });
+    });
+    group([&] { buildButtons(); });
+    if (undoInToolbar_) group([&] { undoRedoButtons(); });
+  } else {
+    group([&] {
+      ImGui::TextUnformatted("Add cube");
+      ImGui::SameLine();
+      addCubeControls(false);
+    });
+    group([&] {
+      ImGui::TextUnformatted("Select");
+      selectModeButtons();
+    });
+    group([&] {
+      ImGui::TextUnformatted("Move");
+      ImGui::SameLine();
+      moveControls();
+    });
+    group([&] { buildButtons(); });
+    // Undo / Redo, on a touch screen (no Ctrl+Z there; a two-finger tap undoes too).
+    if (touchScreen_) group([&] { undoRedoButtons(); });
+  }
+  toolbarBottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
+  ImGui::End();
+}
 
-  // ---- AddCube ----
-  beginGroup();
-  ImGui::BeginDisabled(!modelling);
-  ImGui::TextUnformatted("Add cube");
+void EditorUi::addCubeControls(bool stacked) {
+  const bool modelling = editor().phase() == Phase::Modelling;
+  ScopedDisabled disabled(!modelling);
+  const float field = ImGui::GetFontSize() * 3.2f;
   const char* axes[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
-    ImGui::SameLine();
+    if (i) ImGui::SameLine();
     ImGui::SetNextItemWidth(field);
-    const std::string label = std::string("##add") + axes[i];
-    ImGui::InputInt(label.c_str(), &addPos_[i], 0, 0);
-    record((std::string("addcube.") + axes[i]).c_str());
+    intField("##add", (std::string("addcube.") + axes[i]).c_str(), &addPos_[i]);
     tipText(i == 0 ? "x of the new cube" : i == 1 ? "y of the new cube (up)" : "z of the new cube");
   }
   ImGui::SameLine();
@@ -605,15 +785,15 @@ void EditorUi::toolbars() {
   // On a narrow screen the batch counts and Add go on a second row rather than off the edge.
   const ImGuiStyle& style = ImGui::GetStyle();
   const float countsWidth = 3 * (field + style.ItemSpacing.x) + ImGui::CalcTextSize("Add").x + 2 * style.FramePadding.x;
-  const bool wrap = batch_ && ImGui::GetItemRectMax().x + style.ItemSpacing.x + countsWidth > ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  const bool wrap = batch_ && (stacked || ImGui::GetItemRectMax().x + style.ItemSpacing.x + countsWidth >
+                                              ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x);
   if (batch_) {
     const char* counts[3] = {"nx", "ny", "nz"};
     for (int i = 0; i < 3; ++i) {
       if (!(wrap && i == 0)) ImGui::SameLine();
       ImGui::SetNextItemWidth(field);
-      ImGui::InputInt((std::string("##") + counts[i]).c_str(), &batchCount_[i], 0, 0);
+      intField("##count", (std::string("addcube.") + counts[i]).c_str(), &batchCount_[i], true);
       batchCount_[i] = std::clamp(batchCount_[i], 1, 1000);
-      record((std::string("addcube.") + counts[i]).c_str());
       tipText("Number of cubes along this axis");
     }
   }
@@ -629,42 +809,64 @@ void EditorUi::toolbars() {
   }
   record("addcube.add");
   tip("addCube");
-  ImGui::EndDisabled();
-  endGroup();
+}
 
-  // ---- SelectMode ----
-  beginGroup();
-  ImGui::TextUnformatted("Select");
+namespace {
+bool modeAvailable(int mode, bool modelling) {
+  return !(modelling && mode == int(SelectMode::Edge)) && !(!modelling && mode == int(SelectMode::Body));
+}
+const char* const kModeTips[6] = {
+    "No selection: clicks only orbit   [1]",
+    "Select vertices (in modelling: shows a corner's coordinates)   [2]",
+    "Select edges (post-processing)   [3]",
+    "Select faces; Ctrl+click adds, drag a rectangle   [4]",
+    "Select whole cubes (modelling)   [5]",
+    "Select the whole model   [6]"};
+const char* const kMultiTip = "Multi-select: a tap adds to the selection, or takes away what is selected (Ctrl+click)";
+}  // namespace
+
+void EditorUi::selectModeButtons() {
+  const bool modelling = editor().phase() == Phase::Modelling;
   const int current = int(editor().selectMode());
   for (int m = 0; m < 6; ++m) {
     ImGui::SameLine(0, m == 0 ? -1.0f : 2.0f);
-    const bool available = !(modelling && m == int(SelectMode::Edge)) && !(!modelling && m == int(SelectMode::Body));
     {
-      ScopedDisabled disabled(!available);
+      ScopedDisabled disabled(!modeAvailable(m, modelling));
       if (activeButton(kModeLabels[m], m == current)) run({{"op", "setSelectMode"}, {"mode", kModeNames[m]}});
     }
     record((std::string("mode.") + kModeNames[m]).c_str());
-    static const char* const modeTips[6] = {
-        "No selection: clicks only orbit   [1]",
-        "Select vertices (in modelling: shows a corner's coordinates)   [2]",
-        "Select edges (post-processing)   [3]",
-        "Select faces; Ctrl+click adds, drag a rectangle   [4]",
-        "Select whole cubes (modelling)   [5]",
-        "Select the whole model   [6]"};
-    tipText(modeTips[m]);
+    tipText(kModeTips[m]);
   }
+  // A finger has no Ctrl key.
+  if (touchScreen_) {
+    ImGui::SameLine(0, 8);
+    toggleButton("Multi", &multiSelect_);
+    record("mode.multi");
+    tipText(kMultiTip);
+  }
+}
 
-  endGroup();
+void EditorUi::selectModeItems() {
+  const FingerSpacing spacing(fingerSized());
+  const bool modelling = editor().phase() == Phase::Modelling;
+  const int current = int(editor().selectMode());
+  for (int m = 0; m < 6; ++m) {
+    if (ImGui::MenuItem(kModeLabels[m], nullptr, m == current, modeAvailable(m, modelling)))
+      run({{"op", "setSelectMode"}, {"mode", kModeNames[m]}});
+    record((std::string("mode.") + kModeNames[m]).c_str());
+    tipText(kModeTips[m]);
+  }
+  ImGui::Separator();
+  ImGui::MenuItem("Multi-select", nullptr, &multiSelect_);
+  record("mode.multi");
+  tipText(kMultiTip);
+}
 
-  // ---- Move ----
-  beginGroup();
-  ImGui::BeginDisabled(!modelling);
-  ImGui::TextUnformatted("Move");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(field);
-  ImGui::InputInt("##movedist", &moveDistance_, 0, 0);
+void EditorUi::moveControls() {
+  ScopedDisabled disabled(editor().phase() != Phase::Modelling);
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 3.2f);
+  intField("##movedist", "move.distance", &moveDistance_, true);
   moveDistance_ = std::clamp(moveDistance_, 1, 100000);
-  record("move.distance");
   tipText("Distance of a move, in cubes");
   const char* dirs[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
   const char* dirLabels[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
@@ -674,12 +876,10 @@ void EditorUi::toolbars() {
     record((std::string("move.") + dirs[d]).c_str());
     tip("move");
   }
-  ImGui::EndDisabled();
-  endGroup();
+}
 
-  // ---- Build ----
-  beginGroup();
-  ImGui::BeginDisabled(!modelling);
+void EditorUi::buildButtons() {
+  ScopedDisabled disabled(editor().phase() != Phase::Modelling);
   if (activeButton("Build", buildMode_)) toggleBuildMode();
   record("build.toggle");
   tipText("Build mode: a click on a face places a cube against it   [B]");
@@ -687,36 +887,31 @@ void EditorUi::toolbars() {
   if (ImGui::Button("Extrude")) run({{"op", "extrude"}});
   record("extrude");
   tip("extrude");
-  ImGui::EndDisabled();
-  endGroup();
+}
 
-  // ---- Undo / Redo, on a touch screen (no Ctrl+Z there; a two-finger tap undoes too) ----
-  if (touchScreen_) {
-    beginGroup();
-    ImGui::BeginDisabled(!editor().canUndo());
+void EditorUi::undoRedoButtons() {
+  {
+    ScopedDisabled disabled(!editor().canUndo());
     if (ImGui::Button("Undo")) run({{"op", "undo"}});
-    record("toolbar.undo");
-    tip("undo");
-    ImGui::EndDisabled();
-    ImGui::SameLine(0, 2);
-    ImGui::BeginDisabled(!editor().canRedo());
-    if (ImGui::Button("Redo")) run({{"op", "redo"}});
-    record("toolbar.redo");
-    tip("redo");
-    ImGui::EndDisabled();
-    endGroup();
   }
-
-  toolbarBottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
-  ImGui::End();
+  record("toolbar.undo");
+  tip("undo");
+  ImGui::SameLine(0, 2);
+  {
+    ScopedDisabled disabled(!editor().canRedo());
+    if (ImGui::Button("Redo")) run({{"op", "redo"}});
+  }
+  record("toolbar.redo");
+  tip("redo");
 }
 
 void EditorUi::statusBar() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  statusHeight_ = ImGui::GetFrameHeight() + 4.0f;
+  // A line of text, not a control: no taller for a finger.
+  statusHeight_ = ImGui::GetFontSize() + 12.0f;
   ImGui::SetNextWindowPos(ImVec2(0, display.y - statusHeight_));
   ImGui::SetNextWindowSize(ImVec2(display.x, statusHeight_));
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 4));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 0.5f * (statusHeight_ - ImGui::GetFontSize())));
   ImGui::Begin("##status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollbar);
@@ -802,8 +997,7 @@ void EditorUi::dialogs() {
     ImGui::Text("Path of a file (%s):", openAccept_.c_str());
     ImGui::SetNextItemWidth(420);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter = ImGui::InputText("##path", pathField_, sizeof pathField_, ImGuiInputTextFlags_EnterReturnsTrue);
-    record("open.path");
+    const bool enter = textField("##path", "open.path", pathField_, sizeof pathField_, true);
     if (ImGui::Button("Open") || enter) {
       std::vector<uint8_t> bytes;
       std::string error;
@@ -825,8 +1019,7 @@ void EditorUi::dialogs() {
     ImGui::TextUnformatted("Name (without .brl):");
     ImGui::SetNextItemWidth(300);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter = ImGui::InputText("##name", nameField_, sizeof nameField_, ImGuiInputTextFlags_EnterReturnsTrue);
-    record("saveas.name");
+    const bool enter = textField("##name", "saveas.name", nameField_, sizeof nameField_, true);
     if ((ImGui::Button("Save") || enter) && nameField_[0]) {
       std::string name = nameField_;
       if (name.size() > 4 && name.substr(name.size() - 4) == ".brl") name.resize(name.size() - 4);
@@ -883,6 +1076,8 @@ void EditorUi::dialogs() {
         row("Right click", "Extrude, Delete, Mirror");
         row("One finger / two fingers", "Orbit / pinch zoom and pan");
         row("Tap / long press", "Select / Extrude, Delete, Mirror menu");
+        row("Long press, then drag", "Select inside a rectangle");
+        row("Select > Multi-select (finger)", "Taps add to the selection, as Ctrl+click");
         row("Two-finger tap / three-finger tap", "Undo / redo");
         row("Finger drag on a panel", "Scroll it");
         ImGui::EndTable();

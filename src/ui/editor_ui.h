@@ -87,6 +87,9 @@ class EditorUi {
   void setControlSize(ControlSize c) { controlSize_ = c; }
   bool fingerSized() const { return controlSize_ == ControlSize::Finger || (controlSize_ == ControlSize::Auto && coarsePointer_); }
 
+  // The page's text field over a field (see widget_rects.h editFieldFromPage).
+  void editField(const std::string& id, const std::string& text, bool done) { fieldEdits_[id] = {text, done}; }
+
   // Runs a command; a failure is shown (red) in the status bar. The result is returned.
   Json run(const Json& command);
   // Opens a file's bytes as the document (Open / Import / drop / JS API).
@@ -125,6 +128,13 @@ class EditorUi {
   Editor& editor() { return session_.editor; }
   const Editor& editor() const { return session_.editor; }
   void record(const char* id);
+  // Fields that take typed text: drawn, recorded (with their kind and text) and given what the
+  // page's own text field typed into them (a finger's on-screen keyboard).
+  bool intField(const char* label, const char* id, int* value, bool count = false);
+  bool floatField(const char* label, const char* id, float* value, float step, float stepFast);
+  bool textField(const char* label, const char* id, char* buffer, size_t size, bool enterReturns);
+  void recordField(const char* id, const char* kind, std::string value, float fieldW = 0);
+  bool takeFieldEdit(const char* id, std::string& text, bool& done);
   void tip(const char* commandName);
   void tipText(const char* text);
   void showDelayedTooltip();
@@ -133,7 +143,14 @@ class EditorUi {
   // Panels (editor_ui.cpp, panels.cpp)
   void layout();
   void menuBar();
+  void compactMenuBarItems();  // Undo, Redo and Panel at the end of a narrow screen's menu bar
   void toolbars();
+  void addCubeControls(bool stacked);
+  void selectModeButtons();
+  void selectModeItems();      // the same as a list, for the narrow toolbar's Select menu
+  void moveControls();
+  void buildButtons();
+  void undoRedoButtons();
   void sidePanel();
   void previewPanel();
   void faceFormTab();
@@ -186,7 +203,12 @@ class EditorUi {
   Stopwatch betweenFrames_;
   Phase shownPhase_ = Phase::Modelling;  // the phase the tabs were last drawn for
 
-  ViewRect viewRect_, previewRect_;
+  ViewRect viewRect_, previewRect_, panelRect_;
+  // A narrow or low screen (a phone): one toolbar row whose groups open as lists, and the side
+  // panel folded away; Panel (menu bar) shows it as a bottom sheet (portrait) or a drawer.
+  bool compact_ = false;
+  bool panelOpen_ = false;
+  bool undoInToolbar_ = false;  // the menu bar has no room for Undo and Redo
   float pixelScale_ = 1.0f;
   float toolbarBottom_ = 60.0f, statusHeight_ = 26.0f;
   float toolbarGroupWidth_[5] = {0, 0, 0, 0, 0};
@@ -203,6 +225,7 @@ class EditorUi {
   bool batch_ = false;
   int moveDistance_ = 1;
   bool buildMode_ = false;
+  bool multiSelect_ = false;  // a tap adds to (or takes from) the selection: Ctrl for a finger
   // Post-processing fields
   float ppPos_[3] = {0, 0, 0};
   bool ppRelative_[3] = {true, true, true};
@@ -263,6 +286,7 @@ class EditorUi {
     bool moved = false;         // a finger went further than a tap allows from where it came down
     bool startedInView = false;
     bool longPressed = false;   // the menu opened: the release is no click
+    bool rectangle = false;     // the held finger dragged on: it selects a rectangle
     unsigned scrollWindow = 0;  // the panel a one-finger drag scrolls (ImGui 1.86 scrolls by wheel only)
     std::vector<Finger> down;   // where each finger came down
   } gesture_;
@@ -282,9 +306,11 @@ class EditorUi {
   std::string hoverWhat_;  // what is under the pointer, for the status bar
 
   std::vector<WidgetRect> rects_, lastRects_;
+  struct FieldEdit {
+    std::string text;
+    bool done = false;
+  };
+  std::map<std::string, FieldEdit> fieldEdits_;  // by widget id, until the field is drawn
 };
-
-// The table as JSON: [{"id": "...", "x": .., "y": .., "w": .., "h": ..}, ...]
-std::string widgetRectsJson(const std::vector<WidgetRect>& rects);
 
 }  // namespace bl::ui

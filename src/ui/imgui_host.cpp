@@ -1,6 +1,7 @@
 #include "ui/imgui_host.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 #include <SDL.h>
@@ -39,7 +40,18 @@ void ImGuiHost::shutdown() {
   initialised_ = false;
 }
 
-void ImGuiHost::processEvent(const SDL_Event& event) { ImGui_ImplSDL2_ProcessEvent(&event); }
+void ImGuiHost::processEvent(const SDL_Event& event) {
+  ImGui_ImplSDL2_ProcessEvent(&event);
+  if (event.type == SDL_FINGERDOWN) {
+    ++fingersDown_;
+    fingerLifted_ = false;
+  } else if (event.type == SDL_FINGERUP) {
+    fingersDown_ = std::max(fingersDown_ - 1, 0);
+    if (fingersDown_ == 0) fingerLifted_ = true, framesSinceLift_ = 0;
+  } else if (event.type == SDL_MOUSEMOTION && event.motion.which != SDL_TOUCH_MOUSEID) {
+    fingerLifted_ = false;  // a real mouse is back
+  }
+}
 
 void ImGuiHost::beginFrame(const SyntheticInput* input) {
   ImGui_ImplOpenGL3_NewFrame();
@@ -62,6 +74,7 @@ void ImGuiHost::beginFrame(const SyntheticInput* input) {
   // under the finger, which the held press would then click.
   const bool jumped = (std::abs(io.MousePos.x - lastMousePos_[0]) > 1.0f || std::abs(io.MousePos.y - lastMousePos_[1]) > 1.0f) &&
                       !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  const bool wasDown = lastMouseDown_[0] || lastMouseDown_[1] || lastMouseDown_[2];
   for (int b = 0; b < 3; ++b) {
     if (heldPress_[b]) {
       io.MouseDown[b] = true;  // the held press, even if the finger is already up (a tap)
@@ -72,6 +85,12 @@ void ImGuiHost::beginFrame(const SyntheticInput* input) {
     }
     lastMouseDown_[b] = io.MouseDown[b];
   }
+  // A lifted finger points at nothing (SDL leaves its emulated mouse where the finger was, and
+  // the button there would show its hover colour and tooltip until the next touch). Two frames
+  // after the lift, once the tap's press and release have both been delivered.
+  if (fingerLifted_ && !input && ++framesSinceLift_ > 2 && !wasDown && !heldPress_[0] && !heldPress_[1] &&
+      !heldPress_[2] && !io.MouseDown[0] && !io.MouseDown[1] && !io.MouseDown[2])
+    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
   lastMousePos_[0] = io.MousePos.x;
   lastMousePos_[1] = io.MousePos.y;
   // Headless browsers under virtual time can report a zero step; ImGui asserts on it.

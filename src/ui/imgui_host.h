@@ -34,6 +34,9 @@ class ImGuiHost {
   float lastMousePos_[2] = {-1e9f, -1e9f};
   bool lastMouseDown_[3] = {false, false, false};
   bool heldPress_[3] = {false, false, false};  // a press delivered on the next frame (see beginFrame)
+  int fingersDown_ = 0;
+  bool fingerLifted_ = false;  // the last pointer was a finger, now lifted: nothing is hovered
+  int framesSinceLift_ = 0;
 };
 
 }  // namespace bl::ui

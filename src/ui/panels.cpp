@@ -47,9 +47,12 @@ void sectionTitle(const char* text) {
 // ---------------------------------------------------------------- side panel
 
 void EditorUi::sidePanel() {
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(viewRect_.w, toolbarBottom_));
-  ImGui::SetNextWindowSize(ImVec2(display.x - viewRect_.w, viewRect_.h));
+  if (panelRect_.w < 1.0f || panelRect_.h < 1.0f) {  // folded away on a phone
+    previewRect_ = {0, 0, 0, 0};
+    return;
+  }
+  ImGui::SetNextWindowPos(ImVec2(panelRect_.x, panelRect_.y));
+  ImGui::SetNextWindowSize(ImVec2(panelRect_.w, panelRect_.h));
   // Scrolls (with a scrollbar) when its content is taller than the window, e.g. on an 800 px
   // high screen in post-processing.
   ImGui::Begin("##side", nullptr,
@@ -105,7 +108,8 @@ void EditorUi::previewPanel() {
   const FaceAttr attr = editor().newCubeAttr();
   const bool modelling = editor().phase() == Phase::Modelling;
   const float width = ImGui::GetContentRegionAvail().x;
-  const ImVec2 size(width, std::round(width * 0.55f));
+  // In a phone's bottom sheet the picture leaves room for the controls.
+  const ImVec2 size(width, std::round(std::min(width * 0.55f, compact_ ? panelRect_.h * 0.3f : width)));
   const ImVec2 at = ImGui::GetCursorScreenPos();
   previewRect_ = {at.x, at.y, size.x, size.y};
   if (previewTarget_.texture()) {
@@ -365,8 +369,7 @@ void EditorUi::postProcessingTab() {
   for (int i = 0; i < 3; ++i) {
     ImGui::PushID(i);
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
-    ImGui::InputFloat(axes[i], &ppPos_[i], 0.1f, 1.0f, "%.3f");
-    record((std::string("post.") + axes[i]).c_str());
+    floatField(axes[i], (std::string("post.") + axes[i]).c_str(), &ppPos_[i], 0.1f, 1.0f);
     tipText(ppRelative_[i] ? "Relative: move the selection by this much along the axis"
                            : "Absolute: every selected vertex goes to this coordinate (shown: the selection's centre)");
     ImGui::SameLine();
@@ -399,8 +402,7 @@ void EditorUi::postProcessingTab() {
   for (int i = 0; i < 3; ++i) {
     ImGui::PushID(10 + i);
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
-    ImGui::InputFloat(axes[i], &ppScale_[i], 0.1f, 0.5f, "%.3f");
-    record((std::string("post.scale_") + axes[i]).c_str());
+    floatField(axes[i], (std::string("post.scale_") + axes[i]).c_str(), &ppScale_[i], 0.1f, 0.5f);
     tipText("Scale factor along this axis, about the selection's centre");
     ImGui::PopID();
   }
@@ -421,15 +423,17 @@ void EditorUi::viewWindow() {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoMove |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
                    ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::PopStyleVar();  // Begin has taken it; the context menu and overlays keep the usual padding
   ImGui::InvisibleButton("##viewarea", ImVec2(viewRect_.w, viewRect_.h),
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
   record("view");
   const bool hovered = ImGui::IsItemHovered();
   if (hovered && hoverTip_.empty())
-    hoverTip_ = buildMode_ ? "Build: click a face to place a cube against it; B leaves build mode"
-                           : "Click selects, Ctrl+click adds, drag a rectangle; right/middle drag orbits, wheel zooms, "
-                             "Shift+middle pans, F frames";
+    hoverTip_ = buildMode_   ? "Build: click a face to place a cube against it; B leaves build mode"
+                : touchScreen_ ? "Tap selects; hold for the menu, hold and drag for a rectangle; one finger orbits, two zoom and pan"
+                             : "Click selects, Ctrl+click adds, drag a rectangle; right/middle drag orbits, wheel zooms, "
+                               "Shift+middle pans, F frames";
   handleViewInput(hovered);
   if (hovered && !hoverWhat_.empty()) hoverTip_ = hoverWhat_ + "   -   " + hoverTip_;
 
@@ -477,21 +481,38 @@ void EditorUi::viewWindow() {
   else if (swapped_) ImGui::TextDisabled("Next cube (swapped)");
   contextMenu();
   ImGui::End();
-  ImGui::PopStyleVar();
 }
 
 void EditorUi::contextMenu() {
   if (wantContextMenu_) {
     ImGui::OpenPopup("viewcontext");
-    // Opened by a long press: beside the finger, so that lifting it presses no item (menu items
-    // act on release).
-    if (contextAtFinger_) ImGui::SetNextWindowPos(ImVec2(contextFinger_.x + 16.0f, contextFinger_.y + 16.0f));
     wantContextMenu_ = false;
-    contextAtFinger_ = false;
   }
   const FingerSpacing spacing(fingerSized());
-  if (!ImGui::BeginPopup("viewcontext")) return;
-  record("context");
+  if (!ImGui::BeginPopup("viewcontext")) {
+    contextAtFinger_ = false;
+    return;
+  }
+  if (contextAtFinger_) {
+    // Opened by a long press: beside the finger, so that lifting it presses no item (menu items
+    // act on release). Beside it if the menu fits there, else below or above it; on the screen.
+    const ImVec2 display = ImGui::GetIO().DisplaySize, size = ImGui::GetWindowSize();
+    const float gap = 16.0f;
+    const glm::vec2 f = contextFinger_;
+    ImVec2 at;
+    if (f.x + gap + size.x <= display.x || f.x - gap - size.x >= 0) {
+      at.x = f.x + gap + size.x <= display.x ? f.x + gap : f.x - gap - size.x;
+      at.y = std::clamp(f.y + gap, 0.0f, std::max(0.0f, display.y - size.y));
+    } else {
+      at.x = std::clamp(f.x - size.x * 0.5f, 0.0f, std::max(0.0f, display.x - size.x));
+      at.y = f.y + gap + size.y <= display.y ? f.y + gap : std::max(0.0f, f.y - gap - size.y);
+    }
+    ImGui::SetWindowPos(at);
+  }
+  {  // the menu's whole box (its size is known from its second frame)
+    const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    rects_.push_back({"context", at.x, at.y, size.x, size.y});
+  }
   const bool modelling = editor().phase() == Phase::Modelling;
   const bool hasSelection = !editor().selection().empty();
   if (ImGui::MenuItem("Extrude", shortcut("extrude"), false, modelling && hasSelection)) run({{"op", "extrude"}});

@@ -8,6 +8,7 @@
 
 #include <glm/geometric.hpp>
 #include <imgui.h>
+#include <imgui_internal.h>  // closing the long press's menu when the finger drags on
 
 #include "core/shell/shell.h"
 #include "ui/editor_ui.h"
@@ -401,7 +402,8 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
     }
   }
   fingers_ = fingers;
-  if (!fingers_.empty() && drag_ == Drag::Rect) drag_ = Drag::None;  // touch orbits, it does not select
+  // A finger orbits; it selects a rectangle only after a long press.
+  if (!fingers_.empty() && drag_ == Drag::Rect && !gesture_.rectangle) drag_ = Drag::None;
 }
 
 void EditorUi::handleViewInput(bool hovered) {
@@ -457,6 +459,18 @@ void EditorUi::handleViewInput(bool hovered) {
     contextFinger_ = glm::vec2(fingers_[0].x, fingers_[0].y);
     drag_ = Drag::None;
     dragButton_ = -1;
+    setStatus("Choose from the menu, or drag on to select inside a rectangle");
+  }
+  // The held finger drags on: the menu goes and a rectangle selects, from where the finger was
+  // held to where it lifts (a finger's left drag).
+  if (touching && gesture_.longPressed && !gesture_.rectangle && fingers_.size() == 1 && !gesture_.down.empty() &&
+      glm::length(glm::vec2(fingers_[0].x, fingers_[0].y) - contextFinger_) > kTapSlopPx) {
+    gesture_.rectangle = true;
+    if (ImGui::GetCurrentContext()->OpenPopupStack.Size > 0) ImGui::ClosePopupToLevel(0, true);
+    drag_ = Drag::Rect;
+    dragButton_ = 0;
+    dragStart_ = contextFinger_;
+    dragByTouch_ = true;
   }
 
   if (drag_ == Drag::Pending || drag_ == Drag::Orbit || drag_ == Drag::Pan || drag_ == Drag::Rect) {
@@ -477,7 +491,7 @@ void EditorUi::handleViewInput(bool hovered) {
       if (drag_ == Drag::Pending && !swapped_ && !(dragByTouch_ && gesture_.maxFingers > 1)) {
         if (dragButton_ == 0) {
           if (buildMode_) buildAt(pixel);
-          else clickSelect(pick(pixel), !touching && (io.KeyCtrl || io.KeySuper));
+          else clickSelect(pick(pixel), multiSelect_ || (!touching && (io.KeyCtrl || io.KeySuper)));
         } else if (dragButton_ == 1) {
           // Right click on a face with nothing selected: select it first, so the menu acts on it.
           if (editor().selection().empty()) {
@@ -485,9 +499,10 @@ void EditorUi::handleViewInput(bool hovered) {
             if (t.hit && !t.select.is_null()) clickSelect(t, false);
           }
           wantContextMenu_ = true;
+          contextAtFinger_ = false;  // under the pointer, as menus open
         }
       } else if (drag_ == Drag::Rect) {
-        rectSelect(toViewPixel(dragStart_.x, dragStart_.y), pixel, io.KeyCtrl || io.KeySuper);
+        rectSelect(toViewPixel(dragStart_.x, dragStart_.y), pixel, multiSelect_ || io.KeyCtrl || io.KeySuper);
       }
       drag_ = Drag::None;
       dragButton_ = -1;

@@ -30,13 +30,28 @@ namespace bl::ui {
 //  view      view (the 3D view), context (its right-click menu) context.extrude context.delete
 //            context.mirror context.mirror_x/_y/_z
 //  dialogs   open.path open.ok (native Open), saveas.name saveas.ok; status (the status bar text)
+//  phone     layout.panel (menu bar: the panel as a bottom sheet or drawer), toolbar.add toolbar.select
+//            toolbar.move (the narrow toolbar's lists), toolbar.undo toolbar.redo, mode.multi
 struct WidgetRect {
   std::string id;  // e.g. "menu.File", "file.export_glb", "addcube.x", "mode.face", "move.+x", "tab.colour"
   float x, y, w, h;
+  // A field that takes typed text: "int" (signed), "count" (1 and up), "float" or "text"; the
+  // page puts its own text field there for a finger (the on-screen keyboard). fieldW is the
+  // width of the part that takes the text (steppers and the label follow it), value its text.
+  std::string field = "";
+  float fieldW = 0;
+  std::string value = "";
 };
+
+// The table as JSON: [{"id": "...", "x": .., "y": .., "w": .., "h": .. [, "field", "fieldW", "value"]}, ...]
+std::string widgetRectsJson(const std::vector<WidgetRect>& rects);
 
 // The rectangles of the one editor window (defined by the app, which owns it).
 const std::vector<WidgetRect>& lastFrameWidgetRects();
+
+// Text typed into the page's own field over the widget `id` (web/bricklayer-keyboard.js): the
+// field takes it when it is next drawn; `done` when the typing ended (Enter, or the field left).
+void editFieldFromPage(const std::string& id, const std::string& text, bool done);
 
 // For tests: the most time a frame gives to building a new surface (normally 25-100 ms), so
 // that a browser test can press Cancel while a build is under way. 0 restores the default.

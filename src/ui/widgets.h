@@ -23,6 +23,22 @@ class ScopedColor {
   const bool on_;
 };
 
+// A style variable (a size) pushed for the scope, when `on`.
+class ScopedStyleVar {
+ public:
+  ScopedStyleVar(bool on, ImGuiStyleVar which, const ImVec2& value) : on_(on) {
+    if (on_) ImGui::PushStyleVar(which, value);
+  }
+  ~ScopedStyleVar() {
+    if (on_) ImGui::PopStyleVar();
+  }
+  ScopedStyleVar(const ScopedStyleVar&) = delete;
+  ScopedStyleVar& operator=(const ScopedStyleVar&) = delete;
+
+ private:
+  const bool on_;
+};
+
 // Widgets disabled for the scope, when `disabled`.
 class ScopedDisabled {
  public:
@@ -43,6 +59,21 @@ inline bool toggleButton(const char* label, bool* state, const ImVec2& size = Im
   if (!activeButton(label, *state, size)) return false;
   *state = !*state;
   return true;
+}
+
+// A button with a small down arrow after its label: it opens a list below itself.
+inline bool dropdownButton(const char* label, bool active = false) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float arrow = ImGui::GetFontSize() * 0.55f;
+  const ImVec2 text = ImGui::CalcTextSize(label, nullptr, true);
+  ImGui::PushStyleVar(ImGuiStyleVar_ButtonTextAlign, ImVec2(0.0f, 0.5f));  // the label left, the arrow right
+  const bool pressed = activeButton(label, active, ImVec2(text.x + 2 * style.FramePadding.x + arrow + style.ItemInnerSpacing.x, 0));
+  ImGui::PopStyleVar();
+  const ImVec2 max = ImGui::GetItemRectMax(), min = ImGui::GetItemRectMin();
+  const float cx = max.x - style.FramePadding.x - arrow * 0.5f, cy = (min.y + max.y) * 0.5f;
+  ImGui::GetWindowDrawList()->AddTriangleFilled(ImVec2(cx - arrow * 0.5f, cy - arrow * 0.25f), ImVec2(cx + arrow * 0.5f, cy - arrow * 0.25f),
+                                                ImVec2(cx, cy + arrow * 0.35f), ImGui::GetColorU32(ImGuiCol_Text));
+  return pressed;
 }
 
 }  // namespace bl::ui

@@ -234,3 +234,13 @@ export async function tap(page, id) {
   await nextFrames(page, 3);
   return r;
 }
+
+// A toolbar control by finger. On a phone's one-row toolbar the Add (addcube.*), Select (mode.*)
+// and Move (move.*) controls sit in lists under their buttons: the list is opened first.
+export async function tapTool(page, id) {
+  const opener = id.startsWith('addcube.') ? 'toolbar.add' : id.startsWith('mode.') ? 'toolbar.select'
+    : id.startsWith('move.') ? 'toolbar.move' : null;
+  const shown = await rects(page);
+  if (opener && !shown.some((r) => r.id === id) && shown.some((r) => r.id === opener)) await tap(page, opener);
+  return tap(page, id);
+}

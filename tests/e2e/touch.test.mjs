@@ -4,7 +4,7 @@
 // carries Undo and Redo when there is no keyboard.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { openEditor, tap, menu, nextFrames, stats, project, screenshot, waitForWidget, rects } from './helpers.mjs';
+import { openEditor, tap, tapTool, menu, nextFrames, stats, project, screenshot, waitForWidget, rects } from './helpers.mjs';
 
 for (const { name, viewport } of [
   { name: 'tablet 1024 x 768', viewport: { width: 1024, height: 768 } },
@@ -25,8 +25,10 @@ for (const { name, viewport } of [
       };
       await tap(page, 'menu.File');
       await tap(page, 'file.new');
-      await tap(page, 'addcube.add');
+      await tapTool(page, 'addcube.add');
       assert.equal((await stats(page)).cubes, 1, 'a cube added by a tap');
+      // A phone's Add list stays open for the next cube; a tap on its button folds it away.
+      if ((await rects(page)).some((r) => r.id === 'toolbar.add')) await tap(page, 'toolbar.add');
       const vp = (await page.evaluate(() => window.bricklayer._debug())).viewport;
       const empty = { x: vp.x + vp.w * 0.5, y: vp.y + vp.h * 0.85 };  // below the cube, room for three fingers
 
@@ -42,8 +44,12 @@ for (const { name, viewport } of [
       for (let i = 0; i < 40 && !(await rects(page)).some((r) => r.id === 'context.extrude'); ++i) await nextFrames(page, 2);
       await touch('touchEnd', []);
       await nextFrames(page, 3);
-      const extrude = await waitForWidget(page, 'context.extrude');
-      assert.ok(extrude.x > top.x && extrude.y > top.y, 'the menu opens beside the finger, not under it');
+      await waitForWidget(page, 'context.extrude');
+      const menuBox = (await rects(page)).find((r) => r.id === 'context');
+      assert.ok(!(top.x >= menuBox.x && top.x <= menuBox.x + menuBox.w && top.y >= menuBox.y && top.y <= menuBox.y + menuBox.h),
+        'the menu opens beside the finger, not under it');
+      assert.ok(menuBox.x >= 0 && menuBox.y >= 0 && menuBox.x + menuBox.w <= viewport.width && menuBox.y + menuBox.h <= viewport.height,
+        `and on the screen (${JSON.stringify(menuBox)})`);
       assert.equal((await stats(page)).cubes, 1, 'lifting the finger pressed nothing');
       await screenshot(page, `17-long-press-${viewport.width}`);
       await tap(page, 'context.extrude');
@@ -76,22 +82,23 @@ test('touch: a finger drag over the side panel scrolls it (landscape phone 844 x
     const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points });
     await page.touchscreen.tap(200, 300);  // a finger in the view: finger-sized controls from now on
     await nextFrames(page, 4);
+    await tap(page, 'layout.panel');  // a phone's panel is folded away at first: the drawer
     // On the preview picture (a picture, not a control); the controls below it are out of sight.
     const image = await waitForWidget(page, 'preview.image');
-    assert.ok(!(await rects(page)).some((r) => r.id === 'preview.block'), 'the preset buttons are out of sight at first');
+    assert.ok(!(await rects(page)).some((r) => r.id === 'tab.faceform'), 'the tabs are out of sight at first');
     const before = await page.evaluate(() => window.bricklayer.stats());
     const x = image.x + image.w / 2, y0 = image.y + image.h / 2;
     await touch('touchStart', [{ x, y: y0, id: 1 }]);
     for (let i = 1; i <= 10; ++i) {
       await nextFrames(page, 1);
-      await touch('touchMove', [{ x, y: y0 - i * 15, id: 1 }]);
+      await touch('touchMove', [{ x, y: y0 - i * 25, id: 1 }]);
     }
     await nextFrames(page, 2);
     await touch('touchEnd', []);
     await nextFrames(page, 4);
     const after = (await rects(page)).find((r) => r.id === 'preview.image');
     assert.ok(!after || after.y + after.h < image.y + image.h - 40, `the panel scrolled up (picture bottom ${image.y + image.h} -> ${after && after.y + after.h})`);
-    assert.ok((await rects(page)).some((r) => r.id === 'preview.block'), 'what was below came into view');
+    assert.ok((await rects(page)).some((r) => r.id === 'tab.faceform'), 'what was below came into view');
     assert.deepEqual(await page.evaluate(() => window.bricklayer.stats()), before, 'scrolling changed nothing');
     await screenshot(page, '19-panel-scrolled-844x390');
     assert.deepEqual(errors, [], 'no console errors');

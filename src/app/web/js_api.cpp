@@ -177,12 +177,19 @@ EMSCRIPTEN_KEEPALIVE char* bl_redo() {
 }
 
 EMSCRIPTEN_KEEPALIVE char* bl_widget_rects() {
-  Json list = Json::array();
 #ifdef BL_HAVE_WIDGET_RECTS
-  for (const auto& r : bl::ui::lastFrameWidgetRects())
-    list.push_back(Json{{"id", r.id}, {"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h}});
+  return dupString(bl::ui::widgetRectsJson(bl::ui::lastFrameWidgetRects()));
+#else
+  return reply(Json::array());
 #endif
-  return reply(list);
+}
+
+EMSCRIPTEN_KEEPALIVE void bl_field_edit(const char* id, const char* text, int done) {
+#ifdef BL_HAVE_WIDGET_RECTS
+  if (id && text) bl::ui::editFieldFromPage(id, text, done != 0);
+#else
+  (void)id, (void)text, (void)done;
+#endif
 }
 
 EMSCRIPTEN_KEEPALIVE void bl_set_control_size(int kind) {

@@ -75,8 +75,10 @@ size_t bl_autosave_size();
 char* bl_stats();
 char* bl_undo();
 char* bl_redo();
-// [{"id","x","y","w","h"}] of the last frame (CSS pixels, canvas top-left origin).
+// [{"id","x","y","w","h"[,"field","fieldW","value"]}] of the last frame (CSS pixels, canvas top-left origin).
 char* bl_widget_rects();
+// The page's text field over the field `id` typed `text` (done: Enter, or the field was left).
+void bl_field_edit(const char* id, const char* text, int done);
 // View > Control size: 0 automatic, 1 mouse, 2 finger.
 void bl_set_control_size(int kind);
 // The app's debug JSON plus {"jsApi":{"status": last message}}.
