@@ -40,6 +40,9 @@ for (const viewport of [{ width: 390, height: 844 }, { width: 360, height: 740 }
       assert.deepEqual(offScreen(shown, W, H), [], 'and with the batch counts');
       await screenshot(page, `31-phone-add-${W}x${H}`);
       await tap(page, 'addcube.batch');
+      await nextFrames(page, 6);
+      const d = await debug(page);
+      assert.equal(d.statusShown, d.status, `a lifted finger hovers nothing: no tip of the button it left ("${d.statusShown}")`);
       await tap(page, 'toolbar.add');  // folds the list away
 
       // Select: the modes as a list; Body selects whole cubes.
