@@ -31,6 +31,10 @@ struct PlatformFiles {
   std::function<bool(const std::string& path, std::vector<uint8_t>& bytes, std::string& error)> readPath;
 };
 
+// A finger that stays this close (UI points) to where it came down taps or presses; further, it
+// drags: up or down it scrolls a panel, sideways it drags the control under it.
+inline constexpr float kTouchSlopPx = 12.0f;
+
 // A touch point (SDL finger events), position in UI points.
 struct Finger {
   int64_t id;
@@ -284,6 +288,7 @@ class EditorUi {
     double start = 0;           // ImGui time when the first finger came down
     int maxFingers = 0;         // most fingers down at once
     bool moved = false;         // a finger went further than a tap allows from where it came down
+    bool vertical = false;      // and first went more up or down than sideways (a scroll)
     bool startedInView = false;
     bool longPressed = false;   // the menu opened: the release is no click
     bool rectangle = false;     // the held finger dragged on: it selects a rectangle

@@ -50,6 +50,53 @@ void ImGuiHost::processEvent(const SDL_Event& event) {
     if (fingersDown_ == 0) fingerLifted_ = true, framesSinceLift_ = 0;
   } else if (event.type == SDL_MOUSEMOTION && event.motion.which != SDL_TOUCH_MOUSEID) {
     fingerLifted_ = false;  // a real mouse is back
+  } else if (event.type == SDL_MOUSEBUTTONDOWN && event.button.which == SDL_TOUCH_MOUSEID &&
+             event.button.button == SDL_BUTTON_LEFT) {
+    touchPress_ = TouchPress::Waiting;
+    touchDown_[0] = float(event.button.x);
+    touchDown_[1] = float(event.button.y);
+    touchDownMs_ = SDL_GetTicks();
+    touchWaitFrames_ = 0;
+  }
+}
+
+void ImGuiHost::settleTouchPress(ImGuiIO& io) {
+  // A finger's press waits until it is clear what the finger does, as a touch screen's lists do:
+  // a tap (lifted before it went far) presses where it came down, a frame after the pointer got
+  // there; a drag that goes up or down scrolls the panel and presses nothing (a slider it began
+  // on keeps its value); a drag sideways (a slider) or a finger held still presses where it came
+  // down; a second finger makes it a gesture that presses nothing.
+  const ImVec2 down(touchDown_[0], touchDown_[1]);
+  switch (touchPress_) {
+    case TouchPress::None:
+      return;
+    case TouchPress::Waiting: {
+      const float dx = io.MousePos.x - down.x, dy = io.MousePos.y - down.y;
+      const bool moved = std::sqrt(dx * dx + dy * dy) > kTouchSlopPx;
+      bool press = false;
+      if (fingersDown_ > 1) touchPress_ = TouchPress::Scroll;
+      // A tap. Not a frame later in a menu: a submenu opens on hover, and the late press would
+      // close it again (see the pointer jump below).
+      else if (fingersDown_ == 0) press = touchWaitFrames_ > 0 || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+      else if (moved && std::fabs(dy) > std::fabs(dx)) touchPress_ = TouchPress::Scroll;
+      else press = moved || SDL_GetTicks() - touchDownMs_ >= kTouchHoldMs;
+      ++touchWaitFrames_;
+      if (press) {
+        touchPress_ = TouchPress::Pressed;
+        io.MousePos = down;
+        io.MouseDown[0] = true;
+      } else {
+        io.MouseDown[0] = false;
+      }
+      return;
+    }
+    case TouchPress::Scroll:
+      io.MouseDown[0] = false;
+      if (fingersDown_ == 0) touchPress_ = TouchPress::None;
+      return;
+    case TouchPress::Pressed:
+      if (!io.MouseDown[0]) touchPress_ = TouchPress::None;  // released
+      return;
   }
 }
 
@@ -75,11 +122,13 @@ void ImGuiHost::beginFrame(const SyntheticInput* input) {
   const bool jumped = (std::abs(io.MousePos.x - lastMousePos_[0]) > 1.0f || std::abs(io.MousePos.y - lastMousePos_[1]) > 1.0f) &&
                       !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
   const bool wasDown = lastMouseDown_[0] || lastMouseDown_[1] || lastMouseDown_[2];
+  const bool touchPress = touchPress_ != TouchPress::None && !input;
+  if (touchPress) settleTouchPress(io);
   for (int b = 0; b < 3; ++b) {
     if (heldPress_[b]) {
       io.MouseDown[b] = true;  // the held press, even if the finger is already up (a tap)
       heldPress_[b] = false;
-    } else if (io.MouseDown[b] && !lastMouseDown_[b] && jumped && !input) {
+    } else if (io.MouseDown[b] && !lastMouseDown_[b] && jumped && !input && !touchPress) {
       io.MouseDown[b] = false;
       heldPress_[b] = true;
     }

@@ -3,6 +3,7 @@
 #pragma once
 
 union SDL_Event;
+struct ImGuiIO;
 struct SDL_Window;
 
 namespace bl::ui {
@@ -34,6 +35,17 @@ class ImGuiHost {
   float lastMousePos_[2] = {-1e9f, -1e9f};
   bool lastMouseDown_[3] = {false, false, false};
   bool heldPress_[3] = {false, false, false};  // a press delivered on the next frame (see beginFrame)
+  // A finger's emulated press, held back until the finger taps, holds still or drags sideways
+  // (see settleTouchPress).
+  enum class TouchPress { None, Waiting, Scroll, Pressed };
+  // Held this still this long: a press. Long, as a drag sideways presses at once and a button
+  // acts on its release anyway; short of the view's long press (0.55 s).
+  static constexpr unsigned kTouchHoldMs = 400;
+  TouchPress touchPress_ = TouchPress::None;
+  float touchDown_[2] = {0, 0};
+  unsigned touchDownMs_ = 0;
+  int touchWaitFrames_ = 0;
+  void settleTouchPress(ImGuiIO& io);
   int fingersDown_ = 0;
   bool fingerLifted_ = false;  // the last pointer was a finger, now lifted: nothing is hovered
   int framesSinceLift_ = 0;

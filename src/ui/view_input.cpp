@@ -352,7 +352,6 @@ std::string EditorUi::describe(const PickTarget& target) const {
 }
 
 namespace {
-constexpr float kTapSlopPx = 12.0f;        // a finger that stays this close taps or presses
 constexpr double kTapSeconds = 0.6;        // a multi-finger tap is shorter than this
 constexpr double kLongPressSeconds = 0.55; // a finger held still this long opens the menu
 }  // namespace
@@ -372,11 +371,15 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
   for (const Finger& f : fingers) {
     auto at = std::find_if(gesture_.down.begin(), gesture_.down.end(), [&](const Finger& d) { return d.id == f.id; });
     if (at == gesture_.down.end()) gesture_.down.push_back(f);
-    else if (glm::length(glm::vec2(f.x - at->x, f.y - at->y)) > kTapSlopPx) gesture_.moved = true;
+    else if (!gesture_.moved && glm::length(glm::vec2(f.x - at->x, f.y - at->y)) > kTouchSlopPx) {
+      gesture_.moved = true;
+      gesture_.vertical = std::fabs(f.y - at->y) > std::fabs(f.x - at->x);
+    }
   }
   gesture_.maxFingers = std::max(gesture_.maxFingers, int(fingers.size()));
-  // One finger that began over a panel and moves: the panel scrolls under it.
-  if (!gesture_.startedInView && gesture_.moved && gesture_.maxFingers == 1 && fingers.size() == 1 &&
+  // One finger that began over a panel and moves up or down: the panel scrolls under it (sideways
+  // it drags the control it began on, a slider).
+  if (!gesture_.startedInView && gesture_.moved && gesture_.vertical && gesture_.maxFingers == 1 && fingers.size() == 1 &&
       fingers_.size() == 1 && fingers_[0].id == fingers[0].id) {
     scrollPanelByFinger(fingers[0], fingers_[0]);
   }
@@ -464,7 +467,7 @@ void EditorUi::handleViewInput(bool hovered) {
   // The held finger drags on: the menu goes and a rectangle selects, from where the finger was
   // held to where it lifts (a finger's left drag).
   if (touching && gesture_.longPressed && !gesture_.rectangle && fingers_.size() == 1 && !gesture_.down.empty() &&
-      glm::length(glm::vec2(fingers_[0].x, fingers_[0].y) - contextFinger_) > kTapSlopPx) {
+      glm::length(glm::vec2(fingers_[0].x, fingers_[0].y) - contextFinger_) > kTouchSlopPx) {
     gesture_.rectangle = true;
     if (ImGui::GetCurrentContext()->OpenPopupStack.Size > 0) ImGui::ClosePopupToLevel(0, true);
     drag_ = Drag::Rect;
@@ -475,7 +478,8 @@ void EditorUi::handleViewInput(bool hovered) {
 
   if (drag_ == Drag::Pending || drag_ == Drag::Orbit || drag_ == Drag::Pan || drag_ == Drag::Rect) {
     dragNow_ = mouse;
-    const bool down = ImGui::IsMouseDown(dragButton_);
+    // A finger's rectangle lasts while the finger is down (its emulated press may be held back).
+    const bool down = drag_ == Drag::Rect && gesture_.rectangle ? !fingers_.empty() : ImGui::IsMouseDown(dragButton_);
     if (drag_ == Drag::Pending && glm::length(mouse - dragStart_) > 4.0f) {
       // Which drag this is, decided once it moves (Blender/Goxel habits): a plain left drag
       // selects a rectangle; middle, right, Alt+left and touch orbit, with Shift they pan.

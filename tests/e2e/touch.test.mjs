@@ -4,7 +4,7 @@
 // carries Undo and Redo when there is no keyboard.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { openEditor, tap, tapTool, menu, nextFrames, stats, project, screenshot, waitForWidget, rects } from './helpers.mjs';
+import { openEditor, tap, tapTool, menu, nextFrames, stats, project, screenshot, waitForWidget, rects, brlText, parseBrl } from './helpers.mjs';
 
 for (const { name, viewport } of [
   { name: 'tablet 1024 x 768', viewport: { width: 1024, height: 768 } },
@@ -101,6 +101,38 @@ test('touch: a finger drag over the side panel scrolls it (landscape phone 844 x
     assert.ok((await rects(page)).some((r) => r.id === 'tab.faceform'), 'what was below came into view');
     assert.deepEqual(await page.evaluate(() => window.bricklayer.stats()), before, 'scrolling changed nothing');
     await screenshot(page, '19-panel-scrolled-844x390');
+
+    // A drag up or down that begins on a slider scrolls the panel and leaves the slider alone; a
+    // drag sideways on it drags the slider.
+    const drag = async (from, dx, dy) => {
+      await touch('touchStart', [{ ...from, id: 1 }]);
+      for (let i = 1; i <= 8; ++i) {
+        await nextFrames(page, 1);
+        await touch('touchMove', [{ x: from.x + dx * i / 8, y: from.y + dy * i / 8, id: 1 }]);
+      }
+      await nextFrames(page, 2);
+      await touch('touchEnd', []);
+      await nextFrames(page, 4);
+    };
+    const nextCubeFaceFactor = async () => {
+      await page.evaluate(() => window.bricklayer.run({ op: 'addCube', x: 40, y: 0, z: 0 }));
+      const cube = parseBrl(await brlText(page)).find((c) => c.cell.join() === '40,0,0');
+      await page.evaluate(() => window.bricklayer.undo());
+      return cube.faces[0].factors[0];
+    };
+    await drag({ x: image.x + image.w / 2, y: image.y + 10 }, 0, 240);  // back to the top
+    const slider = await waitForWidget(page, 'preview.face');
+    const sliderBefore = await nextCubeFaceFactor();
+    await drag({ x: slider.x + slider.w * 0.2, y: slider.y + slider.h / 2 }, 0, -120);
+    const moved = (await rects(page)).find((r) => r.id === 'preview.face');
+    assert.ok(!moved || moved.y < slider.y - 40, 'a drag up from the slider scrolled the panel');
+    assert.equal(await nextCubeFaceFactor(), sliderBefore, 'and left the slider\'s value alone');
+    await drag({ x: image.x + image.w / 2, y: image.y + 10 }, 0, 240);
+    const slider2 = await waitForWidget(page, 'preview.face');
+    // (The recorded box holds the label too: the slider's own bar is its left part.)
+    await drag({ x: slider2.x + slider2.w * 0.5, y: slider2.y + slider2.h / 2 }, -slider2.w * 0.45, 0);
+    const dragged = await nextCubeFaceFactor();
+    assert.ok(dragged < sliderBefore - 0.2, `a drag sideways moved the slider (${sliderBefore} -> ${dragged})`);
     assert.deepEqual(errors, [], 'no console errors');
   } finally {
     await browser.close();
