@@ -31,5 +31,7 @@
   app.async = true;
   app.onerror = function () { fail('Could not load bricklayer.js'); };
   document.body.appendChild(app);
-  document.getElementById('canvas').addEventListener('mousedown', function () { this.focus(); });
+  var canvas = document.getElementById('canvas');
+  canvas.addEventListener('mousedown', function () { this.focus(); });
+  canvas.addEventListener('contextmenu', function (e) { e.preventDefault(); });  // the editor's own menu
 })();

@@ -16,15 +16,18 @@
 
   const params = new URLSearchParams(location.search);
   const allowed = new Set([location.origin]);
-  for (const o of (params.get('origins') || '').split(',')) {
+  // One origin, nothing more: http(s)://host[:port] (a DNS name, IPv4 or [IPv6]). The server's
+  // frame-ancestors follows the same rule (tools/lib/serve.py), so the parents that may frame
+  // the editor and those that may drive it are the same.
+  const ORIGIN = /^https?:\/\/(\[[0-9a-f:.]*:[0-9a-f:.]*\]|[a-z0-9]([a-z0-9-]{0,61}[a-z0-9])?(\.[a-z0-9]([a-z0-9-]{0,61}[a-z0-9])?)*)(:[0-9]{1,5})?$/i;
+  for (const o of params.getAll('origins').join(',').split(',')) {
     const text = o.trim();
     if (!text) continue;
-    try {
-      const u = new URL(text);
-      if (u.origin !== 'null') allowed.add(u.origin);
-    } catch (e) {
-      console.warn(`Bricklayer embed: ignoring origins entry '${text}' (not an origin like https://example.com)`);
-    }
+    let u = null;
+    const port = /:([0-9]+)$/.exec(text);
+    try { u = ORIGIN.test(text) && (!port || (+port[1] > 0 && +port[1] < 65536)) ? new URL(text) : null; } catch (e) { u = null; }
+    if (u && u.origin !== 'null') allowed.add(u.origin);
+    else console.warn(`Bricklayer embed: ignoring origins entry '${text}' (not an origin like https://example.com: scheme://host[:port], nothing more)`);
   }
   // The parent's origin, as the browser reports it (Chromium, Safari: ancestorOrigins; else the
   // referrer). Unknown until the parent's first message when neither tells.

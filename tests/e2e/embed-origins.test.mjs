@@ -1,8 +1,9 @@
 // The embed protocol across origins, each page from a real local server (Chromium will not frame
 // a cross-origin page into one that a test only routes): a host on one port frames the editor
 // served on another. An allowed host drives it and hears its events; a host that is not on the
-// frame's ?origins= list changes nothing and hears nothing; ?model= on another site without
-// CORS fails with a clear error and leaves the start model.
+// frame's ?origins= list may not even frame it (the server's frame-ancestors), and where a
+// server names no frame-ancestors it changes nothing and hears nothing; ?model= on another site
+// without CORS fails with a clear error and leaves the start model.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
@@ -28,13 +29,15 @@ before(async () => {
   document.getElementById('f').src = new URLSearchParams(location.search).get('editor');
 </script></body>`);
   fs.copyFileSync(path.join(root, 'examples', 'chair.brl'), path.join(hostDir, 'chair.brl'));
-  hostServer = spawn('python3', [path.join(root, 'tools/lib/serve.py'), hostDir, '0'], { stdio: ['ignore', 'pipe', 'inherit'] });
+  // Another site, served as any plain server would (serve.py's policy is the editor's, not a
+  // host's: it would forbid this page's inline script and its frame of another origin).
+  hostServer = spawn('python3', ['-u', '-m', 'http.server', '0', '--bind', '127.0.0.1', '--directory', hostDir], { stdio: ['ignore', 'pipe', 'ignore'] });
   hostUrl = await new Promise((resolve, reject) => {
     let out = '';
     hostServer.stdout.on('data', (d) => {
       out += d;
-      const m = out.match(/serving (\S+)/);
-      if (m) resolve(m[1]);
+      const m = out.match(/port (\d+)/);
+      if (m) resolve(`http://127.0.0.1:${m[1]}/`);
     });
     hostServer.on('exit', () => reject(new Error('the host server did not start')));
   });
@@ -47,22 +50,38 @@ after(() => {
 
 // Opens the host page framing `embedQuery` (embed.html?...) and waits until the editor in the
 // frame is ready (seen from inside the frame, which Playwright may enter whatever its origin).
-async function hostWith(embedQuery) {
+// withoutFrameAncestors: embed.html as from a server that sends no frame-ancestors (the header
+// is taken out on the way), to see the editor's own guard.
+async function hostWith(embedQuery, { waitReady = true, withoutFrameAncestors = false } = {}) {
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: chromiumArgs });
   const page = await browser.newPage({ viewport: { width: 1000, height: 700 } });
   const consoleLines = [];
   page.on('console', (m) => consoleLines.push(`${m.type()}: ${m.text()}`));
   page.on('pageerror', (e) => consoleLines.push(`pageerror: ${e.message}`));
+  if (withoutFrameAncestors) {
+    await page.route(`${editorOrigin}/embed.html*`, async (route) => {
+      const response = await route.fetch();
+      const headers = response.headers();
+      headers['content-security-policy'] = headers['content-security-policy'].replace(/;\s*frame-ancestors[^;]*/, '');
+      await route.fulfill({ response, headers });
+    });
+  }
   const embed = new URL(`embed.html${embedQuery}`, editorUrl).href;
   await page.goto(`${hostUrl}host.html?editor=${encodeURIComponent(embed)}`);
-  let frame;
-  for (let i = 0; i < 200 && !frame; ++i) {
-    frame = page.frames().find((f) => f.url().startsWith(editorOrigin));
-    if (!frame) await page.waitForTimeout(50);
+  if (!waitReady) return { browser, page, consoleLines };
+  try {
+    let frame;
+    for (let i = 0; i < 200 && !frame; ++i) {
+      frame = page.frames().find((f) => f.url().startsWith(editorOrigin));
+      if (!frame) await page.waitForTimeout(50);
+    }
+    assert.ok(frame, `the editor frame is there (${consoleLines.join(' | ')})`);
+    await frame.waitForFunction(() => window.bricklayer && window.bricklayer.ready, null, { timeout: 60000 });
+    return { browser, page, frame, consoleLines };
+  } catch (e) {
+    await browser.close();  // or the test run never ends
+    throw e;
   }
-  assert.ok(frame, 'the editor frame is there');
-  await frame.waitForFunction(() => window.bricklayer && window.bricklayer.ready, null, { timeout: 60000 });
-  return { browser, page, frame, consoleLines };
 }
 
 const got = (page) => page.evaluate(() => window.got);
@@ -101,8 +120,26 @@ test('embed: an allowed host on another origin drives the editor and hears its e
   }
 });
 
-test('embed: a host that is not allowed changes nothing and hears nothing', async () => {
-  const { browser, page, frame, consoleLines } = await hostWith('');  // only the editor's own origin
+test('embed: a host that is not allowed may not frame the editor (frame-ancestors)', async () => {
+  const { browser, page, consoleLines } = await hostWith('', { waitReady: false });  // only the editor's own origin
+  try {
+    let refused = false;
+    for (let i = 0; i < 100 && !refused; ++i) {
+      refused = consoleLines.some((l) => /(Refused to frame|Framing) .*frame-ancestors 'self'/.test(l));
+      if (!refused) await page.waitForTimeout(100);
+    }
+    assert.ok(refused, `Chromium refused the frame: ${consoleLines.join(' | ')}`);
+    await page.waitForTimeout(1000);
+    const editorFrames = page.frames().filter((f) => f.url().startsWith(editorOrigin));
+    for (const f of editorFrames) assert.equal(await f.evaluate(() => typeof window.bricklayer).catch(() => 'none'), 'none', 'no editor runs in it');
+    assert.deepEqual(await got(page), [], 'no event (not even ready) reached the host');
+  } finally {
+    await browser.close();
+  }
+});
+
+test('embed: where the server names no frame-ancestors, a host that is not allowed changes nothing and hears nothing', async () => {
+  const { browser, page, frame, consoleLines } = await hostWith('', { withoutFrameAncestors: true });
   try {
     const before = await frame.evaluate(() => window.bricklayer.stats().cubes);
     await page.evaluate(() => document.getElementById('f').contentWindow.postMessage(
