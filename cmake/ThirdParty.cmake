@@ -22,7 +22,9 @@
 #              is also in BL_WEB_START_FILE) and exports the JS API of src/app/web/js_api.h.
 #   bl_web_site(<target>)  (wasm only; called by the top-level CMakeLists.txt after src/):
 #              puts <target>.js/.wasm into ${CMAKE_BINARY_DIR} (build/web) next to index.html
-#              (from shell/), web/*.js and examples/ — that folder is the static site.
+#              (from shell/), web/*.js, examples/ and icons/ (tools/lib/make_icons.py) — that
+#              folder is the static site — and writes its version, sw-version.js, last
+#              (tools/lib/site_version.py).
 include_guard(GLOBAL)
 
 set(BL_DEPS_DIR ${PROJECT_SOURCE_DIR}/build/deps CACHE PATH "Third-party sources and builds (git-ignored)")
@@ -121,6 +123,23 @@ if(EMSCRIPTEN)
       COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/examples ${CMAKE_BINARY_DIR}/examples
       COMMENT "Copying shell/ and web/ into the static site ${CMAKE_BINARY_DIR}"
       VERBATIM)
+    # The web app's icons, drawn by a script (it is their source; git holds no images).
+    find_package(Python3 REQUIRED COMPONENTS Interpreter)
+    set(_bl_icons ${CMAKE_BINARY_DIR}/icons/icon.svg ${CMAKE_BINARY_DIR}/icons/icon-192.png
+                  ${CMAKE_BINARY_DIR}/icons/icon-512.png ${CMAKE_BINARY_DIR}/icons/icon-maskable-512.png)
+    add_custom_command(OUTPUT ${_bl_icons}
+      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/lib/make_icons.py ${CMAKE_BINARY_DIR}/icons
+      DEPENDS ${PROJECT_SOURCE_DIR}/tools/lib/make_icons.py
+      COMMENT "Drawing the web app's icons"
+      VERBATIM)
+    add_custom_target(bl_web_icons ALL DEPENDS ${_bl_icons})
+    # Last, every build (cheap): sw-version.js, the site's version and the hash of each file
+    # the service worker keeps offline, so that any change gives the browser a new version.
+    add_custom_target(bl_web_version ALL
+      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/lib/site_version.py ${CMAKE_BINARY_DIR}
+      COMMENT "Writing the site's version (sw-version.js)"
+      VERBATIM)
+    add_dependencies(bl_web_version ${target} bl_web_assets bl_web_icons)
   endfunction()
 else()
   find_package(PkgConfig REQUIRED)

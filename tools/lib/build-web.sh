@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the web editor into build/web/: a folder of static files (index.html, bricklayer.js,
-# bricklayer.wasm, web/*.js) that any static server can serve. Needs emscripten and the imgui +
-# SDL2 sources (source tools/lib/deps.sh && deps_web). Usage: build-web.sh [Release|Debug]
+# bricklayer.wasm, web/*.js, icons/, the service worker sw.js and its sw-version.js) that any
+# static server can serve. Needs emscripten and the imgui + SDL2 sources
+# (source tools/lib/deps.sh && deps_web). Usage: build-web.sh [Release|Debug]
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 BUILD_TYPE="${1:-Release}"
@@ -20,7 +21,7 @@ fi
 echo "== building the web editor"
 nice cmake --build "$OUT" -j "$JOBS"
 
-for f in index.html bricklayer.js bricklayer.wasm web/bricklayer-api.js; do
+for f in index.html bricklayer.js bricklayer.wasm web/bricklayer-api.js sw.js sw-version.js manifest.webmanifest icons/icon-512.png; do
   [ -f "$OUT/$f" ] || { echo "build-web: $OUT/$f is missing" >&2; exit 1; }
 done
 wasm_gz=$(gzip -9c "$OUT/bricklayer.wasm" | wc -c)
