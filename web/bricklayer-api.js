@@ -251,6 +251,13 @@
       withString(String(text), function (p) { Module._bl_show_message(p); });
       return { ok: true };
     }),
+    // A link that opens this model (it travels in the link): a Promise of {ok: true, url, size}
+    // or {ok: false, error} ({tooBig: true, size, limit} when the model does not fit).
+    shareLink: function () { return shareLink().catch(function (e) { return err(e.message || e); }); },
+    // File > Copy link: shareLink() into the clipboard, said in the status bar. A Promise of
+    // {ok: true, url, size} or {ok: false, error} (when the clipboard is refused, also the url,
+    // which the page then shows to copy by hand).
+    copyLink: function () { return copyLink().catch(function (e) { return err(e.message || e); }); },
     // Subscribe to 'status' (loading text) or 'error' (fatal: abort, no WebGL2).
     on: function (kind, fn) { if (listeners[kind]) listeners[kind].push(fn); return api; },
     get ready() { return isReady; },
@@ -457,8 +464,209 @@
   }
   ready.then(function () {
     openStore();
-    restoreAutosave().then(function () { setInterval(autosave, AUTOSAVE_MS); });
+    // A link's model opens after the restored work, as a file opened then would (Ctrl+Z goes
+    // back to what was there).
+    restoreAutosave().then(openStartLink).then(function () { setInterval(autosave, AUTOSAVE_MS); });
   }, function () {});
+
+  // ---- share links: a small model travels in the link itself, index.html#model=<its BRL file,
+  // deflate-raw, base64url>&name=<name>, and opens with no server and no upload. A link is at
+  // most MAX_LINK_CHARS long: browsers take far longer ones (Chromium about 2 MB), but mail and
+  // chat apps cut or refuse long lines, and a cut link opens nothing. 32 KB hold about 8,000
+  // cubes of one colour, 4 characters a cube (the spaceship's 188 cubes: a 1.1 KB link), but only
+  // about 300 whose every face has a colour of its own.
+  const MAX_LINK_CHARS = 32 * 1024;
+  const MAX_LINK_MODEL_BYTES = 64 << 20;  // what a link may unpack to: a small link can unpack to gigabytes
+  const kb = function (n) { return (n / 1024).toFixed(n < 10240 ? 1 : 0) + ' KB'; };
+  function say(text) { if (isReady && !stoppedReason) api.showMessage(text); }
+
+  function toBase64Url(bytes) {
+    let binary = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+    return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+  }
+  function fromBase64Url(text) {  // null when it is not base64url
+    if (!/^[A-Za-z0-9_-]+={0,2}$/.test(text)) return null;
+    let binary;
+    try { binary = atob(text.replace(/-/g, '+').replace(/_/g, '/')); } catch (e) { return null; }
+    const bytes = new Uint8Array(binary.length);
+    for (let i = 0; i < binary.length; ++i) bytes[i] = binary.charCodeAt(i);
+    return bytes;
+  }
+  async function deflate(bytes) {
+    const stream = new Blob([bytes]).stream().pipeThrough(new CompressionStream('deflate-raw'));
+    return new Uint8Array(await new Response(stream).arrayBuffer());
+  }
+  // Rejects with a RangeError above `limit` bytes, with a TypeError when the data is not deflate.
+  async function inflate(bytes, limit) {
+    const reader = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate-raw')).getReader();
+    const pieces = [];
+    let size = 0;
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) break;
+      size += value.length;
+      if (size > limit) {
+        reader.cancel().catch(function () {});
+        throw new RangeError('too big');
+      }
+      pieces.push(value);
+    }
+    const out = new Uint8Array(size);
+    let at = 0;
+    for (const p of pieces) { out.set(p, at); at += p.length; }
+    return out;
+  }
+
+  // The page a link opens: this one, or for the embedded editor the full one beside it.
+  function linkBase() {
+    const u = new URL(location.href);
+    u.hash = '';
+    u.search = '';
+    u.pathname = u.pathname.replace(/(^|\/)embed\.html$/, '$1index.html');
+    return u.href;
+  }
+  // A document name that reads well in a link and as a file name, or '' (then none is sent).
+  function linkName(name) {
+    const n = String(name || '').replace(/\.brl$/i, '').replace(/[^A-Za-z0-9 ._-]+/g, '_').slice(0, 60).trim();
+    return n === 'untitled' ? '' : n;
+  }
+
+  async function shareLink() {
+    const nr = notReady();
+    if (nr) return nr;
+    if (typeof CompressionStream === 'undefined') return err('this browser cannot make links (it has no CompressionStream)');
+    // The cubes themselves (type 1) whatever level is shown; in post-processing the mesh (type 2).
+    const brl = api.export('brl', { subdiv: 0 });
+    if (!(brl instanceof Uint8Array)) return brl;
+    const name = linkName(api.state().document);
+    const url = linkBase() + '#model=' + toBase64Url(await deflate(brl)) + (name ? '&name=' + encodeURIComponent(name) : '');
+    if (url.length > MAX_LINK_CHARS) {
+      return { ok: false, tooBig: true, size: url.length, limit: MAX_LINK_CHARS,
+        error: 'the model is too big for a link (' + kb(url.length) + '; a link holds at most ' + kb(MAX_LINK_CHARS) + ')' };
+    }
+    return { ok: true, url: url, size: url.length };
+  }
+
+  async function copyLink() {
+    const link = await shareLink();
+    if (!link.ok) {
+      say(link.tooBig ? 'This model is too big for a link: it needs ' + kb(link.size) + ', a link holds at most ' +
+        kb(MAX_LINK_CHARS) + '. Save it as .brl (Ctrl+S) and send the file instead.' : 'Copy link: ' + link.error);
+      return link;
+    }
+    try {
+      if (!navigator.clipboard || !navigator.clipboard.writeText) throw new Error('this page has no clipboard (it needs https)');
+      await navigator.clipboard.writeText(link.url);
+    } catch (e) {
+      const why = String((e && e.message) || e);
+      showLinkToCopy(link.url);
+      say('The browser did not let the page copy the link (' + why + '): it is shown above, to copy by hand.');
+      return { ok: false, url: link.url, size: link.size, error: 'the clipboard was refused: ' + why };
+    }
+    say('Link copied (' + kb(link.size) + '): it opens this model in Bricklayer.');
+    return link;
+  }
+
+  // When the clipboard is refused (a frame without clipboard-write, a plain http page): the
+  // link in a field, selected, to copy by hand. It goes away with Close, Escape or a click in
+  // the editor.
+  function showLinkToCopy(url) {
+    let box = document.getElementById('bl-link');
+    if (!box) {
+      box = document.createElement('div');
+      box.id = 'bl-link';
+      box.setAttribute('role', 'dialog');
+      box.setAttribute('aria-label', 'Link to this model');
+      const text = document.createElement('label');
+      text.textContent = 'Copy this link (Ctrl+C): it opens this model in Bricklayer.';
+      const field = document.createElement('input');
+      field.readOnly = true;
+      field.id = 'bl-link-url';
+      text.htmlFor = field.id;
+      const copy = document.createElement('button');
+      copy.textContent = 'Copy';
+      const close = document.createElement('button');
+      close.textContent = 'Close';
+      const hide = function () { box.hidden = true; };
+      copy.addEventListener('click', function () {
+        field.select();
+        // A click of its own: the clipboard may say yes now; else the old way, on the selection.
+        const done = navigator.clipboard && navigator.clipboard.writeText ? navigator.clipboard.writeText(field.value) : Promise.reject(new Error('no clipboard'));
+        done.then(function () { hide(); say('Link copied.'); }, function () {
+          if (document.execCommand && document.execCommand('copy')) { hide(); say('Link copied.'); }
+          else say('The browser refused again: the link is selected, press Ctrl+C.');
+        });
+      });
+      close.addEventListener('click', hide);
+      box.addEventListener('keydown', function (e) { if (e.key === 'Escape') hide(); });
+      if (Module.canvas) Module.canvas.addEventListener('pointerdown', hide);
+      box.append(text, field, copy, close);
+      document.body.appendChild(box);
+    }
+    const field = document.getElementById('bl-link-url');
+    field.value = url;
+    box.hidden = false;
+    field.focus();
+    field.select();
+  }
+
+  // The model of a link in the address (#model=...&name=...), or null.
+  function linkInAddress() {
+    const params = new URLSearchParams(location.hash.slice(1));
+    return params.has('model') ? { data: params.get('model').trim(), name: linkName(params.get('name')) || 'shared' } : null;
+  }
+  // The link's file: {ok: true, bytes, name} or {ok: false, error} saying what is wrong with it.
+  async function modelOfLink(link) {
+    const bytes = fromBase64Url(link.data);
+    if (!bytes) {
+      return err("This link's model is damaged (it is not base64url text: it may have been cut short or changed when it was copied). Nothing was opened.");
+    }
+    if (typeof DecompressionStream === 'undefined') return err('This browser cannot open model links (it has no DecompressionStream).');
+    let file;
+    try {
+      file = await inflate(bytes, MAX_LINK_MODEL_BYTES);
+    } catch (e) {
+      return err(e instanceof RangeError ? "This link's model unpacks to more than " + (MAX_LINK_MODEL_BYTES >> 20) + ' MB: it was not opened.'
+        : "This link's model is damaged (its data does not unpack: it may have been cut short when it was copied). Nothing was opened.");
+    }
+    // A BRL file is text whose first word (after '#' comments) is 'type'; the reader checks the rest.
+    const head = new TextDecoder('utf-8').decode(file.subarray(0, 4096)).replace(/#[^\n]*/g, '');
+    if (!/^\s*type\s/.test(head)) return err('This link does not carry a Bricklayer model (its data is not a BRL file). Nothing was opened.');
+    return { ok: true, bytes: file, name: link.name };
+  }
+  // Opens a link's model like a dropped file (the status bar, the camera, one undoable step).
+  async function openLink(link) {
+    const got = await (link.model || modelOfLink(link));
+    if (!got.ok) {
+      say(got.error);
+      return got;
+    }
+    const before = revision();
+    deliverFile(got.bytes, got.name + '.brl', false);
+    if (revision() === before) return err('the link\'s model could not be opened: ' + api._status());  // the reader's message shows (red)
+    const st = api.stats();
+    say('Opened ' + got.name + ' from the link: ' + (st.cubes ? st.cubes + ' cubes' : st.faces + ' faces') + ' (Ctrl+Z goes back).');
+    return { ok: true, name: got.name, cubes: st.cubes };
+  }
+  // The link is spent once opened (or found broken): a reload then restores the work as usual
+  // instead of opening the link's model again.
+  function forgetLinkInAddress() {
+    try { history.replaceState(history.state, '', location.pathname + location.search); } catch (e) { /* a sandboxed frame */ }
+  }
+  // A link in the address at start: unpacked at once (it needs no wasm), opened once ready.
+  const startLink = linkInAddress();
+  if (startLink) startLink.model = modelOfLink(startLink);
+  function openStartLink() {
+    if (!startLink) return null;
+    return openLink(startLink).then(forgetLinkInAddress, forgetLinkInAddress);
+  }
+  // A link pasted into the address bar of an open editor changes only the fragment.
+  window.addEventListener('hashchange', function () {
+    const link = linkInAddress();
+    if (!link || !isReady || stoppedReason) return;
+    openLink(link).then(forgetLinkInAddress, forgetLinkInAddress);
+  });
 
   // ---- closing the page with unsaved changes asks first ----
   window.addEventListener('beforeunload', function (e) {

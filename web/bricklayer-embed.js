@@ -67,7 +67,10 @@
   // browser's rule) and never above the readers' size cap; a failure is said in the status bar
   // and told to the host as an 'error' event, and the start model stays.
   const MAX_MODEL_BYTES = 512 * 1024 * 1024;  // io::kMaxFileBytes
-  const model = params.get('model');
+  // A share link's own model (#model=, web/bricklayer-api.js) comes first.
+  const linkModel = new URLSearchParams(location.hash.slice(1)).has('model');
+  if (linkModel && params.get('model')) console.warn('Bricklayer embed: ?model= is not opened: the link carries its own model (#model=)');
+  const model = linkModel ? null : params.get('model');
   if (model) {
     window.bricklayerReady.then(async () => {
       const fail = (why) => {

@@ -194,6 +194,7 @@ bool App::init(std::string& error) {
   files.pick = [](const char* accept, std::function<void(std::string, std::vector<uint8_t>)> onFile) {
     app::openFilePicker(accept, std::move(onFile));
   };
+  files.copyLink = [] { app::copyShareLink(); };
 #else
   files.readPath = readWholeFile;
 #endif

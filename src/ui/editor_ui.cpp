@@ -369,6 +369,11 @@ void EditorUi::menuBar() {
       tipText("glTF binary with vertex colours: Blender, three.js, model viewers");
       ImGui::EndMenu();
     }
+    if (files_.copyLink) {
+      if (ImGui::MenuItem("Copy link")) files_.copyLink();
+      record("file.copy_link");
+      tipText("Copy a link that opens this model (the model travels in the link: small models only)");
+    }
     ImGui::EndMenu();
   }
 

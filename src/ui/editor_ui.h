@@ -29,6 +29,9 @@ struct PlatformFiles {
   std::function<void(const char* accept, std::function<void(std::string name, std::vector<uint8_t> bytes)>)> pick;
   // Read a file by path (the native path field); null on the web.
   std::function<bool(const std::string& path, std::vector<uint8_t>& bytes, std::string& error)> readPath;
+  // Copy a link that carries the model (the page's bricklayer.copyLink(), which reports in the
+  // status bar); null natively, where File has no Copy link.
+  std::function<void()> copyLink;
 };
 
 // A touch point (SDL finger events), position in UI points.

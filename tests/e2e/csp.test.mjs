@@ -46,7 +46,7 @@ test('every page is sent with the strict policy; embed.html names the parents of
 // A browser whose pages report every violation of their policy (in every frame) into window.__csp.
 async function strictBrowser() {
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: chromiumArgs });
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true });
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true, permissions: ['clipboard-read', 'clipboard-write'] });
   await context.addInitScript(() => {
     window.__csp = [];
     document.addEventListener('securitypolicyviolation', (e) => window.__csp.push(`${e.effectiveDirective}: ${e.blockedURI} (${e.sourceFile}:${e.lineNumber})`));
@@ -68,7 +68,7 @@ async function autosaved(frame) {
 }
 
 for (const page of ['index.html', 'embed.html']) {
-  test(`${page} loads, edits, exports and autosaves with no violation`, async () => {
+  test(`${page} loads, edits, exports, copies a link and autosaves with no violation`, async () => {
     const { browser, page: tab, problems } = await strictBrowser();
     try {
       await tab.goto(new URL(page, url).href);
@@ -94,6 +94,9 @@ for (const page of ['index.html', 'embed.html']) {
       await click(tab, 'file.export');
       await click(tab, 'file.export_glb');
       assert.match((await download).suggestedFilename(), /\.glb$/, 'the export is a download (a blob: URL)');
+      await menu(tab, 'menu.File', 'file.copy_link');
+      await nextFrames(tab, 5);
+      assert.match(await tab.evaluate(() => navigator.clipboard.readText()), /#model=/, 'the clipboard has the link');
       const saved = await autosaved(tab);
       assert.ok(saved, 'the autosave worker stored the work (a worker of the site)');
       // The editor's own right-click menu: the page's is held back (no inline handler any more).

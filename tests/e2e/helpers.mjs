@@ -23,9 +23,10 @@ export const chromiumArgs = [
 
 // SwiftShader's performance notes (e.g. "GPU stall due to ReadPixels" after a screenshot) are
 // driver chatter, logged as warnings; everything at level "error" counts as a failure.
-export async function openEditor({ viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, extraArgs = [], waitReady = true, hasTouch = false } = {}) {
+// `address`: the page with its query or fragment, relative to the site (default: index.html).
+export async function openEditor({ viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, extraArgs = [], waitReady = true, hasTouch = false, address = '', permissions = [] } = {}) {
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: [...chromiumArgs, ...extraArgs] });
-  const context = await browser.newContext({ viewport, deviceScaleFactor, hasTouch, acceptDownloads: true });
+  const context = await browser.newContext({ viewport, deviceScaleFactor, hasTouch, acceptDownloads: true, permissions });
   const page = await context.newPage();
   const errors = [];
   const logs = [];
@@ -38,7 +39,7 @@ export async function openEditor({ viewport = { width: 1280, height: 800 }, devi
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
   page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()} ${r.failure() && r.failure().errorText}`));
   page.on('response', (r) => { if (r.status() >= 400) errors.push(`HTTP ${r.status()}: ${r.url()}`); });
-  await page.goto(url);
+  await page.goto(new URL(address, url).href);
   if (waitReady) {
     await page.evaluate(() => window.bricklayerReady);
     await waitForWidget(page, 'menu.File');

@@ -48,6 +48,10 @@ EM_JS(void, bl_js_open_picker, (const char* accept), {
   input.accept = UTF8ToString(accept);
   input.click();
 });
+
+EM_JS(void, bl_js_copy_link, (), {
+  if (window.bricklayer && window.bricklayer.copyLink) window.bricklayer.copyLink();
+});
 // clang-format on
 
 namespace {
@@ -65,6 +69,8 @@ void openFilePicker(const char* accept, std::function<void(std::string name, std
   g_pendingPicker = std::move(onFile);
   bl_js_open_picker(accept ? accept : "");
 }
+
+void copyShareLink() { bl_js_copy_link(); }
 
 }  // namespace bl::app
 

@@ -28,4 +28,10 @@ bool saveFile(const std::string& name, const std::vector<uint8_t>& bytes, std::s
 // accept: like the HTML attribute, e.g. ".brl,.obj". A new call replaces a pending one.
 void openFilePicker(const char* accept, std::function<void(std::string name, std::vector<uint8_t> bytes)> onFile);
 
+#ifdef __EMSCRIPTEN__
+// File > Copy link (web only): the page's bricklayer.copyLink() puts a link that carries the
+// model into the clipboard and says so in the status bar (web/bricklayer-api.js).
+void copyShareLink();
+#endif
+
 }  // namespace bl::app
