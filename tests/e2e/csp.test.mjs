@@ -58,6 +58,19 @@ async function strictBrowser() {
   return { browser, context, page, problems };
 }
 const violations = (frame) => frame.evaluate(() => window.__csp);
+// The policy is in force in a page or frame (an inline script is refused and reported): the watch
+// works there. The report is taken out of window.__csp again.
+async function assertPolicyInForce(frame) {
+  const inline = await frame.evaluate(async () => {
+    const s = document.createElement('script');
+    s.textContent = 'window.__inlineRan = true';
+    document.body.appendChild(s);
+    await new Promise((r) => setTimeout(r, 100));
+    return { ran: !!window.__inlineRan, reported: window.__csp.splice(0) };
+  });
+  assert.equal(inline.ran, false, 'an inline script does not run');
+  assert.equal(inline.reported.length, 1, 'and is reported');
+}
 async function autosaved(frame) {
   for (let i = 0; i < 100; ++i) {
     const a = await frame.evaluate(() => window.bricklayer._metrics.autosave);
@@ -74,17 +87,8 @@ for (const page of ['index.html', 'embed.html']) {
       await tab.goto(new URL(page, url).href);
       await tab.evaluate(() => window.bricklayerReady);
       await waitForWidget(tab, 'menu.File');
-      // The policy is in force (an inline script is refused and reported): the watch works.
-      const inline = await tab.evaluate(async () => {
-        const s = document.createElement('script');
-        s.textContent = 'window.__inlineRan = true';
-        document.body.appendChild(s);
-        await new Promise((r) => setTimeout(r, 100));
-        return { ran: !!window.__inlineRan, reported: window.__csp.splice(0) };
-      });
-      assert.equal(inline.ran, false, 'an inline script does not run');
-      assert.equal(inline.reported.length, 1, 'and is reported');
-      problems.length = 0;
+      await assertPolicyInForce(tab);
+      problems.length = 0;  // the refusal's console line
 
       await menu(tab, 'menu.File', 'file.new');
       await click(tab, 'addcube.add');
@@ -118,6 +122,9 @@ test('embed-example.html and its frame: adding, undoing, exporting and autosavin
     await page.waitForFunction(() => /ready: \d+ cubes/.test(document.getElementById('log').textContent), null, { timeout: 60000 });
     const frame = page.frames().find((f) => /embed\.html/.test(f.url()));
     await frame.waitForFunction(() => window.bricklayer.stats().cubes === 48, null, { timeout: 20000 });
+    await assertPolicyInForce(page);
+    await assertPolicyInForce(frame);
+    problems.length = 0;
     await page.click('#add');
     await page.waitForFunction(() => /added a cube/.test(document.getElementById('log').textContent));
     await page.click('#glb');

@@ -79,6 +79,14 @@ async function builds(page) {
     return { running: window.blBuild, wasm: new TextDecoder().decode(wasm.slice(-2)), js: /blBuild = '(\w+)'/.exec(js)[1] };
   });
 }
+// The service worker is installed and active (a bounded wait: no worker is a failure, not a hang).
+async function workerReady(page) {
+  const ready = await page.evaluate(() => Promise.race([
+    navigator.serviceWorker.ready.then(() => true),
+    new Promise((r) => setTimeout(() => r(false), 20000)),
+  ]));
+  assert.equal(ready, true, 'a service worker is active');
+}
 const siteCaches = (page) => page.evaluate(async () => (await caches.keys()).filter((k) => k.startsWith('bricklayer-site-')).sort());
 async function waitForCaches(page, want) {
   let have;
@@ -111,7 +119,7 @@ test('after one visit the editor starts and edits with no network; a new build r
     context.on('weberror', (e) => errors.push(`pageerror: ${e.error().message}`));
     const a = await context.newPage();
     await start(a, address);
-    await a.evaluate(() => navigator.serviceWorker.ready.then(() => true));
+    await workerReady(a);
     await waitForCaches(a, [`bricklayer-site-${v1}`]);
 
     // No server and no network: the kept version starts, whole, and edits.
@@ -185,7 +193,7 @@ test('the site is installable: a manifest with its name, colours and icons', asy
   try {
     const page = context.pages()[0] || await context.newPage();
     await start(page, address);
-    await page.evaluate(() => navigator.serviceWorker.ready.then(() => true));
+    await workerReady(page);
     const cdp = await context.newCDPSession(page);
     const manifest = await cdp.send('Page.getAppManifest');
     assert.deepEqual(manifest.errors, [], 'the manifest parses');
