@@ -141,13 +141,18 @@ test('after one visit the editor starts and edits with no network; a new build r
     // A rebuild: the next start shows it at once (from the server), while the new worker
     // installs and then keeps it.
     await context.setOffline(false);
+    await a.evaluate(() => { window.firstWorker = navigator.serviceWorker.controller; });
     const v2 = build('v2');
     await startServer();
     const b = await context.newPage();
     await start(b, address);
     assert.deepEqual(await builds(b), { running: 'v2', wasm: 'v2', js: 'v2' }, 'a reload after a rebuild gets the new build');
-    // The new worker has taken over (skipWaiting); page a, started from v1, is still open: it
-    // keeps its own files, and v1 is kept for it.
+    // The new worker takes over (skipWaiting), page a too; a, started from v1, is still open:
+    // it keeps its own files, and v1 is kept for it.
+    await a.waitForFunction(() => {
+      const now = navigator.serviceWorker.controller;
+      return now && now !== window.firstWorker && now.state === 'activated';
+    }, null, { timeout: 30000 });
     await waitForCaches(b, [`bricklayer-site-${v1}`, `bricklayer-site-${v2}`]);
     assert.deepEqual(await builds(a), { running: 'v1', wasm: 'v1', js: 'v1' }, 'an open page never gets files of another build');
     await a.close();

@@ -128,12 +128,19 @@ test('a pasted link opens in an open editor, a post-processing mesh too; embed.h
     assert.equal((await stats(page)).phase, 'post-processing');
     assert.equal((await stats(page)).vertices, mesh.vertices);
 
-    const frameUrl = new URL(`embed.html?model=examples/chair.brl${sphereLink}`, url).href;
-    await page.goto(frameUrl);
-    await page.evaluate(() => window.bricklayerReady);
-    await waitForStatus(page, /Opened ball from the link/);
-    await page.waitForTimeout(1500);  // ?model= would have opened by now
-    assert.equal((await stats(page)).cubes, sphere, 'the link, not the chair of ?model=');
+    // A context of its own (no autosave of the above).
+    const embed = await (await browser.newContext({ viewport: { width: 1280, height: 800 } })).newPage();
+    const asked = [];
+    embed.on('request', (r) => asked.push(new URL(r.url()).pathname));
+    embed.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+    await embed.goto(new URL(`embed.html?model=examples/chair.brl${sphereLink}`, url).href);
+    await embed.evaluate(() => window.bricklayerReady);
+    await waitForStatus(embed, /Opened ball from the link/);
+    await embed.waitForTimeout(1500);  // ?model= would have opened by now
+    assert.equal((await stats(embed)).cubes, sphere, 'the link, not the chair of ?model=');
+    assert.ok(!asked.some((p) => p.endsWith('/chair.brl')), `?model= was not even fetched (${asked.join(' ')})`);
+    await embed.evaluate(() => window.bricklayer.undo());
+    assert.equal((await stats(embed)).cubes, 188, 'under the link is the start model');
     assert.deepEqual(errors, [], 'no console errors');
   } finally {
     await browser.close();
