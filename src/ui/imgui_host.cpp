@@ -57,6 +57,7 @@ void ImGuiHost::processEvent(const SDL_Event& event) {
     touchDown_[1] = float(event.button.y);
     touchDownMs_ = SDL_GetTicks();
     touchWaitFrames_ = 0;
+    popupAtTouchDown_ = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
   }
 }
 
@@ -74,7 +75,10 @@ void ImGuiHost::settleTouchPress(ImGuiIO& io) {
       const float dx = io.MousePos.x - down.x, dy = io.MousePos.y - down.y;
       const bool moved = std::sqrt(dx * dx + dy * dy) > kTouchSlopPx;
       bool press = false;
-      if (fingersDown_ > 1) touchPress_ = TouchPress::Scroll;
+      // A menu that opened meanwhile (the view's long press) would take the late press for a
+      // click outside it and close.
+      const bool menuOpened = !popupAtTouchDown_ && ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+      if (fingersDown_ > 1 || menuOpened) touchPress_ = TouchPress::Scroll;
       // A tap. Not a frame later in a menu: a submenu opens on hover, and the late press would
       // close it again (see the pointer jump below).
       else if (fingersDown_ == 0) press = touchWaitFrames_ > 0 || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);

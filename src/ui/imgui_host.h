@@ -36,7 +36,7 @@ class ImGuiHost {
   bool lastMouseDown_[3] = {false, false, false};
   bool heldPress_[3] = {false, false, false};  // a press delivered on the next frame (see beginFrame)
   // A finger's emulated press, held back until the finger taps, holds still or drags sideways
-  // (see settleTouchPress).
+  // (see settleTouchPress). Scroll: it is never delivered.
   enum class TouchPress { None, Waiting, Scroll, Pressed };
   // Held this still this long: a press. Long, as a drag sideways presses at once and a button
   // acts on its release anyway; short of the view's long press (0.55 s).
@@ -45,6 +45,7 @@ class ImGuiHost {
   float touchDown_[2] = {0, 0};
   unsigned touchDownMs_ = 0;
   int touchWaitFrames_ = 0;
+  bool popupAtTouchDown_ = false;
   void settleTouchPress(ImGuiIO& io);
   int fingersDown_ = 0;
   bool fingerLifted_ = false;  // the last pointer was a finger, now lifted: nothing is hovered
