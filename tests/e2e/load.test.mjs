@@ -7,20 +7,14 @@ import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import os from 'node:os';
-import { openEditor, screenshot, nextFrames, root, stats, debug, menu } from './helpers.mjs';
+import { openEditor, screenshot, nextFrames, root, stats, debug, menu, decodePng } from './helpers.mjs';
 
-// Distinct colours of a screenshot, counted in the page (no PNG decoder needed in node).
-async function distinctColours(page, png) {
-  return page.evaluate(async (b64) => {
-    const img = await createImageBitmap(await (await fetch('data:image/png;base64,' + b64)).blob());
-    const c = new OffscreenCanvas(img.width, img.height);
-    const g = c.getContext('2d');
-    g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, img.width, img.height).data;
-    const seen = new Set();
-    for (let i = 0; i < d.length; i += 4 * 7) seen.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
-    return seen.size;
-  }, png.toString('base64'));
+// Distinct colours of a screenshot (decoded in node: the page's strict CSP lets no data: URL be fetched).
+function distinctColours(png) {
+  const { data } = decodePng(png);
+  const seen = new Set();
+  for (let i = 0; i < data.length; i += 4 * 7) seen.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+  return seen.size;
 }
 
 test('page loads with WebGL2, draws the spaceship, no console errors', async () => {
@@ -40,7 +34,7 @@ test('page loads with WebGL2, draws the spaceship, no console errors', async () 
     assert.ok(overlayHidden, 'the loading indicator is gone');
     await nextFrames(page, 5);
     const file = await screenshot(page, '01-start');
-    const colours = await distinctColours(page, fs.readFileSync(file));
+    const colours = distinctColours(fs.readFileSync(file));
     assert.ok(colours > 20, `the first frame is drawn (${colours} distinct colours)`);
     assert.deepEqual(errors, [], 'no console errors');
   } finally {
