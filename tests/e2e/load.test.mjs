@@ -9,10 +9,12 @@ import zlib from 'node:zlib';
 import os from 'node:os';
 import { openEditor, screenshot, nextFrames, root, stats, debug, menu } from './helpers.mjs';
 
-// Distinct colours of a screenshot, counted in the page (no PNG decoder needed in node).
+// Distinct colours of a screenshot, counted in the page (no PNG decoder needed in node). The
+// bytes go straight into a Blob: the page's policy (connect-src 'self') refuses fetch('data:...').
 async function distinctColours(page, png) {
   return page.evaluate(async (b64) => {
-    const img = await createImageBitmap(await (await fetch('data:image/png;base64,' + b64)).blob());
+    const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+    const img = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
     const c = new OffscreenCanvas(img.width, img.height);
     const g = c.getContext('2d');
     g.drawImage(img, 0, 0);
