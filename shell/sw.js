@@ -96,11 +96,13 @@ async function prune() {
   const open = new Set((await self.clients.matchAll({ includeUncontrolled: true, type: 'all' })).map((c) => c.id));
   const store = await caches.open(CLIENTS);
   const inUse = new Set([CACHE]);
+  let young = false;  // kept only because it may still be starting: look again once it is not
   for (const request of await store.keys()) {
     const id = decodeURIComponent(request.url.slice(request.url.lastIndexOf('/') + 1));
     const entry = await (await store.match(request)).json().catch(() => null);
     if (entry && (open.has(id) || Date.now() - entry.time < START_MS)) {
       inUse.add(entry.source);
+      young = young || !open.has(id);
     } else {
       await store.delete(request);
       sources.delete(id);
@@ -109,7 +111,11 @@ async function prune() {
   for (const name of await caches.keys()) {
     if (name.startsWith('bricklayer-site-') && !inUse.has(name)) await caches.delete(name);
   }
+  // A page closed within START_MS of its start would keep its cache until the next page starts;
+  // the browser keeps an idle worker alive for a while, long enough for this (best effort).
+  if (young && !pruneAgain) pruneAgain = setTimeout(() => { pruneAgain = 0; prune(); }, START_MS + 500);
 }
+let pruneAgain = 0;
 
 self.addEventListener('activate', (event) => event.waitUntil(prune()));
 

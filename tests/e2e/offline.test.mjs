@@ -90,7 +90,7 @@ async function workerReady(page) {
 const siteCaches = (page) => page.evaluate(async () => (await caches.keys()).filter((k) => k.startsWith('bricklayer-site-')).sort());
 async function waitForCaches(page, want) {
   let have;
-  for (let i = 0; i < 150; ++i) {
+  for (let i = 0; i < 250; ++i) {  // the worker may keep a just-closed page's build up to 10 s
     have = await siteCaches(page);
     if (JSON.stringify(have) === JSON.stringify([...want].sort())) return;
     await page.waitForTimeout(100);
