@@ -42,9 +42,10 @@ fetch_sources() {
   dpkg-source -q -x "$(ls "$dst"/dl/libsdl2_*.dsc | head -1)" "$dst/sdl2" >/dev/null
 }
 
-# One npm project for every test that needs Node: tests/package.json (Playwright, gltf-validator).
+# One npm project for every test that needs Node: tests/package.json (Playwright, gltf-validator,
+# three.js, whose loaders are independent readers of our exports).
 npm_install() {
-  if [ ! -d "$ROOT/tests/node_modules/playwright-core" ] || [ ! -d "$ROOT/tests/node_modules/gltf-validator" ]; then
+  if [ ! -d "$ROOT/tests/node_modules/playwright-core" ] || [ ! -d "$ROOT/tests/node_modules/gltf-validator" ] || [ ! -d "$ROOT/tests/node_modules/three" ]; then
     echo "== installing npm packages (tests/package.json)"
     (cd "$ROOT/tests" && { npm ci --no-audit --no-fund --silent 2>/dev/null || npm install --no-audit --no-fund --silent; })
   fi
