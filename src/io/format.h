@@ -8,6 +8,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "core/grid/cube_grid.h"
 #include "core/mesh/poly_mesh.h"
 #include "core/result.h"
@@ -27,10 +29,28 @@ struct OutputFile {
   Bytes bytes;
 };
 
+// Lengths a file's numbers can stand for, and which way is up in it.
+enum class LengthUnit { Millimetre, Centimetre, Metre };
+enum class UpAxis { Y, Z };  // Bricklayer's own (and glTF's) +Y, or +Z (STL, 3MF: printing)
+
 struct ExportOptions {
-  double scale = 1.0;  // one cube = one unit = one metre; must be finite and > 0
+  // The size of one cube, `scale` lengths of `unit`; scale must be finite and > 0. An unset unit
+  // is the format's own: metres for glTF (its specification), millimetres for STL and 3MF (what
+  // slicers read), a plain unit for OBJ. So the defaults write one cube as 1 in every file.
+  double scale = 1.0;
+  std::optional<LengthUnit> unit;
+  std::optional<UpAxis> up;  // unset: the format's default (+Z for STL and 3MF, +Y for the others)
+  bool mtlLinear = false;    // OBJ: MTL colours as linear values (what Blender reads), not sRGB
   std::string baseName = "model";  // names companion files (model.mtl) and references to them
 };
+
+// The number a file writes for one cube's length, when the file's numbers are `fileUnit`s
+// (an unset options.unit means the file's own unit: `scale` as it is).
+double fileUnitsPerCube(const ExportOptions& o, LengthUnit fileUnit);
+// A point (or a direction) of the model in the file's axes: +Y up as it is, or turned so that
+// +Y goes to +Z (x stays, y -> z, z -> -y: a rotation, so faces keep their winding).
+glm::dvec3 toFileAxes(const glm::dvec3& p, UpAxis up);
+double metresPer(LengthUnit u);  // 0.001, 0.01, 1
 
 // What a writer is given: the cubes (only BRL type 1 writes them) and the mesh to write.
 struct ExportInput {

@@ -35,6 +35,24 @@ const FileFormat* formatForFileName(const std::string& fileName) {
   return nullptr;
 }
 
+double metresPer(LengthUnit u) {
+  switch (u) {
+    case LengthUnit::Millimetre: return 0.001;
+    case LengthUnit::Centimetre: return 0.01;
+    case LengthUnit::Metre: return 1.0;
+  }
+  return 1.0;
+}
+
+double fileUnitsPerCube(const ExportOptions& o, LengthUnit fileUnit) {
+  if (!o.unit) return o.scale;
+  return o.scale * metresPer(*o.unit) / metresPer(fileUnit);
+}
+
+glm::dvec3 toFileAxes(const glm::dvec3& p, UpAxis up) {
+  return up == UpAxis::Y ? p : glm::dvec3(p.x, -p.z, p.y);
+}
+
 Result<LoadedModel> readModel(const Bytes& bytes, const std::string& fileName) {
   const FileFormat* f = formatForFileName(fileName);
   if (!f) return Result<LoadedModel>::fail("unknown file type: " + fileName + " (open .brl or .obj)");
