@@ -1137,12 +1137,21 @@ void EditorUi::surfaceBuildOverlay() {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing);
   ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());
-  ImGui::Text("Subdividing to level %d ...", ed.subdivLevel());
+  // A new model (an open, a big batch, their undo) first gets its shell; then its surface.
+  if (ed.shellBuilding())
+    ImGui::Text("Building the shell of %zu cubes ...", ed.grid().size());
+  else if (ed.subdivLevel() == 0)
+    ImGui::TextUnformatted("Preparing the surface ...");
+  else
+    ImGui::Text("Subdividing to level %d ...", ed.subdivLevel());
   ImGui::ProgressBar(float(ed.surfaceBuildProgress()), ImVec2(bar, 0.0f));
   record("view.build_progress");
-  if (ImGui::Button("Cancel")) run({{"op", "setSubdivLevel"}, {"level", ed.shownLevel()}});
-  record("view.cancel_build");
-  tipText(("Stay at level " + std::to_string(ed.shownLevel())).c_str());
+  // Cancel goes back to the level on screen: only a level change can be cancelled, not a new model.
+  if (!ed.shellBuilding() && ed.subdivLevel() != ed.shownLevel()) {
+    if (ImGui::Button("Cancel")) run({{"op", "setSubdivLevel"}, {"level", ed.shownLevel()}});
+    record("view.cancel_build");
+    tipText(("Stay at level " + std::to_string(ed.shownLevel())).c_str());
+  }
   ImGui::End();
 }
 
@@ -1244,7 +1253,7 @@ Json EditorUi::debugState() const {
       {"popupOpen", dialogOpen()},
       {"textInput", ImGui::GetIO().WantTextInput},
       {"batch", batch_},
-      {"surfaceBuild", {{"building", editor().surfaceBuilding()}, {"progress", editor().surfaceBuildProgress()}}},
+      {"surfaceBuild", {{"building", editor().surfaceBuilding()}, {"shell", editor().shellBuilding()}, {"progress", editor().surfaceBuildProgress()}}},
       {"frameTimes",
        {{"shown", showFrameTimes_},
         {"frameMs", frameMs_},

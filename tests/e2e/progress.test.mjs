@@ -91,6 +91,58 @@ test('a big level change is built over frames with a progress bar, and gives the
   }
 });
 
+// Opening a big model: its shell is built over frames as well, before its surface, under the
+// same progress bar (no Cancel: there is no level to go back to); the view picks nothing meanwhile.
+test('a big model opened is built over frames, shell first, with a progress bar', async () => {
+  const { browser, page, errors } = await openEditor();
+  try {
+    await menu(page, 'menu.View', 'view.bbox');
+    await page.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 1 }));
+    await page.evaluate(() => window.bricklayer._setBuildStepCap(2));
+    const text = halfBlockBrl(38);  // about 27,000 cubes: the shell takes several steps
+    const run = await page.evaluate(async (t) => {
+      const frame = () => new Promise((r) => requestAnimationFrame(r));
+      const result = window.bricklayer.open(new TextEncoder().encode(t), 'half.brl');
+      const frames = [];
+      for (let i = 0; i < 2000; ++i) {
+        await frame();
+        const d = window.bricklayer._debug();
+        const ids = window.bricklayer._widgetRects().map((w) => w.id);
+        frames.push({ building: d.surfaceBuild.building, shell: d.surfaceBuild.shell, progress: d.surfaceBuild.progress,
+          bar: ids.includes('view.build_progress'), cancel: ids.includes('view.cancel_build') });
+        if (!d.surfaceBuild.building) break;
+      }
+      return { ok: result.ok, frames };
+    }, text);
+    assert.equal(run.ok, true);
+    const shellFrames = run.frames.filter((f) => f.shell);
+    console.log(`# opened over ${run.frames.length} frames, the shell over ${shellFrames.length}`);
+    assert.ok(shellFrames.length >= 2, `the shell over ${shellFrames.length} frames: ${JSON.stringify(run.frames.slice(0, 4))}`);
+    assert.ok(run.frames.filter((f) => f.building && !f.shell).length >= 2, 'then the surface over frames');
+    const firstSurface = run.frames.findIndex((f) => !f.shell);
+    assert.ok(run.frames.slice(firstSurface).every((f) => !f.shell), 'shell first, then surface');
+    assert.ok(shellFrames.slice(1).every((f) => f.bar && !f.cancel), 'the bar shows, without Cancel');
+    const during = run.frames.filter((f) => f.building);
+    for (let i = 1; i < during.length; ++i) assert.ok(during[i].progress >= during[i - 1].progress, 'progress only grows');
+    assert.equal(run.frames.at(-1).building, false, 'the build ends');
+    await page.evaluate(() => window.bricklayer._setBuildStepCap(0));
+    const stepped = await stats(page);
+    const { browser: b2, page: p2 } = await openEditor();
+    try {
+      await p2.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 1 }));
+      await openHalfBlock(p2, 38);
+      const direct = await stats(p2);
+      for (const k of ['cubes', 'faces', 'vertices', 'edges', 'shells', 'closed', 'manifold', 'oriented', 'subdivLevel'])
+        assert.equal(stepped[k], direct[k], k);
+    } finally {
+      await b2.close();
+    }
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
+
 for (const { name, viewport, hasTouch } of [
   { name: 'mouse, 1280 x 800', viewport: { width: 1280, height: 800 }, hasTouch: false },
   { name: 'finger, tablet 1024 x 768', viewport: { width: 1024, height: 768 }, hasTouch: true },

@@ -393,6 +393,58 @@ void requireSameStats(const Json& a, const Json& b) {
 }
 }  // namespace
 
+TEST_CASE("a big model's shell is built over steps too, before its surface", "[editor][live]") {
+  Editor e;
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 1}});
+  const LiveSurface* shown = &e.surface();
+  const CubeGrid big = halfBlock(24, 5);  // about 6,900 cubes: the shell takes two steps
+  e.replaceWithCubes(big, "open");
+  CHECK(e.shellBuilding());
+  CHECK(e.surfaceBuilding());
+  CHECK_FALSE(e.surfaceReady());
+
+  SECTION("stepped to the end: shell, then surface, the progress rising throughout") {
+    int shellSteps = 0, steps = 0;
+    double progress = 0;
+    while (!e.stepSurface(0.0)) {
+      ++steps;
+      if (e.shellBuilding()) ++shellSteps;
+      REQUIRE(e.surfaceBuildProgress() >= progress);
+      REQUIRE(e.surfaceBuildProgress() < 1.0);
+      progress = e.surfaceBuildProgress();
+      REQUIRE(shown->aliveFaceCount() == 0);  // the view's surface (of the empty start) is untouched
+    }
+    CHECK(shellSteps == 1);
+    CHECK(steps > shellSteps + 3);
+    CHECK(e.surfaceBuildProgress() == 1.0);
+    requireSameStats(e.stats(), freshStats(big, 1));
+  }
+  SECTION("asking for the shell finishes it") {
+    REQUIRE_FALSE(e.stepSurface(0.0));
+    REQUIRE(e.shellBuilding());
+    CHECK(e.shell().faceCount() > 0);
+    CHECK_FALSE(e.shellBuilding());
+    CHECK_FALSE(e.surfaceReady());  // the surface is still to come, in steps
+    while (!e.stepSurface(0.0)) {
+    }
+    requireSameStats(e.stats(), freshStats(big, 1));
+  }
+  SECTION("a cube edit on the way finishes shell and surface, then edits locally") {
+    REQUIRE_FALSE(e.stepSurface(0.0));
+    ok(e, {{"op", "addCube"}, {"x", 30}, {"y", 0}, {"z", 0}});
+    CHECK_FALSE(e.surfaceBuilding());
+    requireSameStats(e.stats(), freshStats(e.grid(), 1));
+  }
+  SECTION("undoing the open on the way starts the build of the old model") {
+    REQUIRE_FALSE(e.stepSurface(0.0));
+    REQUIRE(e.undo());
+    while (!e.stepSurface(0.0)) {
+    }
+    CHECK(e.stats()["cubes"] == 0);
+    CHECK(e.stats()["faces"] == 0);
+  }
+}
+
 TEST_CASE("a level change built over several steps: the last surface stays whole until the new one is", "[editor][live]") {
   Editor e;
   e.replaceWithCubes(halfBlock(9, 3), "half block");

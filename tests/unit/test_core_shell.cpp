@@ -195,3 +195,48 @@ TEST_CASE("a model spread over a huge box (the rebuild's sparse lookups) has the
   CHECK(b.manifold);
   CHECK(b.volume == Approx(2.0 * double(cluster.size())));
 }
+
+TEST_CASE("a rebuild in steps gives the slots of a rebuild in one go", "[shell]") {
+  std::mt19937 rng(7);
+  CubeGrid grid;  // half the cells of a 24^3 block (about 6,900 cubes: two steps and a bit)
+  for (int z = 0; z < 24; ++z)
+    for (int y = 0; y < 24; ++y)
+      for (int x = 0; x < 24; ++x)
+        if (rng() % 2) grid.put(cubeWith({x, y, z}, Preset::Sphere));
+  Shell whole, stepped;
+  whole.rebuild(grid);
+  stepped.beginRebuild(grid);
+  int steps = 0;
+  double progress = 0;
+  while (!stepped.continueRebuild(grid, 0.0)) {
+    ++steps;
+    REQUIRE(stepped.rebuilding());
+    REQUIRE(stepped.rebuildProgress() > progress);
+    progress = stepped.rebuildProgress();
+  }
+  CHECK(steps == 1);  // 4,096 cubes between two looks at the clock
+  CHECK_FALSE(stepped.rebuilding());
+  CHECK(stepped.rebuildProgress() == 1.0);
+  REQUIRE(stepped.faceSlotCount() == whole.faceSlotCount());
+  REQUIRE(stepped.vertexSlotCount() == whole.vertexSlotCount());
+  for (uint32_t s = 0; s < whole.faceSlotCount(); ++s) {
+    REQUIRE(stepped.faceAlive(s) == whole.faceAlive(s));
+    REQUIRE(stepped.faceVerts(s) == whole.faceVerts(s));
+    REQUIRE(stepped.faceSource(s).cell == whole.faceSource(s).cell);
+    REQUIRE(stepped.faceSource(s).dir == whole.faceSource(s).dir);
+  }
+  for (uint32_t v = 0; v < whole.vertexSlotCount(); ++v) REQUIRE(stepped.vertexPoint(v) == whole.vertexPoint(v));
+  CHECK(stepped.changedFaceSlots() == whole.changedFaceSlots());
+
+  SECTION("an update finishes a rebuild under way first") {
+    Shell s;
+    s.beginRebuild(grid);
+    REQUIRE_FALSE(s.continueRebuild(grid, 0.0));
+    grid.put(cubeWith({30, 0, 0}, Preset::Sphere));
+    s.update(grid, {{30, 0, 0}});
+    PolyMesh m;
+    std::vector<Shell::FaceSource> sources;
+    s.buildMesh(grid, m, sources);
+    requireSound(m, grid.size());
+  }
+}

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/mesh/mesh_ops.h"
+#include "core/stopwatch.h"
 #include "core/subdiv/refine.h"
 
 namespace bl {
@@ -26,7 +27,8 @@ void Editor::touchModel() {
 // ---- cube edits ----
 
 void Editor::applyCubeChanges(const std::vector<CubeChange>& changes, bool forward) {
-  if (pending_) surface();  // a build under way reads the shell and grid as they are: finish it
+  // A build under way reads the shell and grid as they are: finish it.
+  if (pending_ || shell_.rebuilding()) surface();
   std::vector<glm::ivec3> cells;
   cells.reserve(changes.size());
   auto apply = [&](const CubeChange& c) {
@@ -44,15 +46,22 @@ void Editor::applyCubeChanges(const std::vector<CubeChange>& changes, bool forwa
   // A local update looks at the 125 cells around each changed one; past a sixteenth of the
   // model (a big batch, its undo) building both anew costs less.
   if (cells.size() > 256 && cells.size() * 16 > grid_.size()) {
-    shell_.rebuild(grid_);
-    surfaceStale_ = true;
-    pending_.reset();
+    rebuildShell();
   } else {
     shell_.update(grid_, cells);
     if (!surfaceStale_) surface_.update(shell_, grid_);
   }
   touchModel();
   pruneSelection();
+}
+
+// The shell and the surface anew, over frames if the UI steps them (stepSurface): the view keeps
+// the last surface meanwhile; anything that needs the new shell finishes it (shell()).
+void Editor::rebuildShell() {
+  pending_.reset();  // it was reading the old shell
+  shell_.beginRebuild(grid_);
+  surfaceStale_ = true;
+  buildIncludesShell_ = true;
 }
 
 void Editor::commitCubeChanges(std::vector<CubeChange> changes, const std::string& label) {
@@ -82,9 +91,7 @@ void Editor::applySnapshot(const ModelSnapshot& s) {
   bool phaseChanged = s.phase != phase_;
   if (s.grid) {
     grid_ = *s.grid;
-    shell_.rebuild(grid_);
-    surfaceStale_ = true;
-    pending_.reset();  // it was reading the old shell
+    rebuildShell();
   }
   phase_ = s.phase;
   setPostMesh(s.mesh);
@@ -183,7 +190,7 @@ void Editor::pruneSelection() {
 const PolyMesh& Editor::baseMesh() const {
   if (phase_ == Phase::PostProcessing) return *postMesh_;
   if (baseRevision_ != revision_) {
-    shell_.buildMesh(grid_, base_, sources_);
+    shell().buildMesh(grid_, base_, sources_);
     baseRevision_ = revision_;
   }
   return base_;
@@ -216,8 +223,27 @@ void Editor::setSubdivLevel(int level) {
   if (pending_ && pending_->level() != level) pending_.reset();
 }
 
+const Shell& Editor::shell() const {
+  shell_.continueRebuild(grid_, std::numeric_limits<double>::infinity());
+  return shell_;
+}
+
+double Editor::surfaceBuildProgress() const {
+  if (surfaceReady()) return 1.0;
+  // The shell's share of a build that includes it, by what each costs: the surface of level L
+  // has 4^L faces per shell face (measured on a 100k-cube sponge: the shell a third of level 1).
+  const double shellShare = buildIncludesShell_ ? 1.0 / (1.0 + 0.5 * double(1 << (2 * subdivLevel_))) : 0.0;
+  if (shell_.rebuilding()) return shellShare * shell_.rebuildProgress();
+  return shellShare + (1.0 - shellShare) * (pending_ ? pending_->buildProgress() : 0.0);
+}
+
 bool Editor::stepSurface(double budgetMs) const {
   if (surfaceReady()) return true;
+  const Stopwatch clock;
+  if (shell_.rebuilding()) {
+    if (!shell_.continueRebuild(grid_, budgetMs)) return false;
+    budgetMs = std::max(0.0, budgetMs - clock.elapsedMs());
+  }
   if (!pending_) {
     pending_ = std::make_unique<LiveSurface>();
     pending_->beginBuild(shell_, subdivLevel_);
@@ -226,6 +252,7 @@ bool Editor::stepSurface(double budgetMs) const {
   surface_ = std::move(*pending_);  // same address: views see a new build serial
   pending_.reset();
   surfaceStale_ = false;
+  buildIncludesShell_ = false;
   return true;
 }
 

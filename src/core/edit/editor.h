@@ -66,16 +66,21 @@ class Editor {
   // Modelling phase: the shell subdivided to subdivLevel(), in shell slots, updated locally by
   // every cube edit; views draw and pick it and follow its changedBaseSlots().
   const LiveSurface& surface() const;
-  const Shell& shell() const { return shell_; }
-  // A big model's new surface (a level change, a load) can be built over several frames:
-  // stepSurface() works on it for about budgetMs and returns true once surface() is up to
-  // date. Meanwhile the last surface stays whole (views keep drawing what they uploaded, and
-  // pick nothing: the shell may no longer match it); surface() or a cube edit finishes the
+  // The shell of the cubes (a rebuild under way is finished first).
+  const Shell& shell() const;
+  // A big model's new surface (a level change, a load, a big batch or its undo) can be built
+  // over several frames: stepSurface() works on it for about budgetMs and returns true once
+  // surface() is up to date. A load or big batch rebuilds the shell first, in the same steps.
+  // Meanwhile the last surface stays whole (views keep drawing what they uploaded, and pick
+  // nothing: the shell may no longer match it); surface(), shell() or a cube edit finishes the
   // build at once, a load or level change starts it anew.
   bool stepSurface(double budgetMs) const;
-  bool surfaceReady() const { return !surfaceStale_ && surface_.built() && surface_.level() == subdivLevel_; }
-  bool surfaceBuilding() const { return pending_ != nullptr; }
-  double surfaceBuildProgress() const { return pending_ ? pending_->buildProgress() : 1.0; }
+  bool surfaceReady() const {
+    return !shell_.rebuilding() && !surfaceStale_ && surface_.built() && surface_.level() == subdivLevel_;
+  }
+  bool surfaceBuilding() const { return pending_ != nullptr || shell_.rebuilding(); }
+  bool shellBuilding() const { return shell_.rebuilding(); }
+  double surfaceBuildProgress() const;
   int shownLevel() const { return surface_.built() ? surface_.level() : 0; }  // of the last whole surface
   // The fields of `bricklayer-cli info`.
   Json stats() const;
@@ -97,10 +102,11 @@ class Editor {
   void touchSelection() { ++selectionRevision_; }
   // A build under way for another level is dropped at once (Cancel frees its memory).
   void setSubdivLevel(int level);
+  void rebuildShell();
 
   Phase phase_ = Phase::Modelling;
   CubeGrid grid_;
-  Shell shell_;
+  mutable Shell shell_;  // rebuilt in steps by the const stepSurface()
   std::shared_ptr<const PolyMesh> postMesh_;
   Selection selection_;
   SelectMode selectMode_ = SelectMode::Face;
@@ -114,6 +120,7 @@ class Editor {
   mutable PolyMesh base_, display_;
   mutable LiveSurface surface_;
   mutable bool surfaceStale_ = true;  // the shell was rebuilt: the next surface() builds
+  mutable bool buildIncludesShell_ = false;  // the build under way began with the shell (progress)
   mutable std::unique_ptr<LiveSurface> pending_;  // the surface stepSurface() is building
   mutable std::vector<Shell::FaceSource> sources_;
 };

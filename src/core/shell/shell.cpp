@@ -1,10 +1,13 @@
 #include "core/shell/shell.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <unordered_set>
 
 #include <glm/common.hpp>
+
+#include "core/stopwatch.h"
 
 namespace bl {
 
@@ -214,6 +217,11 @@ PolyMesh shellMeshOf(const CubeGrid& grid) {
 }
 
 void Shell::rebuild(const CubeGrid& grid) {
+  beginRebuild(grid);
+  continueRebuild(grid, std::numeric_limits<double>::infinity());
+}
+
+void Shell::beginRebuild(const CubeGrid& grid) {
   faces_.clear();
   freeFaces_.clear();
   faceSlotOf_.clear();
@@ -222,19 +230,42 @@ void Shell::rebuild(const CubeGrid& grid) {
   vertexSlotOf_.clear();
   vertexKeys_.clear();
   cornerOfEdge_.clear();
+  changed_.clear();
   faceSlotOf_.reserve(grid.size() * 2);
   vertexSlotOf_.reserve(grid.size() * 2);
   cornerOfEdge_.reserve(grid.size() * 8);
-  const Occupancy occupied(grid, true);
-  for (const Cube& c : grid.cubes())
-    for (int d = 0; d < kDirCount; ++d)
-      if (!occupied(c.cell + dirNormal(d))) addFace(occupied, c.cell, d);
-  changed_.clear();
+  rebuildOccupancy_ = std::make_unique<const Occupancy>(grid, true);
+  rebuildNext_ = 0;
+  rebuildCount_ = grid.size();
+}
+
+bool Shell::continueRebuild(const CubeGrid& grid, double budgetMs) {
+  if (!rebuildOccupancy_) return true;
+  const Occupancy& occupied = *rebuildOccupancy_;
+  const std::vector<Cube>& cubes = grid.cubes();
+  const Stopwatch clock;
+  constexpr size_t kCubesPerCheck = 4096;  // the clock is read between runs of cubes
+  while (rebuildNext_ < cubes.size()) {
+    const size_t end = std::min(cubes.size(), rebuildNext_ + kCubesPerCheck);
+    for (; rebuildNext_ < end; ++rebuildNext_) {
+      const Cube& c = cubes[rebuildNext_];
+      for (int d = 0; d < kDirCount; ++d)
+        if (!occupied(c.cell + dirNormal(d))) addFace(occupied, c.cell, d);
+    }
+    if (rebuildNext_ < cubes.size() && clock.elapsedMs() >= budgetMs) return false;
+  }
+  rebuildOccupancy_.reset();
   for (uint32_t s = 0; s < faces_.size(); ++s)
     if (faces_[s].dir >= 0) changed_.push_back(s);
+  return true;
+}
+
+double Shell::rebuildProgress() const {
+  return rebuildOccupancy_ && rebuildCount_ > 0 ? double(rebuildNext_) / double(rebuildCount_) : 1.0;
 }
 
 void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedCells) {
+  continueRebuild(grid, std::numeric_limits<double>::infinity());  // a rebuild under way ends first
   // A changed cell changes the masks of its 8 corners; the fans of those points, and (through
   // the split/join choice of diagonal edges) of the points next to them, may change. Every face
   // with a corner there is looked at again: the faces of the 5x5x5 cells around each change.

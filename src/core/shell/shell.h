@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/flat_map.h"
@@ -35,6 +36,13 @@ class Shell {
  public:
   // Rebuild from scratch (used on load and by tests as the reference).
   void rebuild(const CubeGrid& grid);
+  // The same over several calls, a big model's share per frame: beginRebuild() empties the shell,
+  // continueRebuild() adds the faces of the next cubes for about budgetMs and returns true once
+  // every cube is in. The grid must not change meanwhile; update() needs the rebuild done.
+  void beginRebuild(const CubeGrid& grid);
+  bool continueRebuild(const CubeGrid& grid, double budgetMs);
+  bool rebuilding() const { return rebuildOccupancy_ != nullptr; }
+  double rebuildProgress() const;  // 0..1; 1 when not rebuilding
   // Recompute the faces around the given cells after they were added, removed or changed.
   // A face whose corners stay the same keeps its slot.
   void update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedCells);
@@ -101,6 +109,9 @@ class Shell {
   std::vector<uint64_t> vertexKeys_;  // per vertex slot, its key
   FlatMap64 cornerOfEdge_;  // directed edge (vertex slots) -> corner
   std::vector<uint32_t> changed_;
+  // A rebuild under way: the occupancy bits it reads and the next cube (in storage order).
+  std::unique_ptr<const Occupancy> rebuildOccupancy_;
+  size_t rebuildNext_ = 0, rebuildCount_ = 0;
 };
 
 // The shell of a whole cube model as a mesh (for one-off uses: CLI, exports, tests).
