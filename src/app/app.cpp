@@ -320,7 +320,7 @@ bool App::frame() {
   }
   // An idle editor draws nothing (a tablet showing a still model does no work): it draws on input,
   // on a change from anywhere (a command, a load, a message: the Session's report), while the
-  // surface of a big model is being built over several frames, while a finger
+  // surface of a big model is being built or sent to the GPU over several frames, while a finger
   // is down, while a script or screenshot runs, and for a moment after each of these (ImGui's
   // hover timers, tooltips, popups that open a frame later). Skipping the frame leaves the canvas
   // showing the last one.
@@ -329,7 +329,7 @@ bool App::frame() {
   const bool changed = std::memcmp(state, lastState_, sizeof state) != 0;
   std::memcpy(lastState_, state, sizeof state);
   const uint32_t now = SDL_GetTicks();
-  const bool surfaceToBuild = ed.phase() == Phase::Modelling && !ed.surfaceReady();
+  const bool surfaceToBuild = ui_->surfaceOnItsWay();
   if (input || changed || surfaceToBuild || !fingers_.empty() || !script_.empty() ||
       !options_.screenshotPath.empty() || frameCount_ < 3)
     busyUntilMs_ = now + kSettleMs;

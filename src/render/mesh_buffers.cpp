@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_set>
 
 #include <glm/geometric.hpp>
 
 #include "core/mesh/normals.h"
+#include "core/stopwatch.h"
 #include "render/gl.h"
 
 namespace bl::render {
@@ -263,70 +265,16 @@ void MeshBuffers::setTint(const std::vector<uint8_t>& faceTint) {
 // ---------------------------------------------------------------- live surface
 
 size_t MeshBuffers::uploadSurface(const LiveSurface& s, const LiveSurface::Changes& changes) {
-  ensureObjects();
-  const uint32_t per = s.facesPerBaseSlot();
-  const size_t slots = s.baseSlots();
-  const bool whole = changes.everything || !surfaceMode_ || surfaceSlots_ != slots || surfacePer_ != per;
-  // Per slot: 4 vertices and 6 triangle indices per face; its cube edges (the 4 * 2^level
-  // segments of the shell face's sides; the neighbouring slot draws the same segments) and its
-  // inner subdivision edges (each once). The index lists depend on the layout only, so they
-  // are written once per layout; an edit rewrites vertices (a dead slot's are all zero: its
-  // triangles and lines are empty).
-  const uint32_t side = 1u << s.level();
-  cubeLinesPerSlot_ = 4 * side;
-  subdivLinesPerSlot_ = 2 * per - 2 * side;
-  size_t bytes = 0;
+  const bool whole = changes.everything || !surfaceMode_ || surfaceSlots_ != s.baseSlots() ||
+                     surfacePer_ != s.facesPerBaseSlot();
   if (whole) {
-    surfaceMode_ = true;
-    surfaceSlots_ = slots;
-    surfacePer_ = per;
-    const size_t faces = slots * per;
-    vertexCount_ = 4 * faces;
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_ * sizeof(MeshVertex)), nullptr, GL_DYNAMIC_DRAW);
-    glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);  // WebGL zero-fills: no tint
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_), nullptr, GL_DYNAMIC_DRAW);
-    // One chunk's index lists, slot after slot (so that the first n slots' lines are a prefix);
-    // the layout is the same in every slot, so they serve every chunk.
-    const uint32_t chunkSlots = std::max<uint32_t>(1, kChunkFaces / per), chunkFaces = chunkSlots * per;
-    std::vector<uint16_t> triangles(6 * size_t(chunkFaces)), cube, subdiv;
-    for (uint32_t f = 0; f < chunkFaces; ++f) {
-      const uint32_t c0 = 4 * f;
-      const uint32_t quad[6] = {c0, c0 + 1, c0 + 2, c0, c0 + 2, c0 + 3};
-      std::copy(quad, quad + 6, &triangles[6 * size_t(f)]);
-      for (uint32_t i = 0; i < 4; ++i) {
-        const uint32_t c = c0 + i, other = c0 + ((i + 1) & 3);
-        if (s.cornerOnBaseEdge(c))
-          cube.insert(cube.end(), {uint16_t(c), uint16_t(other)});
-        else if (c < s.innerTwin(c))
-          subdiv.insert(subdiv.end(), {uint16_t(c), uint16_t(other)});
-      }
-    }
-    bufferData(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_, triangles, GL_STATIC_DRAW);
-    bufferData(GL_ELEMENT_ARRAY_BUFFER, cubeEdgeIbo_, cube, GL_STATIC_DRAW);
-    bufferData(GL_ELEMENT_ARRAY_BUFFER, subdivEdgeIbo_, subdiv, GL_STATIC_DRAW);
-    clearRanges();
-    indexType_ = GL_UNSIGNED_SHORT;
-    for (uint32_t first = 0; first < slots; first += chunkSlots) {
-      const uint32_t n = std::min<uint32_t>(chunkSlots, uint32_t(slots - first));
-      addRange(4 * first * per, 6 * n * per, 2 * cubeLinesPerSlot_ * n, 2 * subdivLinesPerSlot_ * n);
-    }
-    slotTranslucent_.assign(slots, 0);
-    slotAlive_.assign(slots, 0);
-    slotEdges_.assign(slots, SlotEdges());
-    translucentSlots_ = 0;
-    faces_ = 0;
-    cubeEdgeLength_ = subdivEdgeLength_ = 0;
-    cubeEdgeCount_ = subdivEdgeCount_ = 0;
-    vertexFace_.clear();
-    // In pieces, so that the staging copy stays small for a big model.
-    const uint32_t chunk = std::max<uint32_t>(1, 65536 / per);
-    for (uint32_t first = 0; first < slots; first += chunk)
-      writeSurfaceSlots(s, first, std::min<uint32_t>(chunk, uint32_t(slots - first)));
-    bytes = vertexCount_ * (sizeof(MeshVertex) + 1) + (triangles.size() + cube.size() + subdiv.size()) * 2;
-    collectSurfaceTransparent(s);
+    const size_t bytes = beginSurface(s);
+    continueSurface(s, std::numeric_limits<double>::infinity());
     return bytes;
   }
+  continueSurface(s, std::numeric_limits<double>::infinity());  // a whole upload under way ends first
+  const uint32_t per = s.facesPerBaseSlot();
+  size_t bytes = 0;
   const size_t translucentBefore = translucentSlots_;
   bool translucentTouched = false;
   for (uint32_t slot : changes.slots) translucentTouched |= slotTranslucent_[slot] != 0;
@@ -337,6 +285,81 @@ size_t MeshBuffers::uploadSurface(const LiveSurface& s, const LiveSurface::Chang
   for (uint32_t slot : changes.slots) translucentTouched |= slotTranslucent_[slot] != 0;
   if (translucentTouched || translucentSlots_ != translucentBefore) collectSurfaceTransparent(s);
   return bytes;
+}
+
+size_t MeshBuffers::beginSurface(const LiveSurface& s) {
+  ensureObjects();
+  const uint32_t per = s.facesPerBaseSlot();
+  const size_t slots = s.baseSlots();
+  // Per slot: 4 vertices and 6 triangle indices per face; its cube edges (the 4 * 2^level
+  // segments of the shell face's sides; the neighbouring slot draws the same segments) and its
+  // inner subdivision edges (each once). The index lists depend on the layout only, so they
+  // are written once per layout; an edit rewrites vertices (a dead slot's are all zero: its
+  // triangles and lines are empty).
+  const uint32_t side = 1u << s.level();
+  cubeLinesPerSlot_ = 4 * side;
+  subdivLinesPerSlot_ = 2 * per - 2 * side;
+  surfaceMode_ = true;
+  surfaceSlots_ = slots;
+  surfaceNext_ = 0;
+  surfacePer_ = per;
+  const size_t faces = slots * per;
+  vertexCount_ = 4 * faces;
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_ * sizeof(MeshVertex)), nullptr, GL_DYNAMIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);  // WebGL zero-fills: no tint
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_), nullptr, GL_DYNAMIC_DRAW);
+  // One chunk's index lists, slot after slot (so that the first n slots' lines are a prefix);
+  // the layout is the same in every slot, so they serve every chunk.
+  const uint32_t chunkSlots = std::max<uint32_t>(1, kChunkFaces / per), chunkFaces = chunkSlots * per;
+  std::vector<uint16_t> triangles(6 * size_t(chunkFaces)), cube, subdiv;
+  for (uint32_t f = 0; f < chunkFaces; ++f) {
+    const uint32_t c0 = 4 * f;
+    const uint32_t quad[6] = {c0, c0 + 1, c0 + 2, c0, c0 + 2, c0 + 3};
+    std::copy(quad, quad + 6, &triangles[6 * size_t(f)]);
+    for (uint32_t i = 0; i < 4; ++i) {
+      const uint32_t c = c0 + i, other = c0 + ((i + 1) & 3);
+      if (s.cornerOnBaseEdge(c))
+        cube.insert(cube.end(), {uint16_t(c), uint16_t(other)});
+      else if (c < s.innerTwin(c))
+        subdiv.insert(subdiv.end(), {uint16_t(c), uint16_t(other)});
+    }
+  }
+  bufferData(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_, triangles, GL_STATIC_DRAW);
+  bufferData(GL_ELEMENT_ARRAY_BUFFER, cubeEdgeIbo_, cube, GL_STATIC_DRAW);
+  bufferData(GL_ELEMENT_ARRAY_BUFFER, subdivEdgeIbo_, subdiv, GL_STATIC_DRAW);
+  clearRanges();
+  indexType_ = GL_UNSIGNED_SHORT;
+  for (uint32_t first = 0; first < slots; first += chunkSlots) {
+    const uint32_t n = std::min<uint32_t>(chunkSlots, uint32_t(slots - first));
+    addRange(4 * first * per, 6 * n * per, 2 * cubeLinesPerSlot_ * n, 2 * subdivLinesPerSlot_ * n);
+  }
+  slotTranslucent_.assign(slots, 0);
+  slotAlive_.assign(slots, 0);
+  slotEdges_.assign(slots, SlotEdges());
+  translucentSlots_ = 0;
+  faces_ = 0;
+  cubeEdgeLength_ = subdivEdgeLength_ = 0;
+  cubeEdgeCount_ = subdivEdgeCount_ = 0;
+  vertexFace_.clear();
+  collectSurfaceTransparent(s);  // none yet: the old ones are dropped
+  return vertexCount_ * (sizeof(MeshVertex) + 1) + (triangles.size() + cube.size() + subdiv.size()) * 2;
+}
+
+bool MeshBuffers::continueSurface(const LiveSurface& s, double budgetMs) {
+  if (!surfaceUploading()) return true;
+  // In pieces, so that the staging copy stays small for a big model.
+  const uint32_t chunk = std::max<uint32_t>(1, 65536 / surfacePer_);
+  const Stopwatch clock;
+  while (surfaceNext_ < surfaceSlots_) {
+    const uint32_t first = uint32_t(surfaceNext_);
+    const uint32_t count = std::min<uint32_t>(chunk, uint32_t(surfaceSlots_ - first));
+    writeSurfaceSlots(s, first, count);
+    surfaceNext_ += count;
+    if (surfaceNext_ < surfaceSlots_ && clock.elapsedMs() >= budgetMs) return false;
+  }
+  collectSurfaceTransparent(s);
+  return true;
 }
 
 void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32_t count) {

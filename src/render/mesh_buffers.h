@@ -38,6 +38,14 @@ class MeshBuffers {
 
   // The live surface: everything, or only the slots in `changes`. Returns the bytes written.
   size_t uploadSurface(const LiveSurface& surface, const LiveSurface::Changes& changes);
+  // The whole surface over several calls (a big model's share per frame): beginSurface() lays
+  // out the buffers (empty: their triangles draw nothing yet), continueSurface() writes the next
+  // slots for about budgetMs and returns true once all are written. A partial upload under way
+  // must be finished (continueSurface with no limit) before uploadSurface() writes changes.
+  size_t beginSurface(const LiveSurface& surface);
+  bool continueSurface(const LiveSurface& surface, double budgetMs);
+  bool surfaceUploading() const { return surfaceNext_ < surfaceSlots_; }
+  double surfaceUploadProgress() const { return surfaceSlots_ ? double(surfaceNext_) / double(surfaceSlots_) : 1.0; }
   // One FaceTint per shell slot; rewrites the given slots (ascending).
   void setSurfaceTint(const std::vector<uint8_t>& slotTint, const std::vector<uint32_t>& slots);
   bool holdsSurface() const { return surfaceMode_; }
@@ -96,6 +104,7 @@ class MeshBuffers {
   // Live surface: its layout and what each slot holds.
   bool surfaceMode_ = false;
   size_t surfaceSlots_ = 0;
+  size_t surfaceNext_ = 0;  // slots before it are written (a whole upload in steps)
   uint32_t surfacePer_ = 0;
   std::vector<uint8_t> slotTranslucent_, slotAlive_;
   std::vector<SlotEdges> slotEdges_;

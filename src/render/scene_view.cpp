@@ -1,5 +1,7 @@
 #include "render/scene_view.h"
 
+#include <limits>
+
 #include "core/stopwatch.h"
 
 namespace bl::render {
@@ -32,6 +34,9 @@ std::vector<uint8_t> selectedSlotTint(const Editor& editor, const LiveSurface& s
 void SceneView::sync(const Editor& editor) {
   // While the editor builds a new surface over several frames, the view keeps what it uploaded.
   if (editor.phase() == Phase::Modelling && editor.surfaceBuilding()) return;
+  if (uploading() && surface_ && editor_ == &editor && editor.revision() == revision_ &&
+      editor.subdivLevel() == level_ && editor.phase() == phase_)
+    stepUpload(kUploadStepMs);
   const bool modelChanged = editor_ != &editor || editor.revision() != revision_ ||
                             editor.subdivLevel() != level_ || editor.phase() != phase_;
   const bool selectionChanged = modelChanged || editor.selectionRevision() != selectionRevision_;
@@ -67,13 +72,25 @@ void SceneView::syncSurface(const Editor& editor, bool selectionChanged) {
   surface_ = &s;
   mesh_ = &kNoMesh;
   surfaceSerial_ = s.serial();
-  if (!changes.empty()) {
+  if (changes.everything) {
+    // The layout now, the vertices over this and the next syncs; the bounds (framing, the box
+    // draw mode) from the surface's own figures, since the picking tree comes last.
+    times_.bytesUploaded = buffers_.beginSurface(s);
+    times_.slotsRedone = s.baseSlots();
+    surfaceBvh_.clear();
+    const MeshStats figures = s.stats();
+    buffers_.setBounds(glm::vec3(figures.bboxMin), glm::vec3(figures.bboxMax));
+    times_.buffers = stage.lapMs();
+    stepUpload(kUploadStepMs);
+    stage.lapMs();
+  } else if (!changes.empty()) {
+    if (uploading()) stepUpload(std::numeric_limits<double>::infinity());  // written before the changes
     times_.bytesUploaded = buffers_.uploadSurface(s, changes);
-    times_.slotsRedone = changes.everything ? s.baseSlots() : changes.slots.size();
+    times_.slotsRedone = changes.slots.size();
     times_.buffers = stage.lapMs();
     // Refitting keeps the tree's shape; after many edits (slots reused far from where the tree
     // put them) a rebuild restores it.
-    if (changes.everything || surfaceBvh_.refitsSinceBuild() > s.baseSlots() / 4 + 64)
+    if (surfaceBvh_.refitsSinceBuild() > s.baseSlots() / 4 + 64)
       surfaceBvh_.build(s);
     else
       surfaceBvh_.refit(s, changes.slots);
@@ -97,6 +114,18 @@ void SceneView::syncSurface(const Editor& editor, bool selectionChanged) {
       for (uint32_t c = 4 * slot * per; c < 4 * (slot + 1) * per; ++c) growSelectionBounds(glm::vec3(s.cornerPosition(c)));
   for (const glm::vec3& p : selectedPointPositions_) growSelectionBounds(p);
   times_.selection = stage.lapMs();
+}
+
+void SceneView::stepUpload(double budgetMs) {
+  if (!surface_) return;
+  // The times add up over the upload's frames (the frame-time overlay shows them once it ends).
+  Stopwatch stage;
+  const bool done = buffers_.continueSurface(*surface_, budgetMs);
+  times_.buffers += stage.lapMs();
+  if (!done) return;
+  if (surfaceBvh_.empty()) surfaceBvh_.build(*surface_);
+  times_.picking += stage.lapMs();
+  ++meshGeneration_;  // now drawn whole
 }
 
 void SceneView::syncPostMesh(const Editor& editor, bool modelChanged) {

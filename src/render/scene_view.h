@@ -39,7 +39,13 @@ struct SyncTimes {
 class SceneView {
  public:
   // Brings buffers and picking up to date with the editor; cheap when nothing changed.
+  // A new surface goes to the GPU over several syncs, about kUploadStepMs each (a big model's
+  // upload would hold one frame for a second); meanwhile the view draws what is written and
+  // picks nothing. A change to the model finishes it first.
   void sync(const Editor& editor);
+  static constexpr double kUploadStepMs = 25.0;
+  bool uploading() const { return buffers_.surfaceUploading(); }
+  double uploadProgress() const { return buffers_.surfaceUploadProgress(); }
   void setHover(const Highlight& hover);
   Scene scene();
 
@@ -72,6 +78,8 @@ class SceneView {
 
  private:
   void syncSurface(const Editor& editor, bool selectionChanged);
+  // The next piece of a whole upload, then the picking tree once it is all written.
+  void stepUpload(double budgetMs);
   void syncPostMesh(const Editor& editor, bool modelChanged);
   void rebuildSelectionOverlay(const Editor& editor);
   void growSelectionBounds(const glm::vec3& p);

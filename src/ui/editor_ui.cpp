@@ -1112,8 +1112,8 @@ void EditorUi::setFrameTiming(double frameMs, double widgetsMs, double drawMs) {
 }
 
 void EditorUi::noteEditTimes() {
-  // A new drawn mesh: the edit (or level change) that made it, by stage.
-  if (mainView_.meshGeneration() == timedGeneration_) return;
+  // A new drawn mesh: the edit (or level change) that made it, by stage, once it is all uploaded.
+  if (mainView_.meshGeneration() == timedGeneration_ || mainView_.uploading()) return;
   timedGeneration_ = mainView_.meshGeneration();
   const render::SyncTimes& t = mainView_.lastSyncTimes();
   const size_t slotsTotal = mainView_.surface() ? mainView_.surface()->baseSlots() : t.slotsRedone;
@@ -1122,9 +1122,14 @@ void EditorUi::noteEditTimes() {
   surfaceBuildMs_ = 0;
 }
 
+bool EditorUi::surfaceOnItsWay() const {
+  const Editor& ed = session_.editor;
+  return ed.phase() == Phase::Modelling && (!ed.surfaceReady() || mainView_.uploading());
+}
+
 void EditorUi::surfaceBuildOverlay() {
   const Editor& ed = editor();
-  if (ed.phase() != Phase::Modelling || !ed.surfaceBuilding()) return;
+  if (ed.phase() != Phase::Modelling || !(ed.surfaceBuilding() || mainView_.uploading())) return;
   // Over the middle of the view (a narrow view on a phone: kept on the screen, in front of the
   // panels): what is being built, how far, and a way back to what is shown.
   const ImVec2 display = ImGui::GetIO().DisplaySize;
@@ -1138,16 +1143,19 @@ void EditorUi::surfaceBuildOverlay() {
                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing);
   ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());
   // A new model (an open, a big batch, their undo) first gets its shell; then its surface.
+  const bool uploading = !ed.surfaceBuilding();
   if (ed.shellBuilding())
     ImGui::Text("Building the shell of %zu cubes ...", ed.grid().size());
+  else if (uploading)
+    ImGui::TextUnformatted("Sending the surface to the GPU ...");
   else if (ed.subdivLevel() == 0)
     ImGui::TextUnformatted("Preparing the surface ...");
   else
     ImGui::Text("Subdividing to level %d ...", ed.subdivLevel());
-  ImGui::ProgressBar(float(ed.surfaceBuildProgress()), ImVec2(bar, 0.0f));
+  ImGui::ProgressBar(float(uploading ? mainView_.uploadProgress() : ed.surfaceBuildProgress()), ImVec2(bar, 0.0f));
   record("view.build_progress");
   // Cancel goes back to the level on screen: only a level change can be cancelled, not a new model.
-  if (!ed.shellBuilding() && ed.subdivLevel() != ed.shownLevel()) {
+  if (!uploading && !ed.shellBuilding() && ed.subdivLevel() != ed.shownLevel()) {
     if (ImGui::Button("Cancel")) run({{"op", "setSubdivLevel"}, {"level", ed.shownLevel()}});
     record("view.cancel_build");
     tipText(("Stay at level " + std::to_string(ed.shownLevel())).c_str());
@@ -1253,7 +1261,7 @@ Json EditorUi::debugState() const {
       {"popupOpen", dialogOpen()},
       {"textInput", ImGui::GetIO().WantTextInput},
       {"batch", batch_},
-      {"surfaceBuild", {{"building", editor().surfaceBuilding()}, {"shell", editor().shellBuilding()}, {"progress", editor().surfaceBuildProgress()}}},
+      {"surfaceBuild", {{"building", editor().surfaceBuilding()}, {"shell", editor().shellBuilding()}, {"uploading", mainView_.uploading()}, {"progress", editor().surfaceBuildProgress()}}},
       {"frameTimes",
        {{"shown", showFrameTimes_},
         {"frameMs", frameMs_},

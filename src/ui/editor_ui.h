@@ -121,6 +121,9 @@ class EditorUi {
   bool buildMode() const { return buildMode_; }
   const std::vector<WidgetRect>& widgetRects() const { return lastRects_; }
   void setSurfaceBuildStepCap(double ms) { surfaceBuildStepCapMs_ = ms; }
+  // A new surface still on its way to the screen: built over frames by the editor, then sent
+  // to the GPU over frames by the main view. The app keeps drawing; the view picks nothing.
+  bool surfaceOnItsWay() const;
   const std::string& statusText() const { return status_; }
   bool statusIsError() const { return statusError_; }
   // Camera, viewport and view state as JSON (for the tests' coordinate maths).

@@ -411,8 +411,8 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
 
 void EditorUi::handleViewInput(bool hovered) {
   // While a new surface is being built, what the view shows no longer matches the shell: it
-  // picks nothing (the progress window over it has a Cancel).
-  if (editor().phase() == Phase::Modelling && editor().surfaceBuilding()) {
+  // picks nothing (the progress window over it has a Cancel); nor while it is sent to the GPU.
+  if (surfaceOnItsWay()) {
     hoverWhat_.clear();
     return;
   }

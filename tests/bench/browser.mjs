@@ -25,7 +25,7 @@ async function untilDrawn(page, fn) {
     const result = run(window.bricklayer);
     await two();
     // A big level change is built over several frames: until it is whole and drawn.
-    while (window.bricklayer._debug().surfaceBuild.building) await two();
+    while (window.bricklayer._debug().surfaceBuild.building || window.bricklayer._debug().surfaceBuild.uploading) await two();
     return { ms: performance.now() - t0, result };
   }, fn);
 }
@@ -54,7 +54,7 @@ for (const { name, levels, box, boundingBox } of models.filter((m) => !only.leng
     const r = window.bricklayer.open(b, 'model.brl');
     const two = () => new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
     await two();
-    while (window.bricklayer._debug().surfaceBuild.building) await two();
+    while (window.bricklayer._debug().surfaceBuild.building || window.bricklayer._debug().surfaceBuild.uploading) await two();
     return { ms: performance.now() - t0, r };
   }, name);
   if (!opened.r.ok) throw new Error(`${name}: ${JSON.stringify(opened.r)}`);

@@ -27,13 +27,13 @@ const open = () => page.evaluate(async () => {
   const two = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
   window.bricklayer.open(window.benchBytes, 'model.brl');
   await two();
-  while (window.bricklayer._debug().surfaceBuild.building) await two();
+  while (window.bricklayer._debug().surfaceBuild.building || window.bricklayer._debug().surfaceBuild.uploading) await two();
 });
 const setLevel = (l) => page.evaluate(async (l) => {
   const two = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
   window.bricklayer.run({ op: 'setSubdivLevel', level: l });
   await two();
-  while (window.bricklayer._debug().surfaceBuild.building) await two();
+  while (window.bricklayer._debug().surfaceBuild.building || window.bricklayer._debug().surfaceBuild.uploading) await two();
 }, l);
 if (phase !== 'open') await open();
 if (phase === 'edits') await setLevel(level);

@@ -22,8 +22,8 @@ function halfBlockBrl(side) {
   return lines.join('\n') + '\n';
 }
 
-// Opens the model and asks for `level`; returns what each following frame showed until the
-// build was done (or `maxFrames`).
+// Asks for `level`; returns what each following frame showed until the build was done and
+// sent to the GPU (or `maxFrames`).
 async function switchLevel(page, level, maxFrames = 400) {
   return page.evaluate(async ({ level, maxFrames }) => {
     const frame = () => new Promise((r) => requestAnimationFrame(r));
@@ -33,9 +33,9 @@ async function switchLevel(page, level, maxFrames = 400) {
       await frame();
       const d = window.bricklayer._debug();
       const ids = window.bricklayer._widgetRects().map((w) => w.id);
-      frames.push({ building: d.surfaceBuild.building, progress: d.surfaceBuild.progress,
+      frames.push({ building: d.surfaceBuild.building, progress: d.surfaceBuild.progress, uploading: d.surfaceBuild.uploading,
         bar: ids.includes('view.build_progress'), cancel: ids.includes('view.cancel_build') });
-      if (!d.surfaceBuild.building) break;
+      if (!d.surfaceBuild.building && !d.surfaceBuild.uploading) break;
     }
     return { ok: result.ok, frames };
   }, { level, maxFrames });
@@ -69,7 +69,9 @@ test('a big level change is built over frames with a progress bar, and gives the
     assert.ok(during.slice(1).every((f) => f.bar && f.cancel), 'the progress bar and Cancel show while it builds');
     for (let i = 1; i < during.length; ++i) assert.ok(during[i].progress >= during[i - 1].progress, 'progress only grows');
     assert.equal(run.frames.at(-1).building, false, 'the build ends');
-    assert.equal(run.frames.at(-1).bar, false, 'and the bar goes');
+    await nextFrames(page, 2);  // (the last frame's widgets were laid out before its upload ended)
+    assert.ok(!(await page.evaluate(() => window.bricklayer._widgetRects().some((w) => w.id === 'view.build_progress'))),
+      'and the bar goes');
     const stepped = await stats(page);
     assert.equal(stepped.subdivLevel, 3);
     // The same model and level through stats() alone (which builds at once) in a fresh page.
@@ -92,7 +94,8 @@ test('a big level change is built over frames with a progress bar, and gives the
 });
 
 // Opening a big model: its shell is built over frames as well, before its surface, under the
-// same progress bar (no Cancel: there is no level to go back to); the view picks nothing meanwhile.
+// same progress bar (no Cancel: there is no level to go back to), and then sent to the GPU over
+// frames; the view picks nothing meanwhile.
 test('a big model opened is built over frames, shell first, with a progress bar', async () => {
   const { browser, page, errors } = await openEditor();
   try {
@@ -109,8 +112,8 @@ test('a big model opened is built over frames, shell first, with a progress bar'
         const d = window.bricklayer._debug();
         const ids = window.bricklayer._widgetRects().map((w) => w.id);
         frames.push({ building: d.surfaceBuild.building, shell: d.surfaceBuild.shell, progress: d.surfaceBuild.progress,
-          bar: ids.includes('view.build_progress'), cancel: ids.includes('view.cancel_build') });
-        if (!d.surfaceBuild.building) break;
+          uploading: d.surfaceBuild.uploading, bar: ids.includes('view.build_progress'), cancel: ids.includes('view.cancel_build') });
+        if (!d.surfaceBuild.building && !d.surfaceBuild.uploading) break;
       }
       return { ok: result.ok, frames };
     }, text);
@@ -124,7 +127,13 @@ test('a big model opened is built over frames, shell first, with a progress bar'
     assert.ok(shellFrames.slice(1).every((f) => f.bar && !f.cancel), 'the bar shows, without Cancel');
     const during = run.frames.filter((f) => f.building);
     for (let i = 1; i < during.length; ++i) assert.ok(during[i].progress >= during[i - 1].progress, 'progress only grows');
+    // Then the surface goes to the GPU over frames, under the bar, and the view picks nothing.
+    const uploadFrames = run.frames.filter((f) => f.uploading);
+    console.log(`# sent to the GPU over ${uploadFrames.length} frames`);
+    assert.ok(uploadFrames.length >= 2, `uploaded over ${uploadFrames.length} frames`);
+    assert.ok(uploadFrames.every((f) => !f.building && f.bar && !f.cancel), 'after the build, under the bar');
     assert.equal(run.frames.at(-1).building, false, 'the build ends');
+    assert.equal(run.frames.at(-1).uploading, false, 'and the upload');
     await page.evaluate(() => window.bricklayer._setBuildStepCap(0));
     const stepped = await stats(page);
     const { browser: b2, page: p2 } = await openEditor();
