@@ -2,12 +2,14 @@
 //   bricklayer-cli convert IN OUT [--subdiv N] [--scale S] [--ascii]
 //   bricklayer-cli info IN [--subdiv N]
 // Exit 0 on success; otherwise non-zero and one line on stderr.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -128,7 +130,7 @@ int cmdConvert(const std::vector<std::string>& args) {
   if (pos.size() != 2) fail(std::string("convert needs IN and OUT; ") + kUsage, 2);
   const std::string& out = pos[1];
   const bl::io::FileFormat* fmt = bl::io::formatForFileName(out);
-  if (!fmt || !fmt->write) fail("unknown output file type: " + out + " (expected .brl .obj .stl .glb .gltf)");
+  if (!fmt || !fmt->write) fail("unknown output file type: " + out + " (expected .brl .obj .stl .glb .gltf .3mf)");
   if (ascii) {
     if (std::string(fmt->id) != "stl") fail("--ascii applies to .stl output only");
     fmt = bl::io::formatById("stl-ascii");
@@ -166,6 +168,8 @@ int cmdInfo(const std::vector<std::string>& args) {
   if (pos.size() != 1) fail(std::string("info needs IN; ") + kUsage, 2);
   Model m = load(pos[0], subdiv);
   bl::MeshStats s = bl::analyze(m.mesh);
+  std::set<std::array<float, 4>> colors;  // the distinct face colours (sRGB, alpha), for export checks
+  for (const bl::FaceData& f : m.mesh.faces) colors.insert({f.color.r, f.color.g, f.color.b, f.color.a});
   nlohmann::json j = {{"cubes", m.cubes},
                       {"vertices", s.vertices},
                       {"edges", s.edges},
@@ -176,6 +180,7 @@ int cmdInfo(const std::vector<std::string>& args) {
                       {"manifold", s.manifold},
                       {"oriented", s.oriented},
                       {"volume", s.volume},
+                      {"colors", colors},
                       {"bbox",
                        {{"min", {s.bboxMin.x, s.bboxMin.y, s.bboxMin.z}},
                         {"max", {s.bboxMax.x, s.bboxMax.y, s.bboxMax.z}}}}};

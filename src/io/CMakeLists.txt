@@ -1,9 +1,11 @@
-# io: file formats (BRL, OBJ/MTL, STL, glTF); bytes in, bytes out, no file system access.
+# io: file formats (BRL, OBJ/MTL, STL, glTF, 3MF); bytes in, bytes out, no file system access.
 add_library(bl_io STATIC
   brl.cpp
   obj.cpp
   stl.cpp
   gltf.cpp
+  threemf.cpp
+  zip_writer.cpp
   formats.cpp
 )
 target_link_libraries(bl_io PUBLIC bl_core)

@@ -59,7 +59,7 @@ struct ExportInput {
 };
 
 struct FileFormat {
-  const char* id;          // "brl", "obj", "stl", "stl-ascii", "glb", "gltf"
+  const char* id;          // "brl", "obj", "stl", "stl-ascii", "glb", "gltf", "3mf"
   const char* label;       // for menus
   const char* extension;   // ".brl"
   Result<LoadedModel> (*read)(const Bytes& bytes);                                   // null: cannot read
@@ -85,6 +85,7 @@ Result<std::vector<OutputFile>> writeStlBinary(const ExportInput& in, const Expo
 Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const ExportOptions& o);
 Result<std::vector<OutputFile>> writeGlb(const ExportInput& in, const ExportOptions& o);
 Result<std::vector<OutputFile>> writeGltf(const ExportInput& in, const ExportOptions& o);
+Result<std::vector<OutputFile>> writeThreeMf(const ExportInput& in, const ExportOptions& o);
 
 // A BRL type 1 file written a piece at a time (the browser's autosave: a slice per frame, so a
 // big model never holds the page). begin() takes a copy of the cubes, so edits made while it

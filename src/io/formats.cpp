@@ -14,6 +14,7 @@ const std::vector<FileFormat>& formats() {
       {"stl-ascii", "STL, ASCII (.stl)", ".stl", nullptr, &writeStlAscii},
       {"glb", "glTF 2.0, binary (.glb)", ".glb", nullptr, &writeGlb},
       {"gltf", "glTF 2.0, embedded (.gltf)", ".gltf", nullptr, &writeGltf},
+      {"3mf", "3MF, for 3D printing (.3mf)", ".3mf", nullptr, &writeThreeMf},
   };
   return all;
 }

@@ -1,6 +1,7 @@
 # Exports checked by independent tools: every example at subdivision levels 0, 1, 2 is
 # converted by bricklayer-cli and checked with the Khronos glTF validator (node), admesh
-# (STL, `admesh -e` only: it never repairs) and the CLI's own `info` (OBJ re-imported).
+# (STL, `admesh -e` only: it never repairs), lib3mf (3MF, through check_3mf) and the CLI's own
+# `info` (OBJ re-imported).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(BL_NODE node)
 find_program(BL_ADMESH admesh)
@@ -8,13 +9,28 @@ set(BL_NODE_MODULES ${PROJECT_SOURCE_DIR}/tests/node_modules)
 set(BL_EXPORT_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/check_export.py)
 set(BL_EXPORT_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
 
+# check_3mf reads a 3MF file with lib3mf (Debian's lib3mf-dev, 1.8) and prints what it found.
+# Only lib3MF.so is linked: its pkg-config file also names -lzip and -lz, whose -dev packages
+# the library itself does not need.
+find_path(LIB3MF_INCLUDE_DIR Model/COM/NMR_DLLInterfaces.h PATH_SUFFIXES lib3mf)
+find_library(LIB3MF_LIBRARY 3MF)
+if(LIB3MF_INCLUDE_DIR AND LIB3MF_LIBRARY)
+  add_executable(check_3mf ${CMAKE_CURRENT_SOURCE_DIR}/check_3mf.cpp)
+  target_include_directories(check_3mf PRIVATE ${LIB3MF_INCLUDE_DIR})
+  target_link_libraries(check_3mf PRIVATE ${LIB3MF_LIBRARY} nlohmann_json::nlohmann_json)
+  set(BL_CHECK_3MF $<TARGET_FILE:check_3mf>)
+else()
+  message(STATUS "lib3mf not found (Debian lib3mf-dev): the 3MF export checks will fail")
+  set(BL_CHECK_3MF "")
+endif()
+
 # ... and a model of edge and corner contacts, whose split vertices must survive every export.
 file(GLOB BL_EXAMPLE_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.brl)
 list(APPEND BL_EXAMPLE_MODELS ${PROJECT_SOURCE_DIR}/tests/data/contacts.brl)
 foreach(model_file ${BL_EXAMPLE_MODELS})
   get_filename_component(model ${model_file} NAME_WE)
   foreach(level 0 1 2)
-    set(kinds info glb gltf stl stl-ascii obj)
+    set(kinds info glb gltf stl stl-ascii obj 3mf)
     if(level EQUAL 0)
       list(APPEND kinds stl-scaled brl)
     endif()
@@ -23,7 +39,7 @@ foreach(model_file ${BL_EXAMPLE_MODELS})
                COMMAND ${Python3_EXECUTABLE} ${BL_EXPORT_CHECK}
                        --cli $<TARGET_FILE:bricklayer-cli> --model ${model_file} --level ${level} --kind ${kind}
                        --out ${BL_EXPORT_OUT} --node "${BL_NODE}" --admesh "${BL_ADMESH}"
-                       --node-modules ${BL_NODE_MODULES}
+                       --node-modules ${BL_NODE_MODULES} --check-3mf "${BL_CHECK_3MF}"
                        --validator ${CMAKE_CURRENT_SOURCE_DIR}/validate-gltf.mjs)
       set_tests_properties(export.${model}.L${level}.${kind} PROPERTIES LABELS exports TIMEOUT 120)
     endforeach()

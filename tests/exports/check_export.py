@@ -12,13 +12,22 @@ kinds:
   obj         OBJ + MTL: faces written v//vn, .mtl beside it; read back by `info`, the same
               vertices, edges, faces and topology, the same volume
   brl         BRL type 1 written back is the same model (info identical, bytes stable)
+  3mf         3MF package (zip: the three parts, their CRCs, the StartPart relationship, the
+              core namespace) read by lib3mf (check_3mf, strict): one object of type model, one
+              build item, the triangles of `info`, closed with every edge in two triangles of
+              opposite orientation, volume positive and == `info`'s (to 1e-6 at level 0, 5e-3
+              above: non-planar quads, triangulated differently), +Z up (bbox =
+              info's turned y -> z), unit millimeter, the colours of `info` as #RRGGBBAA; at
+              level 0 also with --scale 0.5 (volume cubes / 8)
 """
 import argparse
 import json
+import math
 import os
 import re
 import subprocess
 import sys
+import zipfile
 
 
 def fail(msg):
@@ -83,9 +92,85 @@ def check_stl(path, base, ns, volume=None):
     print(f"{path}: admesh facets {a['facets']:g}, disconnected 0/0/0, backwards 0, volume {a['volume']}")
 
 
+THREEMF_PARTS = ["[Content_Types].xml", "_rels/.rels", "3D/3dmodel.model"]
+
+
+def check_3mf_package(path):
+    """The OPC zip itself, read by Python's zipfile (independent of lib3mf's libzip)."""
+    with zipfile.ZipFile(path) as z:
+        names = z.namelist()
+        if sorted(names) != sorted(THREEMF_PARTS):
+            fail(f"{path}: parts {names}, expected {THREEMF_PARTS}")
+        bad = z.testzip()
+        if bad:
+            fail(f"{path}: CRC-32 of {bad} is wrong")
+        rels = z.read("_rels/.rels").decode()
+        if 'Target="/3D/3dmodel.model"' not in rels or \
+                'Type="http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel"' not in rels:
+            fail(f"{path}: no StartPart relationship to /3D/3dmodel.model:\n{rels}")
+        model = z.read("3D/3dmodel.model").decode()
+        if 'xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02"' not in model[:400]:
+            fail(f"{path}: the model is not in the 3MF core namespace")
+        return model
+
+
+def hex_colour(rgba):
+    return "#" + "".join(f"{math.floor(min(max(v, 0.0), 1.0) * 255 + 0.5):02X}" for v in rgba)  # half up, as lround
+
+
+def check_3mf(path, base, ns, scale):
+    """`scale` millimetres per cube."""
+    if not ns.check_3mf or not os.path.exists(ns.check_3mf):
+        fail("check_3mf was not built: lib3mf is not installed (Debian package lib3mf-dev)")
+    check_3mf_package(path)
+    p = run([ns.check_3mf, path])
+    try:
+        r = json.loads(p.stdout)
+    except json.JSONDecodeError:
+        fail(f"check_3mf printed no JSON: {p.stdout!r} {p.stderr!r}")
+    if p.returncode != 0 or "error" in r:
+        fail(f"lib3mf cannot read {path}: {r.get('error', p.stderr)}")
+    problems = []
+
+    def expect(key, want):
+        if r.get(key) != want:
+            problems.append(f"{key} {r.get(key)!r}, expected {want!r}")
+
+    for key, want in (("warnings", 0), ("objects", 1), ("meshObjects", 1), ("buildItems", 1),
+                      ("transformedItems", 0), ("objectType", "model"), ("unit", "millimeter"),
+                      ("triangles", base["triangles"]), ("vertices", base["vertices"]), ("degenerate", 0),
+                      ("badEdges", 0), ("closed", True), ("uncolored", 0), ("mixedColorTriangles", 0)):
+        expect(key, want)
+    # Level 0: exactly the cubes. Subdivided quads are not planar, so there the volume depends on
+    # the diagonal each is cut along (info's is a fan from corner 0, the file's the shorter
+    # diagonal): up to 1.2e-3 apart (the sphere at level 1). The bounding box below is exact.
+    volume = base["volume"] * scale ** 3
+    tolerance = 1e-6 if ns.level == 0 else 5e-3
+    if not r["volume"] > 0 or abs(r["volume"] - volume) > tolerance * volume:
+        problems.append(f"volume {r['volume']}, expected {volume} (positive: triangles facing outward)")
+    # +Z up: the file's (x, y, z) is the model's (x, -z, y).
+    s = scale
+    lo, hi = base["bbox"]["min"], base["bbox"]["max"]
+    want_lo = [lo[0] * s, -hi[2] * s, lo[1] * s]
+    want_hi = [hi[0] * s, -lo[2] * s, hi[1] * s]
+    got_lo, got_hi = r["bbox"]["min"], r["bbox"]["max"]
+    if any(abs(a - b) > 1e-5 * max(1.0, abs(b)) for a, b in zip(got_lo + got_hi, want_lo + want_hi)):
+        problems.append(f"bbox {got_lo}..{got_hi}, expected {want_lo}..{want_hi} (+Z up)")
+    colours = sorted({hex_colour(c) for c in base["colors"]})
+    if r["colors"] != colours:
+        problems.append(f"colours {r['colors']}, expected {colours}")
+    if problems:
+        fail(f"{path}: " + "; ".join(problems))
+    size = [round(b - a, 6) for a, b in zip(got_lo, got_hi)]
+    print(f"{path}: lib3mf: {r['triangles']} triangles, {r['vertices']} vertices, closed and outward, "
+          f"volume {r['volume']:.6g} mm^3, size {size} mm (z up), {len(r['colors'])} colours")
+    return r
+
+
 def main():
     ap = argparse.ArgumentParser()
-    for opt in ("--cli", "--model", "--kind", "--out", "--node", "--admesh", "--node-modules", "--validator"):
+    for opt in ("--cli", "--model", "--kind", "--out", "--node", "--admesh", "--node-modules", "--validator",
+                "--check-3mf"):
         ap.add_argument(opt, default="")
     ap.add_argument("--level", type=int, default=0)
     ns = ap.parse_args()
@@ -171,6 +256,18 @@ def main():
         if info(path, ns) != base:
             fail("BRL read back differs")
         print(f"{path}: type 1, stable, same model")
+    elif kind == "3mf":
+        path = os.path.join(out, f"{name}.3mf")
+        cli(["convert", ns.model, path] + sub, ns)
+        r = check_3mf(path, base, ns, scale=1.0)
+        if name == "chair" and ns.level == 0:
+            size = [b - a for a, b in zip(r["bbox"]["min"], r["bbox"]["max"])]
+            if size != [4, 4, 9]:
+                fail(f"the chair is {size} mm, expected 4 x 4 wide and 9 high in z")
+        if ns.level == 0:
+            half = os.path.join(out, f"{name}-half.3mf")
+            cli(["convert", ns.model, half, "--scale", "0.5"], ns)
+            check_3mf(half, base, ns, scale=0.5)
     else:
         fail(f"unknown kind {kind}")
     print("PASS")
