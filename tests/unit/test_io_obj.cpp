@@ -208,7 +208,7 @@ TEST_CASE("exporters refuse empty models and bad scales", "[io]") {
   io::ExportInput in;
   in.mesh = &empty;
   io::ExportOptions o;
-  for (auto fn : {&io::writeObj, &io::writeStlBinary, &io::writeStlAscii, &io::writeGlb, &io::writeGltf}) {
+  for (auto fn : {&io::writeObj, &io::writeStlBinary, &io::writeStlAscii, &io::writeGlb, &io::writeGltf, &io::writeThreeMf}) {
     auto r = fn(in, o);
     REQUIRE_FALSE(r.ok());
     REQUIRE(r.error().find("empty") != std::string::npos);
@@ -229,7 +229,8 @@ TEST_CASE("format registry", "[io]") {
   REQUIRE(io::formatForFileName("x.fbx") == nullptr);
   REQUIRE(io::formatForFileName("dir.v2/x") == nullptr);
   REQUIRE(io::formatById("stl-ascii") != nullptr);
-  REQUIRE(io::formats().size() == 6);
+  REQUIRE(std::string(io::formatForFileName("x.3MF")->id) == "3mf");
+  REQUIRE(io::formats().size() == 7);
   auto r = io::readModel(bytesOf("solid x\n"), "x.stl");
   REQUIRE_FALSE(r.ok());
   REQUIRE_FALSE(io::readModel({}, "x.fbx").ok());
