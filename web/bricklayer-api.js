@@ -118,7 +118,7 @@
   }
 
   const exportFiles = guarded(function (format, options) {
-    if (typeof format !== 'string' || !format) return err('export needs a format: glb, gltf, obj, stl, stl-ascii or brl');
+    if (typeof format !== 'string' || !format) return err('export needs a format: glb, gltf, obj, stl, stl-ascii, 3mf or brl');
     const result = withString(format, function (fp) {
       return withString(optionsText(options), function (op) { return takeJson(Module._bl_export(fp, op)); });
     });

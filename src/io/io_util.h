@@ -223,6 +223,13 @@ inline void triangulateFace(const PolyMesh& m, size_t f, std::vector<uint32_t>& 
   for (uint32_t i = 1; i + 1 < n; ++i) tris.insert(tris.end(), {0, i, i + 1});
 }
 
+// How many triangles triangulateFace() makes of all faces.
+inline size_t triangleCount(const PolyMesh& m) {
+  size_t n = 0;
+  for (size_t f = 0; f < m.faceCount(); ++f) n += m.faceSize(f) - 2;
+  return n;
+}
+
 inline Status checkExportMesh(const ExportInput& in, const ExportOptions& o) {
   Status s = checkScale(o);
   if (!s.ok()) return s;

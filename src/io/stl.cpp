@@ -45,8 +45,7 @@ Result<std::vector<OutputFile>> writeStlBinary(const ExportInput& in, const Expo
   Status s = detail::checkExportMesh(in, o);
   if (!s.ok()) return R::fail(s.error);
   const PolyMesh& m = *in.mesh;
-  size_t triCount = 0;
-  for (size_t f = 0; f < m.faceCount(); ++f) triCount += m.faceSize(f) - 2;
+  const size_t triCount = detail::triangleCount(m);
   if (triCount > 0xffffffffu) return R::fail("export: too many triangles for STL");
   OutputFile file{o.baseName + ".stl", {}};
   Bytes& b = file.bytes;
@@ -76,8 +75,7 @@ Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const Expor
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r') c = '_';
   detail::TextOut out(file.bytes);
   out << "solid " << name << '\n';
-  size_t triCount = 0;
-  for (size_t f = 0; f < in.mesh->faceCount(); ++f) triCount += in.mesh->faceSize(f) - 2;
+  const size_t triCount = detail::triangleCount(*in.mesh);
   out.reserve(triCount * 260);
   auto f3 = [&](const glm::vec3& v) { out << v.x << ' ' << v.y << ' ' << v.z; };
   forEachTriangle(*in.mesh, o.scale, [&](const Tri& t) {

@@ -75,8 +75,7 @@ Result<std::vector<OutputFile>> writeThreeMf(const ExportInput& in, const Export
   Status s = detail::checkExportMesh(in, o);
   if (!s.ok()) return R::fail(s.error);
   const PolyMesh& m = *in.mesh;
-  size_t triCount = 0;
-  for (size_t f = 0; f < m.faceCount(); ++f) triCount += m.faceSize(f) - 2;
+  const size_t triCount = detail::triangleCount(m);
   if (triCount > kMaxMeshFaces)
     return R::fail("export: " + std::to_string(triCount) + " triangles are too many for 3MF (at most " +
                    std::to_string(kMaxMeshFaces) + ")");

@@ -113,7 +113,7 @@ Result<ExportRequest> exportRequestFromJson(const std::string& format, const Jso
   ExportRequest req;
   req.format = format;
   const io::FileFormat* fmt = io::formatById(format);
-  if (!fmt || !fmt->write) return R::fail("unknown export format '" + format + "' (brl, obj, stl, stl-ascii, glb, gltf)");
+  if (!fmt || !fmt->write) return R::fail("unknown export format '" + format + "' (brl, obj, stl, stl-ascii, glb, gltf, 3mf)");
   if (options.is_null()) return req;
   if (!options.is_object()) return R::fail("export options must be an object");
   for (auto it = options.begin(); it != options.end(); ++it) {

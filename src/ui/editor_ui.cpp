@@ -458,6 +458,9 @@ void EditorUi::menuBar() {
       if (ImGui::MenuItem("STL")) exportAs("stl");
       record("file.export_stl");
       tipText("Binary STL for 3D printing (one unit = one millimetre in most slicers)");
+      if (ImGui::MenuItem("3MF")) exportAs("3mf");
+      record("file.export_3mf");
+      tipText("3MF for 3D printing: one cube = 1 mm, +Z up, with the face colours");
       if (ImGui::MenuItem("GLB")) exportAs("glb");
       record("file.export_glb");
       tipText("glTF binary with vertex colours: Blender, three.js, model viewers");
@@ -1095,7 +1098,7 @@ void EditorUi::dialogs() {
     if (ImGui::Begin("About Bricklayer", &showAbout_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
       ImGui::TextUnformatted("Bricklayer - low-poly modelling with cubes");
       ImGui::TextUnformatted("Cubes, Catmull-Clark subdivision with face / edge / vertex factors,");
-      ImGui::TextUnformatted("post-processing of the free mesh; export OBJ, STL and glTF.");
+      ImGui::TextUnformatted("post-processing of the free mesh; export OBJ, STL, glTF and 3MF.");
       ImGui::TextDisabled("After the thesis' cube modeller (Qt), rebuilt with SDL2 + Dear ImGui.");
     }
     ImGui::End();

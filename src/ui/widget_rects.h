@@ -9,7 +9,7 @@ namespace bl::ui {
 // Ids (a widget inside a closed menu or tab is not drawn, so it is absent until opened):
 //  menus     menu.File menu.Edit menu.View menu.Help
 //  File      file.new file.open file.save file.save_as file.import_obj file.export (submenu)
-//            file.export_obj file.export_stl file.export_glb
+//            file.export_obj file.export_stl file.export_3mf file.export_glb
 //  Edit      edit.undo edit.redo edit.extrude edit.delete edit.mirror (submenu) edit.mirror_x/_y/_z
 //            edit.select_all edit.select_none edit.build_mode
 //  View      view.solid view.wireframe view.bbox view.grid view.axes view.cube_edges view.subdiv_edges

@@ -8,36 +8,11 @@ import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import {
-  openEditor, click, hover, menu, rects, stats, debug, screenshot, saveDownload, root, nextFrames, waitForWidget,
+  openEditor, click, menu, stats, debug, screenshot, saveDownload, root, nextFrames, exportThroughMenu,
 } from './helpers.mjs';
 
 const require = createRequire(import.meta.url);
 const validator = require('../node_modules/gltf-validator');
-
-async function exportThroughMenu(page, itemId, count = 1) {
-  const downloads = [];
-  const seen = new Promise((resolve) => {
-    page.on('download', function onDownload(d) {
-      downloads.push(d);
-      if (downloads.length === count) { page.off('download', onDownload); resolve(); }
-    });
-  });
-  await click(page, 'menu.File');
-  // The Export submenu opens on hover. (Its rect is only recorded while it is open, so it is
-  // found one row below "Import OBJ..." when it is not in the table yet.)
-  const all = await rects(page);
-  const exportItem = all.find((r) => r.id === 'file.export');
-  if (exportItem) {
-    await hover(page, 'file.export');
-  } else {
-    const above = await waitForWidget(page, 'file.import_obj');
-    await page.mouse.move(above.x + above.w / 2, above.y + above.h * 1.5);
-    await nextFrames(page, 3);
-  }
-  await click(page, itemId);
-  await Promise.race([seen, new Promise((_, reject) => setTimeout(() => reject(new Error(`no download from ${itemId}`)), 15000))]);
-  return downloads;
-}
 
 test('File > Export GLB, OBJ, STL', async () => {
   const { browser, page, errors } = await openEditor();

@@ -182,6 +182,32 @@ export async function saveDownload(download, name) {
   return file;
 }
 
+// File > Export > itemId: the `count` downloads it starts (OBJ gives two files).
+export async function exportThroughMenu(page, itemId, count = 1) {
+  const downloads = [];
+  const seen = new Promise((resolve) => {
+    page.on('download', function onDownload(d) {
+      downloads.push(d);
+      if (downloads.length === count) { page.off('download', onDownload); resolve(); }
+    });
+  });
+  await click(page, 'menu.File');
+  // The Export submenu opens on hover. (Its rect is only recorded while it is open, so it is
+  // found one row below "Import OBJ..." when it is not in the table yet.)
+  const all = await rects(page);
+  const exportItem = all.find((r) => r.id === 'file.export');
+  if (exportItem) {
+    await hover(page, 'file.export');
+  } else {
+    const above = await waitForWidget(page, 'file.import_obj');
+    await page.mouse.move(above.x + above.w / 2, above.y + above.h * 1.5);
+    await nextFrames(page, 3);
+  }
+  await click(page, itemId);
+  await Promise.race([seen, new Promise((_, reject) => setTimeout(() => reject(new Error(`no download from ${itemId}`)), 15000))]);
+  return downloads;
+}
+
 // ---- pixels: a PNG screenshot decoded with node's zlib (8-bit RGB/RGBA, no interlace, as
 // Chromium writes them), to check colours the user sees.
 export function decodePng(buf) {

@@ -16,9 +16,9 @@ kinds:
               core namespace) read by lib3mf (check_3mf, strict): one object of type model, one
               build item, the triangles of `info`, closed with every edge in two triangles of
               opposite orientation, volume positive and == `info`'s (to 1e-6 at level 0, 5e-3
-              above: non-planar quads, triangulated differently), +Z up (bbox =
-              info's turned y -> z), unit millimeter, the colours of `info` as #RRGGBBAA; at
-              level 0 also with --scale 0.5 (volume cubes / 8)
+              above: non-planar quads, triangulated differently), +Z up (bbox = info's turned
+              y -> z), unit millimeter, the colours of `info` as #RRGGBBAA; at level 0 also
+              with --scale 0.5 (volume cubes / 8)
 """
 import argparse
 import json
@@ -75,21 +75,6 @@ def admesh(path, ns):
         "backwards": number("Backwards edges"),
         "volume": number("Volume"),
     }
-
-
-def check_stl(path, base, ns, volume=None):
-    text, a = admesh(path, ns)
-    problems = []
-    for k in ("d1", "d2", "d3", "backwards"):
-        if a[k] != 0:
-            problems.append(f"{k} = {a[k]:g}")
-    if a["facets"] != base["triangles"]:
-        problems.append(f"{a['facets']:g} facets, expected {base['triangles']}")
-    if volume is not None and abs(a["volume"] - volume) >= 1e-3:
-        problems.append(f"volume {a['volume']} != {volume}")
-    if problems:
-        fail(f"{path}: " + "; ".join(problems) + "\n" + text)
-    print(f"{path}: admesh facets {a['facets']:g}, disconnected 0/0/0, backwards 0, volume {a['volume']}")
 
 
 THREEMF_PARTS = ["[Content_Types].xml", "_rels/.rels", "3D/3dmodel.model"]
@@ -165,6 +150,21 @@ def check_3mf(path, base, ns, scale):
     print(f"{path}: lib3mf: {r['triangles']} triangles, {r['vertices']} vertices, closed and outward, "
           f"volume {r['volume']:.6g} mm^3, size {size} mm (z up), {len(r['colors'])} colours")
     return r
+
+
+def check_stl(path, base, ns, volume=None):
+    text, a = admesh(path, ns)
+    problems = []
+    for k in ("d1", "d2", "d3", "backwards"):
+        if a[k] != 0:
+            problems.append(f"{k} = {a[k]:g}")
+    if a["facets"] != base["triangles"]:
+        problems.append(f"{a['facets']:g} facets, expected {base['triangles']}")
+    if volume is not None and abs(a["volume"] - volume) >= 1e-3:
+        problems.append(f"volume {a['volume']} != {volume}")
+    if problems:
+        fail(f"{path}: " + "; ".join(problems) + "\n" + text)
+    print(f"{path}: admesh facets {a['facets']:g}, disconnected 0/0/0, backwards 0, volume {a['volume']}")
 
 
 def main():
