@@ -4,8 +4,8 @@
 // triangles; split contact vertices stay split, so every edge has exactly two triangles),
 // quads are cut into triangles, counter-clockwise from outside as 3MF requires. Colours are
 // core base materials, one per distinct face colour, named by each triangle's pid/p1: the
-// core specification's own way, which every 3MF reader must handle (lib3mf, slicers, Blender's
-// 3MF add-on that reads no extension), rather than the materials extension's colour groups.
+// core specification's own way, which every 3MF reader must handle, rather than the materials
+// extension's colour groups, which a core-only reader skips (lib3mf 1.8.1 reads both alike).
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
