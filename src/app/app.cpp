@@ -62,7 +62,7 @@ App* theApp() { return g_app; }
 const char* appUsage() {
   return "usage: bricklayer [--open model.brl] [--run '{\"op\":...}']... [--screenshot out.png]\n"
          "                  [--size WIDTHxHEIGHT] [--frames N]\n"
-         "  --open FILE        open a .brl or .obj at start (default: examples/spaceship.brl)\n"
+         "  --open FILE        open a .brl, .obj, .glb, .gltf or .stl at start (default: examples/spaceship.brl)\n"
          "  --run JSON         run a command after opening (repeatable), e.g. '{\"op\":\"setSubdivLevel\",\"level\":2}'\n"
          "  --screenshot PNG   render a few frames, save the window as PNG and quit\n"
          "                     (windowless: SDL_VIDEODRIVER=offscreen bricklayer --screenshot out.png)\n"

@@ -76,7 +76,7 @@ struct Model {
 
 Model load(const std::string& path, int subdiv) {
   const bl::io::FileFormat* fmt = bl::io::formatForFileName(path);
-  if (!fmt || !fmt->read) fail("unknown input file type: " + path + " (expected .brl or .obj)");
+  if (!fmt || !fmt->read) fail("unknown input file type: " + path + " (expected .brl, .obj, .glb, .gltf or .stl)");
   bl::io::Bytes bytes = readFile(path);
   bl::Result<bl::io::LoadedModel> r = fmt->read(bytes);
   if (!r.ok()) fail(path + ": " + r.error());

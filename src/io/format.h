@@ -18,7 +18,7 @@ namespace bl::io {
 
 using Bytes = std::vector<uint8_t>;
 
-// What a reader gives: a cube model (BRL type 1) or a free mesh (BRL type 2, OBJ).
+// What a reader gives: a cube model (BRL type 1) or a free mesh (BRL type 2, OBJ, STL, glTF).
 struct LoadedModel {
   std::optional<CubeGrid> cubes;
   std::optional<PolyMesh> mesh;
@@ -50,6 +50,7 @@ double fileUnitsPerCube(const ExportOptions& o, LengthUnit fileUnit);
 // A point (or a direction) of the model in the file's axes: +Y up as it is, or turned so that
 // +Y goes to +Z (x stays, y -> z, z -> -y: a rotation, so faces keep their winding).
 glm::dvec3 toFileAxes(const glm::dvec3& p, UpAxis up);
+glm::dvec3 fromFileAxes(const glm::dvec3& p, UpAxis up);  // the inverse: a file's point in the model's axes
 double metresPer(LengthUnit u);  // 0.001, 0.01, 1
 
 // What a writer is given: the cubes (only BRL type 1 writes them) and the mesh to write.
@@ -79,6 +80,13 @@ Result<LoadedModel> readBrl(const Bytes& bytes);
 Result<LoadedModel> readObj(const Bytes& bytes);
 // OBJ with the text of its .mtl (colours from Kd and d/Tr); mtl may be empty.
 Result<LoadedModel> readObjWithMtl(const Bytes& obj, const Bytes& mtl);
+// STL, binary or ASCII (told apart by the size rule 84 + 50 n, not by "solid"), +Z up; equal
+// positions welded, one colour.
+Result<LoadedModel> readStl(const Bytes& bytes);
+// glTF 2.0: a .glb, or a .gltf whose buffers are data: URIs (external files are refused);
+// the triangles of the default scene with node transforms, colours from the materials.
+Result<LoadedModel> readGltf(const Bytes& bytes);
+Result<LoadedModel> readGlb(const Bytes& bytes);  // the same, for a file that must be a GLB (its magic checked first)
 Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOptions& o);
 Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOptions& o);
 Result<std::vector<OutputFile>> writeStlBinary(const ExportInput& in, const ExportOptions& o);

@@ -10,10 +10,10 @@ const std::vector<FileFormat>& formats() {
   static const std::vector<FileFormat> all = {
       {"brl", "Bricklayer (.brl)", ".brl", &readBrl, &writeBrl},
       {"obj", "Wavefront OBJ + MTL (.obj)", ".obj", &readObj, &writeObj},
-      {"stl", "STL, binary (.stl)", ".stl", nullptr, &writeStlBinary},
-      {"stl-ascii", "STL, ASCII (.stl)", ".stl", nullptr, &writeStlAscii},
-      {"glb", "glTF 2.0, binary (.glb)", ".glb", nullptr, &writeGlb},
-      {"gltf", "glTF 2.0, embedded (.gltf)", ".gltf", nullptr, &writeGltf},
+      {"stl", "STL, binary (.stl)", ".stl", &readStl, &writeStlBinary},
+      {"stl-ascii", "STL, ASCII (.stl)", ".stl", &readStl, &writeStlAscii},
+      {"glb", "glTF 2.0, binary (.glb)", ".glb", &readGlb, &writeGlb},
+      {"gltf", "glTF 2.0, embedded (.gltf)", ".gltf", &readGltf, &writeGltf},
   };
   return all;
 }
@@ -53,10 +53,14 @@ glm::dvec3 toFileAxes(const glm::dvec3& p, UpAxis up) {
   return up == UpAxis::Y ? p : glm::dvec3(p.x, -p.z, p.y);
 }
 
+glm::dvec3 fromFileAxes(const glm::dvec3& p, UpAxis up) {
+  return up == UpAxis::Y ? p : glm::dvec3(p.x, p.z, -p.y);
+}
+
 Result<LoadedModel> readModel(const Bytes& bytes, const std::string& fileName) {
   const FileFormat* f = formatForFileName(fileName);
-  if (!f) return Result<LoadedModel>::fail("unknown file type: " + fileName + " (open .brl or .obj)");
-  if (!f->read) return Result<LoadedModel>::fail(std::string("cannot open ") + f->extension + " files (open .brl or .obj)");
+  if (!f) return Result<LoadedModel>::fail("unknown file type: " + fileName + " (open .brl, .obj, .glb, .gltf or .stl)");
+  if (!f->read) return Result<LoadedModel>::fail(std::string("cannot open ") + f->extension + " files (open .brl, .obj, .glb, .gltf or .stl)");
   return f->read(bytes);
 }
 

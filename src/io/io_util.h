@@ -223,6 +223,78 @@ inline void triangulateFace(const PolyMesh& m, size_t f, std::vector<uint32_t>& 
   for (uint32_t i = 1; i + 1 < n; ++i) tris.insert(tris.end(), {0, i, i + 1});
 }
 
+// A mesh made of triangles given by their corner positions (the STL and glTF readers):
+// corners at bit-equal positions become one vertex (-0 and +0 alike), so the triangles of a
+// closed surface form a connected, closed mesh again. A triangle with two corners at one
+// position has no area and is left out (counted in skipped).
+class TriangleWelder {
+ public:
+  explicit TriangleWelder(PolyMesh& mesh) : mesh_(mesh) {}
+  uint32_t vertex(const glm::dvec3& p) {
+    Key k = keyOf(p);
+    auto [it, fresh] = ids_.emplace(k, uint32_t(mesh_.positions.size()));
+    if (fresh) mesh_.positions.push_back(p + glm::dvec3(0.0));
+    return it->second;
+  }
+  bool tooManyVertices() const { return mesh_.positions.size() > kMaxMeshVertices; }
+  void triangle(uint32_t a, uint32_t b, uint32_t c, const FaceData& fd) {
+    if (a == b || b == c || a == c) {
+      ++skipped;
+      return;
+    }
+    const uint32_t v[3] = {a, b, c};
+    FaceData d = fd;
+    d.source = int32_t(mesh_.faceCount());
+    mesh_.addFace(v, 3, d);
+  }
+  size_t skipped = 0;
+
+ private:
+  struct Key {
+    uint64_t x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
+      h ^= (h >> 29) + k.y * 0xBF58476D1CE4E5B9ull;
+      h ^= (h >> 31) + k.z * 0x94D049BB133111EBull;
+      return size_t(h ^ (h >> 32));
+    }
+  };
+  static Key keyOf(const glm::dvec3& v) {
+    glm::dvec3 c = v + glm::dvec3(0.0);  // -0 -> +0
+    Key k;
+    std::memcpy(&k.x, &c.x, 8);
+    std::memcpy(&k.y, &c.y, 8);
+    std::memcpy(&k.z, &c.z, 8);
+    return k;
+  }
+  PolyMesh& mesh_;
+  std::unordered_map<Key, uint32_t, KeyHash> ids_;
+};
+
+// Faces of a mesh read from triangles: flat unless the file says smooth (the editor's Block
+// preset, as OBJ faces without a smoothing group).
+inline FaceData triangleFace(const Rgba& colour, bool smooth) {
+  FaceData fd;
+  fd.color = colour;
+  fd.smooth = smooth;
+  fd.factors = presetFactors(smooth ? Preset::Sphere : Preset::Block);
+  fd.hasCube = false;
+  return fd;
+}
+
+// A third-party parser's message on one line, at most 300 characters (tinygltf's may quote a
+// whole data: URI).
+inline std::string oneLine(std::string e, const char* fallback) {
+  while (!e.empty() && (e.back() == '\n' || e.back() == '\r' || e.back() == ' ')) e.pop_back();
+  for (char& c : e)
+    if (c == '\n' || c == '\r') c = ' ';
+  if (e.size() > 300) e = e.substr(0, 297) + "...";
+  return e.empty() ? std::string(fallback) : e;
+}
+
 inline Status checkExportMesh(const ExportInput& in, const ExportOptions& o) {
   Status s = checkScale(o);
   if (!s.ok()) return s;

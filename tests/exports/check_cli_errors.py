@@ -45,7 +45,7 @@ def main():
         (["convert", ship, out + ".glb", "--bogus"], "unknown option"),
         (["convert", os.path.join(ns.out, "missing.brl"), out + ".glb"], "cannot open"),
         (["convert", fbx, out + ".glb"], "unknown input file type"),
-        (["convert", stl_in, out + ".glb"], "unknown input file type"),
+        (["convert", stl_in, out + ".glb"], "no triangles"),
         (["convert", ship, out + ".xyz"], "unknown output file type"),
         (["convert", ship, out + ".glb", "--subdiv", "9"], "--subdiv"),
         (["convert", ship, out + ".glb", "--subdiv"], "needs a value"),
