@@ -128,7 +128,7 @@ int cmdConvert(const std::vector<std::string>& args) {
   if (pos.size() != 2) fail(std::string("convert needs IN and OUT; ") + kUsage, 2);
   const std::string& out = pos[1];
   const bl::io::FileFormat* fmt = bl::io::formatForFileName(out);
-  if (!fmt || !fmt->write) fail("unknown output file type: " + out + " (expected .brl .obj .stl .glb .gltf)");
+  if (!fmt || !fmt->write) fail("unknown output file type: " + out + " (expected .brl .obj .stl .glb .gltf .fbx)");
   if (ascii) {
     if (std::string(fmt->id) != "stl") fail("--ascii applies to .stl output only");
     fmt = bl::io::formatById("stl-ascii");

@@ -5,6 +5,7 @@ add_library(bl_io STATIC
   stl.cpp
   gltf.cpp
   gltf_read.cpp
+  fbx.cpp
   formats.cpp
 )
 target_link_libraries(bl_io PUBLIC bl_core)

@@ -60,7 +60,7 @@ struct ExportInput {
 };
 
 struct FileFormat {
-  const char* id;          // "brl", "obj", "stl", "stl-ascii", "glb", "gltf"
+  const char* id;          // "brl", "obj", "stl", "stl-ascii", "glb", "gltf", "fbx"
   const char* label;       // for menus
   const char* extension;   // ".brl"
   Result<LoadedModel> (*read)(const Bytes& bytes);                                   // null: cannot read
@@ -93,6 +93,8 @@ Result<std::vector<OutputFile>> writeStlBinary(const ExportInput& in, const Expo
 Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const ExportOptions& o);
 Result<std::vector<OutputFile>> writeGlb(const ExportInput& in, const ExportOptions& o);
 Result<std::vector<OutputFile>> writeGltf(const ExportInput& in, const ExportOptions& o);
+// FBX 7.4 binary: +Y up (or +Z when asked), one file unit = one metre (UnitScaleFactor 100).
+Result<std::vector<OutputFile>> writeFbx(const ExportInput& in, const ExportOptions& o);
 
 // A BRL type 1 file written a piece at a time (the browser's autosave: a slice per frame, so a
 // big model never holds the page). begin() takes a copy of the cubes, so edits made while it

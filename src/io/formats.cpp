@@ -14,6 +14,7 @@ const std::vector<FileFormat>& formats() {
       {"stl-ascii", "STL, ASCII (.stl)", ".stl", &readStl, &writeStlAscii},
       {"glb", "glTF 2.0, binary (.glb)", ".glb", &readGlb, &writeGlb},
       {"gltf", "glTF 2.0, embedded (.gltf)", ".gltf", &readGltf, &writeGltf},
+      {"fbx", "FBX 7.4, binary (.fbx)", ".fbx", nullptr, &writeFbx},
   };
   return all;
 }

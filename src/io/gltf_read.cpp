@@ -271,8 +271,7 @@ Status addPrimitive(const tg::Model& m, const tg::Primitive& p, const glm::dmat4
   for (size_t i = 0; i < pos->count; ++i) {
     glm::dvec4 q = world * glm::dvec4(pos->get(i, 0), pos->get(i, 1), pos->get(i, 2), 1.0);
     glm::dvec3 p3(q);
-    if (!std::isfinite(p3.x) || !std::isfinite(p3.y) || !std::isfinite(p3.z))
-      return Status::fail("gltf: POSITION " + std::to_string(i) + " is not finite (after the node transforms)");
+    if (!detail::finiteAsFloat(p3)) return Status::fail("gltf: POSITION " + std::to_string(i) + " is beyond the float range after the node transforms");
     vertex[i] = weld.vertex(p3);
   }
   if (weld.tooManyVertices()) return Status::fail("gltf: too many vertices (at most " + std::to_string(kMaxMeshVertices) + ")");

@@ -223,6 +223,11 @@ inline void triangulateFace(const PolyMesh& m, size_t f, std::vector<uint32_t>& 
   for (uint32_t i = 1; i + 1 < n; ++i) tris.insert(tris.end(), {0, i, i + 1});
 }
 
+// Positions the readers accept: what the writers can write as floats.
+inline bool finiteAsFloat(const glm::dvec3& p) {
+  return std::isfinite(float(p.x)) && std::isfinite(float(p.y)) && std::isfinite(float(p.z));
+}
+
 // A mesh made of triangles given by their corner positions (the STL and glTF readers):
 // corners at bit-equal positions become one vertex (-0 and +0 alike), so the triangles of a
 // closed surface form a connected, closed mesh again. A triangle with two corners at one

@@ -106,8 +106,9 @@ R readAscii(const Bytes& b) {
   };
   auto number = [&](double& out) -> std::string {
     std::string_view w = word();
-    if (detail::parseNumber(w.data(), w.size(), out) && std::isfinite(out)) return {};
-    return at() + "expected a number, found " + quote(w);
+    if (!detail::parseNumber(w.data(), w.size(), out) || !std::isfinite(out)) return at() + "expected a number, found " + quote(w);
+    if (!std::isfinite(float(out))) return at() + "number beyond the float range: " + quote(w);
+    return {};
   };
 
   PolyMesh mesh;

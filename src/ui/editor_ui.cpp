@@ -20,6 +20,8 @@ namespace {
 const char* const kModeNames[6] = {"none", "vertex", "edge", "face", "body", "all"};
 const char* const kModeLabels[6] = {"None", "Vertex", "Edge", "Face", "Body", "All"};
 const ImVec4 kErrorColor(1.0f, 0.32f, 0.28f, 1.0f);
+// What File > Open (and Ctrl+O) offers: every format with a reader (io/formats.cpp).
+const char* const kOpenableFiles = ".brl,.obj,.glb,.gltf,.stl";
 }  // namespace
 
 std::string widgetRectsJson(const std::vector<WidgetRect>& rects) {
@@ -433,9 +435,9 @@ void EditorUi::menuBar() {
     if (ImGui::MenuItem("New", shortcut("new"))) newDocument();
     record("file.new");
     tip("new");
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) openDialog(".brl,.obj");
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) openDialog(kOpenableFiles);
     record("file.open");
-    tipText("Open a .brl model or an .obj mesh");
+    tipText("Open a .brl model, or an .obj, .glb, .gltf or .stl mesh (for post-processing)");
     if (ImGui::MenuItem("Save .brl", "Ctrl+S")) saveDocument();
     record("file.save");
     tipText("Save the model as <name>.brl");
@@ -446,9 +448,9 @@ void EditorUi::menuBar() {
     record("file.save_as");
     tipText("Save the model under a new name");
     ImGui::Separator();
-    if (ImGui::MenuItem("Import OBJ...")) openDialog(".obj");
+    if (ImGui::MenuItem("Import mesh...")) openDialog(".obj,.glb,.gltf,.stl");
     record("file.import_obj");
-    tipText("Open an OBJ mesh for post-processing");
+    tipText("Open an OBJ, glTF or STL mesh for post-processing");
     const bool exportOpen = ImGui::BeginMenu("Export");
     record("file.export");
     if (exportOpen) {
@@ -1181,7 +1183,7 @@ void EditorUi::onKey(const KeyPress& press) {
   const bool modelling = editor().phase() == Phase::Modelling;
   // Keys of the application itself (no command behind them).
   if (matches("Ctrl+S", press)) return saveDocument();
-  if (matches("Ctrl+O", press)) return openDialog(".brl,.obj");
+  if (matches("Ctrl+O", press)) return openDialog(kOpenableFiles);
   if (matches("Ctrl+Shift+S", press)) {
     std::snprintf(nameField_, sizeof nameField_, "%s", session_.documentName.c_str());
     wantSaveAs_ = true;

@@ -8,7 +8,7 @@ import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import {
-  openEditor, click, hover, menu, rects, stats, debug, screenshot, saveDownload, root, nextFrames, waitForWidget,
+  openEditor, click, hover, menu, rects, stats, debug, screenshot, saveDownload, root, nextFrames, waitForWidget, openThroughPicker,
 } from './helpers.mjs';
 
 const require = createRequire(import.meta.url);
@@ -95,21 +95,6 @@ test('File > Export GLB, OBJ, STL', async () => {
     await browser.close();
   }
 });
-
-async function openThroughPicker(page, name, buffer) {
-  const chooser = page.waitForEvent('filechooser', { timeout: 10000 });
-  await click(page, 'menu.File');
-  await click(page, 'file.open');
-  const fc = await chooser;
-  await fc.setFiles({ name, mimeType: 'application/octet-stream', buffer });
-  // The file is read asynchronously, then opened on a later frame.
-  for (let i = 0; i < 50; ++i) {
-    await nextFrames(page, 2);
-    const d = await debug(page);
-    if (d.status && d.status.includes(name)) return d;
-  }
-  return debug(page);
-}
 
 function cubeLines(file) {
   return fs.readFileSync(file, 'utf8').split('\n').filter((l) => l.startsWith('cube ')).length;

@@ -245,3 +245,19 @@ export async function tapTool(page, id) {
   if (opener && !shown.some((r) => r.id === id) && shown.some((r) => r.id === opener)) await tap(page, opener);
   return tap(page, id);
 }
+
+// File > Open through the page's file picker with the given bytes; waits until the status bar
+// names the file (it is read asynchronously, then opened on a later frame) and gives _debug().
+export async function openThroughPicker(page, name, buffer) {
+  const chooser = page.waitForEvent('filechooser', { timeout: 10000 });
+  await click(page, 'menu.File');
+  await click(page, 'file.open');
+  const fc = await chooser;
+  await fc.setFiles({ name, mimeType: 'application/octet-stream', buffer });
+  for (let i = 0; i < 50; ++i) {
+    await nextFrames(page, 2);
+    const d = await debug(page);
+    if (d.status && d.status.includes(name)) return d;
+  }
+  return debug(page);
+}

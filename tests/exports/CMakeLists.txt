@@ -30,6 +30,17 @@ foreach(model_file ${BL_EXAMPLE_MODELS})
   endforeach()
 endforeach()
 
+# FBX read back by an independent reader, three.js's FBXLoader (node), against the GLB of the same model.
+foreach(model_file ${BL_EXAMPLE_MODELS})
+  get_filename_component(model ${model_file} NAME_WE)
+  foreach(level 0 1)
+    add_test(NAME export.${model}.L${level}.fbx
+             COMMAND ${BL_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/check-fbx.mjs --cli $<TARGET_FILE:bricklayer-cli>
+                     --model ${model_file} --level ${level} --out ${BL_EXPORT_OUT}/fbx)
+    set_tests_properties(export.${model}.L${level}.fbx PROPERTIES LABELS exports TIMEOUT 120)
+  endforeach()
+endforeach()
+
 # The CLI's behaviour on bad input: non-zero exit and exactly one line on stderr.
 add_test(NAME cli.errors
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_errors.py

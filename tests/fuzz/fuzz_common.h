@@ -1,6 +1,7 @@
 // What the fuzz targets check beyond "no crash": messages name the line, and whatever a
 // reader accepts can be subdivided, analysed and exported without crashing.
 #pragma once
+#include <initializer_list>
 #include <string>
 
 #include "core/shell/shell.h"
@@ -12,6 +13,13 @@ namespace bl::fuzz {
 inline void requireLineMessage(const std::string& e) {
   if (e.empty()) __builtin_trap();
   if (e.find("line ") == std::string::npos && e.find("too large") == std::string::npos) __builtin_trap();
+}
+
+// A reader of binary formats names its format first (and the byte or line where it can).
+inline void requireFormatMessage(const std::string& e, std::initializer_list<const char*> prefixes) {
+  for (const char* p : prefixes)
+    if (e.rfind(p, 0) == 0 && e.size() > std::string(p).size()) return;
+  __builtin_trap();
 }
 
 inline void exerciseMesh(const PolyMesh& m) {

@@ -226,13 +226,16 @@ TEST_CASE("format registry", "[io]") {
   REQUIRE(std::string(io::formatForFileName("dir.v2/x.stl")->id) == "stl");
   REQUIRE(std::string(io::formatForFileName("x.glb")->id) == "glb");
   REQUIRE(std::string(io::formatForFileName("x.gltf")->id) == "gltf");
-  REQUIRE(io::formatForFileName("x.fbx") == nullptr);
+  REQUIRE(std::string(io::formatForFileName("x.FBX")->id) == "fbx");
+  REQUIRE(io::formatForFileName("x.3ds") == nullptr);
   REQUIRE(io::formatForFileName("dir.v2/x") == nullptr);
   REQUIRE(io::formatById("stl-ascii") != nullptr);
-  REQUIRE(io::formats().size() == 6);
+  REQUIRE(io::formats().size() == 7);
   auto r = io::readModel(bytesOf("solid x\n"), "x.stl");
   REQUIRE_FALSE(r.ok());
-  REQUIRE_FALSE(io::readModel({}, "x.fbx").ok());
+  r = io::readModel({}, "x.fbx");
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().find("cannot open .fbx") != std::string::npos);
 }
 
 TEST_CASE("the OBJ + MTL fixture (chair exported by the CLI) reads with its colours", "[io][obj]") {

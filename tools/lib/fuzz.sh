@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (tests/fuzz/*.cpp) with clang and runs each for a bounded time.
-#   tools/lib/fuzz.sh [SECONDS]    (default 15 per target)
+#   tools/lib/fuzz.sh [SECONDS]    (default 15 per target; FUZZ_TARGETS="stl gltf" picks some)
 # No CMake: the needed core + io sources are compiled directly into build/fuzz/.
 # Beyond "no crash" the targets check that errors name the line and that accepted models
 # survive write -> read and can be subdivided and exported (tests/fuzz/fuzz_common.h).
@@ -13,12 +13,13 @@ OUT="$ROOT/build/fuzz"
 CXX="${FUZZ_CXX:-clang++}"
 command -v "$CXX" >/dev/null || { echo "fuzz.sh: $CXX not found (Debian package clang)" >&2; exit 1; }
 [ -f /usr/include/tiny_obj_loader.h ] || { echo "fuzz.sh: tiny_obj_loader.h missing (libtinyobjloader-dev)" >&2; exit 1; }
+[ -f /usr/include/tiny_gltf.h ] || { echo "fuzz.sh: tiny_gltf.h missing (libtinygltf-dev)" >&2; exit 1; }
 mkdir -p "$OUT/artifacts"
 
 FLAGS=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -DFMT_HEADER_ONLY -I"$ROOT/src")
 SOURCES=(core/types.cpp core/grid/cube_grid.cpp core/mesh/poly_mesh.cpp core/mesh/normals.cpp core/shell/shell.cpp
          core/subdiv/topology.cpp core/subdiv/rules.cpp core/subdiv/refine.cpp
-         io/brl.cpp io/obj.cpp io/stl.cpp io/gltf.cpp io/formats.cpp)
+         io/brl.cpp io/obj.cpp io/stl.cpp io/gltf.cpp io/gltf_read.cpp io/fbx.cpp io/formats.cpp)
 
 # Compile the library sources once (objects without the fuzzer main).
 OBJS=()
@@ -34,13 +35,14 @@ for s in "${SOURCES[@]}"; do
 done
 
 status=0
-for target in brl obj; do
+for target in ${FUZZ_TARGETS:-brl obj stl gltf}; do
   bin="$OUT/fuzz_$target"
   echo "== building fuzz_$target"
   nice "$CXX" "${FLAGS[@]}" "$ROOT/tests/fuzz/fuzz_$target.cpp" "${OBJS[@]}" -o "$bin"
   corpus="$OUT/corpus_$target"
   mkdir -p "$corpus"
-  for f in "$ROOT"/examples/*."$target" "$ROOT"/tests/data/*."$target"; do
+  exts="$target"; [ "$target" = gltf ] && exts="gltf glb"
+  for f in $(for e in $exts; do echo "$ROOT"/examples/*."$e" "$ROOT"/tests/data/*."$e"; done); do
     [ -f "$f" ] && cp -f "$f" "$corpus/seed_$(basename "$f")"
   done
   if [ "$target" = obj ]; then
