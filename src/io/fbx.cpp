@@ -225,11 +225,15 @@ Result<std::vector<OutputFile>> writeFbx(const ExportInput& in, const ExportOpti
   w.end();
 
   const int64_t modelId = 1000, geometryId = 2000, materialId0 = 3000;
+  // An object record: its id, "name\0\1Class" and its subtype.
+  auto beginObject = [&](const char* cls, int64_t id, const std::string& name, const char* subtype) {
+    w.begin(cls);
+    w.i64(id);
+    w.str(objectName(name, cls));
+    w.str(subtype);
+  };
   w.begin("Objects");
-  w.begin("Geometry");
-  w.i64(geometryId);
-  w.str(objectName(o.baseName, "Geometry"));
-  w.str("Mesh");
+  beginObject("Geometry", geometryId, o.baseName, "Mesh");
   i32Node("GeometryVersion", 124);
   w.node("Vertices", [&] { w.f64s(vertices); });
   w.node("PolygonVertexIndex", [&] { w.i32s(polygonVertex); });
@@ -259,10 +263,7 @@ Result<std::vector<OutputFile>> writeFbx(const ExportInput& in, const ExportOpti
   w.end();
   w.end();  // Geometry
 
-  w.begin("Model");
-  w.i64(modelId);
-  w.str(objectName(o.baseName, "Model"));
-  w.str("Mesh");
+  beginObject("Model", modelId, o.baseName, "Mesh");
   i32Node("Version", 232);
   w.node("Shading", [&] { w.boolean(true); });
   strNode("Culling", "CullingOff");
@@ -273,10 +274,7 @@ Result<std::vector<OutputFile>> writeFbx(const ExportInput& in, const ExportOpti
     char name[32];
     std::snprintf(name, sizeof name, "colour_%02x%02x%02x%02x", int(c.r * 255 + 0.5f), int(c.g * 255 + 0.5f), int(c.b * 255 + 0.5f),
                   int(c.a * 255 + 0.5f));
-    w.begin("Material");
-    w.i64(materialId0 + int64_t(i));
-    w.str(objectName(name, "Material"));
-    w.str("");
+    beginObject("Material", materialId0 + int64_t(i), name, "");
     i32Node("Version", 102);
     strNode("ShadingModel", "lambert");
     i32Node("MultiLayer", 0);

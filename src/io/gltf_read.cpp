@@ -358,12 +358,7 @@ Result<LoadedModel> readGltf(const Bytes& bytes) {
         Status s = addPrimitive(model, p, in.transform, weld);
         if (!s.ok()) return R::fail(s.error);
       }
-  if (mesh.faceCount() == 0) return R::fail("gltf: the default scene has no triangles with an area");
-  Status s = validateMesh(mesh);
-  if (!s.ok()) return R::fail("gltf: " + s.error);
-  LoadedModel out;
-  out.mesh = std::move(mesh);
-  return out;
+  return detail::loadedMesh(std::move(mesh), "gltf", "the default scene has no triangles with an area");
 }
 
 Result<LoadedModel> readGlb(const Bytes& bytes) {

@@ -195,13 +195,14 @@ inline Vec3Key keyOf(const glm::vec3& v) {
   std::memcpy(&k.z, &c.z, 4);
   return k;
 }
+inline size_t hash3(uint64_t x, uint64_t y, uint64_t z) {
+  uint64_t h = x * 0x9E3779B97F4A7C15ull;
+  h ^= (h >> 29) + y * 0xBF58476D1CE4E5B9ull;
+  h ^= (h >> 31) + z * 0x94D049BB133111EBull;
+  return size_t(h ^ (h >> 32));
+}
 struct Vec3KeyHash {
-  size_t operator()(const Vec3Key& k) const {
-    uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
-    h ^= (h >> 29) + k.y * 0xBF58476D1CE4E5B9ull;
-    h ^= (h >> 31) + k.z * 0x94D049BB133111EBull;
-    return size_t(h ^ (h >> 32));
-  }
+  size_t operator()(const Vec3Key& k) const { return hash3(k.x, k.y, k.z); }
 };
 
 // Triangles of face f as corner triples (indices into the face's corners): quads are cut
@@ -260,12 +261,7 @@ class TriangleWelder {
     bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
   };
   struct KeyHash {
-    size_t operator()(const Key& k) const {
-      uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
-      h ^= (h >> 29) + k.y * 0xBF58476D1CE4E5B9ull;
-      h ^= (h >> 31) + k.z * 0x94D049BB133111EBull;
-      return size_t(h ^ (h >> 32));
-    }
+    size_t operator()(const Key& k) const { return hash3(k.x, k.y, k.z); }
   };
   static Key keyOf(const glm::dvec3& v) {
     glm::dvec3 c = v + glm::dvec3(0.0);  // -0 -> +0
@@ -288,6 +284,16 @@ inline FaceData triangleFace(const Rgba& colour, bool smooth) {
   fd.factors = presetFactors(smooth ? Preset::Sphere : Preset::Block);
   fd.hasCube = false;
   return fd;
+}
+
+// What a mesh reader gives at the end: the mesh checked, or a message starting with `format`.
+inline Result<LoadedModel> loadedMesh(PolyMesh&& mesh, const std::string& format, const char* whenEmpty) {
+  if (mesh.faceCount() == 0) return Result<LoadedModel>::fail(format + ": " + whenEmpty);
+  Status s = validateMesh(mesh);
+  if (!s.ok()) return Result<LoadedModel>::fail(format + ": " + s.error);
+  LoadedModel out;
+  out.mesh = std::move(mesh);
+  return out;
 }
 
 // A third-party parser's message on one line, at most 300 characters (tinygltf's may quote a

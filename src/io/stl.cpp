@@ -47,14 +47,7 @@ using R = Result<LoadedModel>;
 
 std::string atByte(size_t off) { return "stl: byte " + std::to_string(off) + ": "; }
 
-R finish(PolyMesh&& mesh) {
-  if (mesh.faceCount() == 0) return R::fail("stl: no triangles with an area in the file");
-  Status s = validateMesh(mesh);
-  if (!s.ok()) return R::fail("stl: " + s.error);
-  LoadedModel out;
-  out.mesh = std::move(mesh);
-  return out;
-}
+R finish(PolyMesh&& mesh) { return detail::loadedMesh(std::move(mesh), "stl", "no triangles with an area in the file"); }
 
 glm::dvec3 modelPoint(const glm::dvec3& filePoint) { return fromFileAxes(filePoint, UpAxis::Z); }
 

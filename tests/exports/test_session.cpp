@@ -59,14 +59,14 @@ TEST_CASE("Session loads a BRL cube model and exports it", "[session]") {
   auto obj = exportOk(s, "obj");
   REQUIRE(obj.size() == 2);
   REQUIRE(obj[1].name == "spaceship.mtl");
-  for (const char* f : {"stl", "stl-ascii", "glb", "gltf"}) REQUIRE(!exportOk(s, f, 1)[0].bytes.empty());
+  for (const char* f : {"stl", "stl-ascii", "glb", "gltf", "fbx"}) REQUIRE(!exportOk(s, f, 1)[0].bytes.empty());
 
   ExportRequest named;
   named.format = "glb";
   named.baseName = "other";
   REQUIRE(s.exportFiles(named)->at(0).name == "other.glb");
   ExportRequest bad;
-  bad.format = "fbx";
+  bad.format = "3ds";
   REQUIRE_FALSE(s.exportFiles(bad).ok());
   bad.format = "glb";
   bad.subdiv = 7;
@@ -134,7 +134,7 @@ TEST_CASE("export options from JSON", "[session]") {
   REQUIRE(r->baseName == "ship");
   REQUIRE(exportRequestFromJson("obj", Json()).ok());
   REQUIRE(exportRequestFromJson("stl", Json::object())->subdiv == -1);
-  REQUIRE_FALSE(exportRequestFromJson("fbx", Json::object()).ok());
+  REQUIRE_FALSE(exportRequestFromJson("3ds", Json::object()).ok());
   REQUIRE_FALSE(exportRequestFromJson("glb", {{"subdiv", 9}}).ok());
   REQUIRE_FALSE(exportRequestFromJson("glb", {{"subdiv", 1.5}}).ok());
   REQUIRE_FALSE(exportRequestFromJson("glb", {{"scale", 0}}).ok());
