@@ -30,7 +30,7 @@ inline void exerciseMesh(const PolyMesh& m) {
   io::ExportInput in;
   in.mesh = &s;
   io::ExportOptions o;
-  for (auto fn : {&io::writeGlb, &io::writeStlBinary, &io::writeObj})
+  for (auto fn : {&io::writeGlb, &io::writeStlBinary, &io::writeObj, &io::writeFbx})
     if (!fn(in, o).ok()) __builtin_trap();
 }
 
