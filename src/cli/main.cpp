@@ -78,7 +78,7 @@ struct Model {
 
 Model load(const std::string& path, int subdiv) {
   const bl::io::FileFormat* fmt = bl::io::formatForFileName(path);
-  if (!fmt || !fmt->read) fail("unknown input file type: " + path + " (expected .brl or .obj)");
+  if (!fmt || !fmt->read) fail("unknown input file type: " + path + " (expected .brl, .obj, .glb, .gltf or .stl)");
   bl::io::Bytes bytes = readFile(path);
   bl::Result<bl::io::LoadedModel> r = fmt->read(bytes);
   if (!r.ok()) fail(path + ": " + r.error());
@@ -130,7 +130,7 @@ int cmdConvert(const std::vector<std::string>& args) {
   if (pos.size() != 2) fail(std::string("convert needs IN and OUT; ") + kUsage, 2);
   const std::string& out = pos[1];
   const bl::io::FileFormat* fmt = bl::io::formatForFileName(out);
-  if (!fmt || !fmt->write) fail("unknown output file type: " + out + " (expected .brl .obj .stl .glb .gltf .3mf)");
+  if (!fmt || !fmt->write) fail("unknown output file type: " + out + " (expected .brl .obj .stl .glb .gltf .3mf .fbx)");
   if (ascii) {
     if (std::string(fmt->id) != "stl") fail("--ascii applies to .stl output only");
     fmt = bl::io::formatById("stl-ascii");

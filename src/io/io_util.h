@@ -195,13 +195,14 @@ inline Vec3Key keyOf(const glm::vec3& v) {
   std::memcpy(&k.z, &c.z, 4);
   return k;
 }
+inline size_t hash3(uint64_t x, uint64_t y, uint64_t z) {
+  uint64_t h = x * 0x9E3779B97F4A7C15ull;
+  h ^= (h >> 29) + y * 0xBF58476D1CE4E5B9ull;
+  h ^= (h >> 31) + z * 0x94D049BB133111EBull;
+  return size_t(h ^ (h >> 32));
+}
 struct Vec3KeyHash {
-  size_t operator()(const Vec3Key& k) const {
-    uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
-    h ^= (h >> 29) + k.y * 0xBF58476D1CE4E5B9ull;
-    h ^= (h >> 31) + k.z * 0x94D049BB133111EBull;
-    return size_t(h ^ (h >> 32));
-  }
+  size_t operator()(const Vec3Key& k) const { return hash3(k.x, k.y, k.z); }
 };
 
 // Triangles of face f as corner triples (indices into the face's corners): quads are cut
@@ -228,6 +229,88 @@ inline size_t triangleCount(const PolyMesh& m) {
   size_t n = 0;
   for (size_t f = 0; f < m.faceCount(); ++f) n += m.faceSize(f) - 2;
   return n;
+}
+
+// Positions the readers accept: what the writers can write as floats.
+inline bool finiteAsFloat(const glm::dvec3& p) {
+  return std::isfinite(float(p.x)) && std::isfinite(float(p.y)) && std::isfinite(float(p.z));
+}
+
+// A mesh made of triangles given by their corner positions (the STL and glTF readers):
+// corners at bit-equal positions become one vertex (-0 and +0 alike), so the triangles of a
+// closed surface form a connected, closed mesh again. A triangle with two corners at one
+// position has no area and is left out (counted in skipped).
+class TriangleWelder {
+ public:
+  explicit TriangleWelder(PolyMesh& mesh) : mesh_(mesh) {}
+  uint32_t vertex(const glm::dvec3& p) {
+    Key k = keyOf(p);
+    auto [it, fresh] = ids_.emplace(k, uint32_t(mesh_.positions.size()));
+    if (fresh) mesh_.positions.push_back(p + glm::dvec3(0.0));
+    return it->second;
+  }
+  bool tooManyVertices() const { return mesh_.positions.size() > kMaxMeshVertices; }
+  void triangle(uint32_t a, uint32_t b, uint32_t c, const FaceData& fd) {
+    if (a == b || b == c || a == c) {
+      ++skipped;
+      return;
+    }
+    const uint32_t v[3] = {a, b, c};
+    FaceData d = fd;
+    d.source = int32_t(mesh_.faceCount());
+    mesh_.addFace(v, 3, d);
+  }
+  size_t skipped = 0;
+
+ private:
+  struct Key {
+    uint64_t x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const { return hash3(k.x, k.y, k.z); }
+  };
+  static Key keyOf(const glm::dvec3& v) {
+    glm::dvec3 c = v + glm::dvec3(0.0);  // -0 -> +0
+    Key k;
+    std::memcpy(&k.x, &c.x, 8);
+    std::memcpy(&k.y, &c.y, 8);
+    std::memcpy(&k.z, &c.z, 8);
+    return k;
+  }
+  PolyMesh& mesh_;
+  std::unordered_map<Key, uint32_t, KeyHash> ids_;
+};
+
+// Faces of a mesh read from triangles: flat unless the file says smooth (the editor's Block
+// preset, as OBJ faces without a smoothing group).
+inline FaceData triangleFace(const Rgba& colour, bool smooth) {
+  FaceData fd;
+  fd.color = colour;
+  fd.smooth = smooth;
+  fd.factors = presetFactors(smooth ? Preset::Sphere : Preset::Block);
+  fd.hasCube = false;
+  return fd;
+}
+
+// What a mesh reader gives at the end: the mesh checked, or a message starting with `format`.
+inline Result<LoadedModel> loadedMesh(PolyMesh&& mesh, const std::string& format, const char* whenEmpty) {
+  if (mesh.faceCount() == 0) return Result<LoadedModel>::fail(format + ": " + whenEmpty);
+  Status s = validateMesh(mesh);
+  if (!s.ok()) return Result<LoadedModel>::fail(format + ": " + s.error);
+  LoadedModel out;
+  out.mesh = std::move(mesh);
+  return out;
+}
+
+// A third-party parser's message on one line, at most 300 characters (tinygltf's may quote a
+// whole data: URI).
+inline std::string oneLine(std::string e, const char* fallback) {
+  while (!e.empty() && (e.back() == '\n' || e.back() == '\r' || e.back() == ' ')) e.pop_back();
+  for (char& c : e)
+    if (c == '\n' || c == '\r') c = ' ';
+  if (e.size() > 300) e = e.substr(0, 297) + "...";
+  return e.empty() ? std::string(fallback) : e;
 }
 
 inline Status checkExportMesh(const ExportInput& in, const ExportOptions& o) {
