@@ -51,6 +51,11 @@ double fileUnitsPerCube(const ExportOptions& o, LengthUnit fileUnit);
 // +Y goes to +Z (x stays, y -> z, z -> -y: a rotation, so faces keep their winding).
 glm::dvec3 toFileAxes(const glm::dvec3& p, UpAxis up);
 double metresPer(LengthUnit u);  // 0.001, 0.01, 1
+// "mm", "cm", "m" and "y", "z": the names the CLI, the JS API and the dialog use.
+const char* lengthUnitName(LengthUnit u);
+std::optional<LengthUnit> lengthUnitFromName(const std::string& name);
+const char* upAxisName(UpAxis a);
+std::optional<UpAxis> upAxisFromName(const std::string& name);
 
 // What a writer is given: the cubes (only BRL type 1 writes them) and the mesh to write.
 struct ExportInput {

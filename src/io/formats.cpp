@@ -44,6 +44,29 @@ double metresPer(LengthUnit u) {
   return 1.0;
 }
 
+const char* lengthUnitName(LengthUnit u) {
+  switch (u) {
+    case LengthUnit::Millimetre: return "mm";
+    case LengthUnit::Centimetre: return "cm";
+    case LengthUnit::Metre: return "m";
+  }
+  return "m";
+}
+
+std::optional<LengthUnit> lengthUnitFromName(const std::string& name) {
+  for (LengthUnit u : {LengthUnit::Millimetre, LengthUnit::Centimetre, LengthUnit::Metre})
+    if (name == lengthUnitName(u)) return u;
+  return std::nullopt;
+}
+
+const char* upAxisName(UpAxis a) { return a == UpAxis::Z ? "z" : "y"; }
+
+std::optional<UpAxis> upAxisFromName(const std::string& name) {
+  if (name == "y" || name == "Y") return UpAxis::Y;
+  if (name == "z" || name == "Z") return UpAxis::Z;
+  return std::nullopt;
+}
+
 double fileUnitsPerCube(const ExportOptions& o, LengthUnit fileUnit) {
   if (!o.unit) return o.scale;
   return o.scale * metresPer(*o.unit) / metresPer(fileUnit);

@@ -1,7 +1,8 @@
 // glTF 2.0, binary (.glb) and text (.gltf with the buffer embedded as a base64 data: URI).
 // One mesh with one primitive per distinct colour (material; alpha < 1 -> BLEND). Normals are
 // the renderer's shading normals (core/mesh/normals.h): smooth faces share vertices with the
-// averaged normal, flat faces get their own vertices with the face normal. Buffer: [POSITION | NORMAL | indices], each part 4-byte aligned.
+// averaged normal, flat faces get their own vertices with the face normal. Always +Y up and in
+// metres, as the specification says (an explicit up=z is refused). Buffer: [POSITION | NORMAL | indices], each part 4-byte aligned.
 #include <map>
 #include <unordered_map>
 #include <tuple>
@@ -15,11 +16,6 @@ namespace bl::io {
 namespace {
 
 using Json = nlohmann::json;
-
-double srgbToLinear(float c) {
-  double v = c;
-  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-}
 
 struct Built {
   Json doc;
@@ -39,7 +35,9 @@ void putRaw(Bytes& b, const T& v) {
 Result<Built> build(const ExportInput& in, const ExportOptions& o) {
   Status s = detail::checkExportMesh(in, o);
   if (!s.ok()) return Result<Built>::fail(s.error);
+  if (o.up == UpAxis::Z) return Result<Built>::fail("export: glTF is +Y up by its specification; up=z cannot be written");
   const PolyMesh& m = *in.mesh;
+  const double scale = fileUnitsPerCube(o, LengthUnit::Metre);  // glTF's unit is the metre
 
   // Vertices: one per (mesh vertex, shading normal) pair, so smooth faces share vertices
   // and flat faces (or corners across a crease) get their own.
@@ -60,7 +58,7 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
     Key k{m.corners[c], detail::keyOf(cn[c])};
     auto [it, fresh] = glVertex.emplace(k, uint32_t(pos.size()));
     if (fresh) {
-      pos.emplace_back(m.positions[m.corners[c]] * o.scale);
+      pos.emplace_back(m.positions[m.corners[c]] * scale);
       nrm.push_back(cn[c]);
     }
     cornerVertex[c] = it->second;
@@ -144,7 +142,7 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
                   int(c.b * 255 + 0.5f), int(c.a * 255 + 0.5f));
     Json mat = {{"name", name},
                 {"pbrMetallicRoughness",
-                 {{"baseColorFactor", {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b), double(c.a)}},
+                 {{"baseColorFactor", {detail::srgbToLinear(c.r), detail::srgbToLinear(c.g), detail::srgbToLinear(c.b), double(c.a)}},
                   {"metallicFactor", 0.0},
                   {"roughnessFactor", 0.8}}}};
     if (c.a < 1.0f) mat["alphaMode"] = "BLEND";

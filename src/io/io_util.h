@@ -141,6 +141,12 @@ inline float toFloat(double d, const char* p, size_t n) {
   return exact;
 }
 
+// The sRGB transfer function: an editor colour (sRGB) as the linear value glTF and Blender read.
+inline double srgbToLinear(float c) {
+  double v = c;
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
 inline Status checkScale(const ExportOptions& o) {
   if (!std::isfinite(o.scale) || o.scale <= 0) return Status::fail("export: scale must be a finite number > 0");
   return Status::success();

@@ -1,5 +1,10 @@
 // Wavefront OBJ + MTL. Export: quads stay quads, one material per distinct RGBA, normals per
 // corner as the renderer shades them (core/mesh/normals.h), "s 1" / "s off" for smooth / flat runs.
+// OBJ has no unit and no up axis: +Y up by default (what Blender's and three.js's importers
+// expect) or +Z; one cube is `scale`, or `scale` units in metres when a unit is given. MTL has no
+// colour space either: Kd is the editor's sRGB value (what three.js's MTLLoader reads) unless
+// mtlLinear asks for linear values (what Blender's importer reads). Transparency is `d` with
+// `illum 4`, never `Tr` (readers disagree on what Tr means). Our reader takes Kd as sRGB.
 // Import: tinyobjloader parses faces, materials and smoothing groups; a line-based pre-scan
 // checks what tinyobjloader accepts silently (indices out of range, bad numbers) and gives
 // the line of the problem. Positions come from the pre-scan (exact strtod).
@@ -237,13 +242,19 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
   mo << "# MTL File Exported from Bricklayer\n";
   for (size_t i = 0; i < mats.size(); ++i) {
     const Rgba& c = mats[i];
-    mo << "\nnewmtl material_" << i << "\nKa 0 0 0\nKd " << c.r << ' ' << c.g << ' ' << c.b << "\nKs 0 0 0\nd " << c.a
-       << "\nTr " << 1.0f - c.a << "\nillum 2\n";
+    auto kd = [&](float v) { return o.mtlLinear ? float(detail::srgbToLinear(v)) : v; };
+    mo << "\nnewmtl material_" << i << "\nKa 0 0 0\nKd " << kd(c.r) << ' ' << kd(c.g) << ' ' << kd(c.b)
+       << "\nKs 0 0 0\nd " << c.a << (c.a < 1.0f ? "\nillum 4\n" : "\nillum 2\n");
   }
 
   out << "# OBJ File Exported from Bricklayer\nmtllib " << mtlName << "\no " << o.baseName << '\n';
   out.reserve(m.positions.size() * 40 + m.corners.size() * 14);
-  for (const glm::dvec3& p : m.positions) out << "v " << p.x * o.scale << ' ' << p.y * o.scale << ' ' << p.z * o.scale << '\n';
+  const double scale = fileUnitsPerCube(o, LengthUnit::Metre);
+  const UpAxis up = o.up.value_or(UpAxis::Y);
+  for (const glm::dvec3& p0 : m.positions) {
+    const glm::dvec3 p = toFileAxes(p0 * scale, up);
+    out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+  }
   // Normals: the shading normal of every corner (as drawn), each distinct one written once.
   std::vector<glm::vec3> cn = detail::shadingNormals(m);
   std::unordered_map<detail::Vec3Key, uint32_t, detail::Vec3KeyHash> normalId;
@@ -251,7 +262,7 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
   for (size_t c = 0; c < m.corners.size(); ++c) {
     auto [it, fresh] = normalId.emplace(detail::keyOf(cn[c]), uint32_t(normalId.size() + 1));
     if (fresh) {
-      const glm::vec3& n = cn[c];
+      const glm::vec3 n(toFileAxes(glm::dvec3(cn[c]), up));
       out << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
     }
     cornerNormal[c] = it->second;

@@ -1,5 +1,7 @@
 // STL, binary and ASCII: triangles only (quads cut along the shorter diagonal, other polygons
 // fanned), facet normals from the triangle by the right-hand rule (faces are CCW from outside).
+// +Z up by default and numbers in millimetres, as slicers and Blender's importer read STL; the
+// turn to +Z up is a rotation, so the winding stays outward.
 #include <glm/vec3.hpp>
 
 #include "io/format.h"
@@ -13,17 +15,19 @@ struct Tri {
 };
 
 template <class Fn>
-void forEachTriangle(const PolyMesh& m, double scale, Fn&& fn) {
+void forEachTriangle(const PolyMesh& m, const ExportOptions& o, Fn&& fn) {
+  const double scale = fileUnitsPerCube(o, LengthUnit::Millimetre);
+  const UpAxis up = o.up.value_or(UpAxis::Z);
   std::vector<uint32_t> tris;
   for (size_t f = 0; f < m.faceCount(); ++f) {
     detail::triangulateFace(m, f, tris);
     const uint32_t* c = m.faceCorners(f);
-    glm::dvec3 faceN = detail::faceUnitNormal(m, f);
+    glm::dvec3 faceN = toFileAxes(detail::faceUnitNormal(m, f), up);
     for (size_t t = 0; t + 2 < tris.size(); t += 3) {
       Tri tri;
       glm::dvec3 p[3];
       for (int k = 0; k < 3; ++k) {
-        p[k] = m.positions[c[tris[t + k]]] * scale;
+        p[k] = toFileAxes(m.positions[c[tris[t + k]]] * scale, up);
         tri.v[k] = glm::vec3(p[k]);
       }
       tri.n = glm::vec3(detail::unitOr(glm::cross(p[1] - p[0], p[2] - p[0]), faceN));
@@ -56,7 +60,7 @@ Result<std::vector<OutputFile>> writeStlBinary(const ExportInput& in, const Expo
   b.insert(b.end(), header.begin(), header.end());
   uint32_t n = uint32_t(triCount);
   for (int i = 0; i < 4; ++i) b.push_back(uint8_t(n >> (8 * i)));
-  forEachTriangle(m, o.scale, [&](const Tri& t) {
+  forEachTriangle(m, o, [&](const Tri& t) {
     for (int k = 0; k < 3; ++k) putF32(b, t.n[k]);
     for (const glm::vec3& v : t.v)
       for (int k = 0; k < 3; ++k) putF32(b, v[k]);
@@ -80,7 +84,7 @@ Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const Expor
   for (size_t f = 0; f < in.mesh->faceCount(); ++f) triCount += in.mesh->faceSize(f) - 2;
   out.reserve(triCount * 260);
   auto f3 = [&](const glm::vec3& v) { out << v.x << ' ' << v.y << ' ' << v.z; };
-  forEachTriangle(*in.mesh, o.scale, [&](const Tri& t) {
+  forEachTriangle(*in.mesh, o, [&](const Tri& t) {
     out << "  facet normal ";
     f3(t.n);
     out << "\n    outer loop\n";

@@ -16,7 +16,7 @@ foreach(model_file ${BL_EXAMPLE_MODELS})
   foreach(level 0 1 2)
     set(kinds info glb gltf stl stl-ascii obj)
     if(level EQUAL 0)
-      list(APPEND kinds stl-scaled brl)
+      list(APPEND kinds stl-scaled brl stl-zup stl-mm gltf-mm obj-linear)
     endif()
     foreach(kind ${kinds})
       add_test(NAME export.${model}.L${level}.${kind}

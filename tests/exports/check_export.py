@@ -9,6 +9,12 @@ kinds:
               edges, facet count == triangles; at level 0 |volume - cubes| < 1e-3
   stl-ascii   the same for ASCII STL (--ascii)
   stl-scaled  binary STL with --scale 0.5: volume == cubes / 8 (level 0)
+  stl-zup     binary STL as it is by default, +Z up: admesh's size is the model's x, z, y extents
+              (the chair, 4 x 9 x 4 cubes with y up, is 4 x 4 x 9 with z up), and with --up y as in the model
+  stl-mm      --scale 10 --units mm: 10 STL numbers (millimetres) per cube, volume 1000 per cube
+  gltf-mm     --scale 10 --units mm: glTF in metres, 0.01 per cube (POSITION min/max), still valid
+  obj-linear  --mtl-linear: every Kd is the sRGB transfer of the default (sRGB) export's Kd, computed
+              here; d with illum 4 when d < 1, illum 2 when opaque, no Tr line; geometry unchanged
   obj         OBJ + MTL: faces written v//vn, .mtl beside it; read back by `info`, the same
               vertices, edges, faces and topology, the same volume
   brl         BRL type 1 written back is the same model (info identical, bytes stable)
@@ -53,12 +59,14 @@ def admesh(path, ns):
     text = p.stdout + p.stderr
 
     def number(label):
-        m = re.search(re.escape(label) + r"\s*:\s*(-?[0-9.]+)", text)
+        m = re.search(re.escape(label) + r"\s*[:=]\s*(-?[0-9.]+)", text)
         if not m:
             fail(f"admesh output has no '{label}':\n{text}")
         return float(m.group(1))
 
     return text, {
+        "min": [number(f"Min {a}") for a in "XYZ"],
+        "max": [number(f"Max {a}") for a in "XYZ"],
         "facets": number("Number of facets"),
         "d1": number("Facets with 1 disconnected edge"),
         "d2": number("Facets with 2 disconnected edges"),
@@ -76,11 +84,49 @@ def check_stl(path, base, ns, volume=None):
             problems.append(f"{k} = {a[k]:g}")
     if a["facets"] != base["triangles"]:
         problems.append(f"{a['facets']:g} facets, expected {base['triangles']}")
-    if volume is not None and abs(a["volume"] - volume) >= 1e-3:
+    if volume is not None and abs(a["volume"] - volume) >= max(1e-3, 1e-5 * volume):  # admesh sums in float
         problems.append(f"volume {a['volume']} != {volume}")
     if problems:
         fail(f"{path}: " + "; ".join(problems) + "\n" + text)
     print(f"{path}: admesh facets {a['facets']:g}, disconnected 0/0/0, backwards 0, volume {a['volume']}")
+
+
+def close(a, b, tol=1e-4):
+    return all(abs(x - y) <= tol * max(1.0, abs(y)) for x, y in zip(a, b))
+
+
+def srgb_to_linear(c):
+    """The sRGB transfer function (IEC 61966-2-1), as Blender's and glTF's colours are linear."""
+    return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+
+def read_materials(path):
+    """{name: {"Kd": [r, g, b], "d": d, "illum": n, "Tr": present}} of an MTL file."""
+    mats, cur = {}, None
+    with open(path) as f:
+        for line in f:
+            t = line.split()
+            if not t:
+                continue
+            if t[0] == "newmtl":
+                cur = mats.setdefault(t[1], {})
+            elif cur is not None and t[0] == "Kd":
+                cur["Kd"] = [float(x) for x in t[1:4]]
+            elif cur is not None and t[0] in ("d", "illum"):
+                cur[t[0]] = float(t[1])
+            elif cur is not None and t[0] == "Tr":
+                cur["Tr"] = True
+    return mats
+
+
+def glb_json(path):
+    import struct
+    with open(path, "rb") as f:
+        data = f.read()
+    length, kind = struct.unpack_from("<II", data, 12)
+    if kind != 0x4E4F534A:
+        fail(f"{path}: first chunk is not JSON")
+    return json.loads(data[20:20 + length])
 
 
 def main():
@@ -130,6 +176,67 @@ def main():
         path = os.path.join(out, f"{name}.stl")
         cli(["convert", ns.model, path, "--scale", "0.5"] + sub, ns)
         check_stl(path, base, ns, volume=cubes / 8.0)
+    elif kind == "stl-zup":
+        path = os.path.join(out, f"{name}.stl")
+        lo, hi = base["bbox"]["min"], base["bbox"]["max"]
+        size = [h - l for l, h in zip(lo, hi)]
+        for up, want in (([], [size[0], size[2], size[1]]), (["--up", "y"], size)):
+            cli(["convert", ns.model, path] + sub + up, ns)
+            check_stl(path, base, ns, volume=cubes if ns.level == 0 else None)
+            _, a = admesh(path, ns)
+            got = [h - l for l, h in zip(a["min"], a["max"])]
+            if not close(got, want):
+                fail(f"{path} {' '.join(up) or '(default up)'}: admesh size {got}, expected {want}")
+            print(f"{path} {' '.join(up) or '+Z up'}: size {got}")
+        if ns.model.endswith("chair.brl") and not close([size[0], size[2], size[1]], [4, 4, 9]):
+            fail(f"the chair should be 4 x 4 x 9 with z up, is {[size[0], size[2], size[1]]}")
+    elif kind == "stl-mm":
+        path = os.path.join(out, f"{name}.stl")
+        cli(["convert", ns.model, path, "--scale", "10", "--units", "mm"] + sub, ns)
+        check_stl(path, base, ns, volume=cubes * 1000.0 if ns.level == 0 else None)
+        _, a = admesh(path, ns)
+        lo, hi = base["bbox"]["min"], base["bbox"]["max"]
+        want = [10 * (hi[i] - lo[i]) for i in (0, 2, 1)]
+        got = [h - l for l, h in zip(a["min"], a["max"])]
+        if not close(got, want):
+            fail(f"{path}: admesh size {got}, expected {want} (10 mm per cube)")
+        print(f"{path}: size {got} mm")
+    elif kind == "gltf-mm":
+        path = os.path.join(out, f"{name}.glb")
+        cli(["convert", ns.model, path, "--scale", "10", "--units", "mm"] + sub, ns)
+        p = run([ns.node, ns.validator, path])
+        print(p.stdout.strip())
+        if p.returncode != 0:
+            fail(f"gltf-validator rejected {path}:\n{p.stdout}\n{p.stderr}")
+        acc = glb_json(path)["accessors"][0]
+        want_lo = [0.01 * v for v in base["bbox"]["min"]]
+        want_hi = [0.01 * v for v in base["bbox"]["max"]]
+        if not (close(acc["min"], want_lo, 1e-5) and close(acc["max"], want_hi, 1e-5)):
+            fail(f"{path}: POSITION min/max {acc['min']} {acc['max']}, expected {want_lo} {want_hi} (0.01 m per cube)")
+        print(f"{path}: POSITION {acc['min']} .. {acc['max']} m")
+    elif kind == "obj-linear":
+        srgb_path = os.path.join(out, f"{name}.obj")
+        lin_path = os.path.join(out, f"{name}-linear.obj")
+        cli(["convert", ns.model, srgb_path] + sub, ns)
+        cli(["convert", ns.model, lin_path, "--mtl-linear"] + sub, ns)
+        srgb = read_materials(os.path.join(out, f"{name}.mtl"))
+        lin = read_materials(os.path.join(out, f"{name}-linear.mtl"))
+        if not srgb or set(srgb) != set(lin):
+            fail(f"materials differ: {sorted(srgb)} vs {sorted(lin)}")
+        for m, s_ in srgb.items():
+            want = [srgb_to_linear(c) for c in s_["Kd"]]
+            if not close(lin[m]["Kd"], want, 1e-6):
+                fail(f"{m}: linear Kd {lin[m]['Kd']}, expected {want} (from sRGB {s_['Kd']})")
+            for mats in (s_, lin[m]):
+                if "Tr" in mats:
+                    fail(f"{m}: a Tr line (it conflicts with d)")
+                if mats.get("illum") != (4 if mats["d"] < 1 else 2):
+                    fail(f"{m}: illum {mats.get('illum')} with d {mats['d']}")
+        with open(srgb_path) as a, open(lin_path) as b:
+            geo = lambda t: [l for l in t.splitlines() if not l.startswith(("mtllib", "o ", "#"))]
+            if geo(a.read()) != geo(b.read()):
+                fail("--mtl-linear changed the geometry")
+        print(f"{lin_path}: {len(lin)} materials, Kd = sRGB->linear of {srgb_path}'s, d/illum consistent, no Tr")
     elif kind == "obj":
         path = os.path.join(out, f"{name}.obj")
         cli(["convert", ns.model, path] + sub, ns)

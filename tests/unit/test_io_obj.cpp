@@ -30,7 +30,7 @@ TEST_CASE("OBJ export: mtllib, one material per colour, quads, v//vn faces", "[i
   for (size_t p = 0; (p = mtl.find("newmtl ", p)) != std::string::npos; ++p) ++newmtl;
   REQUIRE(newmtl == colours.size());
   REQUIRE(mtl.find("illum 2") != std::string::npos);
-  REQUIRE(mtl.find("\nTr ") != std::string::npos);
+  REQUIRE(mtl.find("\nTr ") == std::string::npos);  // d alone: Tr conflicts with it in some readers
 
   std::istringstream in(obj);
   std::string line;
@@ -187,7 +187,7 @@ TEST_CASE("STL: triangle count, sizes, outward normals", "[io][stl]") {
     std::memcpy(n, b1.data() + 84 + 50 * t, 12);
     std::memcpy(v, b1.data() + 84 + 50 * t + 12, 36);
     glm::dvec3 c = (glm::dvec3(v[0], v[1], v[2]) + glm::dvec3(v[3], v[4], v[5]) + glm::dvec3(v[6], v[7], v[8])) / 3.0;
-    REQUIRE(glm::dot(glm::dvec3(n[0], n[1], n[2]), c - glm::dvec3(0.5)) > 0);
+    REQUIRE(glm::dot(glm::dvec3(n[0], n[1], n[2]), c - io::toFileAxes(glm::dvec3(0.5), io::UpAxis::Z)) > 0);
   }
   std::string ascii = textOf(write(&io::writeStlAscii, &m, nullptr, 1.0, "chair")[0].bytes);
   size_t facets = 0;
@@ -201,6 +201,113 @@ TEST_CASE("STL: triangle count, sizes, outward normals", "[io][stl]") {
   uint32_t ids[5] = {0, 1, 2, 3, 4};
   pent.addFace(ids, 5, FaceData{});
   REQUIRE(write(&io::writeStlBinary, &pent)[0].bytes.size() == 84 + 50 * 3);
+}
+
+// The bounding box of binary STL bytes, and whether every facet normal points the way its
+// triangle winds (right-hand rule).
+static std::pair<glm::dvec3, glm::dvec3> stlBox(const io::Bytes& b, bool& windingMatchesNormals) {
+  glm::dvec3 lo(1e300), hi(-1e300);
+  windingMatchesNormals = true;
+  for (size_t t = 0; 84 + 50 * t < b.size(); ++t) {
+    float n[3], v[9];
+    std::memcpy(n, b.data() + 84 + 50 * t, 12);
+    std::memcpy(v, b.data() + 84 + 50 * t + 12, 36);
+    glm::dvec3 p[3];
+    for (int k = 0; k < 3; ++k) {
+      p[k] = glm::dvec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
+      lo = glm::min(lo, p[k]);
+      hi = glm::max(hi, p[k]);
+    }
+    if (glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), glm::dvec3(n[0], n[1], n[2])) <= 0) windingMatchesNormals = false;
+  }
+  return {lo, hi};
+}
+
+TEST_CASE("STL is +Z up and in millimetres; up=y and units on request", "[io][stl]") {
+  PolyMesh m = shellOf(loadExample("chair"));  // 4 x 9 x 4 cubes, +Y up
+  io::ExportInput in;
+  in.mesh = &m;
+  io::ExportOptions o;
+  bool wound = false;
+  auto [lo, hi] = stlBox(io::writeStlBinary(in, o)->front().bytes, wound);
+  REQUIRE(wound);
+  glm::dvec3 size = hi - lo;
+  CHECK(size.x == Approx(4));
+  CHECK(size.y == Approx(4));
+  CHECK(size.z == Approx(9));  // the chair's height is up in a slicer
+  o.up = io::UpAxis::Y;
+  std::tie(lo, hi) = stlBox(io::writeStlBinary(in, o)->front().bytes, wound);
+  CHECK((hi - lo).y == Approx(9));
+  o.up.reset();
+  o.scale = 1;
+  o.unit = io::LengthUnit::Centimetre;  // one cube = 1 cm = 10 mm
+  std::tie(lo, hi) = stlBox(io::writeStlBinary(in, o)->front().bytes, wound);
+  CHECK((hi - lo).z == Approx(90));
+  // ASCII STL writes the same numbers.
+  std::string ascii = textOf(io::writeStlAscii(in, o)->front().bytes);
+  CHECK(ascii.find(" 90\n") != std::string::npos);
+}
+
+TEST_CASE("glTF is +Y up in metres; up=z is refused", "[io][gltf]") {
+  PolyMesh m = shellOf(loadExample("chair"));
+  io::ExportInput in;
+  in.mesh = &m;
+  io::ExportOptions o;
+  o.up = io::UpAxis::Z;
+  for (auto fn : {&io::writeGlb, &io::writeGltf}) {
+    auto r = fn(in, o);
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().find("+Y up") != std::string::npos);
+  }
+  o.up = io::UpAxis::Y;
+  REQUIRE(io::writeGltf(in, o).ok());
+}
+
+TEST_CASE("OBJ: +Y up or +Z, metres when a unit is given; MTL in sRGB or linear, d with illum 4", "[io][obj]") {
+  CubeGrid g;
+  Cube c;
+  for (auto& f : c.faces) f.color = Rgba{0.5f, 0.02f, 1.0f, 1.0f};
+  c.faces[Top].color = Rgba{0.5f, 0.02f, 1.0f, 0.25f};
+  g.put(c);
+  c.cell = {0, 1, 0};
+  g.put(c);
+  PolyMesh m = shellOf(g);
+  io::ExportInput in;
+  in.mesh = &m;
+  io::ExportOptions o;
+  auto files = io::writeObj(in, o).value();
+  std::string mtl = textOf(files[1].bytes);
+  CHECK(mtl.find("Kd 0.5 0.02 1\nKs 0 0 0\nd 1\nillum 2\n") != std::string::npos);
+  CHECK(mtl.find("Kd 0.5 0.02 1\nKs 0 0 0\nd 0.25\nillum 4\n") != std::string::npos);
+  CHECK(mtl.find("Tr") == std::string::npos);
+  // Our reader takes Kd as sRGB: the colours come back as they were.
+  auto back = io::readObjWithMtl(files[0].bytes, files[1].bytes);
+  REQUIRE(back.ok());
+  std::set<std::tuple<float, float, float, float>> got;
+  for (const FaceData& f : back->mesh->faces) got.insert({f.color.r, f.color.g, f.color.b, f.color.a});
+  CHECK(got == std::set<std::tuple<float, float, float, float>>{{0.5f, 0.02f, 1.0f, 1.0f}, {0.5f, 0.02f, 1.0f, 0.25f}});
+  o.mtlLinear = true;
+  mtl = textOf(io::writeObj(in, o)->at(1).bytes);
+  // 0.5 -> ((0.5 + 0.055) / 1.055)^2.4, 0.02 -> 0.02 / 12.92 (below the 0.04045 knee), 1 -> 1.
+  size_t kd = mtl.find("Kd ");
+  REQUIRE(kd != std::string::npos);
+  std::istringstream kdLine(mtl.substr(kd + 3));
+  float r0, g0, b0;
+  kdLine >> r0 >> g0 >> b0;
+  CHECK(r0 == float(std::pow((0.5 + 0.055) / 1.055, 2.4)));
+  CHECK(g0 == float(double(0.02f) / 12.92));
+  CHECK(b0 == 1.0f);
+  // +Z up: the two cubes stacked in y stand in z; metres when a unit is given.
+  o.up = io::UpAxis::Z;
+  o.unit = io::LengthUnit::Centimetre;
+  o.scale = 10;
+  auto r = io::readObj(io::writeObj(in, o)->front().bytes);
+  REQUIRE(r.ok());
+  MeshStats s = analyze(*r->mesh);
+  CHECK((s.bboxMax - s.bboxMin).z == Approx(0.2));
+  CHECK((s.bboxMax - s.bboxMin).y == Approx(0.1));
+  CHECK(s.closed);
+  CHECK(s.volume == Approx(2 * 0.001));  // a rotation: still outward
 }
 
 TEST_CASE("exporters refuse empty models and bad scales", "[io]") {
