@@ -1,6 +1,8 @@
 // bricklayer-cli: convert a model between formats, or print its statistics as JSON.
-//   bricklayer-cli convert IN OUT [--subdiv N] [--scale S] [--ascii]
+//   bricklayer-cli convert IN OUT [--subdiv N] [--scale S] [--units mm|cm|m] [--up y|z] [--ascii] [--mtl-linear]
 //   bricklayer-cli info IN [--subdiv N]
+// One cube = S units (default: the file's own unit, so one cube is 1 in the file); --up: the
+// format's default unless given (STL +Z, the others +Y; glTF is +Y only).
 // Exit 0 on success; otherwise non-zero and one line on stderr.
 #include <cmath>
 #include <cstdio>
@@ -22,7 +24,8 @@
 namespace {
 
 const char* kUsage =
-    "usage: bricklayer-cli convert IN OUT [--subdiv N] [--scale S] [--ascii] | bricklayer-cli info IN [--subdiv N]";
+    "usage: bricklayer-cli convert IN OUT [--subdiv N] [--scale S] [--units mm|cm|m] [--up y|z] [--ascii] [--mtl-linear]"
+    " | bricklayer-cli info IN [--subdiv N]";
 
 struct Failure {
   std::string message;
@@ -109,16 +112,28 @@ double parseScale(const std::string& v) {
 int cmdConvert(const std::vector<std::string>& args) {
   std::vector<std::string> pos;
   int subdiv = -1;
-  double scale = 1.0;
   bool ascii = false;
+  bl::io::ExportOptions opt;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--subdiv" || a == "--scale") {
+    if (a == "--subdiv" || a == "--scale" || a == "--units" || a == "--up") {
       if (i + 1 >= args.size()) fail(a + " needs a value");
-      if (a == "--subdiv") subdiv = parseSubdiv(args[++i]);
-      else scale = parseScale(args[++i]);
+      const std::string& v = args[++i];
+      if (a == "--subdiv") {
+        subdiv = parseSubdiv(v);
+      } else if (a == "--scale") {
+        opt.scale = parseScale(v);
+      } else if (a == "--units") {
+        opt.unit = bl::io::lengthUnitFromName(v);
+        if (!opt.unit) fail("--units must be mm, cm or m, got '" + v + "'");
+      } else {
+        opt.up = bl::io::upAxisFromName(v);
+        if (!opt.up) fail("--up must be y or z, got '" + v + "'");
+      }
     } else if (a == "--ascii") {
       ascii = true;
+    } else if (a == "--mtl-linear") {
+      opt.mtlLinear = true;
     } else if (a.size() > 1 && a[0] == '-') {
       fail("unknown option " + a + "; " + kUsage, 2);
     } else {
@@ -133,12 +148,11 @@ int cmdConvert(const std::vector<std::string>& args) {
     if (std::string(fmt->id) != "stl") fail("--ascii applies to .stl output only");
     fmt = bl::io::formatById("stl-ascii");
   }
+  if (opt.mtlLinear && std::string(fmt->id) != "obj") fail("--mtl-linear applies to .obj output only");
   Model m = load(pos[0], subdiv);
   bl::io::ExportInput in;
   in.mesh = &m.mesh;
   if (m.loaded.cubes && subdiv <= 0) in.cubes = &*m.loaded.cubes;
-  bl::io::ExportOptions opt;
-  opt.scale = scale;
   opt.baseName = stemOf(out);
   auto files = fmt->write(in, opt);
   if (!files.ok()) fail(out + ": " + files.error());

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/mesh/mesh_ops.h"
 #include "core/stopwatch.h"
 #include "core/subdiv/live_surface.h"
 #include "core/subdiv/refine.h"
@@ -82,13 +83,26 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
     return R::fail("subdiv must be -1 (as shown) or 0.." + std::to_string(kMaxSubdivLevel));
   io::ExportOptions opt;
   opt.scale = request.scale;
+  opt.unit = request.unit;
+  opt.up = request.up;
+  opt.mtlLinear = request.mtlLinear;
   opt.baseName = request.baseName.empty() ? documentName : request.baseName;
   if (opt.baseName.empty()) opt.baseName = "model";
+  const bool brl = std::string(fmt->id) == "brl";
   io::ExportInput in;
   PolyMesh owned;
+  CubeGrid selected;
   if (editor.phase() == Phase::Modelling) {
     const int level = request.subdiv < 0 ? editor.subdivLevel() : request.subdiv;
-    if (std::string(fmt->id) == "brl" && level == 0) {
+    if (request.selectionOnly) {
+      // The selected cubes through the same path as a whole model: their own shell, subdivided.
+      for (CellKey k : editor.selectedCubeCells())
+        if (const Cube* c = editor.grid().find(CubeGrid::cellOf(k))) selected.put(*c);
+      if (selected.empty()) return R::fail("export: nothing is selected (select cubes or faces, or export the whole model)");
+      owned = subdividedSurface(selected, level);
+      in.mesh = &owned;
+      if (brl && level == 0) in.cubes = &selected;
+    } else if (brl && level == 0) {
       in.cubes = &editor.grid();
       in.mesh = &editor.baseMesh();
     } else if (level == editor.subdivLevel()) {
@@ -98,12 +112,15 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
       in.mesh = &owned;
     }
   } else {
-    if (request.subdiv > 0) {
-      owned = subdivide(editor.postMesh(), request.subdiv);
-      in.mesh = &owned;
-    } else {
-      in.mesh = &editor.postMesh();
+    const PolyMesh* source = &editor.postMesh();
+    if (request.selectionOnly) {
+      const std::set<uint64_t>& sel = editor.selection().faces;
+      if (sel.empty()) return R::fail("export: no faces are selected (select faces, or export the whole model)");
+      owned = facesOnly(editor.postMesh(), std::vector<uint32_t>(sel.begin(), sel.end()));
+      source = &owned;
     }
+    if (request.subdiv > 0) owned = subdivide(*source, request.subdiv);  // reads *source before it is replaced
+    in.mesh = request.subdiv > 0 ? &owned : source;
   }
   return fmt->write(in, opt);
 }
@@ -129,12 +146,21 @@ Result<ExportRequest> exportRequestFromJson(const std::string& format, const Jso
       if (!v.is_number_integer() || v.get<long long>() < -1 || v.get<long long>() > kMaxSubdivLevel)
         return R::fail("subdiv must be an integer from -1 to " + std::to_string(kMaxSubdivLevel));
       req.subdiv = int(v.get<long long>());
+    } else if (k == "unit") {
+      if (!v.is_string() || !io::lengthUnitFromName(v.get<std::string>())) return R::fail("unit must be \"mm\", \"cm\" or \"m\"");
+      req.unit = io::lengthUnitFromName(v.get<std::string>());
+    } else if (k == "up") {
+      if (!v.is_string() || !io::upAxisFromName(v.get<std::string>())) return R::fail("up must be \"y\" or \"z\"");
+      req.up = io::upAxisFromName(v.get<std::string>());
+    } else if (k == "mtlLinear" || k == "selection") {
+      if (!v.is_boolean()) return R::fail(k + " must be true or false");
+      (k == "mtlLinear" ? req.mtlLinear : req.selectionOnly) = v.get<bool>();
     } else if (k == "baseName" || k == "name") {
       if (!v.is_string()) return R::fail(k + " must be a string");
       req.baseName = v.get<std::string>();
       if (req.baseName.find_first_of("/\\") != std::string::npos) return R::fail(k + " must be a plain file name");
     } else {
-      return R::fail("unknown export option '" + k + "' (scale, subdiv, baseName)");
+      return R::fail("unknown export option '" + k + "' (scale, unit, up, mtlLinear, selection, subdiv, baseName)");
     }
   }
   return req;

@@ -1,6 +1,7 @@
 // The open document: the Editor plus the file formats. Menus, the JS API and the CLI
 // load and export through here, so a broken file is rejected before the editor sees it.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,13 @@ namespace bl {
 
 struct ExportRequest {
   std::string format;     // a FileFormat id: brl, obj, stl, stl-ascii, glb, gltf
-  double scale = 1.0;
+  double scale = 1.0;     // one cube = scale x unit (io::ExportOptions)
+  std::optional<io::LengthUnit> unit;  // unset: the file's own unit
+  std::optional<io::UpAxis> up;        // unset: the format's default
+  bool mtlLinear = false;              // OBJ: linear MTL colours (Blender)
+  // Only the selection: in modelling the selected cubes (and the cubes of selected faces) as
+  // their own closed shell; in post-processing the selected faces (an open mesh, in general).
+  bool selectionOnly = false;
   int subdiv = -1;        // -1: the level shown in the editor; in post-processing the mesh as it is
   std::string baseName;   // default: the document's name
 };
@@ -61,7 +68,8 @@ class Session {
   bool autosaveMeshPending_ = false;
 };
 
-// Parses {"format": "glb", "scale": 1, "subdiv": 2} (the JS API's export options).
+// Parses {"scale": 10, "unit": "mm", "up": "z", "mtlLinear": true, "selection": true,
+// "subdiv": 2, "baseName": "ship"} (the JS API's export options; all optional).
 Result<ExportRequest> exportRequestFromJson(const std::string& format, const Json& options);
 
 }  // namespace bl

@@ -140,7 +140,24 @@ TEST_CASE("export options from JSON", "[session]") {
   REQUIRE_FALSE(exportRequestFromJson("glb", {{"scale", 0}}).ok());
   REQUIRE_FALSE(exportRequestFromJson("glb", {{"scale", "big"}}).ok());
   REQUIRE_FALSE(exportRequestFromJson("glb", {{"baseName", "../x"}}).ok());
-  REQUIRE_FALSE(exportRequestFromJson("glb", {{"colour", 1}}).ok());
+  auto o = exportRequestFromJson("obj", {{"scale", 10}, {"unit", "mm"}, {"up", "z"}, {"mtlLinear", true}, {"selection", true}});
+  REQUIRE(o.ok());
+  CHECK(o->unit == io::LengthUnit::Millimetre);
+  CHECK(o->up == io::UpAxis::Z);
+  CHECK(o->mtlLinear);
+  CHECK(o->selectionOnly);
+  CHECK(exportRequestFromJson("obj", {{"unit", "cm"}, {"up", "y"}})->unit == io::LengthUnit::Centimetre);
+  auto error = [](const Json& opts) {
+    auto r = exportRequestFromJson("stl", opts);
+    REQUIRE_FALSE(r.ok());
+    return r.error();
+  };
+  CHECK(error({{"unit", "inch"}}) == "unit must be \"mm\", \"cm\" or \"m\"");
+  CHECK(error({{"unit", 1}}) == "unit must be \"mm\", \"cm\" or \"m\"");
+  CHECK(error({{"up", "x"}}) == "up must be \"y\" or \"z\"");
+  CHECK(error({{"mtlLinear", 1}}) == "mtlLinear must be true or false");
+  CHECK(error({{"selection", "yes"}}) == "selection must be true or false");
+  CHECK(error({{"colour", 1}}) == "unknown export option 'colour' (scale, unit, up, mtlLinear, selection, subdiv, baseName)");
   REQUIRE_FALSE(exportRequestFromJson("glb", Json::array()).ok());
 }
 
@@ -161,4 +178,72 @@ TEST_CASE("Session reports what the last command or load did, whoever ran it", "
   CHECK(s.lastReport().isError);
   CHECK(s.lastReport().text.rfind("Open broken.brl: ", 0) == 0);
   CHECK(s.lastReport().serial == start + 4);
+}
+
+TEST_CASE("Session exports the selection only: the selected cubes as their own closed shell", "[session]") {
+  Session s;
+  s.run({{"op", "new"}});
+  for (int x = 0; x < 3; ++x) REQUIRE(s.run({{"op", "addCube"}, {"x", x}, {"y", 0}, {"z", 0}})["ok"] == true);
+  ExportRequest r;
+  r.format = "brl";
+  r.selectionOnly = true;
+  auto none = s.exportFiles(r);
+  REQUIRE_FALSE(none.ok());
+  CHECK(none.error().find("nothing is selected") != std::string::npos);
+  // One cube selected as a cube, another through one of its faces.
+  REQUIRE(s.run({{"op", "select"}, {"cubes", {{0, 0, 0}}}, {"faces", {{2, 0, 0, "top"}}}})["ok"] == true);
+  for (int level : {0, 1, 2}) {
+    INFO("level " << level);
+    r.subdiv = level;
+    r.format = "brl";
+    auto files = s.exportFiles(r);
+    REQUIRE(files.ok());
+    auto back = io::readBrl(files->front().bytes);
+    REQUIRE(back.ok());
+    if (level == 0) {
+      REQUIRE(back->cubes);
+      CHECK(back->cubes->size() == 2);
+      CHECK(back->cubes->find({0, 0, 0}) != nullptr);
+      CHECK(back->cubes->find({2, 0, 0}) != nullptr);
+    }
+    r.format = "obj";
+    auto obj = s.exportFiles(r);
+    REQUIRE(obj.ok());
+    auto mesh = io::readObj(obj->front().bytes);
+    REQUIRE(mesh.ok());
+    MeshStats st = analyze(*mesh->mesh);
+    CHECK(st.closed);
+    CHECK(st.oriented);
+    CHECK(st.shells == 2);  // cubes 0 and 2 do not touch
+    CHECK(st.volume == Approx(2.0));  // new cubes are blocks: sharp at every level
+    // Subdivided as two lone cubes, not cut out of the three-cube surface.
+    CHECK(mesh->mesh->faceCount() == 2 * 6 * (size_t(1) << (2 * level)));
+  }
+  // The whole model still exports whole.
+  r.selectionOnly = false;
+  r.subdiv = 0;
+  r.format = "obj";
+  CHECK(analyze(*io::readObj(s.exportFiles(r)->front().bytes)->mesh).volume == Approx(3.0));
+}
+
+TEST_CASE("Session exports the selected faces of a post-processing mesh (open)", "[session]") {
+  Session s;
+  s.run({{"op", "new"}});
+  for (int x = 0; x < 2; ++x) REQUIRE(s.run({{"op", "addCube"}, {"x", x}, {"y", 0}, {"z", 0}})["ok"] == true);
+  REQUIRE(s.run({{"op", "enterPostProcessing"}, {"level", 0}})["ok"] == true);
+  ExportRequest r;
+  r.format = "obj";
+  r.selectionOnly = true;
+  auto none = s.exportFiles(r);
+  REQUIRE_FALSE(none.ok());
+  CHECK(none.error().find("no faces are selected") != std::string::npos);
+  REQUIRE(s.run({{"op", "select"}, {"faces", {0, 1, 2}}})["ok"] == true);
+  auto files = s.exportFiles(r);
+  REQUIRE(files.ok());
+  auto back = io::readObj(files->front().bytes);
+  REQUIRE(back.ok());
+  CHECK(back->mesh->faceCount() == 3);
+  CHECK_FALSE(analyze(*back->mesh).closed);
+  r.subdiv = 1;
+  CHECK(io::readObj(s.exportFiles(r)->front().bytes)->mesh->faceCount() == 12);
 }

@@ -189,12 +189,7 @@ struct CommandContext {
     c.faces.fill(e.newCubeAttr_);
     return c;
   }
-  // Cells of the selected cubes and of the cubes of selected faces.
-  std::set<CellKey> selectedCells() {
-    std::set<CellKey> cells(e.selection_.cubes.begin(), e.selection_.cubes.end());
-    for (uint64_t f : e.selection_.faces) cells.insert(CubeGrid::key(faceSelCell(f)));
-    return cells;
-  }
+  std::set<CellKey> selectedCells() { return e.selectedCubeCells(); }
   std::set<uint64_t> allExposedFaces() {
     std::set<uint64_t> out;
     for (const Cube& c : grid().cubes())

@@ -265,4 +265,10 @@ std::vector<uint32_t> Editor::selectedPostVertices() const {
   return verts;
 }
 
+std::set<CellKey> Editor::selectedCubeCells() const {
+  std::set<CellKey> cells(selection_.cubes.begin(), selection_.cubes.end());
+  for (uint64_t f : selection_.faces) cells.insert(CubeGrid::key(faceSelCell(f)));
+  return cells;
+}
+
 }  // namespace bl

@@ -82,6 +82,8 @@ class Editor {
 
   // Post-processing: vertices the selection moves (from selected vertices, edges and faces).
   std::vector<uint32_t> selectedPostVertices() const;
+  // Modelling: the cells of the selected cubes and of the cubes of selected faces.
+  std::set<CellKey> selectedCubeCells() const;
 
  private:
   friend struct CommandContext;

@@ -1,5 +1,8 @@
 #include "core/mesh/mesh_ops.h"
 
+#include <algorithm>
+#include <cstdint>
+
 #include "core/subdiv/refine.h"
 #include "core/subdiv/topology.h"
 
@@ -113,6 +116,24 @@ PolyMesh subdivideSelectedFaces(const PolyMesh& m, const std::vector<uint8_t>& s
       out.faceStart.push_back(uint32_t(out.corners.size()));
       out.faces.push_back(m.faces[f]);
     }
+  }
+  return out;
+}
+
+PolyMesh facesOnly(const PolyMesh& mesh, const std::vector<uint32_t>& faces) {
+  PolyMesh out;
+  std::vector<uint32_t> newIndex(mesh.vertexCount(), UINT32_MAX);
+  std::vector<uint32_t> verts;
+  for (uint32_t f : faces) {
+    verts.clear();
+    for (uint32_t c = mesh.faceStart[f]; c < mesh.faceStart[f + 1]; ++c) {
+      uint32_t& v = newIndex[mesh.corners[c]];
+      if (v == UINT32_MAX) v = out.addVertex(mesh.positions[mesh.corners[c]]);
+      verts.push_back(v);
+    }
+    out.addFace(verts.data(), uint32_t(verts.size()), mesh.faces[f]);
+    std::copy(mesh.cornerOnBaseEdge.begin() + mesh.faceStart[f], mesh.cornerOnBaseEdge.begin() + mesh.faceStart[f + 1],
+              out.cornerOnBaseEdge.end() - long(verts.size()));
   }
   return out;
 }

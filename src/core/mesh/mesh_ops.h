@@ -27,6 +27,10 @@ PolyMesh toPostProcessing(const PolyMesh& mesh);
 // faces follow Catmull-Clark; its border (edges and vertices touching unselected faces) stays in place.
 PolyMesh subdivideSelectedFaces(const PolyMesh& mesh, const std::vector<uint8_t>& selected);
 
+// The faces listed (in that order) as a mesh of their own, with only the vertices they use;
+// open where the rest of the mesh was cut away.
+PolyMesh facesOnly(const PolyMesh& mesh, const std::vector<uint32_t>& faces);
+
 glm::dvec3 centreOf(const PolyMesh& mesh, const std::vector<uint32_t>& verts);
 
 }  // namespace bl
