@@ -1,6 +1,7 @@
 # bl_ui: every ImGui panel - the only target that includes imgui.h.
 add_library(bl_ui STATIC
   editor_ui.cpp
+  export_dialog.cpp
   imgui_host.cpp
   panels.cpp
   shortcuts.cpp

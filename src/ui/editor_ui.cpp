@@ -294,13 +294,16 @@ Json EditorUi::openBytes(const std::string& name, const std::vector<uint8_t>& by
 }
 
 Json EditorUi::exportAs(const std::string& format) {
-  ExportRequest request;
-  request.format = format;
+  ExportRequest request = requestWithChoices(format);
   // Saving .brl in the modelling phase keeps the cubes (type 1), whatever level is shown.
   if (format == "brl" && editor().phase() == Phase::Modelling) request.subdiv = 0;
+  return exportRequest(request);
+}
+
+Json EditorUi::exportRequest(const ExportRequest& request) {
   auto files = session_.exportFiles(request);
   if (!files.ok()) {
-    setStatus("Export " + format + ": " + files.error(), true);
+    setStatus("Export " + request.format + ": " + files.error(), true);
     return {{"ok", false}, {"error", files.error()}};
   }
   Json names = Json::array();
@@ -449,6 +452,9 @@ void EditorUi::menuBar() {
     if (ImGui::MenuItem("Import OBJ...")) openDialog(".obj");
     record("file.import_obj");
     tipText("Open an OBJ mesh for post-processing");
+    if (ImGui::MenuItem("Export...")) wantExport_ = true;
+    record("file.export_dialog");
+    tipText("Export with a choice of format, level, size, up axis and the selection only");
     const bool exportOpen = ImGui::BeginMenu("Export");
     record("file.export");
     if (exportOpen) {
@@ -457,7 +463,7 @@ void EditorUi::menuBar() {
       tipText("Wavefront OBJ with its material library (colours)");
       if (ImGui::MenuItem("STL")) exportAs("stl");
       record("file.export_stl");
-      tipText("Binary STL for 3D printing (one unit = one millimetre in most slicers)");
+      tipText("Binary STL for 3D printing: +Z up, one cube = 1 mm unless File > Export... says otherwise");
       if (ImGui::MenuItem("GLB")) exportAs("glb");
       record("file.export_glb");
       tipText("glTF binary with vertex colours: Blender, three.js, model viewers");
@@ -995,6 +1001,7 @@ void EditorUi::dialogs() {
     ImGui::OpenPopup("Enter post-processing?");
     wantConfirmPost_ = false;
   }
+  exportDialog();
   const ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
 
   ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));

@@ -101,8 +101,11 @@ class EditorUi {
   Json run(const Json& command);
   // Opens a file's bytes as the document (Open / Import / drop / JS API).
   Json openBytes(const std::string& name, const std::vector<uint8_t>& bytes);
-  // Writes the document in a format through PlatformFiles::save ("brl", "obj", "stl", "glb", ...).
+  // Writes the document in a format through PlatformFiles::save ("brl", "obj", "stl", "glb", ...),
+  // with the export dialog's last scale, unit, up axis and MTL choice (the whole model, as shown).
   Json exportAs(const std::string& format);
+  // Writes what a request asks for through PlatformFiles::save (the dialog, the quick exports).
+  Json exportRequest(const ExportRequest& request);
   void frameModel();
   void frameSelection();  // the selection if there is one, else the model (key F)
   void setStatus(const std::string& text, bool isError = false);
@@ -183,6 +186,8 @@ class EditorUi {
   glm::vec2 toViewPixel(float x, float y) const;
 
   void syncPreview();
+  void exportDialog();  // File > Export... (export_dialog.cpp)
+  ExportRequest requestWithChoices(const std::string& format) const;
   void saveDocument();
   void openDialog(const char* accept);
   void newDocument();
@@ -276,6 +281,19 @@ class EditorUi {
   bool showShortcuts_ = false, showAbout_ = false, wantOpenPath_ = false, wantSaveAs_ = false,
        wantConfirmPost_ = false;
   std::string openAccept_;
+  // File > Export...: the last choices, kept for the session (the quick exports use them too).
+  struct ExportChoices {
+    std::string format = "obj";
+    int level = -1;       // -1: the level shown
+    float scale = 1.0f;   // one cube = scale x unit
+    int unit = -1;        // an io::LengthUnit, or -1: the file's own (mm for STL, m for glTF)
+    int up = -1;          // an io::UpAxis, or -1: the format's default
+    bool mtlLinear = false;
+    bool selectionOnly = false;
+  } exportChoices_;
+  bool wantExport_ = false;
+  std::string exportError_;  // the last failed export, shown in the dialog
+  char exportName_[128] = "";
   char pathField_[512] = "";
   char nameField_[128] = "";
 

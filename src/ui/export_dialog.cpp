@@ -1,0 +1,166 @@
+// File > Export...: format, subdivision level, the size of one cube, the up axis where the format
+// leaves it open, linear MTL colours for OBJ, the selection only, a file name. It exports through
+// Session::exportFiles and PlatformFiles::save, as the quick exports and the JS API do, and keeps
+// its choices for the session (the app has no settings store).
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include <imgui.h>
+
+#include "core/subdiv/refine.h"
+#include "ui/editor_ui.h"
+#include "ui/widgets.h"
+
+namespace bl::ui {
+namespace {
+
+bool isGltf(const std::string& format) { return format == "glb" || format == "gltf"; }
+// glTF is +Y up by its specification; BRL is the document itself, in the editor's own axes.
+bool upIsOpen(const std::string& format) { return !isGltf(format) && format != "brl"; }
+bool printing(const std::string& format) { return format == "stl" || format == "stl-ascii" || format == "3mf"; }
+io::UpAxis defaultUp(const std::string& format) { return printing(format) ? io::UpAxis::Z : io::UpAxis::Y; }
+// The unit a file's numbers are in when no unit is asked for (OBJ has none: its numbers read as metres).
+io::LengthUnit fileUnit(const std::string& format) { return printing(format) ? io::LengthUnit::Millimetre : io::LengthUnit::Metre; }
+
+}  // namespace
+
+ExportRequest EditorUi::requestWithChoices(const std::string& format) const {
+  ExportRequest r;
+  r.format = format;
+  if (format == "brl") return r;  // the document: no size, no axes
+  const ExportChoices& c = exportChoices_;
+  r.scale = c.scale;
+  if (c.unit >= 0) r.unit = io::LengthUnit(c.unit);
+  if (c.up >= 0 && upIsOpen(format)) r.up = io::UpAxis(c.up);
+  r.mtlLinear = format == "obj" && c.mtlLinear;
+  return r;
+}
+
+void EditorUi::exportDialog() {
+  if (wantExport_) {
+    wantExport_ = false;
+    exportError_.clear();
+    std::snprintf(exportName_, sizeof exportName_, "%s", session_.documentName.c_str());
+    ImGui::OpenPopup("Export");
+  }
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (!ImGui::BeginPopupModal("Export", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) return;
+  record("export.window");
+  ExportChoices& c = exportChoices_;
+  const std::string& format = c.format;
+  const ImGuiStyle& style = ImGui::GetStyle();
+  // Labels in a column, controls beside them; narrow enough for a 390 px phone with finger-sized text.
+  const float labelW = ImGui::CalcTextSize("One cube =").x + style.ItemSpacing.x * 2;
+  const float fieldW = std::min(ImGui::GetFontSize() * 15.0f, display.x - labelW - style.WindowPadding.x * 2 - 24.0f);
+  auto label = [&](const char* text) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(text);
+    ImGui::SameLine(labelW);
+  };
+
+  label("Format");
+  const io::FileFormat* current = io::formatById(format);
+  ImGui::SetNextItemWidth(fieldW);
+  const bool formatOpen = ImGui::BeginCombo("##format", current ? current->label : format.c_str());
+  record("export.format");
+  if (formatOpen) {
+    for (const io::FileFormat& f : io::formats()) {
+      if (!f.write) continue;  // formats added later appear by themselves
+      if (ImGui::Selectable(f.label, format == f.id)) c.format = f.id;
+      record(("export.format." + std::string(f.id)).c_str());
+    }
+    ImGui::EndCombo();
+  }
+
+  label("Level");
+  const std::string shownLevel = "As shown (" + std::to_string(editor().subdivLevel()) + ")";
+  ImGui::SetNextItemWidth(fieldW);
+  const bool levelOpen = ImGui::BeginCombo("##level", c.level < 0 ? shownLevel.c_str() : std::to_string(c.level).c_str());
+  record("export.level");
+  if (levelOpen) {
+    for (int level = -1; level <= kMaxSubdivLevel; ++level) {
+      const std::string text = level < 0 ? shownLevel : std::to_string(level);
+      if (ImGui::Selectable(text.c_str(), c.level == level)) c.level = level;
+      record(("export.level." + (level < 0 ? std::string("shown") : std::to_string(level))).c_str());
+    }
+    ImGui::EndCombo();
+  }
+
+  {
+    const ScopedDisabled noSize(format == "brl");
+    label("One cube =");
+    ImGui::SetNextItemWidth(fieldW);
+    floatField("##scale", "export.scale", &c.scale, 1.0f, 10.0f);
+    ImGui::NewLine();
+    ImGui::SameLine(labelW);
+    const int shownUnit = c.unit >= 0 ? c.unit : int(fileUnit(format));
+    for (io::LengthUnit u : {io::LengthUnit::Millimetre, io::LengthUnit::Centimetre, io::LengthUnit::Metre}) {
+      const char* name = io::lengthUnitName(u);
+      if (ImGui::RadioButton(name, shownUnit == int(u))) c.unit = int(u);
+      record((std::string("export.unit_") + name).c_str());
+      ImGui::SameLine();
+    }
+    ImGui::NewLine();
+  }
+
+  {
+    const bool open = upIsOpen(format);
+    const ScopedDisabled fixed(!open);
+    label("Up");
+    const int shownUp = open && c.up >= 0 ? c.up : int(defaultUp(format));
+    if (ImGui::RadioButton("+Y", shownUp == int(io::UpAxis::Y))) c.up = int(io::UpAxis::Y);
+    record("export.up_y");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("+Z", shownUp == int(io::UpAxis::Z))) c.up = int(io::UpAxis::Z);
+    record("export.up_z");
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", isGltf(format) ? "(glTF: always +Y)" : format == "brl" ? "(the editor's)" : "");
+  }
+
+  if (format == "obj") {
+    ImGui::Checkbox("MTL colours for Blender (linear)", &c.mtlLinear);
+    record("export.mtl_linear");
+    tipText("Blender reads MTL colours as linear values; three.js and most others as sRGB (the default)");
+  }
+
+  label("Export");
+  if (ImGui::RadioButton("Whole model", !c.selectionOnly)) c.selectionOnly = false;
+  record("export.whole");
+  ImGui::SameLine();
+  if (ImGui::RadioButton("Selection", c.selectionOnly)) c.selectionOnly = true;
+  record("export.selection");
+
+  label("File name");
+  ImGui::SetNextItemWidth(fieldW);
+  const bool enter = textField("##name", "export.name", exportName_, sizeof exportName_, true);
+
+  if (!exportError_.empty()) {
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + labelW + fieldW);
+    ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "%s", exportError_.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  if (ImGui::Button("Export") || enter) {
+    ExportRequest r = requestWithChoices(format);
+    r.subdiv = c.level;
+    r.selectionOnly = c.selectionOnly;
+    r.baseName = exportName_;
+    // "chair.stl" names the file chair.stl, not chair.stl.stl; no folders in a download's name.
+    const std::string ext = current ? current->extension : "";
+    if (r.baseName.size() > ext.size() && r.baseName.compare(r.baseName.size() - ext.size(), ext.size(), ext) == 0)
+      r.baseName.resize(r.baseName.size() - ext.size());
+    std::replace(r.baseName.begin(), r.baseName.end(), '/', '_');
+    std::replace(r.baseName.begin(), r.baseName.end(), '\\', '_');
+    Json result = exportRequest(r);
+    if (result.value("ok", false)) ImGui::CloseCurrentPopup();
+    else exportError_ = result.value("error", std::string("export failed"));
+  }
+  record("export.ok");
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  record("export.cancel");
+  ImGui::EndPopup();
+}
+
+}  // namespace bl::ui
