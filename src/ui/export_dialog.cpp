@@ -54,6 +54,12 @@ void EditorUi::exportDialog() {
   // Labels in a column, controls beside them; narrow enough for a 390 px phone with finger-sized text.
   const float labelW = ImGui::CalcTextSize("One cube =").x + style.ItemSpacing.x * 2;
   const float fieldW = std::min(ImGui::GetFontSize() * 15.0f, display.x - labelW - style.WindowPadding.x * 2 - 24.0f);
+  // The next widget, `width` wide, beside the last where the screen has room, else under it in
+  // the controls' column (a phone).
+  auto besideIfFits = [&](float width) {
+    if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= display.x - style.WindowPadding.x - 8.0f) ImGui::SameLine();
+    else ImGui::SetCursorPosX(labelW);
+  };
   auto label = [&](const char* text) {
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted(text);
@@ -115,8 +121,11 @@ void EditorUi::exportDialog() {
     ImGui::SameLine();
     if (ImGui::RadioButton("+Z", shownUp == int(io::UpAxis::Z))) c.up = int(io::UpAxis::Z);
     record("export.up_z");
-    ImGui::SameLine();
-    ImGui::TextDisabled("%s", isGltf(format) ? "(glTF: always +Y)" : format == "brl" ? "(the editor's)" : "");
+    const char* note = isGltf(format) ? "(glTF: always +Y)" : format == "brl" ? "(the editor's)" : "";
+    if (note[0]) {
+      besideIfFits(ImGui::CalcTextSize(note).x);
+      ImGui::TextDisabled("%s", note);
+    }
   }
 
   if (format == "obj") {
@@ -128,8 +137,8 @@ void EditorUi::exportDialog() {
   label("Export");
   if (ImGui::RadioButton("Whole model", !c.selectionOnly)) c.selectionOnly = false;
   record("export.whole");
-  ImGui::SameLine();
-  if (ImGui::RadioButton("Selection", c.selectionOnly)) c.selectionOnly = true;
+  besideIfFits(ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize("Selection only").x);
+  if (ImGui::RadioButton("Selection only", c.selectionOnly)) c.selectionOnly = true;
   record("export.selection");
 
   label("File name");
