@@ -47,7 +47,6 @@ void EditorUi::exportDialog() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal("Export", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) return;
-  record("export.window");
   ExportChoices& c = exportChoices_;
   const std::string& format = c.format;
   const ImGuiStyle& style = ImGui::GetStyle();

@@ -52,7 +52,7 @@ function checkLayout(controls, W, H) {
   const overlaps = [];
   for (const a of controls)
     for (const b of controls)
-      if (a.id < b.id && a.id !== 'export.window' && b.id !== 'export.window' && a.x < b.x + b.w - 1 && b.x < a.x + a.w - 1 && a.y < b.y + b.h - 1 && b.y < a.y + a.h - 1)
+      if (a.id < b.id && a.x < b.x + b.w - 1 && b.x < a.x + a.w - 1 && a.y < b.y + b.h - 1 && b.y < a.y + a.h - 1)
         overlaps.push(`${a.id} / ${b.id}`);
   assert.deepEqual(overlaps, [], 'no control over another');
   const widthOf = (id) => controls.find((r) => r.id === id).w;
