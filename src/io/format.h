@@ -52,6 +52,11 @@ double fileUnitsPerCube(const ExportOptions& o, LengthUnit fileUnit);
 glm::dvec3 toFileAxes(const glm::dvec3& p, UpAxis up);
 glm::dvec3 fromFileAxes(const glm::dvec3& p, UpAxis up);  // the inverse: a file's point in the model's axes
 double metresPer(LengthUnit u);  // 0.001, 0.01, 1
+// "mm", "cm", "m" and "y", "z": the names the CLI, the JS API and the dialog use.
+const char* lengthUnitName(LengthUnit u);
+std::optional<LengthUnit> lengthUnitFromName(const std::string& name);
+const char* upAxisName(UpAxis a);
+std::optional<UpAxis> upAxisFromName(const std::string& name);
 
 // What a writer is given: the cubes (only BRL type 1 writes them) and the mesh to write.
 struct ExportInput {

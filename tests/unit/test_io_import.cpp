@@ -15,8 +15,7 @@ namespace {
 io::Bytes exportAs(const std::string& id, const PolyMesh& m) {
   io::ExportInput in;
   in.mesh = &m;
-  io::ExportOptions o;
-  o.up = io::UpAxis::Z;  // what STL writes by default once the writers honour `up`; glTF stays +Y
+  const io::ExportOptions o;  // the formats' own axes: STL +Z up, glTF +Y
   auto r = io::formatById(id)->write(in, o);
   REQUIRE(r.ok());
   return (*r)[0].bytes;
@@ -84,19 +83,10 @@ TEST_CASE("export -> import: glb, gltf, stl, stl-ascii keep triangles, closednes
         CHECK(got.oriented);
         CHECK(got.volume == Approx(want.volume).epsilon(1e-5));
         const bool stl = std::string(id).rfind("stl", 0) == 0;
-        // STL is read as +Z up. Until the STL writer honours `up` it writes +Y as it is, which
-        // the reader then turns: accept either, but nothing else.
-        bool same = true;
-        for (int k = 0; k < 3; ++k)
-          same = same && std::abs(got.bboxMin[k] - want.bboxMin[k]) < 1e-5 && std::abs(got.bboxMax[k] - want.bboxMax[k]) < 1e-5;
-        if (stl && !same) {
-          glm::dvec3 a = io::fromFileAxes(want.bboxMin, io::UpAxis::Z), b = io::fromFileAxes(want.bboxMax, io::UpAxis::Z);
-          for (int k = 0; k < 3; ++k) {
-            CHECK(got.bboxMin[k] == Approx(std::min(a[k], b[k])).margin(1e-5));
-            CHECK(got.bboxMax[k] == Approx(std::max(a[k], b[k])).margin(1e-5));
-          }
-        } else {
-          CHECK(same);
+        // STL is written +Z up and read back turned to +Y: the model's own bounds again.
+        for (int k = 0; k < 3; ++k) {
+          CHECK(got.bboxMin[k] == Approx(want.bboxMin[k]).margin(1e-5));
+          CHECK(got.bboxMax[k] == Approx(want.bboxMax[k]).margin(1e-5));
         }
         if (stl) {
           for (const FaceData& f : back.faces) REQUIRE(f.color == Rgba{});
