@@ -43,26 +43,27 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
   // and flat faces (or corners across a crease) get their own.
   std::vector<glm::vec3> cn = detail::shadingNormals(m);
   std::vector<glm::vec3> pos, nrm;
-  struct Key {
-    uint32_t vertex;
-    detail::Vec3Key n;
-    bool operator==(const Key& o) const { return vertex == o.vertex && n == o.n; }
-  };
-  struct KeyHash {
-    size_t operator()(const Key& k) const { return detail::Vec3KeyHash()(k.n) ^ (size_t(k.vertex) * 0x9E3779B97F4A7C15ull); }
-  };
-  std::unordered_map<Key, uint32_t, KeyHash> glVertex;
-  glVertex.reserve(m.corners.size());
-  std::vector<uint32_t> cornerVertex(m.corners.size());
-  for (size_t c = 0; c < m.corners.size(); ++c) {
-    Key k{m.corners[c], detail::keyOf(cn[c])};
-    auto [it, fresh] = glVertex.emplace(k, uint32_t(pos.size()));
-    if (fresh) {
-      pos.emplace_back(m.positions[m.corners[c]] * scale);
+  // Found among the corners of each mesh vertex (a handful), not in a hash map of all corners:
+  // at level 3 that map's millions of nodes made the export wait on memory for seconds.
+  const size_t nv = m.vertexCount(), nc = m.corners.size();
+  const VertexCorners vc = vertexCorners(m);
+  const std::vector<uint32_t>& start = vc.start;
+  const std::vector<uint32_t>& around = vc.around;
+  constexpr uint32_t kNone = UINT32_MAX;
+  std::vector<uint32_t> cornerVertex(nc, kNone);
+  pos.reserve(nv);
+  nrm.reserve(nv);
+  for (size_t v = 0; v < nv; ++v)
+    for (uint32_t i = start[v]; i < start[v + 1]; ++i) {
+      const uint32_t c = around[i];
+      if (cornerVertex[c] != kNone) continue;
+      const uint32_t id = uint32_t(pos.size());
+      pos.emplace_back(m.positions[v] * scale);
       nrm.push_back(cn[c]);
+      const detail::Vec3Key key = detail::keyOf(cn[c]);
+      for (uint32_t j = i; j < start[v + 1]; ++j)
+        if (cornerVertex[around[j]] == kNone && detail::keyOf(cn[around[j]]) == key) cornerVertex[around[j]] = id;
     }
-    cornerVertex[c] = it->second;
-  }
 
   // Primitives: one per distinct colour, in order of first use.
   std::map<std::tuple<float, float, float, float>, size_t> primOf;

@@ -6,8 +6,20 @@
 
 namespace bl {
 
+VertexCorners vertexCorners(const PolyMesh& m) {
+  VertexCorners vc;
+  const size_t nv = m.vertexCount(), nc = m.corners.size();
+  vc.start.assign(nv + 1, 0);
+  vc.around.resize(nc);
+  for (uint32_t v : m.corners) ++vc.start[v + 1];
+  for (size_t v = 0; v < nv; ++v) vc.start[v + 1] += vc.start[v];
+  std::vector<uint32_t> fill(vc.start.begin(), vc.start.end() - 1);
+  for (uint32_t c = 0; c < nc; ++c) vc.around[fill[m.corners[c]]++] = c;
+  return vc;
+}
+
 std::vector<glm::vec3> cornerNormals(const PolyMesh& m, double creaseDegrees) {
-  const size_t nf = m.faceCount(), nv = m.vertexCount(), nc = m.corners.size();
+  const size_t nf = m.faceCount(), nc = m.corners.size();
   // Area-weighted face normals (Newell's method gives twice the area vector).
   std::vector<glm::dvec3> area(nf);
   std::vector<glm::dvec3> unit(nf);
@@ -23,12 +35,9 @@ std::vector<glm::vec3> cornerNormals(const PolyMesh& m, double creaseDegrees) {
   std::vector<uint32_t> cornerFace(nc);
   for (size_t f = 0; f < nf; ++f)
     for (uint32_t c = m.faceStart[f]; c < m.faceStart[f + 1]; ++c) cornerFace[c] = uint32_t(f);
-  // Corners around each vertex (CSR).
-  std::vector<uint32_t> start(nv + 1, 0), around(nc);
-  for (uint32_t v : m.corners) ++start[v + 1];
-  for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-  for (uint32_t c = 0; c < nc; ++c) around[fill[m.corners[c]]++] = c;
+  const VertexCorners vc = vertexCorners(m);
+  const std::vector<uint32_t>& start = vc.start;
+  const std::vector<uint32_t>& around = vc.around;
 
   const double cosCrease = std::cos(creaseDegrees * M_PI / 180.0);
   std::vector<glm::vec3> out(nc);

@@ -16,4 +16,11 @@ constexpr double kDefaultCreaseDegrees = 60.0;
 
 std::vector<glm::vec3> cornerNormals(const PolyMesh& mesh, double creaseDegrees = kDefaultCreaseDegrees);
 
+// The corners at each vertex, as lists one after another (CSR): vertex v's corners are
+// around[start[v] .. start[v + 1]), in corner order.
+struct VertexCorners {
+  std::vector<uint32_t> start, around;
+};
+VertexCorners vertexCorners(const PolyMesh& mesh);
+
 }  // namespace bl
