@@ -17,9 +17,10 @@ command -v "$CXX" >/dev/null || { echo "fuzz.sh: $CXX not found (Debian package 
 mkdir -p "$OUT/artifacts"
 
 FLAGS=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -DFMT_HEADER_ONLY -I"$ROOT/src")
+# Every format file (the registry in io/formats.cpp names them all), and the core they use.
 SOURCES=(core/types.cpp core/grid/cube_grid.cpp core/mesh/poly_mesh.cpp core/mesh/normals.cpp core/shell/shell.cpp
          core/subdiv/topology.cpp core/subdiv/rules.cpp core/subdiv/refine.cpp
-         io/brl.cpp io/obj.cpp io/stl.cpp io/gltf.cpp io/gltf_read.cpp io/fbx.cpp io/formats.cpp)
+         $(cd "$ROOT/src" && ls io/*.cpp))
 
 # Compile the library sources once (objects without the fuzzer main).
 OBJS=()
