@@ -10,6 +10,11 @@ import sys
 import bmesh
 import bpy
 
+# Debian's Blender 3.4 glTF add-on still says np.bool, which numpy 1.24 (Debian 12's) no longer has.
+import numpy
+if not hasattr(numpy, "bool"):
+    numpy.bool = bool
+
 path, fmt = sys.argv[sys.argv.index("--") + 1:][:2]
 bpy.ops.wm.read_factory_settings(use_empty=True)
 if fmt in ("obj", "obj-linear"):

@@ -3,8 +3,9 @@
 arrives upright and at its size (one cube = one Blender unit with the default options: glTF, OBJ
 and FBX are metres, STL's millimetre numbers are read as units), closed, with its faces, and with
 the model's colours as Blender's linear values. OBJ with sRGB MTL colours (the default, what
-three.js reads) arrives with the sRGB numbers taken as linear, lighter: that row says so and
-passes only if that is exactly what happened; --mtl-linear is what Blender wants.
+three.js reads) and FBX (whose DiffuseColor three.js's FBXLoader reads as sRGB) arrive with the
+sRGB numbers taken as linear, lighter: those rows pass only if that is exactly what happened;
+--mtl-linear is what Blender wants for OBJ.
   check_blender.py --cli bricklayer-cli --blender blender --examples DIR --out DIR"""
 import argparse
 import json
@@ -18,7 +19,7 @@ FORMATS = {  # id: (extension, CLI flags, colours Blender should hold, faces as:
     "obj-linear": (".obj", ["--mtl-linear"], "linear", "quads"),
     "obj": (".obj", [], "srgb-as-linear", "quads"),
     "stl": (".stl", [], None, "triangles"),
-    "fbx": (".fbx", [], "linear", "quads"),
+    "fbx": (".fbx", [], "srgb-as-linear", "quads"),  # like OBJ's sRGB MTL: three.js reads sRGB, Blender linear
 }
 
 
@@ -51,9 +52,14 @@ def main():
             for fmt, (ext, flags, colours, faces_as) in FORMATS.items():
                 out = os.path.join(a.out, f"{name[:-4]}-L{level}-{fmt}{ext}")
                 run([a.cli, "convert", model, out, "--subdiv", level] + flags)
-                text = run([a.blender, "-b", "--factory-startup", "--python", os.path.join(here, "blender_import.py"),
-                            "--", out, fmt])
-                line = next(l for l in text.splitlines() if l.startswith("BLENDER_RESULT "))
+                proc = subprocess.run([a.blender, "-b", "--factory-startup", "--python",
+                                       os.path.join(here, "blender_import.py"), "--", out, fmt],
+                                      capture_output=True, text=True)
+                line = next((l for l in proc.stdout.splitlines() if l.startswith("BLENDER_RESULT ")), None)
+                if line is None:  # the import failed: Blender's own last words
+                    failures += 1
+                    print(f"FAIL {name} L{level} {fmt:10s} no import: {(proc.stdout + proc.stderr).strip().splitlines()[-3:]}")
+                    continue
                 got = json.loads(line[len("BLENDER_RESULT "):])
                 problems = []
                 if any(abs(g - w) > 1e-4 for g, w in zip(got["lo"] + got["hi"], want_lo + want_hi)):
@@ -65,9 +71,10 @@ def main():
                     problems.append(f"{got['openEdges']} open edges")
                 if colours:
                     conv = linear if colours == "linear" else (lambda c: c)
-                    want = sorted(tuple(round(conv(c), 3) for c in col[:3]) + (round(col[3], 3),) for col in info["colors"])
-                    have = sorted(tuple(round(c, 3) for c in col) for col in got["colours"])
-                    if want != have:
+                    want = sorted(tuple(conv(c) for c in col[:3]) + (col[3],) for col in info["colors"])
+                    have = sorted(tuple(col) for col in got["colours"])
+                    close = len(want) == len(have) and all(abs(w - h) <= 2e-3 for ws, hs in zip(want, have) for w, h in zip(ws, hs))
+                    if not close:
                         problems.append(f"colours {have}, expected {want}")
                 status = "ok  " if not problems else "FAIL"
                 failures += bool(problems)
