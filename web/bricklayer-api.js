@@ -198,7 +198,7 @@
         });
       });
     }),
-    // export("glb", {scale: 1, unit: "mm", up: "z", mtlLinear: false, selection: false, subdiv: -1, baseName})
+    // export("glb", {scale: 1, unit: "mm", up: "z", linearColours: false, selection: false, subdiv: -1, baseName})
     // -> Uint8Array of the main file, or {ok:false,error} (unset options: the format's defaults).
     export: function (format, options) {
       const files = exportFiles(format, options);

@@ -198,6 +198,8 @@ bool App::init(std::string& error) {
 #else
   files.readPath = readWholeFile;
 #endif
+  files.loadSetting = app::loadSetting;
+  files.storeSetting = app::storeSetting;
   ui_ = std::make_unique<ui::EditorUi>(session_, std::move(files));
   if (!ui_->initGraphics(error)) return false;
 #ifdef __EMSCRIPTEN__

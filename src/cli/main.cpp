@@ -1,5 +1,5 @@
 // bricklayer-cli: convert a model between formats, or print its statistics as JSON.
-//   bricklayer-cli convert IN OUT [--subdiv N] [--scale S] [--units mm|cm|m] [--up y|z] [--ascii] [--mtl-linear]
+//   bricklayer-cli convert IN OUT [--subdiv N] [--scale S] [--units mm|cm|m] [--up y|z] [--ascii] [--linear-colours]
 //   bricklayer-cli info IN [--subdiv N]
 // One cube = S units (default: the file's own unit, so one cube is 1 in the file); --up: the
 // format's default unless given (STL +Z, the others +Y; glTF is +Y only).
@@ -26,7 +26,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: bricklayer-cli convert IN OUT [--subdiv N] [--scale S] [--units mm|cm|m] [--up y|z] [--ascii] [--mtl-linear]"
+    "usage: bricklayer-cli convert IN OUT [--subdiv N] [--scale S] [--units mm|cm|m] [--up y|z] [--ascii] [--linear-colours]"
     " | bricklayer-cli info IN [--subdiv N]";
 
 struct Failure {
@@ -134,8 +134,8 @@ int cmdConvert(const std::vector<std::string>& args) {
       }
     } else if (a == "--ascii") {
       ascii = true;
-    } else if (a == "--mtl-linear") {
-      opt.mtlLinear = true;
+    } else if (a == "--linear-colours" || a == "--mtl-linear") {
+      opt.linearColours = true;
     } else if (a.size() > 1 && a[0] == '-') {
       fail("unknown option " + a + "; " + kUsage, 2);
     } else {
@@ -150,7 +150,8 @@ int cmdConvert(const std::vector<std::string>& args) {
     if (std::string(fmt->id) != "stl") fail("--ascii applies to .stl output only");
     fmt = bl::io::formatById("stl-ascii");
   }
-  if (opt.mtlLinear && std::string(fmt->id) != "obj") fail("--mtl-linear applies to .obj output only");
+  if (opt.linearColours && std::string(fmt->id) != "obj" && std::string(fmt->id) != "fbx")
+    fail("--linear-colours (--mtl-linear) applies to .obj and .fbx output only");
   Model m = load(pos[0], subdiv);
   bl::io::ExportInput in;
   in.mesh = &m.mesh;

@@ -2,7 +2,8 @@
 // One Geometry (polygons as they are, quads stay quads; normals per polygon corner as the
 // renderer shades them; a smoothing flag per polygon; a material index per polygon), one Model
 // (Mesh), one Material per distinct RGBA (DiffuseColor = the editor's sRGB values, which is how
-// three.js's FBXLoader reads it; TransparencyFactor and Opacity). GlobalSettings: +Y up, +Z
+// three.js's FBXLoader reads it, or linear values when linearColours asks, which is how Blender's
+// importer reads it; TransparencyFactor and Opacity). GlobalSettings: +Y up, +Z
 // front, +X right (or +Z up, -Y front when asked), UnitScaleFactor 100: one file unit is a metre.
 // Layout as Blender's io_scene_fbx writes it (encode_bin.py): header, nodes, the null record,
 // the footer.
@@ -280,7 +281,7 @@ Result<std::vector<OutputFile>> writeFbx(const ExportInput& in, const ExportOpti
     i32Node("MultiLayer", 0);
     w.begin("Properties70");
     w.p70("DiffuseColor", "Color", "", "A");
-    for (float v : {c.r, c.g, c.b}) w.f64(v);
+    for (float v : {c.r, c.g, c.b}) w.f64(o.linearColours ? detail::srgbToLinear(v) : double(v));
     w.end();
     doubleProp("DiffuseFactor", 1.0);
     doubleProp("TransparencyFactor", 1.0 - c.a);

@@ -40,7 +40,7 @@ struct ExportOptions {
   double scale = 1.0;
   std::optional<LengthUnit> unit;
   std::optional<UpAxis> up;  // unset: the format's default (+Z for STL and 3MF, +Y for the others)
-  bool mtlLinear = false;    // OBJ: MTL colours as linear values (what Blender reads), not sRGB
+  bool linearColours = false;  // OBJ (MTL Kd) and FBX (DiffuseColor): linear values, what Blender reads, not sRGB
   std::string baseName = "model";  // names companion files (model.mtl) and references to them
 };
 

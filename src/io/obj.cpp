@@ -3,7 +3,7 @@
 // OBJ has no unit and no up axis: +Y up by default (what Blender's and three.js's importers
 // expect) or +Z; one cube is `scale`, or `scale` units in metres when a unit is given. MTL has no
 // colour space either: Kd is the editor's sRGB value (what three.js's MTLLoader reads) unless
-// mtlLinear asks for linear values (what Blender's importer reads). Transparency is `d` with
+// linearColours asks for linear values (what Blender's importer reads). Transparency is `d` with
 // `illum 4`, never `Tr` (readers disagree on what Tr means). Our reader takes Kd as sRGB.
 // Import: tinyobjloader parses faces, materials and smoothing groups; a line-based pre-scan
 // checks what tinyobjloader accepts silently (indices out of range, bad numbers) and gives
@@ -242,7 +242,7 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
   mo << "# MTL File Exported from Bricklayer\n";
   for (size_t i = 0; i < mats.size(); ++i) {
     const Rgba& c = mats[i];
-    auto kd = [&](float v) { return o.mtlLinear ? float(detail::srgbToLinear(v)) : v; };
+    auto kd = [&](float v) { return o.linearColours ? float(detail::srgbToLinear(v)) : v; };
     mo << "\nnewmtl material_" << i << "\nKa 0 0 0\nKd " << kd(c.r) << ' ' << kd(c.g) << ' ' << kd(c.b)
        << "\nKs 0 0 0\nd " << c.a << (c.a < 1.0f ? "\nillum 4\n" : "\nillum 2\n");
   }

@@ -85,7 +85,7 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
   opt.scale = request.scale;
   opt.unit = request.unit;
   opt.up = request.up;
-  opt.mtlLinear = request.mtlLinear;
+  opt.linearColours = request.linearColours;
   opt.baseName = request.baseName.empty() ? documentName : request.baseName;
   if (opt.baseName.empty()) opt.baseName = "model";
   const bool brl = std::string(fmt->id) == "brl";
@@ -152,15 +152,15 @@ Result<ExportRequest> exportRequestFromJson(const std::string& format, const Jso
     } else if (k == "up") {
       if (!v.is_string() || !io::upAxisFromName(v.get<std::string>())) return R::fail("up must be \"y\" or \"z\"");
       req.up = io::upAxisFromName(v.get<std::string>());
-    } else if (k == "mtlLinear" || k == "selection") {
+    } else if (k == "linearColours" || k == "mtlLinear" || k == "selection") {
       if (!v.is_boolean()) return R::fail(k + " must be true or false");
-      (k == "mtlLinear" ? req.mtlLinear : req.selectionOnly) = v.get<bool>();
+      (k == "selection" ? req.selectionOnly : req.linearColours) = v.get<bool>();
     } else if (k == "baseName" || k == "name") {
       if (!v.is_string()) return R::fail(k + " must be a string");
       req.baseName = v.get<std::string>();
       if (req.baseName.find_first_of("/\\") != std::string::npos) return R::fail(k + " must be a plain file name");
     } else {
-      return R::fail("unknown export option '" + k + "' (scale, unit, up, mtlLinear, selection, subdiv, baseName)");
+      return R::fail("unknown export option '" + k + "' (scale, unit, up, linearColours, selection, subdiv, baseName)");
     }
   }
   return req;

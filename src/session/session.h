@@ -15,7 +15,7 @@ struct ExportRequest {
   double scale = 1.0;     // one cube = scale x unit (io::ExportOptions)
   std::optional<io::LengthUnit> unit;  // unset: the file's own unit
   std::optional<io::UpAxis> up;        // unset: the format's default
-  bool mtlLinear = false;              // OBJ: linear MTL colours (Blender)
+  bool linearColours = false;          // OBJ and FBX: linear material colours (Blender)
   // Only the selection: in modelling the selected cubes (and the cubes of selected faces) as
   // their own closed shell; in post-processing the selected faces (an open mesh, in general).
   bool selectionOnly = false;
@@ -68,7 +68,7 @@ class Session {
   bool autosaveMeshPending_ = false;
 };
 
-// Parses {"scale": 10, "unit": "mm", "up": "z", "mtlLinear": true, "selection": true,
+// Parses {"scale": 10, "unit": "mm", "up": "z", "linearColours": true (or its older name "mtlLinear"), "selection": true,
 // "subdiv": 2, "baseName": "ship"} (the JS API's export options; all optional).
 Result<ExportRequest> exportRequestFromJson(const std::string& format, const Json& options);
 

@@ -39,6 +39,7 @@ std::string widgetRectsJson(const std::vector<WidgetRect>& rects) {
 }
 
 EditorUi::EditorUi(Session& session, PlatformFiles files) : session_(session), files_(std::move(files)) {
+  restoreExportChoices();
   previewSettings_.showGrid = false;
   previewSettings_.showAxes = false;
   previewCamera_.target = glm::vec3(0.5f);

@@ -32,6 +32,10 @@ struct PlatformFiles {
   // Copy a link that carries the model (the page's bricklayer.copyLink(), which reports in the
   // status bar); null natively, where File has no Copy link.
   std::function<void()> copyLink;
+  // A few short settings kept across visits (the export dialog's choices); "" when absent.
+  // Null where nothing is kept.
+  std::function<std::string(const std::string& key)> loadSetting;
+  std::function<void(const std::string& key, const std::string& value)> storeSetting;
 };
 
 // A finger that stays this close (UI points) to where it came down taps or presses; further, it
@@ -284,16 +288,19 @@ class EditorUi {
   bool showShortcuts_ = false, showAbout_ = false, wantOpenPath_ = false, wantSaveAs_ = false,
        wantConfirmPost_ = false;
   std::string openAccept_;
-  // File > Export...: the last choices, kept for the session (the quick exports use them too).
+  // File > Export...: the last choices (the quick exports use them too), kept across visits
+  // through PlatformFiles' settings: restored when the UI starts, stored by each export.
   struct ExportChoices {
     std::string format = "obj";
     int level = -1;       // -1: the level shown
     float scale = 1.0f;   // one cube = scale x unit
     int unit = -1;        // an io::LengthUnit, or -1: the file's own (mm for STL, m for glTF)
     int up = -1;          // an io::UpAxis, or -1: the format's default
-    bool mtlLinear = false;
+    bool linearColours = false;
     bool selectionOnly = false;
   } exportChoices_;
+  void restoreExportChoices();
+  void storeExportChoices() const;
   bool wantExport_ = false;
   std::string exportError_;  // the last failed export, shown in the dialog
   char exportName_[128] = "";

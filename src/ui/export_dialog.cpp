@@ -1,8 +1,9 @@
 // File > Export...: format, subdivision level, the size of one cube, the up axis where the format
 // leaves it open, linear MTL colours for OBJ, the selection only, a file name. It exports through
 // Session::exportFiles and PlatformFiles::save, as the quick exports and the JS API do, and keeps
-// its choices for the session (the app has no settings store).
+// its choices across visits (the setting "export", in the JS API's export options).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -19,6 +20,8 @@ bool isGltf(const std::string& format) { return format == "glb" || format == "gl
 // glTF is +Y up by its specification; BRL is the document itself, in the editor's own axes.
 bool upIsOpen(const std::string& format) { return !isGltf(format) && format != "brl"; }
 bool printing(const std::string& format) { return format == "stl" || format == "stl-ascii" || format == "3mf"; }
+// MTL and FBX colours have no colour space, and their readers disagree (Blender: linear).
+bool hasLinearChoice(const std::string& format) { return format == "obj" || format == "fbx"; }
 io::UpAxis defaultUp(const std::string& format) { return printing(format) ? io::UpAxis::Z : io::UpAxis::Y; }
 // The unit a file's numbers are in when no unit is asked for (OBJ has none: its numbers read as metres).
 io::LengthUnit fileUnit(const std::string& format) { return printing(format) ? io::LengthUnit::Millimetre : io::LengthUnit::Metre; }
@@ -33,8 +36,38 @@ ExportRequest EditorUi::requestWithChoices(const std::string& format) const {
   r.scale = c.scale;
   if (c.unit >= 0) r.unit = io::LengthUnit(c.unit);
   if (c.up >= 0 && upIsOpen(format)) r.up = io::UpAxis(c.up);
-  r.mtlLinear = format == "obj" && c.mtlLinear;
+  r.linearColours = hasLinearChoice(format) && c.linearColours;
   return r;
+}
+
+// The choices as the JS API's export options plus "format", so that one parser
+// (exportRequestFromJson) checks them when they come back.
+void EditorUi::storeExportChoices() const {
+  if (!files_.storeSetting) return;
+  const ExportChoices& c = exportChoices_;
+  Json j = {{"format", c.format}, {"subdiv", c.level}, {"scale", c.scale}, {"linearColours", c.linearColours},
+            {"selection", c.selectionOnly}};
+  if (c.unit >= 0) j["unit"] = io::lengthUnitName(io::LengthUnit(c.unit));
+  if (c.up >= 0) j["up"] = io::upAxisName(io::UpAxis(c.up));
+  files_.storeSetting("export", j.dump());
+}
+
+// A stored value that does not parse, names a format this build lacks or has a bad option
+// (another version's, or edited by hand) is ignored as a whole: the defaults stay.
+void EditorUi::restoreExportChoices() {
+  if (!files_.loadSetting) return;
+  const Json j = Json::parse(files_.loadSetting("export"), nullptr, false);
+  if (!j.is_object() || !j.contains("format") || !j["format"].is_string()) return;
+  const auto r = exportRequestFromJson(j["format"].get<std::string>(), j);
+  if (!r.ok() || !std::isfinite(float(r->scale))) return;
+  ExportChoices& c = exportChoices_;
+  c.format = r->format;
+  c.level = r->subdiv;
+  c.scale = float(r->scale);
+  c.unit = r->unit ? int(*r->unit) : -1;
+  c.up = r->up ? int(*r->up) : -1;
+  c.linearColours = r->linearColours;
+  c.selectionOnly = r->selectionOnly;
 }
 
 void EditorUi::exportDialog() {
@@ -127,10 +160,11 @@ void EditorUi::exportDialog() {
     }
   }
 
-  if (format == "obj") {
-    ImGui::Checkbox("MTL colours for Blender (linear)", &c.mtlLinear);
-    record("export.mtl_linear");
-    tipText("Blender reads MTL colours as linear values; three.js and most others as sRGB (the default)");
+  if (hasLinearChoice(format)) {
+    ImGui::Checkbox("Colours for Blender (linear)", &c.linearColours);
+    record("export.linear_colours");
+    tipText(format == "obj" ? "Blender reads MTL colours as linear values; three.js and most others as sRGB (the default)"
+                            : "Blender reads FBX material colours as linear values; three.js as sRGB (the default)");
   }
 
   label("Export");
@@ -161,8 +195,12 @@ void EditorUi::exportDialog() {
     std::replace(r.baseName.begin(), r.baseName.end(), '/', '_');
     std::replace(r.baseName.begin(), r.baseName.end(), '\\', '_');
     Json result = exportRequest(r);
-    if (result.value("ok", false)) ImGui::CloseCurrentPopup();
-    else exportError_ = result.value("error", std::string("export failed"));
+    if (result.value("ok", false)) {
+      storeExportChoices();
+      ImGui::CloseCurrentPopup();
+    } else {
+      exportError_ = result.value("error", std::string("export failed"));
+    }
   }
   record("export.ok");
   ImGui::SameLine();

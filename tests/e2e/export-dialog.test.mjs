@@ -1,7 +1,7 @@
 // File > Export...: driven by mouse (1280 x 800) and by finger (390 x 844, 1024 x 768). STL with
 // one cube = 10 mm (the downloaded bytes: +Z up, 10 per cube), OBJ with linear MTL colours read
 // back by three.js's OBJLoader + MTLLoader, the selection only (its cube count), the dialog's
-// memory of its choices, and every control on the screen.
+// memory of its choices across a reload, and every control on the screen.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -128,12 +128,35 @@ test('export dialog by mouse: STL at 10 mm per cube, OBJ with linear MTL in thre
 
     await exportStl10mm(page, use, false);
 
-    // OBJ with linear colours. The dialog remembers the last choices (10 mm, STL).
+    // The dialog remembers the last choices (STL, 10 mm) across a reload of the page: its
+    // Export at once writes the same STL.
+    const before = await stats(page);
+    await page.reload();
+    await page.evaluate(() => window.bricklayerReady);
+    await waitForWidget(page, 'menu.File');
     await openDialog(page, use);
-    let shown = await rects(page);
+    const shown = await rects(page);
     assert.equal(shown.find((r) => r.id === 'export.scale').value, '10.000', 'the scale is remembered');
+    assert.ok(!shown.some((r) => r.id === 'export.linear_colours'), 'STL is the format remembered (no colour choice)');
+    const [again] = await downloadsOf(page, () => use.press('export.ok'));
+    assert.match(again.suggestedFilename(), /\.stl$/);
+    const box = stlBox(await saveDownload(again, 'dialog-remembered.stl'));
+    const model = size(before.bbox.min, before.bbox.max);
+    assert.ok(near(size(box.min, box.max), [10 * model[0], 10 * model[2], 10 * model[1]]), 'the remembered 10 mm, +Z up');
+
+    // A stored value this version cannot read is ignored: the defaults come back.
+    await page.evaluate(() => localStorage.setItem('bricklayer.export', '{"format":"obj","scale":-3}'));
+    await page.reload();
+    await page.evaluate(() => window.bricklayerReady);
+    await waitForWidget(page, 'menu.File');
+    await openDialog(page, use);
+    assert.equal((await rects(page)).find((r) => r.id === 'export.scale').value, '1.000', 'a bad stored value gives the defaults');
+    await use.press('export.cancel');
+
+    // OBJ with linear colours.
+    await openDialog(page, use);
     await choose(page, use, 'export.format', 'export.format.obj');
-    await use.press('export.mtl_linear');
+    await use.press('export.linear_colours');
     await screenshot(page, '61-export-dialog-obj');
     const files = await downloadsOf(page, () => use.press('export.ok'), 2);
     const byExt = Object.fromEntries(files.map((d) => [path.extname(d.suggestedFilename()), d]));
@@ -204,12 +227,14 @@ for (const viewport of [{ width: 390, height: 844 }, { width: 1024, height: 768 
       await openDialog(page, use);
       await choose(page, use, 'export.format', 'export.format.obj');  // the tallest: with the MTL choice
       const controls = (await rects(page)).filter((r) => r.id.startsWith('export.'));
-      assert.ok(controls.some((r) => r.id === 'export.mtl_linear'));
+      assert.ok(controls.some((r) => r.id === 'export.linear_colours'));
       checkLayout(controls, W, H);
       for (const r of controls.filter((c) => ['export.ok', 'export.format', 'export.scale'].includes(c.id)))
         assert.ok(r.h >= 40, `${r.id} is finger-sized (${r.h} px high)`);
       await screenshot(page, `63-export-dialog-${W}x${H}`);
-      // glTF leaves no choice of up axis.
+      // FBX has the linear colour choice too; glTF leaves no choice of up axis.
+      await choose(page, use, 'export.format', 'export.format.fbx');
+      assert.ok((await rects(page)).some((r) => r.id === 'export.linear_colours'), 'FBX: colours for Blender');
       await choose(page, use, 'export.format', 'export.format.glb');
       await use.press('export.up_z');
       checkLayout((await rects(page)).filter((r) => r.id.startsWith('export.')), W, H);

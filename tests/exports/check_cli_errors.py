@@ -56,7 +56,7 @@ def main():
         (["convert", ship, out + ".stl", "--units"], "needs a value"),
         (["convert", ship, out + ".stl", "--up", "x"], "--up must be y or z, got 'x'"),
         (["convert", ship, out + ".glb", "--up", "z"], "+Y up"),
-        (["convert", ship, out + ".stl", "--mtl-linear"], "--mtl-linear applies to .obj"),
+        (["convert", ship, out + ".stl", "--mtl-linear"], "--linear-colours (--mtl-linear) applies to .obj and .fbx"),
         (["convert", ship, os.path.join(ns.out, "no", "such", "dir.glb")], "cannot write"),
         (["convert", bad_count, out + ".glb"], "line 3: expected 51 numbers after 'cube', got 6"),
         (["convert", truncated, out + ".stl"], "line "),

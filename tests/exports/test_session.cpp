@@ -140,12 +140,14 @@ TEST_CASE("export options from JSON", "[session]") {
   REQUIRE_FALSE(exportRequestFromJson("glb", {{"scale", 0}}).ok());
   REQUIRE_FALSE(exportRequestFromJson("glb", {{"scale", "big"}}).ok());
   REQUIRE_FALSE(exportRequestFromJson("glb", {{"baseName", "../x"}}).ok());
-  auto o = exportRequestFromJson("obj", {{"scale", 10}, {"unit", "mm"}, {"up", "z"}, {"mtlLinear", true}, {"selection", true}});
+  auto o = exportRequestFromJson("obj", {{"scale", 10}, {"unit", "mm"}, {"up", "z"}, {"linearColours", true}, {"selection", true}});
   REQUIRE(o.ok());
   CHECK(o->unit == io::LengthUnit::Millimetre);
   CHECK(o->up == io::UpAxis::Z);
-  CHECK(o->mtlLinear);
+  CHECK(o->linearColours);
   CHECK(o->selectionOnly);
+  CHECK(exportRequestFromJson("fbx", {{"mtlLinear", true}})->linearColours);  // the option's first name
+  CHECK_FALSE(exportRequestFromJson("fbx", {{"linearColours", false}})->linearColours);
   CHECK(exportRequestFromJson("obj", {{"unit", "cm"}, {"up", "y"}})->unit == io::LengthUnit::Centimetre);
   auto error = [](const Json& opts) {
     auto r = exportRequestFromJson("stl", opts);
@@ -156,8 +158,9 @@ TEST_CASE("export options from JSON", "[session]") {
   CHECK(error({{"unit", 1}}) == "unit must be \"mm\", \"cm\" or \"m\"");
   CHECK(error({{"up", "x"}}) == "up must be \"y\" or \"z\"");
   CHECK(error({{"mtlLinear", 1}}) == "mtlLinear must be true or false");
+  CHECK(error({{"linearColours", "yes"}}) == "linearColours must be true or false");
   CHECK(error({{"selection", "yes"}}) == "selection must be true or false");
-  CHECK(error({{"colour", 1}}) == "unknown export option 'colour' (scale, unit, up, mtlLinear, selection, subdiv, baseName)");
+  CHECK(error({{"colour", 1}}) == "unknown export option 'colour' (scale, unit, up, linearColours, selection, subdiv, baseName)");
   REQUIRE_FALSE(exportRequestFromJson("glb", Json::array()).ok());
 }
 

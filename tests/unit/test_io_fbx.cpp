@@ -93,3 +93,43 @@ TEST_CASE("FBX: the up option turns the positions and says so", "[io][fbx]") {
   CHECK(upAxis((*y)[0].bytes) == 1);
   CHECK(upAxis((*z)[0].bytes) == 2);
 }
+
+TEST_CASE("FBX: material colours are sRGB by default, linear when asked (Blender)", "[io][fbx]") {
+  PolyMesh m = shellOf(loadExample("chair"));
+  io::ExportInput in;
+  in.mesh = &m;
+  io::ExportOptions o;
+  auto srgb = io::writeFbx(in, o);
+  o.linearColours = true;
+  auto linear = io::writeFbx(in, o);
+  REQUIRE(srgb.ok());
+  REQUIRE(linear.ok());
+  // Each Material's P70 "DiffuseColor", "Color", "", "A" is followed by three 'D' doubles.
+  auto diffuseColours = [](const io::Bytes& b) {
+    const std::string s(b.begin(), b.end());
+    const std::string flagsA("S\x01\x00\x00\x00" "A", 6);
+    std::vector<double> values;
+    for (size_t p = s.find("DiffuseColor"); p != std::string::npos; p = s.find("DiffuseColor", p + 1)) {
+      size_t at = s.find(flagsA, p);
+      REQUIRE(at != std::string::npos);
+      at += flagsA.size();
+      for (int k = 0; k < 3; ++k, at += 9) {
+        REQUIRE(s[at] == 'D');
+        double v;
+        std::memcpy(&v, s.data() + at + 1, 8);
+        values.push_back(v);
+      }
+    }
+    return values;
+  };
+  const std::vector<double> a = diffuseColours((*srgb)[0].bytes), b = diffuseColours((*linear)[0].bytes);
+  REQUIRE(a.size() >= 3);
+  REQUIRE(a.size() == b.size());
+  bool someDiffer = false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const double expected = a[i] <= 0.04045 ? a[i] / 12.92 : std::pow((a[i] + 0.055) / 1.055, 2.4);
+    CHECK(b[i] == Approx(expected).margin(1e-9));
+    someDiffer = someDiffer || std::abs(a[i] - b[i]) > 1e-3;
+  }
+  CHECK(someDiffer);  // the chair has colours between black and white
+}

@@ -286,7 +286,7 @@ TEST_CASE("OBJ: +Y up or +Z, metres when a unit is given; MTL in sRGB or linear,
   std::set<std::tuple<float, float, float, float>> got;
   for (const FaceData& f : back->mesh->faces) got.insert({f.color.r, f.color.g, f.color.b, f.color.a});
   CHECK(got == std::set<std::tuple<float, float, float, float>>{{0.5f, 0.02f, 1.0f, 1.0f}, {0.5f, 0.02f, 1.0f, 0.25f}});
-  o.mtlLinear = true;
+  o.linearColours = true;
   mtl = textOf(io::writeObj(in, o)->at(1).bytes);
   // 0.5 -> ((0.5 + 0.055) / 1.055)^2.4, 0.02 -> 0.02 / 12.92 (below the 0.04045 knee), 1 -> 1.
   size_t kd = mtl.find("Kd ");

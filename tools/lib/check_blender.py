@@ -5,7 +5,7 @@ and FBX are metres, STL's millimetre numbers are read as units), closed, with it
 the model's colours as Blender's linear values. OBJ with sRGB MTL colours (the default, what
 three.js reads) and FBX (whose DiffuseColor three.js's FBXLoader reads as sRGB) arrive with the
 sRGB numbers taken as linear, lighter: those rows pass only if that is exactly what happened;
---mtl-linear is what Blender wants for OBJ.
+--linear-colours is what Blender wants for OBJ and FBX.
   check_blender.py --cli bricklayer-cli --blender blender --examples DIR --out DIR"""
 import argparse
 import json
@@ -16,10 +16,11 @@ import sys
 FORMATS = {  # id: (extension, CLI flags, colours Blender should hold, faces as: quads|triangles)
     "glb": (".glb", [], "linear", "triangles"),
     "gltf": (".gltf", [], "linear", "triangles"),
-    "obj-linear": (".obj", ["--mtl-linear"], "linear", "quads"),
+    "obj-linear": (".obj", ["--linear-colours"], "linear", "quads"),
     "obj": (".obj", [], "srgb-as-linear", "quads"),
     "stl": (".stl", [], None, "triangles"),
     "fbx": (".fbx", [], "srgb-as-linear", "quads"),  # like OBJ's sRGB MTL: three.js reads sRGB, Blender linear
+    "fbx-linear": (".fbx", ["--linear-colours"], "linear", "quads"),
 }
 
 

@@ -49,6 +49,18 @@ EM_JS(void, bl_js_open_picker, (const char* accept), {
   input.click();
 });
 
+// Returns the bytes written into buf (without the 0), or -1: absent, unreadable or too long.
+EM_JS(int, bl_js_load_setting, (const char* key, char* buf, int capacity), {
+  let v = null;
+  try { v = window.localStorage.getItem("bricklayer." + UTF8ToString(key)); } catch (e) { return -1; }
+  if (v === null || lengthBytesUTF8(v) >= capacity) return -1;
+  return stringToUTF8(v, buf, capacity);
+});
+
+EM_JS(void, bl_js_store_setting, (const char* key, const char* value), {
+  try { window.localStorage.setItem("bricklayer." + UTF8ToString(key), UTF8ToString(value)); } catch (e) {}
+});
+
 EM_JS(void, bl_js_copy_link, (), {
   if (window.bricklayer && window.bricklayer.copyLink) window.bricklayer.copyLink();
 });
@@ -71,6 +83,17 @@ void openFilePicker(const char* accept, std::function<void(std::string name, std
 }
 
 void copyShareLink() { bl_js_copy_link(); }
+
+std::string loadSetting(const std::string& key) {
+  std::string text(kMaxSettingBytes, '\0');
+  const int n = bl_js_load_setting(key.c_str(), text.data(), int(text.size()));
+  text.resize(n > 0 ? size_t(n) : 0);
+  return text;
+}
+
+void storeSetting(const std::string& key, const std::string& value) {
+  if (value.size() < kMaxSettingBytes) bl_js_store_setting(key.c_str(), value.c_str());
+}
 
 }  // namespace bl::app
 

@@ -14,6 +14,11 @@
 // Native stand-ins: saveFile writes <name> into the current directory; openFilePicker reads
 // the file named by the environment variable BL_OPEN_FILE (if set) and calls onFile at once,
 // otherwise it prints a message and does nothing.
+//
+// Settings (a few short texts kept across visits, e.g. the export dialog's choices): the web
+// keeps them in localStorage under "bricklayer.<key>", natively a file <key> in
+// $BL_SETTINGS_DIR, else $XDG_CONFIG_HOME/bricklayer, else ~/.config/bricklayer. Where the page
+// may not store (a sandboxed frame, storage blocked) loading gives "" and storing does nothing.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -27,6 +32,11 @@ bool saveFile(const std::string& name, const std::vector<uint8_t>& bytes, std::s
 
 // accept: like the HTML attribute, e.g. ".brl,.obj". A new call replaces a pending one.
 void openFilePicker(const char* accept, std::function<void(std::string name, std::vector<uint8_t> bytes)> onFile);
+
+// A setting's text, or "" when it was never stored, cannot be read or is longer than kMaxSettingBytes.
+std::string loadSetting(const std::string& key);
+void storeSetting(const std::string& key, const std::string& value);
+inline constexpr size_t kMaxSettingBytes = 4096;
 
 #ifdef __EMSCRIPTEN__
 // File > Copy link (web only): the page's bricklayer.copyLink() puts a link that carries the

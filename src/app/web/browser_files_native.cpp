@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <utility>
@@ -39,6 +40,35 @@ void openFilePicker(const char* accept, std::function<void(std::string name, std
   auto slash = name.find_last_of("/\\");
   if (slash != std::string::npos) name = name.substr(slash + 1);
   onFile(std::move(name), std::move(bytes));
+}
+
+namespace {
+std::filesystem::path settingsDir() {
+  if (const char* d = std::getenv("BL_SETTINGS_DIR"); d && *d) return d;
+  if (const char* d = std::getenv("XDG_CONFIG_HOME"); d && *d) return std::filesystem::path(d) / "bricklayer";
+  if (const char* d = std::getenv("HOME"); d && *d) return std::filesystem::path(d) / ".config" / "bricklayer";
+  return {};
+}
+}  // namespace
+
+std::string loadSetting(const std::string& key) {
+  const std::filesystem::path dir = settingsDir();
+  if (dir.empty()) return {};
+  std::ifstream in(dir / key, std::ios::binary);
+  std::string text(kMaxSettingBytes, '\0');
+  in.read(text.data(), std::streamsize(text.size()));
+  if (in.gcount() <= 0 || size_t(in.gcount()) >= kMaxSettingBytes) return {};
+  text.resize(size_t(in.gcount()));
+  return text;
+}
+
+void storeSetting(const std::string& key, const std::string& value) {
+  const std::filesystem::path dir = settingsDir();
+  std::error_code ec;
+  if (dir.empty() || value.size() >= kMaxSettingBytes) return;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return;
+  std::ofstream(dir / key, std::ios::binary) << value;
 }
 
 }  // namespace bl::app
