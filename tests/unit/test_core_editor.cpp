@@ -43,6 +43,17 @@ TEST_CASE("every command is in the registry with a label and help", "[editor]") 
   CHECK(failure(e, Json::array()).find("JSON object") != std::string::npos);
 }
 
+// `bricklayer-cli help commands` and the JS API's documentation print `args`: a command added
+// without it (the field defaults to "") fails here. One without arguments says "none".
+TEST_CASE("every registered command describes its arguments", "[editor]") {
+  for (const CommandInfo& c : commands()) {
+    INFO(c.name);
+    CHECK(std::string(c.args).size() > 0);
+  }
+  CHECK(std::string(findCommand("undo")->args) == "none");
+  CHECK(std::string(findCommand("addCube")->args).find("nx=1") != std::string::npos);
+}
+
 TEST_CASE("add, batch add and the errors that change nothing", "[editor]") {
   Editor e;
   ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}});

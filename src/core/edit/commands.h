@@ -2,38 +2,11 @@
 // text, default shortcut and undo behaviour. Menus, toolbars, shortcuts, the JS API and the
 // tests all read it; Editor::run dispatches through it.
 //
-// Commands (arguments in JSON; a missing optional argument takes the default shown):
-//  modelling phase
-//   addCube        x, y, z, nx=1, ny=1, nz=1   add one cube, or a batch nx*ny*nz from (x,y,z)
-//   extrude        faces=selection             one new cube against each selected face
-//   delete         cubes=selection             delete the selected cubes (or the cubes of selected faces)
-//   move           direction "+x".."-z", distance=1   move the selected cubes
-//   mirror         axis "x"|"y"|"z", side "+"|"-" or plane N
-//                  copy the selected cubes mirrored about a lattice plane: by default (side "+")
-//                  the far face of their bounding box on that axis, so the copy attaches;
-//                  side "-" the near face; plane N the plane axis = N (0: the world plane)
-//  Every successful command's result carries "message": what it did, for the status bar
-//  ("Extruded 2 faces: 2 cubes added", "Deleted 3 cubes", "Undo: Move").
-//   setFaces       color [r,g,b,a], preset, factors {face,edge,vertex}, smooth, dir (one face of each cube)
-//                  set attributes of the selected faces, or of all faces of the selected cubes
-//   setNewCube     color, preset, factors, smooth    attributes of the next cube (preview window)
-//   setSubdivLevel level 0..4                  the live subdivision shown (view setting)
-//   enterPostProcessing level=current          turn the model into a free mesh (undoable)
-//  post-processing phase
-//   ppMove         mode "relative"|"absolute"|"centre", x, y, z (only the axes given)
-//   ppScale        x=1, y=1, z=1               scale the selected vertices about their centre
-//   ppColor        color                       colour of the selected faces
-//   ppSmooth       smooth                      smooth flag of the selected faces
-//   ppSubdivide    level=1                     subdivide the whole mesh and apply
-//   ppSubdivideSelected                        subdivide only the selected faces, keeping the mesh closed
-//  both phases
-//   setSelectMode  mode "none"|"vertex"|"edge"|"face"|"body"|"all"
-//   select         faces, cubes, vertices, edges (lists), add=false, toggle=false
-//                  modelling: faces [[x,y,z,"top"],..], cubes [[x,y,z],..], vertices [[x,y,z],..]
-//                  post-processing: faces [i,..], vertices [i,..], edges [[a,b],..]
-//   selectAll, selectNone
-//   new            start an empty model (undoable)
-//   undo, redo
+// Every command, its arguments (`args`, the defaults of optional ones) and its help text are in
+// the registry in commands.cpp; `bricklayer-cli help commands` prints them (`--json` for scripts).
+// A command is a JSON object, e.g. {"op": "addCube", "x": 0, "y": 0, "z": 0}. Every successful
+// command's result carries "message": what it did, for the status bar ("Extruded 2 faces: 2 cubes
+// added", "Deleted 3 cubes", "Undo: Move").
 #pragma once
 #include <string>
 #include <vector>
@@ -48,6 +21,8 @@ struct CommandInfo {
   const char* help;      // status-bar tip
   const char* shortcut;  // e.g. "Ctrl+Z", "" for none
   bool undoable;
+  // The arguments in JSON, "name=default" for optional ones; "none" when it takes none.
+  const char* args = "";
 };
 
 const std::vector<CommandInfo>& commands();
