@@ -71,3 +71,14 @@ target_link_libraries(bl_session_tests PRIVATE bl_session Catch2::Catch2)
 target_compile_definitions(bl_session_tests PRIVATE BL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
                                                     BL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 catch_discover_tests(bl_session_tests TEST_PREFIX "session: ")
+
+# bricklayer-cli apply and help commands, run as a process and checked against the registry and
+# the BRL files it writes: its own Catch2 binary, linking what it reads back with (bl_session).
+add_executable(bl_cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.cpp)
+target_link_libraries(bl_cli_tests PRIVATE bl_session Catch2::Catch2)
+add_dependencies(bl_cli_tests bricklayer-cli)
+file(MAKE_DIRECTORY ${BL_EXPORT_OUT}/cli)
+target_compile_definitions(bl_cli_tests PRIVATE BL_CLI="$<TARGET_FILE:bricklayer-cli>"
+                                                BL_CLI_TEST_OUT="${BL_EXPORT_OUT}/cli"
+                                                BL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+catch_discover_tests(bl_cli_tests TEST_PREFIX "cli: ")

@@ -37,6 +37,10 @@ def main():
     fbx = put("model.fbx", "whatever")
     stl_in = put("model.stl", "solid x\nendsolid x\n")
     out = os.path.join(ns.out, "out")
+    cmds_ok = put("cmds_ok.json", '[{"op": "selectAll"}]')
+    cmds_bad = put("cmds_bad.json", '[{"op": "selectAll"}, {"op": "extrude"}, {"op": "move"}]')
+    cmds_unknown = put("cmds_unknown.json", '[{"op": "selectAll"}, {"op": "paint"}]')
+    cmds_broken = put("cmds_broken.json", '[{"op": "selectAll"}')
 
     cases = [
         ([], None),
@@ -67,6 +71,21 @@ def main():
         (["info", empty_obj], "no faces"),
         (["info"], "info needs IN"),
         (["info", ship, "--subdiv", "x"], "--subdiv"),
+        (["apply", ship, out + ".brl"], "apply needs IN, OUT and COMMANDS.json"),
+        (["apply", ship, out + ".xyz", cmds_ok], "unknown output file type"),
+        (["apply", ship, out + ".glb", cmds_ok, "--ascii"], "--ascii"),
+        (["apply", ship, out + ".stl", cmds_ok, "--mtl-linear"], "--mtl-linear applies to .obj"),
+        (["apply", ship, out + ".brl", cmds_ok, "--bogus"], "unknown option"),
+        (["apply", ship, out + ".brl", os.path.join(ns.out, "missing.json")], "cannot open"),
+        (["apply", fbx, out + ".brl", cmds_ok], "unknown input file type"),
+        (["apply", bad_count, out + ".brl", cmds_ok], "line 3: expected 51 numbers"),
+        (["apply", ship, out + ".brl", cmds_broken], "not valid JSON"),
+        (["apply", ship, out + ".brl", cmds_unknown], "command 1 (counting from 0): unknown op 'paint'"),
+        # The spaceship's selectAll selects every cube, whose open faces extrude; move has no direction.
+        (["apply", ship, out + ".brl", cmds_bad], "command 2 (counting from 0), move, failed: missing argument 'direction'"),
+        (["apply", ship, os.path.join(ns.out, "no", "such", "dir.brl"), cmds_ok], "cannot write"),
+        (["help", "frobnicate"], "help knows only 'commands'"),
+        (["help", "commands", "--yaml"], "help commands takes only --json"),
     ]
     failures = 0
     for args, expect in cases:
@@ -76,7 +95,7 @@ def main():
         ok = p.returncode != 0 and len(lines) == 1 and err.endswith("\n") and lines[0].strip() != ""
         if expect is not None and ok:
             ok = expect in lines[0]
-        if "info" in args[:1] and p.stdout:
+        if args[:1] in (["info"], ["help"]) and p.stdout:
             ok = False
         status = "ok  " if ok else "FAIL"
         print(f"{status} {' '.join(args[:1] + [os.path.basename(a) for a in args[1:]])} -> exit {p.returncode}: {err.strip()!r}")
@@ -85,8 +104,16 @@ def main():
             if expect is not None:
                 print(f"     expected one line containing {expect!r}")
 
+    # A command list past the cap (64 MiB) on standard input: refused without parsing it.
+    p = subprocess.run([ns.cli, "apply", ship, out + ".brl", "-"], input=b" " * ((64 << 20) + 1), capture_output=True)
+    err = p.stderr.decode(errors="replace")
+    ok = p.returncode != 0 and "standard input is too large" in err and len(err.splitlines()) == 1
+    print(f"{'ok  ' if ok else 'FAIL'} apply - (65 MiB on stdin) -> exit {p.returncode}: {err.strip()!r}")
+    failures += 0 if ok else 1
+
     # Success is silent on stderr and exits 0.
-    for args in (["convert", ship, out + ".glb"], ["info", os.path.join(ns.data, "thesis_fig57.brl")]):
+    for args in (["convert", ship, out + ".glb"], ["info", os.path.join(ns.data, "thesis_fig57.brl")],
+                 ["apply", ship, out + ".brl", cmds_ok], ["help", "commands"]):
         p = subprocess.run([ns.cli] + args, capture_output=True, text=True)
         ok = p.returncode == 0 and p.stderr == ""
         print(f"{'ok  ' if ok else 'FAIL'} {' '.join(args[:1])} (valid) -> exit {p.returncode}")
