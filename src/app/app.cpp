@@ -333,15 +333,18 @@ bool App::frame() {
   const uint32_t now = SDL_GetTicks();
   const bool surfaceToBuild = ui_->surfaceOnItsWay();
   if (input || changed || surfaceToBuild || !fingers_.empty() || !script_.empty() ||
-      !options_.screenshotPath.empty() || frameCount_ < 3)
+      !options_.screenshotPath.empty() || frameCount_ < 3) {
     busyUntilMs_ = now + kSettleMs;
-  if (int32_t(now - busyUntilMs_) > 0) {
+    settleFramesLeft_ = kSettleFrames;
+  }
+  if (int32_t(now - busyUntilMs_) > 0 && settleFramesLeft_ <= 0) {
     ++idleTicks_;
 #ifndef __EMSCRIPTEN__
     SDL_WaitEventTimeout(nullptr, 50);  // natively nothing paces the loop without a buffer swap
 #endif
     return !quit_;
   }
+  --settleFramesLeft_;
 
   const ui::SyntheticInput* synthetic = nullptr;
   // The script starts once a frame has been built: "@widget" positions need its rectangles.

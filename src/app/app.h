@@ -64,9 +64,13 @@ class App {
   bool quit_ = false;
   std::string title_;
   int frameCount_ = 0, framesAfterScript_ = 0;
-  // Idle: no frame is drawn once nothing happened for kSettleMs (see frame()).
+  // Idle: no frame is drawn once nothing happened for kSettleMs and kSettleFrames frames (see
+  // frame()): the frames count too, since a popup is laid out over two or three frames however
+  // long each takes (a slow device, a busy machine).
   static constexpr uint32_t kSettleMs = 1000;
+  static constexpr int kSettleFrames = 4;
   uint32_t busyUntilMs_ = 0;
+  int settleFramesLeft_ = 0;
   uint64_t lastState_[3] = {0, 0, 0};
   uint64_t idleTicks_ = 0;
   int exitCode_ = 0;

@@ -5,6 +5,7 @@
 # base colours of its materials as Blender holds them (linear).
 #   blender -b --factory-startup --python blender_import.py -- FILE FORMAT
 import json
+import os
 import sys
 
 import bmesh
@@ -17,13 +18,14 @@ if not hasattr(numpy, "bool"):
 
 path, fmt = sys.argv[sys.argv.index("--") + 1:][:2]
 bpy.ops.wm.read_factory_settings(use_empty=True)
-if fmt in ("obj", "obj-linear"):
+ext = os.path.splitext(path)[1].lower()  # the importer by the file, whatever the kind's flags
+if ext == ".obj":
     bpy.ops.wm.obj_import(filepath=path)
-elif fmt == "stl":
+elif ext == ".stl":
     bpy.ops.import_mesh.stl(filepath=path)
-elif fmt in ("glb", "gltf"):
+elif ext in (".glb", ".gltf"):
     bpy.ops.import_scene.gltf(filepath=path)
-elif fmt == "fbx":
+elif ext == ".fbx":
     bpy.ops.import_scene.fbx(filepath=path)
 else:
     raise SystemExit("unknown format " + fmt)
