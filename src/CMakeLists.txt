@@ -15,6 +15,7 @@ add_library(bl_core STATIC
   core/edit/history.cpp
   core/edit/selection.cpp
   core/edit/editor.cpp
+  core/edit/symmetry.cpp
   core/edit/commands.cpp
 )
 target_include_directories(bl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

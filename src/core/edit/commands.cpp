@@ -167,9 +167,15 @@ AttrPatch parsePatch(const Json& args) {
 // Friend of Editor: the handlers' access to its state.
 struct CommandContext {
   Editor& e;
+  bool mirrored = false;      // the command is one of kMirroredCommands: symmetry mode repeats its edit
+  size_t mirroredChanges = 0;  // cells the mirror images changed besides the command's own
   CubeGrid& grid() { return e.grid_; }
   Selection& sel() { return e.selection_; }
-  void commit(std::vector<CubeChange> changes, const std::string& label) { e.commitCubeChanges(std::move(changes), label); }
+  void commit(std::vector<CubeChange> changes, const std::string& label) {
+    Result<size_t> committed = e.commitCubeChanges(std::move(changes), label, mirrored);
+    if (!committed.ok()) fail(committed.error());
+    mirroredChanges += *committed;
+  }
   void selectionChanged() { e.touchSelection(); }
 
   void requireModelling(const char* what) {
@@ -219,6 +225,7 @@ struct CommandContext {
   FaceAttr& newCubeAttr() { return e.newCubeAttr_; }
   int subdivLevel() const { return e.subdivLevel_; }
   void setSubdivLevel(int level) { e.setSubdivLevel(level); }
+  void setSymmetry(const Symmetry& s) { e.symmetry_ = s; }
   SelectMode& selectMode() { return e.selectMode_; }
 };
 
@@ -490,6 +497,43 @@ Json setSubdivLevel(CommandContext& c, const Json& a) {
   return Json{{"ok", true}, {"message", "Subdivision level " + std::to_string(level)}};
 }
 
+// {"x": 0, "z": 0.5}: each axis given is mirrored about that plane (a whole number lies between
+// cells, a half number through their centres; "centre" takes the middle of the selected cubes,
+// or of the model); the axes not given are off, so {} turns symmetry off.
+Json setSymmetry(CommandContext& c, const Json& a) {
+  if (a.contains("axis") || a.contains("plane") || a.contains("axes"))
+    fail("give each mirrored axis with its plane, e.g. {\"op\": \"setSymmetry\", \"x\": 0, \"z\": 0.5}; no axis turns symmetry off");
+  Symmetry symmetry;
+  const char* names[3] = {"x", "y", "z"};
+  for (int axis = 0; axis < 3; ++axis) {
+    auto it = a.find(names[axis]);
+    if (it == a.end() || it->is_null()) continue;
+    if (it->is_string() && (*it == "centre" || *it == "center")) {
+      std::set<CellKey> cells = c.selectedCells();
+      if (cells.empty())
+        for (const Cube& cube : c.grid().cubes()) cells.insert(CubeGrid::key(cube.cell));
+      if (cells.empty()) fail(std::string("there are no cubes to centre the ") + names[axis] + " plane on");
+      int lo = CubeGrid::cellOf(*cells.begin())[axis], hi = lo;
+      for (CellKey k : cells) {
+        lo = std::min(lo, CubeGrid::cellOf(k)[axis]);
+        hi = std::max(hi, CubeGrid::cellOf(k)[axis]);
+      }
+      symmetry.twicePlane[axis] = lo + hi + 1;  // twice the middle of [lo, hi + 1]
+      continue;
+    }
+    if (!it->is_number())
+      fail(std::string("the ") + names[axis] + " plane must be a number (a whole or half number) or \"centre\"");
+    const double plane = it->get<double>();
+    if (!std::isfinite(plane) || 2 * plane != std::floor(2 * plane))
+      fail(std::string("the ") + names[axis] + " plane must be a whole number (between cells) or a half number (through cell centres)");
+    if (std::abs(plane) > CubeGrid::kCoordLimit) fail(std::string("the ") + names[axis] + " plane is outside the grid");
+    symmetry.twicePlane[axis] = int(2 * plane);
+  }
+  c.setSymmetry(symmetry);
+  return Json{{"ok", true}, {"symmetry", symmetryJson(symmetry)},
+              {"message", symmetry.on() ? "Symmetry on: " + symmetryText(symmetry) : "Symmetry off"}};
+}
+
 Json enterPostProcessing(CommandContext& c, const Json& a) {
   c.requireModelling("Enter post-processing");
   int level = integer(a, "level", c.subdivLevel());
@@ -735,6 +779,11 @@ struct Entry {
   Handler handler;
 };
 
+// The commands whose cube edits symmetry mode repeats in its mirror planes (a command here commits
+// through CommandContext::commit; a new edit command is mirrored by adding its name). Move and
+// mirror are not: they relocate the selection as given, and mirror is an explicit symmetric copy.
+const std::set<std::string> kMirroredCommands = {"addCube", "extrude", "delete", "setFaces"};
+
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> entries = {
       {{"addCube", "Add", "Add a cube at x y z, or a batch of nx x ny x nz cubes from there", "", true}, addCube},
@@ -744,6 +793,7 @@ const std::vector<Entry>& registry() {
       {{"mirror", "Mirror", "Copy the selected cubes mirrored: about their own side (attached), the world plane or a coordinate", "", true}, mirrorCubes},
       {{"setFaces", "Set faces", "Change colour, shape or smooth flag of the selected faces or cubes", "", true}, setFaces},
       {{"setNewCube", "Next cube", "Shape, colour and smooth flag of the next cube", "", false}, setNewCube},
+      {{"setSymmetry", "Symmetry", "Mirror every add, extrude, delete and face change in the chosen x, y, z planes", "", false}, setSymmetry},
       {{"setSubdivLevel", "Subdivision level", "How many times the shown model is subdivided (0-4)", "", false}, setSubdivLevel},
       {{"enterPostProcessing", "Enter post-processing", "Turn the model into a free vertex/edge/face mesh (undo brings the cubes back)", "", true}, enterPostProcessing},
       {{"ppMove", "Position", "Move the selection: relative by the values, absolute to them, or its centre to them", "", true}, ppMove},
@@ -788,7 +838,13 @@ Json runCommand(Editor& editor, const Json& command) {
     for (const Entry& e : registry())
       if (*op == e.info.name) {
         CommandContext context{editor};
-        return e.handler(context, command);
+        context.mirrored = kMirroredCommands.count(e.info.name) > 0;
+        Json result = e.handler(context, command);
+        if (context.mirroredChanges > 0) {
+          result["mirrored"] = context.mirroredChanges;
+          result["message"] = result.value("message", std::string()) + " and " + count(context.mirroredChanges, "mirrored cube", "mirrored cubes");
+        }
+        return result;
       }
     fail("unknown command '" + op->get<std::string>() + "'");
   } catch (const CommandError& err) {

@@ -18,6 +18,12 @@
 //                  set attributes of the selected faces, or of all faces of the selected cubes
 //   setNewCube     color, preset, factors, smooth    attributes of the next cube (preview window)
 //   setSubdivLevel level 0..4                  the live subdivision shown (view setting)
+//   setSymmetry    x, y, z: a plane each, or none (off)   symmetry mode (view setting, not undoable)
+//                  a whole number is a plane between cells, a half number one through cell centres,
+//                  "centre" the middle of the selected cubes (or of the model). While it is on,
+//                  addCube, extrude, delete and setFaces also edit the mirrored cells, in the same
+//                  undo step (symmetry.h); move and mirror are not mirrored. Result: "symmetry"
+//                  {"x": 0, ...} and, for a mirrored edit, "mirrored": the cells changed besides
 //   enterPostProcessing level=current          turn the model into a free mesh (undoable)
 //  post-processing phase
 //   ppMove         mode "relative"|"absolute"|"centre", x, y, z (only the axes given)

@@ -64,13 +64,22 @@ void Editor::rebuildShell() {
   buildIncludesShell_ = true;
 }
 
-void Editor::commitCubeChanges(std::vector<CubeChange> changes, const std::string& label) {
-  if (changes.empty()) return;
+Result<size_t> Editor::commitCubeChanges(std::vector<CubeChange> changes, const std::string& label, bool mirrored) {
+  size_t mirrorCount = 0;
+  if (mirrored && symmetry_.on()) {
+    Result<MirroredChanges> withMirrors = withMirroredChanges(changes, symmetry_, grid_);
+    if (!withMirrors.ok()) return Status::fail(withMirrors.error());
+    changes = std::move(withMirrors->changes);
+    mirrorCount = withMirrors->mirrored;
+  }
+  if (changes.empty()) return size_t(0);
   applyCubeChanges(changes, true);
   HistoryEntry entry;
-  entry.label = label;
+  // The edit and its mirror images are one step; the label says so ("Undo: Add cube (mirrored)").
+  entry.label = mirrorCount > 0 ? label + " (mirrored)" : label;
   entry.cubeChanges = std::move(changes);
   history_.push(std::move(entry));
+  return mirrorCount;
 }
 
 // ---- whole-model edits ----

@@ -11,6 +11,7 @@
 
 #include "core/edit/history.h"
 #include "core/edit/selection.h"
+#include "core/edit/symmetry.h"
 #include "core/grid/cube_grid.h"
 #include "core/mesh/poly_mesh.h"
 #include "core/result.h"
@@ -49,6 +50,8 @@ class Editor {
   const Selection& selection() const { return selection_; }
   SelectMode selectMode() const { return selectMode_; }
   int subdivLevel() const { return subdivLevel_; }
+  // The mirror planes of symmetry mode (a view setting like the level: not undoable, not saved).
+  const Symmetry& symmetry() const { return symmetry_; }
   // Attributes given to the next cube (the preview window).
   const FaceAttr& newCubeAttr() const { return newCubeAttr_; }
   // Bumps on every change of the model (not of selection or view settings).
@@ -94,7 +97,10 @@ class Editor {
   friend struct CommandContext;
   // Cube edits: validated change lists applied in one go.
   void applyCubeChanges(const std::vector<CubeChange>& changes, bool forward);
-  void commitCubeChanges(std::vector<CubeChange> changes, const std::string& label);
+  // With `mirrored`, the changes are first merged with their mirror images under symmetry()
+  // (withMirroredChanges); that can fail, and then nothing is changed. Returns how many
+  // mirrored changes were added.
+  Result<size_t> commitCubeChanges(std::vector<CubeChange> changes, const std::string& label, bool mirrored = false);
   void applySnapshot(const ModelSnapshot& s);
   ModelSnapshot snapshotNow(bool withGrid) const;
   void commitSnapshot(ModelSnapshot before, ModelSnapshot after, const std::string& label);
@@ -113,6 +119,7 @@ class Editor {
   Selection selection_;
   SelectMode selectMode_ = SelectMode::Face;
   int subdivLevel_ = 0;
+  Symmetry symmetry_;
   FaceAttr newCubeAttr_;
   History history_;
   uint64_t revision_ = 1, selectionRevision_ = 1;
