@@ -360,6 +360,52 @@ void Renderer::updateGrid(const Camera& camera) {
   axes_.set(axes);
 }
 
+void Renderer::drawMirrorPlanes(const std::vector<MirrorPlane>& planes, const glm::mat4& viewProj, const glm::vec2& viewport,
+                                float pixelScale) {
+  if (planes != mirrorDrawn_) {
+    mirrorDrawn_ = planes;
+    std::vector<ColorVertex> fill, outline;
+    for (const MirrorPlane& p : planes) {
+      glm::vec4 colour(0.95f, 0.25f, 0.25f, 1.0f);  // the axes' colours: x red, y green, z blue
+      if (p.axis == 1) colour = {0.3f, 0.85f, 0.3f, 1.0f};
+      if (p.axis == 2) colour = {0.3f, 0.45f, 1.0f, 1.0f};
+      const int u = (p.axis + 1) % 3, v = (p.axis + 2) % 3;
+      auto at = [&](float a, float b) {
+        glm::vec3 q = p.lo;
+        q[u] = glm::mix(p.lo[u], p.hi[u], a);
+        q[v] = glm::mix(p.lo[v], p.hi[v], b);
+        return q;
+      };
+      // The fill in tiles of about two units: a plane reaching behind the eye clips tile by tile.
+      const int nu = std::clamp(int(std::ceil((p.hi[u] - p.lo[u]) / 2.0f)), 1, 64);
+      const int nv = std::clamp(int(std::ceil((p.hi[v] - p.lo[v]) / 2.0f)), 1, 64);
+      const glm::vec4 translucent(colour.r, colour.g, colour.b, 0.16f);
+      for (int i = 0; i < nu; ++i)
+        for (int j = 0; j < nv; ++j) {
+          const float a0 = float(i) / nu, a1 = float(i + 1) / nu, b0 = float(j) / nv, b1 = float(j + 1) / nv;
+          for (const glm::vec3& q : {at(a0, b0), at(a1, b0), at(a1, b1), at(a0, b0), at(a1, b1), at(a0, b1)})
+            fill.push_back({q, translucent});
+        }
+      const glm::vec4 line(colour.r, colour.g, colour.b, 0.85f);
+      const glm::vec3 corners[4] = {at(0, 0), at(1, 0), at(1, 1), at(0, 1)};
+      for (int k = 0; k < 4; ++k) addSegmentedLine(outline, corners[k], corners[(k + 1) % 4], line, 2.0f);
+      // A cross through the middle shows the plane's lie when it is seen almost face on.
+      const glm::vec4 faint(colour.r, colour.g, colour.b, 0.45f);
+      addSegmentedLine(outline, at(0.5f, 0), at(0.5f, 1), faint, 2.0f);
+      addSegmentedLine(outline, at(0, 0.5f), at(1, 0.5f), faint, 2.0f);
+    }
+    mirrorFill_.set(fill);
+    mirrorOutline_.set(outline);
+  }
+  // The fill is hidden by the model in front of it but hides nothing; the outline shows through.
+  glDepthMask(GL_FALSE);
+  drawBatch(mirrorFill_, GL_TRIANGLES, viewProj);
+  glDisable(GL_DEPTH_TEST);
+  drawThick(mirrorOutline_, viewProj, viewport, 2.0f * pixelScale);
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+}
+
 void Renderer::drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4& viewProj, float pointSize) {
   if (batch.size() == 0) return;
   glUseProgram(flatProgram_);
@@ -452,6 +498,8 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     updateGrid(camera);
     drawBatch(axes_, GL_LINES, viewProj);
   }
+
+  if (!scene.mirrorPlanes.empty()) drawMirrorPlanes(scene.mirrorPlanes, viewProj, camera.viewport, pixelScale);
 
   if (scene.hoverTriangles && settings.mode != DrawMode::BoundingBox) {
     glDepthMask(GL_FALSE);

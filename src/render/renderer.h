@@ -83,6 +83,15 @@ class RenderTarget {
   int width_ = 0, height_ = 0;
 };
 
+// A symmetry plane: the rectangle from lo to hi (lo[axis] == hi[axis] is the plane), drawn
+// translucent in its axis's colour and outlined on top of everything, so it shows from any side.
+struct MirrorPlane {
+  int axis = 0;
+  glm::vec3 lo{0.0f}, hi{0.0f};
+  bool operator==(const MirrorPlane& o) const { return axis == o.axis && lo == o.lo && hi == o.hi; }
+  bool operator!=(const MirrorPlane& o) const { return !(*this == o); }
+};
+
 // What one view draws this frame.
 struct Scene {
   MeshBuffers* mesh = nullptr;
@@ -93,6 +102,7 @@ struct Scene {
   const ColorBatch* selectedPoints = nullptr;
   bool haveBox = false;
   glm::vec3 boxMin{0.0f}, boxMax{0.0f};
+  std::vector<MirrorPlane> mirrorPlanes;  // symmetry mode
 };
 
 class Renderer {
@@ -115,10 +125,14 @@ class Renderer {
   void drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4& viewProj, float pointSize = 1.0f);
   void drawThick(const ThickLines& lines, const glm::mat4& viewProj, const glm::vec2& viewport, float widthPixels);
   void updateGrid(const Camera& camera);
+  void drawMirrorPlanes(const std::vector<MirrorPlane>& planes, const glm::mat4& viewProj, const glm::vec2& viewport,
+                        float pixelScale);
   unsigned litProgram_ = 0, flatProgram_ = 0, thickProgram_ = 0;
   int thickViewProj_ = -1, thickViewport_ = -1, thickWidth_ = -1;
   int litViewProj_ = -1, litView_ = -1, litStripe_ = -1, litOpaquePass_ = -1, flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1, flatAlphaScale_ = -1;
-  ColorBatch grid_, axes_, box_;
+  ColorBatch grid_, axes_, box_, mirrorFill_;
+  ThickLines mirrorOutline_;
+  std::vector<MirrorPlane> mirrorDrawn_;  // what mirrorFill_ and mirrorOutline_ hold
   int gridExtent_ = -1;
   glm::vec3 boxMinDrawn_{NAN}, boxMaxDrawn_{NAN};
   std::string error_;
