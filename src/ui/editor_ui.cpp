@@ -152,7 +152,7 @@ bool EditorUi::intField(const char* label, const char* id, int* value, bool coun
   return changed;
 }
 
-bool EditorUi::floatField(const char* label, const char* id, float* value, float step, float stepFast) {
+bool EditorUi::floatField(const char* label, const char* id, float* value, float step, float stepFast, const char* format) {
   std::string text;
   bool done = false, changed = false;
   if (takeFieldEdit(id, text, done)) {
@@ -164,10 +164,10 @@ bool EditorUi::floatField(const char* label, const char* id, float* value, float
   const ImGuiStyle& style = ImGui::GetStyle();
   const float textW = ImGui::CalcItemWidth() - 2 * (ImGui::GetFrameHeight() + style.ItemInnerSpacing.x);
   ImGui::PushID(id);
-  changed |= ImGui::InputFloat(label, value, step, stepFast, "%.3f");
+  changed |= ImGui::InputFloat(label, value, step, stepFast, format);
   ImGui::PopID();
   char shown[32];
-  std::snprintf(shown, sizeof shown, "%.3f", *value);
+  std::snprintf(shown, sizeof shown, format, *value);
   recordField(id, "float", shown, textW);
   return changed;
 }
@@ -514,6 +514,12 @@ void EditorUi::menuBar() {
     if (ImGui::MenuItem("Select none", shortcut("selectNone"))) run({{"op", "selectNone"}});
     record("edit.select_none");
     tip("selectNone");
+    const bool symmetryOpen = ImGui::BeginMenu("Symmetry", modelling);
+    record("edit.symmetry");
+    if (symmetryOpen) {
+      symmetryControls("edit.symmetry_");
+      ImGui::EndMenu();
+    }
     ImGui::Separator();
     if (ImGui::MenuItem("Build mode", "B", buildMode_, modelling)) toggleBuildMode();
     record("edit.build_mode");
@@ -689,6 +695,118 @@ void EditorUi::drawMirrorPreview() {
   dl->AddText(screen[2], IM_COL32(255, 255, 255, 255), label.c_str());
 }
 
+// ---------------------------------------------------------------- symmetry
+
+// The toolbar's Symmetry button (red while on; the view's corner and the status bar name the
+// planes): its list holds symmetryControls.
+void EditorUi::symmetryDropdown(bool compact) {
+  const bool modelling = editor().phase() == Phase::Modelling;
+  const char* popup = "##symmetrymenu";
+  ImVec2 below;
+  {
+    ScopedDisabled disabled(!modelling);
+    const char* label = compact ? "Sym##symmetry" : "Symmetry##symmetry";
+    if (dropdownButton(label, editor().symmetry().on() || ImGui::IsPopupOpen(popup))) ImGui::OpenPopup(popup);
+    below = ImVec2(ImGui::GetItemRectMin().x, ImGui::GetItemRectMax().y + 2.0f);
+  }
+  record("toolbar.symmetry");
+  tipText(editor().symmetry().on() ? "Symmetry on: every add, extrude, delete and face change is mirrored; click to change or turn off"
+                                   : "Symmetry: mirror every add, extrude, delete and face change in an x, y or z plane");
+  ImGui::SetNextWindowPos(below, ImGuiCond_Appearing);
+  if (ImGui::BeginPopup(popup)) {
+    symmetryControls("symmetry.");
+    ImGui::EndPopup();
+  }
+}
+
+// Per axis: on/off, the plane's coordinate (steps of a half: whole numbers lie between cells,
+// halves through cell centres) and Centre (the middle of the selection or model); then Off.
+void EditorUi::symmetryControls(const std::string& idPrefix) {
+  const Symmetry sym = editor().symmetry();
+  const char* names[3] = {"x", "y", "z"};
+  for (int axis = 0; axis < 3; ++axis)
+    if (sym.twicePlane[axis]) symmetryPlane_[axis] = float(sym.plane(axis));  // set by the JS API too
+  // The whole setting anew: each axis on as it is, but `flip` switched, `centre` centred.
+  auto apply = [&](int flip, int centre) {
+    Json cmd = {{"op", "setSymmetry"}};
+    for (int axis = 0; axis < 3; ++axis) {
+      const bool on = sym.twicePlane[axis].has_value() != (axis == flip);
+      if (axis == centre) cmd[names[axis]] = "centre";
+      else if (on) cmd[names[axis]] = symmetryPlane_[axis];
+    }
+    run(cmd);
+  };
+  ImGui::TextDisabled("Mirror each edit in the planes:");
+  const float fieldWidth = ImGui::GetFontSize() * 3.5f + 2 * (ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x);
+  for (int axis = 0; axis < 3; ++axis) {
+    const bool on = sym.twicePlane[axis].has_value();
+    const std::string id = idPrefix + names[axis];
+    const std::string axisLabel = std::string(1, "XYZ"[axis]) + " =##symaxis";
+    if (activeButton(axisLabel.c_str(), on)) apply(axis, -1);
+    record((id + ".toggle").c_str());
+    tipText(on ? "Mirroring in this axis: click to stop" : "Mirror in this axis, about the plane at the coordinate beside it");
+    ImGui::SameLine(0, 4);
+    ImGui::SetNextItemWidth(fieldWidth);
+    ImGui::PushID(axis);
+    if (floatField("##symplane", (id + ".plane").c_str(), &symmetryPlane_[axis], 0.5f, 1.0f, "%.1f")) {
+      // Whole or half numbers only: the planes of the cube lattice.
+      symmetryPlane_[axis] = std::clamp(std::round(symmetryPlane_[axis] * 2.0f) * 0.5f, -float(CubeGrid::kCoordLimit),
+                                        float(CubeGrid::kCoordLimit));
+      if (on) apply(-1, -1);
+    }
+    tipText("The plane's coordinate: a whole number lies between two layers of cubes, a half (0.5) through the middle of one");
+    ImGui::SameLine(0, 4);
+    if (ImGui::Button("Centre##symcentre")) apply(-1, axis);
+    ImGui::PopID();
+    record((id + ".centre").c_str());
+    tipText("Put this plane through the middle of the selected cubes (or of the whole model) and turn it on");
+  }
+  {
+    ScopedDisabled disabled(!sym.on());
+    if (ImGui::Button("Off##symoff")) {
+      run({{"op", "setSymmetry"}});
+      ImGui::CloseCurrentPopup();
+    }
+  }
+  record((idPrefix + "off").c_str());
+  tipText("Turn symmetry off: edits act on what they are given only");
+  ImGui::SameLine();
+  ImGui::TextDisabled("Move and Mirror are never mirrored");
+}
+
+// Each plane in use, across the model and a cube and a half beyond it (at least 6 wide).
+std::vector<render::MirrorPlane> EditorUi::symmetryPlanes() const {
+  std::vector<render::MirrorPlane> planes;
+  const Symmetry& sym = editor().symmetry();
+  if (editor().phase() != Phase::Modelling || !sym.on()) return planes;
+  glm::vec3 lo(-3.0f, 0.0f, -3.0f), hi(3.0f, 4.0f, 3.0f);
+  if (mainView_.hasGeometry()) {
+    lo = mainView_.bboxMin();
+    hi = mainView_.bboxMax();
+  }
+  for (int axis = 0; axis < 3; ++axis)
+    if (sym.twicePlane[axis]) {
+      lo[axis] = std::min(lo[axis], float(sym.plane(axis)));
+      hi[axis] = std::max(hi[axis], float(sym.plane(axis)));
+    }
+  for (int axis = 0; axis < 3; ++axis) {
+    lo[axis] -= 1.5f;
+    hi[axis] += 1.5f;
+    if (hi[axis] - lo[axis] < 6.0f) {
+      const float middle = 0.5f * (lo[axis] + hi[axis]);
+      lo[axis] = middle - 3.0f;
+      hi[axis] = middle + 3.0f;
+    }
+  }
+  for (int axis = 0; axis < 3; ++axis)
+    if (sym.twicePlane[axis]) {
+      render::MirrorPlane p{axis, lo, hi};
+      p.lo[axis] = p.hi[axis] = float(sym.plane(axis));
+      planes.push_back(p);
+    }
+  return planes;
+}
+
 void EditorUi::toolbars() {
   const ImGuiIO& io = ImGui::GetIO();
   const float top = ImGui::GetFrameHeight();
@@ -704,11 +822,17 @@ void EditorUi::toolbars() {
   // starts a new row.
   int groupIndex = 0;
   const float gap = compact_ ? 6.0f : 18.0f;
-  auto group = [&](auto&& controls) {
+  // A group `onlyIfRoom` is left out rather than start a row of its own (a phone's one row).
+  auto group = [&](auto&& controls, bool onlyIfRoom = false) {
     if (groupIndex > 0) {
       const float used = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
       const float need = compact_ ? gap : 2 * gap + 8.0f;
-      if (used + need + toolbarGroupWidth_[groupIndex] <= ImGui::GetWindowContentRegionMax().x) {
+      const bool fits = used + need + toolbarGroupWidth_[groupIndex] <= ImGui::GetWindowContentRegionMax().x;
+      if (!fits && onlyIfRoom) {
+        ++groupIndex;
+        return;
+      }
+      if (fits) {
         ImGui::SameLine(0, gap);
         if (!compact_) {
           ImGui::TextDisabled("|");
@@ -760,6 +884,8 @@ void EditorUi::toolbars() {
     });
     group([&] { buildButtons(); });
     if (undoInToolbar_) group([&] { undoRedoButtons(); });
+    // Where the row has no room for it (a phone upright), Edit > Symmetry holds the same list.
+    group([&] { symmetryDropdown(true); }, true);
   } else {
     group([&] {
       ImGui::TextUnformatted("Add cube");
@@ -775,7 +901,11 @@ void EditorUi::toolbars() {
       ImGui::SameLine();
       moveControls();
     });
-    group([&] { buildButtons(); });
+    group([&] {
+      buildButtons();
+      ImGui::SameLine(0, 6);
+      symmetryDropdown(false);
+    });
     // Undo / Redo, on a touch screen (no Ctrl+Z there; a two-finger tap undoes too).
     if (touchScreen_) group([&] { undoRedoButtons(); });
   }
@@ -946,11 +1076,13 @@ void EditorUi::statusBar() {
   // shown, and when not even those fit, none.
   char full[256], brief[128];
   if (ed.phase() == Phase::Modelling) {
-    std::snprintf(full, sizeof full, "%s  |  %zu cubes  %zu faces  level %d  |  %s", selText.c_str(), ed.grid().size(),
+    const std::string symmetry = ed.symmetry().on() ? "  |  SYMMETRY " + symmetryText(ed.symmetry()) : "";
+    std::snprintf(full, sizeof full, "%s  |  %zu cubes  %zu faces  level %d  |  %s%s", selText.c_str(), ed.grid().size(),
                   ed.surfaceReady() ? ed.surface().aliveFaceCount() : mainView_.liveFaceCount(),
                   ed.surfaceReady() ? ed.subdivLevel() : ed.shownLevel(),  // what the view shows
-                  buildMode_ ? "BUILD" : "modelling");
-    std::snprintf(brief, sizeof brief, "%zu cubes  L%d%s", ed.grid().size(), ed.subdivLevel(), buildMode_ ? "  BUILD" : "");
+                  buildMode_ ? "BUILD" : "modelling", symmetry.c_str());
+    std::snprintf(brief, sizeof brief, "%zu cubes  L%d%s%s", ed.grid().size(), ed.subdivLevel(), buildMode_ ? "  BUILD" : "",
+                  ed.symmetry().on() ? "  SYM" : "");
   } else {
     std::snprintf(full, sizeof full, "%s  |  %zu vertices  %zu faces  |  post-processing", selText.c_str(),
                   ed.postMesh().vertexCount(), ed.postMesh().faceCount());
@@ -1090,6 +1222,7 @@ void EditorUi::dialogs() {
         row("Wheel", "Zoom");
         row("Click / Ctrl+click", "Select / add to the selection");
         row("Left drag", "Select inside a rectangle");
+        row("Symmetry (toolbar, Edit menu)", "Mirror adds, extrudes, deletes and face changes in x, y, z planes");
         row("Right click", "Extrude, Delete, Mirror");
         row("One finger / two fingers", "Orbit / pinch zoom and pan");
         row("Tap / long press", "Select / Extrude, Delete, Mirror menu");
@@ -1290,6 +1423,13 @@ Json EditorUi::debugState() const {
       {"statusIsError", statusError_},
       {"statusShown", shownStatus()},
       {"statusClipped", statusClipped_},
+      {"symmetry", symmetryJson(editor().symmetry())},
+      {"symmetryPlanes", [&] {
+         Json planes = Json::array();
+         for (const render::MirrorPlane& p : symmetryPlanes())
+           planes.push_back({{"axis", std::string(1, "xyz"[p.axis])}, {"lo", {p.lo.x, p.lo.y, p.lo.z}}, {"hi", {p.hi.x, p.hi.y, p.hi.z}}});
+         return planes;
+       }()},
       {"mirrorPreview", mirrorPreviewShown_.axis < 0 ? Json(nullptr)
                                                       : Json{{"axis", std::string(1, "xyz"[mirrorPreviewShown_.axis])},
                                                              {"plane", mirrorPreviewShown_.plane}}},

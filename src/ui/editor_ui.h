@@ -144,7 +144,7 @@ class EditorUi {
   // Fields that take typed text: drawn, recorded (with their kind and text) and given what the
   // page's own text field typed into them (a finger's on-screen keyboard).
   bool intField(const char* label, const char* id, int* value, bool count = false);
-  bool floatField(const char* label, const char* id, float* value, float step, float stepFast);
+  bool floatField(const char* label, const char* id, float* value, float step, float stepFast, const char* format = "%.3f");
   bool textField(const char* label, const char* id, char* buffer, size_t size, bool enterReturns);
   void recordField(const char* id, const char* kind, std::string value, float fieldW = 0);
   bool takeFieldEdit(const char* id, std::string& text, bool& done);
@@ -175,6 +175,10 @@ class EditorUi {
   void contextMenu();
   void mirrorMenu(const std::string& idPrefix);
   void drawMirrorPreview();
+  // Symmetry mode: the toolbar's list (and Edit > Symmetry), and the planes the view draws.
+  void symmetryDropdown(bool compact);
+  void symmetryControls(const std::string& idPrefix);
+  std::vector<render::MirrorPlane> symmetryPlanes() const;
   bool selectedCellRange(int axis, int& lo, int& hi) const;
 
   // The main view's input and picking (view_input.cpp)
@@ -226,7 +230,7 @@ class EditorUi {
   bool undoInToolbar_ = false;  // the menu bar has no room for Undo and Redo
   float pixelScale_ = 1.0f;
   float toolbarBottom_ = 60.0f, statusHeight_ = 26.0f;
-  float toolbarGroupWidth_[5] = {0, 0, 0, 0, 0};
+  float toolbarGroupWidth_[8] = {0, 0, 0, 0, 0, 0, 0, 0};
 
   // Mirror: the plane under the pointer in a Mirror menu (this frame, and shown from last frame)
   struct MirrorPreview {
@@ -234,6 +238,8 @@ class EditorUi {
   };
   MirrorPreview mirrorPreview_, mirrorPreviewShown_;
   int mirrorAt_ = 0;
+  // The Symmetry list's plane fields, kept while their axis is off (the planes in use win).
+  float symmetryPlane_[3] = {0, 0, 0};
 
   // Toolbar fields
   int addPos_[3] = {0, 0, 0}, batchCount_[3] = {2, 2, 2};

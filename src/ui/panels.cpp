@@ -479,6 +479,8 @@ void EditorUi::viewWindow() {
   ImGui::SetCursorPos(ImVec2(8, 6));
   if (buildMode_) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "BUILD MODE");
   else if (swapped_) ImGui::TextDisabled("Next cube (swapped)");
+  if (editor().phase() == Phase::Modelling && editor().symmetry().on())
+    ImGui::TextColored(ImVec4(0.55f, 0.8f, 1.0f, 1.0f), "SYMMETRY  %s", symmetryText(editor().symmetry()).c_str());
   contextMenu();
   ImGui::End();
 }
@@ -571,7 +573,9 @@ void EditorUi::renderViews(int fbWidth, int fbHeight) {
     render::Camera cam = swapped_ ? camera_ : previewCamera_;
     cam.viewport = glm::vec2(pw, ph);
     renderer_.beginView(0, 0, pw, ph, glm::vec4(0.20f, 0.21f, 0.23f, 1.0f));
-    renderer_.drawScene(swapped_ ? mainView_.scene() : previewView_.scene(), cam, swapped_ ? settings_ : previewSettings_, s);
+    render::Scene scene = swapped_ ? mainView_.scene() : previewView_.scene();
+    if (swapped_) scene.mirrorPlanes = symmetryPlanes();
+    renderer_.drawScene(scene, cam, swapped_ ? settings_ : previewSettings_, s);
     renderer_.endView();
     render::RenderTarget::unbind();
   }
@@ -590,7 +594,9 @@ void EditorUi::renderViews(int fbWidth, int fbHeight) {
     cam.viewport = camera_.viewport;
     renderer_.drawScene(previewView_.scene(), cam, previewSettings_, s);
   } else {
-    renderer_.drawScene(mainView_.scene(), camera_, settings_, s);
+    render::Scene scene = mainView_.scene();
+    scene.mirrorPlanes = symmetryPlanes();  // the symmetry planes, where edits are mirrored
+    renderer_.drawScene(scene, camera_, settings_, s);
   }
   renderer_.endView();
 }

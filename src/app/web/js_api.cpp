@@ -230,6 +230,7 @@ EMSCRIPTEN_KEEPALIVE char* bl_state() {
                     {"canRedo", ed.canRedo()},
                     {"undoLabel", ed.undoLabel()},
                     {"redoLabel", ed.redoLabel()},
+                    {"symmetry", bl::symmetryJson(ed.symmetry())},
                     {"document", g_session->documentName}});
 }
 
