@@ -16,6 +16,7 @@ add_library(bl_core STATIC
   core/edit/selection.cpp
   core/edit/editor.cpp
   core/edit/commands.cpp
+  core/edit/paint.cpp
 )
 target_include_directories(bl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 if(EMSCRIPTEN)

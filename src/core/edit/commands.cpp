@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
 
+#include "core/edit/paint.h"
 #include "core/mesh/mesh_ops.h"
 #include "core/subdiv/live_surface.h"
 #include "core/subdiv/refine.h"
@@ -170,6 +172,18 @@ struct CommandContext {
   CubeGrid& grid() { return e.grid_; }
   Selection& sel() { return e.selection_; }
   void commit(std::vector<CubeChange> changes, const std::string& label) { e.commitCubeChanges(std::move(changes), label); }
+  // Paint strokes: a stroke is open while its history entry is the newest and the model has not
+  // changed since (no other edit, undo or redo).
+  Editor::PaintStroke& stroke() { return e.paintStroke_; }
+  bool strokeOpen() const {
+    return e.paintStroke_.revision == e.revision_ && e.paintStroke_.historySize == e.history_.size() && !e.history_.canRedo();
+  }
+  void commitStroke(std::vector<CubeChange> changes, const std::string& label, bool continuing) {
+    e.commitCubeChanges(std::move(changes), label, continuing);
+    e.paintStroke_.revision = e.revision_;
+    e.paintStroke_.historySize = e.history_.size();
+  }
+  void noteRecentColor(const Rgba& color) { e.noteRecentColor(color); }
   void selectionChanged() { e.touchSelection(); }
 
   void requireModelling(const char* what) {
@@ -476,6 +490,110 @@ Json setFaces(CommandContext& c, const Json& a) {
   return Json{{"ok", true}, {"cubes", n}, {"faces", targets.size()}, {"message", message}};
 }
 
+// ---- painting ----
+
+// A face of the shell, [x, y, z, dir]: its cube exists and the cell it faces is empty.
+uint64_t exposedFace(CommandContext& c, const Json& j) {
+  if (!j.is_array() || j.size() != 4) fail("a face is [x, y, z, dir]");
+  const glm::ivec3 cell = parseCell(j);
+  const int dir = parseDir(j[3]);
+  if (!c.grid().occupied(cell)) fail("no cube at " + cellText(cell));
+  if (c.grid().occupied(cell + dirNormal(dir)))
+    fail("the " + std::string(dirName(dir)) + " face of " + cellText(cell) + " is inside the model");
+  return faceSelKey(cell, dir);
+}
+
+// The colour given, or the current one (the next cube's, see Editor::newCubeAttr).
+Rgba paintColor(CommandContext& c, const Json& a) { return a.contains("color") ? parseColor(a["color"]) : c.newCubeAttr().color; }
+
+std::string colorText(const Rgba& c) {
+  char text[48];
+  const uint32_t k = colorKey(c);
+  std::snprintf(text, sizeof text, "#%06X", unsigned(k >> 8));
+  std::string out = text;
+  if (c.a < 1.0f) {
+    std::snprintf(text, sizeof text, " (alpha %.2f)", c.a);
+    out += text;
+  }
+  return out;
+}
+
+// The per-cell changes that give the faces the colour; `changed` gets the faces that did not
+// have it yet (the others change nothing).
+std::vector<CubeChange> recolor(CommandContext& c, const std::set<uint64_t>& faces, const Rgba& color, std::vector<uint64_t>& changed) {
+  std::map<CellKey, CubeChange> byCell;
+  for (uint64_t f : faces) {
+    const glm::ivec3 cell = faceSelCell(f);
+    const Cube& cube = *c.grid().find(cell);
+    if (cube.faces[faceSelDir(f)].color == color) continue;
+    auto [it, inserted] = byCell.try_emplace(CubeGrid::key(cell), CubeChange{cell, cube, cube});
+    it->second.after->faces[faceSelDir(f)].color = color;
+    changed.push_back(f);
+  }
+  std::vector<CubeChange> list;
+  list.reserve(byCell.size());
+  for (auto& [k, ch] : byCell) list.push_back(std::move(ch));
+  return list;
+}
+
+Json paint(CommandContext& c, const Json& a) {
+  c.requireModelling("Paint");
+  if (!a.contains("faces") || !a["faces"].is_array()) fail("faces must be a list of [x, y, z, dir]");
+  std::set<uint64_t> faces;
+  for (const Json& f : a["faces"]) faces.insert(exposedFace(c, f));
+  if (faces.empty()) fail("give the faces to paint: faces [[x, y, z, \"top\"], ...]");
+  const Rgba color = paintColor(c, a);
+  const bool continuing = flag(a, "continue", false) && c.strokeOpen();
+  std::vector<uint64_t> changed;
+  std::vector<CubeChange> changes = recolor(c, faces, color, changed);
+  auto& stroke = c.stroke();
+  if (!continuing) {
+    stroke.faces.clear();
+    stroke.revision = 0;  // closed until this stroke commits something
+  }
+  stroke.faces.insert(changed.begin(), changed.end());
+  const size_t total = stroke.faces.size();
+  if (!changes.empty()) c.commitStroke(std::move(changes), "Paint " + nFaces(total), continuing);
+  c.noteRecentColor(color);
+  const std::string message = total == 0 ? "No change: the " + nFaces(faces.size()) + " already had that colour"
+                                         : "Painted " + nFaces(total) + " " + colorText(color);
+  return Json{{"ok", true}, {"painted", changed.size()}, {"stroke", total}, {"message", message}};
+}
+
+Json fill(CommandContext& c, const Json& a) {
+  c.requireModelling("Fill");
+  if (!a.contains("face")) fail("give the face to fill from: face [x, y, z, \"top\"]");
+  const uint64_t start = exposedFace(c, a["face"]);
+  const Rgba color = paintColor(c, a);
+  const Shell& shell = c.editor().shell();
+  const uint32_t slot = shell.faceSlot(faceSelCell(start), faceSelDir(start));
+  if (slot == Shell::kNone) fail("the face is not on the model's surface");
+  std::set<uint64_t> faces;
+  for (uint32_t s : sameColorRegion(shell, c.grid(), slot)) {
+    const Shell::FaceSource src = shell.faceSource(s);
+    faces.insert(faceSelKey(src.cell, src.dir));
+  }
+  std::vector<uint64_t> changed;
+  std::vector<CubeChange> changes = recolor(c, faces, color, changed);
+  c.commit(std::move(changes), "Fill " + nFaces(changed.size()));
+  c.noteRecentColor(color);
+  const std::string message = changed.empty() ? "No change: the " + nFaces(faces.size()) + " there already have that colour"
+                                              : "Filled " + nFaces(changed.size()) + " " + colorText(color);
+  return Json{{"ok", true}, {"filled", changed.size()}, {"message", message}};
+}
+
+Json pickColor(CommandContext& c, const Json& a) {
+  c.requireModelling("Eyedropper");
+  if (!a.contains("face")) fail("give the face to take the colour of: face [x, y, z, \"top\"]");
+  const uint64_t f = exposedFace(c, a["face"]);
+  const Rgba color = c.grid().find(faceSelCell(f))->faces[faceSelDir(f)].color;
+  c.newCubeAttr().color = color;
+  c.noteRecentColor(color);
+  return Json{{"ok", true},
+              {"color", {color.r, color.g, color.b, color.a}},
+              {"message", "Colour " + colorText(color) + " from the " + dirName(faceSelDir(f)) + " face of " + cellText(faceSelCell(f))}};
+}
+
 Json setNewCube(CommandContext& c, const Json& a) {
   AttrPatch patch = parsePatch(a);
   patch.applyTo(c.newCubeAttr());
@@ -743,6 +861,9 @@ const std::vector<Entry>& registry() {
       {{"move", "Move", "Move the selected cubes by the distance", "", true}, moveCubes},
       {{"mirror", "Mirror", "Copy the selected cubes mirrored: about their own side (attached), the world plane or a coordinate", "", true}, mirrorCubes},
       {{"setFaces", "Set faces", "Change colour, shape or smooth flag of the selected faces or cubes", "", true}, setFaces},
+      {{"paint", "Paint", "Paint brush: drag over faces to give them the current colour (a stroke is one undo step)", "", true}, paint},
+      {{"fill", "Fill", "Fill: colour the face and every face joined to it across edges that has the same colour", "", true}, fill},
+      {{"pickColor", "Eyedropper", "Eyedropper: take a face's colour as the current colour", "", false}, pickColor},
       {{"setNewCube", "Next cube", "Shape, colour and smooth flag of the next cube", "", false}, setNewCube},
       {{"setSubdivLevel", "Subdivision level", "How many times the shown model is subdivided (0-4)", "", false}, setSubdivLevel},
       {{"enterPostProcessing", "Enter post-processing", "Turn the model into a free vertex/edge/face mesh (undo brings the cubes back)", "", true}, enterPostProcessing},

@@ -16,7 +16,14 @@
 //  ("Extruded 2 faces: 2 cubes added", "Deleted 3 cubes", "Undo: Move").
 //   setFaces       color [r,g,b,a], preset, factors {face,edge,vertex}, smooth, dir (one face of each cube)
 //                  set attributes of the selected faces, or of all faces of the selected cubes
-//   setNewCube     color, preset, factors, smooth    attributes of the next cube (preview window)
+//   setNewCube     color, preset, factors, smooth    attributes of the next cube (preview window);
+//                  its colour is also the current paint colour
+//   paint          faces [[x,y,z,"top"],..], color=current, continue=false
+//                  colour those faces; continue: add them to the stroke the last paint began
+//                  (one undo step "Paint N faces"), if nothing else changed the model since
+//   fill           face [x,y,z,"top"], color=current   colour the face and every face reached
+//                  from it across shell edges through faces of its colour (one undo step)
+//   pickColor      face [x,y,z,"top"]          eyedropper: the face's colour becomes the current one
 //   setSubdivLevel level 0..4                  the live subdivision shown (view setting)
 //   enterPostProcessing level=current          turn the model into a free mesh (undoable)
 //  post-processing phase

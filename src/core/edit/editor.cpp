@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/edit/paint.h"
 #include "core/mesh/mesh_ops.h"
 #include "core/stopwatch.h"
 #include "core/subdiv/refine.h"
@@ -64,13 +65,26 @@ void Editor::rebuildShell() {
   buildIncludesShell_ = true;
 }
 
-void Editor::commitCubeChanges(std::vector<CubeChange> changes, const std::string& label) {
+void Editor::commitCubeChanges(std::vector<CubeChange> changes, const std::string& label, bool mergeWithLast) {
   if (changes.empty()) return;
   applyCubeChanges(changes, true);
+  const HistoryEntry* last = history_.undoEntry();
+  if (mergeWithLast && last && !last->before && !history_.canRedo()) {
+    history_.amendLast(changes, label);
+    return;
+  }
   HistoryEntry entry;
   entry.label = label;
   entry.cubeChanges = std::move(changes);
   history_.push(std::move(entry));
+}
+
+void Editor::noteRecentColor(const Rgba& color) {
+  const uint32_t key = colorKey(color);
+  recentColors_.erase(std::remove_if(recentColors_.begin(), recentColors_.end(), [&](const Rgba& c) { return colorKey(c) == key; }),
+                      recentColors_.end());
+  recentColors_.insert(recentColors_.begin(), color);
+  if (recentColors_.size() > kRecentColors) recentColors_.resize(kRecentColors);
 }
 
 // ---- whole-model edits ----

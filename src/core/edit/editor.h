@@ -49,8 +49,14 @@ class Editor {
   const Selection& selection() const { return selection_; }
   SelectMode selectMode() const { return selectMode_; }
   int subdivLevel() const { return subdivLevel_; }
-  // Attributes given to the next cube (the preview window).
+  // Attributes given to the next cube (the preview window). Its colour is also the paint
+  // colour: one current colour, as in MagicaVoxel and Goxel, so what is painted is what gets
+  // built next, the preview shows it, and the eyedropper and palette set both at once.
   const FaceAttr& newCubeAttr() const { return newCubeAttr_; }
+  // Colours painted, filled or picked with the eyedropper last, the newest first, each once
+  // (by colorKey); kept for the palette, not part of the model or its history.
+  const std::vector<Rgba>& recentColors() const { return recentColors_; }
+  static constexpr size_t kRecentColors = 12;
   // Bumps on every change of the model (not of selection or view settings).
   uint64_t revision() const { return revision_; }
   uint64_t selectionRevision() const { return selectionRevision_; }
@@ -94,7 +100,9 @@ class Editor {
   friend struct CommandContext;
   // Cube edits: validated change lists applied in one go.
   void applyCubeChanges(const std::vector<CubeChange>& changes, bool forward);
-  void commitCubeChanges(std::vector<CubeChange> changes, const std::string& label);
+  // mergeWithLast: the changes join the newest history entry (one undo step for a stroke).
+  void commitCubeChanges(std::vector<CubeChange> changes, const std::string& label, bool mergeWithLast = false);
+  void noteRecentColor(const Rgba& color);
   void applySnapshot(const ModelSnapshot& s);
   ModelSnapshot snapshotNow(bool withGrid) const;
   void commitSnapshot(ModelSnapshot before, ModelSnapshot after, const std::string& label);
@@ -114,6 +122,15 @@ class Editor {
   SelectMode selectMode_ = SelectMode::Face;
   int subdivLevel_ = 0;
   FaceAttr newCubeAttr_;
+  std::vector<Rgba> recentColors_;
+  // The paint stroke a "continue" paint command adds to: the faces it coloured, and the model
+  // revision and history size right after it. Anything else that changes the model or the
+  // history (an edit, undo, redo) leaves them behind, and the next paint starts a new stroke.
+  struct PaintStroke {
+    uint64_t revision = 0;
+    size_t historySize = 0;
+    std::set<uint64_t> faces;
+  } paintStroke_;
   History history_;
   uint64_t revision_ = 1, selectionRevision_ = 1;
 

@@ -1,5 +1,7 @@
 #include "core/edit/history.h"
 
+#include <unordered_map>
+
 namespace bl {
 
 size_t History::estimateBytes(const HistoryEntry& e) {
@@ -27,6 +29,21 @@ void History::push(HistoryEntry entry) {
   entries_.push_back(std::move(entry));
   cursor_ = entries_.size();
   trim();
+}
+
+void History::amendLast(const std::vector<CubeChange>& changes, const std::string& label) {
+  HistoryEntry& entry = entries_[cursor_ - 1];
+  std::unordered_map<CellKey, size_t> at;
+  for (size_t i = 0; i < entry.cubeChanges.size(); ++i) at.emplace(CubeGrid::key(entry.cubeChanges[i].cell), i);
+  for (const CubeChange& c : changes) {
+    auto [it, inserted] = at.emplace(CubeGrid::key(c.cell), entry.cubeChanges.size());
+    if (inserted) entry.cubeChanges.push_back(c);
+    else entry.cubeChanges[it->second].after = c.after;
+  }
+  entry.label = label;
+  bytes_ -= entry.bytes;
+  entry.bytes = estimateBytes(entry);
+  bytes_ += entry.bytes;
 }
 
 void History::trim() {

@@ -40,6 +40,10 @@ class History {
  public:
   explicit History(size_t byteLimit = size_t(512) << 20) : limit_(byteLimit) {}
   void push(HistoryEntry entry);
+  // Adds cube changes to the newest entry (a paint stroke drawn over several frames stays one
+  // undo step): a cell it already changes keeps its first `before` and takes the new `after`.
+  // Needs a cube-change entry at the cursor with nothing to redo.
+  void amendLast(const std::vector<CubeChange>& changes, const std::string& label);
   bool canUndo() const { return cursor_ > 0; }
   bool canRedo() const { return cursor_ < entries_.size(); }
   const HistoryEntry* undoEntry() const { return canUndo() ? &entries_[cursor_ - 1] : nullptr; }
