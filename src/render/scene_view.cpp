@@ -54,8 +54,12 @@ void SceneView::sync(const Editor& editor) {
     syncPostMesh(editor, modelChanged);
   if (modelChanged) {
     ++meshGeneration_;
+    // The hover's faces are the old mesh's: dropped (the next hover test sets it anew). Through
+    // setHover it stayed drawn: an empty hover equal to the empty hover_ returned early.
     hover_ = Highlight();
-    setHover(Highlight());
+    hoverTriangles_.set({});
+    hoverLines_.set({});
+    hoverPoints_.set({});
   }
 }
 

@@ -11,6 +11,7 @@
 #include <imgui_internal.h>  // the hover timer, for delayed tooltips (1.86 has no public one)
 
 #include "core/edit/commands.h"
+#include "core/edit/paint.h"
 #include "render/gl.h"
 #include "ui/widgets.h"
 
@@ -214,7 +215,37 @@ const char* EditorUi::shortcut(const char* commandName) const {
 
 void EditorUi::toggleBuildMode() {
   buildMode_ = !buildMode_;
+  if (buildMode_) {
+    endStroke();
+    paintTool_ = PaintTool::None;
+  }
   setStatus(buildMode_ ? "Build mode: click a face to place a cube against it (B to leave)" : "Build mode off");
+}
+
+namespace {
+const char* paintToolName(EditorUi::PaintTool t) {
+  switch (t) {
+    case EditorUi::PaintTool::Brush: return "brush";
+    case EditorUi::PaintTool::Fill: return "fill";
+    case EditorUi::PaintTool::Eyedropper: return "eyedropper";
+    default: return "none";
+  }
+}
+}  // namespace
+
+void EditorUi::togglePaintTool(PaintTool tool) {
+  endStroke();
+  paintTool_ = paintTool_ == tool ? PaintTool::None : tool;
+  if (paintTool_ != PaintTool::None) buildMode_ = false;
+  switch (paintTool_) {
+    case PaintTool::Brush:
+      setStatus(touchScreen_ ? "Paint: one finger paints the faces it passes over, two fingers orbit and zoom (P to leave)"
+                             : "Paint: drag over faces to colour them; right or middle drag orbits (P to leave)");
+      break;
+    case PaintTool::Fill: setStatus("Fill: click a face to colour it and the faces of its colour joined to it (Shift+P to leave)"); break;
+    case PaintTool::Eyedropper: setStatus("Eyedropper: click a face to take its colour (I to leave)"); break;
+    default: setStatus("Paint tools off"); break;
+  }
 }
 
 // A warning (red) stays until the next success; the tip of the control under the pointer comes
@@ -374,6 +405,11 @@ void EditorUi::build() {
       frameModel();
     }
   }
+  // The painting tools work on cubes: post-processing (or its undo) turns them off.
+  if (session_.editor.phase() != Phase::Modelling && paintTool_ != PaintTool::None) {
+    endStroke();
+    paintTool_ = PaintTool::None;
+  }
   mainView_.sync(session_.editor);
   noteEditTimes();
   if (!framedOnce_ && viewRect_.w > 1) {
@@ -518,6 +554,8 @@ void EditorUi::menuBar() {
     if (ImGui::MenuItem("Build mode", "B", buildMode_, modelling)) toggleBuildMode();
     record("edit.build_mode");
     tipText("Click a face to place a cube against it (Minecraft-like)");
+    ImGui::Separator();
+    paintToolItems();
     ImGui::EndMenu();
   }
 
@@ -748,9 +786,50 @@ void EditorUi::toolbars() {
         addCubeControls(true);
       });
     });
+    // A portrait phone's row has no room for a Paint button: the Select list (what a tap does)
+    // leads to the Paint list, and its button names the paint tool that is on.
+    const bool paintInSelect = io.DisplaySize.x < 600.0f;
+    auto paintList = [&] {
+      paintToolItems();
+      ImGui::Separator();
+      paletteControls(true);
+    };
+    // The tool that is on shows on the button that holds it (its list is closed while painting).
+    auto markTool = [&] {
+      if (paintTool_ == PaintTool::None) return;
+      const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+      ImGui::GetWindowDrawList()->AddRect(a, b, IM_COL32(255, 205, 80, 255), ImGui::GetStyle().FrameRounding, 0, 2.0f);
+    };
+    ImVec2 belowSelect;
     group([&] {
-      dropdown(kModeLabels[int(editor().selectMode())], "toolbar.select", "##selectmenu",
-               "What a tap selects (faces, cubes, corners...)", true, [&] { selectModeItems(); });
+      const char* label = !paintInSelect || paintTool_ == PaintTool::None ? kModeLabels[int(editor().selectMode())]
+                          : paintTool_ == PaintTool::Brush                ? "Paint"
+                          : paintTool_ == PaintTool::Fill                 ? "Fill"
+                                                                          : "Pick";
+      dropdown(label, "toolbar.select", "##selectmenu",
+               paintInSelect ? "What a tap does: select (faces, cubes, corners...) or paint" : "What a tap selects (faces, cubes, corners...)",
+               true, [&] {
+                 selectModeItems();
+                 if (paintInSelect) {
+                   ImGui::Separator();
+                   const FingerSpacing spacing(fingerSized());
+                   if (ImGui::MenuItem("Paint ...", nullptr, paintTool_ != PaintTool::None, modelling)) openPaintList_ = true;
+                   record("toolbar.paint_list");
+                   tipText("Paint brush, fill, eyedropper and the palette");
+                 }
+               });
+      belowSelect = ImVec2(ImGui::GetItemRectMin().x, ImGui::GetItemRectMax().y + 2.0f);
+      if (paintInSelect) markTool();
+      if (paintInSelect) {
+        // Opened from the Select list (which has closed by now), under the same button.
+        if (openPaintList_) ImGui::OpenPopup("##paintmenu");
+        openPaintList_ = false;
+        ImGui::SetNextWindowPos(belowSelect, ImGuiCond_Appearing);
+        if (ImGui::BeginPopup("##paintmenu")) {
+          paintList();
+          ImGui::EndPopup();
+        }
+      }
     });
     group([&] {
       dropdown("Move", "toolbar.move", "##movemenu", "Move the selected cubes", modelling, [&] {
@@ -759,6 +838,10 @@ void EditorUi::toolbars() {
       });
     });
     group([&] { buildButtons(); });
+    if (!paintInSelect) group([&] {
+      dropdown("Paint", "toolbar.paint", "##paintmenu", "Paint brush, fill, eyedropper and the palette", modelling, paintList);
+      markTool();
+    });
     if (undoInToolbar_) group([&] { undoRedoButtons(); });
   } else {
     group([&] {
@@ -776,6 +859,7 @@ void EditorUi::toolbars() {
       moveControls();
     });
     group([&] { buildButtons(); });
+    group([&] { paintToolButtons(); });
     // Undo / Redo, on a touch screen (no Ctrl+Z there; a two-finger tap undoes too).
     if (touchScreen_) group([&] { undoRedoButtons(); });
   }
@@ -905,6 +989,117 @@ void EditorUi::buildButtons() {
   tip("extrude");
 }
 
+namespace {
+const char* const kBrushTip = "Paint brush: drag over faces to give them the current colour (a stroke is one undo step)   [P]";
+const char* const kFillTip = "Fill: colour a face and every face joined to it that has its colour   [Shift+P]";
+const char* const kEyedropperTip = "Eyedropper: take the colour of the face you click as the current colour   [I]";
+}  // namespace
+
+void EditorUi::paintToolButtons() {
+  ScopedDisabled disabled(editor().phase() != Phase::Modelling);
+  if (activeButton("Paint", paintTool_ == PaintTool::Brush)) togglePaintTool(PaintTool::Brush);
+  record("paint.brush");
+  tipText(kBrushTip);
+  ImGui::SameLine(0, 2);
+  if (activeButton("Fill", paintTool_ == PaintTool::Fill)) togglePaintTool(PaintTool::Fill);
+  record("paint.fill");
+  tipText(kFillTip);
+  ImGui::SameLine(0, 2);
+  if (activeButton("Pick", paintTool_ == PaintTool::Eyedropper)) togglePaintTool(PaintTool::Eyedropper);
+  record("paint.eyedropper");
+  tipText(kEyedropperTip);
+  ImGui::SameLine(0, 4);
+  // The current colour, square like a button: it opens the palette under itself.
+  const Rgba c = editor().newCubeAttr().color;
+  const float side = ImGui::GetFrameHeight();
+  if (ImGui::ColorButton("##paintcolour", ImVec4(c.r, c.g, c.b, c.a), ImGuiColorEditFlags_AlphaPreviewHalf | ImGuiColorEditFlags_NoTooltip,
+                         ImVec2(side, side)))
+    ImGui::OpenPopup("##palette");
+  record("paint.colour");
+  tipText("The current colour: what the brush and fill paint and the next cube gets; click for the palette");
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetItemRectMin().x, ImGui::GetItemRectMax().y + 2.0f), ImGuiCond_Appearing);
+  if (ImGui::BeginPopup("##palette")) {
+    paletteControls(true);
+    ImGui::EndPopup();
+  }
+}
+
+void EditorUi::paintToolItems() {
+  const FingerSpacing spacing(fingerSized());
+  const bool modelling = editor().phase() == Phase::Modelling;
+  if (ImGui::MenuItem("Paint brush", "P", paintTool_ == PaintTool::Brush, modelling)) togglePaintTool(PaintTool::Brush);
+  record("paint.brush_item");
+  tipText(kBrushTip);
+  if (ImGui::MenuItem("Fill", "Shift+P", paintTool_ == PaintTool::Fill, modelling)) togglePaintTool(PaintTool::Fill);
+  record("paint.fill_item");
+  tipText(kFillTip);
+  if (ImGui::MenuItem("Eyedropper", "I", paintTool_ == PaintTool::Eyedropper, modelling)) togglePaintTool(PaintTool::Eyedropper);
+  record("paint.eyedropper_item");
+  tipText(kEyedropperTip);
+}
+
+namespace {
+std::string colourName(const Rgba& c) {
+  char text[64];
+  const uint32_t k = colorKey(c);
+  if (c.a < 1.0f) std::snprintf(text, sizeof text, "#%06X, alpha %.2f", unsigned(k >> 8), c.a);
+  else std::snprintf(text, sizeof text, "#%06X", unsigned(k >> 8));
+  return text;
+}
+}  // namespace
+
+void EditorUi::paletteControls(bool inPopup) {
+  const bool modelling = editor().phase() == Phase::Modelling;
+  ScopedDisabled disabled(!modelling);
+  const Rgba current = editor().newCubeAttr().color;
+  // The custom colour: the picker of the current colour.
+  float color[4] = {current.r, current.g, current.b, current.a};
+  if (ImGui::ColorEdit4("Current colour##palette", color, ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_AlphaBar |
+                                                         ImGuiColorEditFlags_AlphaPreviewHalf | ImGuiColorEditFlags_NoTooltip))
+    run({{"op", "setNewCube"}, {"color", {color[0], color[1], color[2], color[3]}}});
+  record("palette.custom");
+  tipText("The current colour (brush, fill and the next cube): click for a picker with any colour and transparency");
+  if (!stroke_.active && modelColorsRevision_ != editor().revision()) {
+    modelColors_ = colorsInUse(editor().grid(), 48);
+    modelColorsRevision_ = editor().revision();
+  }
+  // Swatches as big as a button: a finger's 44 px, a mouse's frame height.
+  const float size = ImGui::GetFrameHeight();
+  const float spacing = 4.0f;
+  const float right = inPopup ? ImGui::GetCursorScreenPos().x + std::max(6 * (size + spacing), ImGui::GetContentRegionAvail().x)
+                              : ImGui::GetCursorScreenPos().x + ImGui::GetContentRegionAvail().x;
+  auto swatches = [&](const std::vector<Rgba>& colors, const char* idPrefix) {
+    for (size_t i = 0; i < colors.size(); ++i) {
+      if (i > 0) {
+        ImGui::SameLine(0, spacing);
+        if (ImGui::GetCursorScreenPos().x + size > right + 0.5f) ImGui::NewLine();
+      }
+      const Rgba& c = colors[i];
+      const std::string id = std::string(idPrefix) + std::to_string(i);
+      if (ImGui::ColorButton(("##" + id).c_str(), ImVec4(c.r, c.g, c.b, c.a),
+                             ImGuiColorEditFlags_AlphaPreviewHalf | ImGuiColorEditFlags_NoTooltip, ImVec2(size, size))) {
+        run({{"op", "setNewCube"}, {"color", {c.r, c.g, c.b, c.a}}});
+        if (inPopup) ImGui::CloseCurrentPopup();  // back to the view, to paint with it
+      }
+      record(id.c_str());
+      if (colorKey(c) == colorKey(current)) {  // the current colour is framed
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        ImGui::GetWindowDrawList()->AddRect(ImVec2(a.x - 1, a.y - 1), ImVec2(b.x + 1, b.y + 1), IM_COL32(255, 255, 255, 255), 0, 0, 2.0f);
+      }
+      if (ImGui::IsItemHovered()) {
+        hoverTip_ = colourName(c) + ": make it the current colour";
+        showDelayedTooltip();
+      }
+    }
+  };
+  ImGui::TextDisabled("Model colours");
+  if (modelColors_.empty()) ImGui::TextDisabled("(no cubes yet)");
+  swatches(modelColors_, "palette.model.");
+  ImGui::TextDisabled("Recent");
+  if (editor().recentColors().empty()) ImGui::TextDisabled("(colours painted or picked come here)");
+  swatches(editor().recentColors(), "palette.recent.");
+}
+
 void EditorUi::undoRedoButtons() {
   {
     ScopedDisabled disabled(!editor().canUndo());
@@ -946,11 +1141,16 @@ void EditorUi::statusBar() {
   // shown, and when not even those fit, none.
   char full[256], brief[128];
   if (ed.phase() == Phase::Modelling) {
+    const char* mode = buildMode_ ? "BUILD"
+                       : paintTool_ == PaintTool::Brush ? "PAINT"
+                       : paintTool_ == PaintTool::Fill ? "FILL"
+                       : paintTool_ == PaintTool::Eyedropper ? "EYEDROPPER" : "modelling";
     std::snprintf(full, sizeof full, "%s  |  %zu cubes  %zu faces  level %d  |  %s", selText.c_str(), ed.grid().size(),
                   ed.surfaceReady() ? ed.surface().aliveFaceCount() : mainView_.liveFaceCount(),
                   ed.surfaceReady() ? ed.subdivLevel() : ed.shownLevel(),  // what the view shows
-                  buildMode_ ? "BUILD" : "modelling");
-    std::snprintf(brief, sizeof brief, "%zu cubes  L%d%s", ed.grid().size(), ed.subdivLevel(), buildMode_ ? "  BUILD" : "");
+                  mode);
+    std::snprintf(brief, sizeof brief, "%zu cubes  L%d%s%s", ed.grid().size(), ed.subdivLevel(), mode == std::string("modelling") ? "" : "  ",
+                  mode == std::string("modelling") ? "" : mode);
   } else {
     std::snprintf(full, sizeof full, "%s  |  %zu vertices  %zu faces  |  post-processing", selText.c_str(),
                   ed.postMesh().vertexCount(), ed.postMesh().faceCount());
@@ -1085,6 +1285,9 @@ void EditorUi::dialogs() {
         row("Ctrl+O", "Open");
         row("F", "Frame the selection (or the model)");
         row("B", "Build mode on / off");
+        row("P / Shift+P / I", "Paint brush / fill / eyedropper on or off");
+        row("Paint: left drag (finger: one finger)", "Colour the faces passed over (one undo step)");
+        row("Paint: right or middle drag (two fingers)", "Orbit (two fingers also pinch zoom)");
         row("Middle drag, Alt+left drag, right drag", "Orbit");
         row("Shift+middle drag", "Pan");
         row("Wheel", "Zoom");
@@ -1226,6 +1429,9 @@ void EditorUi::onKey(const KeyPress& press) {
     return;
   }
   if (matches("B", press) && modelling) return toggleBuildMode();
+  if (matches("P", press) && modelling) return togglePaintTool(PaintTool::Brush);
+  if (matches("Shift+P", press) && modelling) return togglePaintTool(PaintTool::Fill);
+  if (matches("I", press) && modelling) return togglePaintTool(PaintTool::Eyedropper);
   if (press.key.size() == 1 && press.key[0] >= '1' && press.key[0] <= '6' && !press.ctrl && !press.alt) {
     run({{"op", "setSelectMode"}, {"mode", kModeNames[press.key[0] - '1']}});
     return;
@@ -1243,6 +1449,14 @@ void EditorUi::onKey(const KeyPress& press) {
 }
 
 // ---------------------------------------------------------------- debug state
+
+namespace {
+Json colorsJson(const std::vector<Rgba>& colors) {
+  Json out = Json::array();
+  for (const Rgba& c : colors) out.push_back({c.r, c.g, c.b, c.a});
+  return out;
+}
+}  // namespace
 
 Json EditorUi::debugState() const {
   auto mat = [](const glm::mat4& m) {
@@ -1269,6 +1483,13 @@ Json EditorUi::debugState() const {
       {"drawMode", render::drawModeLabel(settings_.mode)},
       {"swapped", swapped_},
       {"buildMode", buildMode_},
+      // The painting tools: the tool on, the current colour, the palette as shown, a stroke under way.
+      {"paint",
+       {{"tool", paintToolName(paintTool_)},
+        {"color", {editor().newCubeAttr().color.r, editor().newCubeAttr().color.g, editor().newCubeAttr().color.b, editor().newCubeAttr().color.a}},
+        {"modelColors", colorsJson(modelColors_)},
+        {"recentColors", colorsJson(editor().recentColors())},
+        {"stroke", stroke_.active}}},
       // A menu, popup, dialog or help window is open; a text field has the keyboard.
       {"popupOpen", dialogOpen()},
       {"textInput", ImGui::GetIO().WantTextInput},

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -111,6 +112,11 @@ class EditorUi {
   void setStatus(const std::string& text, bool isError = false);
   void followSessionReport();  // shows what the Session's last command or load did
   void toggleBuildMode();      // key B, the Build button and Edit > Build mode
+  // The painting tools (issue 10): what a press in the view does while one is on. Each is a
+  // toggle (its key, toolbar button and Edit menu item), and they and build mode exclude each other.
+  enum class PaintTool { None, Brush, Fill, Eyedropper };
+  void togglePaintTool(PaintTool tool);
+  PaintTool paintTool() const { return paintTool_; }
 
   render::Camera& camera() { return camera_; }
   const render::Camera& camera() const { return camera_; }
@@ -136,7 +142,7 @@ class EditorUi {
 
  private:
   struct PickTarget;
-  enum class Drag { None, Pending, Orbit, Pan, Rect, PreviewOrbit };
+  enum class Drag { None, Pending, Orbit, Pan, Rect, PreviewOrbit, Paint };
 
   Editor& editor() { return session_.editor; }
   const Editor& editor() const { return session_.editor; }
@@ -164,6 +170,11 @@ class EditorUi {
   void moveControls();
   void buildButtons();
   void undoRedoButtons();
+  void paintToolButtons();     // Paint, Fill, Pick and the current colour (toolbar)
+  void paintToolItems();       // the same as a list (the phone's Paint menu, the Edit menu)
+  // The current colour (its picker: any colour), the model's colours and the recent ones.
+  void paletteControls(bool inPopup);
+  void paintTab();
   void sidePanel();
   void previewPanel();
   void faceFormTab();
@@ -183,6 +194,12 @@ class EditorUi {
   void clickSelect(const PickTarget& target, bool additive);
   void rectSelect(glm::vec2 a, glm::vec2 b, bool additive);
   void buildAt(glm::vec2 viewPixel);
+  // Painting: a click or tap with the tool on, and a stroke's path (view pixels). A stroke sends
+  // one paint command per frame for the faces it newly passed over, each adding to the stroke's
+  // undo step, so the view shows the colours while the drag goes on.
+  void paintToolAt(glm::vec2 viewPixel);
+  void strokeTo(glm::vec2 viewPixel);
+  void endStroke();
   void updateHover(glm::vec2 viewPixel, bool inside);
   std::string describe(const PickTarget& target) const;  // "Cube (1, 0, 2), top face"...
   std::vector<uint32_t> displayFacesOfCell(const glm::ivec3& cell) const;
@@ -226,7 +243,7 @@ class EditorUi {
   bool undoInToolbar_ = false;  // the menu bar has no room for Undo and Redo
   float pixelScale_ = 1.0f;
   float toolbarBottom_ = 60.0f, statusHeight_ = 26.0f;
-  float toolbarGroupWidth_[5] = {0, 0, 0, 0, 0};
+  float toolbarGroupWidth_[8] = {0, 0, 0, 0, 0, 0, 0, 0};
 
   // Mirror: the plane under the pointer in a Mirror menu (this frame, and shown from last frame)
   struct MirrorPreview {
@@ -240,6 +257,18 @@ class EditorUi {
   bool batch_ = false;
   int moveDistance_ = 1;
   bool buildMode_ = false;
+  PaintTool paintTool_ = PaintTool::None;
+  bool openPaintList_ = false;  // a portrait phone's Select list asked for the Paint list
+  struct Stroke {
+    bool active = false;
+    bool sent = false;          // a paint command went out: the next ones continue the stroke
+    bool byTouch = false;
+    glm::vec2 last{0.0f};       // view pixel reached
+    std::set<uint64_t> faces;   // passed over (faceSelKey), each sent once
+  } stroke_;
+  // The palette's model colours, computed again when the model changed (not during a stroke).
+  std::vector<Rgba> modelColors_;
+  uint64_t modelColorsRevision_ = 0;
   bool multiSelect_ = false;  // a tap adds to (or takes from) the selection: Ctrl for a finger
   // Post-processing fields
   float ppPos_[3] = {0, 0, 0};
@@ -316,6 +345,7 @@ class EditorUi {
     bool startedInView = false;
     bool longPressed = false;   // the menu opened: the release is no click
     bool rectangle = false;     // the held finger dragged on: it selects a rectangle
+    bool painted = false;       // a finger's paint stroke ran: the release is no tap
     unsigned scrollWindow = 0;  // the panel a one-finger drag scrolls (ImGui 1.86 scrolls by wheel only)
     std::vector<Finger> down;   // where each finger came down
   } gesture_;
@@ -332,6 +362,7 @@ class EditorUi {
   uint64_t hoverGeneration_ = ~uint64_t(0);
   SelectMode hoverMode_ = SelectMode::None;
   bool hoverBuild_ = false;
+  PaintTool hoverTool_ = PaintTool::None;
   std::string hoverWhat_;  // what is under the pointer, for the status bar
 
   std::vector<WidgetRect> rects_, lastRects_;

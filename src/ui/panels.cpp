@@ -76,22 +76,36 @@ void EditorUi::sidePanel() {
   shownPhase_ = phase;
   const ImGuiTabItemFlags showPost = phaseChanged && phase == Phase::PostProcessing ? ImGuiTabItemFlags_SetSelected : 0;
   const ImGuiTabItemFlags showForm = phaseChanged && phase == Phase::Modelling ? ImGuiTabItemFlags_SetSelected : 0;
+  // Four tabs: where their names do not fit the panel (a tablet's finger-sized text, a phone),
+  // shorter ones (the ids after ### keep each tab's identity).
+  const char* const longNames[4] = {"Face form", "Colour", "Paint", "Post-processing"};
+  float namesWidth = 0.0f;
+  for (const char* name : longNames)
+    namesWidth += ImGui::CalcTextSize(name).x + 2 * ImGui::GetStyle().FramePadding.x + ImGui::GetStyle().ItemInnerSpacing.x;
+  const bool shortNames = namesWidth > ImGui::GetContentRegionAvail().x;
   if (ImGui::BeginTabBar("tabs")) {
-    const bool faceForm = ImGui::BeginTabItem("Face form", nullptr, showForm);
+    const bool faceForm = ImGui::BeginTabItem(shortNames ? "Form###faceform" : "Face form###faceform", nullptr, showForm);
     record("tab.faceform");
     tipText("Shape factors of each face of the selected cubes");
     if (faceForm) {
       faceFormTab();
       ImGui::EndTabItem();
     }
-    const bool colour = ImGui::BeginTabItem("Colour");
+    const bool colour = ImGui::BeginTabItem("Colour###colour");
     record("tab.colour");
     tipText("Colour and transparency of the selected faces");
     if (colour) {
       colourTab();
       ImGui::EndTabItem();
     }
-    const bool post = ImGui::BeginTabItem("Post-processing", nullptr, showPost);
+    const bool paintOpen = ImGui::BeginTabItem("Paint###paint");
+    record("tab.paint");
+    tipText("Paint brush, fill, eyedropper and the palette: the model's colours and the recent ones");
+    if (paintOpen) {
+      paintTab();
+      ImGui::EndTabItem();
+    }
+    const bool post = ImGui::BeginTabItem(shortNames ? "Post###post" : "Post-processing###post", nullptr, showPost);
     record("tab.post");
     tipText("Free mesh editing: position, scale, subdivision");
     if (post) {
@@ -341,6 +355,34 @@ void EditorUi::colourTab() {
   ImGui::TextDisabled("Alpha below 1 makes faces transparent.");
 }
 
+void EditorUi::paintTab() {
+  if (editor().phase() != Phase::Modelling) {
+    ImGui::TextWrapped("Painting colours cube faces: it is part of the modelling phase (post-processing colours "
+                       "selected faces in the Colour tab).");
+    return;
+  }
+  // The tools as buttons a third of the width each (finger-sized where the controls are).
+  const float third = (ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
+  const struct {
+    const char* label;
+    const char* id;
+    PaintTool tool;
+    const char* tip;
+  } tools[3] = {{"Brush", "paint.tab_brush", PaintTool::Brush, "Paint brush: drag over faces to colour them   [P]"},
+                {"Fill", "paint.tab_fill", PaintTool::Fill, "Fill: a face and the faces of its colour joined to it   [Shift+P]"},
+                {"Eyedropper", "paint.tab_eyedropper", PaintTool::Eyedropper, "Eyedropper: take a face's colour   [I]"}};
+  const bool narrow = third < ImGui::CalcTextSize("Eyedropper").x + 2 * ImGui::GetStyle().FramePadding.x;
+  for (int i = 0; i < 3; ++i) {
+    if (i) ImGui::SameLine();
+    if (activeButton(narrow && i == 2 ? "Pick" : tools[i].label, paintTool_ == tools[i].tool, ImVec2(third, 0)))
+      togglePaintTool(tools[i].tool);
+    record(tools[i].id);
+    tipText(tools[i].tip);
+  }
+  paletteControls(false);
+  ImGui::TextDisabled(touchScreen_ ? "One finger paints; two fingers orbit and zoom." : "Right or middle drag orbits while painting.");
+}
+
 void EditorUi::postProcessingTab() {
   const bool modelling = editor().phase() == Phase::Modelling;
   if (modelling) {
@@ -430,7 +472,12 @@ void EditorUi::viewWindow() {
   record("view");
   const bool hovered = ImGui::IsItemHovered();
   if (hovered && hoverTip_.empty())
-    hoverTip_ = buildMode_   ? "Build: click a face to place a cube against it; B leaves build mode"
+    hoverTip_ = buildMode_ ? "Build: click a face to place a cube against it; B leaves build mode"
+                : paintTool_ == PaintTool::Brush
+                    ? (touchScreen_ ? "Paint: one finger paints the faces it passes over; two fingers orbit and pinch zoom; P leaves"
+                                    : "Paint: drag over faces to colour them; right or middle drag orbits, wheel zooms; P leaves")
+                : paintTool_ == PaintTool::Fill ? "Fill: click a face to colour it and the faces of its colour joined to it; Shift+P leaves"
+                : paintTool_ == PaintTool::Eyedropper ? "Eyedropper: click a face to take its colour; I leaves"
                 : touchScreen_ ? "Tap selects; hold for the menu, hold and drag for a rectangle; one finger orbits, two zoom and pan"
                              : "Click selects, Ctrl+click adds, drag a rectangle; right/middle drag orbits, wheel zooms, "
                                "Shift+middle pans, F frames";
@@ -478,7 +525,15 @@ void EditorUi::viewWindow() {
   // View overlay: the mode of the mouse, top-left.
   ImGui::SetCursorPos(ImVec2(8, 6));
   if (buildMode_) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "BUILD MODE");
-  else if (swapped_) ImGui::TextDisabled("Next cube (swapped)");
+  else if (paintTool_ != PaintTool::None && !swapped_) {
+    // The tool and, beside it, the colour it paints with.
+    const char* name = paintTool_ == PaintTool::Brush ? "PAINT" : paintTool_ == PaintTool::Fill ? "FILL" : "EYEDROPPER";
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "%s", name);
+    const Rgba c = editor().newCubeAttr().color;
+    ImGui::SameLine();
+    ImGui::ColorButton("##toolcolour", ImVec4(c.r, c.g, c.b, c.a), ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_AlphaPreviewHalf,
+                       ImVec2(ImGui::GetFontSize(), ImGui::GetFontSize()));
+  } else if (swapped_) ImGui::TextDisabled("Next cube (swapped)");
   contextMenu();
   ImGui::End();
 }

@@ -10,6 +10,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>  // closing the long press's menu when the finger drags on
 
+#include "core/edit/paint.h"
 #include "core/shell/shell.h"
 #include "ui/editor_ui.h"
 
@@ -288,14 +289,52 @@ void EditorUi::buildAt(glm::vec2 viewPixel) {
     run({{"op", "addCube"}, {"x", cell->x}, {"y", cell->y}, {"z", cell->z}});
 }
 
+// ---- painting ----
+
+void EditorUi::paintToolAt(glm::vec2 viewPixel) {
+  const PickTarget t = pick(viewPixel);
+  if (!t.hit || t.dir < 0) {
+    setStatus(paintTool_ == PaintTool::Eyedropper ? "No face there to take a colour from" : "No face there to paint");
+    return;
+  }
+  const Json face = Json::array({t.cell.x, t.cell.y, t.cell.z, dirName(t.dir)});
+  if (paintTool_ == PaintTool::Brush) run({{"op", "paint"}, {"faces", Json::array({face})}});
+  else if (paintTool_ == PaintTool::Fill) run({{"op", "fill"}, {"face", face}});
+  else if (paintTool_ == PaintTool::Eyedropper) run({{"op", "pickColor"}, {"face", face}});
+}
+
+void EditorUi::strokeTo(glm::vec2 to) {
+  if (surfaceOnItsWay()) return;  // the view picks nothing meanwhile
+  const glm::vec2 from = stroke_.active ? stroke_.last : to;
+  stroke_.active = true;
+  stroke_.last = to;
+  // Faces between this frame's pointer and the last one's count too: a fast drag skips none.
+  const float step = 3.0f * pixelScale_;
+  const int samples = std::max(1, int(std::ceil(glm::length(to - from) / step)));
+  Json faces = Json::array();
+  for (int i = 0; i <= samples; ++i) {
+    const PickTarget t = pick(from + (to - from) * (float(i) / float(samples)));
+    if (!t.hit || t.dir < 0) continue;
+    if (stroke_.faces.insert(faceSelKey(t.cell, t.dir)).second)
+      faces.push_back(Json::array({t.cell.x, t.cell.y, t.cell.z, dirName(t.dir)}));
+  }
+  if (faces.empty()) return;
+  // The first command begins the stroke's undo step, the others add to it.
+  run({{"op", "paint"}, {"faces", faces}, {"continue", stroke_.sent}});
+  stroke_.sent = true;
+}
+
+void EditorUi::endStroke() { stroke_ = Stroke(); }
+
 void EditorUi::updateHover(glm::vec2 viewPixel, bool inside) {
   const bool same = viewPixel == lastHoverPixel_ && hoverGeneration_ == mainView_.meshGeneration() &&
-                    hoverMode_ == editor().selectMode() && hoverBuild_ == buildMode_;
+                    hoverMode_ == editor().selectMode() && hoverBuild_ == buildMode_ && hoverTool_ == paintTool_;
   if (same) return;
   lastHoverPixel_ = viewPixel;
   hoverGeneration_ = mainView_.meshGeneration();
   hoverMode_ = editor().selectMode();
   hoverBuild_ = buildMode_;
+  hoverTool_ = paintTool_;
   hoverWhat_.clear();
   if (!inside) {
     mainView_.setHover({});
@@ -311,6 +350,25 @@ void EditorUi::updateHover(glm::vec2 viewPixel, bool inside) {
       h.lines = cubeOutline(target.cell + dirNormal(target.dir));
     } else if (!target.hit) {
       if (const auto cell = groundCell(camera_, viewPixel)) h.lines = cubeOutline(*cell);
+    }
+    mainView_.setHover(h);
+    return;
+  }
+  if (paintTool_ != PaintTool::None && editor().phase() == Phase::Modelling) {
+    // The face the tool acts on; for a fill, every face it will colour (up to a bound: the
+    // highlight of a huge region would cost more than it says).
+    render::Highlight h;
+    if (target.hit && target.dir >= 0) {
+      const uint32_t slot = mainView_.baseSlotOf(target.displayFace);
+      if (paintTool_ == PaintTool::Fill) {
+        const std::vector<uint32_t> region = sameColorRegion(editor().shell(), editor().grid(), slot);
+        for (size_t i = 0; i < region.size() && i < 20000; ++i) {
+          const std::vector<uint32_t> some = mainView_.facesOfSlot(region[i]);
+          h.faces.insert(h.faces.end(), some.begin(), some.end());
+        }
+      } else {
+        h.faces = mainView_.facesOfSlot(slot);
+      }
     }
     mainView_.setHover(h);
     return;
@@ -354,6 +412,7 @@ std::string EditorUi::describe(const PickTarget& target) const {
 namespace {
 constexpr double kTapSeconds = 0.6;        // a multi-finger tap is shorter than this
 constexpr double kLongPressSeconds = 0.55; // a finger held still this long opens the menu
+constexpr double kStrokeDelaySeconds = 0.15;  // a finger held this long with the brush begins a stroke
 }  // namespace
 
 void EditorUi::onFingers(const std::vector<Finger>& fingers) {
@@ -393,14 +452,19 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
     bool sameIds = true;
     for (size_t i = 0; i < fingers.size(); ++i) sameIds &= fingers[i].id == fingers_[i].id;
     if (sameIds && inViewRect(fingers_[0]) && !gesture_.longPressed) {
+      // With the brush one finger paints (handleViewInput), and two fingers orbit instead of
+      // panning: orbiting stays a finger's gesture.
+      const bool brush = paintTool_ == PaintTool::Brush;
       if (fingers.size() == 1) {
-        camera_.orbit(-(fingers[0].x - fingers_[0].x) * 0.01f, (fingers[0].y - fingers_[0].y) * 0.01f);
+        if (!brush) camera_.orbit(-(fingers[0].x - fingers_[0].x) * 0.01f, (fingers[0].y - fingers_[0].y) * 0.01f);
       } else if (fingers.size() >= 2) {
         const glm::vec2 a0(fingers_[0].x, fingers_[0].y), b0(fingers_[1].x, fingers_[1].y);
         const glm::vec2 a1(fingers[0].x, fingers[0].y), b1(fingers[1].x, fingers[1].y);
         const float d0 = glm::length(b0 - a0), d1 = glm::length(b1 - a1);
         if (d0 > 1.0f && d1 > 1.0f) camera_.zoom(d0 / d1);
-        camera_.pan(((a1 + b1) - (a0 + b0)) * 0.5f * pixelScale_);
+        const glm::vec2 shift = ((a1 + b1) - (a0 + b0)) * 0.5f;
+        if (brush) camera_.orbit(-shift.x * 0.01f, shift.y * 0.01f);
+        else camera_.pan(shift * pixelScale_);
       }
     }
   }
@@ -443,14 +507,48 @@ void EditorUi::handleViewInput(bool hovered) {
       dragStart_ = dragNow_ = mouse;
       drag_ = Drag::Pending;
       dragByTouch_ = touching;
+      // The brush paints from the press on (a finger's stroke is begun below, once it is
+      // clearly one finger); Alt+left still orbits.
+      if (button == 0 && paintTool_ == PaintTool::Brush && !touching && !io.KeyAlt && !swapped_) {
+        drag_ = Drag::Paint;
+        endStroke();
+        strokeTo(pixel);
+      }
       break;
+    }
+  }
+  if (drag_ == Drag::Paint) {
+    if (ImGui::IsMouseDown(0)) {
+      dragNow_ = mouse;
+      strokeTo(pixel);
+    } else {
+      endStroke();
+      drag_ = Drag::None;
+      dragButton_ = -1;
+    }
+  }
+  // A finger's stroke with the brush: one finger in the view, once it moves or stays down a
+  // moment (a second finger that follows at once makes a two-finger gesture instead). It paints
+  // from where the finger came down.
+  if (paintTool_ == PaintTool::Brush && !swapped_ && (touching || stroke_.byTouch)) {
+    const bool oneFinger = touching && fingers_.size() == 1 && gesture_.maxFingers == 1 && gesture_.startedInView && !gesture_.down.empty();
+    if (oneFinger && (stroke_.active || gesture_.moved || ImGui::GetTime() - gesture_.start >= kStrokeDelaySeconds)) {
+      if (!stroke_.active) {
+        endStroke();
+        stroke_.byTouch = true;
+        gesture_.painted = true;
+        strokeTo(toViewPixel(gesture_.down[0].x, gesture_.down[0].y));
+      }
+      strokeTo(toViewPixel(fingers_[0].x, fingers_[0].y));
+    } else if (stroke_.active) {
+      endStroke();  // lifted, or a second finger came down
     }
   }
 
   // A long press of one finger held still: the context menu at the finger, acting on the face
   // under it when nothing is selected (a right click's behaviour). Its release is no click.
   if (touching && fingers_.size() == 1 && gesture_.maxFingers == 1 && gesture_.startedInView && !gesture_.moved &&
-      !gesture_.longPressed && !swapped_ && ImGui::GetTime() - gesture_.start >= kLongPressSeconds) {
+      !gesture_.longPressed && !gesture_.painted && !swapped_ && ImGui::GetTime() - gesture_.start >= kLongPressSeconds) {
     gesture_.longPressed = true;
     const glm::vec2 at = toViewPixel(fingers_[0].x, fingers_[0].y);
     if (editor().selection().empty()) {
@@ -483,7 +581,7 @@ void EditorUi::handleViewInput(bool hovered) {
     if (drag_ == Drag::Pending && glm::length(mouse - dragStart_) > 4.0f) {
       // Which drag this is, decided once it moves (Blender/Goxel habits): a plain left drag
       // selects a rectangle; middle, right, Alt+left and touch orbit, with Shift they pan.
-      const bool leftSelects = dragButton_ == 0 && !io.KeyAlt && !touching && !swapped_;
+      const bool leftSelects = dragButton_ == 0 && !io.KeyAlt && !touching && !swapped_ && paintTool_ == PaintTool::None;
       drag_ = leftSelects ? Drag::Rect : io.KeyShift ? Drag::Pan : Drag::Orbit;
     }
     const glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
@@ -494,7 +592,9 @@ void EditorUi::handleViewInput(bool hovered) {
       // A click (the swapped view has nothing to pick); a tap of several fingers is a gesture.
       if (drag_ == Drag::Pending && !swapped_ && !(dragByTouch_ && gesture_.maxFingers > 1)) {
         if (dragButton_ == 0) {
-          if (buildMode_) buildAt(pixel);
+          if (paintTool_ != PaintTool::None) {
+            if (!(dragByTouch_ && gesture_.painted)) paintToolAt(pixel);  // a finger's stroke has painted already
+          } else if (buildMode_) buildAt(pixel);
           else clickSelect(pick(pixel), multiSelect_ || (!touching && (io.KeyCtrl || io.KeySuper)));
         } else if (dragButton_ == 1) {
           // Right click on a face with nothing selected: select it first, so the menu acts on it.
