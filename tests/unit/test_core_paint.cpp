@@ -93,15 +93,16 @@ TEST_CASE("a stroke painted over several commands is one undo step", "[editor][p
   const size_t entries = e.history().size();
   ok(e, {{"op", "paint"}, {"faces", {{0, 0, 0, "top"}}}, {"color", kRed}});
   ok(e, {{"op", "paint"}, {"faces", {{1, 0, 0, "top"}, {1, 0, 0, "front"}}}, {"color", kRed}, {"continue", true}});
-  const Json last = ok(e, {{"op", "paint"}, {"faces", {{2, 0, 0, "top"}}}, {"color", kRed}, {"continue", true}});
-  CHECK(last["stroke"] == 4);
+  // (1, 0, 0) again, in a later command: the step keeps the cube as it was before the stroke.
+  const Json last = ok(e, {{"op", "paint"}, {"faces", {{2, 0, 0, "top"}, {1, 0, 0, "back"}}}, {"color", kRed}, {"continue", true}});
+  CHECK(last["stroke"] == 5);
   CHECK(e.history().size() == entries + 1);
-  CHECK(e.undoLabel() == "Paint 4 faces");
-  CHECK(facesOfColor(e, kRedRgba) == 4);
+  CHECK(e.undoLabel() == "Paint 5 faces");
+  CHECK(facesOfColor(e, kRedRgba) == 5);
   ok(e, {{"op", "undo"}});
   CHECK(e.grid().sameModel(before));
   ok(e, {{"op", "redo"}});
-  CHECK(facesOfColor(e, kRedRgba) == 4);
+  CHECK(facesOfColor(e, kRedRgba) == 5);
 
   SECTION("a paint without continue starts a new stroke") {
     ok(e, {{"op", "paint"}, {"faces", {{3, 0, 0, "top"}}}, {"color", kBlue}});
