@@ -813,14 +813,14 @@ void EditorUi::toolbars() {
                  if (paintInSelect) {
                    ImGui::Separator();
                    const FingerSpacing spacing(fingerSized());
-                   if (ImGui::MenuItem("Paint ...", nullptr, paintTool_ != PaintTool::None, modelling)) openPaintList_ = true;
+                   if (ImGui::MenuItem("Paint...", nullptr, paintTool_ != PaintTool::None, modelling)) openPaintList_ = true;
                    record("toolbar.paint_list");
                    tipText("Paint brush, fill, eyedropper and the palette");
                  }
                });
       belowSelect = ImVec2(ImGui::GetItemRectMin().x, ImGui::GetItemRectMax().y + 2.0f);
-      if (paintInSelect) markTool();
       if (paintInSelect) {
+        markTool();
         // Opened from the Select list (which has closed by now), under the same button.
         if (openPaintList_) ImGui::OpenPopup("##paintmenu");
         openPaintList_ = false;

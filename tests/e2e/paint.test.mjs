@@ -39,7 +39,7 @@ function changedFaces(before, after) {
 }
 
 // Opens the list with the paint tools and the palette: the toolbar's colour button (wide
-// screens), a phone's Paint list, or on a portrait phone Select > Paint ... .
+// screens), a phone's Paint list, or on a portrait phone Select > Paint... .
 async function openPaintList(page, byTouch) {
   const shown = await rects(page);
   const press1 = byTouch ? tap : click;
