@@ -322,3 +322,28 @@ TEST_CASE("random mirrored edits keep the shell sound and the model symmetric", 
     requireSoundModel(e);
   }
 }
+
+TEST_CASE("paint strokes and fills are mirrored, a stroke with its mirror images one undo step", "[symmetry][paint]") {
+  Editor e;
+  ok(e, {{"op", "setSymmetry"}, {"x", 0}});
+  ok(e, {{"op", "addCube"}, {"x", 1}, {"y", 0}, {"z", 0}, {"nx", 2}});  // cells 1, 2 and their images -2, -3
+  REQUIRE(e.grid().size() == 4);
+  const Rgba before = e.grid().find({-2, 0, 0})->faces[Top].color;
+  const uint64_t historyBefore = e.history().size();
+  ok(e, {{"op", "paint"}, {"faces", {{1, 0, 0, "top"}}}, {"color", {1, 0, 0, 1}}});
+  Json second = ok(e, {{"op", "paint"}, {"faces", {{2, 0, 0, "+x"}}}, {"color", {1, 0, 0, 1}}, {"continue", true}});
+  CHECK(second["mirrored"].get<int>() >= 1);
+  CHECK(e.history().size() == historyBefore + 1);  // the stroke and its images: one step
+  CHECK(e.grid().find({-2, 0, 0})->faces[Top].color == kRed);  // top stays top
+  CHECK(e.grid().find({-3, 0, 0})->faces[Left].color == kRed);  // +x becomes -x
+  requireSymmetric(e);
+  requireSoundModel(e);
+  ok(e, {{"op", "undo"}});
+  CHECK(e.grid().find({-2, 0, 0})->faces[Top].color == before);
+  CHECK(e.grid().find({-3, 0, 0})->faces[Left].color == before);
+
+  // A fill on one side fills the mirrored region too.
+  ok(e, {{"op", "fill"}, {"face", {1, 0, 0, "top"}}, {"color", {0, 0, 1, 1}}});
+  for (int x : {-3, -2, 1, 2}) CHECK(e.grid().find({x, 0, 0})->faces[Top].color == kBlue);
+  requireSymmetric(e);
+}

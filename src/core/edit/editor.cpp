@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/edit/paint.h"
 #include "core/mesh/mesh_ops.h"
 #include "core/stopwatch.h"
 #include "core/subdiv/refine.h"
@@ -64,9 +65,9 @@ void Editor::rebuildShell() {
   buildIncludesShell_ = true;
 }
 
-Result<size_t> Editor::commitCubeChanges(std::vector<CubeChange> changes, const std::string& label, bool mirrored) {
+Result<size_t> Editor::commitCubeChanges(std::vector<CubeChange> changes, const std::string& label, CommitOptions options) {
   size_t mirrorCount = 0;
-  if (mirrored && symmetry_.on()) {
+  if (options.mirrored && symmetry_.on()) {
     Result<MirroredChanges> withMirrors = withMirroredChanges(changes, symmetry_, grid_);
     if (!withMirrors.ok()) return Status::fail(withMirrors.error());
     changes = std::move(withMirrors->changes);
@@ -74,12 +75,26 @@ Result<size_t> Editor::commitCubeChanges(std::vector<CubeChange> changes, const 
   }
   if (changes.empty()) return size_t(0);
   applyCubeChanges(changes, true);
-  HistoryEntry entry;
   // The edit and its mirror images are one step; the label says so ("Undo: Add cube (mirrored)").
-  entry.label = mirrorCount > 0 ? label + " (mirrored)" : label;
+  const std::string shownLabel = mirrorCount > 0 ? label + " (mirrored)" : label;
+  const HistoryEntry* last = history_.undoEntry();
+  if (options.mergeWithLast && last && !last->before && !history_.canRedo()) {
+    history_.amendLast(changes, shownLabel);
+    return mirrorCount;
+  }
+  HistoryEntry entry;
+  entry.label = shownLabel;
   entry.cubeChanges = std::move(changes);
   history_.push(std::move(entry));
   return mirrorCount;
+}
+
+void Editor::noteRecentColor(const Rgba& color) {
+  const uint32_t key = colorKey(color);
+  recentColors_.erase(std::remove_if(recentColors_.begin(), recentColors_.end(), [&](const Rgba& c) { return colorKey(c) == key; }),
+                      recentColors_.end());
+  recentColors_.insert(recentColors_.begin(), color);
+  if (recentColors_.size() > kRecentColors) recentColors_.resize(kRecentColors);
 }
 
 // ---- whole-model edits ----
