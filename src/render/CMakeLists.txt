@@ -1,6 +1,7 @@
-# bl_view: camera and CPU picking — pure geometry, no GL (the unit tests link it).
+# bl_view: camera, CPU picking and the transform gizmo's maths — pure geometry, no GL (the unit tests link it).
 add_library(bl_view STATIC
   camera.cpp
+  gizmo.cpp
   picking.cpp
 )
 target_include_directories(bl_view PUBLIC ${PROJECT_SOURCE_DIR}/src)
