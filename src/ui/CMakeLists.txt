@@ -2,6 +2,7 @@
 add_library(bl_ui STATIC
   editor_ui.cpp
   export_dialog.cpp
+  gizmo_input.cpp
   imgui_host.cpp
   panels.cpp
   shortcuts.cpp

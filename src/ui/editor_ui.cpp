@@ -541,6 +541,9 @@ void EditorUi::menuBar() {
     record("view.cube_edges");
     ImGui::MenuItem("Subdivision edges (orange)", nullptr, &settings_.showSubdivEdges);
     record("view.subdiv_edges");
+    ImGui::MenuItem("Transform handles", nullptr, &showGizmo_);
+    record("view.gizmo");
+    tipText("Arrows on the selection: drag one to move it along its axis (boxes: scale, post-processing)");
     ImGui::Separator();
     if (ImGui::MenuItem("Frame selection", "F")) frameSelection();
     record("view.frame");
@@ -1091,7 +1094,11 @@ void EditorUi::dialogs() {
         row("Click / Ctrl+click", "Select / add to the selection");
         row("Left drag", "Select inside a rectangle");
         row("Right click", "Extrude, Delete, Mirror");
+        row("Drag an arrow on the selection", "Move it along x, y or z (whole cubes; post-processing: Drag snap)");
+        row("Drag a box (post-processing)", "Scale the selection along that axis");
+        row("Right click or Escape while dragging", "Cancel the drag");
         row("One finger / two fingers", "Orbit / pinch zoom and pan");
+        row("One finger on an arrow or box", "Drag it (a second finger cancels)");
         row("Tap / long press", "Select / Extrude, Delete, Mirror menu");
         row("Long press, then drag", "Select inside a rectangle");
         row("Select > Multi-select (finger)", "Taps add to the selection, as Ctrl+click");
@@ -1207,6 +1214,12 @@ void EditorUi::onKey(const KeyPress& press) {
     }
     if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) return;  // help windows let keys through
   }
+  // A handle being dragged: Escape lets it go without a change; other keys wait for the drop,
+  // so that an undo cannot pull the selection away under the drag.
+  if (gizmoDrag_.active) {
+    if (matches("Escape", press)) finishGizmoDrag(false);
+    return;
+  }
   const bool modelling = editor().phase() == Phase::Modelling;
   // Keys of the application itself (no command behind them).
   if (matches("Ctrl+S", press)) return saveDocument();
@@ -1290,6 +1303,7 @@ Json EditorUi::debugState() const {
       {"statusIsError", statusError_},
       {"statusShown", shownStatus()},
       {"statusClipped", statusClipped_},
+      {"gizmo", gizmoDebug()},
       {"mirrorPreview", mirrorPreviewShown_.axis < 0 ? Json(nullptr)
                                                       : Json{{"axis", std::string(1, "xyz"[mirrorPreviewShown_.axis])},
                                                              {"plane", mirrorPreviewShown_.plane}}},

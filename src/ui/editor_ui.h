@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/stopwatch.h"
+#include "render/gizmo.h"
 #include "render/renderer.h"
 #include "render/scene_view.h"
 #include "render/view.h"
@@ -136,7 +137,7 @@ class EditorUi {
 
  private:
   struct PickTarget;
-  enum class Drag { None, Pending, Orbit, Pan, Rect, PreviewOrbit };
+  enum class Drag { None, Pending, Orbit, Pan, Rect, PreviewOrbit, Gizmo };
 
   Editor& editor() { return session_.editor; }
   const Editor& editor() const { return session_.editor; }
@@ -187,6 +188,25 @@ class EditorUi {
   std::string describe(const PickTarget& target) const;  // "Cube (1, 0, 2), top face"...
   std::vector<uint32_t> displayFacesOfCell(const glm::ivec3& cell) const;
   glm::vec2 toViewPixel(float x, float y) const;
+
+  // The transform gizmo on the selection (gizmo_input.cpp; its maths in render/gizmo.h): axis
+  // handles that move (and in post-processing scale) the selection by dragging, one command
+  // when let go.
+  struct GizmoTarget {
+    bool any = false;
+    glm::vec3 centre{0.0f}, lo{0.0f}, hi{0.0f};  // where the handles stand; the selection's box
+  };
+  const GizmoTarget& gizmoTarget();
+  render::GizmoLayout gizmoLayout();  // not visible when there is nothing to move
+  float gizmoLengthPx() const;        // view pixels
+  float gizmoGrabPx(bool finger) const;
+  bool startGizmoDrag(glm::vec2 viewPixel, bool byTouch, int64_t finger);
+  void updateGizmoDrag(glm::vec2 viewPixel);
+  void finishGizmoDrag(bool commit);
+  void drawGizmo();
+  std::string gizmoTip(const render::GizmoPick& handle) const;
+  std::string gizmoDragLabel() const;  // "+3 x", "x 1.50"
+  Json gizmoDebug() const;
 
   void syncPreview();
   void exportDialog();  // File > Export... (export_dialog.cpp)
@@ -316,6 +336,7 @@ class EditorUi {
     bool startedInView = false;
     bool longPressed = false;   // the menu opened: the release is no click
     bool rectangle = false;     // the held finger dragged on: it selects a rectangle
+    bool onGizmo = false;       // the first finger came down on a gizmo handle: it drags that
     unsigned scrollWindow = 0;  // the panel a one-finger drag scrolls (ImGui 1.86 scrolls by wheel only)
     std::vector<Finger> down;   // where each finger came down
   } gesture_;
@@ -328,6 +349,26 @@ class EditorUi {
   int appliedFingerSized_ = -1;  // the style in use: 0 mouse, 1 finger
   float mouseFontScale_ = 0;     // ImGui's font scale for the mouse style (set by ImGuiHost)
   void applyControlSize();
+  // The gizmo: shown (View > Transform handles), as laid out this frame, under the mouse, dragged.
+  bool showGizmo_ = true;
+  float ppDragSnap_ = 0.1f;  // post-processing: a handle moves by multiples of this (0: freely)
+  render::GizmoLayout gizmoShown_;
+  render::GizmoPick gizmoHover_;
+  struct GizmoDrag {
+    bool active = false, byTouch = false;
+    int64_t finger = 0;
+    render::GizmoPick handle;
+    GizmoTarget target;  // at the press
+    float worldLength = 0;
+    float startParam = 0;
+    float amount = 0;    // the snapped distance (move) or factor (scale) it would commit now
+  } gizmoDrag_;
+  // A finger that grabbed a handle also sends an emulated mouse press (maybe a frame late):
+  // it is no click.
+  bool swallowTouchPress_ = false;
+  GizmoTarget gizmoTarget_;
+  uint64_t gizmoTargetRevision_ = ~uint64_t(0), gizmoTargetSelection_ = ~uint64_t(0);
+  Phase gizmoTargetPhase_ = Phase::Modelling;
   glm::vec2 lastHoverPixel_{-1.0f};
   uint64_t hoverGeneration_ = ~uint64_t(0);
   SelectMode hoverMode_ = SelectMode::None;

@@ -361,6 +361,28 @@ void EditorUi::postProcessingTab() {
   tip("ppSubdivideSelected");
   ImGui::EndDisabled();
 
+  // The gizmo's arrows and boxes in the view: how far apart the places are where a drag lands.
+  sectionTitle("Arrows in the view");
+  static const float steps[] = {0.0f, 0.01f, 0.1f, 0.25f, 0.5f, 1.0f};
+  static const char* const stepNames[] = {"off (free)", "0.01", "0.1", "0.25", "0.5", "1"};
+  static const char* const stepIds[] = {"post.drag_snap.off", "post.drag_snap.0.01", "post.drag_snap.0.1",
+                                         "post.drag_snap.0.25", "post.drag_snap.0.5", "post.drag_snap.1"};
+  int current = 0;
+  for (int i = 0; i < 6; ++i)
+    if (steps[i] == ppDragSnap_) current = i;
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
+  const bool open = ImGui::BeginCombo("drag snap", stepNames[current]);
+  record("post.drag_snap");
+  if (open) {
+    for (int i = 0; i < 6; ++i) {
+      if (ImGui::Selectable(stepNames[i], i == current)) ppDragSnap_ = steps[i];
+      record(stepIds[i]);
+    }
+    ImGui::EndCombo();
+  }
+  tipText("Dragging an arrow moves the selection by multiples of this (off: freely); a box scales by steps of 0.1 "
+          "unless off");
+
   sectionTitle("Position");
   const bool hasSelection = !editor().selection().empty();
   ImGui::BeginDisabled(!hasSelection);
@@ -411,6 +433,7 @@ void EditorUi::postProcessingTab() {
   tip("ppScale");
   ImGui::EndDisabled();
   if (!hasSelection) ImGui::TextDisabled("Select vertices, edges or faces to move or scale them.");
+
 }
 
 // ---------------------------------------------------------------- 3D view
@@ -431,11 +454,17 @@ void EditorUi::viewWindow() {
   const bool hovered = ImGui::IsItemHovered();
   if (hovered && hoverTip_.empty())
     hoverTip_ = buildMode_   ? "Build: click a face to place a cube against it; B leaves build mode"
-                : touchScreen_ ? "Tap selects; hold for the menu, hold and drag for a rectangle; one finger orbits, two zoom and pan"
-                             : "Click selects, Ctrl+click adds, drag a rectangle; right/middle drag orbits, wheel zooms, "
-                               "Shift+middle pans, F frames";
+                : touchScreen_ ? "Tap selects; drag an arrow to move the selection; hold for the menu, hold and drag for a "
+                                 "rectangle; one finger orbits, two zoom and pan"
+                             : "Click selects, Ctrl+click adds, drag a rectangle; drag an arrow to move the selection; "
+                               "right/middle drag orbits, wheel zooms, Shift+middle pans, F frames";
   handleViewInput(hovered);
   if (hovered && !hoverWhat_.empty()) hoverTip_ = hoverWhat_ + "   -   " + hoverTip_;
+  if (gizmoDrag_.active)
+    hoverTip_ = "Let go to " + std::string(gizmoDrag_.handle.part == render::GizmoPart::Scale ? "scale " : "move ") +
+                gizmoDragLabel() + " (one undo step)" + (gizmoDrag_.byTouch ? "; a second finger cancels" : "; right click or Escape cancels");
+  else if (hovered && gizmoHover_)
+    hoverTip_ = gizmoTip(gizmoHover_);
 
   // Rubber band of a rectangle selection.
   if (drag_ == Drag::Rect) {
@@ -446,6 +475,7 @@ void EditorUi::viewWindow() {
     dl->AddRect(lo, hi, IM_COL32(240, 80, 60, 220));
   }
   drawMirrorPreview();
+  drawGizmo();
   frameTimesOverlay();
   surfaceBuildOverlay();
   // Orientation gizmo, bottom-left: where x, y and z point from this camera.

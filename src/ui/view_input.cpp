@@ -367,6 +367,22 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
     gesture_ = TouchGesture();
     gesture_.start = now;
     gesture_.startedInView = inViewRect(fingers[0]) && !dialogOpen();
+    // One finger coming down on a handle of the gizmo drags that handle instead of orbiting.
+    if (gesture_.startedInView && fingers.size() == 1 && !swapped_ && drag_ == Drag::None &&
+        startGizmoDrag(toViewPixel(fingers[0].x, fingers[0].y), true, fingers[0].id)) {
+      gesture_.onGizmo = true;
+      swallowTouchPress_ = true;
+    }
+  }
+  if (gizmoDrag_.active && gizmoDrag_.byTouch) {
+    if (fingers.empty()) {
+      finishGizmoDrag(true);
+    } else if (fingers.size() > 1) {
+      finishGizmoDrag(false);  // a second finger: the gesture is a pinch after all
+      gesture_.onGizmo = false;
+    } else if (fingers[0].id == gizmoDrag_.finger) {
+      updateGizmoDrag(toViewPixel(fingers[0].x, fingers[0].y));
+    }
   }
   for (const Finger& f : fingers) {
     auto at = std::find_if(gesture_.down.begin(), gesture_.down.end(), [&](const Finger& d) { return d.id == f.id; });
@@ -383,7 +399,7 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
       fingers_.size() == 1 && fingers_[0].id == fingers[0].id) {
     scrollPanelByFinger(fingers[0], fingers_[0]);
   }
-  if (!fingers_.empty() && fingers.empty() && gesture_.startedInView && !gesture_.moved &&
+  if (!fingers_.empty() && fingers.empty() && gesture_.startedInView && !gesture_.moved && !gesture_.onGizmo &&
       now - gesture_.start < kTapSeconds && !swapped_) {
     if (gesture_.maxFingers == 2) run({{"op", "undo"}});       // two-finger tap
     else if (gesture_.maxFingers == 3) run({{"op", "redo"}});  // three-finger tap
@@ -392,7 +408,7 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
   if (fingers.size() == fingers_.size() && !fingers.empty() && !swapped_) {
     bool sameIds = true;
     for (size_t i = 0; i < fingers.size(); ++i) sameIds &= fingers[i].id == fingers_[i].id;
-    if (sameIds && inViewRect(fingers_[0]) && !gesture_.longPressed) {
+    if (sameIds && inViewRect(fingers_[0]) && !gesture_.longPressed && !gesture_.onGizmo) {
       if (fingers.size() == 1) {
         camera_.orbit(-(fingers[0].x - fingers_[0].x) * 0.01f, (fingers[0].y - fingers_[0].y) * 0.01f);
       } else if (fingers.size() >= 2) {
@@ -421,6 +437,25 @@ void EditorUi::handleViewInput(bool hovered) {
   const glm::vec2 pixel = toViewPixel(mouse.x, mouse.y);
   const bool touching = !fingers_.empty();
 
+  // The gizmo's handles as they stand this frame. A mouse drag on one follows the pointer until
+  // the button is let go (one command), a right click cancels it; a finger's drag is followed
+  // in onFingers.
+  gizmoShown_ = gizmoLayout();
+  if (drag_ == Drag::Gizmo) {
+    if (gizmoDrag_.byTouch && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) swallowTouchPress_ = false;  // its press came
+    if (!gizmoDrag_.byTouch) {
+      if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+        finishGizmoDrag(false);
+      } else {
+        updateGizmoDrag(pixel);
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) finishGizmoDrag(true);
+      }
+    }
+    updateHover(pixel, false);
+    return;
+  }
+  gizmoHover_ = hovered && !touching && !swapped_ ? render::pickGizmo(gizmoShown_, pixel, gizmoGrabPx(false)) : render::GizmoPick();
+
   // Swapped, the main view shows the next cube: it only turns and zooms.
   render::Camera& camera = swapped_ ? previewCamera_ : camera_;
   if (swapped_) camera.viewport = camera_.viewport;
@@ -436,7 +471,12 @@ void EditorUi::handleViewInput(bool hovered) {
   }
 
   // Start of a press in the view.
-  if (hovered && drag_ == Drag::None) {
+  if (hovered && drag_ == Drag::None && swallowTouchPress_ && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    swallowTouchPress_ = false;  // the emulated press of a finger that dragged a handle
+  } else if (hovered && drag_ == Drag::None && !touching && gizmoHover_ && !io.KeyAlt &&
+             ImGui::IsMouseClicked(ImGuiMouseButton_Left) && startGizmoDrag(pixel, false, 0)) {
+    dragButton_ = 0;  // a press on a handle drags it: no click, no rectangle
+  } else if (hovered && drag_ == Drag::None) {
     for (int button = 0; button < 3; ++button) {
       if (!ImGui::IsMouseClicked(button)) continue;
       dragButton_ = button;
@@ -450,7 +490,7 @@ void EditorUi::handleViewInput(bool hovered) {
   // A long press of one finger held still: the context menu at the finger, acting on the face
   // under it when nothing is selected (a right click's behaviour). Its release is no click.
   if (touching && fingers_.size() == 1 && gesture_.maxFingers == 1 && gesture_.startedInView && !gesture_.moved &&
-      !gesture_.longPressed && !swapped_ && ImGui::GetTime() - gesture_.start >= kLongPressSeconds) {
+      !gesture_.longPressed && !gesture_.onGizmo && !swapped_ && ImGui::GetTime() - gesture_.start >= kLongPressSeconds) {
     gesture_.longPressed = true;
     const glm::vec2 at = toViewPixel(fingers_[0].x, fingers_[0].y);
     if (editor().selection().empty()) {
@@ -514,7 +554,8 @@ void EditorUi::handleViewInput(bool hovered) {
   }
 
   const bool idle = drag_ == Drag::None || drag_ == Drag::Pending;
-  updateHover(pixel, hovered && idle && !touching);
+  // Over a handle the handle is what a press takes, not the face behind it.
+  updateHover(pixel, hovered && idle && !touching && !gizmoHover_);
 }
 
 }  // namespace bl::ui
