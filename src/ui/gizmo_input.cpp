@@ -185,6 +185,11 @@ void EditorUi::drawGizmo() {
       ghostHi[a] += d.amount;
     }
     layout = render::layoutGizmo(camera_, centre, gizmoLengthPx(), post);
+    // The dragged scale box goes with the pointer: at the factor times its distance from the centre.
+    if (d.handle.part == render::GizmoPart::Scale && layout.visible) {
+      const glm::vec3 box = camera_.project(layout.axisPoint(a, render::kScaleBoxAt * d.amount));
+      if (box.z >= 0 && box.z <= 1) layout.scaleBox[a] = glm::vec2(box);
+    }
   }
   ImDrawList* dl = ImGui::GetWindowDrawList();
   auto ui = [&](glm::vec2 p) { return ImVec2(viewRect_.x + p.x / pixelScale_, viewRect_.y + p.y / pixelScale_); };

@@ -122,10 +122,15 @@ TEST_CASE("gizmo: snapping a move and a scale", "[view][gizmo]") {
   CHECK(snapToStep(2.49f, 1.0f) == Approx(2.0f));
   CHECK(snapToStep(-2.51f, 1.0f) == Approx(-3.0f));
   CHECK(snapToStep(0.349f, 0.1f) == Approx(0.3f));
+  // To the nearest step, not down to it.
+  CHECK(snapToStep(0.2f, 0.25f) == Approx(0.25f));
+  CHECK(snapToStep(2.51f, 1.0f) == Approx(3.0f));
+  CHECK(snapToStep(-0.1f, 0.25f) == Approx(0.0f).margin(1e-9));
 
   // The grabbed box at 2 dragged to 4: twice as long; through the centre it flattens, not flips.
   CHECK(scaleFactor(2.0f, 4.0f, 0.1f, 0.1f) == Approx(2.0f));
   CHECK(scaleFactor(2.0f, 3.07f, 0.1f, 0.1f) == Approx(1.5f));
+  CHECK(scaleFactor(2.0f, 3.17f, 0.1f, 0.1f) == Approx(1.6f));
   CHECK(scaleFactor(2.0f, 3.07f, 0.0f, 0.01f) == Approx(1.535f));
   CHECK(scaleFactor(2.0f, -1.0f, 0.1f, 0.1f) == Approx(0.1f));
   CHECK(scaleFactor(0.0f, 1.0f, 0.1f, 0.1f) == Approx(1.0f));
