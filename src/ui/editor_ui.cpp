@@ -541,9 +541,6 @@ void EditorUi::menuBar() {
     record("view.cube_edges");
     ImGui::MenuItem("Subdivision edges (orange)", nullptr, &settings_.showSubdivEdges);
     record("view.subdiv_edges");
-    ImGui::MenuItem("Transform handles", nullptr, &showGizmo_);
-    record("view.gizmo");
-    tipText("Arrows on the selection: drag one to move it along its axis (boxes: scale, post-processing)");
     ImGui::Separator();
     if (ImGui::MenuItem("Frame selection", "F")) frameSelection();
     record("view.frame");

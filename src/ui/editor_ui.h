@@ -349,8 +349,7 @@ class EditorUi {
   int appliedFingerSized_ = -1;  // the style in use: 0 mouse, 1 finger
   float mouseFontScale_ = 0;     // ImGui's font scale for the mouse style (set by ImGuiHost)
   void applyControlSize();
-  // The gizmo: shown (View > Transform handles), as laid out this frame, under the mouse, dragged.
-  bool showGizmo_ = true;
+  // The gizmo: as laid out this frame, under the mouse, dragged.
   float ppDragSnap_ = 0.1f;  // post-processing: a handle moves by multiples of this (0: freely)
   render::GizmoLayout gizmoShown_;
   render::GizmoPick gizmoHover_;

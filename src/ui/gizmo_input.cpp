@@ -74,7 +74,7 @@ float EditorUi::gizmoLengthPx() const { return (touchScreen_ || fingerSized() ? 
 float EditorUi::gizmoGrabPx(bool finger) const { return (finger ? 24.0f : 9.0f) * pixelScale_; }
 
 render::GizmoLayout EditorUi::gizmoLayout() {
-  if (!showGizmo_ || swapped_ || buildMode_ || !mainView_.hasGeometry() || surfaceOnItsWay()) return {};
+  if (swapped_ || buildMode_ || !mainView_.hasGeometry() || surfaceOnItsWay()) return {};
   const GizmoTarget& target = gizmoTarget();
   if (!target.any) return {};
   return render::layoutGizmo(camera_, target.centre, gizmoLengthPx(), editor().phase() == Phase::PostProcessing);
