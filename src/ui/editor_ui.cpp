@@ -1428,7 +1428,11 @@ void EditorUi::dialogs() {
         row("Left drag", "Select inside a rectangle");
         row("Symmetry (toolbar, Edit menu)", "Mirror adds, extrudes, deletes and face changes in x, y, z planes");
         row("Right click", "Extrude, Delete, Mirror");
+        row("Drag an arrow on the selection", "Move it along x, y or z (whole cubes; post-processing: Drag snap)");
+        row("Drag a box (post-processing)", "Scale the selection along that axis");
+        row("Right click or Escape while dragging", "Cancel the drag");
         row("One finger / two fingers", "Orbit / pinch zoom and pan");
+        row("One finger on an arrow or box", "Drag it (a second finger cancels)");
         row("Tap / long press", "Select / Extrude, Delete, Mirror menu");
         row("Long press, then drag", "Select inside a rectangle");
         row("Select > Multi-select (finger)", "Taps add to the selection, as Ctrl+click");
@@ -1544,6 +1548,12 @@ void EditorUi::onKey(const KeyPress& press) {
     }
     if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) return;  // help windows let keys through
   }
+  // A handle being dragged: Escape lets it go without a change; other keys wait for the drop,
+  // so that an undo cannot pull the selection away under the drag.
+  if (gizmoDrag_.active) {
+    if (matches("Escape", press)) finishGizmoDrag(false);
+    return;
+  }
   const bool modelling = editor().phase() == Phase::Modelling;
   // Keys of the application itself (no command behind them).
   if (matches("Ctrl+S", press)) return saveDocument();
@@ -1652,6 +1662,7 @@ Json EditorUi::debugState() const {
            planes.push_back({{"axis", std::string(1, "xyz"[p.axis])}, {"lo", {p.lo.x, p.lo.y, p.lo.z}}, {"hi", {p.hi.x, p.hi.y, p.hi.z}}});
          return planes;
        }()},
+      {"gizmo", gizmoDebug()},
       {"mirrorPreview", mirrorPreviewShown_.axis < 0 ? Json(nullptr)
                                                       : Json{{"axis", std::string(1, "xyz"[mirrorPreviewShown_.axis])},
                                                              {"plane", mirrorPreviewShown_.plane}}},
