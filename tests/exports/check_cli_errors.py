@@ -39,7 +39,7 @@ def main():
     out = os.path.join(ns.out, "out")
     cmds_ok = put("cmds_ok.json", '[{"op": "selectAll"}]')
     cmds_bad = put("cmds_bad.json", '[{"op": "selectAll"}, {"op": "extrude"}, {"op": "move"}]')
-    cmds_unknown = put("cmds_unknown.json", '[{"op": "selectAll"}, {"op": "paint"}]')
+    cmds_unknown = put("cmds_unknown.json", '[{"op": "selectAll"}, {"op": "frobnicate"}]')
     cmds_broken = put("cmds_broken.json", '[{"op": "selectAll"}')
 
     cases = [
@@ -80,7 +80,7 @@ def main():
         (["apply", fbx, out + ".brl", cmds_ok], "unknown input file type"),
         (["apply", bad_count, out + ".brl", cmds_ok], "line 3: expected 51 numbers"),
         (["apply", ship, out + ".brl", cmds_broken], "not valid JSON"),
-        (["apply", ship, out + ".brl", cmds_unknown], "command 1 (counting from 0): unknown op 'paint'"),
+        (["apply", ship, out + ".brl", cmds_unknown], "command 1 (counting from 0): unknown op 'frobnicate'"),
         # The spaceship's selectAll selects every cube, whose open faces extrude; move has no direction.
         (["apply", ship, out + ".brl", cmds_bad], "command 2 (counting from 0), move, failed: missing argument 'direction'"),
         (["apply", ship, os.path.join(ns.out, "no", "such", "dir.brl"), cmds_ok], "cannot write"),
