@@ -36,7 +36,7 @@ void SceneView::sync(const Editor& editor) {
   if (editor.phase() == Phase::Modelling && editor.surfaceBuilding()) return;
   if (uploading() && surface_ && editor_ == &editor && editor.revision() == revision_ &&
       editor.subdivLevel() == level_ && editor.phase() == phase_)
-    stepUpload(kUploadStepMs);
+    stepUpload(uploadStepMs_);
   const bool modelChanged = editor_ != &editor || editor.revision() != revision_ ||
                             editor.subdivLevel() != level_ || editor.phase() != phase_;
   const bool selectionChanged = modelChanged || editor.selectionRevision() != selectionRevision_;
@@ -85,8 +85,8 @@ void SceneView::syncSurface(const Editor& editor, bool selectionChanged) {
     const MeshStats figures = s.stats();
     buffers_.setBounds(glm::vec3(figures.bboxMin), glm::vec3(figures.bboxMax));
     times_.buffers = stage.lapMs();
-    stepUpload(kUploadStepMs);
-    stage.lapMs();
+    stepUpload(uploadStepMs_);
+    stage.lapMs();  // stepUpload timed itself into times_: this stage clock restarts after it
   } else if (!changes.empty()) {
     if (uploading()) stepUpload(std::numeric_limits<double>::infinity());  // written before the changes
     times_.bytesUploaded = buffers_.uploadSurface(s, changes);

@@ -44,6 +44,8 @@ class SceneView {
   // picks nothing. A change to the model finishes it first.
   void sync(const Editor& editor);
   static constexpr double kUploadStepMs = 25.0;
+  // Tests: a smaller step, so that the upload's stepping shows whatever the machine's speed.
+  void setUploadStepMs(double ms) { uploadStepMs_ = ms > 0 ? ms : kUploadStepMs; }
   bool uploading() const { return buffers_.surfaceUploading(); }
   double uploadProgress() const { return buffers_.surfaceUploadProgress(); }
   void setHover(const Highlight& hover);
@@ -77,6 +79,7 @@ class SceneView {
   bool visible(const glm::vec3& eye, const glm::vec3& point, float slack = 1e-3f) const;
 
  private:
+  double uploadStepMs_ = kUploadStepMs;
   void syncSurface(const Editor& editor, bool selectionChanged);
   // The next piece of a whole upload, then the picking tree once it is all written.
   void stepUpload(double budgetMs);

@@ -134,7 +134,11 @@ class EditorUi {
   float pixelScale() const { return pixelScale_; }
   bool buildMode() const { return buildMode_; }
   const std::vector<WidgetRect>& widgetRects() const { return lastRects_; }
-  void setSurfaceBuildStepCap(double ms) { surfaceBuildStepCapMs_ = ms; }
+  // Tests: the surface's build and its upload at most `ms` a frame (0: as in use).
+  void setSurfaceBuildStepCap(double ms) {
+    surfaceBuildStepCapMs_ = ms;
+    mainView_.setUploadStepMs(std::min(ms, render::SceneView::kUploadStepMs));
+  }
   // A new surface still on its way to the screen: built over frames by the editor, then sent
   // to the GPU over frames by the main view. The app keeps drawing; the view picks nothing.
   bool surfaceOnItsWay() const;

@@ -73,8 +73,10 @@ float EditorUi::gizmoLengthPx() const { return (touchScreen_ || fingerSized() ? 
 // Within this of a handle the pointer grabs it: a finger's contact is about 44 px across.
 float EditorUi::gizmoGrabPx(bool finger) const { return (finger ? 24.0f : 9.0f) * pixelScale_; }
 
+// No handles while a click means something else: build mode places cubes, the paint tools colour
+// faces (a stroke that starts on an arrow paints).
 render::GizmoLayout EditorUi::gizmoLayout() {
-  if (swapped_ || buildMode_ || !mainView_.hasGeometry() || surfaceOnItsWay()) return {};
+  if (swapped_ || buildMode_ || paintTool_ != PaintTool::None || !mainView_.hasGeometry() || surfaceOnItsWay()) return {};
   const GizmoTarget& target = gizmoTarget();
   if (!target.any) return {};
   return render::layoutGizmo(camera_, target.centre, gizmoLengthPx(), editor().phase() == Phase::PostProcessing);

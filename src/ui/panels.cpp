@@ -503,8 +503,9 @@ void EditorUi::viewWindow() {
                 : paintTool_ == PaintTool::Eyedropper ? "Eyedropper: click a face to take its colour; I leaves"
                 : touchScreen_ ? "Tap selects; drag an arrow to move the selection; hold for the menu, hold and drag for a "
                                  "rectangle; one finger orbits, two zoom and pan"
-                             : "Click selects, Ctrl+click adds, drag a rectangle; drag an arrow to move the selection; "
-                               "right/middle drag orbits, wheel zooms, Shift+middle pans, F frames";
+                             // The arrows have a tip of their own when the pointer is on one.
+                             : "Click selects, Ctrl+click adds, drag a rectangle; right/middle drag orbits, wheel zooms, "
+                               "Shift+middle pans, F frames";
   handleViewInput(hovered);
   if (hovered && !hoverWhat_.empty()) hoverTip_ = hoverWhat_ + "   -   " + hoverTip_;
   if (gizmoDrag_.active)

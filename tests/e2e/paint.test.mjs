@@ -63,6 +63,12 @@ test('mouse: a paint stroke colours the faces it passes over, shows them while d
     await page.evaluate((c) => window.bricklayer.run({ op: 'setNewCube', color: c }), RED);
     await click(page, 'paint.brush');
     assert.equal((await debug(page)).paint.tool, 'brush');
+    // The selection's move arrows give way to the brush: a stroke may start anywhere.
+    await page.evaluate(() => window.bricklayer.run({ op: 'select', cubes: [[0, 0, 0]] }));
+    await nextFrames(page, 3);
+    assert.equal((await debug(page)).gizmo.shown, false, 'no gizmo while the brush is on');
+    await page.evaluate(() => window.bricklayer.run({ op: 'selectNone' }));
+    await nextFrames(page, 2);
     const revisionBefore = (await state(page)).revision;
 
     // Right drag orbits and paints nothing.

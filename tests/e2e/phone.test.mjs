@@ -179,7 +179,9 @@ test('phone: a long press that drags on selects a rectangle; Multi-select makes 
 
     // Taps: one face, then another replaces it; with Multi-select the next one adds.
     await page.evaluate(() => window.bricklayer.run({ op: 'selectNone' }));
-    const t1 = await project(page, [0.5, 1, 0.5]), t2 = await project(page, [2.5, 1, 2.5]);
+    // Faces clear of the selection's move arrows: a finger on an arrow grabs it (the handle comes
+    // first, as in Blender), and with (0.5, 1, 0.5) selected too the y arrow stands over that face.
+    const t1 = await project(page, [2.5, 1, 0.5]), t2 = await project(page, [2.5, 1, 2.5]);
     await page.touchscreen.tap(t1.x, t1.y);
     await nextFrames(page, 4);
     await page.touchscreen.tap(t2.x, t2.y);
