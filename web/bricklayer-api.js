@@ -469,12 +469,13 @@
       api._metrics.restoredAutosave = true;
     }).catch(function () {});
   }
-  ready.then(function () {
+  // The models of the start, in one order: the restored work, then a link's model, as a file
+  // opened then would (Ctrl+Z goes back to what was there). embed.html's ?model= waits for this
+  // too (api._startOpened), or a late restore would open over it.
+  api._startOpened = ready.then(function () {
     openStore();
-    // A link's model opens after the restored work, as a file opened then would (Ctrl+Z goes
-    // back to what was there).
-    restoreAutosave().then(openStartLink).then(function () { setInterval(autosave, AUTOSAVE_MS); });
-  }, function () {});
+    return restoreAutosave().then(openStartLink).then(function () { setInterval(autosave, AUTOSAVE_MS); });
+  }).catch(function () {});
 
   // ---- share links: a small model travels in the link itself, index.html#model=<its BRL file,
   // deflate-raw, base64url>&name=<name>, and opens with no server and no upload. A link is at

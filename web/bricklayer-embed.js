@@ -73,6 +73,7 @@
   const model = linkModel ? null : params.get('model');
   if (model) {
     window.bricklayerReady.then(async () => {
+      await window.bricklayer._startOpened;  // after a restored autosave, never under it
       const fail = (why) => {
         const text = `Could not open ${model}: ${why}`;
         console.warn('Bricklayer embed: ' + text);

@@ -53,3 +53,28 @@ test('autosave: unsaved work comes back after a reload; saving clears it', async
     await browser.close();
   }
 });
+
+test('autosave: embed.html?model= opens its model after the restored work, never under it', async () => {
+  const { browser, page, errors } = await openEditor();
+  try {
+    page.on('dialog', (d) => d.accept());
+    await menu(page, 'menu.File', 'file.new');
+    await click(page, 'addcube.add');
+    await page.waitForFunction(() => window.bricklayer._metrics.autosave?.stored === true, null, { timeout: 10000 });
+    // The same origin's embed shares the autosave: the restore and the ?model= file both come
+    // at start, the file (served at once) before the restore (IndexedDB through a worker).
+    const embed = await page.context().newPage();
+    await embed.route('**/examples/chair.brl', async (route) => route.fulfill({ body: await (await route.fetch()).body() }));
+    await embed.goto(new URL('embed.html?model=examples/chair.brl', page.url()).href);
+    await embed.evaluate(() => window.bricklayerReady);
+    await embed.waitForFunction(() => /Opened chair/.test(window.bricklayer._debug().status), null, { timeout: 20000 });
+    await embed.waitForTimeout(1000);  // a restore that came late would open over the chair now
+    assert.equal(await embed.evaluate(() => window.bricklayer.stats().cubes), 48, 'the host\'s model is open');
+    assert.equal(await embed.evaluate(() => window.bricklayer.undo().ok), true);
+    assert.equal(await embed.evaluate(() => window.bricklayer.stats().cubes), 1, 'Ctrl+Z goes back to the restored work');
+    await embed.close();
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
