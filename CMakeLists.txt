@@ -41,6 +41,7 @@ endif()
 add_subdirectory(src)
 if(BL_BUILD_APP AND EMSCRIPTEN AND TARGET bricklayer)
   bl_web_site(bricklayer)  # build/web: bricklayer.js/.wasm + index.html + web/*.js
+  add_dependencies(bl_web_version bricklayer-export)  # the export worker's wasm is part of the site
   # The benchmark compiled to wasm and run under node (tools/bench pipeline): the same code as the
   # native bl_bench, so that wasm / native compares the same work. Built only on request.
   add_executable(bl_bench_wasm EXCLUDE_FROM_ALL tests/bench/bench_core.cpp)

@@ -210,15 +210,25 @@
     download: function (format, options) {
       const files = exportFiles(format, options);
       if (!Array.isArray(files)) return files;
-      for (const f of files) {
-        const url = URL.createObjectURL(new Blob([f.bytes]));
-        const a = document.createElement('a');
-        a.href = url; a.download = f.name; a.style.display = 'none';
-        document.body.appendChild(a); a.click();
-        setTimeout(function () { URL.revokeObjectURL(url); a.remove(); }, 30000);
-      }
+      for (const f of files) saveDownload(f.name, f.bytes);
       return { ok: true, files: files.map(function (f) { return f.name; }) };
     },
+    // The editor's File > Export of a big model hands its job here (src/app/web/browser_files.cpp):
+    // the export worker writes it, the files are downloaded, the status bar says so.
+    _startUiExport: function (job) {
+      const tell = function (fn, text, n) { try { withString(text, function (p) { fn(p, n); }); } catch (e) { /* stopped */ } };
+      runExportJob(job, function (stage, fraction) { tell(Module._bl_background_export_progress, stage, fraction); })
+        .then(function (files) {
+          for (const f of files) saveDownload(f.name, f.bytes);
+          tell(Module._bl_background_export_done, 'Saved ' + files.map(function (f) { return f.name; }).join(', '), 0);
+        }, function (e) {
+          if (!e.cancelled) tell(Module._bl_background_export_done, 'Export: ' + (e.message || e), 1);
+        });
+    },
+    _cancelUiExport: function () { cancelExportJob(); },
+    // Tests: takes the export worker's messages (progress, the end) one per `ms`, so that a test
+    // sees a job under way on any machine (like _setBuildStepCap for the surface).
+    _setExportHold: function (ms) { exportHoldMs = Math.max(0, Number(ms) || 0); },
     // The fields of `bricklayer-cli info`: cubes, vertices, edges, faces, triangles, shells,
     // closed, manifold, oriented, volume, bbox.
     stats: guarded(function () { return takeJson(Module._bl_stats()); }),
@@ -293,6 +303,74 @@
   };
   window.bricklayer = api;
   window.bricklayerReady = ready;
+
+  // A file handed to the user: a download (works without a user gesture).
+  function saveDownload(name, bytes) {
+    const url = URL.createObjectURL(new Blob([bytes]));
+    const a = document.createElement('a');
+    a.href = url; a.download = name; a.style.display = 'none';
+    document.body.appendChild(a); a.click();
+    setTimeout(function () { URL.revokeObjectURL(url); a.remove(); }, 30000);
+  }
+
+  // ---- exports in the background: one export worker (web/bricklayer-export-worker.js) per job,
+  // terminated when the job ends or is cancelled. runExportJob(job bytes, onProgress(stage,
+  // fraction)) -> Promise of [{name, bytes: Uint8Array}]; a cancel rejects it with e.cancelled.
+  let exportJob = null;  // {worker, reject}
+  let exportHoldMs = 0;  // tests: each message of the worker is taken this long after the last
+  function runExportJob(job, onProgress) {
+    if (exportJob) return Promise.reject(new Error('an export is being written'));
+    return new Promise(function (resolve, reject) {
+      let worker;
+      try { worker = new Worker(new URL('bricklayer-export-worker.js', apiScriptUrl)); } catch (e) {
+        reject(new Error('the export worker cannot start here (' + (e.message || e) + ')'));
+        return;
+      }
+      const end = function () { worker.terminate(); exportJob = null; };
+      exportJob = { worker: worker, reject: reject };
+      // Tests replay the worker's messages one per exportHoldMs (the worker itself is not slowed).
+      const queue = [];
+      let releasing = null;
+      const release = function () {
+        releasing = null;
+        if (!queue.length || exportJob === null || exportJob.worker !== worker) return;
+        handle(queue.shift());
+        if (queue.length) releasing = setTimeout(release, exportHoldMs);
+      };
+      worker.onmessage = function (e) {
+        if (!exportHoldMs) { handle(e); return; }
+        queue.push(e);
+        if (!releasing) releasing = setTimeout(release, exportHoldMs);
+      };
+      const handle = function (e) {
+        const m = e.data || {};
+        if (m.op === 'progress') {
+          if (onProgress) onProgress(String(m.stage), Number(m.fraction));
+        } else if (m.op === 'done') {
+          end();
+          resolve(m.files.map(function (f) { return { name: f.name, bytes: new Uint8Array(f.bytes) }; }));
+        } else if (m.op === 'failed') {
+          end();
+          reject(new Error(m.error));
+        }
+      };
+      worker.onerror = function (e) {
+        e.preventDefault();
+        end();
+        reject(new Error('the export worker failed (' + (e.message || 'it did not load') + ')'));
+      };
+      worker.postMessage({ op: 'run', job: job.buffer }, [job.buffer]);
+    });
+  }
+  function cancelExportJob() {
+    if (!exportJob) return;
+    const job = exportJob;
+    job.worker.terminate();
+    exportJob = null;
+    const e = new Error('cancelled');
+    e.cancelled = true;
+    job.reject(e);
+  }
 
   // ---- start-up: ready = runtime up, main() ran (installJsApi), first frame drawn ----
   Module.setStatus = function (text) { emit('status', text); };

@@ -18,3 +18,17 @@ else()
   # Put the binary at build/<dir>/bricklayer.
   set_target_properties(bricklayer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()
+
+# The export worker's wasm (web only): bricklayer-export.js/.wasm beside the editor's, loaded by
+# web/bricklayer-export-worker.js in a Web Worker (File > Export writes there; see docs/web.md).
+if(EMSCRIPTEN)
+  add_executable(bricklayer-export web/export_worker.cpp)
+  target_include_directories(bricklayer-export PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(bricklayer-export PRIVATE bl_session)
+  target_link_options(bricklayer-export PRIVATE
+    -sMODULARIZE=1 -sEXPORT_NAME=BricklayerExport -sENVIRONMENT=worker
+    -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB
+    -sEXPORTED_FUNCTIONS=_malloc,_free,_bl_job_run,_bl_job_error,_bl_job_file_count,_bl_job_file_name,_bl_job_file_data,_bl_job_file_size,_bl_job_clear
+    -sEXPORTED_RUNTIME_METHODS=UTF8ToString,HEAPU8)
+  set_target_properties(bricklayer-export PROPERTIES SUFFIX ".js" RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

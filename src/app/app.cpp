@@ -195,6 +195,8 @@ bool App::init(std::string& error) {
     app::openFilePicker(accept, std::move(onFile));
   };
   files.copyLink = [] { app::copyShareLink(); };
+  files.startExport = app::startBackgroundExport;
+  files.cancelExport = app::cancelBackgroundExport;
 #else
   files.readPath = readWholeFile;
 #endif
@@ -213,6 +215,23 @@ bool App::init(std::string& error) {
     ui_->followSessionReport();
   });
   app::setOpenFileHandler([this](std::string name, std::vector<uint8_t> bytes) { ui_->openBytes(name, bytes); });
+#ifdef __EMSCRIPTEN__
+  // The export worker's reports arrive between frames; each wakes an idle loop to show it.
+  const auto wake = [] {
+    SDL_Event e{};
+    e.type = SDL_USEREVENT;
+    SDL_PushEvent(&e);
+  };
+  app::setBackgroundExportHandlers(
+      [this, wake](const std::string& stage, double fraction) {
+        ui_->backgroundExportProgress(stage, fraction);
+        wake();
+      },
+      [this, wake](const std::string& message, bool isError) {
+        ui_->backgroundExportDone(message, isError);
+        wake();
+      });
+#endif
 
   openStartFile();
   for (const std::string& text : options_.commands) {

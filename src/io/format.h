@@ -76,6 +76,7 @@ struct FileFormat {
 const std::vector<FileFormat>& formats();
 const FileFormat* formatById(const std::string& id);
 const FileFormat* formatForFileName(const std::string& fileName);
+std::string shortName(const FileFormat& f);  // its extension in capitals: "GLB", "OBJ", "STL"
 
 // Convenience: read by file name's extension.
 Result<LoadedModel> readModel(const Bytes& bytes, const std::string& fileName);

@@ -26,6 +26,12 @@ const FileFormat* formatById(const std::string& id) {
   return nullptr;
 }
 
+std::string shortName(const FileFormat& f) {
+  std::string name = f.extension + 1;
+  for (char& ch : name) ch = char(std::toupper(static_cast<unsigned char>(ch)));
+  return name;
+}
+
 const FileFormat* formatForFileName(const std::string& fileName) {
   size_t dot = fileName.find_last_of('.');
   size_t slash = fileName.find_last_of("/\\");

@@ -13,6 +13,9 @@
 namespace bl {
 
 namespace {
+constexpr const char* kNothingSelected = "export: nothing is selected (select cubes or faces, or export the whole model)";
+constexpr const char* kNoFacesSelected = "export: no faces are selected (select faces, or export the whole model)";
+
 std::string baseNameOf(const std::string& fileName) {
   size_t s = fileName.find_last_of("/\\");
   return s == std::string::npos ? fileName : fileName.substr(s + 1);
@@ -75,8 +78,10 @@ void Session::report(std::string text, bool isError) {
 
 void Session::newModel() { run({{"op", "new"}}); }
 
-Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& request) const {
-  using R = Result<std::vector<io::OutputFile>>;
+namespace {
+// The writer's options of a request, or a message for a request no export can meet.
+Result<io::ExportOptions> exportOptionsOf(const ExportRequest& request, const std::string& documentName) {
+  using R = Result<io::ExportOptions>;
   const io::FileFormat* fmt = io::formatById(request.format);
   if (!fmt || !fmt->write) return R::fail("unknown export format '" + request.format + "'");
   if (request.subdiv < -1 || request.subdiv > kMaxSubdivLevel)
@@ -88,6 +93,23 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
   opt.linearColours = request.linearColours;
   opt.baseName = request.baseName.empty() ? documentName : request.baseName;
   if (opt.baseName.empty()) opt.baseName = "model";
+  return opt;
+}
+}  // namespace
+
+CubeGrid Session::selectedCubes() const {
+  // The selected cubes (and the cubes of selected faces) as a model of their own.
+  CubeGrid selected;
+  for (CellKey k : editor.selectedCubeCells())
+    if (const Cube* c = editor.grid().find(CubeGrid::cellOf(k))) selected.put(*c);
+  return selected;
+}
+
+Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& request) const {
+  using R = Result<std::vector<io::OutputFile>>;
+  Result<io::ExportOptions> opt = exportOptionsOf(request, documentName);
+  if (!opt.ok()) return R::fail(opt.error());
+  const io::FileFormat* fmt = io::formatById(request.format);
   const bool brl = std::string(fmt->id) == "brl";
   io::ExportInput in;
   PolyMesh owned;
@@ -96,9 +118,8 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
     const int level = request.subdiv < 0 ? editor.subdivLevel() : request.subdiv;
     if (request.selectionOnly) {
       // The selected cubes through the same path as a whole model: their own shell, subdivided.
-      for (CellKey k : editor.selectedCubeCells())
-        if (const Cube* c = editor.grid().find(CubeGrid::cellOf(k))) selected.put(*c);
-      if (selected.empty()) return R::fail("export: nothing is selected (select cubes or faces, or export the whole model)");
+      selected = selectedCubes();
+      if (selected.empty()) return R::fail(kNothingSelected);
       owned = subdividedSurface(selected, level);
       in.mesh = &owned;
       if (brl && level == 0) in.cubes = &selected;
@@ -115,14 +136,38 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
     const PolyMesh* source = &editor.postMesh();
     if (request.selectionOnly) {
       const std::set<uint64_t>& sel = editor.selection().faces;
-      if (sel.empty()) return R::fail("export: no faces are selected (select faces, or export the whole model)");
+      if (sel.empty()) return R::fail(kNoFacesSelected);
       owned = facesOnly(editor.postMesh(), std::vector<uint32_t>(sel.begin(), sel.end()));
       source = &owned;
     }
     if (request.subdiv > 0) owned = subdivide(*source, request.subdiv);  // reads *source before it is replaced
     in.mesh = request.subdiv > 0 ? &owned : source;
   }
-  return fmt->write(in, opt);
+  return fmt->write(in, *opt);
+}
+
+Result<ExportJob> Session::exportJob(const ExportRequest& request) const {
+  using R = Result<ExportJob>;
+  Result<io::ExportOptions> opt = exportOptionsOf(request, documentName);
+  if (!opt.ok()) return R::fail(opt.error());
+  ExportJob job;
+  job.format = request.format;
+  job.options = *opt;
+  if (editor.phase() == Phase::Modelling) {
+    job.level = request.subdiv < 0 ? editor.subdivLevel() : request.subdiv;
+    job.cubes = request.selectionOnly ? selectedCubes() : editor.grid();
+    if (request.selectionOnly && job.cubes->empty()) return R::fail(kNothingSelected);
+  } else {
+    job.subdiv = std::max(request.subdiv, 0);
+    if (request.selectionOnly) {
+      const std::set<uint64_t>& sel = editor.selection().faces;
+      if (sel.empty()) return R::fail(kNoFacesSelected);
+      job.mesh = facesOnly(editor.postMesh(), std::vector<uint32_t>(sel.begin(), sel.end()));
+    } else {
+      job.mesh = editor.postMesh();
+    }
+  }
+  return job;
 }
 
 Result<ExportRequest> exportRequestFromJson(const std::string& format, const Json& options) {

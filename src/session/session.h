@@ -7,6 +7,7 @@
 
 #include "core/edit/editor.h"
 #include "io/format.h"
+#include "session/export_job.h"
 
 namespace bl {
 
@@ -50,6 +51,9 @@ class Session {
 
   // The files an export writes (OBJ gives .obj and .mtl).
   Result<std::vector<io::OutputFile>> exportFiles(const ExportRequest& request) const;
+  // The same export as a job to be written elsewhere (export_job.h): copies of what it needs,
+  // so that the editor can go on meanwhile. Refuses what exportFiles refuses.
+  Result<ExportJob> exportJob(const ExportRequest& request) const;
 
   // The browser's autosave: a BRL file of the model as it is now, written a slice at a time
   // (io::BrlCubeWriter) so that a big model never holds a frame for long. A post-processing
@@ -60,6 +64,7 @@ class Session {
   const io::Bytes& stepAutosave(double budgetMs, size_t maxBytes, bool& done);
 
  private:
+  CubeGrid selectedCubes() const;
   Report report_;
   io::BrlCubeWriter autosaveCubes_;
   io::Bytes autosavePiece_;  // the last step's piece; its memory serves every slice

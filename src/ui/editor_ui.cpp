@@ -335,6 +335,27 @@ Json EditorUi::exportAs(const std::string& format) {
 }
 
 Json EditorUi::exportRequest(const ExportRequest& request) {
+  // A big export (a big model, a high level) is written in the background where the platform
+  // can; .brl files stay at once: saving marks the work saved, which must not wait.
+  if (files_.startExport && request.format != "brl") {
+    Result<ExportJob> job = session_.exportJob(request);
+    if (!job.ok()) {
+      setStatus("Export " + request.format + ": " + job.error(), true);
+      return {{"ok", false}, {"error", job.error()}};
+    }
+    if (job->outputFaces() >= kBackgroundExportFaces) {
+      if (backgroundExport_.active) {
+        const std::string error = "an export is being written; wait for it or cancel it first";
+        setStatus("Export " + request.format + ": " + error, true);
+        return {{"ok", false}, {"error", error}};
+      }
+      const std::string name = io::shortName(*io::formatById(request.format));
+      backgroundExport_ = {true, name, "Starting", 0.0};
+      files_.startExport(packExportJob(*job));
+      setStatus("Exporting " + name + " in the background ...");
+      return {{"ok", true}, {"background", true}};
+    }
+  }
   auto files = session_.exportFiles(request);
   if (!files.ok()) {
     setStatus("Export " + request.format + ": " + files.error(), true);
@@ -349,6 +370,27 @@ Json EditorUi::exportRequest(const ExportRequest& request) {
   }
   setStatus("Saved " + message);
   return {{"ok", true}, {"files", names}};
+}
+
+void EditorUi::backgroundExportProgress(const std::string& stage, double fraction) {
+  if (!backgroundExport_.active) return;
+  backgroundExport_.stage = stage;
+  backgroundExport_.fraction = std::clamp(fraction, 0.0, 1.0);
+}
+
+void EditorUi::backgroundExportDone(const std::string& message, bool isError) {
+  if (!backgroundExport_.active) return;
+  backgroundExport_.active = false;
+  // A report like a command's: edits made meanwhile do not hide it.
+  session_.report(message, isError);
+  followSessionReport();
+}
+
+void EditorUi::cancelBackgroundExport() {
+  if (!backgroundExport_.active) return;
+  if (files_.cancelExport) files_.cancelExport();
+  backgroundExport_.active = false;
+  setStatus("Export " + backgroundExport_.format + " cancelled: nothing was saved");
 }
 
 void EditorUi::saveDocument() { exportAs("brl"); }
@@ -1516,6 +1558,29 @@ void EditorUi::surfaceBuildOverlay() {
   ImGui::End();
 }
 
+void EditorUi::backgroundExportOverlay() {
+  if (!backgroundExport_.active) return;
+  // Near the bottom of the view, clear of a surface build's bar in its middle: the editor stays
+  // usable meanwhile (the file is the model as it was when the export began).
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float pad = ImGui::GetStyle().WindowPadding.x, margin = 8.0f;
+  const float bar = std::max(std::min(18.0f * ImGui::GetFontSize(), display.x - 2 * (margin + pad)), 60.0f);
+  const float w = bar + 2 * pad;
+  const float x = std::clamp(viewRect_.x + 0.5f * (viewRect_.w - w), margin, std::max(margin, display.x - w - margin));
+  ImGui::SetNextWindowPos(ImVec2(x, viewRect_.y + viewRect_.h - margin), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  ImGui::Begin("##backgroundexport", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());
+  ImGui::Text("Exporting %s: %s ...", backgroundExport_.format.c_str(), backgroundExport_.stage.c_str());
+  ImGui::ProgressBar(float(backgroundExport_.fraction), ImVec2(bar, 0.0f));
+  record("view.export_progress");
+  if (ImGui::Button("Cancel")) cancelBackgroundExport();
+  record("view.cancel_export");
+  tipText("Stop writing the file: nothing is saved");
+  ImGui::End();
+}
+
 void EditorUi::frameTimesOverlay() {
   if (!showFrameTimes_) return;
   const EditTimes& e = lastEdit_;
@@ -1638,6 +1703,7 @@ Json EditorUi::debugState() const {
       {"popupOpen", dialogOpen()},
       {"textInput", ImGui::GetIO().WantTextInput},
       {"batch", batch_},
+      {"backgroundExport", {{"active", backgroundExport_.active}, {"format", backgroundExport_.format}, {"stage", backgroundExport_.stage}, {"fraction", backgroundExport_.fraction}}},
       {"surfaceBuild", {{"building", editor().surfaceBuilding()}, {"shell", editor().shellBuilding()}, {"uploading", mainView_.uploading()}, {"progress", editor().surfaceBuildProgress()}}},
       {"frameTimes",
        {{"shown", showFrameTimes_},

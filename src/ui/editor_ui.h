@@ -38,7 +38,17 @@ struct PlatformFiles {
   // Null where nothing is kept.
   std::function<std::string(const std::string& key)> loadSetting;
   std::function<void(const std::string& key, const std::string& value)> storeSetting;
+  // Writes a big export away from the editor (the browser's export worker) from the bytes of its
+  // job (session/export_job.h); the platform then reports through
+  // EditorUi::backgroundExportProgress and backgroundExportDone. cancelExport stops it (no report
+  // follows). Null natively, where every export is written at once.
+  std::function<void(const std::vector<uint8_t>& job)> startExport;
+  std::function<void()> cancelExport;
 };
+
+// An export whose file holds at least this many faces is written in the background (where the
+// platform can): at level 3 that is a model of about 130 cubes. Smaller ones are written at once.
+inline constexpr size_t kBackgroundExportFaces = 50'000;
 
 // A finger that stays this close (UI points) to where it came down taps or presses; further, it
 // drags: up or down it scrolls a panel, sideways it drags the control under it.
@@ -110,8 +120,15 @@ class EditorUi {
   // Writes the document in a format through PlatformFiles::save ("brl", "obj", "stl", "glb", ...),
   // with the export dialog's last scale, unit, up axis and MTL choice (the whole model, as shown).
   Json exportAs(const std::string& format);
-  // Writes what a request asks for through PlatformFiles::save (the dialog, the quick exports).
+  // Writes what a request asks for through PlatformFiles::save (the dialog, the quick exports);
+  // a big one through PlatformFiles::startExport, with a progress bar and Cancel in the view.
   Json exportRequest(const ExportRequest& request);
+  // The background export's reports (from the platform): its stage and how far it is; its end
+  // with what the status bar says.
+  void backgroundExportProgress(const std::string& stage, double fraction);
+  void backgroundExportDone(const std::string& message, bool isError);
+  bool exportingInBackground() const { return backgroundExport_.active; }
+  void cancelBackgroundExport();
   void frameModel();
   void frameSelection();  // the selection if there is one, else the model (key F)
   void setStatus(const std::string& text, bool isError = false);
@@ -333,6 +350,13 @@ class EditorUi {
   void noteEditTimes();
   void frameTimesOverlay();
   void surfaceBuildOverlay();  // progress of a surface built over several frames, with Cancel
+  void backgroundExportOverlay();  // progress of an export in the background, with Cancel
+  struct BackgroundExport {
+    bool active = false;
+    std::string format;       // "GLB"
+    std::string stage = "Starting";
+    double fraction = 0.0;
+  } backgroundExport_;
 
   // Status bar
   std::string status_, hoverTip_;

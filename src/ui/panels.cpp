@@ -526,6 +526,7 @@ void EditorUi::viewWindow() {
   drawGizmo();
   frameTimesOverlay();
   surfaceBuildOverlay();
+  backgroundExportOverlay();
   // Orientation gizmo, bottom-left: where x, y and z point from this camera.
   {
     ImDrawList* dl = ImGui::GetWindowDrawList();

@@ -182,7 +182,7 @@ export async function saveDownload(download, name) {
   return file;
 }
 
-// File > Export > itemId: the `count` downloads it starts (OBJ gives two files).
+// File > Export > itemId: the `count` downloads it starts (OBJ gives two files; 0: not waited for).
 export async function exportThroughMenu(page, itemId, count = 1) {
   const downloads = [];
   const seen = new Promise((resolve) => {
@@ -204,6 +204,7 @@ export async function exportThroughMenu(page, itemId, count = 1) {
     await nextFrames(page, 3);
   }
   await click(page, itemId);
+  if (count === 0) return downloads;  // a caller that waits in its own way
   await Promise.race([seen, new Promise((_, reject) => setTimeout(() => reject(new Error(`no download from ${itemId}`)), 15000))]);
   return downloads;
 }

@@ -21,7 +21,7 @@ fi
 echo "== building the web editor"
 nice cmake --build "$OUT" -j "$JOBS"
 
-for f in index.html bricklayer.js bricklayer.wasm web/bricklayer-api.js sw.js sw-version.js manifest.webmanifest icons/icon-512.png; do
+for f in index.html bricklayer.js bricklayer.wasm bricklayer-export.js bricklayer-export.wasm web/bricklayer-api.js sw.js sw-version.js manifest.webmanifest icons/icon-512.png; do
   [ -f "$OUT/$f" ] || { echo "build-web: $OUT/$f is missing" >&2; exit 1; }
 done
 wasm_gz=$(gzip -9c "$OUT/bricklayer.wasm" | wc -c)

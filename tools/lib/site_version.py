@@ -7,13 +7,14 @@ as a whole (and checks each against its hash) before it replaces the old ones.
 Usage: site_version.py SITE   (SITE: build/web)
 
 The files are the site's own, not everything in the folder (CMake's files share it):
-the pages, bricklayer.js/.wasm, the manifest, web/, icons/ and examples/*.brl."""
+the pages, bricklayer.js/.wasm, the export worker's bricklayer-export.js/.wasm, the manifest, web/, icons/ and examples/*.brl."""
 import hashlib
 import json
 import os
 import sys
 
-ROOT_FILES = ["index.html", "embed.html", "bricklayer.js", "bricklayer.wasm", "manifest.webmanifest"]
+ROOT_FILES = ["index.html", "embed.html", "bricklayer.js", "bricklayer.wasm", "bricklayer-export.js",
+              "bricklayer-export.wasm", "manifest.webmanifest"]
 # sw.js and sw-version.js are not in the list: the browser keeps a service worker's scripts itself.
 FOLDERS = {"web": None, "icons": None, "examples": ".brl"}  # folder -> only this extension (None: all)
 

@@ -61,6 +61,15 @@ EM_JS(void, bl_js_store_setting, (const char* key, const char* value), {
   try { window.localStorage.setItem("bricklayer." + UTF8ToString(key), UTF8ToString(value)); } catch (e) {}
 });
 
+EM_JS(void, bl_js_start_export, (const uint8_t* job, size_t size), {
+  const bytes = HEAPU8.slice(job, job + size);  // the worker takes this copy (a transfer)
+  window.bricklayer._startUiExport(bytes);
+});
+
+EM_JS(void, bl_js_cancel_export, (), {
+  window.bricklayer._cancelUiExport();
+});
+
 EM_JS(void, bl_js_copy_link, (), {
   if (window.bricklayer && window.bricklayer.copyLink) window.bricklayer.copyLink();
 });
@@ -68,6 +77,8 @@ EM_JS(void, bl_js_copy_link, (), {
 
 namespace {
 std::function<void(std::string, std::vector<uint8_t>)> g_pendingPicker;
+bl::app::ExportProgressFn g_exportProgress;
+bl::app::ExportDoneFn g_exportDone;
 }
 
 namespace bl::app {
@@ -83,6 +94,13 @@ void openFilePicker(const char* accept, std::function<void(std::string name, std
 }
 
 void copyShareLink() { bl_js_copy_link(); }
+
+void startBackgroundExport(const std::vector<uint8_t>& job) { bl_js_start_export(job.data(), job.size()); }
+void cancelBackgroundExport() { bl_js_cancel_export(); }
+void setBackgroundExportHandlers(ExportProgressFn progress, ExportDoneFn done) {
+  g_exportProgress = std::move(progress);
+  g_exportDone = std::move(done);
+}
 
 std::string loadSetting(const std::string& key) {
   std::string text(kMaxSettingBytes, '\0');
@@ -108,4 +126,12 @@ extern "C" EMSCRIPTEN_KEEPALIVE void bl_file_picked(const uint8_t* bytes, size_t
     return;
   }
   bl::app::deliverBrowserFile(std::move(name), std::move(data), fromPicker != 0);
+}
+
+// The export worker's reports (web/bricklayer-api.js): a stage and how far it is, then the end.
+extern "C" EMSCRIPTEN_KEEPALIVE void bl_background_export_progress(const char* stage, double fraction) {
+  if (g_exportProgress) g_exportProgress(stage ? stage : "", fraction);
+}
+extern "C" EMSCRIPTEN_KEEPALIVE void bl_background_export_done(const char* message, int isError) {
+  if (g_exportDone) g_exportDone(message ? message : "", isError != 0);
 }

@@ -42,6 +42,16 @@ inline constexpr size_t kMaxSettingBytes = 4096;
 // File > Copy link (web only): the page's bricklayer.copyLink() puts a link that carries the
 // model into the clipboard and says so in the status bar (web/bricklayer-api.js).
 void copyShareLink();
+
+// Exports written by the page's export worker (web/bricklayer-export-worker.js), so that a big
+// one never holds a frame: the bytes of an export job (session/export_job.h) go to the worker,
+// which downloads the files it writes. Its progress and its end come back through the handlers
+// (the message is what the status bar says: the files saved, or why not). One at a time.
+using ExportProgressFn = std::function<void(const std::string& stage, double fraction)>;
+using ExportDoneFn = std::function<void(const std::string& message, bool isError)>;
+void startBackgroundExport(const std::vector<uint8_t>& job);
+void cancelBackgroundExport();  // stops the worker; the done handler is not called
+void setBackgroundExportHandlers(ExportProgressFn progress, ExportDoneFn done);
 #endif
 
 }  // namespace bl::app
