@@ -130,6 +130,17 @@
     });
   });
 
+  // The job of an export (the same format and options) for the export worker, or {ok:false,error}.
+  const exportJobBytes = guarded(function (format, options) {
+    if (typeof format !== 'string' || !format) return err('export needs a format: glb, gltf, obj, stl, stl-ascii, 3mf or brl');
+    const result = withString(format, function (fp) {
+      return withString(optionsText(options), function (op) { return takeJson(Module._bl_export_job(fp, op)); });
+    });
+    if (!result.ok) return result;
+    const ptr = Module._bl_export_data(0);
+    return Module.HEAPU8.slice(ptr, ptr + result.size);
+  });
+
   // ---- unsaved changes: the revision when the model was last opened or saved as .brl ----
   let savedRevision = null;
   function revision() {
@@ -203,6 +214,14 @@
     export: function (format, options) {
       const files = exportFiles(format, options);
       return Array.isArray(files) ? files[0].bytes : files;
+    },
+    // exportInBackground("glb", options, onProgress(stage, fraction)) -> a Promise of the files
+    // of exportFiles(), written by the export worker: the page is not held while a big model is
+    // subdivided and written. Rejected with the reason (one export at a time).
+    exportInBackground: function (format, options, onProgress) {
+      const job = exportJobBytes(format, options);
+      if (!(job instanceof Uint8Array)) return Promise.reject(new Error(job.error));
+      return runExportJob(job, typeof onProgress === 'function' ? onProgress : null);
     },
     // exportFiles("obj") -> [{name: "model.obj", bytes}, {name: "model.mtl", bytes}], or {ok:false,error}.
     exportFiles: exportFiles,

@@ -11,7 +11,7 @@
 // it is allowed, so a page that frames the editor uninvited neither drives it nor hears from it.
 (function () {
   'use strict';
-  const calls = ['run', 'load', 'open', 'export', 'exportFiles', 'stats', 'undo', 'redo', 'state'];
+  const calls = ['run', 'load', 'open', 'export', 'exportFiles', 'exportInBackground', 'stats', 'undo', 'redo', 'state'];
   const parentWindow = window.parent !== window ? window.parent : null;
 
   const params = new URLSearchParams(location.search);
@@ -143,7 +143,10 @@
     }
     const args = Array.isArray(msg.args) ? msg.args : [];
     let result;
-    try { result = window.bricklayer[msg.call](...args); } catch (e) { result = { ok: false, error: String(e.message || e) }; }
+    try {
+      result = window.bricklayer[msg.call](...args);
+      if (result && typeof result.then === 'function') result = await result;  // exportInBackground
+    } catch (e) { result = { ok: false, error: String(e.message || e) }; }
     reply(result);
   });
 })();

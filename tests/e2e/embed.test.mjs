@@ -47,14 +47,17 @@ test('embed.html in an iframe: ?model= and the postMessage protocol', async () =
       }
       const add = await call('run', { op: 'addCube', x: 20, y: 0, z: 0 });
       const glb = await call('export', 'glb');
+      const background = await call('exportInBackground', 'glb');  // a Promise inside, one reply outside
       const bad = await call('fly');
       const undo = await call('undo');
-      return { hello: hello.bricklayer, stats, add, glbMagic: new TextDecoder().decode(glb.slice(0, 4)), bad, undo, after: (await call('stats')).cubes };
+      return { hello: hello.bricklayer, stats, add, glbMagic: new TextDecoder().decode(glb.slice(0, 4)), bad, undo,
+        background: background.map((f) => [f.name, new TextDecoder().decode(f.bytes.slice(0, 4)), f.bytes.length === glb.length]), after: (await call('stats')).cubes };
     }, url);
     assert.equal(result.hello, 'ready');
     assert.equal(result.stats.cubes, 48, 'embed.html?model=examples/chair.brl opened the chair');
     assert.equal(result.add.ok, true);
     assert.equal(result.glbMagic, 'glTF', 'export() bytes cross the frame boundary');
+    assert.deepEqual(result.background, [['chair.glb', 'glTF', true]], 'exportInBackground() answers once its worker is done');
     assert.equal(result.bad.ok, false);
     assert.equal(result.undo.ok, true);
     assert.equal(result.after, 48);

@@ -140,3 +140,39 @@ for (const { name, viewport } of [
     }
   });
 }
+
+test('JS API: exportInBackground writes in the worker what export() writes, tells its stages, one at a time', async () => {
+  const { browser, page, errors } = await openEditor();
+  try {
+    const r = await page.evaluate(async () => {
+      const api = window.bricklayer;
+      const stages = [];
+      const running = api.exportInBackground('stl', { subdiv: 2, scale: 10, unit: 'mm' }, (stage, f) => stages.push([stage, f]));
+      const second = await api.exportInBackground('glb').then(() => 'written', (e) => e.message);
+      const files = await running;
+      const direct = api.exportFiles('stl', { subdiv: 2, scale: 10, unit: 'mm' });
+      const triangles = (b) => new DataView(b.buffer, b.byteOffset).getUint32(80, true);
+      const bad = await api.exportInBackground('stl', { subdiv: 9 }).then(() => 'written', (e) => e.message);
+      const none = await api.exportInBackground('obj', { selection: true }).then(() => 'written', (e) => e.message);
+      return {
+        second, bad, none, stages: stages.map((s) => s[0]), fractions: stages.map((s) => s[1]),
+        names: files.map((f) => f.name), directNames: direct.map((f) => f.name),
+        size: files[0].bytes.length, directSize: direct[0].bytes.length,
+        triangles: triangles(files[0].bytes), directTriangles: triangles(direct[0].bytes),
+      };
+    });
+    assert.equal(r.second, 'an export is being written');
+    assert.deepEqual(r.names, r.directNames);
+    assert.equal(r.size, r.directSize);
+    assert.equal(r.triangles, r.directTriangles);
+    assert.equal(r.stages[0], 'Building the shell');
+    assert.ok(r.stages.includes('Subdividing to level 2'), `stages: ${r.stages}`);
+    assert.equal(r.stages.at(-1), 'Writing STL');
+    assert.ok(r.fractions.every((f) => f >= 0 && f <= 1));
+    assert.match(r.bad, /subdiv must be/);
+    assert.match(r.none, /nothing is selected/);
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});

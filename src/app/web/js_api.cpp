@@ -105,16 +105,21 @@ EMSCRIPTEN_KEEPALIVE char* bl_load(const uint8_t* bytes, size_t size, const char
   }
 }
 
-EMSCRIPTEN_KEEPALIVE char* bl_export(const char* format, const char* optionsJson) {
-  g_exported.clear();
-  if (!g_session) return fail("the editor is not ready");
+// The request of bl_export's arguments, or a message.
+static bl::Result<bl::ExportRequest> requestOf(const char* format, const char* optionsJson) {
   Json options = Json::object();
   if (optionsJson && *optionsJson) {
     options = Json::parse(optionsJson, nullptr, false);
-    if (options.is_discarded() || !options.is_object()) return fail("export options must be a JSON object");
+    if (options.is_discarded() || !options.is_object()) return bl::Result<bl::ExportRequest>::fail("export options must be a JSON object");
   }
+  return bl::exportRequestFromJson(format ? format : "", options);
+}
+
+EMSCRIPTEN_KEEPALIVE char* bl_export(const char* format, const char* optionsJson) {
+  g_exported.clear();
+  if (!g_session) return fail("the editor is not ready");
   try {
-    auto req = bl::exportRequestFromJson(format ? format : "", options);
+    auto req = requestOf(format, optionsJson);
     if (!req.ok()) return fail(req.error());
     auto files = g_session->exportFiles(req.value());
     if (!files.ok()) return fail(files.error());
@@ -125,6 +130,22 @@ EMSCRIPTEN_KEEPALIVE char* bl_export(const char* format, const char* optionsJson
   Json list = Json::array();
   for (const auto& f : g_exported) list.push_back(Json{{"name", f.name}, {"size", f.bytes.size()}});
   return reply(Json{{"ok", true}, {"files", list}});
+}
+
+// The same request as an export job's bytes (bl_export_data(0)), for the export worker.
+EMSCRIPTEN_KEEPALIVE char* bl_export_job(const char* format, const char* optionsJson) {
+  g_exported.clear();
+  if (!g_session) return fail("the editor is not ready");
+  try {
+    auto req = requestOf(format, optionsJson);
+    if (!req.ok()) return fail(req.error());
+    auto job = g_session->exportJob(req.value());
+    if (!job.ok()) return fail(job.error());
+    g_exported.push_back({"job", bl::packExportJob(job.value())});
+  } catch (const std::exception& e) {
+    return fail(std::string("export failed: ") + e.what());
+  }
+  return reply(Json{{"ok", true}, {"size", g_exported[0].bytes.size()}});
 }
 
 EMSCRIPTEN_KEEPALIVE const uint8_t* bl_export_data(int i) {

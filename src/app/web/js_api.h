@@ -60,6 +60,9 @@ char* bl_load(const uint8_t* bytes, size_t size, const char* fileName);
 // Exports {"format": "glb"|"gltf"|"obj"|"stl"|"stl-ascii"|"brl"} with options JSON
 // ({"scale":1,"subdiv":-1,"baseName":"model"}). Result: {"ok":true,"files":[{"name","size"}]}.
 char* bl_export(const char* format, const char* optionsJson);
+// The same request as an export job (session/export_job.h) for the export worker: {"ok":true,
+// "size"} and its bytes at bl_export_data(0), or {"ok":false,"error"}.
+char* bl_export_job(const char* format, const char* optionsJson);
 const uint8_t* bl_export_data(int fileIndex);
 size_t bl_export_size(int fileIndex);
 // The autosave, a slice per call: bl_autosave_begin() answers as bl_state() and starts a BRL
