@@ -1,10 +1,14 @@
 #include "render/picking.h"
 
+#include "core/stopwatch.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include <glm/geometric.hpp>
+
+#include "core/stopwatch.h"
 
 namespace bl::render {
 
@@ -191,52 +195,85 @@ void SurfaceBvh::fitNode(uint32_t index) {
 }
 
 void SurfaceBvh::build(const LiveSurface& surface) {
+  beginBuild(surface);
+  continueBuild(std::numeric_limits<double>::infinity());
+}
+
+void SurfaceBvh::beginBuild(const LiveSurface& surface) {
   clear();
   surface_ = &surface;
   const uint32_t slots = uint32_t(surface.baseSlots());
   slotLo_.resize(slots);
   slotHi_.resize(slots);
   leafOf_.assign(slots, kNone);
-  std::vector<glm::vec3> centres(slots);
-  for (uint32_t s = 0; s < slots; ++s) {
-    slotBox(s);
-    centres[s] = surface.baseAlive(s) ? 0.5f * (slotLo_[s] + slotHi_[s]) : glm::vec3(0.0f);
-  }
   order_.resize(slots);
   std::iota(order_.begin(), order_.end(), 0u);
-  if (slots == 0) return;
+  job_.active = slots > 0;
+  job_.centres.resize(slots);
   nodes_.reserve(2 * size_t(slots));  // leaves of one or two slots: up to 2n - 1 nodes, never a regrowth
-  buildNode(0, slots, kNone, centres);
+  if (slots > 0) job_.ranges.push_back({0, slots, kNone, true});
 }
 
-uint32_t SurfaceBvh::buildNode(uint32_t begin, uint32_t end, uint32_t parent, const std::vector<glm::vec3>& centres) {
+double SurfaceBvh::buildProgress() const {
+  if (!job_.active) return 1.0;
+  // The boxes are about half the work, the splits the other half (about one range per slot).
+  const double slots = std::max<double>(double(order_.size()), 1.0);
+  return 0.5 * double(job_.nextSlot) / slots + 0.5 * std::min(1.0, double(job_.rangesDone) / slots);
+}
+
+bool SurfaceBvh::continueBuild(double budgetMs) {
+  if (!job_.active) return true;
+  const Stopwatch clock;
+  const uint32_t slots = uint32_t(order_.size());
+  while (job_.nextSlot < slots) {
+    const uint32_t end = std::min(slots, job_.nextSlot + 1024u);
+    for (uint32_t s = job_.nextSlot; s < end; ++s) {
+      slotBox(s);
+      job_.centres[s] = surface_->baseAlive(s) ? 0.5f * (slotLo_[s] + slotHi_[s]) : glm::vec3(0.0f);
+    }
+    job_.nextSlot = end;
+    if (clock.elapsedMs() > budgetMs) return false;
+  }
+  for (size_t n = 0; !job_.ranges.empty(); ++n) {
+    const Range r = job_.ranges.back();
+    job_.ranges.pop_back();
+    splitRange(r);
+    ++job_.rangesDone;
+    if ((n & 255) == 255 && clock.elapsedMs() > budgetMs) return false;
+  }
+  // Inner nodes enclose their children, which come after them.
+  for (size_t i = nodes_.size(); i-- > 0;)
+    if (nodes_[i].count == 0) fitNode(uint32_t(i));
+  job_ = BuildJob();
+  return true;
+}
+
+void SurfaceBvh::splitRange(const Range& r) {
   const uint32_t index = uint32_t(nodes_.size());
   nodes_.push_back({});
-  nodes_[index].parent = parent;
+  nodes_[index].parent = r.parent;
+  if (r.parent != kNone) (r.left ? nodes_[r.parent].left : nodes_[r.parent].right) = index;
+  const std::vector<glm::vec3>& centres = job_.centres;
+  if (r.end - r.begin <= 2) {
+    nodes_[index].first = r.begin;
+    nodes_[index].count = r.end - r.begin;
+    for (uint32_t i = r.begin; i < r.end; ++i) leafOf_[order_[i]] = index;
+    fitNode(index);
+    return;
+  }
   glm::vec3 clo(INFINITY), chi(-INFINITY);
-  for (uint32_t i = begin; i < end; ++i) {
+  for (uint32_t i = r.begin; i < r.end; ++i) {
     clo = glm::min(clo, centres[order_[i]]);
     chi = glm::max(chi, centres[order_[i]]);
   }
   const glm::vec3 ext = chi - clo;
   const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
-  if (end - begin <= 2) {
-    nodes_[index].first = begin;
-    nodes_[index].count = end - begin;
-    for (uint32_t i = begin; i < end; ++i) leafOf_[order_[i]] = index;
-    fitNode(index);
-    return index;
-  }
-  const uint32_t mid = begin + (end - begin) / 2;
-  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+  const uint32_t mid = r.begin + (r.end - r.begin) / 2;
+  std::nth_element(order_.begin() + r.begin, order_.begin() + mid, order_.begin() + r.end,
                    [&](uint32_t x, uint32_t y) { return centres[x][axis] < centres[y][axis]; });
-  const uint32_t left = buildNode(begin, mid, index, centres);
-  const uint32_t right = buildNode(mid, end, index, centres);
-  nodes_[index].left = left;
-  nodes_[index].right = right;
-  nodes_[index].count = 0;
-  fitNode(index);
-  return index;
+  nodes_[index].count = 0;  // inner: fitted once its children are
+  job_.ranges.push_back({mid, r.end, index, false});
+  job_.ranges.push_back({r.begin, mid, index, true});  // popped first: the left subtree comes next
 }
 
 void SurfaceBvh::refit(const LiveSurface& surface, const std::vector<uint32_t>& slots) {

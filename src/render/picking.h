@@ -56,9 +56,17 @@ class TriangleBvh {
 class SurfaceBvh {
  public:
   void build(const LiveSurface& surface);
+  // The same build over several calls (a big surface's share per frame: at level 1 of 100k
+  // cubes the whole build holds a frame for a quarter of a second): beginBuild(), then
+  // continueBuild() until it returns true. The tree is empty (answers nothing) until then, and
+  // the surface must not change in between. Gives the same tree as build().
+  void beginBuild(const LiveSurface& surface);
+  bool continueBuild(double budgetMs);
+  bool building() const { return job_.active; }
+  double buildProgress() const;  // 0..1
   void refit(const LiveSurface& surface, const std::vector<uint32_t>& slots);
   void clear() { *this = SurfaceBvh(); }
-  bool empty() const { return nodes_.empty() || !(nodes_[0].lo.x <= nodes_[0].hi.x); }
+  bool empty() const { return job_.active || nodes_.empty() || !(nodes_[0].lo.x <= nodes_[0].hi.x); }
   // Bounds of every live face (zero when there are none).
   glm::vec3 lo() const { return empty() ? glm::vec3(0.0f) : nodes_[0].lo; }
   glm::vec3 hi() const { return empty() ? glm::vec3(0.0f) : nodes_[0].hi; }
@@ -78,7 +86,20 @@ class SurfaceBvh {
   };
   void slotBox(uint32_t slot);
   void fitNode(uint32_t node);
-  uint32_t buildNode(uint32_t begin, uint32_t end, uint32_t parent, const std::vector<glm::vec3>& centres);
+  // A build under way: the slot boxes up to nextSlot, then the ranges still to split (a stack,
+  // so that nodes are numbered depth-first, left first, as a recursion would number them).
+  struct Range {
+    uint32_t begin, end, parent;
+    bool left;
+  };
+  struct BuildJob {
+    bool active = false;
+    uint32_t nextSlot = 0;
+    std::vector<glm::vec3> centres;
+    std::vector<Range> ranges;
+    size_t rangesDone = 0;
+  } job_;
+  void splitRange(const Range& r);
 
   const LiveSurface* surface_ = nullptr;
   std::vector<Node> nodes_;

@@ -124,12 +124,17 @@ void SceneView::stepUpload(double budgetMs) {
   if (!surface_) return;
   // The times add up over the upload's frames (the frame-time overlay shows them once it ends).
   Stopwatch stage;
-  const bool done = buffers_.continueSurface(*surface_, budgetMs);
-  times_.buffers += stage.lapMs();
-  if (!done) return;
-  if (surfaceBvh_.empty()) surfaceBvh_.build(*surface_);
+  if (buffers_.surfaceUploading()) {
+    const bool done = buffers_.continueSurface(*surface_, budgetMs);
+    times_.buffers += stage.lapMs();
+    if (!done) return;
+    ++meshGeneration_;  // now drawn whole
+    surfaceBvh_.beginBuild(*surface_);
+  }
+  // Then the picking tree, over frames too (a frame's budget of its own).
+  const bool built = surfaceBvh_.continueBuild(budgetMs);
   times_.picking += stage.lapMs();
-  ++meshGeneration_;  // now drawn whole
+  (void)built;
 }
 
 void SceneView::syncPostMesh(const Editor& editor, bool modelChanged) {

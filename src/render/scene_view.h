@@ -40,14 +40,17 @@ class SceneView {
  public:
   // Brings buffers and picking up to date with the editor; cheap when nothing changed.
   // A new surface goes to the GPU over several syncs, about kUploadStepMs each (a big model's
-  // upload would hold one frame for a second); meanwhile the view draws what is written and
-  // picks nothing. A change to the model finishes it first.
+  // upload would hold one frame for a second), then its picking tree likewise; meanwhile the
+  // view draws what is written and picks nothing. A change to the model finishes both first.
   void sync(const Editor& editor);
   static constexpr double kUploadStepMs = 25.0;
   // Tests: a smaller step, so that the upload's stepping shows whatever the machine's speed.
   void setUploadStepMs(double ms) { uploadStepMs_ = ms > 0 ? ms : kUploadStepMs; }
-  bool uploading() const { return buffers_.surfaceUploading(); }
-  double uploadProgress() const { return buffers_.surfaceUploadProgress(); }
+  // The upload of a new surface: its vertices, then its picking tree (a fifth of the bar).
+  bool uploading() const { return buffers_.surfaceUploading() || surfaceBvh_.building(); }
+  double uploadProgress() const {
+    return buffers_.surfaceUploading() ? 0.8 * buffers_.surfaceUploadProgress() : 0.8 + 0.2 * surfaceBvh_.buildProgress();
+  }
   void setHover(const Highlight& hover);
   Scene scene();
 

@@ -130,3 +130,42 @@ TEST_CASE("picking the live surface: the slot BVH finds what testing every trian
   }
   CHECK(bvh.refitsSinceBuild() > 0);
 }
+
+TEST_CASE("picking the live surface: a tree built over many steps answers as one built at once", "[view][live]") {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> coord(0, 9);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  CubeGrid grid;
+  for (int i = 0; i < 400; ++i) grid.put(cubeWith({coord(rng), coord(rng), coord(rng)}, Preset::Sphere));
+  Shell shell;
+  shell.rebuild(grid);
+  LiveSurface live;
+  live.build(shell, grid, 1);
+  render::SurfaceBvh whole, stepped;
+  whole.build(live);
+  stepped.beginBuild(live);
+  int steps = 0;
+  double progress = 0.0;
+  while (!stepped.continueBuild(0.0)) {  // the least share per call: a chunk of boxes or 256 splits
+    ++steps;
+    CHECK(stepped.building());
+    CHECK(stepped.empty());  // answers nothing while under way
+    CHECK(!stepped.raycast(glm::vec3(5.0f, 20.0f, 5.0f), glm::vec3(0.0f, -1.0f, 0.0f)));
+    CHECK(stepped.buildProgress() >= progress);
+    progress = stepped.buildProgress();
+  }
+  CHECK(steps > 3);
+  CHECK(!stepped.building());
+  CHECK(stepped.buildProgress() == 1.0);
+  CHECK(stepped.lo() == whole.lo());
+  CHECK(stepped.hi() == whole.hi());
+  for (int ray = 0; ray < 200; ++ray) {
+    const glm::vec3 origin(5.0f + 15.0f * unit(rng), 5.0f + 15.0f * unit(rng), 5.0f + 15.0f * unit(rng));
+    const glm::vec3 dir = glm::normalize(glm::vec3(5.0f) + 4.0f * glm::vec3(unit(rng), unit(rng), unit(rng)) - origin);
+    const auto a = whole.raycast(origin, dir), b = stepped.raycast(origin, dir);
+    REQUIRE(a.has_value() == b.has_value());
+    if (!a) continue;
+    CHECK(a->face == b->face);
+    CHECK(a->t == b->t);
+  }
+}
