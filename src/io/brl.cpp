@@ -348,7 +348,7 @@ Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOpti
     });
     out.reserve(cubes.size() * 400);  // a cube with 8-bit colours and preset factors: ~300-450 bytes
     for (const Cube* c : cubes) appendCube(out, *c);
-    return std::vector<OutputFile>{std::move(file)};
+    return detail::outputFiles(std::move(file));
   }
   Status s = detail::checkExportMesh(in, o);
   if (!s.ok()) return R::fail(s.error);
@@ -381,7 +381,7 @@ Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOpti
     for (float c : {d.color.r, d.color.g, d.color.b, d.color.a}) out << ' ' << c;
     out << (d.smooth ? " 1\n" : " 0\n");
   }
-  return std::vector<OutputFile>{std::move(file)};
+  return detail::outputFiles(std::move(file));
 }
 
 // ---- BrlCubeWriter ----

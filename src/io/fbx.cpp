@@ -314,7 +314,7 @@ Result<std::vector<OutputFile>> writeFbx(const ExportInput& in, const ExportOpti
   b.insert(b.end(), 120, 0);
   w.putRaw(kFootMagic, sizeof kFootMagic);
   if (b.size() > 0xffffffffu) return R::fail("export: model too large for FBX 7.4 (4 GiB)");
-  return std::vector<OutputFile>{std::move(file)};
+  return detail::outputFiles(std::move(file));
 }
 
 }  // namespace bl::io

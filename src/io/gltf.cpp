@@ -205,7 +205,7 @@ Result<std::vector<OutputFile>> writeGlb(const ExportInput& in, const ExportOpti
   putU32(out, uint32_t(b->bin.size()));
   putU32(out, 0x004E4942);  // "BIN\0"
   out.insert(out.end(), b->bin.begin(), b->bin.end());
-  return std::vector<OutputFile>{std::move(file)};
+  return detail::outputFiles(std::move(file));
 }
 
 Result<std::vector<OutputFile>> writeGltf(const ExportInput& in, const ExportOptions& o) {
@@ -215,7 +215,7 @@ Result<std::vector<OutputFile>> writeGltf(const ExportInput& in, const ExportOpt
   b->doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(b->bin);
   std::string json = b->doc.dump(1) + "\n";
   OutputFile file{o.baseName + ".gltf", Bytes(json.begin(), json.end())};
-  return std::vector<OutputFile>{std::move(file)};
+  return detail::outputFiles(std::move(file));
 }
 
 }  // namespace bl::io

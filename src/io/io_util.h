@@ -82,6 +82,16 @@ class TextOut {
 
 inline void append(Bytes& out, const std::string& s) { out.insert(out.end(), s.begin(), s.end()); }
 
+// The files a writer returns, moved into the list: a braced list, std::vector<OutputFile>{...},
+// would copy every file's bytes (the elements of an initializer_list are const).
+template <class... Files>
+inline std::vector<OutputFile> outputFiles(Files&&... files) {
+  std::vector<OutputFile> out;
+  out.reserve(sizeof...(files));
+  (out.push_back(std::move(files)), ...);
+  return out;
+}
+
 // A token for an error message: at most 24 printable characters.
 inline std::string quoteToken(const char* p, size_t n) {
   std::string s = "'";

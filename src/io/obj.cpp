@@ -285,7 +285,7 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
     for (uint32_t i = 0; i < m.faceSize(f); ++i) out << ' ' << v[i] + 1 << "//" << cornerNormal[m.faceStart[f] + i];
     out << '\n';
   }
-  return std::vector<OutputFile>{std::move(obj), std::move(mtl)};
+  return detail::outputFiles(std::move(obj), std::move(mtl));
 }
 
 }  // namespace bl::io

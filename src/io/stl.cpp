@@ -202,7 +202,7 @@ Result<std::vector<OutputFile>> writeStlBinary(const ExportInput& in, const Expo
     b.push_back(0);
     b.push_back(0);
   });
-  return std::vector<OutputFile>{std::move(file)};
+  return detail::outputFiles(std::move(file));
 }
 
 Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const ExportOptions& o) {
@@ -230,7 +230,7 @@ Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const Expor
     out << "    endloop\n  endfacet\n";
   });
   out << "endsolid " << name << '\n';
-  return std::vector<OutputFile>{std::move(file)};
+  return detail::outputFiles(std::move(file));
 }
 
 }  // namespace bl::io

@@ -136,7 +136,7 @@ Result<std::vector<OutputFile>> writeThreeMf(const ExportInput& in, const Export
 
   Result<Bytes> archive = zip.finish();
   if (!archive.ok()) return R::fail("export: " + archive.error());
-  return std::vector<OutputFile>{OutputFile{o.baseName + ".3mf", std::move(archive.value())}};
+  return detail::outputFiles(OutputFile{o.baseName + ".3mf", std::move(archive.value())});
 }
 
 }  // namespace bl::io
