@@ -1,13 +1,16 @@
 // Helpers shared by the format files (not part of the io interface).
 #pragma once
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <tuple>
 #include <type_traits>
 #include <unordered_map>
 #include <vector>
@@ -81,6 +84,88 @@ class TextOut {
 };
 
 inline void append(Bytes& out, const std::string& s) { out.insert(out.end(), s.begin(), s.end()); }
+
+// Text written in place, for the writers' hot loops: numbers are formatted where they land,
+// with no size check or copy per token. Before each piece of output, room(n) makes sure that
+// n more characters fit (the caller's bound for that piece). While the writer lives, the buffer
+// is longer than the text (spare room, grown a chunk at a time); when it ends, the buffer has
+// the text's size again.
+class TextWriter {
+ public:
+  explicit TextWriter(Bytes& b) : b_(b) { p_ = end_ = reinterpret_cast<char*>(b.data()) + b.size(); }
+  ~TextWriter() { b_.resize(size()); }
+  TextWriter(const TextWriter&) = delete;
+  TextWriter& operator=(const TextWriter&) = delete;
+
+  void room(size_t n) {
+    if (size_t(end_ - p_) < n) grow(n);
+  }
+  size_t size() const { return size_t(p_ - reinterpret_cast<const char*>(b_.data())); }
+
+  TextWriter& operator<<(char c) {
+    *p_++ = c;
+    return *this;
+  }
+  TextWriter& operator<<(std::string_view s) {
+    std::memcpy(p_, s.data(), s.size());
+    p_ += s.size();
+    return *this;
+  }
+  TextWriter& operator<<(float v) {
+    p_ = putFloat(p_, v);
+    return *this;
+  }
+  TextWriter& operator<<(double v) {
+    p_ = putDouble(p_, v);
+    return *this;
+  }
+  template <class Int, std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, char> && !std::is_same_v<Int, bool>, int> = 0>
+  TextWriter& operator<<(Int v) {
+    p_ = std::to_chars(p_, p_ + kIntChars, v).ptr;
+    return *this;
+  }
+  static constexpr size_t kIntChars = 20;  // "-9223372036854775808"
+
+ private:
+  void grow(size_t n) {
+    const size_t at = size();
+    b_.resize(at + std::max(n, size_t(1) << 16));  // past the capacity, resize() doubles it
+    p_ = reinterpret_cast<char*>(b_.data()) + at;
+    end_ = reinterpret_cast<char*>(b_.data()) + b_.size();
+  }
+  Bytes& b_;
+  char* p_;
+  char* end_;
+};
+
+// Binary output into bytes appended up front (the writers know their sizes): one resize, then
+// each value is a plain store, little-endian as the files want (all our targets are).
+class ByteWriter {
+ public:
+  ByteWriter(Bytes& b, size_t n) {
+    const size_t at = b.size();
+    b.resize(at + n);
+    p_ = b.data() + at;
+  }
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::memcpy(p_, &v, sizeof v);
+    p_ += sizeof v;
+  }
+  void bytes(const void* s, size_t n) {
+    if (n) std::memcpy(p_, s, n);
+    p_ += n;
+  }
+  void fill(uint8_t c, size_t n) {
+    std::memset(p_, c, n);
+    p_ += n;
+  }
+  uint8_t* at() const { return p_; }
+
+ private:
+  uint8_t* p_;
+};
 
 // The files a writer returns, moved into the list: a braced list, std::vector<OutputFile>{...},
 // would copy every file's bytes (the elements of an initializer_list are const).
@@ -188,9 +273,10 @@ inline glm::dvec3 faceUnitNormal(const PolyMesh& m, size_t f) { return unitOr(ne
 // Shading normals per face corner, the same the renderer draws (core/mesh/normals.h: flat faces
 // flat, smooth faces averaged over the smooth faces around the vertex within the crease angle),
 // made safe for exporters: a corner without a usable normal (degenerate faces) gets its face's
-// normal or +y, so every exported normal has unit length.
-inline std::vector<glm::vec3> shadingNormals(const PolyMesh& m) {
-  std::vector<glm::vec3> n = cornerNormals(m);
+// normal or +y, so every exported normal has unit length. `vc` is vertexCorners(m), for a
+// writer that needs it too.
+inline std::vector<glm::vec3> shadingNormals(const PolyMesh& m, const VertexCorners& vc) {
+  std::vector<glm::vec3> n = cornerNormals(m, vc);
   for (size_t f = 0; f < m.faceCount(); ++f)
     for (uint32_t c = m.faceStart[f]; c < m.faceStart[f + 1]; ++c) {
       double len = glm::length(glm::dvec3(n[c]));
@@ -198,6 +284,7 @@ inline std::vector<glm::vec3> shadingNormals(const PolyMesh& m) {
     }
   return n;
 }
+inline std::vector<glm::vec3> shadingNormals(const PolyMesh& m) { return shadingNormals(m, vertexCorners(m)); }
 
 struct Vec3Key {
   uint32_t x, y, z;
@@ -221,23 +308,31 @@ struct Vec3KeyHash {
   size_t operator()(const Vec3Key& k) const { return hash3(k.x, k.y, k.z); }
 };
 
-// Triangles of face f as corner triples (indices into the face's corners): quads are cut
-// along the shorter diagonal, other polygons fanned from corner 0.
-inline void triangulateFace(const PolyMesh& m, size_t f, std::vector<uint32_t>& tris) {
-  tris.clear();
+// Calls fn(a, b, c) for each triangle of face f, as corner indices into the face's corners:
+// quads are cut along the shorter diagonal, other polygons fanned from corner 0.
+template <class Fn>
+inline void forEachFaceTriangle(const PolyMesh& m, size_t f, Fn&& fn) {
   uint32_t n = m.faceSize(f);
   const uint32_t* v = m.faceCorners(f);
   if (n == 4) {
     double d02 = glm::length(m.positions[v[2]] - m.positions[v[0]]);
     double d13 = glm::length(m.positions[v[3]] - m.positions[v[1]]);
     if (d13 < d02) {
-      tris.insert(tris.end(), {1, 2, 3, 1, 3, 0});
+      fn(1u, 2u, 3u);
+      fn(1u, 3u, 0u);
     } else {
-      tris.insert(tris.end(), {0, 1, 2, 0, 2, 3});
+      fn(0u, 1u, 2u);
+      fn(0u, 2u, 3u);
     }
     return;
   }
-  for (uint32_t i = 1; i + 1 < n; ++i) tris.insert(tris.end(), {0, i, i + 1});
+  for (uint32_t i = 1; i + 1 < n; ++i) fn(0u, i, i + 1);
+}
+
+// The same as a list of corner triples.
+inline void triangulateFace(const PolyMesh& m, size_t f, std::vector<uint32_t>& tris) {
+  tris.clear();
+  forEachFaceTriangle(m, f, [&](uint32_t a, uint32_t b, uint32_t c) { tris.insert(tris.end(), {a, b, c}); });
 }
 
 // How many triangles triangulateFace() makes of all faces.
@@ -245,6 +340,29 @@ inline size_t triangleCount(const PolyMesh& m) {
   size_t n = 0;
   for (size_t f = 0; f < m.faceCount(); ++f) n += m.faceSize(f) - 2;
   return n;
+}
+
+// Face colours numbered in order of first use, one number per distinct RGBA (the exporters'
+// materials). Neighbouring faces mostly share a colour: the map is only asked when it changes.
+struct FaceColours {
+  std::vector<Rgba> colours;  // by number
+  std::vector<uint32_t> ofFace;
+};
+inline FaceColours faceColours(const PolyMesh& m) {
+  FaceColours out;
+  out.ofFace.resize(m.faceCount());
+  std::map<std::tuple<float, float, float, float>, uint32_t> number;
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    const Rgba& c = m.faces[f].color;
+    if (f > 0 && c == m.faces[f - 1].color) {  // as the map would say (false for NaN: then it asks)
+      out.ofFace[f] = out.ofFace[f - 1];
+      continue;
+    }
+    auto [it, fresh] = number.emplace(std::make_tuple(c.r, c.g, c.b, c.a), uint32_t(out.colours.size()));
+    if (fresh) out.colours.push_back(c);
+    out.ofFace[f] = it->second;
+  }
+  return out;
 }
 
 // Positions the readers accept: what the writers can write as floats.

@@ -23,28 +23,21 @@ template <class Fn>
 void forEachTriangle(const PolyMesh& m, const ExportOptions& o, Fn&& fn) {
   const double scale = fileUnitsPerCube(o, LengthUnit::Millimetre);
   const UpAxis up = o.up.value_or(UpAxis::Z);
-  std::vector<uint32_t> tris;
   for (size_t f = 0; f < m.faceCount(); ++f) {
-    detail::triangulateFace(m, f, tris);
     const uint32_t* c = m.faceCorners(f);
     glm::dvec3 faceN = toFileAxes(detail::faceUnitNormal(m, f), up);
-    for (size_t t = 0; t + 2 < tris.size(); t += 3) {
+    detail::forEachFaceTriangle(m, f, [&](uint32_t a, uint32_t b, uint32_t d) {
+      const uint32_t corner[3] = {a, b, d};
       Tri tri;
       glm::dvec3 p[3];
       for (int k = 0; k < 3; ++k) {
-        p[k] = toFileAxes(m.positions[c[tris[t + k]]] * scale, up);
+        p[k] = toFileAxes(m.positions[c[corner[k]]] * scale, up);
         tri.v[k] = glm::vec3(p[k]);
       }
       tri.n = glm::vec3(detail::unitOr(glm::cross(p[1] - p[0], p[2] - p[0]), faceN));
       fn(tri);
-    }
+    });
   }
-}
-
-void putF32(Bytes& out, float f) {
-  uint8_t b[4];
-  std::memcpy(b, &f, 4);  // STL is little-endian, as are all targets we build for
-  out.insert(out.end(), b, b + 4);
 }
 
 using R = Result<LoadedModel>;
@@ -188,19 +181,18 @@ Result<std::vector<OutputFile>> writeStlBinary(const ExportInput& in, const Expo
   const size_t triCount = detail::triangleCount(m);
   if (triCount > 0xffffffffu) return R::fail("export: too many triangles for STL");
   OutputFile file{o.baseName + ".stl", {}};
-  Bytes& b = file.bytes;
-  b.reserve(84 + triCount * 50);
+  // 80-byte header, the count, then 50 bytes per triangle: the size is known, so the bytes are
+  // allocated once and written in place.
+  detail::ByteWriter w(file.bytes, 84 + triCount * 50);
   std::string header = "Bricklayer STL " + o.baseName;
   header.resize(80, ' ');
-  b.insert(b.end(), header.begin(), header.end());
-  uint32_t n = uint32_t(triCount);
-  for (int i = 0; i < 4; ++i) b.push_back(uint8_t(n >> (8 * i)));
+  w.bytes(header.data(), header.size());
+  w.put(uint32_t(triCount));
+  static_assert(sizeof(glm::vec3) == 12, "a vec3 is STL's three floats");
   forEachTriangle(m, o, [&](const Tri& t) {
-    for (int k = 0; k < 3; ++k) putF32(b, t.n[k]);
-    for (const glm::vec3& v : t.v)
-      for (int k = 0; k < 3; ++k) putF32(b, v[k]);
-    b.push_back(0);
-    b.push_back(0);
+    w.put(t.n);
+    for (const glm::vec3& v : t.v) w.put(v);
+    w.put(uint16_t(0));  // attribute byte count
   });
   return detail::outputFiles(std::move(file));
 }
@@ -213,23 +205,29 @@ Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const Expor
   std::string name = o.baseName.empty() ? std::string("model") : o.baseName;
   for (char& c : name)
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r') c = '_';
-  detail::TextOut out(file.bytes);
-  out << "solid " << name << '\n';
   const size_t triCount = detail::triangleCount(*in.mesh);
-  out.reserve(triCount * 260);
-  auto f3 = [&](const glm::vec3& v) { out << v.x << ' ' << v.y << ' ' << v.z; };
-  forEachTriangle(*in.mesh, o, [&](const Tri& t) {
-    out << "  facet normal ";
-    f3(t.n);
-    out << "\n    outer loop\n";
-    for (const glm::vec3& v : t.v) {
-      out << "      vertex ";
-      f3(v);
-      out << '\n';
-    }
-    out << "    endloop\n  endfacet\n";
-  });
-  out << "endsolid " << name << '\n';
+  file.bytes.reserve(name.size() * 2 + 32 + triCount * 260);
+  {
+    detail::TextWriter out(file.bytes);
+    out.room(name.size() + 8);
+    out << "solid " << name << '\n';
+    auto f3 = [&](const glm::vec3& v) { out << v.x << ' ' << v.y << ' ' << v.z; };
+    constexpr size_t kFacetChars = 12 * detail::kNumberChars + 128;  // 12 numbers and the words
+    forEachTriangle(*in.mesh, o, [&](const Tri& t) {
+      out.room(kFacetChars);
+      out << "  facet normal ";
+      f3(t.n);
+      out << "\n    outer loop\n";
+      for (const glm::vec3& v : t.v) {
+        out << "      vertex ";
+        f3(v);
+        out << '\n';
+      }
+      out << "    endloop\n  endfacet\n";
+    });
+    out.room(name.size() + 11);
+    out << "endsolid " << name << '\n';
+  }
   return detail::outputFiles(std::move(file));
 }
 

@@ -19,23 +19,30 @@ VertexCorners vertexCorners(const PolyMesh& m) {
 }
 
 std::vector<glm::vec3> cornerNormals(const PolyMesh& m, double creaseDegrees) {
+  return cornerNormals(m, vertexCorners(m), creaseDegrees);
+}
+
+std::vector<glm::vec3> cornerNormals(const PolyMesh& m, const VertexCorners& vc, double creaseDegrees) {
   const size_t nf = m.faceCount(), nc = m.corners.size();
   // Area-weighted face normals (Newell's method gives twice the area vector).
   std::vector<glm::dvec3> area(nf);
   std::vector<glm::dvec3> unit(nf);
+  // The smooth flags on their own: the loop below reads them for every face around every
+  // vertex, and whole FaceData records would fill the cache.
+  std::vector<uint8_t> smooth(nf);
   for (size_t f = 0; f < nf; ++f) {
     glm::dvec3 n(0.0);
     uint32_t k = m.faceSize(f);
     const uint32_t* v = m.faceCorners(f);
-    for (uint32_t i = 0; i < k; ++i) n += glm::cross(m.positions[v[i]], m.positions[v[(i + 1) % k]]);
+    for (uint32_t i = 0; i < k; ++i) n += glm::cross(m.positions[v[i]], m.positions[v[i + 1 < k ? i + 1 : 0]]);
     area[f] = 0.5 * n;
     double len = glm::length(n);
     unit[f] = len > 0 ? n / len : glm::dvec3(0.0);
+    smooth[f] = m.faces[f].smooth;
   }
   std::vector<uint32_t> cornerFace(nc);
   for (size_t f = 0; f < nf; ++f)
     for (uint32_t c = m.faceStart[f]; c < m.faceStart[f + 1]; ++c) cornerFace[c] = uint32_t(f);
-  const VertexCorners vc = vertexCorners(m);
   const std::vector<uint32_t>& start = vc.start;
   const std::vector<uint32_t>& around = vc.around;
 
@@ -43,7 +50,7 @@ std::vector<glm::vec3> cornerNormals(const PolyMesh& m, double creaseDegrees) {
   std::vector<glm::vec3> out(nc);
   for (uint32_t c = 0; c < nc; ++c) {
     uint32_t f = cornerFace[c];
-    if (!m.faces[f].smooth) {
+    if (!smooth[f]) {
       out[c] = glm::vec3(unit[f]);
       continue;
     }
@@ -51,7 +58,7 @@ std::vector<glm::vec3> cornerNormals(const PolyMesh& m, double creaseDegrees) {
     uint32_t v = m.corners[c];
     for (uint32_t i = start[v]; i < start[v + 1]; ++i) {
       uint32_t g = cornerFace[around[i]];
-      if (m.faces[g].smooth && glm::dot(unit[f], unit[g]) >= cosCrease) sum += area[g];
+      if (smooth[g] && glm::dot(unit[f], unit[g]) >= cosCrease) sum += area[g];
     }
     double len = glm::length(sum);
     out[c] = glm::vec3(len > 0 ? sum / len : unit[f]);

@@ -14,13 +14,15 @@ namespace bl {
 
 constexpr double kDefaultCreaseDegrees = 60.0;
 
-std::vector<glm::vec3> cornerNormals(const PolyMesh& mesh, double creaseDegrees = kDefaultCreaseDegrees);
-
 // The corners at each vertex, as lists one after another (CSR): vertex v's corners are
 // around[start[v] .. start[v + 1]), in corner order.
 struct VertexCorners {
   std::vector<uint32_t> start, around;
 };
 VertexCorners vertexCorners(const PolyMesh& mesh);
+
+std::vector<glm::vec3> cornerNormals(const PolyMesh& mesh, double creaseDegrees = kDefaultCreaseDegrees);
+// The same, given vertexCorners(mesh) (for a caller that needs it as well).
+std::vector<glm::vec3> cornerNormals(const PolyMesh& mesh, const VertexCorners& vc, double creaseDegrees = kDefaultCreaseDegrees);
 
 }  // namespace bl
