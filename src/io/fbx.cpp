@@ -7,9 +7,6 @@
 // front, +X right (or +Z up, -Y front when asked), UnitScaleFactor 100: one file unit is a metre.
 // Layout as Blender's io_scene_fbx writes it (encode_bin.py): header, nodes, the null record,
 // the footer.
-#include <map>
-#include <tuple>
-
 #include "io/format.h"
 #include "io/io_util.h"
 
@@ -46,8 +43,16 @@ class FbxWriter {
   void f64(double v) { prop('D', &v, 8); }
   void str(const std::string& s) { blob('S', s.data(), s.size()); }
   void raw(const uint8_t* p, size_t n) { blob('R', p, n); }
-  void f64s(const std::vector<double>& v) { array('d', v.data(), v.size(), 8); }
-  void i32s(const std::vector<int32_t>& v) { array('i', v.data(), v.size(), 4); }
+  // An array property of `count` values of `bytesEach` bytes: the caller writes them into the
+  // returned writer, straight into the file (the big arrays are not built first and copied).
+  detail::ByteWriter array(char type, size_t count, size_t bytesEach) {
+    b_.push_back(uint8_t(type));
+    put32(uint32_t(count));
+    put32(0);  // encoding: uncompressed
+    put32(uint32_t(count * bytesEach));
+    ++open_.back().props;
+    return detail::ByteWriter(b_, count * bytesEach);
+  }
 
   // A node with children ends with a null record (13 zero bytes in 7.4), as FBX readers expect.
   void end() {
@@ -105,14 +110,6 @@ class FbxWriter {
     putRaw(p, n);
     ++open_.back().props;
   }
-  void array(char type, const void* p, size_t count, size_t bytesEach) {
-    b_.push_back(uint8_t(type));
-    put32(uint32_t(count));
-    put32(0);  // encoding: uncompressed
-    put32(uint32_t(count * bytesEach));
-    putRaw(p, count * bytesEach);
-    ++open_.back().props;
-  }
   void patch(size_t at, uint32_t v) { std::memcpy(b_.data() + at, &v, 4); }
 
   Bytes& b_;
@@ -139,37 +136,15 @@ Result<std::vector<OutputFile>> writeFbx(const ExportInput& in, const ExportOpti
   const double perCube = fileUnitsPerCube(o, LengthUnit::Metre);
 
   // Materials: one per distinct RGBA, numbered in order of first use (as the OBJ export).
-  std::map<std::tuple<float, float, float, float>, int32_t> matOf;
-  std::vector<Rgba> mats;
-  std::vector<int32_t> faceMat(m.faceCount());
-  for (size_t f = 0; f < m.faceCount(); ++f) {
-    const Rgba& c = m.faces[f].color;
-    auto [it, fresh] = matOf.emplace(std::make_tuple(c.r, c.g, c.b, c.a), int32_t(mats.size()));
-    if (fresh) mats.push_back(c);
-    faceMat[f] = it->second;
-  }
-  std::vector<double> vertices;
-  vertices.reserve(m.positions.size() * 3);
-  for (const glm::dvec3& p : m.positions) {
-    glm::dvec3 q = toFileAxes(p * perCube, up);
-    vertices.insert(vertices.end(), {q.x, q.y, q.z});
-  }
-  std::vector<int32_t> polygonVertex(m.corners.begin(), m.corners.end()), smoothing(m.faceCount());
-  for (size_t f = 0; f < m.faceCount(); ++f) {
-    int32_t& last = polygonVertex[m.faceStart[f + 1] - 1];
-    last = -last - 1;  // the last corner of a polygon is written as -(i + 1)
-    smoothing[f] = m.faces[f].smooth ? 1 : 0;
-  }
-  std::vector<glm::vec3> cn = detail::shadingNormals(m);
-  std::vector<double> normals;
-  normals.reserve(cn.size() * 3);
-  for (const glm::vec3& n : cn) {
-    glm::dvec3 q = toFileAxes(glm::dvec3(n), up);
-    normals.insert(normals.end(), {q.x, q.y, q.z});
-  }
+  const detail::FaceColours fc = detail::faceColours(m);
+  const std::vector<Rgba>& mats = fc.colours;
+  const std::vector<glm::vec3> cn = detail::shadingNormals(m);
 
   OutputFile file{o.baseName + ".fbx", {}};
   Bytes& b = file.bytes;
+  // The arrays and a few kilobytes of small records, reserved so the file is never moved as it grows.
+  const size_t nf = m.faceCount(), nc = m.corners.size();
+  b.reserve(m.positions.size() * 24 + nc * (4 + 24) + nf * 8 + mats.size() * 1024 + 16384);
   const char head[] = "Kaydara FBX Binary  \0\x1a";  // 21 characters with the NUL, then 0x1a 0x00
   b.insert(b.end(), head, head + sizeof head);
   FbxWriter w(b);
@@ -236,8 +211,23 @@ Result<std::vector<OutputFile>> writeFbx(const ExportInput& in, const ExportOpti
   w.begin("Objects");
   beginObject("Geometry", geometryId, o.baseName, "Mesh");
   i32Node("GeometryVersion", 124);
-  w.node("Vertices", [&] { w.f64s(vertices); });
-  w.node("PolygonVertexIndex", [&] { w.i32s(polygonVertex); });
+  w.node("Vertices", [&] {
+    detail::ByteWriter a = w.array('d', m.positions.size() * 3, 8);
+    for (const glm::dvec3& p : m.positions) {
+      const glm::dvec3 q = toFileAxes(p * perCube, up);
+      a.put(q.x);
+      a.put(q.y);
+      a.put(q.z);
+    }
+  });
+  w.node("PolygonVertexIndex", [&] {
+    detail::ByteWriter a = w.array('i', nc, 4);
+    for (size_t f = 0; f < nf; ++f)
+      for (uint32_t c = m.faceStart[f]; c < m.faceStart[f + 1]; ++c) {
+        const int32_t v = int32_t(m.corners[c]);
+        a.put(c + 1 == m.faceStart[f + 1] ? -v - 1 : v);  // the last corner of a polygon is written as -(i + 1)
+      }
+  });
   auto layerElement = [&](const char* name, int32_t version, const char* mapping, const char* reference, const char* arrayName,
                           auto&& values) {
     w.begin(name);
@@ -249,9 +239,23 @@ Result<std::vector<OutputFile>> writeFbx(const ExportInput& in, const ExportOpti
     w.node(arrayName, values);
     w.end();
   };
-  layerElement("LayerElementNormal", 101, "ByPolygonVertex", "Direct", "Normals", [&] { w.f64s(normals); });
-  layerElement("LayerElementSmoothing", 102, "ByPolygon", "Direct", "Smoothing", [&] { w.i32s(smoothing); });
-  layerElement("LayerElementMaterial", 101, "ByPolygon", "IndexToDirect", "Materials", [&] { w.i32s(faceMat); });
+  layerElement("LayerElementNormal", 101, "ByPolygonVertex", "Direct", "Normals", [&] {
+    detail::ByteWriter a = w.array('d', nc * 3, 8);
+    for (const glm::vec3& n : cn) {
+      const glm::dvec3 q = toFileAxes(glm::dvec3(n), up);
+      a.put(q.x);
+      a.put(q.y);
+      a.put(q.z);
+    }
+  });
+  layerElement("LayerElementSmoothing", 102, "ByPolygon", "Direct", "Smoothing", [&] {
+    detail::ByteWriter a = w.array('i', nf, 4);
+    for (const FaceData& d : m.faces) a.put(int32_t(d.smooth ? 1 : 0));
+  });
+  layerElement("LayerElementMaterial", 101, "ByPolygon", "IndexToDirect", "Materials", [&] {
+    detail::ByteWriter a = w.array('i', nf, 4);
+    for (uint32_t i : fc.ofFace) a.put(int32_t(i));
+  });
   w.begin("Layer");
   w.i32(0);
   i32Node("Version", 100);
