@@ -90,6 +90,10 @@ Result<std::vector<OutputFile>> writeThreeMf(const ExportInput& in, const Export
   std::vector<uint32_t> materials;
   std::vector<uint32_t> faceMaterial(m.faceCount());
   for (size_t f = 0; f < m.faceCount(); ++f) {
+    if (f > 0 && m.faces[f].color == m.faces[f - 1].color) {  // runs of one colour: no lookup
+      faceMaterial[f] = faceMaterial[f - 1];
+      continue;
+    }
     auto [it, fresh] = materialOf.emplace(rgba8(m.faces[f].color), uint32_t(materials.size()));
     if (fresh) materials.push_back(it->first);
     faceMaterial[f] = it->second;
@@ -104,35 +108,48 @@ Result<std::vector<OutputFile>> writeThreeMf(const ExportInput& in, const Export
   ZipWriter zip;
   zip.add("[Content_Types].xml", kContentTypes);
   zip.add("_rels/.rels", kRelationships);
-  detail::TextOut out(zip.begin("3D/3dmodel.model"));
-  out.reserve(size_t(used) * 60 + triCount * 56 + materials.size() * 60 + 1024);
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<model unit=\"" << unitName(unit)
-      << "\" xml:lang=\"en-US\" xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n"
-      << " <resources>\n  <basematerials id=\"1\">\n";
-  for (uint32_t c : materials) {
-    const std::string hex = hexColour(c);
-    out << "   <base name=\"" << std::string_view(hex).substr(1) << "\" displaycolor=\"" << hex << "\"/>\n";
+  {
+    Bytes& model = zip.begin("3D/3dmodel.model");
+    // Generous (a vertex line is about 60 characters, a triangle's 70): unused room is never
+    // touched, while outgrowing the reserve would move the whole text.
+    model.reserve(model.size() + size_t(used) * 100 + triCount * 90 + materials.size() * 64 + 2048);
+    detail::TextWriter out(model);
+    out.room(1024 + o.baseName.size() * 6);  // the header lines: the name may grow six-fold as XML
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<model unit=\"" << unitName(unit)
+        << "\" xml:lang=\"en-US\" xmlns=\"http://schemas.microsoft.com/3dmanufacturing/core/2015/02\">\n"
+        << " <resources>\n  <basematerials id=\"1\">\n";
+    for (uint32_t c : materials) {
+      const std::string hex = hexColour(c);
+      out.room(64);
+      out << "   <base name=\"" << std::string_view(hex).substr(1) << "\" displaycolor=\"" << hex << "\"/>\n";
+    }
+    out.room(1024 + o.baseName.size() * 6);
+    out << "  </basematerials>\n  <object id=\"2\" type=\"model\" pid=\"1\" pindex=\"" << faceMaterial[0] << "\" name=\""
+        << xmlEscape(o.baseName) << "\">\n   <mesh>\n    <vertices>\n";
+    constexpr size_t kVertexChars = 3 * detail::kNumberChars + 32;
+    for (size_t v = 0; v < m.vertexCount(); ++v) {
+      if (fileIndex[v] == UINT32_MAX) continue;
+      const glm::dvec3 p = toFileAxes(m.positions[v], up) * perCube;
+      const float x = float(p.x), y = float(p.y), z = float(p.z);
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+        return R::fail("export: the scale makes coordinates too large for 3MF (beyond " + detail::fmtFloat(FLT_MAX) + ")");
+      out.room(kVertexChars);
+      out << "     <vertex x=\"" << x << "\" y=\"" << y << "\" z=\"" << z << "\"/>\n";
+    }
+    out.room(64);
+    out << "    </vertices>\n    <triangles>\n";
+    constexpr size_t kTriangleChars = 4 * detail::TextWriter::kIntChars + 64;
+    for (size_t f = 0; f < m.faceCount(); ++f) {
+      const uint32_t* c = m.faceCorners(f);
+      detail::forEachFaceTriangle(m, f, [&](uint32_t a, uint32_t b, uint32_t d) {
+        out.room(kTriangleChars);
+        out << "     <triangle v1=\"" << fileIndex[c[a]] << "\" v2=\"" << fileIndex[c[b]] << "\" v3=\"" << fileIndex[c[d]]
+            << "\" pid=\"1\" p1=\"" << faceMaterial[f] << "\"/>\n";
+      });
+    }
+    out.room(256);
+    out << "    </triangles>\n   </mesh>\n  </object>\n </resources>\n <build>\n  <item objectid=\"2\"/>\n </build>\n</model>\n";
   }
-  out << "  </basematerials>\n  <object id=\"2\" type=\"model\" pid=\"1\" pindex=\"" << faceMaterial[0] << "\" name=\""
-      << xmlEscape(o.baseName) << "\">\n   <mesh>\n    <vertices>\n";
-  for (size_t v = 0; v < m.vertexCount(); ++v) {
-    if (fileIndex[v] == UINT32_MAX) continue;
-    const glm::dvec3 p = toFileAxes(m.positions[v], up) * perCube;
-    const float x = float(p.x), y = float(p.y), z = float(p.z);
-    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-      return R::fail("export: the scale makes coordinates too large for 3MF (beyond " + detail::fmtFloat(FLT_MAX) + ")");
-    out << "     <vertex x=\"" << x << "\" y=\"" << y << "\" z=\"" << z << "\"/>\n";
-  }
-  out << "    </vertices>\n    <triangles>\n";
-  std::vector<uint32_t> tris;
-  for (size_t f = 0; f < m.faceCount(); ++f) {
-    detail::triangulateFace(m, f, tris);
-    const uint32_t* c = m.faceCorners(f);
-    for (size_t t = 0; t + 2 < tris.size(); t += 3)
-      out << "     <triangle v1=\"" << fileIndex[c[tris[t]]] << "\" v2=\"" << fileIndex[c[tris[t + 1]]] << "\" v3=\""
-          << fileIndex[c[tris[t + 2]]] << "\" pid=\"1\" p1=\"" << faceMaterial[f] << "\"/>\n";
-  }
-  out << "    </triangles>\n   </mesh>\n  </object>\n </resources>\n <build>\n  <item objectid=\"2\"/>\n </build>\n</model>\n";
 
   Result<Bytes> archive = zip.finish();
   if (!archive.ok()) return R::fail("export: " + archive.error());

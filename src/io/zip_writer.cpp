@@ -6,16 +6,23 @@
 namespace bl::io {
 namespace {
 
-constexpr std::array<uint32_t, 256> makeCrcTable() {
-  std::array<uint32_t, 256> t{};
+// CRC-32 tables for slicing-by-8: t[0] is the classic byte-at-a-time table, t[k][i] the CRC of
+// byte i followed by k zero bytes, so eight bytes are folded in with eight lookups at once.
+using CrcTables = std::array<std::array<uint32_t, 256>, 8>;
+constexpr CrcTables makeCrcTables() {
+  CrcTables t{};
   for (uint32_t i = 0; i < 256; ++i) {
     uint32_t c = i;
     for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    t[i] = c;
+    t[0][i] = c;
   }
+  for (size_t k = 1; k < 8; ++k)
+    for (uint32_t i = 0; i < 256; ++i) t[k][i] = (t[k - 1][i] >> 8) ^ t[0][t[k - 1][i] & 0xff];
   return t;
 }
-constexpr std::array<uint32_t, 256> kCrcTable = makeCrcTable();
+constexpr CrcTables kCrc = makeCrcTables();
+
+uint32_t le32(const uint8_t* p) { return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24; }
 
 constexpr uint32_t kLocalHeader = 0x04034b50, kCentralHeader = 0x02014b50, kEndRecord = 0x06054b50;
 constexpr uint16_t kVersion = 10;        // 1.0: stored entries, nothing newer
@@ -41,7 +48,13 @@ void putName(Bytes& b, const std::string& name) { b.insert(b.end(), name.begin()
 
 uint32_t crc32(const uint8_t* data, size_t size, uint32_t crc) {
   crc = ~crc;
-  for (size_t i = 0; i < size; ++i) crc = kCrcTable[(crc ^ data[i]) & 0xff] ^ (crc >> 8);
+  // Eight bytes a step (the 3MF model is tens of megabytes), then the rest a byte at a time.
+  for (; size >= 8; data += 8, size -= 8) {
+    const uint32_t lo = crc ^ le32(data), hi = le32(data + 4);
+    crc = kCrc[7][lo & 0xff] ^ kCrc[6][(lo >> 8) & 0xff] ^ kCrc[5][(lo >> 16) & 0xff] ^ kCrc[4][lo >> 24] ^
+          kCrc[3][hi & 0xff] ^ kCrc[2][(hi >> 8) & 0xff] ^ kCrc[1][(hi >> 16) & 0xff] ^ kCrc[0][hi >> 24];
+  }
+  for (; size > 0; ++data, --size) crc = kCrc[0][(crc ^ *data) & 0xff] ^ (crc >> 8);
   return ~crc;
 }
 
