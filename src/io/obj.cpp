@@ -13,8 +13,6 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
-#include <map>
-#include <tuple>
 
 #include "io/format.h"
 #include "io/io_util.h"
@@ -229,16 +227,9 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
   const std::string mtlName = o.baseName + ".mtl";
   OutputFile obj{o.baseName + ".obj", {}}, mtl{mtlName, {}};
   // Materials: one per distinct RGBA, numbered in order of first use.
-  auto rgbaKey = [](const Rgba& c) { return std::make_tuple(c.r, c.g, c.b, c.a); };
-  std::map<std::tuple<float, float, float, float>, size_t> matOf;
-  std::vector<Rgba> mats;
-  std::vector<size_t> faceMat(m.faceCount());
-  for (size_t f = 0; f < m.faceCount(); ++f) {
-    auto [it, fresh] = matOf.emplace(rgbaKey(m.faces[f].color), mats.size());
-    if (fresh) mats.push_back(m.faces[f].color);
-    faceMat[f] = it->second;
-  }
-  detail::TextOut mo(mtl.bytes), out(obj.bytes);
+  const detail::FaceColours fc = detail::faceColours(m);
+  const std::vector<Rgba>& mats = fc.colours;
+  detail::TextOut mo(mtl.bytes);
   mo << "# MTL File Exported from Bricklayer\n";
   for (size_t i = 0; i < mats.size(); ++i) {
     const Rgba& c = mats[i];
@@ -247,43 +238,70 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
        << "\nKs 0 0 0\nd " << c.a << (c.a < 1.0f ? "\nillum 4\n" : "\nillum 2\n");
   }
 
-  out << "# OBJ File Exported from Bricklayer\nmtllib " << mtlName << "\no " << o.baseName << '\n';
-  out.reserve(m.positions.size() * 40 + m.corners.size() * 14);
-  const double scale = fileUnitsPerCube(o, LengthUnit::Metre);
-  const UpAxis up = o.up.value_or(UpAxis::Y);
-  for (const glm::dvec3& p0 : m.positions) {
-    const glm::dvec3 p = toFileAxes(p0 * scale, up);
-    out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
-  }
-  // Normals: the shading normal of every corner (as drawn), each distinct one written once.
-  std::vector<glm::vec3> cn = detail::shadingNormals(m);
-  std::unordered_map<detail::Vec3Key, uint32_t, detail::Vec3KeyHash> normalId;
-  std::vector<uint32_t> cornerNormal(m.corners.size());
-  for (size_t c = 0; c < m.corners.size(); ++c) {
-    auto [it, fresh] = normalId.emplace(detail::keyOf(cn[c]), uint32_t(normalId.size() + 1));
-    if (fresh) {
-      const glm::vec3 n(toFileAxes(glm::dvec3(cn[c]), up));
-      out << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
+  {  // the text writer gives the file its size when it ends
+    // Generous (unused room is never touched; outgrowing it would move the whole text): a "v"
+    // line is about 40 characters, a corner's "v//vn" about 14, a "vn" line about 40.
+    obj.bytes.reserve(o.baseName.size() * 2 + 128 + m.positions.size() * 80 + m.corners.size() * 40 + m.faceCount() * 8);
+    detail::TextWriter out(obj.bytes);
+    out.room(128 + mtlName.size() + o.baseName.size());
+    out << "# OBJ File Exported from Bricklayer\nmtllib " << mtlName << "\no " << o.baseName << '\n';
+    constexpr size_t kLineChars = 3 * detail::kNumberChars + 8;  // "v x y z", "vn x y z"
+    const double scale = fileUnitsPerCube(o, LengthUnit::Metre);
+    const UpAxis up = o.up.value_or(UpAxis::Y);
+    for (const glm::dvec3& p0 : m.positions) {
+      const glm::dvec3 p = toFileAxes(p0 * scale, up);
+      out.room(kLineChars);
+      out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
     }
-    cornerNormal[c] = it->second;
-  }
+    // Normals: the shading normal of every corner (as drawn), each distinct one written once,
+    // numbered in order of first use. The map of all normals is big (a cache miss a lookup), so
+    // it is asked only for a normal new at its vertex: a flat face's corners share the face's
+    // normal, and a smooth vertex's corners one normal, numbered at the first of them.
+    const VertexCorners vc = vertexCorners(m);
+    const std::vector<glm::vec3> cn = detail::shadingNormals(m, vc);
+    std::unordered_map<detail::Vec3Key, uint32_t, detail::Vec3KeyHash> normalId;
+    std::vector<uint32_t> cornerNormal(m.corners.size(), 0);  // numbers start at 1
+    for (uint32_t c = 0; c < m.corners.size(); ++c) {
+      const detail::Vec3Key key = detail::keyOf(cn[c]);
+      if (c > 0 && key == detail::keyOf(cn[c - 1])) {
+        cornerNormal[c] = cornerNormal[c - 1];
+        continue;
+      }
+      const uint32_t v = m.corners[c];
+      for (uint32_t i = vc.start[v]; i < vc.start[v + 1] && vc.around[i] < c; ++i)  // corner order
+        if (detail::keyOf(cn[vc.around[i]]) == key) {
+          cornerNormal[c] = cornerNormal[vc.around[i]];
+          break;
+        }
+      if (cornerNormal[c]) continue;
+      auto [it, fresh] = normalId.emplace(key, uint32_t(normalId.size() + 1));
+      if (fresh) {
+        const glm::vec3 n(toFileAxes(glm::dvec3(cn[c]), up));
+        out.room(kLineChars);
+        out << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
+      }
+      cornerNormal[c] = it->second;
+    }
 
-  size_t curMat = SIZE_MAX;
-  int curSmooth = -1;
-  for (size_t f = 0; f < m.faceCount(); ++f) {
-    if (faceMat[f] != curMat) {
-      curMat = faceMat[f];
-      out << "usemtl material_" << curMat << '\n';
+    size_t curMat = SIZE_MAX;
+    int curSmooth = -1;
+    constexpr size_t kCornerChars = 2 * detail::TextWriter::kIntChars + 3;  // " v//vn"
+    for (size_t f = 0; f < m.faceCount(); ++f) {
+      out.room(64 + m.faceSize(f) * kCornerChars);
+      if (fc.ofFace[f] != curMat) {
+        curMat = fc.ofFace[f];
+        out << "usemtl material_" << curMat << '\n';
+      }
+      int sm = m.faces[f].smooth ? 1 : 0;
+      if (sm != curSmooth) {
+        curSmooth = sm;
+        out << (sm ? "s 1\n" : "s off\n");
+      }
+      out << 'f';
+      const uint32_t* v = m.faceCorners(f);
+      for (uint32_t i = 0; i < m.faceSize(f); ++i) out << ' ' << v[i] + 1 << "//" << cornerNormal[m.faceStart[f] + i];
+      out << '\n';
     }
-    int sm = m.faces[f].smooth ? 1 : 0;
-    if (sm != curSmooth) {
-      curSmooth = sm;
-      out << (sm ? "s 1\n" : "s off\n");
-    }
-    out << 'f';
-    const uint32_t* v = m.faceCorners(f);
-    for (uint32_t i = 0; i < m.faceSize(f); ++i) out << ' ' << v[i] + 1 << "//" << cornerNormal[m.faceStart[f] + i];
-    out << '\n';
   }
   return detail::outputFiles(std::move(obj), std::move(mtl));
 }
