@@ -3,9 +3,7 @@
 // the renderer's shading normals (core/mesh/normals.h): smooth faces share vertices with the
 // averaged normal, flat faces get their own vertices with the face normal. Always +Y up and in
 // metres, as the specification says (an explicit up=z is refused). Buffer: [POSITION | NORMAL | indices], each part 4-byte aligned.
-#include <map>
-#include <unordered_map>
-#include <tuple>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -17,20 +15,19 @@ namespace {
 
 using Json = nlohmann::json;
 
+// The document, and what the buffer is made of: the buffer is written afterwards, straight
+// into the file (the GLB's BIN chunk) or into the bytes to encode (.gltf).
 struct Built {
   Json doc;
-  Bytes bin;
+  std::vector<glm::vec3> pos, nrm;
+  std::vector<uint32_t> cornerVertex;
+  detail::FaceColours colours;      // a primitive per colour
+  std::vector<size_t> idxOffset;    // per primitive, from the start of the indices
+  bool small = false;               // 16-bit indices
+  size_t idxStart = 0, binSize = 0;
 };
 
-void pad4(Bytes& b, uint8_t fill) {
-  while (b.size() % 4) b.push_back(fill);
-}
-
-template <class T>
-void putRaw(Bytes& b, const T& v) {
-  const uint8_t* p = reinterpret_cast<const uint8_t*>(&v);
-  b.insert(b.end(), p, p + sizeof(T));
-}
+size_t round4(size_t n) { return (n + 3) & ~size_t(3); }
 
 Result<Built> build(const ExportInput& in, const ExportOptions& o) {
   Status s = detail::checkExportMesh(in, o);
@@ -41,16 +38,19 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
 
   // Vertices: one per (mesh vertex, shading normal) pair, so smooth faces share vertices
   // and flat faces (or corners across a crease) get their own.
-  std::vector<glm::vec3> cn = detail::shadingNormals(m);
-  std::vector<glm::vec3> pos, nrm;
-  // Found among the corners of each mesh vertex (a handful), not in a hash map of all corners:
-  // at level 3 that map's millions of nodes made the export wait on memory for seconds.
+  Built out;
   const size_t nv = m.vertexCount(), nc = m.corners.size();
   const VertexCorners vc = vertexCorners(m);
+  std::vector<glm::vec3> cn = detail::shadingNormals(m, vc);
+  std::vector<glm::vec3>& pos = out.pos;
+  std::vector<glm::vec3>& nrm = out.nrm;
+  // Found among the corners of each mesh vertex (a handful), not in a hash map of all corners:
+  // at level 3 that map's millions of nodes made the export wait on memory for seconds.
   const std::vector<uint32_t>& start = vc.start;
   const std::vector<uint32_t>& around = vc.around;
   constexpr uint32_t kNone = UINT32_MAX;
-  std::vector<uint32_t> cornerVertex(nc, kNone);
+  std::vector<uint32_t>& cornerVertex = out.cornerVertex;
+  cornerVertex.assign(nc, kNone);
   pos.reserve(nv);
   nrm.reserve(nv);
   for (size_t v = 0; v < nv; ++v)
@@ -65,54 +65,39 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
         if (cornerVertex[around[j]] == kNone && detail::keyOf(cn[around[j]]) == key) cornerVertex[around[j]] = id;
     }
 
-  // Primitives: one per distinct colour, in order of first use.
-  std::map<std::tuple<float, float, float, float>, size_t> primOf;
-  std::vector<Rgba> colours;
-  std::vector<std::vector<uint32_t>> indices;
-  std::vector<uint32_t> tris;
-  for (size_t f = 0; f < m.faceCount(); ++f) {
-    const Rgba& c = m.faces[f].color;
-    auto [it, fresh] = primOf.emplace(std::make_tuple(c.r, c.g, c.b, c.a), colours.size());
-    if (fresh) {
-      colours.push_back(c);
-      indices.emplace_back();
-    }
-    detail::triangulateFace(m, f, tris);
-    for (uint32_t t : tris) indices[it->second].push_back(cornerVertex[m.faceStart[f] + t]);
-  }
+  // Primitives: one per distinct colour, in order of first use; their index counts.
+  out.colours = detail::faceColours(m);
+  const std::vector<Rgba>& colours = out.colours.colours;
+  std::vector<size_t> idxCount(colours.size(), 0);
+  for (size_t f = 0; f < m.faceCount(); ++f) idxCount[out.colours.ofFace[f]] += 3 * size_t(m.faceSize(f) - 2);
 
-  Built out;
-  Bytes& bin = out.bin;
+  // Buffer layout: [POSITION | NORMAL | indices per primitive], padded to 4 bytes.
   const size_t vcount = pos.size();
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
   for (const glm::vec3& p : pos) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
-    for (int k = 0; k < 3; ++k) putRaw(bin, p[k]);
   }
-  const size_t posBytes = bin.size();
-  for (const glm::vec3& n : nrm)
-    for (int k = 0; k < 3; ++k) putRaw(bin, n[k]);
-  const size_t nrmBytes = bin.size() - posBytes;
-  const bool small = vcount <= 65535;  // 65535 itself is the primitive restart value
-  const size_t idxStart = bin.size();
-  std::vector<size_t> idxOffset;
-  for (const auto& list : indices) {
-    idxOffset.push_back(bin.size() - idxStart);
-    for (uint32_t i : list) {
-      if (small) putRaw(bin, uint16_t(i));
-      else putRaw(bin, i);
-    }
+  const size_t posBytes = vcount * 12, nrmBytes = vcount * 12;
+  out.small = vcount <= 65535;  // 65535 itself is the primitive restart value
+  const bool small = out.small;
+  const size_t idxStart = posBytes + nrmBytes;
+  std::vector<size_t>& idxOffset = out.idxOffset;
+  size_t idxBytes = 0;
+  for (size_t count : idxCount) {
+    idxOffset.push_back(idxBytes);
+    idxBytes += count * (small ? 2 : 4);
   }
-  const size_t idxBytes = bin.size() - idxStart;
-  pad4(bin, 0);
+  out.idxStart = idxStart;
+  out.binSize = round4(idxStart + idxBytes);
+  const size_t binSize = out.binSize;
 
   Json& d = out.doc;
   d["asset"] = {{"version", "2.0"}, {"generator", "Bricklayer"}};
   d["scene"] = 0;
   d["scenes"] = Json::array({{{"nodes", {0}}}});
   d["nodes"] = Json::array({{{"mesh", 0}, {"name", o.baseName}}});
-  d["buffers"] = Json::array({{{"byteLength", bin.size()}}});
+  d["buffers"] = Json::array({{{"byteLength", binSize}}});
   d["bufferViews"] = Json::array({
       {{"buffer", 0}, {"byteOffset", 0}, {"byteLength", posBytes}, {"byteStride", 12}, {"target", 34962}},
       {{"buffer", 0}, {"byteOffset", posBytes}, {"byteLength", nrmBytes}, {"byteStride", 12}, {"target", 34962}},
@@ -127,11 +112,11 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
                        {"max", {double(hi.x), double(hi.y), double(hi.z)}}});
   accessors.push_back({{"bufferView", 1}, {"componentType", 5126}, {"count", vcount}, {"type", "VEC3"}});
   Json prims = Json::array(), materials = Json::array();
-  for (size_t i = 0; i < indices.size(); ++i) {
+  for (size_t i = 0; i < colours.size(); ++i) {
     accessors.push_back({{"bufferView", 2},
                          {"byteOffset", idxOffset[i]},
                          {"componentType", small ? 5123 : 5125},
-                         {"count", indices[i].size()},
+                         {"count", idxCount[i]},
                          {"type", "SCALAR"}});
     prims.push_back({{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}},
                      {"indices", accessors.size() - 1},
@@ -153,6 +138,35 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
   d["materials"] = materials;
   d["meshes"] = Json::array({{{"name", o.baseName}, {"primitives", prims}}});
   return out;
+}
+
+// Appends the buffer (binSize bytes) to `out`, written in place.
+void writeBin(const PolyMesh& m, const Built& b, Bytes& out) {
+  static_assert(sizeof(glm::vec3) == 12, "a vec3 is the accessor's three floats");
+  detail::ByteWriter w(out, b.binSize);  // zero-filled: the padding at the end is 0
+  uint8_t* const indices = w.at() + b.idxStart;
+  w.bytes(b.pos.data(), b.pos.size() * 12);
+  w.bytes(b.nrm.data(), b.nrm.size() * 12);
+  // Each primitive's indices go to its own part, faces in order, as if appended to a list each.
+  std::vector<uint8_t*> at;
+  for (size_t off : b.idxOffset) at.push_back(indices + off);
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    uint8_t*& p = at[b.colours.ofFace[f]];
+    const uint32_t* vertexOf = b.cornerVertex.data() + m.faceStart[f];
+    detail::forEachFaceTriangle(m, f, [&](uint32_t x, uint32_t y, uint32_t z) {
+      for (uint32_t c : {x, y, z}) {
+        const uint32_t i = vertexOf[c];
+        if (b.small) {
+          const uint16_t s = uint16_t(i);
+          std::memcpy(p, &s, 2);
+          p += 2;
+        } else {
+          std::memcpy(p, &i, 4);
+          p += 4;
+        }
+      }
+    });
+  }
 }
 
 std::string base64(const Bytes& b) {
@@ -178,10 +192,6 @@ std::string base64(const Bytes& b) {
   return s;
 }
 
-void putU32(Bytes& b, uint32_t v) {
-  for (int i = 0; i < 4; ++i) b.push_back(uint8_t(v >> (8 * i)));
-}
-
 }  // namespace
 
 Result<std::vector<OutputFile>> writeGlb(const ExportInput& in, const ExportOptions& o) {
@@ -189,22 +199,24 @@ Result<std::vector<OutputFile>> writeGlb(const ExportInput& in, const ExportOpti
   Result<Built> b = build(in, o);
   if (!b.ok()) return R::fail(b.error());
   std::string json = b->doc.dump();
-  Bytes jb(json.begin(), json.end());
-  pad4(jb, ' ');
-  const size_t total = 12 + 8 + jb.size() + 8 + b->bin.size();
+  const size_t jsonBytes = round4(json.size());
+  const size_t total = 12 + 8 + jsonBytes + 8 + b->binSize;
   if (total > 0xffffffffu) return R::fail("export: model too large for a .glb");
   OutputFile file{o.baseName + ".glb", {}};
-  Bytes& out = file.bytes;
-  out.reserve(total);
-  putU32(out, 0x46546C67);  // "glTF"
-  putU32(out, 2);
-  putU32(out, uint32_t(total));
-  putU32(out, uint32_t(jb.size()));
-  putU32(out, 0x4E4F534A);  // "JSON"
-  out.insert(out.end(), jb.begin(), jb.end());
-  putU32(out, uint32_t(b->bin.size()));
-  putU32(out, 0x004E4942);  // "BIN\0"
-  out.insert(out.end(), b->bin.begin(), b->bin.end());
+  file.bytes.reserve(total);
+  {
+    detail::ByteWriter w(file.bytes, 20 + jsonBytes + 8);  // the buffer follows, written in place
+    w.put(uint32_t(0x46546C67));  // "glTF"
+    w.put(uint32_t(2));
+    w.put(uint32_t(total));
+    w.put(uint32_t(jsonBytes));
+    w.put(uint32_t(0x4E4F534A));  // "JSON"
+    w.bytes(json.data(), json.size());
+    w.fill(' ', jsonBytes - json.size());
+    w.put(uint32_t(b->binSize));
+    w.put(uint32_t(0x004E4942));  // "BIN\0"
+  }
+  writeBin(*in.mesh, *b, file.bytes);
   return detail::outputFiles(std::move(file));
 }
 
@@ -212,7 +224,9 @@ Result<std::vector<OutputFile>> writeGltf(const ExportInput& in, const ExportOpt
   using R = Result<std::vector<OutputFile>>;
   Result<Built> b = build(in, o);
   if (!b.ok()) return R::fail(b.error());
-  b->doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(b->bin);
+  Bytes bin;
+  writeBin(*in.mesh, *b, bin);
+  b->doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(bin);
   std::string json = b->doc.dump(1) + "\n";
   OutputFile file{o.baseName + ".gltf", Bytes(json.begin(), json.end())};
   return detail::outputFiles(std::move(file));
