@@ -17,6 +17,7 @@ namespace {
 
 struct Tri {
   glm::vec3 n, v[3];
+  uint32_t vertex[3];  // the mesh vertices of v
 };
 
 template <class Fn>
@@ -31,7 +32,8 @@ void forEachTriangle(const PolyMesh& m, const ExportOptions& o, Fn&& fn) {
       Tri tri;
       glm::dvec3 p[3];
       for (int k = 0; k < 3; ++k) {
-        p[k] = toFileAxes(m.positions[c[corner[k]]] * scale, up);
+        tri.vertex[k] = c[corner[k]];
+        p[k] = toFileAxes(m.positions[tri.vertex[k]] * scale, up);
         tri.v[k] = glm::vec3(p[k]);
       }
       tri.n = glm::vec3(detail::unitOr(glm::cross(p[1] - p[0], p[2] - p[0]), faceN));
@@ -207,21 +209,34 @@ Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const Expor
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r') c = '_';
   const size_t triCount = detail::triangleCount(*in.mesh);
   file.bytes.reserve(name.size() * 2 + 32 + triCount * 260);
+  // Each vertex's "x y z" is formatted once (a vertex is in about six triangles) and copied
+  // into its facets. The numbers are those forEachTriangle() gives, made the same way.
+  const PolyMesh& m = *in.mesh;
+  const double scale = fileUnitsPerCube(o, LengthUnit::Millimetre);
+  const UpAxis up = o.up.value_or(UpAxis::Z);
+  Bytes vertexText;
+  std::vector<size_t> textStart(m.vertexCount() + 1, 0);
+  {
+    vertexText.reserve(m.vertexCount() * 30);
+    detail::TextWriter text(vertexText);
+    for (size_t v = 0; v < m.vertexCount(); ++v) {
+      const glm::vec3 p(toFileAxes(m.positions[v] * scale, up));
+      text.room(3 * detail::kNumberChars + 2);
+      text << p.x << ' ' << p.y << ' ' << p.z;
+      textStart[v + 1] = text.size();
+    }
+  }
   {
     detail::TextWriter out(file.bytes);
     out.room(name.size() + 8);
     out << "solid " << name << '\n';
-    auto f3 = [&](const glm::vec3& v) { out << v.x << ' ' << v.y << ' ' << v.z; };
     constexpr size_t kFacetChars = 12 * detail::kNumberChars + 128;  // 12 numbers and the words
-    forEachTriangle(*in.mesh, o, [&](const Tri& t) {
+    forEachTriangle(m, o, [&](const Tri& t) {
       out.room(kFacetChars);
-      out << "  facet normal ";
-      f3(t.n);
-      out << "\n    outer loop\n";
-      for (const glm::vec3& v : t.v) {
-        out << "      vertex ";
-        f3(v);
-        out << '\n';
+      out << "  facet normal " << t.n.x << ' ' << t.n.y << ' ' << t.n.z << "\n    outer loop\n";
+      for (uint32_t v : t.vertex) {
+        const char* text = reinterpret_cast<const char*>(vertexText.data());
+        out << "      vertex " << std::string_view(text + textStart[v], textStart[v + 1] - textStart[v]) << '\n';
       }
       out << "    endloop\n  endfacet\n";
     });
