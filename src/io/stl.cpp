@@ -17,34 +17,29 @@ namespace {
 
 struct Tri {
   glm::vec3 n, v[3];
+  uint32_t vertex[3];  // the mesh vertices of v
 };
 
 template <class Fn>
 void forEachTriangle(const PolyMesh& m, const ExportOptions& o, Fn&& fn) {
   const double scale = fileUnitsPerCube(o, LengthUnit::Millimetre);
   const UpAxis up = o.up.value_or(UpAxis::Z);
-  std::vector<uint32_t> tris;
   for (size_t f = 0; f < m.faceCount(); ++f) {
-    detail::triangulateFace(m, f, tris);
     const uint32_t* c = m.faceCorners(f);
     glm::dvec3 faceN = toFileAxes(detail::faceUnitNormal(m, f), up);
-    for (size_t t = 0; t + 2 < tris.size(); t += 3) {
+    detail::forEachFaceTriangle(m, f, [&](uint32_t a, uint32_t b, uint32_t d) {
+      const uint32_t corner[3] = {a, b, d};
       Tri tri;
       glm::dvec3 p[3];
       for (int k = 0; k < 3; ++k) {
-        p[k] = toFileAxes(m.positions[c[tris[t + k]]] * scale, up);
+        tri.vertex[k] = c[corner[k]];
+        p[k] = toFileAxes(m.positions[tri.vertex[k]] * scale, up);
         tri.v[k] = glm::vec3(p[k]);
       }
       tri.n = glm::vec3(detail::unitOr(glm::cross(p[1] - p[0], p[2] - p[0]), faceN));
       fn(tri);
-    }
+    });
   }
-}
-
-void putF32(Bytes& out, float f) {
-  uint8_t b[4];
-  std::memcpy(b, &f, 4);  // STL is little-endian, as are all targets we build for
-  out.insert(out.end(), b, b + 4);
 }
 
 using R = Result<LoadedModel>;
@@ -188,21 +183,20 @@ Result<std::vector<OutputFile>> writeStlBinary(const ExportInput& in, const Expo
   const size_t triCount = detail::triangleCount(m);
   if (triCount > 0xffffffffu) return R::fail("export: too many triangles for STL");
   OutputFile file{o.baseName + ".stl", {}};
-  Bytes& b = file.bytes;
-  b.reserve(84 + triCount * 50);
+  // 80-byte header, the count, then 50 bytes per triangle: the size is known, so the bytes are
+  // allocated once and written in place.
+  detail::ByteWriter w(file.bytes, 84 + triCount * 50);
   std::string header = "Bricklayer STL " + o.baseName;
   header.resize(80, ' ');
-  b.insert(b.end(), header.begin(), header.end());
-  uint32_t n = uint32_t(triCount);
-  for (int i = 0; i < 4; ++i) b.push_back(uint8_t(n >> (8 * i)));
+  w.bytes(header.data(), header.size());
+  w.put(uint32_t(triCount));
+  static_assert(sizeof(glm::vec3) == 12, "a vec3 is STL's three floats");
   forEachTriangle(m, o, [&](const Tri& t) {
-    for (int k = 0; k < 3; ++k) putF32(b, t.n[k]);
-    for (const glm::vec3& v : t.v)
-      for (int k = 0; k < 3; ++k) putF32(b, v[k]);
-    b.push_back(0);
-    b.push_back(0);
+    w.put(t.n);
+    for (const glm::vec3& v : t.v) w.put(v);
+    w.put(uint16_t(0));  // attribute byte count
   });
-  return std::vector<OutputFile>{std::move(file)};
+  return detail::outputFiles(std::move(file));
 }
 
 Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const ExportOptions& o) {
@@ -213,24 +207,43 @@ Result<std::vector<OutputFile>> writeStlAscii(const ExportInput& in, const Expor
   std::string name = o.baseName.empty() ? std::string("model") : o.baseName;
   for (char& c : name)
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r') c = '_';
-  detail::TextOut out(file.bytes);
-  out << "solid " << name << '\n';
   const size_t triCount = detail::triangleCount(*in.mesh);
-  out.reserve(triCount * 260);
-  auto f3 = [&](const glm::vec3& v) { out << v.x << ' ' << v.y << ' ' << v.z; };
-  forEachTriangle(*in.mesh, o, [&](const Tri& t) {
-    out << "  facet normal ";
-    f3(t.n);
-    out << "\n    outer loop\n";
-    for (const glm::vec3& v : t.v) {
-      out << "      vertex ";
-      f3(v);
-      out << '\n';
+  file.bytes.reserve(name.size() * 2 + 32 + triCount * 260);
+  // Each vertex's "x y z" is formatted once (a vertex is in about six triangles) and copied
+  // into its facets. The numbers are those forEachTriangle() gives, made the same way.
+  const PolyMesh& m = *in.mesh;
+  const double scale = fileUnitsPerCube(o, LengthUnit::Millimetre);
+  const UpAxis up = o.up.value_or(UpAxis::Z);
+  Bytes vertexText;
+  std::vector<size_t> textStart(m.vertexCount() + 1, 0);
+  {
+    vertexText.reserve(m.vertexCount() * 30);
+    detail::TextWriter text(vertexText);
+    for (size_t v = 0; v < m.vertexCount(); ++v) {
+      const glm::vec3 p(toFileAxes(m.positions[v] * scale, up));
+      text.room(3 * detail::kNumberChars + 2);
+      text << p.x << ' ' << p.y << ' ' << p.z;
+      textStart[v + 1] = text.size();
     }
-    out << "    endloop\n  endfacet\n";
-  });
-  out << "endsolid " << name << '\n';
-  return std::vector<OutputFile>{std::move(file)};
+  }
+  {
+    detail::TextWriter out(file.bytes);
+    out.room(name.size() + 8);
+    out << "solid " << name << '\n';
+    constexpr size_t kFacetChars = 12 * detail::kNumberChars + 128;  // 12 numbers and the words
+    forEachTriangle(m, o, [&](const Tri& t) {
+      out.room(kFacetChars);
+      out << "  facet normal " << t.n.x << ' ' << t.n.y << ' ' << t.n.z << "\n    outer loop\n";
+      for (uint32_t v : t.vertex) {
+        const char* text = reinterpret_cast<const char*>(vertexText.data());
+        out << "      vertex " << std::string_view(text + textStart[v], textStart[v + 1] - textStart[v]) << '\n';
+      }
+      out << "    endloop\n  endfacet\n";
+    });
+    out.room(name.size() + 11);
+    out << "endsolid " << name << '\n';
+  }
+  return detail::outputFiles(std::move(file));
 }
 
 }  // namespace bl::io
