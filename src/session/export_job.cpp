@@ -16,7 +16,7 @@
 namespace bl {
 
 size_t ExportJob::outputFaces() const {
-  if (cubes) return cubes->size() * 6 * (size_t(1) << (2 * level));  // at most: every face in the shell
+  if (cubes) return (baseFaces ? baseFaces : cubes->size() * 6) * (size_t(1) << (2 * level));
   if (mesh) return mesh->faceCount() * (size_t(1) << (2 * subdiv));  // quads after the first step
   return 0;
 }

@@ -25,7 +25,10 @@ struct ExportJob {
   // Post-processing: this mesh (the model, or the selected faces) subdivided `subdiv` times.
   std::optional<PolyMesh> mesh;
   int subdiv = 0;
-  // How many faces the file will hold (for the choice between writing at once and a job).
+  // The faces of the level-0 surface when known (the editor's shell, for the whole model);
+  // 0: at most six per cube.
+  size_t baseFaces = 0;
+  // How many faces the file will hold, or a bound (for the choice between writing at once and a job).
   size_t outputFaces() const;
 };
 

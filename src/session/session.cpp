@@ -157,6 +157,8 @@ Result<ExportJob> Session::exportJob(const ExportRequest& request) const {
     job.level = request.subdiv < 0 ? editor.subdivLevel() : request.subdiv;
     job.cubes = request.selectionOnly ? selectedCubes() : editor.grid();
     if (request.selectionOnly && job.cubes->empty()) return R::fail(kNothingSelected);
+    // (A shell still being built is not finished for this: the bound will do.)
+    if (!request.selectionOnly && !editor.shellBuilding()) job.baseFaces = editor.shell().faceCount();
   } else {
     job.subdiv = std::max(request.subdiv, 0);
     if (request.selectionOnly) {

@@ -47,7 +47,7 @@ struct PlatformFiles {
 };
 
 // An export whose file holds at least this many faces is written in the background (where the
-// platform can): at level 3 that is a model of about 130 cubes. Smaller ones are written at once.
+// platform can): at level 3 a shell of about 800 faces. Smaller ones are written at once.
 inline constexpr size_t kBackgroundExportFaces = 50'000;
 
 // A finger that stays this close (UI points) to where it came down taps or presses; further, it

@@ -154,7 +154,7 @@ TEST_CASE("export job: progress moves forward through its stages and ends with t
   req.subdiv = 3;
   Result<ExportJob> job = s.exportJob(req);
   REQUIRE(job.ok());
-  CHECK(job->outputFaces() >= s.editor.grid().size() * 64);
+  CHECK(job->outputFaces() == s.editor.shell().faceCount() * 64);  // the file's faces at level 3
   std::vector<std::pair<std::string, double>> seen;
   REQUIRE(runExportJob(*job, [&](const std::string& stage, double f) { seen.emplace_back(stage, f); }).ok());
   REQUIRE(seen.size() >= 3);
