@@ -6,6 +6,7 @@ add_library(bl_ui STATIC
   imgui_host.cpp
   panels.cpp
   shortcuts.cpp
+  toolbars.cpp
   view_input.cpp
 )
 target_include_directories(bl_ui PUBLIC ${PROJECT_SOURCE_DIR}/src)

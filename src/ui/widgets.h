@@ -7,6 +7,11 @@
 
 namespace bl::ui {
 
+// The selection modes' command names and labels, by SelectMode, and the colour of an error.
+inline const char* const kModeNames[6] = {"none", "vertex", "edge", "face", "body", "all"};
+inline const char* const kModeLabels[6] = {"None", "Vertex", "Edge", "Face", "Body", "All"};
+inline const ImVec4 kErrorColor(1.0f, 0.32f, 0.28f, 1.0f);
+
 // Style colour pushed for the scope, when `on`.
 class ScopedColor {
  public:
