@@ -971,13 +971,24 @@ void EditorUi::backgroundExportOverlay() {
   const float pad = ImGui::GetStyle().WindowPadding.x, margin = 8.0f;
   const float bar = std::max(std::min(18.0f * ImGui::GetFontSize(), display.x - 2 * (margin + pad)), 60.0f);
   const float w = bar + 2 * pad;
-  const float x = std::clamp(viewRect_.x + 0.5f * (viewRect_.w - w), margin, std::max(margin, display.x - w - margin));
-  ImGui::SetNextWindowPos(ImVec2(x, viewRect_.y + viewRect_.h - margin), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  // Clear of the orientation gizmo in the view's bottom-left corner: beside it, or on a narrow
+  // view (a phone) above it.
+  constexpr float kGizmoRoom = 84.0f;
+  float x = std::clamp(viewRect_.x + 0.5f * (viewRect_.w - w), margin, std::max(margin, display.x - w - margin));
+  float bottom = viewRect_.y + viewRect_.h - margin;
+  if (x < viewRect_.x + kGizmoRoom) {
+    if (viewRect_.x + kGizmoRoom + w <= viewRect_.x + viewRect_.w - margin)
+      x = viewRect_.x + kGizmoRoom;
+    else
+      bottom -= kGizmoRoom;
+  }
+  ImGui::SetNextWindowPos(ImVec2(x, bottom), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowSize(ImVec2(w, 0.0f));  // the text wraps inside the bar's width; the height fits
   ImGui::Begin("##backgroundexport", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing);
   ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());
-  ImGui::Text("Exporting %s: %s ...", backgroundExport_.format.c_str(), backgroundExport_.stage.c_str());
+  ImGui::TextWrapped("Exporting %s: %s ...", backgroundExport_.format.c_str(), backgroundExport_.stage.c_str());
   ImGui::ProgressBar(float(backgroundExport_.fraction), ImVec2(bar, 0.0f));
   record("view.export_progress");
   if (ImGui::Button("Cancel")) cancelBackgroundExport();
