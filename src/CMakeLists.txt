@@ -18,6 +18,7 @@ add_library(bl_core STATIC
   core/edit/symmetry.cpp
   core/edit/commands.cpp
   core/edit/paint.cpp
+  core/edit/entities.cpp
 )
 target_include_directories(bl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 if(EMSCRIPTEN)

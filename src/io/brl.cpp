@@ -1,6 +1,9 @@
 // BRL, Bricklayer's own format (thesis 5.3, Figures 5.7 and 5.8).
 //   type 1: "cube x y z" + six faces (bottom, front, right, back, left, top), each
 //           "r g b a fF fE fV smooth": the keyword and 51 numbers, which may wrap over lines.
+//   type 1.1: type 1 with entity cubes: a cube line may end in "entity N", the id (1 or more) of
+//           the entity cube the cell belongs to. Readers that know type 1 only refuse the file at
+//           its type line instead of opening the entity cubes as unit cubes.
 //   type 2: "v x y z", "e a b" (0-based vertex ids), "f v0..vn-1 e0..en-1 r g b a smooth"
 //           where edge i joins vertex i and i+1.
 // The reader works on tokens, not lines; '#' starts a comment that runs to the end of the line.
@@ -87,6 +90,8 @@ class Lexer {
   bool hasPeek_ = false;
 };
 
+constexpr uint32_t kMaxEntityId = 0x7fffffff;
+
 std::string at(size_t line) { return "line " + std::to_string(line) + ": "; }
 
 // Reads the numbers after a keyword (until the next token that is not a number). Stores at
@@ -116,7 +121,7 @@ std::string unknownKeyword(const Token& t, const char* expected) {
   return at(t.line) + "unknown keyword " + detail::quoteToken(t.p, t.n) + " (expected " + expected + ")";
 }
 
-Result<LoadedModel> readType1(Lexer& lx) {
+Result<LoadedModel> readType1(Lexer& lx, bool entities) {
   CubeGrid grid;
   std::vector<double> vals;
   std::vector<Token> toks;
@@ -149,6 +154,16 @@ Result<LoadedModel> readType1(Lexer& lx) {
                                        std::to_string(CubeGrid::kCoordLimit) + "))");
     Cube cube;
     cube.cell = cell;
+    if (lx.peek().is("entity")) {
+      const Token ek = lx.next();
+      if (!entities) return Result<LoadedModel>::fail(at(ek.line) + "'entity' needs a file of type 1.1");
+      std::vector<double> id;
+      std::vector<Token> idTok;
+      double v = 0;
+      if (readNumbers(lx, id, idTok, 1) != 1 || (v = id[0]) < 1 || v != std::floor(v) || v > double(kMaxEntityId))
+        return Result<LoadedModel>::fail(at(ek.line) + "'entity' takes one whole number from 1 to " + std::to_string(kMaxEntityId));
+      cube.entity = uint32_t(v);
+    }
     for (int d = 0; d < kDirCount; ++d) {
       const size_t base = 3 + size_t(d) * 8;
       for (int i = 0; i < 7; ++i) {
@@ -177,6 +192,14 @@ Result<LoadedModel> readType1(Lexer& lx) {
                                        std::to_string(CubeGrid::kMaxCubes) + ")");
     grid.put(cube);
     lineOf.push_back(uint32_t(kw.line));
+  }
+  // An entity's box is what the shell works through when it draws it: bound it, so that two
+  // cells far apart with one id cannot make a box of billions of cells.
+  for (uint32_t id : grid.entityIds()) {
+    const glm::ivec3 n = grid.entityBox(id)->size();
+    if (double(n.x) * n.y * n.z > double(CubeGrid::kMaxCubes))
+      return Result<LoadedModel>::fail("entity " + std::to_string(id) + " spans " + std::to_string(n.x) + " x " + std::to_string(n.y) +
+                                       " x " + std::to_string(n.z) + " cells, more than " + std::to_string(CubeGrid::kMaxCubes));
   }
   LoadedModel m;
   m.cubes = std::move(grid);
@@ -312,6 +335,7 @@ const char* kHeader = "# BRL File Saved from Bricklayer\n";
 void appendCube(detail::TextOut& out, const Cube& c) {
   out << "cube " << c.cell.x << ' ' << c.cell.y << ' ' << c.cell.z;
   for (const FaceAttr& a : c.faces) appendFace(out, a);
+  if (c.entity) out << " entity " << c.entity;
   out << '\n';
 }
 
@@ -327,9 +351,9 @@ Result<LoadedModel> readBrl(const Bytes& bytes) {
   std::vector<double> vals;
   std::vector<Token> toks;
   size_t count = readNumbers(lx, vals, toks, 1);
-  if (count != 1 || (vals[0] != 1.0 && vals[0] != 2.0))
-    return Result<LoadedModel>::fail(at(t.line) + "expected 'type 1' or 'type 2'");
-  return vals[0] == 1.0 ? readType1(lx) : readType2(lx);
+  if (count != 1 || (vals[0] != 1.0 && vals[0] != 1.1 && vals[0] != 2.0))
+    return Result<LoadedModel>::fail(at(t.line) + "expected 'type 1', 'type 1.1' or 'type 2'");
+  return vals[0] == 2.0 ? readType2(lx) : readType1(lx, vals[0] == 1.1);
 }
 
 Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOptions& o) {
@@ -338,8 +362,8 @@ Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOpti
   detail::TextOut out(file.bytes);
   out << kHeader;
   if (in.cubes) {
-    // Type 1: cells are integers, so the scale does not apply.
-    out << "type 1\n";
+    // Type 1: cells are integers, so the scale does not apply. Entity cubes need type 1.1.
+    out << (in.cubes->hasEntities() ? "type 1.1\n" : "type 1\n");
     std::vector<const Cube*> cubes;
     cubes.reserve(in.cubes->size());
     for (const Cube& c : in.cubes->cubes()) cubes.push_back(&c);
@@ -393,7 +417,7 @@ void BrlCubeWriter::begin(const CubeGrid& grid) {
   ++pass_;
   out_.clear();
   detail::TextOut out(out_);
-  out << kHeader << "type 1\n";
+  out << kHeader << (grid.hasEntities() ? "type 1.1\n" : "type 1\n");
 }
 
 bool BrlCubeWriter::step(double budgetMs, size_t maxBytes) {

@@ -583,6 +583,12 @@ void EditorUi::menuBar() {
       mirrorMenu("edit.mirror_");
       ImGui::EndMenu();
     }
+    const bool entityOpen = ImGui::BeginMenu("Entity cube", modelling && hasSelection);
+    record("edit.entity");
+    if (entityOpen) {
+      entityCubeItems("edit.entity_");
+      ImGui::EndMenu();
+    }
     ImGui::Separator();
     if (ImGui::MenuItem("Select all", shortcut("selectAll"))) run({{"op", "selectAll"}});
     record("edit.select_all");
@@ -705,6 +711,29 @@ bool EditorUi::selectedCellRange(int axis, int& lo, int& hi) const {
 // The items of a Mirror menu (Edit menu and the view's context menu): about the selection's
 // own sides (the copy attaches), the world planes, or a typed coordinate. The plane under the
 // pointer is drawn in the view while the menu is open.
+void EditorUi::entityCubeItems(const std::string& idPrefix) {
+  const bool modelling = editor().phase() == Phase::Modelling, hasSelection = !editor().selection().empty();
+  const FingerSpacing spacing(fingerSized());
+  if (ImGui::MenuItem("Merge into one cube", nullptr, false, modelling && hasSelection)) run({{"op", "mergeCubes"}});
+  record((idPrefix + "merge").c_str());
+  tip("mergeCubes");
+  if (ImGui::MenuItem("Split into unit cubes", nullptr, false, modelling && hasSelection)) run({{"op", "splitCube"}});
+  record((idPrefix + "split").c_str());
+  tip("splitCube");
+  ImGui::Separator();
+  ImGui::TextDisabled("Scale of Cube (at the far side)");
+  const char* axes[3] = {"x", "y", "z"};
+  const char* upper[3] = {"X", "Y", "Z"};
+  for (int axis = 0; axis < 3; ++axis)
+    for (int by : {1, -1}) {
+      const std::string label = std::string(by > 0 ? "Grow " : "Shrink ") + upper[axis] + (by > 0 ? "  (+1)" : "  (-1)");
+      if (ImGui::MenuItem(label.c_str(), nullptr, false, modelling && hasSelection))
+        run({{"op", "scaleCube"}, {"axis", axes[axis]}, {"by", by}});
+      record((idPrefix + (by > 0 ? "grow_" : "shrink_") + axes[axis]).c_str());
+      tip("scaleCube");
+    }
+}
+
 void EditorUi::mirrorMenu(const std::string& idPrefix) {
   const char* axes[3] = {"x", "y", "z"};
   const char* upper[3] = {"X", "Y", "Z"};

@@ -211,6 +211,10 @@ class EditorUi {
   void viewWindow();
   void contextMenu();
   void mirrorMenu(const std::string& idPrefix);
+  // Merge, Split and Scale of Cube (entity cubes), as menu items: the Edit menu, the context menu
+  // and the toolbar's Entity list.
+  void entityCubeItems(const std::string& idPrefix);
+  void entityDropdown();
   void drawMirrorPreview();
   // Symmetry mode: the toolbar's list (and Edit > Symmetry), and the planes the view draws.
   void symmetryDropdown(bool compact);
@@ -292,7 +296,7 @@ class EditorUi {
   bool undoInToolbar_ = false;  // the menu bar has no room for Undo and Redo
   float pixelScale_ = 1.0f;
   float toolbarBottom_ = 60.0f, statusHeight_ = 26.0f;
-  float toolbarGroupWidth_[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  float toolbarGroupWidth_[12] = {};
 
   // Mirror: the plane under the pointer in a Mirror menu (this frame, and shown from last frame)
   struct MirrorPreview {

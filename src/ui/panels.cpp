@@ -616,6 +616,12 @@ void EditorUi::contextMenu() {
     mirrorMenu("context.mirror_");
     ImGui::EndMenu();
   }
+  const bool entityOpen = ImGui::BeginMenu("Entity cube", modelling && hasSelection);
+  record("context.entity");
+  if (entityOpen) {
+    entityCubeItems("context.entity_");
+    ImGui::EndMenu();
+  }
   ImGui::Separator();
   if (ImGui::MenuItem("Select all", shortcut("selectAll"))) run({{"op", "selectAll"}});
   if (ImGui::MenuItem("Select none", shortcut("selectNone"))) run({{"op", "selectNone"}});

@@ -19,6 +19,24 @@ namespace bl::ui {
 
 // The toolbar's Symmetry button (red while on; the view's corner and the status bar name the
 // planes): its list holds symmetryControls.
+// Entity cubes: Merge, Split, Scale of Cube in a list under the button.
+void EditorUi::entityDropdown() {
+  const char* popup = "##entitymenu";
+  ImVec2 below;
+  {
+    ScopedDisabled disabled(editor().phase() != Phase::Modelling);
+    if (dropdownButton("Entity##entity", ImGui::IsPopupOpen(popup))) ImGui::OpenPopup(popup);
+    below = ImVec2(ImGui::GetItemRectMin().x, ImGui::GetItemRectMax().y + 2.0f);
+  }
+  record("toolbar.entity");
+  tipText("Entity cubes: merge selected cubes that fill a box into one big cube, split it, scale it by whole cubes");
+  ImGui::SetNextWindowPos(below, ImGuiCond_Appearing);
+  if (ImGui::BeginPopup(popup)) {
+    entityCubeItems("entity.");
+    ImGui::EndPopup();
+  }
+}
+
 void EditorUi::symmetryDropdown(bool compact) {
   const bool modelling = editor().phase() == Phase::Modelling;
   const char* popup = "##symmetrymenu";
@@ -249,8 +267,10 @@ void EditorUi::toolbars() {
       markTool();
     });
     if (undoInToolbar_) group([&] { undoRedoButtons(); });
-    // Where the row has no room for it (a phone upright), Edit > Symmetry holds the same list.
+    // Where the row has no room for them (a phone upright), Edit > Symmetry and Edit > Entity cube
+    // hold the same lists.
     group([&] { symmetryDropdown(true); }, true);
+    group([&] { entityDropdown(); }, true);
   } else {
     group([&] {
       ImGui::TextUnformatted("Add cube");
@@ -270,6 +290,8 @@ void EditorUi::toolbars() {
       buildButtons();
       ImGui::SameLine(0, 6);
       symmetryDropdown(false);
+      ImGui::SameLine(0, 6);
+      entityDropdown();
     });
     group([&] { paintToolButtons(); });
     // Undo / Redo, on a touch screen (no Ctrl+Z there; a two-finger tap undoes too).

@@ -10,6 +10,7 @@
 #include <imgui.h>
 #include <imgui_internal.h>  // closing the long press's menu when the finger drags on
 
+#include "core/edit/entities.h"
 #include "core/edit/paint.h"
 #include "core/shell/shell.h"
 #include "ui/editor_ui.h"
@@ -91,26 +92,52 @@ EditorUi::PickTarget EditorUi::pick(glm::vec2 viewPixel) {
   if (mainView_.modelling()) {
     const uint32_t slot = mainView_.baseSlotOf(f);
     if (slot >= editor().shell().faceSlotCount() || !editor().shell().faceAlive(slot)) return target;
-    const Shell::FaceSource src = editor().shell().faceSource(slot);
+    const Shell& shell = editor().shell();
+    const Shell::FaceSource src = shell.faceSource(slot);
     target.cell = src.cell;
     target.dir = src.dir;
+    const uint32_t entity = shell.faceEntity(slot);
+    if (entity) {
+      // An entity cube's rectangle: the unit cell under the pointer is where the flat rectangle
+      // behind the rounded surface meets the ray (clamped to the rectangle), so that a click adds
+      // or paints at the unit the user points at.
+      const int axis = dirNormal(target.dir).x ? 0 : dirNormal(target.dir).y ? 1 : 2;
+      const glm::ivec3 span = shell.faceSpan(slot);
+      const float plane = float(src.cell[axis] + (dirNormal(target.dir)[axis] > 0 ? 1 : 0));
+      const float t = std::abs(dir[axis]) > 1e-6f ? (plane - origin[axis]) / dir[axis] : 0.0f;
+      const glm::vec3 onPlane = t > 0 ? origin + dir * t : hit->point;
+      for (int a = 0; a < 3; ++a)
+        if (a != axis) target.cell[a] = std::clamp(int(std::floor(onPlane[a])), src.cell[a], src.cell[a] + span[a] - 1);
+    }
     switch (mode) {
       case SelectMode::Face:
-        target.select = {{"faces", Json::array({Json::array({target.cell.x, target.cell.y, target.cell.z, dirName(target.dir)})})}};
+        // A rectangle is selected by its anchor (the select command would map any of its units there).
+        target.select = {{"faces", Json::array({Json::array({src.cell.x, src.cell.y, src.cell.z, dirName(target.dir)})})}};
         target.highlight.faces = mainView_.facesOfSlot(slot);
         break;
       case SelectMode::Body:
       case SelectMode::All:
+        if (entity) {
+          // An entity cube is one body: all its cells.
+          Json cells = Json::array();
+          for (const glm::ivec3& c : entityCells(editor().grid(), entity)) cells.push_back(cellJson(c));
+          target.select = {{"cubes", cells}};
+          for (uint32_t s = 0; s < shell.faceSlotCount(); ++s)
+            if (shell.faceAlive(s) && shell.faceEntity(s) == entity) {
+              const std::vector<uint32_t> some = mainView_.facesOfSlot(s);
+              target.highlight.faces.insert(target.highlight.faces.end(), some.begin(), some.end());
+            }
+          break;
+        }
         target.select = {{"cubes", Json::array({cellJson(target.cell)})}};
         target.highlight.faces = displayFacesOfCell(target.cell);
         break;
       case SelectMode::Vertex: {
-        // The corner of the cube face nearest to the pointer on screen.
-        const auto& offsets = faceCornerOffsets(target.dir);
+        // The corner of the cube face (or entity rectangle) nearest to the pointer on screen.
         float best = INFINITY;
         glm::ivec3 bestPoint{0};
-        for (const glm::ivec3& o : offsets) {
-          const glm::ivec3 p = target.cell + o;
+        for (uint32_t v : shell.faceVerts(slot)) {
+          const glm::ivec3 p = shell.vertexPoint(v);
           const float d = glm::length(screen(glm::vec3(p)) - viewPixel);
           if (d < best) best = d, bestPoint = p;
         }

@@ -161,6 +161,7 @@ TEST_CASE("bad BRL files are rejected with the line of the problem", "[io][brl]"
   const std::string head = "# BRL\ntype 1\n";
   const std::string good = cubeLine(0, 0, 0);
   CHECK(readError("") == "line 1: empty file (expected 'type 1' or 'type 2')");
+  CHECK(readError("type 1.2\n") == "line 1: expected 'type 1', 'type 1.1' or 'type 2'");
   CHECK_ERR(readError, "type 3\n", "line 1:");
   CHECK_ERR(readError, "cube 0 0 0\n", "line 1:");
   CHECK_ERR(readError, "\n\ntype\n", "line 3:");
@@ -425,4 +426,38 @@ TEST_CASE("the autosave's BRL writer: a slice at a time, unchanged lines reused,
       grid.put(c);
     }
   }
+}
+
+TEST_CASE("entity cubes round-trip as type 1.1; type 1 readers' files and refusals stay as they were", "[io][brl][entity]") {
+  CubeGrid g = test::gridOf({{5, 0, 0}}, Preset::Sphere);
+  for (int x = 0; x < 2; ++x)
+    for (int z = 0; z < 3; ++z) {
+      Cube c = test::cubeWith({x, 0, z}, Preset::Sphere);
+      c.entity = 4;
+      g.put(c);
+    }
+  auto f1 = write(&io::writeBrl, nullptr, &g);
+  const std::string text(f1[0].bytes.begin(), f1[0].bytes.end());
+  CHECK(text.find("type 1.1\n") != std::string::npos);
+  CHECK(std::count(text.begin(), text.end(), '\n') == 2 + 7);
+  CHECK(text.find(" entity 4\n") != std::string::npos);
+  auto r = io::readBrl(f1[0].bytes);
+  REQUIRE(r.ok());
+  REQUIRE(r->cubes->sameModel(g));
+  CHECK(r->cubes->entityIds() == std::vector<uint32_t>{4});
+  REQUIRE(write(&io::writeBrl, nullptr, &*r->cubes)[0].bytes == f1[0].bytes);
+  // Without entities the file is type 1, as before.
+  CubeGrid plain = test::gridOf({{0, 0, 0}});
+  const auto f2 = write(&io::writeBrl, nullptr, &plain);
+  CHECK(std::string(f2[0].bytes.begin(), f2[0].bytes.end()).find("type 1\n") != std::string::npos);
+  // The mistakes a hand-written file can make.
+  const std::string line = cubeLine(0, 0, 0);
+  auto inEntity2 = [](const std::string& cube) { return cube.substr(0, cube.size() - 1) + " entity 2\n"; };
+  const std::string withEntity = inEntity2(line);
+  CHECK(readError("type 1\n" + withEntity) == "line 2: 'entity' needs a file of type 1.1");
+  CHECK_ERR(readError, "type 1.1\n" + line.substr(0, line.size() - 1) + " entity 0\n", "line 2: 'entity' takes one whole number");
+  CHECK_ERR(readError, "type 1.1\n" + line.substr(0, line.size() - 1) + " entity 2.5\n", "line 2: 'entity' takes one whole number");
+  CHECK_ERR(readError, "type 1.1\n" + line.substr(0, line.size() - 1) + " entity\n", "line 2: 'entity' takes one whole number");
+  // Two cells far apart with one id would make a box of 10^15 cells.
+  CHECK_ERR(readError, "type 1.1\n" + withEntity + inEntity2(cubeLine(200000, 200000, 200000)), "entity 2 spans");
 }

@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/edit/entities.h"
 #include "core/edit/paint.h"
 #include "core/mesh/mesh_ops.h"
 #include "core/subdiv/live_surface.h"
@@ -286,7 +287,20 @@ Json extrude(CommandContext& c, const Json& a) {
   bool fromSelection = !a.contains("faces");
   if (fromSelection) {
     // Selected faces, and every open face of the selected cubes (Body mode grows them).
-    std::set<uint64_t> chosen(c.sel().faces.begin(), c.sel().faces.end());
+    std::set<uint64_t> chosen;
+    // A selected rectangle of an entity cube extrudes as a whole: a cube against each of its units.
+    const Shell& shell = c.editor().shell();
+    for (uint64_t f : c.sel().faces) {
+      const uint32_t slot = shell.faceSlot(faceSelCell(f), faceSelDir(f));
+      if (slot == Shell::kNone || !shell.faceEntity(slot)) {
+        chosen.insert(f);
+        continue;
+      }
+      const glm::ivec3 anchor = shell.faceSource(slot).cell, span = shell.faceSpan(slot);
+      for (int z = 0; z < span.z; ++z)
+        for (int y = 0; y < span.y; ++y)
+          for (int x = 0; x < span.x; ++x) chosen.insert(faceSelKey(anchor + glm::ivec3(x, y, z), faceSelDir(f)));
+    }
     for (CellKey k : c.sel().cubes)
       for (int d = 0; d < kDirCount; ++d) {
         glm::ivec3 cell = CubeGrid::cellOf(k);
@@ -369,9 +383,19 @@ Json relocate(CommandContext& c, const std::vector<glm::ivec3>& sources, const s
   };
   if (!keepSources)
     for (const glm::ivec3& s : sources) change(s).after = std::nullopt;
+  // Entity cubes go along whole: a copy is a new entity; cells moved without the rest of their
+  // entity become unit cubes.
+  std::map<uint32_t, uint32_t> entityAfter;
+  uint32_t nextId = c.grid().freeEntityId();
+  for (uint32_t id : entitiesOf(c.grid(), sources)) {
+    const std::vector<glm::ivec3> cells = entityCells(c.grid(), id);
+    const bool whole = std::all_of(cells.begin(), cells.end(), [&](const glm::ivec3& e) { return sourceKeys.count(CubeGrid::key(e)) > 0; });
+    entityAfter[id] = !whole ? 0 : keepSources ? nextId++ : id;
+  }
   std::set<CellKey> targetKeys;
   for (const glm::ivec3& s : sources) {
     Cube moved = mapping(*c.grid().find(s));
+    if (moved.entity) moved.entity = entityAfter[moved.entity];
     c.checkCell(moved.cell);
     CellKey k = CubeGrid::key(moved.cell);
     bool freed = !keepSources && sourceKeys.count(k);
@@ -665,6 +689,67 @@ Json enterPostProcessing(CommandContext& c, const Json& a) {
                               nFaces(c.post().faceCount())}};
 }
 
+// ---- entity cubes ----
+
+Json mergeCubes(CommandContext& c, const Json& a) {
+  c.requireModelling("Merge");
+  const std::vector<glm::ivec3> cells = cellsArgOrSelection(c, a, "Merge");
+  Result<std::vector<CubeChange>> changes = mergeChanges(c.grid(), cells);
+  if (!changes.ok()) fail(changes.error());
+  const size_t n = changes->size();
+  const uint32_t id = changes->front().after->entity;
+  c.commit(std::move(*changes), "Merge cubes");
+  const glm::ivec3 size = c.grid().entityBox(id)->size();
+  return Json{{"ok", true},
+              {"cubes", n},
+              {"entity", id},
+              {"size", Json::array({size.x, size.y, size.z})},
+              {"message", "Merged " + nCubes(n) + " into one " + std::to_string(size.x) + " x " + std::to_string(size.y) + " x " +
+                              std::to_string(size.z) + " entity cube"}};
+}
+
+Json splitCube(CommandContext& c, const Json& a) {
+  c.requireModelling("Split");
+  const std::vector<glm::ivec3> cells = cellsArgOrSelection(c, a, "Split");
+  const size_t entities = entitiesOf(c.grid(), cells).size();
+  Result<std::vector<CubeChange>> changes = splitChanges(c.grid(), cells);
+  if (!changes.ok()) fail(changes.error());
+  const size_t n = changes->size();
+  c.commit(std::move(*changes), "Split cube");
+  return Json{{"ok", true},
+              {"cubes", n},
+              {"message", "Split " + count(entities, "entity cube", "entity cubes") + " into " + nCubes(n)}};
+}
+
+Json scaleCube(CommandContext& c, const Json& a) {
+  c.requireModelling("Scale of Cube");
+  const std::string axisName = text(a, "axis");
+  auto axis = axisFromName(axisName);
+  if (!axis) fail("axis must be x, y or z");
+  const int by = integer(a, "by");
+  if (by == 0 || std::abs(by) > 1000) fail("by must be a whole number of cubes, -1000..1000 and not 0");
+  const std::string side = text(a, "side", std::string("+"));
+  if (side != "+" && side != "-") fail("side must be \"+\" (grow or shrink at the far side) or \"-\" (the near side)");
+  const std::vector<glm::ivec3> cells = cellsArgOrSelection(c, a, "Scale of Cube");
+  const std::vector<uint32_t> ids = entitiesOf(c.grid(), cells);
+  Result<std::vector<CubeChange>> changes = scaleChanges(c.grid(), cells, *axis, by, side == "+");
+  if (!changes.ok()) fail(changes.error());
+  const uint32_t id = ids.front();
+  const bool grows = by > 0;
+  // The selection follows the entity: all its cells once it has grown or shrunk.
+  c.commit(std::move(*changes), "Scale of Cube");
+  Selection& sel = c.sel();
+  sel.faces.clear();
+  sel.cubes.clear();
+  for (const glm::ivec3& cell : entityCells(c.grid(), id)) sel.cubes.insert(CubeGrid::key(cell));
+  c.selectionChanged();
+  const glm::ivec3 size = c.grid().entityBox(id)->size();
+  return Json{{"ok", true},
+              {"size", Json::array({size.x, size.y, size.z})},
+              {"message", std::string(grows ? "Grew" : "Shrank") + " the entity cube along " + axisName + " to " + std::to_string(size.x) +
+                              " x " + std::to_string(size.y) + " x " + std::to_string(size.z)}};
+}
+
 // ---- post-processing ----
 
 std::vector<uint32_t> requirePostVertices(CommandContext& c, const char* what) {
@@ -815,6 +900,12 @@ Json select(CommandContext& c, const Json& a) {
       int dir = parseDir(j[3]);
       if (!c.grid().occupied(cell)) fail("no cube at " + cellText(cell));
       if (c.grid().occupied(cell + dirNormal(dir))) fail("the " + std::string(dirName(dir)) + " face of " + cellText(cell) + " is inside the model");
+      // A unit face inside an entity cube's rectangle selects the rectangle, known by its anchor.
+      if (c.grid().find(cell)->entity) {
+        const Shell& shell = c.editor().shell();
+        const uint32_t slot = shell.faceSlot(cell, dir);
+        if (slot != Shell::kNone) cell = shell.faceSource(slot).cell;
+      }
       picked.faces.insert(faceSelKey(cell, dir));
     }
     for (const Json& j : list("cubes")) {
@@ -911,6 +1002,9 @@ const std::vector<Entry>& registry() {
       {{"delete", "Delete", "Delete the selected cubes", "Delete", true, "cubes=selection: [[x, y, z], ...] (from the selection, the cubes of selected faces too)"}, deleteCubes},
       {{"move", "Move", "Move the selected cubes by the distance", "", true, "direction \"+x\"|\"-x\"|\"+y\"|\"-y\"|\"+z\"|\"-z\"; distance=1 (cubes); cubes=selection: [[x, y, z], ...]"}, moveCubes},
       {{"mirror", "Mirror", "Copy the selected cubes mirrored: about their own side (attached), the world plane or a coordinate", "", true, "axis=\"x\" (\"x\"|\"y\"|\"z\"); side=\"+\" (the far face of the cubes' bounding box on that axis, so the copy attaches) or \"-\" (the near face), or plane N instead of side (the plane axis = N; 0: the world plane); cubes=selection: [[x, y, z], ...]"}, mirrorCubes},
+      {{"mergeCubes", "Merge", "Merge the selected cubes, which must fill a box, into one entity cube that rounds as one big cube", "", true, "cubes=selection: [[x, y, z], ...] (unit cubes filling their bounding box, at least two; every side takes the attributes of that side of the box's minimum cube)"}, mergeCubes},
+      {{"splitCube", "Split", "Split the selected entity cubes back into unit cubes", "", true, "cubes=selection: [[x, y, z], ...] (any cell of each entity cube to split)"}, splitCube},
+      {{"scaleCube", "Scale of Cube", "Grow or shrink the selected entity cube by whole cubes along an axis", "", true, "axis \"x\"|\"y\"|\"z\"; by (whole cubes, negative shrinks); side=\"+\" (at the far side of the box on that axis) or \"-\" (the near side); cubes=selection: [[x, y, z], ...] (a cell of one whole entity cube)"}, scaleCube},
       {{"setFaces", "Set faces", "Change colour, shape or smooth flag of the selected faces or cubes", "", true, "any of color [r, g, b] or [r, g, b, a] (0..1), preset \"block\"|\"sphere\"|\"octahedron\", factors {\"face\", \"edge\", \"vertex\"} (0..1), smooth true|false; faces=selection: [[x, y, z, dir], ...], or dir (that face of each selected cube); from the selection, every face of selected cubes"}, setFaces},
       {{"paint", "Paint", "Paint brush: drag over faces to give them the current colour (a stroke is one undo step)", "", true, "faces [[x, y, z, dir], ...]; color=the current colour (setNewCube's) [r, g, b] or [r, g, b, a]; continue=false (true: join the stroke the last paint began, one undo step, if nothing else changed the model since)"}, paint},
       {{"fill", "Fill", "Fill: colour the face and every face joined to it across edges that has the same colour", "", true, "face [x, y, z, dir]; color=the current colour"}, fill},

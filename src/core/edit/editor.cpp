@@ -1,5 +1,7 @@
 #include "core/edit/editor.h"
 
+#include "core/edit/entities.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -73,6 +75,7 @@ Result<size_t> Editor::commitCubeChanges(std::vector<CubeChange> changes, const 
     changes = std::move(withMirrors->changes);
     mirrorCount = withMirrors->mirrored;
   }
+  spreadEntitySides(changes, grid_);
   if (changes.empty()) return size_t(0);
   applyCubeChanges(changes, true);
   // The edit and its mirror images are one step; the label says so ("Undo: Add cube (mirrored)").
@@ -283,7 +286,8 @@ bool Editor::stepSurface(double budgetMs) const {
 Json Editor::stats() const {
   MeshStats s = phase_ == Phase::Modelling ? surface().stats() : analyze(displayMesh());
   Json j;
-  j["cubes"] = phase_ == Phase::Modelling ? grid_.size() : 0;
+  j["cubes"] = phase_ == Phase::Modelling ? grid_.size() : 0;  // unit cells, entity cubes' too
+  j["entityCubes"] = phase_ == Phase::Modelling ? grid_.entityIds().size() : 0;
   j["vertices"] = s.vertices;
   j["edges"] = s.edges;
   j["faces"] = s.faces;

@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -15,7 +16,11 @@ namespace bl {
 struct Cube {
   glm::ivec3 cell{0};
   std::array<FaceAttr, kDirCount> faces{};
-  bool operator==(const Cube& o) const { return cell == o.cell && faces == o.faces; }
+  // 0: a unit cube. Otherwise the id of the entity cube this cell belongs to (thesis 6.2.3): the
+  // cells with one id form one box that the shell draws and subdivides as one big cube, and
+  // every cell of it keeps the box's side attributes in its faces (see Editor::commitCubeChanges).
+  uint32_t entity = 0;
+  bool operator==(const Cube& o) const { return cell == o.cell && faces == o.faces && entity == o.entity; }
   bool operator!=(const Cube& o) const { return !(*this == o); }
 };
 
@@ -54,9 +59,37 @@ class CubeGrid {
   // Same cubes with the same attributes, regardless of storage order.
   bool sameModel(const CubeGrid& other) const;
 
+  // ---- entity cubes ----
+  // The box of an entity's cells: cells lo..hi inclusive (the bounding box of the cells that
+  // carry its id; cells deleted inside it leave holes, see Shell).
+  struct EntityBox {
+    glm::ivec3 lo{0}, hi{0};
+    size_t cells = 0;
+    glm::ivec3 size() const { return hi - lo + glm::ivec3(1); }
+  };
+  bool hasEntities() const { return !entities_.empty(); }
+  // The ids in use, ascending.
+  std::vector<uint32_t> entityIds() const;
+  // The box of entity id, or nullptr if no cell carries it.
+  const EntityBox* entityBox(uint32_t id) const;
+  // An id no cell carries.
+  uint32_t freeEntityId() const;
+  // Whether the entity's cells fill its box (no holes).
+  bool entityIsSolid(uint32_t id) const;
+
  private:
+  void entityCellAdded(uint32_t id, const glm::ivec3& cell);
+  void entityCellRemoved(uint32_t id, const glm::ivec3& cell);
+
   std::vector<Cube> cubes_;
   FlatMap64 index_;  // cell key -> index in cubes_
+  // Entity id -> its box. A removed cell on the box's border makes the box stale until it is
+  // asked for again (found from the cells then).
+  struct EntityEntry {
+    EntityBox box;
+    bool stale = false;
+  };
+  mutable std::map<uint32_t, EntityEntry> entities_;
 };
 
 }  // namespace bl

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <numeric>
+#include <set>
+#include <unordered_map>
 #include <unordered_set>
 
 #include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "core/stopwatch.h"
 
@@ -231,6 +235,9 @@ void Shell::beginRebuild(const CubeGrid& grid) {
   vertexKeys_.clear();
   cornerOfEdge_.clear();
   changed_.clear();
+  entityUnitFaces_.clear();
+  entityFaces_.clear();
+  entityBoxes_.clear();
   faceSlotOf_.reserve(grid.size() * 2);
   vertexSlotOf_.reserve(grid.size() * 2);
   cornerOfEdge_.reserve(grid.size() * 8);
@@ -249,11 +256,14 @@ bool Shell::continueRebuild(const CubeGrid& grid, double budgetMs) {
     const size_t end = std::min(cubes.size(), rebuildNext_ + kCubesPerCheck);
     for (; rebuildNext_ < end; ++rebuildNext_) {
       const Cube& c = cubes[rebuildNext_];
+      if (c.entity) continue;  // entity cubes below, a rectangle per block of a side
       for (int d = 0; d < kDirCount; ++d)
         if (!occupied(c.cell + dirNormal(d))) addFace(occupied, c.cell, d);
     }
     if (rebuildNext_ < cubes.size() && clock.elapsedMs() >= budgetMs) return false;
   }
+  for (uint32_t id : grid.entityIds()) addEntityFaces(occupied, id, entityRects(grid, occupied, id));
+  for (uint32_t id : grid.entityIds()) entityBoxes_[id] = *grid.entityBox(id);
   rebuildOccupancy_.reset();
   for (uint32_t s = 0; s < faces_.size(); ++s)
     if (faces_[s].dir >= 0) changed_.push_back(s);
@@ -272,8 +282,11 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
   // A face that still exists with the same corners keeps its slot, so that what is built on
   // the shell (the live subdivision, the GPU buffers) redoes only what really changed.
   std::unordered_set<CellKey> cells, edited;
+  glm::ivec3 changedLo(INT32_MAX), changedHi(INT32_MIN);
   for (const glm::ivec3& c : changedCells) {
     edited.insert(CubeGrid::key(c));
+    changedLo = glm::min(changedLo, c);
+    changedHi = glm::max(changedHi, c);
     for (int dz = -2; dz <= 2; ++dz)
       for (int dy = -2; dy <= 2; ++dy)
         for (int dx = -2; dx <= 2; ++dx) {
@@ -282,19 +295,42 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
         }
   }
   changed_.clear();
+  const Occupancy occupied(grid, false);
+  // Entity cubes whose box (as it was, or as it is now) lies within two cells of a change: their
+  // cuts or their corners' fans may have changed, so their rectangles are worked out again.
+  std::set<uint32_t> entities;
+  auto near = [&](uint32_t id, const CubeGrid::EntityBox& b) {
+    const glm::ivec3 lo = b.lo - glm::ivec3(2), hi = b.hi + glm::ivec3(2);
+    if (glm::any(glm::lessThan(changedHi, lo)) || glm::any(glm::greaterThan(changedLo, hi))) return;
+    for (const glm::ivec3& c : changedCells)
+      if (glm::all(glm::greaterThanEqual(c, lo)) && glm::all(glm::lessThanEqual(c, hi))) {
+        entities.insert(id);
+        return;
+      }
+  };
+  if (!changedCells.empty()) {
+    for (const auto& [id, box] : entityBoxes_) near(id, box);
+    for (uint32_t id : grid.entityIds()) near(id, *grid.entityBox(id));
+  }
+  std::map<uint32_t, std::vector<Rect>> entityRedo;
+  for (uint32_t id : entities) {
+    std::vector<Rect> rects = grid.entityBox(id) ? entityRects(grid, occupied, id) : std::vector<Rect>();
+    dropStaleEntityFaces(occupied, id, rects, &edited);
+    entityRedo[id] = std::move(rects);
+  }
   struct Redo {
     glm::ivec3 cell;
     int dir;
   };
   std::vector<Redo> toAdd;
-  const Occupancy occupied(grid, false);
   for (CellKey k : cells) {
     const glm::ivec3 cell = CubeGrid::cellOf(k);
-    const bool filled = occupied(cell);
+    const Cube* cube = grid.find(cell);
     for (int d = 0; d < kDirCount; ++d) {
-      const bool wanted = filled && !occupied(cell + dirNormal(d));
       const uint32_t slot = faceSlotOf_.find(faceKey(cell, d));
       const bool exists = slot != kNone;
+      if (exists && faces_[slot].entity) continue;  // an entity's rectangle, redone above if need be
+      const bool wanted = cube && !cube->entity && !occupied(cell + dirNormal(d));
       if (!wanted && !exists) continue;
       if (wanted && exists) {
         const std::array<uint64_t, 4> keys = cornerKeys(occupied, cell, d);
@@ -313,17 +349,136 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
       if (wanted) toAdd.push_back({cell, d});
     }
   }
-  for (const Redo& r : toAdd) {
-    addFace(occupied, r.cell, r.dir);
-    changed_.push_back(faceSlotOf_.find(faceKey(r.cell, r.dir)));
+  for (const Redo& r : toAdd) changed_.push_back(addFace(occupied, r.cell, r.dir));
+  for (auto& [id, rects] : entityRedo) {
+    addEntityFaces(occupied, id, rects);
+    if (const CubeGrid::EntityBox* b = grid.entityBox(id))
+      entityBoxes_[id] = *b;
+    else
+      entityBoxes_.erase(id);
   }
   std::sort(changed_.begin(), changed_.end());
   changed_.erase(std::unique(changed_.begin(), changed_.end()), changed_.end());
 }
 
-uint32_t Shell::faceSlot(const glm::ivec3& cell, int dir) const {
-  return faceSlotOf_.find(faceKey(cell, dir));
+// The rectangles of entity `id`. The cut coordinates per axis are the box's bounds and the
+// bounds of every cell that touches the box (a face, an edge or a corner) or lies inside it
+// without belonging to it (a hole, or another cube). They split the box into blocks, each all
+// the entity's or a single foreign cell; each block's side whose neighbour is empty is one
+// rectangle. Every lattice point that another face of the shell uses on the entity's surface is
+// a corner of a touching cell, so it lies on the cuts: rectangles and their neighbours conform.
+// Because the cuts are per axis, the sides agree along the box's edges too.
+std::vector<Shell::Rect> Shell::entityRects(const CubeGrid& grid, const Occupancy& occupied, uint32_t id) const {
+  std::vector<Rect> rects;
+  const CubeGrid::EntityBox* box = grid.entityBox(id);
+  if (!box) return rects;
+  const glm::ivec3 lo = box->lo, end = box->hi + glm::ivec3(1);
+  auto own = [&](const glm::ivec3& cell) {
+    const Cube* c = grid.find(cell);
+    return c && c->entity == id;
+  };
+  std::vector<int> cuts[3];
+  for (int a = 0; a < 3; ++a) cuts[a] = {lo[a], end[a]};
+  auto cutAround = [&](const glm::ivec3& cell) {
+    for (int a = 0; a < 3; ++a)
+      for (int v : {cell[a], cell[a] + 1})
+        if (v > lo[a] && v < end[a]) cuts[a].push_back(v);
+  };
+  for (int z = lo.z - 1; z <= end.z; ++z)
+    for (int y = lo.y - 1; y <= end.y; ++y) {
+      const bool inYZ = y >= lo.y && y < end.y && z >= lo.z && z < end.z;
+      for (int x = lo.x - 1; x <= end.x; ++x) {
+        const glm::ivec3 cell(x, y, z);
+        if (inYZ && x >= lo.x && x < end.x) {
+          if (!own(cell)) cutAround(cell);
+        } else if (occupied(cell)) {
+          cutAround(cell);
+        }
+      }
+    }
+  for (auto& c : cuts) {
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+  }
+  for (size_t k = 0; k + 1 < cuts[2].size(); ++k)
+    for (size_t j = 0; j + 1 < cuts[1].size(); ++j)
+      for (size_t i = 0; i + 1 < cuts[0].size(); ++i) {
+        const glm::ivec3 bLo(cuts[0][i], cuts[1][j], cuts[2][k]), bEnd(cuts[0][i + 1], cuts[1][j + 1], cuts[2][k + 1]);
+        if (!own(bLo)) continue;  // a foreign cell (alone in its block) or a hole
+        for (int d = 0; d < kDirCount; ++d) {
+          const glm::ivec3& n = dirNormal(d);
+          const int a = axisOfDir(d);
+          glm::ivec3 anchor = bLo;
+          if (n[a] > 0) anchor[a] = bEnd[a] - 1;
+          if (occupied(anchor + n)) continue;
+          glm::ivec3 span = bEnd - bLo;
+          span[a] = 1;
+          rects.push_back({anchor, d, span});
+        }
+      }
+  return rects;
 }
+
+void Shell::dropStaleEntityFaces(const Occupancy& occupied, uint32_t id, std::vector<Rect>& wanted,
+                                 const std::unordered_set<CellKey>* edited) {
+  auto it = entityFaces_.find(id);
+  if (it == entityFaces_.end()) return;
+  std::unordered_map<uint64_t, size_t> wantedAt;
+  for (size_t i = 0; i < wanted.size(); ++i) wantedAt[faceKey(wanted[i].anchor, wanted[i].dir)] = i;
+  std::vector<uint8_t> kept(wanted.size(), 0);
+  std::vector<uint32_t> stays;
+  for (uint32_t slot : it->second) {
+    const FaceSlot& f = faces_[slot];
+    const auto w = wantedAt.find(faceKey(f.cell, f.dir));
+    if (w != wantedAt.end() && wanted[w->second].span == f.span) {
+      const std::array<uint64_t, 4> keys = cornerKeys(occupied, f.cell, f.dir, f.span);
+      bool same = true;
+      for (int i = 0; i < 4; ++i) same &= vertexKeys_[f.verts[i]] == keys[i];
+      if (same) {
+        // A side's attributes change in all its cells at once: the anchor tells.
+        if (edited && edited->count(CubeGrid::key(f.cell))) changed_.push_back(slot);
+        kept[w->second] = 1;
+        stays.push_back(slot);
+        continue;
+      }
+    }
+    changed_.push_back(slot);
+    removeFace(faceKey(f.cell, f.dir));
+  }
+  std::vector<Rect> toAdd;
+  for (size_t i = 0; i < wanted.size(); ++i)
+    if (!kept[i]) toAdd.push_back(wanted[i]);
+  wanted = std::move(toAdd);
+  if (stays.empty())
+    entityFaces_.erase(it);
+  else
+    it->second = std::move(stays);
+}
+
+void Shell::addEntityFaces(const Occupancy& occupied, uint32_t id, const std::vector<Rect>& rects) {
+  if (rects.empty()) return;
+  std::vector<uint32_t>& slots = entityFaces_[id];
+  for (const Rect& r : rects) {
+    const uint32_t slot = addFace(occupied, r.anchor, r.dir, id, r.span);
+    slots.push_back(slot);
+    changed_.push_back(slot);
+  }
+}
+
+uint32_t Shell::faceSlot(const glm::ivec3& cell, int dir) const {
+  const uint32_t slot = faceSlotOf_.find(faceKey(cell, dir));
+  return slot != kNone || entityUnitFaces_.empty() ? slot : entityUnitFaces_.find(faceKey(cell, dir));
+}
+
+namespace {
+// Calls fn(cell) for every unit cell of a face's rectangle.
+template <class Fn>
+void forEachSpanCell(const glm::ivec3& anchor, const glm::ivec3& span, Fn fn) {
+  for (int z = 0; z < span.z; ++z)
+    for (int y = 0; y < span.y; ++y)
+      for (int x = 0; x < span.x; ++x) fn(anchor + glm::ivec3(x, y, z));
+}
+}  // namespace
 
 uint32_t Shell::cornerFromTo(uint32_t a, uint32_t b) const {
   return cornerOfEdge_.find(edgeKey(a, b));
@@ -333,6 +488,10 @@ void Shell::removeFace(uint64_t key) {
   const uint32_t slot = faceSlotOf_.find(key);
   if (slot == kNone) return;
   FaceSlot& f = faces_[slot];
+  if (f.entity)
+    forEachSpanCell(f.cell, f.span, [&](const glm::ivec3& c) {
+      if (c != f.cell) entityUnitFaces_.erase(faceKey(c, f.dir));
+    });
   for (int i = 0; i < 4; ++i) cornerOfEdge_.erase(edgeKey(f.verts[i], f.verts[(i + 1) % 4]));
   for (uint32_t v : f.verts) releaseVertex(v);
   f.dir = -1;
@@ -340,24 +499,28 @@ void Shell::removeFace(uint64_t key) {
   faceSlotOf_.erase(key);
 }
 
-std::array<uint64_t, 4> Shell::cornerKeys(const Occupancy& occupied, const glm::ivec3& cell, int dir) const {
+std::array<uint64_t, 4> Shell::cornerKeys(const Occupancy& occupied, const glm::ivec3& cell, int dir,
+                                          const glm::ivec3& span) const {
   std::array<uint64_t, 4> keys;
   const int axis = axisOfDir(dir);
   for (int i = 0; i < 4; ++i) {
+    // A rectangle's corner is the same corner of the unit face in that corner of it.
     const glm::ivec3 off = kCorners[dir][i];
-    const glm::ivec3 p = cell + off;
+    const glm::ivec3 p = cell + off * (span - glm::ivec3(1)) + off;
     const int octant = (1 - off.x) | ((1 - off.y) << 1) | ((1 - off.z) << 2);
     keys[i] = vertexKey(p, fanAt(occupied, p, octant, axis));
   }
   return keys;
 }
 
-void Shell::addFace(const Occupancy& occupied, const glm::ivec3& cell, int dir) {
+uint32_t Shell::addFace(const Occupancy& occupied, const glm::ivec3& cell, int dir, uint32_t entity, const glm::ivec3& span) {
   FaceSlot slot;
   slot.cell = cell;
   slot.dir = int8_t(dir);
-  const std::array<uint64_t, 4> keys = cornerKeys(occupied, cell, dir);
-  for (int i = 0; i < 4; ++i) slot.verts[i] = acquireVertex(keys[i], cell + kCorners[dir][i]);
+  slot.entity = entity;
+  slot.span = span;
+  const std::array<uint64_t, 4> keys = cornerKeys(occupied, cell, dir, span);
+  for (int i = 0; i < 4; ++i) slot.verts[i] = acquireVertex(keys[i], cell + kCorners[dir][i] * span);
   uint32_t index;
   if (!freeFaces_.empty()) {
     index = freeFaces_.back();
@@ -369,6 +532,11 @@ void Shell::addFace(const Occupancy& occupied, const glm::ivec3& cell, int dir) 
   }
   faceSlotOf_.set(faceKey(cell, dir), index);
   for (int i = 0; i < 4; ++i) cornerOfEdge_.set(edgeKey(slot.verts[i], slot.verts[(i + 1) % 4]), 4 * index + uint32_t(i));
+  if (entity)
+    forEachSpanCell(cell, span, [&](const glm::ivec3& c) {
+      if (c != cell) entityUnitFaces_.set(faceKey(c, dir), index);
+    });
+  return index;
 }
 
 uint32_t Shell::acquireVertex(uint64_t key, const glm::ivec3& point) {
@@ -410,6 +578,10 @@ FaceData Shell::faceData(const CubeGrid& grid, uint32_t slot) const {
   }
   data.hasCube = true;
   data.cubeCentre = glm::dvec3(f.cell) + glm::dvec3(0.5);
+  // An entity cube's faces pull toward the centre of its box, so that it rounds as one big cube.
+  if (f.entity)
+    if (const CubeGrid::EntityBox* b = grid.entityBox(f.entity))
+      data.cubeCentre = (glm::dvec3(b->lo) + glm::dvec3(b->hi) + glm::dvec3(1.0)) * 0.5;
   return data;
 }
 

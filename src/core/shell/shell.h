@@ -6,6 +6,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <map>
+#include <unordered_set>
 #include <memory>
 #include <vector>
 
@@ -59,9 +61,15 @@ class Shell {
   const std::array<uint32_t, 4>& faceVerts(uint32_t slot) const { return faces_[slot].verts; }
   glm::ivec3 vertexPoint(uint32_t slot) const { return verts_[slot].point; }
   bool vertexAlive(uint32_t slot) const { return verts_[slot].refs > 0; }
-  // The slot of the shell face of `cell` facing `dir`, or kNone.
+  // The slot of the shell face of `cell` facing `dir`, or kNone. For a unit face inside an entity
+  // cube's rectangle, that rectangle's slot.
   static constexpr uint32_t kNone = UINT32_MAX;
   uint32_t faceSlot(const glm::ivec3& cell, int dir) const;
+  // Entity cubes: each exposed side of an entity is split into rectangles along the cut lines
+  // of everything that touches it (entityRects in shell.cpp). A rectangle's source cell is its
+  // anchor, the unit face at its minimum corner; its span is its size in cells (1 across it).
+  uint32_t faceEntity(uint32_t slot) const { return faces_[slot].entity; }
+  glm::ivec3 faceSpan(uint32_t slot) const { return faces_[slot].span; }
   // The corner whose edge runs from vertex slot a to vertex slot b, or kNone.
   uint32_t cornerFromTo(uint32_t a, uint32_t b) const;
   // Face slots added, removed, redone or whose cube changed by the last rebuild() or update(),
@@ -81,9 +89,16 @@ class Shell {
 
  private:
   struct FaceSlot {
-    glm::ivec3 cell;
+    glm::ivec3 cell;  // a unit face's cube, or an entity rectangle's anchor cell
     int8_t dir = -1;  // -1: free slot
     std::array<uint32_t, 4> verts{};
+    uint32_t entity = 0;       // 0: a unit cube's face
+    glm::ivec3 span{1, 1, 1};  // the rectangle's size in cells (1 along dir's axis)
+  };
+  struct Rect {
+    glm::ivec3 anchor;
+    int dir;
+    glm::ivec3 span;
   };
   struct VertexSlot {
     glm::ivec3 point;
@@ -94,9 +109,18 @@ class Shell {
 
   static uint64_t edgeKey(uint32_t a, uint32_t b) { return (uint64_t(a) << 32) | b; }
   void removeFace(uint64_t key);
-  void addFace(const Occupancy& occupied, const glm::ivec3& cell, int dir);
-  // The (point, fan) keys of the corners face (cell, dir) has in the current grid.
-  std::array<uint64_t, 4> cornerKeys(const Occupancy& occupied, const glm::ivec3& cell, int dir) const;
+  uint32_t addFace(const Occupancy& occupied, const glm::ivec3& cell, int dir, uint32_t entity = 0,
+                   const glm::ivec3& span = glm::ivec3(1));
+  // The (point, fan) keys of the corners face (cell, dir, span) has in the current grid.
+  std::array<uint64_t, 4> cornerKeys(const Occupancy& occupied, const glm::ivec3& cell, int dir,
+                                     const glm::ivec3& span = glm::ivec3(1)) const;
+  // Entity cubes: the rectangles entity id should have now; the slots of its old rectangles that
+  // are not among them are freed (first half of a redo, before the unit faces around it), then
+  // the new ones are added (second half).
+  std::vector<Rect> entityRects(const CubeGrid& grid, const Occupancy& occupied, uint32_t id) const;
+  void dropStaleEntityFaces(const Occupancy& occupied, uint32_t id, std::vector<Rect>& wanted,
+                            const std::unordered_set<CellKey>* edited);
+  void addEntityFaces(const Occupancy& occupied, uint32_t id, const std::vector<Rect>& rects);
   uint32_t acquireVertex(uint64_t key, const glm::ivec3& point);
   void releaseVertex(uint32_t slot);
 
@@ -109,6 +133,11 @@ class Shell {
   std::vector<uint64_t> vertexKeys_;  // per vertex slot, its key
   FlatMap64 cornerOfEdge_;  // directed edge (vertex slots) -> corner
   std::vector<uint32_t> changed_;
+  // Entity rectangles: every unit face inside one except its anchor -> its slot; each entity's
+  // slots, and the box it had when they were made (an edit near that box redoes them).
+  FlatMap64 entityUnitFaces_;
+  std::map<uint32_t, std::vector<uint32_t>> entityFaces_;
+  std::map<uint32_t, CubeGrid::EntityBox> entityBoxes_;
   // A rebuild under way: the occupancy bits it reads and the next cube (in storage order).
   std::unique_ptr<const Occupancy> rebuildOccupancy_;
   size_t rebuildNext_ = 0, rebuildCount_ = 0;
