@@ -159,7 +159,8 @@ export async function brlText(page) {
   return page.evaluate(() => new TextDecoder().decode(window.bricklayer.export('brl')));
 }
 
-// cube lines of a BRL type 1 file -> [{cell:[x,y,z], faces:[{color:[r,g,b,a], factors:[f,e,v], smooth}]}]
+// cube lines of a BRL type 1 (or 1.1) file -> [{cell:[x,y,z], faces:[{color:[r,g,b,a], factors:[f,e,v], smooth}], entity}]
+// (entity: the entity cube's id, 0 for a unit cube)
 export function parseBrl(text) {
   const cubes = [];
   for (const line of text.split('\n')) {
@@ -171,7 +172,7 @@ export function parseBrl(text) {
       const f = n.slice(3 + i * 8, 3 + (i + 1) * 8);
       faces.push({ color: f.slice(0, 4), factors: f.slice(4, 7), smooth: f[7] });
     }
-    cubes.push({ cell: n.slice(0, 3), faces });
+    cubes.push({ cell: n.slice(0, 3), faces, entity: t[52] === 'entity' ? Number(t[53]) : 0 });
   }
   return cubes;
 }
