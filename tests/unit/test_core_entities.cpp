@@ -212,6 +212,27 @@ TEST_CASE("Merge, Split and Scale of Cube: changes, messages, undo", "[entity][e
   CHECK(e.revision() == rev);
 }
 
+TEST_CASE("a delete that shrinks an entity's box moves the centre all its faces are pulled toward", "[entity][subdiv]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 4}, {"ny", 3}, {"nz", 3}, {"factors", {{"face", 0.4}, {"edge", 0.7}, {"vertex", 0.2}}}});
+  ok(e, {{"op", "setSelectMode"}, {"mode", "body"}});
+  ok(e, {{"op", "selectAll"}});
+  ok(e, {{"op", "mergeCubes"}});
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 2}});
+  (void)e.surface();
+  // The slab x = 3 goes: the box is 3 x 3 x 3 now; the left side (x = 0) keeps its rectangle.
+  Json slab = Json::array();
+  for (int y = 0; y < 3; ++y)
+    for (int z = 0; z < 3; ++z) slab.push_back({3, y, z});
+  ok(e, {{"op", "delete"}, {"cubes", slab}});
+  LiveSurface fresh;
+  fresh.build(e.shell(), e.grid(), 2);
+  PolyMesh shown, built;
+  e.surface().toPolyMesh(shown);
+  fresh.toPolyMesh(built);
+  REQUIRE(sortedPositions(shown.positions) == sortedPositions(built.positions));
+}
+
 TEST_CASE("an entity cube moves whole, a mirror copy is a new entity, part of one moved becomes unit cubes", "[entity][editor]") {
   Editor e;
   ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 2}, {"ny", 1}, {"nz", 2}});

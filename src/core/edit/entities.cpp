@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include <glm/common.hpp>
 
@@ -133,15 +134,14 @@ void spreadEntitySides(std::vector<CubeChange>& changes, const CubeGrid& grid) {
   // (entity, side) -> the attributes a change gives it. Cells joining an entity (merge, scale)
   // bring the entity's own, so only a change within the same entity counts.
   std::map<std::pair<uint32_t, int>, FaceAttr> sides;
-  std::map<CellKey, size_t> changeOf;
-  for (size_t i = 0; i < changes.size(); ++i) {
-    const CubeChange& ch = changes[i];
-    changeOf[CubeGrid::key(ch.cell)] = i;
+  for (const CubeChange& ch : changes) {
     if (!ch.before || !ch.after || !ch.after->entity || ch.before->entity != ch.after->entity) continue;
     for (int d = 0; d < kDirCount; ++d)
       if (ch.before->faces[d] != ch.after->faces[d]) sides.try_emplace({ch.after->entity, d}, ch.after->faces[d]);
   }
   if (sides.empty()) return;
+  std::unordered_map<CellKey, size_t> changeOf;
+  for (size_t i = 0; i < changes.size(); ++i) changeOf[CubeGrid::key(changes[i].cell)] = i;
   std::set<uint32_t> ids;
   for (const auto& [key, attr] : sides) ids.insert(key.first);
   for (uint32_t id : ids)

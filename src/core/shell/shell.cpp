@@ -315,7 +315,11 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
   std::map<uint32_t, std::vector<Rect>> entityRedo;
   for (uint32_t id : entities) {
     std::vector<Rect> rects = grid.entityBox(id) ? entityRects(grid, occupied, id) : std::vector<Rect>();
-    dropStaleEntityFaces(occupied, id, rects, &edited);
+    // A new box moves the centre every face of the entity is pulled toward: all of them change.
+    const CubeGrid::EntityBox* now = grid.entityBox(id);
+    const auto was = entityBoxes_.find(id);
+    const bool boxMoved = !now || was == entityBoxes_.end() || was->second.lo != now->lo || was->second.hi != now->hi;
+    dropStaleEntityFaces(occupied, id, rects, boxMoved ? nullptr : &edited);
     entityRedo[id] = std::move(rects);
   }
   struct Redo {
@@ -435,8 +439,9 @@ void Shell::dropStaleEntityFaces(const Occupancy& occupied, uint32_t id, std::ve
       bool same = true;
       for (int i = 0; i < 4; ++i) same &= vertexKeys_[f.verts[i]] == keys[i];
       if (same) {
-        // A side's attributes change in all its cells at once: the anchor tells.
-        if (edited && edited->count(CubeGrid::key(f.cell))) changed_.push_back(slot);
+        // A side's attributes change in all its cells at once: the anchor tells (no `edited`:
+        // every face changed).
+        if (!edited || edited->count(CubeGrid::key(f.cell))) changed_.push_back(slot);
         kept[w->second] = 1;
         stays.push_back(slot);
         continue;

@@ -116,7 +116,8 @@ class Shell {
                                      const glm::ivec3& span = glm::ivec3(1)) const;
   // Entity cubes: the rectangles entity id should have now; the slots of its old rectangles that
   // are not among them are freed (first half of a redo, before the unit faces around it), then
-  // the new ones are added (second half).
+  // the new ones are added (second half). A kept rectangle counts as changed when its anchor
+  // cell is in `edited`, or always when `edited` is null.
   std::vector<Rect> entityRects(const CubeGrid& grid, const Occupancy& occupied, uint32_t id) const;
   void dropStaleEntityFaces(const Occupancy& occupied, uint32_t id, std::vector<Rect>& wanted,
                             const std::unordered_set<CellKey>* edited);
