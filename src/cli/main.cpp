@@ -141,7 +141,8 @@ void writeFiles(const std::string& out, const std::vector<bl::io::OutputFile>& f
 struct Model {
   bl::io::LoadedModel loaded;
   bl::PolyMesh mesh;  // what the exporters write (subdivided when asked)
-  size_t cubes = 0;
+  size_t cubes = 0;           // unit cells (an entity cube's count too)
+  size_t entityCubes = 0;
 };
 
 const bl::io::FileFormat* inputFormat(const std::string& path) {
@@ -159,6 +160,7 @@ Model load(const std::string& path, int subdiv) {
   m.loaded = std::move(r.value());
   if (m.loaded.cubes) {  // cubes: the editor's own surface
     m.cubes = m.loaded.cubes->size();
+    m.entityCubes = m.loaded.cubes->entityIds().size();
     m.mesh = bl::subdividedSurface(*m.loaded.cubes, std::max(subdiv, 0));
   } else {  // a free mesh (OBJ, type 2)
     m.mesh = subdiv > 0 ? bl::subdivide(*m.loaded.mesh, subdiv) : *m.loaded.mesh;
@@ -366,6 +368,7 @@ int cmdInfo(const std::vector<std::string>& args) {
   std::set<std::array<float, 4>> colors;  // the distinct face colours (sRGB, alpha), for export checks
   for (const bl::FaceData& f : m.mesh.faces) colors.insert({f.color.r, f.color.g, f.color.b, f.color.a});
   nlohmann::json j = {{"cubes", m.cubes},
+                      {"entityCubes", m.entityCubes},
                       {"vertices", s.vertices},
                       {"edges", s.edges},
                       {"faces", s.faces},

@@ -418,8 +418,15 @@ std::string EditorUi::describe(const PickTarget& target) const {
     if (target.dir < 0) return "";
     if (target.select.contains("vertices"))
       return "Corner " + vec(target.select["vertices"][0]);
-    std::snprintf(text, sizeof text, "Cube (%d, %d, %d), %s face", target.cell.x, target.cell.y, target.cell.z,
-                  dirName(target.dir));
+    const Cube* cube = session_.editor.grid().find(target.cell);
+    const CubeGrid::EntityBox* box = cube && cube->entity ? session_.editor.grid().entityBox(cube->entity) : nullptr;
+    if (box) {
+      const glm::ivec3 n = box->size();
+      std::snprintf(text, sizeof text, "Entity cube %d x %d x %d, %s face at (%d, %d, %d)", n.x, n.y, n.z, dirName(target.dir),
+                    target.cell.x, target.cell.y, target.cell.z);
+    } else {
+      std::snprintf(text, sizeof text, "Cube (%d, %d, %d), %s face", target.cell.x, target.cell.y, target.cell.z, dirName(target.dir));
+    }
     return text;
   }
   const PolyMesh& mesh = mainView_.mesh();

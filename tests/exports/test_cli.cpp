@@ -145,6 +145,32 @@ TEST_CASE("apply writes OUT with convert's options", "[cli]") {
   CHECK(slurp(brl).find("type 1\n") != std::string::npos);
 }
 
+TEST_CASE("apply merges cubes into an entity cube, saved as type 1.1; info counts it", "[cli][entity]") {
+  const std::string commands = scratch("merge.json"), out = scratch("merged.brl");
+  put(commands, R"([
+    {"op": "new"},
+    {"op": "addCube", "x": 0, "y": 0, "z": 0, "nx": 2, "ny": 2, "nz": 2, "preset": "sphere"},
+    {"op": "setSelectMode", "mode": "body"},
+    {"op": "selectAll"},
+    {"op": "mergeCubes"},
+    {"op": "scaleCube", "axis": "y", "by": 1}
+  ])");
+  Run r = cli({"apply", kChair, out, commands});
+  REQUIRE(r.code == 0);
+  const std::vector<std::string> results = lines(r.out);
+  REQUIRE(results.size() == 6);
+  CHECK(Json::parse(results[4])["message"] == "Merged 8 cubes into one 2 x 2 x 2 entity cube");
+  CHECK(slurp(out).find("type 1.1\n") != std::string::npos);
+  Run info = cli({"info", out});
+  REQUIRE(info.code == 0);
+  const Json j = Json::parse(info.out);
+  CHECK(j["cubes"] == 12);
+  CHECK(j["entityCubes"] == 1);
+  CHECK(j["faces"] == 6);
+  CHECK(j["closed"] == true);
+  CHECK(j["volume"].get<double>() == Approx(12.0));
+}
+
 TEST_CASE("apply stops at the first failing command and writes nothing", "[cli]") {
   const std::string commands = scratch("fails_at_1.json");
   put(commands, R"([
