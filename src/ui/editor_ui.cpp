@@ -903,13 +903,14 @@ void EditorUi::dialogs() {
         row("Click / Ctrl+click", "Select / add to the selection");
         row("Left drag", "Select inside a rectangle");
         row("Symmetry (toolbar, Edit menu)", "Mirror adds, extrudes, deletes and face changes in x, y, z planes");
-        row("Right click", "Extrude, Delete, Mirror");
+        row("Entity (toolbar, Edit menu, right click)", "Merge cubes filling a box into one big cube; Split; Grow / Shrink");
+        row("Right click", "Extrude, Delete, Mirror, Entity cube");
         row("Drag an arrow on the selection", "Move it along x, y or z (whole cubes; post-processing: Drag snap)");
         row("Drag a box (post-processing)", "Scale the selection along that axis");
         row("Right click or Escape while dragging", "Cancel the drag");
         row("One finger / two fingers", "Orbit / pinch zoom and pan");
         row("One finger on an arrow or box", "Drag it (a second finger cancels)");
-        row("Tap / long press", "Select / Extrude, Delete, Mirror menu");
+        row("Tap / long press", "Select / Extrude, Delete, Mirror, Entity cube menu");
         row("Long press, then drag", "Select inside a rectangle");
         row("Select > Multi-select (finger)", "Taps add to the selection, as Ctrl+click");
         row("Two-finger tap / three-finger tap", "Undo / redo");

@@ -24,9 +24,11 @@ else()
   set(BL_CHECK_3MF "")
 endif()
 
-# ... and a model of edge and corner contacts, whose split vertices must survive every export.
+# ... and a model of edge and corner contacts, whose split vertices must survive every export, and
+# one of entity cubes touched by cubes and by each other (tests/data/entities.brl, written by
+# `bricklayer-cli apply examples/chair.brl tests/data/entities.brl tests/data/entities.json`).
 file(GLOB BL_EXAMPLE_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.brl)
-list(APPEND BL_EXAMPLE_MODELS ${PROJECT_SOURCE_DIR}/tests/data/contacts.brl)
+list(APPEND BL_EXAMPLE_MODELS ${PROJECT_SOURCE_DIR}/tests/data/contacts.brl ${PROJECT_SOURCE_DIR}/tests/data/entities.brl)
 foreach(model_file ${BL_EXAMPLE_MODELS})
   get_filename_component(model ${model_file} NAME_WE)
   foreach(level 0 1 2)

@@ -17,7 +17,7 @@ kinds:
               here; d with illum 4 when d < 1, illum 2 when opaque, no Tr line; geometry unchanged
   obj         OBJ + MTL: faces written v//vn, .mtl beside it; read back by `info`, the same
               vertices, edges, faces and topology, the same volume
-  brl         BRL type 1 written back is the same model (info identical, bytes stable)
+  brl         BRL type 1 (1.1 with entity cubes) written back is the same model (info identical, bytes stable)
   3mf         3MF package (zip: the three parts, their CRCs, the StartPart relationship, the
               core namespace) read by lib3mf (check_3mf, strict): one object of type model, one
               build item, the triangles of `info`, closed with every edge in two triangles of
@@ -357,12 +357,14 @@ def main():
         with open(path, "rb") as a, open(again, "rb") as b:
             if a.read() != b.read():
                 fail("BRL written twice differs")
+        # Cubes stay cubes: type 1, or type 1.1 when the model has entity cubes.
+        expected = "type 1.1\n" if base.get("entityCubes", 0) else "type 1\n"
         with open(path) as f:
-            if "type 1\n" not in f.read():
-                fail("a cube model at level 0 must be written as type 1")
+            if expected not in f.read():
+                fail(f"a cube model at level 0 must be written as {expected.strip()}")
         if info(path, ns) != base:
             fail("BRL read back differs")
-        print(f"{path}: type 1, stable, same model")
+        print(f"{path}: {expected.strip()}, stable, same model")
     elif kind == "3mf":
         path = os.path.join(out, f"{name}.3mf")
         cli(["convert", ns.model, path] + sub, ns)

@@ -303,7 +303,7 @@ TEST_CASE("random add, delete, merge, split, scale, paint, undo and redo keep th
     } else if (a < 95) {
       cmds.push_back({{"op", "redo"}});
     } else {
-      cmds.push_back({{"op", "setSubdivLevel"}, {"level", pick(rng) % 3}});
+      cmds.push_back({{"op", "setSubdivLevel"}, {"level", pick(rng) % 4}});
     }
     for (const Json& cmd : cmds) {
       const Json r = e.run(cmd);
