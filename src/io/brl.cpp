@@ -90,7 +90,7 @@ class Lexer {
   bool hasPeek_ = false;
 };
 
-constexpr uint32_t kMaxEntityId = 0x7fffffff;
+constexpr uint32_t kMaxEntityId = CubeGrid::kMaxEntityId;
 
 std::string at(size_t line) { return "line " + std::to_string(line) + ": "; }
 
@@ -195,17 +195,7 @@ Result<LoadedModel> readType1(Lexer& lx, bool entities) {
   }
   // An entity's box is what the shell works through when it draws it: bound it, so that two
   // cells far apart with one id cannot make a box of billions of cells.
-  double boxCells = 0;
-  for (uint32_t id : grid.entityIds()) {
-    const glm::ivec3 n = grid.entityBox(id)->size();
-    const double cells = double(n.x) * n.y * n.z;
-    if (cells > double(CubeGrid::kMaxCubes))
-      return Result<LoadedModel>::fail("entity " + std::to_string(id) + " spans " + std::to_string(n.x) + " x " + std::to_string(n.y) +
-                                       " x " + std::to_string(n.z) + " cells, more than " + std::to_string(CubeGrid::kMaxCubes));
-    if ((boxCells += cells) > 2.0 * double(CubeGrid::kMaxCubes))
-      return Result<LoadedModel>::fail("the entity cubes' boxes span more than " + std::to_string(2 * CubeGrid::kMaxCubes) +
-                                       " cells together");
-  }
+  if (std::string why = grid.checkEntities(); !why.empty()) return Result<LoadedModel>::fail(why);
   LoadedModel m;
   m.cubes = std::move(grid);
   return m;

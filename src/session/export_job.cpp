@@ -168,6 +168,7 @@ Result<ExportJob> unpackExportJob(const io::Bytes& bytes) {
       if (!CubeGrid::inBounds(c.cell)) return R::fail("export job: a cube out of bounds");
       grid.put(c);
     }
+    if (std::string why = grid.checkEntities(); !why.empty()) return R::fail("export job: " + why);
     job.cubes = std::move(grid);
   }
   if (h.contains("positions")) {

@@ -120,13 +120,12 @@ EditorUi::PickTarget EditorUi::pick(glm::vec2 viewPixel) {
         if (entity) {
           // An entity cube is one body: all its cells.
           Json cells = Json::array();
-          for (const glm::ivec3& c : entityCells(editor().grid(), entity)) cells.push_back(cellJson(c));
+          for (const glm::ivec3& c : editor().grid().entityCells(entity)) cells.push_back(cellJson(c));
           target.select = {{"cubes", cells}};
-          for (uint32_t s = 0; s < shell.faceSlotCount(); ++s)
-            if (shell.faceAlive(s) && shell.faceEntity(s) == entity) {
-              const std::vector<uint32_t> some = mainView_.facesOfSlot(s);
-              target.highlight.faces.insert(target.highlight.faces.end(), some.begin(), some.end());
-            }
+          for (uint32_t s : shell.entityFaceSlots(entity)) {
+            const std::vector<uint32_t> some = mainView_.facesOfSlot(s);
+            target.highlight.faces.insert(target.highlight.faces.end(), some.begin(), some.end());
+          }
           break;
         }
         target.select = {{"cubes", Json::array({cellJson(target.cell)})}};

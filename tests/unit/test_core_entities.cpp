@@ -155,6 +155,85 @@ TEST_CASE("cubes touching an entity cube split its sides into rectangles that co
   }
 }
 
+TEST_CASE("a mostly deleted entity's box is cut around its cells only, and stays sound", "[entity][shell]") {
+  // Two corners left of a 40^3 entity, a cube beside one and one inside the empty box: the box is
+  // hollow, so the cuts come from around the two cells (not from its 64,000 cells of volume).
+  CubeGrid g;
+  for (const glm::ivec3& cell : {glm::ivec3(0), glm::ivec3(39, 39, 39)}) {
+    Cube c = cubeWith(cell, Preset::Sphere);
+    c.entity = 5;
+    g.put(c);
+  }
+  g.put(cubeWith({1, 0, 0}, Preset::Block));
+  g.put(cubeWith({20, 20, 20}, Preset::Block));
+  Shell shell;
+  shell.rebuild(g);
+  PolyMesh m;
+  std::vector<Shell::FaceSource> sources;
+  shell.buildMesh(g, m, sources);
+  requireSound(m, 4);
+  CHECK(analyze(m).faces == 5 + 6 + 5 + 6);
+  // The same through the editor, updated locally as cells come and go near it.
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 6}, {"ny", 6}, {"nz", 6}});
+  ok(e, {{"op", "setSelectMode"}, {"mode", "body"}});
+  ok(e, {{"op", "selectAll"}});
+  ok(e, {{"op", "mergeCubes"}});
+  Json inside = Json::array();
+  for (int z = 0; z < 6; ++z)
+    for (int y = 0; y < 6; ++y)
+      for (int x = 0; x < 6; ++x)
+        if (glm::ivec3(x, y, z) != glm::ivec3(0) && glm::ivec3(x, y, z) != glm::ivec3(5)) inside.push_back({x, y, z});
+  ok(e, {{"op", "delete"}, {"cubes", inside}});
+  CHECK(e.grid().size() == 2);
+  requireShellLikeRebuild(e);
+  ok(e, {{"op", "addCube"}, {"x", 1}, {"y", 1}, {"z", 0}});
+  requireShellLikeRebuild(e);
+  ok(e, {{"op", "addCube"}, {"x", 3}, {"y", 3}, {"z", 3}});
+  requireShellLikeRebuild(e);
+  ok(e, {{"op", "undo"}});
+  ok(e, {{"op", "undo"}});
+  ok(e, {{"op", "undo"}});
+  CHECK(e.grid().size() == 216);
+  CHECK(e.shell().faceCount() == 6);
+}
+
+TEST_CASE("a stepped rebuild takes the entity cubes one at a time, and gives the slots of a rebuild in one go", "[entity][shell]") {
+  CubeGrid g;
+  for (uint32_t id = 1; id <= 3; ++id) {
+    const CubeGrid one = entityBox({int(id) * 5, 0, 0}, {3, 2, 2}, Preset::Sphere, id);
+    for (const Cube& c : one.cubes()) g.put(c);
+  }
+  g.put(cubeWith({-1, 0, 0}, Preset::Block));
+  Shell whole, stepped;
+  whole.rebuild(g);
+  stepped.beginRebuild(g);
+  int steps = 0;
+  while (!stepped.continueRebuild(g, 0.0)) ++steps;
+  CHECK(steps == 2);  // the cubes and the first entity, then one entity a call
+  REQUIRE(stepped.faceSlotCount() == whole.faceSlotCount());
+  for (uint32_t s = 0; s < whole.faceSlotCount(); ++s) {
+    REQUIRE(stepped.faceVerts(s) == whole.faceVerts(s));
+    REQUIRE(stepped.faceEntity(s) == whole.faceEntity(s));
+  }
+  CHECK(whole.faceCount() == 3 * 6 + 6);
+  CHECK(whole.entityFaceSlots(2).size() == 6);
+}
+
+TEST_CASE("entity ids stay within what BRL can write, and a full id range still merges", "[entity][editor]") {
+  CubeGrid g;
+  CHECK(g.freeEntityId() == 1);
+  Cube c = cubeWith({0, 0, 0}, Preset::Block);
+  c.entity = CubeGrid::kMaxEntityId;
+  g.put(c);
+  CHECK(g.freeEntityId() == 1);  // the highest is taken: the lowest free one
+  c.cell = {1, 0, 0};
+  c.entity = 1;
+  g.put(c);
+  CHECK(g.freeEntityId() == 2);
+  CHECK(g.checkEntities().empty());
+}
+
 TEST_CASE("Merge, Split and Scale of Cube: changes, messages, undo", "[entity][editor]") {
   Editor e;
   ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 2}, {"ny", 2}, {"nz", 2}, {"preset", "sphere"}});
@@ -313,7 +392,7 @@ TEST_CASE("random add, delete, merge, split, scale, paint, undo and redo keep th
       requireShellLikeRebuild(e);
       // An entity's sides carry one set of attributes in all its cells.
       for (uint32_t id : e.grid().entityIds()) {
-        const std::vector<glm::ivec3> cells = entityCells(e.grid(), id);
+        const std::vector<glm::ivec3>& cells = e.grid().entityCells(id);
         for (const glm::ivec3& c : cells) REQUIRE(e.grid().find(c)->faces == e.grid().find(cells.front())->faces);
       }
       // The shown surface, updated locally, equals one built afresh on the same shell.

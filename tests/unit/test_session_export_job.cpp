@@ -186,6 +186,22 @@ TEST_CASE("export job: bytes that are not a whole job are refused with a message
   foreign[0] = 'X';
   CHECK(!unpackExportJob(foreign).ok());
 
+  // A cube job whose entity spans a box of billions of cells (two cells far apart with one id).
+  {
+    ExportJob job = *s.exportJob(req);
+    CubeGrid far;
+    for (const glm::ivec3& cell : {glm::ivec3(0), glm::ivec3(4000, 4000, 4000)}) {
+      Cube c;
+      c.cell = cell;
+      c.entity = 3;
+      far.put(c);
+    }
+    job.cubes = far;
+    Result<ExportJob> r = unpackExportJob(packExportJob(job));
+    CHECK(!r.ok());
+    CHECK(r.error().find("entity 3 spans") != std::string::npos);
+  }
+
   // A mesh job whose corners point past its vertices.
   REQUIRE(s.run({{"op", "enterPostProcessing"}})["ok"] == true);
   Result<ExportJob> meshJob = s.exportJob(req);

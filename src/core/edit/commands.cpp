@@ -387,10 +387,15 @@ Json relocate(CommandContext& c, const std::vector<glm::ivec3>& sources, const s
   // entity become unit cubes.
   std::map<uint32_t, uint32_t> entityAfter;
   uint32_t nextId = c.grid().freeEntityId();
+  auto copyId = [&] {  // an id neither in use nor given to another copy
+    while (nextId && nextId <= CubeGrid::kMaxEntityId && c.grid().entityBox(nextId)) ++nextId;
+    if (!nextId || nextId > CubeGrid::kMaxEntityId) fail("every entity id is in use");
+    return nextId++;
+  };
   for (uint32_t id : entitiesOf(c.grid(), sources)) {
-    const std::vector<glm::ivec3> cells = entityCells(c.grid(), id);
+    const std::vector<glm::ivec3>& cells = c.grid().entityCells(id);
     const bool whole = std::all_of(cells.begin(), cells.end(), [&](const glm::ivec3& e) { return sourceKeys.count(CubeGrid::key(e)) > 0; });
-    entityAfter[id] = !whole ? 0 : keepSources ? nextId++ : id;
+    entityAfter[id] = !whole ? 0 : keepSources ? copyId() : id;
   }
   std::set<CellKey> targetKeys;
   for (const glm::ivec3& s : sources) {
@@ -741,7 +746,7 @@ Json scaleCube(CommandContext& c, const Json& a) {
   Selection& sel = c.sel();
   sel.faces.clear();
   sel.cubes.clear();
-  for (const glm::ivec3& cell : entityCells(c.grid(), id)) sel.cubes.insert(CubeGrid::key(cell));
+  for (const glm::ivec3& cell : c.grid().entityCells(id)) sel.cubes.insert(CubeGrid::key(cell));
   c.selectionChanged();
   const glm::ivec3 size = c.grid().entityBox(id)->size();
   return Json{{"ok", true},

@@ -21,14 +21,6 @@ std::string sizeText(const glm::ivec3& n) {
 
 }  // namespace
 
-std::vector<glm::ivec3> entityCells(const CubeGrid& grid, uint32_t id) {
-  std::vector<glm::ivec3> cells;
-  if (const CubeGrid::EntityBox* b = grid.entityBox(id)) cells.reserve(b->cells);
-  for (const Cube& c : grid.cubes())
-    if (c.entity == id) cells.push_back(c.cell);
-  return cells;
-}
-
 std::vector<uint32_t> entitiesOf(const CubeGrid& grid, const std::vector<glm::ivec3>& cells) {
   std::set<uint32_t> ids;
   for (const glm::ivec3& cell : cells)
@@ -56,6 +48,7 @@ Result<std::vector<CubeChange>> mergeChanges(const CubeGrid& grid, const std::ve
     return Status::fail("the " + std::to_string(cells.size()) + " selected cubes do not fill a box: their bounding box " + sizeText(n) +
                         " holds " + std::to_string(volume) + " cells");
   const uint32_t id = grid.freeEntityId();
+  if (!id) return Status::fail("every entity id is in use");
   const Cube& corner = *grid.find(lo);
   std::vector<CubeChange> changes;
   changes.reserve(cells.size());
@@ -74,7 +67,7 @@ Result<std::vector<CubeChange>> splitChanges(const CubeGrid& grid, const std::ve
   if (ids.empty()) return Status::fail("Split needs a selected entity cube (the selection holds unit cubes only)");
   std::vector<CubeChange> changes;
   for (uint32_t id : ids)
-    for (const glm::ivec3& c : entityCells(grid, id)) {
+    for (const glm::ivec3& c : grid.entityCells(id)) {
       const Cube& before = *grid.find(c);
       Cube after = before;
       after.entity = 0;
@@ -145,7 +138,7 @@ void spreadEntitySides(std::vector<CubeChange>& changes, const CubeGrid& grid) {
   std::set<uint32_t> ids;
   for (const auto& [key, attr] : sides) ids.insert(key.first);
   for (uint32_t id : ids)
-    for (const glm::ivec3& cell : entityCells(grid, id)) {
+    for (const glm::ivec3& cell : grid.entityCells(id)) {
       auto it = changeOf.find(CubeGrid::key(cell));
       CubeChange* ch = nullptr;
       if (it != changeOf.end()) {

@@ -12,9 +12,6 @@
 
 namespace bl {
 
-// The cells of entity id, in storage order.
-std::vector<glm::ivec3> entityCells(const CubeGrid& grid, uint32_t id);
-
 // The entity ids among the cells (0, unit cubes, left out), ascending.
 std::vector<uint32_t> entitiesOf(const CubeGrid& grid, const std::vector<glm::ivec3>& cells);
 

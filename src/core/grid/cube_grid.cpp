@@ -60,25 +60,37 @@ void CubeGrid::clear() {
   cubes_.clear();
   index_.clear();
   entities_.clear();
+  entityCellIndex_.clear();
 }
 
 void CubeGrid::entityCellAdded(uint32_t id, const glm::ivec3& cell) {
   auto [it, fresh] = entities_.try_emplace(id);
-  EntityBox& b = it->second.box;
+  EntityEntry& e = it->second;
   if (fresh) {
-    b.lo = b.hi = cell;
+    e.box.lo = e.box.hi = cell;
   } else {
-    b.lo = glm::min(b.lo, cell);
-    b.hi = glm::max(b.hi, cell);
+    e.box.lo = glm::min(e.box.lo, cell);
+    e.box.hi = glm::max(e.box.hi, cell);
   }
-  ++b.cells;
+  entityCellIndex_.set(key(cell), uint32_t(e.cells.size()));
+  e.cells.push_back(cell);
+  e.box.cells = e.cells.size();
 }
 
 void CubeGrid::entityCellRemoved(uint32_t id, const glm::ivec3& cell) {
   auto it = entities_.find(id);
   if (it == entities_.end()) return;
   EntityEntry& e = it->second;
-  if (--e.box.cells == 0) {
+  const uint32_t at = entityCellIndex_.find(key(cell));
+  if (at == FlatMap64::kNone) return;
+  entityCellIndex_.erase(key(cell));
+  if (at + 1 != e.cells.size()) {
+    e.cells[at] = e.cells.back();
+    entityCellIndex_.set(key(e.cells[at]), at);
+  }
+  e.cells.pop_back();
+  e.box.cells = e.cells.size();
+  if (e.cells.empty()) {
     entities_.erase(it);
     return;
   }
@@ -98,26 +110,50 @@ const CubeGrid::EntityBox* CubeGrid::entityBox(uint32_t id) const {
   if (it == entities_.end()) return nullptr;
   EntityEntry& e = it->second;
   if (e.stale) {
-    // A border cell went: the box is found again from the cells (rare: deletes on an entity's border).
-    bool first = true;
-    for (const Cube& c : cubes_) {
-      if (c.entity != id) continue;
-      e.box.lo = first ? c.cell : glm::min(e.box.lo, c.cell);
-      e.box.hi = first ? c.cell : glm::max(e.box.hi, c.cell);
-      first = false;
+    // A border cell went: the box is found again from the entity's own cells.
+    e.box.lo = e.box.hi = e.cells.front();
+    for (const glm::ivec3& c : e.cells) {
+      e.box.lo = glm::min(e.box.lo, c);
+      e.box.hi = glm::max(e.box.hi, c);
     }
     e.stale = false;
   }
   return &e.box;
 }
 
-uint32_t CubeGrid::freeEntityId() const { return entities_.empty() ? 1 : entities_.rbegin()->first + 1; }
+const std::vector<glm::ivec3>& CubeGrid::entityCells(uint32_t id) const {
+  static const std::vector<glm::ivec3> none;
+  auto it = entities_.find(id);
+  return it == entities_.end() ? none : it->second.cells;
+}
+
+uint32_t CubeGrid::freeEntityId() const {
+  if (entities_.empty()) return 1;
+  if (entities_.rbegin()->first < kMaxEntityId) return entities_.rbegin()->first + 1;
+  uint32_t next = 1;  // the ids run up to the limit (a file's): the first gap
+  for (const auto& [id, e] : entities_) {
+    if (id != next) return next;
+    ++next;
+  }
+  return 0;
+}
 
 bool CubeGrid::entityIsSolid(uint32_t id) const {
   const EntityBox* b = entityBox(id);
-  if (!b) return false;
-  const glm::ivec3 n = b->size();
-  return size_t(n.x) * size_t(n.y) * size_t(n.z) == b->cells;
+  return b && b->volume() == double(b->cells);
+}
+
+std::string CubeGrid::checkEntities() const {
+  for (const auto& [id, e] : entities_) {
+    if (id > kMaxEntityId) return "entity id " + std::to_string(id) + " is above " + std::to_string(kMaxEntityId);
+    const EntityBox& b = *entityBox(id);
+    if (b.volume() > double(kMaxCubes)) {
+      const glm::ivec3 n = b.size();
+      return "entity " + std::to_string(id) + " spans " + std::to_string(n.x) + " x " + std::to_string(n.y) + " x " + std::to_string(n.z) +
+             " cells, more than " + std::to_string(kMaxCubes);
+    }
+  }
+  return "";
 }
 
 bool CubeGrid::sameModel(const CubeGrid& other) const {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -66,16 +67,26 @@ class CubeGrid {
     glm::ivec3 lo{0}, hi{0};
     size_t cells = 0;
     glm::ivec3 size() const { return hi - lo + glm::ivec3(1); }
+    double volume() const { return double(size().x) * size().y * size().z; }
   };
+  // Ids are 1..kMaxEntityId (BRL's limit); a box spans at most kMaxCubes cells (what a merge can
+  // make: the editor never exceeds it, a file that does is refused).
+  static constexpr uint32_t kMaxEntityId = 0x7fffffff;
   bool hasEntities() const { return !entities_.empty(); }
   // The ids in use, ascending.
   std::vector<uint32_t> entityIds() const;
   // The box of entity id, or nullptr if no cell carries it.
   const EntityBox* entityBox(uint32_t id) const;
-  // An id no cell carries.
+  // The cells of entity id (in no particular order; empty if none carries it).
+  const std::vector<glm::ivec3>& entityCells(uint32_t id) const;
+  // An id no cell carries (the lowest above the ones in use, else the lowest free one), or 0 when
+  // every id is taken.
   uint32_t freeEntityId() const;
   // Whether the entity's cells fill its box (no holes).
   bool entityIsSolid(uint32_t id) const;
+  // "" when every entity's id and box are within the limits above, else why not (for readers of
+  // files and jobs: a box of billions of cells would stall the shell).
+  std::string checkEntities() const;
 
  private:
   void entityCellAdded(uint32_t id, const glm::ivec3& cell);
@@ -83,13 +94,15 @@ class CubeGrid {
 
   std::vector<Cube> cubes_;
   FlatMap64 index_;  // cell key -> index in cubes_
-  // Entity id -> its box. A removed cell on the box's border makes the box stale until it is
-  // asked for again (found from the cells then).
+  // Entity id -> its box and cells. A removed cell on the box's border makes the box stale until
+  // it is asked for again (found from its cells then).
   struct EntityEntry {
     EntityBox box;
+    std::vector<glm::ivec3> cells;
     bool stale = false;
   };
   mutable std::map<uint32_t, EntityEntry> entities_;
+  FlatMap64 entityCellIndex_;  // cell key of an entity's cell -> its index in that entity's cells
 };
 
 }  // namespace bl

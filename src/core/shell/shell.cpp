@@ -244,6 +244,8 @@ void Shell::beginRebuild(const CubeGrid& grid) {
   rebuildOccupancy_ = std::make_unique<const Occupancy>(grid, true);
   rebuildNext_ = 0;
   rebuildCount_ = grid.size();
+  rebuildEntities_ = grid.entityIds();
+  rebuildEntityNext_ = 0;
 }
 
 bool Shell::continueRebuild(const CubeGrid& grid, double budgetMs) {
@@ -262,8 +264,14 @@ bool Shell::continueRebuild(const CubeGrid& grid, double budgetMs) {
     }
     if (rebuildNext_ < cubes.size() && clock.elapsedMs() >= budgetMs) return false;
   }
-  for (uint32_t id : grid.entityIds()) addEntityFaces(occupied, id, entityRects(grid, occupied, id));
-  for (uint32_t id : grid.entityIds()) entityBoxes_[id] = *grid.entityBox(id);
+  // Then the entity cubes, one at a time between looks at the clock.
+  while (rebuildEntityNext_ < rebuildEntities_.size()) {
+    const uint32_t id = rebuildEntities_[rebuildEntityNext_++];
+    addEntityFaces(occupied, id, entityRects(grid, occupied, id));
+    entityBoxes_[id] = *grid.entityBox(id);
+    if (rebuildEntityNext_ < rebuildEntities_.size() && clock.elapsedMs() >= budgetMs) return false;
+  }
+  rebuildEntities_.clear();
   rebuildOccupancy_.reset();
   for (uint32_t s = 0; s < faces_.size(); ++s)
     if (faces_[s].dir >= 0) changed_.push_back(s);
@@ -367,7 +375,8 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
 
 // The rectangles of entity `id`. The cut coordinates per axis are the box's bounds and the
 // bounds of every cell that touches the box (a face, an edge or a corner) or lies inside it
-// without belonging to it (a hole, or another cube). They split the box into blocks, each all
+// without belonging to it (a hole, or another cube); in a mostly empty box, of those next to one
+// of its cells. The work is the smaller of the box's volume and 26 lookups per cell. They split the box into blocks, each all
 // the entity's or a single foreign cell; each block's side whose neighbour is empty is one
 // rectangle. Every lattice point that another face of the shell uses on the entity's surface is
 // a corner of a touching cell, so it lies on the cuts: rectangles and their neighbours conform.
@@ -388,18 +397,28 @@ std::vector<Shell::Rect> Shell::entityRects(const CubeGrid& grid, const Occupanc
       for (int v : {cell[a], cell[a] + 1})
         if (v > lo[a] && v < end[a]) cuts[a].push_back(v);
   };
-  for (int z = lo.z - 1; z <= end.z; ++z)
-    for (int y = lo.y - 1; y <= end.y; ++y) {
-      const bool inYZ = y >= lo.y && y < end.y && z >= lo.z && z < end.z;
-      for (int x = lo.x - 1; x <= end.x; ++x) {
-        const glm::ivec3 cell(x, y, z);
-        if (inYZ && x >= lo.x && x < end.x) {
-          if (!own(cell)) cutAround(cell);
-        } else if (occupied(cell)) {
-          cutAround(cell);
+  auto inBox = [&](const glm::ivec3& c) { return glm::all(glm::greaterThanEqual(c, lo)) && glm::all(glm::lessThan(c, end)); };
+  const std::vector<glm::ivec3>& cells = grid.entityCells(id);
+  if (box->volume() <= 26.0 * double(cells.size())) {
+    // A full or nearly full box: every foreign cell in it, and every cube around it.
+    for (int z = lo.z - 1; z <= end.z; ++z)
+      for (int y = lo.y - 1; y <= end.y; ++y)
+        for (int x = lo.x - 1; x <= end.x; ++x) {
+          const glm::ivec3 cell(x, y, z);
+          if (inBox(cell) ? !own(cell) : occupied(cell)) cutAround(cell);
         }
-      }
-    }
+  } else {
+    // A hollow or sparse box (most of it deleted): only what lies around the entity's cells can
+    // cut it. A block holding one of its cells then still holds no foreign one (between the two
+    // would lie a foreign cell next to one of its cells, which cuts), so the blocks stay pure.
+    for (const glm::ivec3& c : cells)
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const glm::ivec3 n = c + glm::ivec3(dx, dy, dz);
+            if (!own(n) && (inBox(n) || occupied(n))) cutAround(n);
+          }
+  }
   for (auto& c : cuts) {
     std::sort(c.begin(), c.end());
     c.erase(std::unique(c.begin(), c.end()), c.end());
@@ -484,6 +503,12 @@ void forEachSpanCell(const glm::ivec3& anchor, const glm::ivec3& span, Fn fn) {
       for (int x = 0; x < span.x; ++x) fn(anchor + glm::ivec3(x, y, z));
 }
 }  // namespace
+
+const std::vector<uint32_t>& Shell::entityFaceSlots(uint32_t id) const {
+  static const std::vector<uint32_t> none;
+  auto it = entityFaces_.find(id);
+  return it == entityFaces_.end() ? none : it->second;
+}
 
 uint32_t Shell::cornerFromTo(uint32_t a, uint32_t b) const {
   return cornerOfEdge_.find(edgeKey(a, b));

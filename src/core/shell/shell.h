@@ -70,6 +70,8 @@ class Shell {
   // anchor, the unit face at its minimum corner; its span is its size in cells (1 across it).
   uint32_t faceEntity(uint32_t slot) const { return faces_[slot].entity; }
   glm::ivec3 faceSpan(uint32_t slot) const { return faces_[slot].span; }
+  // The face slots of entity id (empty if it has none).
+  const std::vector<uint32_t>& entityFaceSlots(uint32_t id) const;
   // The corner whose edge runs from vertex slot a to vertex slot b, or kNone.
   uint32_t cornerFromTo(uint32_t a, uint32_t b) const;
   // Face slots added, removed, redone or whose cube changed by the last rebuild() or update(),
@@ -142,6 +144,8 @@ class Shell {
   // A rebuild under way: the occupancy bits it reads and the next cube (in storage order).
   std::unique_ptr<const Occupancy> rebuildOccupancy_;
   size_t rebuildNext_ = 0, rebuildCount_ = 0;
+  std::vector<uint32_t> rebuildEntities_;  // the entities, done after the cubes
+  size_t rebuildEntityNext_ = 0;
 };
 
 // The shell of a whole cube model as a mesh (for one-off uses: CLI, exports, tests).
