@@ -9,28 +9,13 @@
 #include "core/edit/entities.h"
 #include "core/subdiv/live_surface.h"
 #include "core_test_util.h"
+#include "editor_test_util.h"
 
 using namespace bl;
 using namespace bl::test;
 
 namespace {
 
-Json run(Editor& e, const Json& cmd) {
-  Json r = e.run(cmd);
-  INFO(cmd.dump() << " -> " << r.dump());
-  return r;
-}
-void ok(Editor& e, const Json& cmd) {
-  Json r = e.run(cmd);
-  INFO(cmd.dump() << " -> " << r.dump());
-  REQUIRE(r["ok"] == true);
-}
-std::string failure(Editor& e, const Json& cmd) {
-  Json r = e.run(cmd);
-  INFO(cmd.dump() << " -> " << r.dump());
-  REQUIRE(r["ok"] == false);
-  return r["error"];
-}
 
 // A w x h x d box of cubes at `lo`, merged into one entity.
 CubeGrid entityBox(const glm::ivec3& lo, const glm::ivec3& n, Preset preset, uint32_t id = 1) {

@@ -6,30 +6,13 @@
 #include "core/edit/editor.h"
 #include "core/edit/symmetry.h"
 #include "core_test_util.h"
+#include "editor_test_util.h"
 
 using namespace bl;
 using namespace bl::test;
 
 namespace {
 
-Json run(Editor& e, const Json& cmd) {
-  Json r = e.run(cmd);
-  INFO(cmd.dump() << " -> " << r.dump());
-  return r;
-}
-Json ok(Editor& e, const Json& cmd) {
-  Json r = e.run(cmd);
-  INFO(cmd.dump() << " -> " << r.dump());
-  REQUIRE(r["ok"] == true);
-  return r;
-}
-std::string failure(Editor& e, const Json& cmd) {
-  Json r = e.run(cmd);
-  INFO(cmd.dump() << " -> " << r.dump());
-  REQUIRE(r["ok"] == false);
-  REQUIRE(!r["error"].get<std::string>().empty());
-  return r["error"];
-}
 void requireSoundModel(const Editor& e) {
   Json s = e.stats();
   REQUIRE(s["closed"] == true);
