@@ -17,6 +17,7 @@
 
 #include "../unit/core_test_util.h"
 #include "core/edit/editor.h"
+#include "core/stopwatch.h"
 #include "core/shell/shell.h"
 #include "core/subdiv/live_surface.h"
 #include "core/subdiv/refine.h"
@@ -352,6 +353,35 @@ int main(int argc, char** argv) {
                 }));
     std::printf("%-52s %12.2f\n", "  its undo", bestMs(1, [&] {
                   e.undo();
+                  e.surface();
+                }));
+  }
+  // Entity cubes at level 2: a merge of an n^3 block, a cube placed on it (its top is cut into
+  // rectangles), a paint of one of its faces (the side's attributes go to every cell of it).
+  for (int n : {10, 20, 40}) {
+    const std::string what = std::to_string(n) + "^3 entity cube, level 2";
+    Editor e;
+    e.run({{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", n}, {"ny", n}, {"nz", n}, {"preset", "sphere"}});
+    e.run({{"op", "setSubdivLevel"}, {"level", 2}});
+    e.surface();
+    e.run({{"op", "setSelectMode"}, {"mode", "body"}});
+    e.run({{"op", "selectAll"}});
+    double merge = 1e30;
+    for (int r = 0; r < runs; ++r) {  // merged, timed, and split again by its undo
+      const Stopwatch clock;
+      e.run({{"op", "mergeCubes"}});
+      e.surface();
+      merge = std::min(merge, clock.elapsedMs());
+      if (r + 1 < runs) e.undo();
+    }
+    std::printf("%-52s %12.2f\n", ("merge, " + what).c_str(), merge);
+    int i = 0;
+    std::printf("%-52s %12.3f\n", ("  a cube on it, " + what).c_str(), bestMs(runs, [&] {
+                  e.run({{"op", "addCube"}, {"x", i++ % n}, {"y", n}, {"z", 1}});
+                  e.surface();
+                }));
+    std::printf("%-52s %12.2f\n", ("  paint one of its faces, " + what).c_str(), bestMs(runs, [&] {
+                  e.run({{"op", "paint"}, {"faces", {{0, 0, 0, "bottom"}}}, {"color", {double(i++ % 7) / 7.0, 0.5, 0.5}}});
                   e.surface();
                 }));
   }
