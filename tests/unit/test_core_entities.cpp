@@ -306,8 +306,8 @@ TEST_CASE("an entity cube moves whole, a mirror copy is a new entity, part of on
   CHECK(e.shell().faceCount() == 6);
   ok(e, {{"op", "mirror"}, {"axis", "x"}, {"cubes", {{0, 3, 0}, {1, 3, 0}, {0, 3, 1}, {1, 3, 1}}}});
   CHECK(e.grid().entityIds().size() == 2);
-  // Side by side, each is cut where the other's cells touch it (at every unit of the contact).
-  CHECK(e.shell().faceCount() == 16);
+  // Side by side, touching entities share their cuts: each keeps one rectangle a side (5 each).
+  CHECK(e.shell().faceCount() == 10);
   requireShellLikeRebuild(e);
   ok(e, {{"op", "move"}, {"direction", "+z"}, {"distance", 5}, {"cubes", {{0, 3, 0}}}});
   CHECK(e.grid().find({0, 3, 5})->entity == 0);
@@ -315,7 +315,9 @@ TEST_CASE("an entity cube moves whole, a mirror copy is a new entity, part of on
 }
 
 TEST_CASE("random add, delete, merge, split, scale, paint, undo and redo keep the shell closed and local", "[entity][editor][random]") {
-  std::mt19937 rng(GENERATE(7u, 11u, 2027u));
+  const unsigned seed = GENERATE(7u, 11u, 2027u, 120u);  // 120: touching entities whose groups once came out different by member
+  INFO("seed " << seed);
+  std::mt19937 rng(seed);
   std::uniform_int_distribution<int> coord(0, 6), size(1, 3), pick(0, 99);
   Editor e;
   std::map<std::string, int> succeeded;

@@ -238,6 +238,7 @@ void Shell::beginRebuild(const CubeGrid& grid) {
   entityUnitFaces_.clear();
   entityFaces_.clear();
   entityBoxes_.clear();
+  entityGroupOf_.clear();
   faceSlotOf_.reserve(grid.size() * 2);
   vertexSlotOf_.reserve(grid.size() * 2);
   cornerOfEdge_.reserve(grid.size() * 8);
@@ -264,11 +265,16 @@ bool Shell::continueRebuild(const CubeGrid& grid, double budgetMs) {
     }
     if (rebuildNext_ < cubes.size() && clock.elapsedMs() >= budgetMs) return false;
   }
-  // Then the entity cubes, one at a time between looks at the clock.
+  // Then the entity cubes, a group of touching ones at a time between looks at the clock.
   while (rebuildEntityNext_ < rebuildEntities_.size()) {
     const uint32_t id = rebuildEntities_[rebuildEntityNext_++];
-    addEntityFaces(occupied, id, entityRects(grid, occupied, id));
-    entityBoxes_[id] = *grid.entityBox(id);
+    if (entityGroupOf_.count(id)) continue;  // done with an earlier one of its group
+    const std::vector<uint32_t> group = entityGroup(grid, occupied, id);
+    for (auto& [member, rects] : groupRects(grid, occupied, group)) {
+      addEntityFaces(occupied, member, rects);
+      entityBoxes_[member] = *grid.entityBox(member);
+      entityGroupOf_[member] = group;
+    }
     if (rebuildEntityNext_ < rebuildEntities_.size() && clock.elapsedMs() >= budgetMs) return false;
   }
   rebuildEntities_.clear();
@@ -320,15 +326,34 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
     for (const auto& [id, box] : entityBoxes_) near(id, box);
     for (uint32_t id : grid.entityIds()) near(id, *grid.entityBox(id));
   }
+  // Touching entities share their cuts (groupRects): an entity redone redoes its group, as it
+  // was and as it is now, and so on through the groups of those.
+  std::vector<uint32_t> queue(entities.begin(), entities.end());
+  std::map<uint32_t, std::vector<uint32_t>> groupNow;
+  while (!queue.empty()) {
+    const uint32_t id = queue.back();
+    queue.pop_back();
+    std::vector<uint32_t> linked;
+    if (auto was = entityGroupOf_.find(id); was != entityGroupOf_.end()) linked = was->second;
+    if (grid.entityBox(id) && !groupNow.count(id)) {
+      const std::vector<uint32_t> group = entityGroup(grid, occupied, id);
+      for (uint32_t member : group) groupNow[member] = group;
+      linked.insert(linked.end(), group.begin(), group.end());
+    }
+    for (uint32_t other : linked)
+      if (entities.insert(other).second) queue.push_back(other);
+  }
   std::map<uint32_t, std::vector<Rect>> entityRedo;
+  for (const auto& [id, group] : groupNow)
+    if (id == group.front())
+      for (auto& [member, rects] : groupRects(grid, occupied, group)) entityRedo[member] = std::move(rects);
   for (uint32_t id : entities) {
-    std::vector<Rect> rects = grid.entityBox(id) ? entityRects(grid, occupied, id) : std::vector<Rect>();
+    std::vector<Rect>& rects = entityRedo[id];  // none for an entity that is gone
     // A new box moves the centre every face of the entity is pulled toward: all of them change.
     const CubeGrid::EntityBox* now = grid.entityBox(id);
     const auto was = entityBoxes_.find(id);
     const bool boxMoved = !now || was == entityBoxes_.end() || was->second.lo != now->lo || was->second.hi != now->hi;
     dropStaleEntityFaces(occupied, id, rects, boxMoved ? nullptr : &edited);
-    entityRedo[id] = std::move(rects);
   }
   struct Redo {
     glm::ivec3 cell;
@@ -364,82 +389,139 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
   for (const Redo& r : toAdd) changed_.push_back(addFace(occupied, r.cell, r.dir));
   for (auto& [id, rects] : entityRedo) {
     addEntityFaces(occupied, id, rects);
-    if (const CubeGrid::EntityBox* b = grid.entityBox(id))
+    if (const CubeGrid::EntityBox* b = grid.entityBox(id)) {
       entityBoxes_[id] = *b;
-    else
+      entityGroupOf_[id] = groupNow[id];
+    } else {
       entityBoxes_.erase(id);
+      entityGroupOf_.erase(id);
+    }
   }
   std::sort(changed_.begin(), changed_.end());
   changed_.erase(std::unique(changed_.begin(), changed_.end()), changed_.end());
 }
 
-// The rectangles of entity `id`. The cut coordinates per axis are the box's bounds and the
-// bounds of every cell that touches the box (a face, an edge or a corner) or lies inside it
-// without belonging to it (a hole, or another cube); in a mostly empty box, of those next to one
-// of its cells. The work is the smaller of the box's volume and 26 lookups per cell. They split the box into blocks, each all
-// the entity's or a single foreign cell; each block's side whose neighbour is empty is one
-// rectangle. Every lattice point that another face of the shell uses on the entity's surface is
-// a corner of a touching cell, so it lies on the cuts: rectangles and their neighbours conform.
-// Because the cuts are per axis, the sides agree along the box's edges too.
-std::vector<Shell::Rect> Shell::entityRects(const CubeGrid& grid, const Occupancy& occupied, uint32_t id) const {
-  std::vector<Rect> rects;
+// What cuts entity `id`: the coordinates (per axis, not yet clipped to its box) of the bounds of
+// every cell that touches its box (a face, an edge or a corner contact) or lies inside it without
+// belonging to it (a hole, another cube); in a mostly empty box, of those next to one of its
+// cells (the work is the smaller of the box's volume and 26 lookups per cell). Cells of the
+// entities in `group` outside the box do not cut: the group's cuts are shared (groupRects).
+// `touching` gets the other entities among the cells that touch it.
+void Shell::entityCuts(const CubeGrid& grid, const Occupancy& occupied, uint32_t id, const std::vector<uint32_t>& group,
+                       std::vector<int> (&cuts)[3], std::set<uint32_t>& touching) const {
   const CubeGrid::EntityBox* box = grid.entityBox(id);
-  if (!box) return rects;
+  if (!box) return;
   const glm::ivec3 lo = box->lo, end = box->hi + glm::ivec3(1);
+  for (int a = 0; a < 3; ++a) cuts[a].insert(cuts[a].end(), {lo[a], end[a]});
+  auto inBox = [&](const glm::ivec3& c) { return glm::all(glm::greaterThanEqual(c, lo)) && glm::all(glm::lessThan(c, end)); };
   auto own = [&](const glm::ivec3& cell) {
     const Cube* c = grid.find(cell);
     return c && c->entity == id;
   };
-  std::vector<int> cuts[3];
-  for (int a = 0; a < 3; ++a) cuts[a] = {lo[a], end[a]};
-  auto cutAround = [&](const glm::ivec3& cell) {
-    for (int a = 0; a < 3; ++a)
-      for (int v : {cell[a], cell[a] + 1})
-        if (v > lo[a] && v < end[a]) cuts[a].push_back(v);
+  // Whether a cell lies next to one of the entity's cells (a face, edge or corner apart): then
+  // their entities touch. Both see it so, so the groups come out the same from every member.
+  auto nextToOwn = [&](const glm::ivec3& cell) {
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          if ((dx || dy || dz) && own(cell + glm::ivec3(dx, dy, dz))) return true;
+    return false;
   };
-  auto inBox = [&](const glm::ivec3& c) { return glm::all(glm::greaterThanEqual(c, lo)) && glm::all(glm::lessThan(c, end)); };
+  bool aroundCells = false;  // the cells considered are all next to one of the entity's
+  auto consider = [&](const glm::ivec3& cell) {
+    const Cube* c = grid.find(cell);
+    if (c && c->entity == id) return;
+    const bool inside = inBox(cell);
+    if (!inside && !c) return;  // empty space around the box
+    if (c && c->entity && (aroundCells || nextToOwn(cell))) {
+      touching.insert(c->entity);
+      if (!inside && std::binary_search(group.begin(), group.end(), c->entity)) return;
+    }
+    for (int a = 0; a < 3; ++a) cuts[a].insert(cuts[a].end(), {cell[a], cell[a] + 1});
+  };
   const std::vector<glm::ivec3>& cells = grid.entityCells(id);
   if (box->volume() <= 26.0 * double(cells.size())) {
-    // A full or nearly full box: every foreign cell in it, and every cube around it.
     for (int z = lo.z - 1; z <= end.z; ++z)
       for (int y = lo.y - 1; y <= end.y; ++y)
-        for (int x = lo.x - 1; x <= end.x; ++x) {
-          const glm::ivec3 cell(x, y, z);
-          if (inBox(cell) ? !own(cell) : occupied(cell)) cutAround(cell);
-        }
+        for (int x = lo.x - 1; x <= end.x; ++x) consider({x, y, z});
   } else {
-    // A hollow or sparse box (most of it deleted): only what lies around the entity's cells can
-    // cut it. A block holding one of its cells then still holds no foreign one (between the two
-    // would lie a foreign cell next to one of its cells, which cuts), so the blocks stay pure.
+    aroundCells = true;
+    // A hollow or sparse box (most of it deleted): a block holding one of its cells then still
+    // holds no foreign one (between the two would lie a foreign cell next to one of its cells,
+    // which cuts), so the blocks stay pure.
     for (const glm::ivec3& c : cells)
       for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const glm::ivec3 n = c + glm::ivec3(dx, dy, dz);
-            if (!own(n) && (inBox(n) || occupied(n))) cutAround(n);
-          }
+          for (int dx = -1; dx <= 1; ++dx)
+            if (dx || dy || dz) consider(c + glm::ivec3(dx, dy, dz));
   }
-  for (auto& c : cuts) {
+  (void)occupied;
+}
+
+std::vector<uint32_t> Shell::entityGroup(const CubeGrid& grid, const Occupancy& occupied, uint32_t id) const {
+  std::set<uint32_t> group{id};
+  std::vector<uint32_t> queue{id};
+  const std::vector<uint32_t> none;
+  while (!queue.empty()) {
+    const uint32_t e = queue.back();
+    queue.pop_back();
+    std::vector<int> ignored[3];
+    std::set<uint32_t> touching;
+    entityCuts(grid, occupied, e, none, ignored, touching);
+    for (uint32_t t : touching)
+      if (group.insert(t).second) queue.push_back(t);
+  }
+  return {group.begin(), group.end()};
+}
+
+// The rectangles of each entity of a group of touching entities. Every entity of the group is
+// cut along all the group's cuts that cross its box: the cells of one entity touching another
+// then need not cut it at every unit, since the other's own cuts (its box, its holes, what
+// touches it) are the group's too. Each block of an entity's box is then all its own or a single
+// foreign cell, and each side of one of its blocks whose neighbour is empty is one rectangle.
+// Every lattice point that another face of the shell uses on an entity's surface is a corner of
+// a touching cell or of a rectangle of the group, so it lies on the cuts: rectangles and their
+// neighbours conform. Because the cuts are per axis, the sides agree along the boxes' edges too.
+std::map<uint32_t, std::vector<Shell::Rect>> Shell::groupRects(const CubeGrid& grid, const Occupancy& occupied,
+                                                               const std::vector<uint32_t>& group) const {
+  std::vector<int> all[3];
+  std::set<uint32_t> touching;
+  for (uint32_t id : group) entityCuts(grid, occupied, id, group, all, touching);
+  for (auto& c : all) {
     std::sort(c.begin(), c.end());
     c.erase(std::unique(c.begin(), c.end()), c.end());
   }
-  for (size_t k = 0; k + 1 < cuts[2].size(); ++k)
-    for (size_t j = 0; j + 1 < cuts[1].size(); ++j)
-      for (size_t i = 0; i + 1 < cuts[0].size(); ++i) {
-        const glm::ivec3 bLo(cuts[0][i], cuts[1][j], cuts[2][k]), bEnd(cuts[0][i + 1], cuts[1][j + 1], cuts[2][k + 1]);
-        if (!own(bLo)) continue;  // a foreign cell (alone in its block) or a hole
-        for (int d = 0; d < kDirCount; ++d) {
-          const glm::ivec3& n = dirNormal(d);
-          const int a = axisOfDir(d);
-          glm::ivec3 anchor = bLo;
-          if (n[a] > 0) anchor[a] = bEnd[a] - 1;
-          if (occupied(anchor + n)) continue;
-          glm::ivec3 span = bEnd - bLo;
-          span[a] = 1;
-          rects.push_back({anchor, d, span});
+  std::map<uint32_t, std::vector<Rect>> out;
+  for (uint32_t id : group) {
+    std::vector<Rect>& rects = out[id];
+    const CubeGrid::EntityBox* box = grid.entityBox(id);
+    if (!box) continue;
+    const glm::ivec3 lo = box->lo, end = box->hi + glm::ivec3(1);
+    std::vector<int> cuts[3];
+    for (int a = 0; a < 3; ++a)
+      for (auto v = std::lower_bound(all[a].begin(), all[a].end(), lo[a]); v != all[a].end() && *v <= end[a]; ++v) cuts[a].push_back(*v);
+    auto own = [&](const glm::ivec3& cell) {
+      const Cube* c = grid.find(cell);
+      return c && c->entity == id;
+    };
+    for (size_t k = 0; k + 1 < cuts[2].size(); ++k)
+      for (size_t j = 0; j + 1 < cuts[1].size(); ++j)
+        for (size_t i = 0; i + 1 < cuts[0].size(); ++i) {
+          const glm::ivec3 bLo(cuts[0][i], cuts[1][j], cuts[2][k]), bEnd(cuts[0][i + 1], cuts[1][j + 1], cuts[2][k + 1]);
+          if (!own(bLo)) continue;  // a foreign cell (alone in its block) or a hole
+          for (int d = 0; d < kDirCount; ++d) {
+            const glm::ivec3& n = dirNormal(d);
+            const int a = axisOfDir(d);
+            glm::ivec3 anchor = bLo;
+            if (n[a] > 0) anchor[a] = bEnd[a] - 1;
+            if (occupied(anchor + n)) continue;
+            glm::ivec3 span = bEnd - bLo;
+            span[a] = 1;
+            rects.push_back({anchor, d, span});
+          }
         }
-      }
-  return rects;
+  }
+  return out;
 }
 
 void Shell::dropStaleEntityFaces(const Occupancy& occupied, uint32_t id, std::vector<Rect>& wanted,

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <unordered_set>
 #include <memory>
 #include <vector>
@@ -66,7 +67,7 @@ class Shell {
   static constexpr uint32_t kNone = UINT32_MAX;
   uint32_t faceSlot(const glm::ivec3& cell, int dir) const;
   // Entity cubes: each exposed side of an entity is split into rectangles along the cut lines
-  // of everything that touches it (entityRects in shell.cpp). A rectangle's source cell is its
+  // of everything that touches it (entityCuts and groupRects in shell.cpp). A rectangle's source cell is its
   // anchor, the unit face at its minimum corner; its span is its size in cells (1 across it).
   uint32_t faceEntity(uint32_t slot) const { return faces_[slot].entity; }
   glm::ivec3 faceSpan(uint32_t slot) const { return faces_[slot].span; }
@@ -116,11 +117,16 @@ class Shell {
   // The (point, fan) keys of the corners face (cell, dir, span) has in the current grid.
   std::array<uint64_t, 4> cornerKeys(const Occupancy& occupied, const glm::ivec3& cell, int dir,
                                      const glm::ivec3& span = glm::ivec3(1)) const;
-  // Entity cubes: the rectangles entity id should have now; the slots of its old rectangles that
+  // Entity cubes: the rectangles of a group of touching entities (sharing their cuts); the slots of an entity's old rectangles that
   // are not among them are freed (first half of a redo, before the unit faces around it), then
   // the new ones are added (second half). A kept rectangle counts as changed when its anchor
   // cell is in `edited`, or always when `edited` is null.
-  std::vector<Rect> entityRects(const CubeGrid& grid, const Occupancy& occupied, uint32_t id) const;
+  void entityCuts(const CubeGrid& grid, const Occupancy& occupied, uint32_t id, const std::vector<uint32_t>& group,
+                  std::vector<int> (&cuts)[3], std::set<uint32_t>& touching) const;
+  // The entity and every entity that touches it, directly or through others (ascending ids).
+  std::vector<uint32_t> entityGroup(const CubeGrid& grid, const Occupancy& occupied, uint32_t id) const;
+  std::map<uint32_t, std::vector<Rect>> groupRects(const CubeGrid& grid, const Occupancy& occupied,
+                                                  const std::vector<uint32_t>& group) const;
   void dropStaleEntityFaces(const Occupancy& occupied, uint32_t id, std::vector<Rect>& wanted,
                             const std::unordered_set<CellKey>* edited);
   void addEntityFaces(const Occupancy& occupied, uint32_t id, const std::vector<Rect>& rects);
@@ -141,6 +147,7 @@ class Shell {
   FlatMap64 entityUnitFaces_;
   std::map<uint32_t, std::vector<uint32_t>> entityFaces_;
   std::map<uint32_t, CubeGrid::EntityBox> entityBoxes_;
+  std::map<uint32_t, std::vector<uint32_t>> entityGroupOf_;  // entity -> its group when its faces were made
   // A rebuild under way: the occupancy bits it reads and the next cube (in storage order).
   std::unique_ptr<const Occupancy> rebuildOccupancy_;
   size_t rebuildNext_ = 0, rebuildCount_ = 0;
