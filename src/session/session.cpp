@@ -146,6 +146,24 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
   return fmt->write(in, *opt);
 }
 
+size_t Session::exportFaces(const ExportRequest& request) const {
+  if (!exportOptionsOf(request, documentName).ok()) return 0;
+  const auto times4 = [](size_t faces, int level) { return faces << (2 * std::max(level, 0)); };
+  if (editor.phase() == Phase::Modelling) {
+    const int level = request.subdiv < 0 ? editor.subdivLevel() : request.subdiv;
+    if (request.selectionOnly) {
+      // As ExportJob::outputFaces() for the selected cubes: at most six faces each.
+      size_t cubes = 0;
+      for (CellKey k : editor.selectedCubeCells()) cubes += editor.grid().find(CubeGrid::cellOf(k)) != nullptr;
+      return times4(6 * cubes, level);
+    }
+    // (A shell still being built is not finished for this: the bound will do.)
+    return times4(editor.shellBuilding() ? 6 * editor.grid().size() : editor.shell().faceCount(), level);
+  }
+  const size_t faces = request.selectionOnly ? editor.selection().faces.size() : editor.postMesh().faceCount();
+  return times4(faces, request.subdiv);
+}
+
 Result<ExportJob> Session::exportJob(const ExportRequest& request) const {
   using R = Result<ExportJob>;
   Result<io::ExportOptions> opt = exportOptionsOf(request, documentName);

@@ -54,6 +54,10 @@ class Session {
   // The same export as a job to be written elsewhere (export_job.h): copies of what it needs,
   // so that the editor can go on meanwhile. Refuses what exportFiles refuses.
   Result<ExportJob> exportJob(const ExportRequest& request) const;
+  // What exportJob(request)->outputFaces() would say (the file's faces, or a bound), without
+  // copying anything: the choice between writing at once and a job is made on it. 0 for a
+  // request exportFiles refuses (its message then comes from there).
+  size_t exportFaces(const ExportRequest& request) const;
 
   // The browser's autosave: a BRL file of the model as it is now, written a slice at a time
   // (io::BrlCubeWriter) so that a big model never holds a frame for long. A post-processing

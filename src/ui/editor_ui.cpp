@@ -334,24 +334,24 @@ Json EditorUi::exportAs(const std::string& format) {
 Json EditorUi::exportRequest(const ExportRequest& request) {
   // A big export (a big model, a high level) is written in the background where the platform
   // can; .brl files stay at once: saving marks the work saved, which must not wait.
-  if (files_.startExport && request.format != "brl") {
+  // The size is estimated first: the job copies the whole model, which a small export or a
+  // refused one need not pay for.
+  if (files_.startExport && request.format != "brl" && session_.exportFaces(request) >= kBackgroundExportFaces) {
+    if (backgroundExport_.active) {
+      const std::string error = "an export is being written; wait for it or cancel it first";
+      setStatus("Export " + request.format + ": " + error, true);
+      return {{"ok", false}, {"error", error}};
+    }
     Result<ExportJob> job = session_.exportJob(request);
     if (!job.ok()) {
       setStatus("Export " + request.format + ": " + job.error(), true);
       return {{"ok", false}, {"error", job.error()}};
     }
-    if (job->outputFaces() >= kBackgroundExportFaces) {
-      if (backgroundExport_.active) {
-        const std::string error = "an export is being written; wait for it or cancel it first";
-        setStatus("Export " + request.format + ": " + error, true);
-        return {{"ok", false}, {"error", error}};
-      }
-      const std::string name = io::shortName(*io::formatById(request.format));
-      backgroundExport_ = {true, name, "Starting", 0.0};
-      files_.startExport(packExportJob(*job));
-      setStatus("Exporting " + name + " in the background ...");
-      return {{"ok", true}, {"background", true}};
-    }
+    const std::string name = io::shortName(*io::formatById(request.format));
+    backgroundExport_ = {true, name, "Starting", 0.0};
+    files_.startExport(packExportJob(*job));
+    setStatus("Exporting " + name + " in the background ...");
+    return {{"ok", true}, {"background", true}};
   }
   auto files = session_.exportFiles(request);
   if (!files.ok()) {

@@ -8,6 +8,7 @@
 #include <random>
 #include <tuple>
 
+#include "core/subdiv/refine.h"
 #include "io/format.h"
 #include "session/session.h"
 
@@ -144,6 +145,69 @@ TEST_CASE("export job: the same files as exportFiles, modelling and post-process
   CHECK(!s.exportJob(faces).ok());  // vertices are selected, no faces
   REQUIRE(s.run({{"op", "select"}, {"faces", {0, 3, 5}}})["ok"] == true);
   checkSame(s, faces);
+}
+
+TEST_CASE("export estimate: exportFaces says what the job's outputFaces says, in both phases", "[session][export]") {
+  Session s;
+  randomModel(s);
+  s.run({{"op", "setSubdivLevel"}, {"level", 1}});
+  const auto same = [&](const ExportRequest& req) {
+    INFO("format " << req.format << ", subdiv " << req.subdiv << (req.selectionOnly ? ", selection" : ""));
+    Result<ExportJob> job = s.exportJob(req);
+    REQUIRE(job.ok());
+    CHECK(s.exportFaces(req) == job->outputFaces());
+    return s.exportFaces(req);
+  };
+  // The whole model: the file's own faces, the shell's times 4 per level.
+  const size_t shellFaces = s.editor.shell().faceCount();
+  for (int subdiv : {-1, 0, 2}) {
+    ExportRequest req;
+    req.format = "glb";
+    req.subdiv = subdiv;
+    CHECK(same(req) == shellFaces << (2 * (subdiv < 0 ? 1 : subdiv)));
+  }
+  // The selection: six faces a cube at most; nothing selected estimates nothing.
+  ExportRequest sel;
+  sel.format = "stl";
+  sel.selectionOnly = true;
+  s.run({{"op", "clearSelection"}});
+  CHECK(s.exportFaces(sel) == 0);
+  const Cube& first = s.editor.grid().cubes().front();
+  const Cube& last = s.editor.grid().cubes().back();
+  REQUIRE(s.run({{"op", "select"}, {"cubes", {{first.cell.x, first.cell.y, first.cell.z}, {last.cell.x, last.cell.y, last.cell.z}}}})["ok"] == true);
+  CHECK(same(sel) == 2 * 6 * 4);
+  // A request no export meets estimates nothing (exportFiles then says why).
+  ExportRequest bad;
+  bad.format = "glb";
+  bad.subdiv = kMaxSubdivLevel + 1;
+  CHECK(s.exportFaces(bad) == 0);
+  bad.format = "dxf";
+  bad.subdiv = -1;
+  CHECK(s.exportFaces(bad) == 0);
+
+  // A model just opened, its shell still to be built: the bound, and the build is not finished
+  // for it.
+  CubeGrid grid = s.editor.grid();
+  s.editor.replaceWithCubes(std::move(grid), "Open");
+  REQUIRE(s.editor.shellBuilding());
+  ExportRequest whole;
+  whole.format = "obj";
+  CHECK(s.exportFaces(whole) == s.editor.grid().size() * 6 * 4);
+  CHECK(s.editor.shellBuilding());
+  CHECK(same(whole) == s.editor.grid().size() * 6 * 4);
+
+  // Post-processing: the mesh's faces, times 4 per step; the selected faces.
+  REQUIRE(s.run({{"op", "enterPostProcessing"}})["ok"] == true);
+  const size_t postFaces = s.editor.postMesh().faceCount();
+  ExportRequest post;
+  post.format = "obj";
+  CHECK(same(post) == postFaces);
+  post.subdiv = 2;
+  CHECK(same(post) == postFaces * 16);
+  post.selectionOnly = true;
+  CHECK(s.exportFaces(post) == 0);  // no faces selected
+  REQUIRE(s.run({{"op", "select"}, {"faces", {0, 3, 5}}})["ok"] == true);
+  CHECK(same(post) == 3 * 16);
 }
 
 TEST_CASE("export job: progress moves forward through its stages and ends with the writing", "[session][export]") {
