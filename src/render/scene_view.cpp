@@ -132,9 +132,8 @@ void SceneView::stepUpload(double budgetMs) {
     surfaceBvh_.beginBuild(*surface_);
   }
   // Then the picking tree, over frames too (a frame's budget of its own).
-  const bool built = surfaceBvh_.continueBuild(budgetMs);
+  surfaceBvh_.continueBuild(budgetMs);
   times_.picking += stage.lapMs();
-  (void)built;
 }
 
 void SceneView::syncPostMesh(const Editor& editor, bool modelChanged) {
