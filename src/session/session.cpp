@@ -105,6 +105,13 @@ CubeGrid Session::selectedCubes() const {
   return selected;
 }
 
+Result<PolyMesh> Session::selectedPostFaces() const {
+  // Post-processing: the selected faces as a mesh of their own (an open one, in general).
+  const std::set<uint64_t>& sel = editor.selection().faces;
+  if (sel.empty()) return Result<PolyMesh>::fail(kNoFacesSelected);
+  return facesOnly(editor.postMesh(), std::vector<uint32_t>(sel.begin(), sel.end()));
+}
+
 Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& request) const {
   using R = Result<std::vector<io::OutputFile>>;
   Result<io::ExportOptions> opt = exportOptionsOf(request, documentName);
@@ -135,9 +142,9 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
   } else {
     const PolyMesh* source = &editor.postMesh();
     if (request.selectionOnly) {
-      const std::set<uint64_t>& sel = editor.selection().faces;
-      if (sel.empty()) return R::fail(kNoFacesSelected);
-      owned = facesOnly(editor.postMesh(), std::vector<uint32_t>(sel.begin(), sel.end()));
+      Result<PolyMesh> selected = selectedPostFaces();
+      if (!selected.ok()) return R::fail(selected.error());
+      owned = std::move(*selected);
       source = &owned;
     }
     if (request.subdiv > 0) owned = subdivide(*source, request.subdiv);  // reads *source before it is replaced
@@ -180,9 +187,9 @@ Result<ExportJob> Session::exportJob(const ExportRequest& request) const {
   } else {
     job.subdiv = std::max(request.subdiv, 0);
     if (request.selectionOnly) {
-      const std::set<uint64_t>& sel = editor.selection().faces;
-      if (sel.empty()) return R::fail(kNoFacesSelected);
-      job.mesh = facesOnly(editor.postMesh(), std::vector<uint32_t>(sel.begin(), sel.end()));
+      Result<PolyMesh> selected = selectedPostFaces();
+      if (!selected.ok()) return R::fail(selected.error());
+      job.mesh = std::move(*selected);
     } else {
       job.mesh = editor.postMesh();
     }

@@ -69,6 +69,7 @@ class Session {
 
  private:
   CubeGrid selectedCubes() const;
+  Result<PolyMesh> selectedPostFaces() const;  // fails when no face is selected
   Report report_;
   io::BrlCubeWriter autosaveCubes_;
   io::Bytes autosavePiece_;  // the last step's piece; its memory serves every slice
