@@ -78,12 +78,14 @@ void SceneView::syncSurface(const Editor& editor, bool selectionChanged) {
   surfaceSerial_ = s.serial();
   if (changes.everything) {
     // The layout now, the vertices over this and the next syncs; the bounds (framing, the box
-    // draw mode) from the surface's own figures, since the picking tree comes last.
+    // draw mode) from the surface's own figures, since the picking tree comes last (not its
+    // whole stats(), whose checks of the shell held this frame for 0.15-0.3 s at 100k cubes).
     times_.bytesUploaded = buffers_.beginSurface(s);
     times_.slotsRedone = s.baseSlots();
     surfaceBvh_.clear();
-    const MeshStats figures = s.stats();
-    buffers_.setBounds(glm::vec3(figures.bboxMin), glm::vec3(figures.bboxMax));
+    glm::dvec3 lo, hi;
+    s.bounds(lo, hi);
+    buffers_.setBounds(glm::vec3(lo), glm::vec3(hi));
     times_.buffers = stage.lapMs();
     stepUpload(uploadStepMs_);
     stage.lapMs();  // stepUpload timed itself into times_: this stage clock restarts after it

@@ -446,6 +446,10 @@ TEST_CASE("the editor's shown surface equals a rebuild after random commands, un
       CHECK(kept.volume == Approx(s.volume).margin(1e-9));
       CHECK(glm::length(kept.bboxMin - s.bboxMin) < 1e-12);
       CHECK(glm::length(kept.bboxMax - s.bboxMax) < 1e-12);
+      glm::dvec3 lo, hi;  // bounds(): stats()'s box alone
+      shown.bounds(lo, hi);
+      CHECK(lo == kept.bboxMin);
+      CHECK(hi == kept.bboxMax);
     }
   }
   // Every kind of command took effect several times (the test is not passing on refusals).

@@ -521,6 +521,18 @@ MeshStats LiveSurface::stats() const {
   return st;
 }
 
+void LiveSurface::bounds(glm::dvec3& lo, glm::dvec3& hi) const {
+  lo = hi = glm::dvec3(0.0);
+  bool first = true;
+  for (uint32_t s = 0; s < baseAlive_.size(); ++s) {
+    if (!baseAlive_[s]) continue;
+    const SlotFigures& fig = slotFigures_[s];
+    lo = first ? fig.lo : glm::min(lo, fig.lo);
+    hi = first ? fig.hi : glm::max(hi, fig.hi);
+    first = false;
+  }
+}
+
 size_t LiveSurface::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   size_t total = bytes(baseAlive_) + bytes(baseData_) + bytes(faceArea_) +

@@ -92,6 +92,9 @@ class LiveSurface {
   // sidedness checks run on the shell's twins, volume and bounds are kept per shell slot and
   // updated with the slots an edit changes. O(shell faces), not O(shown faces).
   MeshStats stats() const;
+  // Only stats()'s bounds (zero without live faces), from the same per-slot figures: no walk over
+  // the shell's vertices (a view frames a new surface with it before its picking tree exists).
+  void bounds(glm::dvec3& lo, glm::dvec3& hi) const;
 
   // The live faces as a compact PolyMesh (the display mesh for exports, stats and commands).
   // Faces come in slot order, so base face i is the i-th live shell slot (as Shell::buildMesh).
