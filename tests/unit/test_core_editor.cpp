@@ -278,6 +278,83 @@ TEST_CASE("undo and redo of random edit sequences give back exactly every earlie
   CHECK(analyze(e.baseMesh()).faces == analyze(shellMesh(e.grid())).faces);
 }
 
+// Opens move their cubes between the editor and the history instead of copying them: every
+// state must still come back whole, whichever way the history is walked (back, forth, and back
+// again after new edits cut the redo branch), with cube edits and phase changes in between.
+TEST_CASE("undo and redo across opens, edits and post-processing give back every state", "[editor][random]") {
+  std::mt19937 rng(GENERATE(3u, 4u, 5u));
+  Editor e;
+  std::uniform_int_distribution<int> coord(-3, 3);
+  auto randomGrid = [&](int n) {
+    CubeGrid g;
+    for (int i = 0; i < n; ++i) {
+      Cube c;
+      c.cell = {coord(rng), coord(rng), coord(rng)};
+      for (FaceAttr& f : c.faces) f.color = {float(rng() % 4) / 3.0f, 0.5f, 0.5f, 1.0f};
+      g.put(c);
+    }
+    return g;
+  };
+  struct State {
+    CubeGrid grid;
+    Phase phase;
+    size_t postFaces;
+  };
+  const auto now = [&] { return State{e.grid(), e.phase(), e.phase() == Phase::PostProcessing ? e.postMesh().faceCount() : 0}; };
+  const auto same = [&](const State& s) {
+    REQUIRE(e.phase() == s.phase);
+    REQUIRE(e.grid().sameModel(s.grid));
+    if (s.phase == Phase::PostProcessing) REQUIRE(e.postMesh().faceCount() == s.postFaces);
+  };
+  std::vector<State> states{now()};  // states[i]: the model at history cursor i
+  size_t cursor = 0, opens = 0, undos = 0, redos = 0;
+  for (int step = 0; step < 400; ++step) {
+    const size_t before = e.history().cursor();
+    switch (rng() % 12) {
+      case 0: e.replaceWithCubes(randomGrid(1 + int(rng() % 30)), "open"); ++opens; break;
+      case 1: e.run({{"op", "new"}}); break;
+      case 2: e.run({{"op", "enterPostProcessing"}}); break;
+      case 3: e.replaceWithMesh(shellMesh(randomGrid(5)), "import"); break;
+      case 4:
+      case 5: e.run({{"op", "addCube"}, {"x", coord(rng)}, {"y", coord(rng)}, {"z", coord(rng)}}); break;
+      case 6:
+        if (!e.grid().empty() && e.phase() == Phase::Modelling) {
+          const Cube& pick = e.grid().cubes()[rng() % e.grid().size()];
+          e.run({{"op", "select"}, {"cubes", {{pick.cell.x, pick.cell.y, pick.cell.z}}}});
+          e.run({{"op", "delete"}});
+        }
+        break;
+      case 7:
+      case 8:
+      case 9:
+        if (e.undo()) {
+          same(states[--cursor]);
+          ++undos;
+        }
+        continue;
+      default:
+        if (e.redo()) {
+          same(states[++cursor]);
+          ++redos;
+        }
+        continue;
+    }
+    if (e.history().cursor() == before) continue;  // refused: nothing changed
+    REQUIRE(e.history().cursor() == cursor + 1);
+    states.resize(cursor + 1);
+    states.push_back(now());
+    ++cursor;
+  }
+  CHECK(opens > 20);
+  CHECK(undos > 20);
+  CHECK(redos > 10);
+  while (e.undo()) same(states[--cursor]);
+  CHECK(cursor == 0);
+  while (e.redo()) same(states[++cursor]);
+  CHECK(cursor == states.size() - 1);
+  if (e.phase() == Phase::Modelling) CHECK(analyze(e.baseMesh()).faces == analyze(shellMesh(e.grid())).faces);
+}
+
 TEST_CASE("post-processing: enter, move, scale, colour, subdivide, undo back to cubes", "[editor][post]") {
   Editor e;
   ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 2}, {"preset", "sphere"}});

@@ -102,7 +102,10 @@ void Editor::noteRecentColor(const Rgba& color) {
 ModelSnapshot Editor::snapshotNow(bool withGrid) const {
   ModelSnapshot s;
   s.phase = phase_;
-  if (withGrid) s.grid = std::make_shared<const CubeGrid>(grid_);
+  if (withGrid) {
+    s.grid = std::make_shared<CubeGrid>();  // the cubes move in when this state is left
+    s.gridCubes = grid_.size();
+  }
   s.mesh = postMesh_;
   return s;
 }
@@ -111,10 +114,15 @@ void Editor::setPostMesh(std::shared_ptr<const PolyMesh> mesh) {
   postMesh_ = mesh ? std::move(mesh) : std::make_shared<PolyMesh>();
 }
 
-void Editor::applySnapshot(const ModelSnapshot& s) {
+void Editor::applySnapshot(const ModelSnapshot& s, const ModelSnapshot& from) {
   bool phaseChanged = s.phase != phase_;
   if (s.grid) {
-    grid_ = *s.grid;
+    // The cubes change places, none is copied (a copy of 100k cubes held an open for 85 ms in
+    // the browser): the grid left goes to `from`, the entry's side for the state being left; the
+    // one arrived at comes out of `s`, where it was put when its state was left through this
+    // entry (the only way back to it), and `s` is left empty.
+    std::swap(grid_, *s.grid);
+    std::swap(*s.grid, *from.grid);
     rebuildShell();
   }
   phase_ = s.phase;
@@ -126,7 +134,7 @@ void Editor::applySnapshot(const ModelSnapshot& s) {
 }
 
 void Editor::commitSnapshot(ModelSnapshot before, ModelSnapshot after, const std::string& label) {
-  applySnapshot(after);
+  applySnapshot(after, before);
   HistoryEntry entry;
   entry.label = label;
   entry.before = std::move(before);
@@ -138,7 +146,8 @@ void Editor::replaceWithCubes(CubeGrid grid, const std::string& label) {
   ModelSnapshot before = snapshotNow(true);
   ModelSnapshot after;
   after.phase = Phase::Modelling;
-  after.grid = std::make_shared<const CubeGrid>(std::move(grid));
+  after.gridCubes = grid.size();
+  after.grid = std::make_shared<CubeGrid>(std::move(grid));
   selection_.clear();
   commitSnapshot(std::move(before), std::move(after), label);
 }
@@ -147,7 +156,7 @@ void Editor::replaceWithMesh(PolyMesh mesh, const std::string& label) {
   ModelSnapshot before = snapshotNow(true);
   ModelSnapshot after;
   after.phase = Phase::PostProcessing;
-  after.grid = std::make_shared<const CubeGrid>();
+  after.grid = std::make_shared<CubeGrid>();
   after.mesh = std::make_shared<const PolyMesh>(std::move(mesh));
   selection_.clear();
   commitSnapshot(std::move(before), std::move(after), label);
@@ -157,7 +166,7 @@ bool Editor::undo() {
   const HistoryEntry* e = history_.undoEntry();
   if (!e) return false;
   if (e->before)
-    applySnapshot(*e->before);
+    applySnapshot(*e->before, *e->after);
   else
     applyCubeChanges(e->cubeChanges, false);
   history_.stepBack();
@@ -168,7 +177,7 @@ bool Editor::redo() {
   const HistoryEntry* e = history_.redoEntry();
   if (!e) return false;
   if (e->after)
-    applySnapshot(*e->after);
+    applySnapshot(*e->after, *e->before);
   else
     applyCubeChanges(e->cubeChanges, true);
   history_.stepForward();

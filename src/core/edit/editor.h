@@ -115,7 +115,8 @@ class Editor {
   // mirrored changes were added.
   Result<size_t> commitCubeChanges(std::vector<CubeChange> changes, const std::string& label, CommitOptions options = CommitOptions());
   void noteRecentColor(const Rgba& color);
-  void applySnapshot(const ModelSnapshot& s);
+  // Goes to the state `to` from the state `from`, the two sides of one history entry.
+  void applySnapshot(const ModelSnapshot& to, const ModelSnapshot& from);
   ModelSnapshot snapshotNow(bool withGrid) const;
   void commitSnapshot(ModelSnapshot before, ModelSnapshot after, const std::string& label);
   void setPostMesh(std::shared_ptr<const PolyMesh> mesh);

@@ -9,7 +9,7 @@ size_t History::estimateBytes(const HistoryEntry& e) {
   auto snap = [](const std::optional<ModelSnapshot>& s) -> size_t {
     if (!s) return 0;
     size_t n = 0;
-    if (s->grid) n += s->grid->size() * (sizeof(Cube) + 16);
+    if (s->grid) n += s->gridCubes * (sizeof(Cube) + 16);
     if (s->mesh)
       n += s->mesh->positions.size() * sizeof(glm::dvec3) + s->mesh->corners.size() * 5 +
            s->mesh->faces.size() * (sizeof(FaceData) + 4);

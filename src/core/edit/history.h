@@ -25,7 +25,12 @@ enum class Phase { Modelling, PostProcessing };
 // A whole model: used for New/Open/enter post-processing, and post-processing edits.
 struct ModelSnapshot {
   Phase phase = Phase::Modelling;
-  std::shared_ptr<const CubeGrid> grid;  // set when the change replaces the cube model
+  // Set (on both sides of the entry) when the change replaces the cube model. Cubes are moved,
+  // never copied (Editor::applySnapshot): the editor holds the grid of the state it is in, and
+  // a side holds its state's grid only while the editor is elsewhere and left that state
+  // through this entry; otherwise the side's grid is empty.
+  std::shared_ptr<CubeGrid> grid;
+  size_t gridCubes = 0;  // the cubes of this side's model, wherever they are (for bytes)
   std::shared_ptr<const PolyMesh> mesh;  // the post-processing mesh (phase PostProcessing)
 };
 
