@@ -339,6 +339,7 @@ bool App::frame() {
     handleEvent(e);
     input = true;
   }
+  if (input) ui_->noteInput();
   // An idle editor draws nothing (a tablet showing a still model does no work): it draws on input,
   // on a change from anywhere (a command, a load, a message: the Session's report), while the
   // surface of a big model is being built or sent to the GPU over several frames, while a finger

@@ -1,5 +1,6 @@
 #include "render/scene_view.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "core/stopwatch.h"
@@ -31,12 +32,12 @@ std::vector<uint8_t> selectedSlotTint(const Editor& editor, const LiveSurface& s
   return tint;
 }
 
-void SceneView::sync(const Editor& editor) {
+void SceneView::sync(const Editor& editor, double uploadBudgetMs) {
   // While the editor builds a new surface over several frames, the view keeps what it uploaded.
   if (editor.phase() == Phase::Modelling && editor.surfaceBuilding()) return;
   if (uploading() && surface_ && editor_ == &editor && editor.revision() == revision_ &&
-      editor.subdivLevel() == level_ && editor.phase() == phase_)
-    stepUpload(uploadStepMs_);
+      editor.subdivLevel() == level_ && editor.phase() == phase_ && uploadBudgetMs > 0)
+    stepUpload(uploadBudgetMs);
   const bool modelChanged = editor_ != &editor || editor.revision() != revision_ ||
                             editor.subdivLevel() != level_ || editor.phase() != phase_;
   const bool selectionChanged = modelChanged || editor.selectionRevision() != selectionRevision_;
@@ -49,7 +50,7 @@ void SceneView::sync(const Editor& editor) {
   times_ = SyncTimes();
   times_.modelChanged = modelChanged;
   if (editor.phase() == Phase::Modelling)
-    syncSurface(editor, selectionChanged);
+    syncSurface(editor, selectionChanged, uploadBudgetMs);
   else
     syncPostMesh(editor, modelChanged);
   if (modelChanged) {
@@ -63,7 +64,7 @@ void SceneView::sync(const Editor& editor) {
   }
 }
 
-void SceneView::syncSurface(const Editor& editor, bool selectionChanged) {
+void SceneView::syncSurface(const Editor& editor, bool selectionChanged, double uploadBudgetMs) {
   Stopwatch stage;
   const LiveSurface& s = editor.surface();
   times_.mesh = stage.lapMs();
@@ -87,7 +88,7 @@ void SceneView::syncSurface(const Editor& editor, bool selectionChanged) {
     s.bounds(lo, hi);
     buffers_.setBounds(glm::vec3(lo), glm::vec3(hi));
     times_.buffers = stage.lapMs();
-    stepUpload(uploadStepMs_);
+    if (uploadBudgetMs > 0) stepUpload(uploadBudgetMs);
     stage.lapMs();  // stepUpload timed itself into times_: this stage clock restarts after it
   } else if (!changes.empty()) {
     if (uploading()) stepUpload(std::numeric_limits<double>::infinity());  // written before the changes
@@ -128,13 +129,15 @@ void SceneView::stepUpload(double budgetMs) {
   Stopwatch stage;
   if (buffers_.surfaceUploading()) {
     const bool done = buffers_.continueSurface(*surface_, budgetMs);
-    times_.buffers += stage.lapMs();
+    const double ms = stage.lapMs();
+    times_.buffers += ms;
     if (!done) return;
     ++meshGeneration_;  // now drawn whole
     surfaceBvh_.beginBuild(*surface_);
+    budgetMs -= ms;  // the picking tree starts in the same step, with what is left of it
   }
-  // Then the picking tree, over frames too (a frame's budget of its own).
-  surfaceBvh_.continueBuild(budgetMs);
+  // Then the picking tree, over frames too.
+  surfaceBvh_.continueBuild(std::max(budgetMs, 0.0));
   times_.picking += stage.lapMs();
 }
 

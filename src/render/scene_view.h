@@ -39,13 +39,12 @@ struct SyncTimes {
 class SceneView {
  public:
   // Brings buffers and picking up to date with the editor; cheap when nothing changed.
-  // A new surface goes to the GPU over several syncs, about kUploadStepMs each (a big model's
-  // upload would hold one frame for a second), then its picking tree likewise; meanwhile the
-  // view draws what is written and picks nothing. A change to the model finishes both first.
-  void sync(const Editor& editor);
+  // A new surface goes to the GPU over several syncs, about uploadBudgetMs each (a big model's
+  // upload would hold one frame for a second; 0: no step this time), then its picking tree
+  // likewise; meanwhile the view draws what is written and picks nothing. A change to the model
+  // finishes both first.
+  void sync(const Editor& editor, double uploadBudgetMs = kUploadStepMs);
   static constexpr double kUploadStepMs = 25.0;
-  // Tests: a smaller step, so that the upload's stepping shows whatever the machine's speed.
-  void setUploadStepMs(double ms) { uploadStepMs_ = ms > 0 ? ms : kUploadStepMs; }
   // The upload of a new surface: its vertices, then its picking tree (a fifth of the bar).
   bool uploading() const { return buffers_.surfaceUploading() || surfaceBvh_.building(); }
   double uploadProgress() const {
@@ -82,8 +81,7 @@ class SceneView {
   bool visible(const glm::vec3& eye, const glm::vec3& point, float slack = 1e-3f) const;
 
  private:
-  double uploadStepMs_ = kUploadStepMs;
-  void syncSurface(const Editor& editor, bool selectionChanged);
+  void syncSurface(const Editor& editor, bool selectionChanged, double uploadBudgetMs);
   // The next piece of a whole upload, then the picking tree once it is all written.
   void stepUpload(double budgetMs);
   void syncPostMesh(const Editor& editor, bool modelChanged);

@@ -292,11 +292,17 @@ void EditorUi::followSessionReport() {
 void EditorUi::frameModel() {
   // A model whose surface is still being built is framed once it is whole (its bounds are not
   // known before).
-  if (editor().phase() == Phase::Modelling && !editor().stepSurface(surfaceBuildBudgetMs_)) {
-    frameWhenBuilt_ = true;
-    return;
+  if (editor().phase() == Phase::Modelling && !editor().surfaceReady()) {
+    const Stopwatch step;
+    const bool built = editor().stepSurface(surfaceBuildBudgetMs_);
+    stepWorkMs_ += step.elapsedMs();  // (an open's first step counts as its frame's)
+    stepWork_ = stepWorkNow();
+    if (!built) {
+      frameWhenBuilt_ = true;
+      return;
+    }
   }
-  mainView_.sync(session_.editor);
+  syncMainView();
   camera_.viewport = glm::vec2(viewRect_.w, viewRect_.h) * pixelScale_;
   if (mainView_.hasGeometry())
     camera_.frame(mainView_.bboxMin(), mainView_.bboxMax());
@@ -424,21 +430,18 @@ void EditorUi::build() {
     showShortcuts_ = showAbout_ = false;
     if (ImGui::GetCurrentContext()->OpenPopupStack.Size > 0) ImGui::ClosePopupToLevel(0, true);
   }
-  // A big model's new surface is built a frame's share at a time (the progress shows over the
-  // view); the view keeps showing the last one until it is whole.
-  // Its share is 25 ms at first, then half the time between two frames of the build (up to
-  // 100 ms): where drawing a frame is slow (a software GPU) the build takes no longer than it must.
-  const double sinceLastFrame = betweenFrames_.lapMs();
-  surfaceBuildBudgetMs_ = session_.editor.surfaceBuilding()
-                              ? std::clamp(0.5 * sinceLastFrame, kSurfaceBuildBudgetMs, 100.0)
-                              : kSurfaceBuildBudgetMs;
-  if (surfaceBuildStepCapMs_ > 0) surfaceBuildBudgetMs_ = std::min(surfaceBuildBudgetMs_, surfaceBuildStepCapMs_);
+  // A big model's new surface is built and sent to the GPU a frame's share at a time (the
+  // progress shows over the view); the view keeps showing the last one until it is whole.
+  surfaceBuildBudgetMs_ = stepBudgetMs(betweenFrames_.lapMs());
+  stepWorkMs_ = 0;
+  stepWork_ = stepWorkNow();
   if (session_.editor.phase() == Phase::Modelling) {
     if (!session_.editor.surfaceReady()) {
       // The frame-time overlay counts the build, over all its frames, as the mesh stage.
       const Stopwatch step;
       session_.editor.stepSurface(surfaceBuildBudgetMs_);
       surfaceBuildMs_ += step.elapsedMs();
+      stepWorkMs_ += step.elapsedMs();
     }
     if (frameWhenBuilt_ && session_.editor.surfaceReady()) {
       frameWhenBuilt_ = false;
@@ -450,7 +453,7 @@ void EditorUi::build() {
     endStroke();
     paintTool_ = PaintTool::None;
   }
-  mainView_.sync(session_.editor);
+  syncMainView();
   noteEditTimes();
   if (!framedOnce_ && viewRect_.w > 1) {
     framedOnce_ = true;
@@ -920,6 +923,38 @@ void EditorUi::noteEditTimes() {
   lastEdit_ = {session_.lastReport().ms, t.mesh + surfaceBuildMs_, t.buffers, t.picking, t.selection,
                mainView_.liveFaceCount(), t.slotsRedone, slotsTotal, t.bytesUploaded};
   surfaceBuildMs_ = 0;
+}
+
+// A frame's share of the stepped work. A new piece of work (a load, a level change) starts with
+// 25 ms. Then, right after input (the last half second), half the time between two frames, 25 to
+// 100 ms, so that the editor answers as it works; otherwise four times what the rest of a frame
+// costs, up to 400 ms: where a frame is slow in itself (SwiftShader's WebGL: about 100 ms however
+// little it draws) the work pays that cost a few times instead of dozens (the 97,556-cube sponge
+// at level 1 took 21 frames). The share grows at most fourfold a frame, so that a short build
+// still shows its progress for a frame or two.
+double EditorUi::stepBudgetMs(double sinceLastFrame) const {
+  double budget = kSurfaceBuildBudgetMs;
+  if (surfaceOnItsWay() && stepWorkMs_ > 0 && stepWork_ == stepWorkNow()) {
+    constexpr double kInputQuietMs = 500;
+    if (sinceInput_.elapsedMs() < kInputQuietMs)
+      budget = std::clamp(0.5 * sinceLastFrame, kSurfaceBuildBudgetMs, 100.0);
+    else
+      budget = std::clamp(4.0 * std::max(0.0, sinceLastFrame - stepWorkMs_), kSurfaceBuildBudgetMs, 400.0);
+    budget = std::min(budget, 4.0 * surfaceBuildBudgetMs_);
+  }
+  return surfaceBuildStepCapMs_ > 0 ? std::min(budget, surfaceBuildStepCapMs_) : budget;
+}
+
+uint64_t EditorUi::stepWorkNow() const {
+  const Editor& ed = session_.editor;
+  return ed.revision() * 8 + uint64_t(ed.subdivLevel());  // (levels 0-4)
+}
+
+void EditorUi::syncMainView() {
+  const bool working = surfaceOnItsWay();
+  const Stopwatch step;
+  mainView_.sync(session_.editor, std::max(0.0, surfaceBuildBudgetMs_ - stepWorkMs_));
+  if (working || mainView_.uploading()) stepWorkMs_ += step.elapsedMs();
 }
 
 bool EditorUi::surfaceOnItsWay() const {

@@ -92,6 +92,9 @@ class EditorUi {
   // after build(), before ImGui's draw data is rendered. fbWidth/fbHeight in pixels.
   void renderViews(int fbWidth, int fbHeight);
 
+  // Input arrived this frame (the platform's events): the stepped work of a big model then
+  // keeps to small shares of a frame for a while, so that the editor answers.
+  void noteInput() { sinceInput_.lapMs(); }
   // A key that ImGui did not take for text input.
   void onKey(const KeyPress& press);
   // Touch: fingers down now (empty when all are up). One finger orbits, two pinch and pan.
@@ -152,10 +155,7 @@ class EditorUi {
   bool buildMode() const { return buildMode_; }
   const std::vector<WidgetRect>& widgetRects() const { return lastRects_; }
   // Tests: the surface's build and its upload at most `ms` a frame (0: as in use).
-  void setSurfaceBuildStepCap(double ms) {
-    surfaceBuildStepCapMs_ = ms;
-    mainView_.setUploadStepMs(std::min(ms, render::SceneView::kUploadStepMs));
-  }
+  void setSurfaceBuildStepCap(double ms) { surfaceBuildStepCapMs_ = ms; }
   // A new surface still on its way to the screen: built over frames by the editor, then sent
   // to the GPU over frames by the main view. The app keeps drawing; the view picks nothing.
   bool surfaceOnItsWay() const;
@@ -276,9 +276,18 @@ class EditorUi {
   bool swapped_ = false;  // main view shows the next cube, the small window the model
   bool framedOnce_ = false;
   bool frameWhenBuilt_ = false;  // frame the model once its surface is whole
-  // A frame's share of building a big model's surface (the rest of the frame stays responsive).
+  // A frame's share of a big model's stepped work: its shell and surface (Editor::stepSurface),
+  // then their upload and picking tree (the main view's syncs); see stepBudgetMs().
   static constexpr double kSurfaceBuildBudgetMs = 25.0;
   double surfaceBuildBudgetMs_ = kSurfaceBuildBudgetMs;
+  double stepWorkMs_ = 0;  // spent on it since this frame began (until then: in the last one)
+  Stopwatch sinceInput_;
+  double stepBudgetMs(double sinceLastFrame) const;
+  // Which work is stepped (the model's revision and level): a new one starts small again.
+  uint64_t stepWorkNow() const;
+  uint64_t stepWork_ = 0;
+  // The main view's sync, its upload step taking what is left of this frame's share.
+  void syncMainView();
   double surfaceBuildStepCapMs_ = 0;  // tests: at most this per frame (0: no cap)
   double surfaceBuildMs_ = 0;  // building the surface since the last timed mesh (all its frames)
   Stopwatch betweenFrames_;

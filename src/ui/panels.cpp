@@ -648,7 +648,7 @@ void EditorUi::syncPreview() {
 void EditorUi::renderViews(int fbWidth, int fbHeight) {
   if (!graphicsReady_) return;
   const float s = pixelScale_;
-  mainView_.sync(session_.editor);
+  syncMainView();
   syncPreview();
   camera_.viewport = glm::vec2(std::max(viewRect_.w * s, 1.0f), std::max(viewRect_.h * s, 1.0f));
 
