@@ -105,6 +105,13 @@ CubeGrid Session::selectedCubes() const {
   return selected;
 }
 
+Result<PolyMesh> Session::selectedPostFaces() const {
+  // Post-processing: the selected faces as a mesh of their own (an open one, in general).
+  const std::set<uint64_t>& sel = editor.selection().faces;
+  if (sel.empty()) return Result<PolyMesh>::fail(kNoFacesSelected);
+  return facesOnly(editor.postMesh(), std::vector<uint32_t>(sel.begin(), sel.end()));
+}
+
 Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& request) const {
   using R = Result<std::vector<io::OutputFile>>;
   Result<io::ExportOptions> opt = exportOptionsOf(request, documentName);
@@ -135,15 +142,33 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
   } else {
     const PolyMesh* source = &editor.postMesh();
     if (request.selectionOnly) {
-      const std::set<uint64_t>& sel = editor.selection().faces;
-      if (sel.empty()) return R::fail(kNoFacesSelected);
-      owned = facesOnly(editor.postMesh(), std::vector<uint32_t>(sel.begin(), sel.end()));
+      Result<PolyMesh> selected = selectedPostFaces();
+      if (!selected.ok()) return R::fail(selected.error());
+      owned = std::move(*selected);
       source = &owned;
     }
     if (request.subdiv > 0) owned = subdivide(*source, request.subdiv);  // reads *source before it is replaced
     in.mesh = request.subdiv > 0 ? &owned : source;
   }
   return fmt->write(in, *opt);
+}
+
+size_t Session::exportFaces(const ExportRequest& request) const {
+  if (!exportOptionsOf(request, documentName).ok()) return 0;
+  const auto times4 = [](size_t faces, int level) { return faces << (2 * std::max(level, 0)); };
+  if (editor.phase() == Phase::Modelling) {
+    const int level = request.subdiv < 0 ? editor.subdivLevel() : request.subdiv;
+    if (request.selectionOnly) {
+      // As ExportJob::outputFaces() for the selected cubes: at most six faces each.
+      size_t cubes = 0;
+      for (CellKey k : editor.selectedCubeCells()) cubes += editor.grid().find(CubeGrid::cellOf(k)) != nullptr;
+      return times4(6 * cubes, level);
+    }
+    // (A shell still being built is not finished for this: the bound will do.)
+    return times4(editor.shellBuilding() ? 6 * editor.grid().size() : editor.shell().faceCount(), level);
+  }
+  const size_t faces = request.selectionOnly ? editor.selection().faces.size() : editor.postMesh().faceCount();
+  return times4(faces, request.subdiv);
 }
 
 Result<ExportJob> Session::exportJob(const ExportRequest& request) const {
@@ -162,9 +187,9 @@ Result<ExportJob> Session::exportJob(const ExportRequest& request) const {
   } else {
     job.subdiv = std::max(request.subdiv, 0);
     if (request.selectionOnly) {
-      const std::set<uint64_t>& sel = editor.selection().faces;
-      if (sel.empty()) return R::fail(kNoFacesSelected);
-      job.mesh = facesOnly(editor.postMesh(), std::vector<uint32_t>(sel.begin(), sel.end()));
+      Result<PolyMesh> selected = selectedPostFaces();
+      if (!selected.ok()) return R::fail(selected.error());
+      job.mesh = std::move(*selected);
     } else {
       job.mesh = editor.postMesh();
     }
