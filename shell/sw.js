@@ -93,6 +93,11 @@ async function sourceOf(clientId) {
 // START_MS stay.
 const START_MS = 10000;
 async function prune() {
+  // Only the newest worker deletes. An older one, replaced or with a newer one installing, does
+  // not know the newer version's cache, which no page has started from yet: its prune (a late
+  // one, from the timer below) would delete the cache the newer worker has just filled.
+  const me = self.serviceWorker;
+  if ((me && me.state === 'redundant') || self.registration.installing || self.registration.waiting) return;
   const open = new Set((await self.clients.matchAll({ includeUncontrolled: true, type: 'all' })).map((c) => c.id));
   const store = await caches.open(CLIENTS);
   const inUse = new Set([CACHE]);

@@ -43,8 +43,22 @@ function build(mark, { tornWasm = null } = {}) {
   if (tornWasm) fs.writeFileSync(path.join(site, 'bricklayer.wasm'), wasmWith(tornWasm));
   return siteFiles(site).version;
 }
-async function startServer() {
-  server = spawn('python3', [path.join(root, 'tools/lib/serve.py'), site, String(port || 0)], { stdio: ['ignore', 'pipe', 'inherit'] });
+// holdWasmUntil (a Date.now() time): the server answers bricklayer.wasm no earlier, so that a
+// worker's install is still under way then.
+const HOLDING_SERVER = `
+import sys, time, http.server
+sys.path.insert(0, sys.argv[1]); import serve
+until = float(sys.argv.pop(2)) / 1000
+get = serve.Handler.do_GET
+def held(self):
+    if self.path.split('?')[0].endswith('/bricklayer.wasm'): time.sleep(max(0, until - time.time()))
+    get(self)
+serve.Handler.do_GET = held
+sys.argv = sys.argv[1:]
+serve.main()`;
+async function startServer({ holdWasmUntil = 0 } = {}) {
+  const args = ['-c', HOLDING_SERVER, path.join(root, 'tools/lib'), String(holdWasmUntil), site, String(port || 0)];
+  server = spawn('python3', args, { stdio: ['ignore', 'pipe', 'inherit'] });
   const address = await new Promise((resolve, reject) => {
     let out = '';
     server.stdout.on('data', (d) => {
@@ -134,16 +148,20 @@ test('after one visit the editor starts and edits with no network; a new build r
     await edits(a);
     await screenshot(a, 'offline-editor');
     const embed = await context.newPage();  // the embedded editor and its ?model= file, offline too
+    const embedStart = Date.now();
     await start(embed, `${address}embed.html?model=examples/chair.brl`);
     await embed.waitForFunction(() => window.bricklayer.stats().cubes === 48, null, { timeout: 20000 });
     await embed.close();
 
     // A rebuild: the next start shows it at once (from the server), while the new worker
-    // installs and then keeps it.
+    // installs and then keeps it. The embed page, closed within 10 s of its start, leaves the
+    // old worker a late look at its caches (prune's timer, up to 21 s after embedStart): the
+    // server holds the wasm past that, so the look comes while the new worker installs, and
+    // the new version's cache must survive it (CI once lost it so).
     await context.setOffline(false);
     await a.evaluate(() => { window.firstWorker = navigator.serviceWorker.controller; });
     const v2 = build('v2');
-    await startServer();
+    await startServer({ holdWasmUntil: embedStart + 24000 });
     const b = await context.newPage();
     await start(b, address);
     assert.deepEqual(await builds(b), { running: 'v2', wasm: 'v2', js: 'v2' }, 'a reload after a rebuild gets the new build');
