@@ -48,6 +48,10 @@ int dirFromNormal(const glm::ivec3& n) {
   return -1;
 }
 const char* dirName(int dir) { return kDirNames[dir]; }
+
+std::string cellText(const glm::ivec3& c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
+}
 std::optional<int> dirFromName(const std::string& name) {
   for (int d = 0; d < kDirCount; ++d)
     if (name == kDirNames[d] || name == kDirAxisNames[d]) return d;

@@ -54,4 +54,7 @@ std::optional<int> dirFromName(const std::string& name);  // "bottom".."top", "-
 // Axis 0/1/2 = x/y/z.
 std::optional<int> axisFromName(const std::string& name);
 
+// "(x, y, z)": a cell or grid point in the editor's messages.
+std::string cellText(const glm::ivec3& c);
+
 }  // namespace bl

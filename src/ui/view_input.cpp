@@ -26,6 +26,7 @@ struct EditorUi::PickTarget {
   glm::ivec3 cell{0};
   int dir = -1;
   Json select;  // {"faces": [...]} etc.; null when the mode picks nothing
+  uint32_t body = 0;  // an entity cube picked whole: select lists one of its cells, a click all
   render::Highlight highlight;
 };
 
@@ -118,10 +119,10 @@ EditorUi::PickTarget EditorUi::pick(glm::vec2 viewPixel) {
       case SelectMode::Body:
       case SelectMode::All:
         if (entity) {
-          // An entity cube is one body: all its cells.
-          Json cells = Json::array();
-          for (const glm::ivec3& c : editor().grid().entityCells(entity)) cells.push_back(cellJson(c));
-          target.select = {{"cubes", cells}};
+          // An entity cube is one body: a click selects all its cells (listed only then, not on
+          // every hover).
+          target.body = entity;
+          target.select = {{"cubes", Json::array({cellJson(src.cell)})}};
           for (uint32_t s : shell.entityFaceSlots(entity)) {
             const std::vector<uint32_t> some = mainView_.facesOfSlot(s);
             target.highlight.faces.insert(target.highlight.faces.end(), some.begin(), some.end());
@@ -202,6 +203,11 @@ void EditorUi::clickSelect(const PickTarget& target, bool additive) {
   }
   Json cmd = target.select;
   cmd["op"] = "select";
+  if (target.body) {
+    Json cells = Json::array();
+    for (const glm::ivec3& c : editor().grid().entityCells(target.body)) cells.push_back(cellJson(c));
+    cmd["cubes"] = cells;
+  }
   if (additive) cmd["toggle"] = true;
   run(cmd);
   if (editor().phase() == Phase::Modelling && mode == SelectMode::Vertex) {

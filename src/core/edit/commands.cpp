@@ -26,10 +26,6 @@ struct CommandError : std::runtime_error {
 };
 [[noreturn]] void fail(const std::string& msg) { throw CommandError(msg); }
 
-std::string cellText(const glm::ivec3& c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
-}
-
 // "1 cube", "3 cubes", "2 vertices": the counts of the status-bar messages.
 std::string count(size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
 std::string nCubes(size_t n) { return count(n, "cube", "cubes"); }

@@ -11,10 +11,6 @@ namespace bl {
 
 namespace {
 
-std::string cellText(const glm::ivec3& c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
-}
-
 std::string sizeText(const glm::ivec3& n) {
   return std::to_string(n.x) + " x " + std::to_string(n.y) + " x " + std::to_string(n.z);
 }

@@ -37,10 +37,6 @@ struct MergedCell {
   std::array<bool, kDirCount> faceDecided{};  // face attribute set
 };
 
-std::string cellText(const glm::ivec3& c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
-}
-
 }  // namespace
 
 Result<MirroredChanges> withMirroredChanges(const std::vector<CubeChange>& changes, const Symmetry& symmetry,

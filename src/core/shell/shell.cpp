@@ -269,7 +269,7 @@ bool Shell::continueRebuild(const CubeGrid& grid, double budgetMs) {
   while (rebuildEntityNext_ < rebuildEntities_.size()) {
     const uint32_t id = rebuildEntities_[rebuildEntityNext_++];
     if (entityGroupOf_.count(id)) continue;  // done with an earlier one of its group
-    const std::vector<uint32_t> group = entityGroup(grid, occupied, id);
+    const std::vector<uint32_t> group = entityGroup(grid, id);
     for (auto& [member, rects] : groupRects(grid, occupied, group)) {
       addEntityFaces(occupied, member, rects);
       entityBoxes_[member] = *grid.entityBox(member);
@@ -336,7 +336,7 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
     std::vector<uint32_t> linked;
     if (auto was = entityGroupOf_.find(id); was != entityGroupOf_.end()) linked = was->second;
     if (grid.entityBox(id) && !groupNow.count(id)) {
-      const std::vector<uint32_t> group = entityGroup(grid, occupied, id);
+      const std::vector<uint32_t> group = entityGroup(grid, id);
       for (uint32_t member : group) groupNow[member] = group;
       linked.insert(linked.end(), group.begin(), group.end());
     }
@@ -407,7 +407,7 @@ void Shell::update(const CubeGrid& grid, const std::vector<glm::ivec3>& changedC
 // cells (the work is the smaller of the box's volume and 26 lookups per cell). Cells of the
 // entities in `group` outside the box do not cut: the group's cuts are shared (groupRects).
 // `touching` gets the other entities among the cells that touch it.
-void Shell::entityCuts(const CubeGrid& grid, const Occupancy& occupied, uint32_t id, const std::vector<uint32_t>& group,
+void Shell::entityCuts(const CubeGrid& grid, uint32_t id, const std::vector<uint32_t>& group,
                        std::vector<int> (&cuts)[3], std::set<uint32_t>& touching) const {
   const CubeGrid::EntityBox* box = grid.entityBox(id);
   if (!box) return;
@@ -455,10 +455,9 @@ void Shell::entityCuts(const CubeGrid& grid, const Occupancy& occupied, uint32_t
           for (int dx = -1; dx <= 1; ++dx)
             if (dx || dy || dz) consider(c + glm::ivec3(dx, dy, dz));
   }
-  (void)occupied;
 }
 
-std::vector<uint32_t> Shell::entityGroup(const CubeGrid& grid, const Occupancy& occupied, uint32_t id) const {
+std::vector<uint32_t> Shell::entityGroup(const CubeGrid& grid, uint32_t id) const {
   std::set<uint32_t> group{id};
   std::vector<uint32_t> queue{id};
   const std::vector<uint32_t> none;
@@ -467,7 +466,7 @@ std::vector<uint32_t> Shell::entityGroup(const CubeGrid& grid, const Occupancy& 
     queue.pop_back();
     std::vector<int> ignored[3];
     std::set<uint32_t> touching;
-    entityCuts(grid, occupied, e, none, ignored, touching);
+    entityCuts(grid, e, none, ignored, touching);
     for (uint32_t t : touching)
       if (group.insert(t).second) queue.push_back(t);
   }
@@ -486,7 +485,7 @@ std::map<uint32_t, std::vector<Shell::Rect>> Shell::groupRects(const CubeGrid& g
                                                                const std::vector<uint32_t>& group) const {
   std::vector<int> all[3];
   std::set<uint32_t> touching;
-  for (uint32_t id : group) entityCuts(grid, occupied, id, group, all, touching);
+  for (uint32_t id : group) entityCuts(grid, id, group, all, touching);
   for (auto& c : all) {
     std::sort(c.begin(), c.end());
     c.erase(std::unique(c.begin(), c.end()), c.end());

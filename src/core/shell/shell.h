@@ -121,10 +121,10 @@ class Shell {
   // are not among them are freed (first half of a redo, before the unit faces around it), then
   // the new ones are added (second half). A kept rectangle counts as changed when its anchor
   // cell is in `edited`, or always when `edited` is null.
-  void entityCuts(const CubeGrid& grid, const Occupancy& occupied, uint32_t id, const std::vector<uint32_t>& group,
-                  std::vector<int> (&cuts)[3], std::set<uint32_t>& touching) const;
+  void entityCuts(const CubeGrid& grid, uint32_t id, const std::vector<uint32_t>& group, std::vector<int> (&cuts)[3],
+                  std::set<uint32_t>& touching) const;
   // The entity and every entity that touches it, directly or through others (ascending ids).
-  std::vector<uint32_t> entityGroup(const CubeGrid& grid, const Occupancy& occupied, uint32_t id) const;
+  std::vector<uint32_t> entityGroup(const CubeGrid& grid, uint32_t id) const;
   std::map<uint32_t, std::vector<Rect>> groupRects(const CubeGrid& grid, const Occupancy& occupied,
                                                   const std::vector<uint32_t>& group) const;
   void dropStaleEntityFaces(const Occupancy& occupied, uint32_t id, std::vector<Rect>& wanted,
