@@ -26,7 +26,7 @@ class FlatMap64 {
   }
   // Room for n entries without growing.
   void reserve(size_t n) {
-    if (2 * n > keys_.size()) rehash(capacityFor(n));
+    if (4 * n > 3 * keys_.size()) rehash(capacityFor(n));
   }
 
   // The value stored for key, or kNone.
@@ -40,7 +40,7 @@ class FlatMap64 {
   // caller may change) and whether it was inserted. The reference lives until the next insert.
   std::pair<uint32_t&, bool> tryEmplace(uint64_t key, uint32_t value) {
     assert(key != kEmptyKey);
-    if (2 * (size_ + 1) > keys_.size()) rehash(capacityFor(size_ + 1));
+    if (4 * (size_ + 1) > 3 * keys_.size()) rehash(capacityFor(size_ + 1));
     size_t i = home(key);
     for (; keys_[i] != kEmptyKey; i = (i + 1) & mask_)
       if (keys_[i] == key) return {values_[i], false};
@@ -81,9 +81,12 @@ class FlatMap64 {
   }
 
  private:
-  static size_t capacityFor(size_t n) {  // a power of two, at most half full
+  // A power of two, at most three quarters full: keys sit eight to a cache line, so the few
+  // more probes cost little, and the shell of a 100k-cube model opens with tens of megabytes
+  // less fresh memory to touch than at half full.
+  static size_t capacityFor(size_t n) {
     size_t c = 16;
-    while (c < 2 * n) c *= 2;
+    while (3 * c < 4 * n) c *= 2;
     return c;
   }
   size_t home(uint64_t key) const {  // the murmur3 finaliser: cell keys differ in few low bits

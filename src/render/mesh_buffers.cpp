@@ -365,6 +365,8 @@ bool MeshBuffers::continueSurface(const LiveSurface& s, double budgetMs) {
 void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32_t count) {
   const uint32_t per = surfacePer_;
   std::vector<MeshVertex> vertices(4 * size_t(count) * per);
+  std::vector<glm::vec3> normals(vertices.size());
+  s.cornerNormals(4 * first * per, uint32_t(normals.size()), normals.data());
   for (uint32_t slot = first; slot < first + count; ++slot) {
     const bool alive = s.baseAlive(slot);
     SlotEdges edges;
@@ -374,7 +376,7 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
     if (alive)
       for (uint32_t c = 4 * slot * per; c < 4 * (slot + 1) * per; ++c) {
         v.pos = glm::vec3(s.cornerPosition(c));
-        v.normal = packNormal(s.cornerNormal(c));
+        v.normal = packNormal(normals[c - 4 * size_t(first) * per]);
         vertices[c - 4 * size_t(first) * per] = v;
         // Edge lengths (for fading dense edges), each edge once: from its lower corner.
         if (c > s.twin(c)) continue;

@@ -69,6 +69,30 @@ void requireSameSurface(const LiveSurface& updated, const LiveSurface& built) {
   for (uint32_t f = uint32_t(slots); f < built.faceSlots(); ++f) REQUIRE_FALSE(built.faceAlive(f));
 }
 
+// The batch shading normals (what the GPU upload takes) equal cornerNormal() to the bit, for the
+// whole layout in one call and in runs of random length that cut fans of shared vertices apart.
+void requireBatchNormals(const LiveSurface& s, uint32_t seed) {
+  std::mt19937 rng(seed);
+  const uint32_t corners = uint32_t(4 * s.faceSlots());
+  std::vector<glm::vec3> batch(corners, glm::vec3(-7.0f));
+  s.cornerNormals(0, corners, batch.data());
+  std::uniform_int_distribution<uint32_t> run(1, 4 * s.facesPerBaseSlot() * 3 + 5);
+  std::vector<glm::vec3> pieces(corners, glm::vec3(-7.0f));
+  for (uint32_t first = 0; first < corners;) {
+    const uint32_t n = std::min(run(rng), corners - first);
+    s.cornerNormals(first, n, pieces.data() + first);
+    first += n;
+  }
+  for (uint32_t c = 0; c < corners; ++c) {
+    if (!s.faceAlive(c >> 2)) {
+      REQUIRE(batch[c] == glm::vec3(-7.0f));  // dead slots are left alone
+      continue;
+    }
+    REQUIRE(batch[c] == s.cornerNormal(c));
+    REQUIRE(pieces[c] == batch[c]);
+  }
+}
+
 Cube randomCube(std::mt19937& rng, const glm::ivec3& cell) {
   std::uniform_int_distribution<int> pick(0, 9);
   Cube c = test::cubeWith(cell, Preset::Block);
@@ -195,6 +219,7 @@ TEST_CASE("local updates of the live surface equal a build after random edits, u
       LiveSurface fresh;
       fresh.build(shell, grid, level);
       requireSameSurface(live, fresh);
+      requireBatchNormals(live, uint32_t(step));
       if (step % 10 == 9 || step == steps - 1) {
         PolyMesh out;
         live.toPolyMesh(out);

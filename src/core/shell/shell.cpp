@@ -239,10 +239,21 @@ void Shell::beginRebuild(const CubeGrid& grid) {
   entityFaces_.clear();
   entityBoxes_.clear();
   entityGroupOf_.clear();
-  faceSlotOf_.reserve(grid.size() * 2);
-  vertexSlotOf_.reserve(grid.size() * 2);
-  cornerOfEdge_.reserve(grid.size() * 8);
   rebuildOccupancy_ = std::make_unique<const Occupancy>(grid, true);
+  // Room for the whole shell at once: a sponge has about three faces per cube, and growing the
+  // maps step by step (rehashes of fresh memory) cost a sixth of opening a 100k-cube one in the
+  // browser. Counting the unit faces is a bit test per side. A closed quad shell has about as
+  // many vertices as faces, and four directed edges per face; entity rectangles are fewer than
+  // the unit faces of their sides, so grid.size() bounds their share.
+  size_t faces = 0;
+  for (const Cube& c : grid.cubes())
+    if (!c.entity)
+      for (int d = 0; d < kDirCount; ++d) faces += !(*rebuildOccupancy_)(c.cell + dirNormal(d));
+  if (grid.hasEntities()) faces += grid.size();
+  faceSlotOf_.reserve(faces);
+  vertexSlotOf_.reserve(faces + faces / 8 + 64);
+  cornerOfEdge_.reserve(4 * faces);
+  faces_.reserve(faces);
   rebuildNext_ = 0;
   rebuildCount_ = grid.size();
   rebuildEntities_ = grid.entityIds();

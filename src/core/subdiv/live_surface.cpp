@@ -437,6 +437,53 @@ glm::vec3 LiveSurface::cornerNormal(uint32_t corner) const {
   return len > 0 ? sum / len : own;
 }
 
+void LiveSurface::cornerNormals(uint32_t first, uint32_t count, glm::vec3* out) const {
+  // The arithmetic of cornerNormal(), in its order (from the lowest corner around), so that both
+  // give the same bits.
+  static const float cosCrease = float(std::cos(kCreaseDegrees * M_PI / 180.0));
+  std::vector<uint8_t> done(count, 0);
+  uint32_t ring[kMaxValence];
+  glm::vec3 unit[kMaxValence];
+  bool smooth[kMaxValence];
+  for (uint32_t c = first; c < first + count; ++c) {
+    if (done[c - first] || !faceAlive(c >> 2)) continue;
+    // The corners starting at c's vertex, walking around it from its lowest.
+    uint32_t n = 0, walk = c, lowest = 0;
+    do {
+      ring[n] = walk;
+      if (walk < ring[lowest]) lowest = n;
+      ++n;
+      walk = next(twinAt(level_, walk));
+    } while (walk != c && n < kMaxValence);
+    if (walk != c) {  // not a closed fan within kMaxValence: as cornerNormal() walks it
+      out[c - first] = cornerNormal(c);
+      done[c - first] = 1;
+      continue;
+    }
+    std::rotate(ring, ring + lowest, ring + n);
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t g = ring[i] >> 2;
+      const float len = glm::length(faceArea_[g]);
+      unit[i] = len > 0 ? faceArea_[g] / len : glm::vec3(0.0f);
+      smooth[i] = baseData_[baseSlotOf(g)].smooth;
+    }
+    for (uint32_t j = 0; j < n; ++j) {
+      const uint32_t r = ring[j];
+      if (r < first || r >= first + count) continue;
+      done[r - first] = 1;
+      if (!smooth[j]) {
+        out[r - first] = unit[j];
+        continue;
+      }
+      glm::vec3 sum(0.0f);
+      for (uint32_t i = 0; i < n; ++i)
+        if (smooth[i] && glm::dot(unit[j], unit[i]) >= cosCrease) sum += faceArea_[ring[i] >> 2];
+      const float len = glm::length(sum);
+      out[r - first] = len > 0 ? sum / len : unit[j];
+    }
+  }
+}
+
 void LiveSurface::markChangedSlots(const std::vector<uint32_t>& topFaces, const std::vector<uint32_t>& deadSlots) {
   changedBase_ = deadSlots;
   for (uint32_t f : topFaces) changedBase_.push_back(baseSlotOf(f));

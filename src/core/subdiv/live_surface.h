@@ -68,6 +68,10 @@ class LiveSurface {
   // normal), as cornerNormals() (normals.cpp) gives it. Computed when asked: only the GPU
   // upload needs it, once per changed corner.
   glm::vec3 cornerNormal(uint32_t corner) const;
+  // The same for the corners [first, first + count) (those of dead slots are left as they are),
+  // a vertex at a time: the faces around a vertex are walked once for all its corners in the
+  // range, not twice per corner (the upload of a big surface spent most of its time there).
+  void cornerNormals(uint32_t first, uint32_t count, glm::vec3* out) const;
   // Whether corner c's edge lies on an edge of the shell (a cube edge, drawn black).
   bool cornerOnBaseEdge(uint32_t corner) const;
   size_t aliveFaceCount() const { return size_t(aliveBase_) << (2 * level_); }
