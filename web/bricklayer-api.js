@@ -68,15 +68,12 @@
     }
   }
 
-  function withBytes(bytes, fn) {
-    const ptr = Module._malloc(Math.max(1, bytes.length));
-    if (!ptr) throw new Error('out of memory');
-    try {
-      Module.HEAPU8.set(bytes, ptr);
-      return fn(ptr);
-    } finally {
-      Module._free(ptr);
-    }
+  // A file's bytes into the editor's buffer for them (bl_file_buffer), for bl_load or
+  // bl_file_picked to take: one copy of a big file in the wasm heap, not two.
+  function toFileBuffer(bytes) {
+    const ptr = Module._bl_file_buffer(bytes.length);
+    if (!ptr && bytes.length) throw new Error('out of memory');
+    Module.HEAPU8.set(bytes, ptr);  // HEAPU8 read after the call: the heap may have grown
   }
 
   // Takes a malloc'd JSON string from C, frees it, parses it.
@@ -160,9 +157,8 @@
     const nr = notReady();
     if (nr) return nr;
     opening(function () {
-      withString(name, function (np) {
-        withBytes(bytes, function (bp) { Module._bl_file_picked(bp, bytes.length, np, fromPicker ? 1 : 0); });
-      });
+      toFileBuffer(bytes);
+      withString(name, function (np) { Module._bl_file_picked(np, fromPicker ? 1 : 0); });
     });
     return { ok: true };
   }
@@ -204,9 +200,8 @@
       if (!data) return err('load needs the file contents as a Uint8Array');
       if (typeof filename !== 'string' || !filename) return err('load needs a file name (its extension names the format)');
       return opening(function () {
-        return withString(filename, function (np) {
-          return withBytes(data, function (bp) { return takeJson(Module._bl_load(bp, data.length, np)); });
-        });
+        toFileBuffer(data);
+        return withString(filename, function (np) { return takeJson(Module._bl_load(np)); });
       });
     }),
     // export("glb", {scale: 1, unit: "mm", up: "z", linearColours: false, selection: false, subdiv: -1, baseName})

@@ -5,6 +5,7 @@
 #include <emscripten.h>
 
 #include <utility>
+#include <vector>
 
 #include "app/web/js_api.h"
 
@@ -115,9 +116,9 @@ void storeSetting(const std::string& key, const std::string& value) {
 
 }  // namespace bl::app
 
-extern "C" EMSCRIPTEN_KEEPALIVE void bl_file_picked(const uint8_t* bytes, size_t size, const char* fileName,
-                                                    int fromPicker) {
-  std::vector<uint8_t> data(bytes, bytes + (bytes ? size : 0));
+// The file in bl_file_buffer's buffer, from the picker (fromPicker=1) or dropped (0).
+extern "C" EMSCRIPTEN_KEEPALIVE void bl_file_picked(const char* fileName, int fromPicker) {
+  std::vector<uint8_t> data = bl::app::takeFileBuffer();
   std::string name = fileName ? fileName : "";
   if (g_pendingPicker) {
     auto cb = std::move(g_pendingPicker);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <new>
 
 #include <nlohmann/json.hpp>
 
@@ -32,6 +33,7 @@ OpenFileFn g_openFile;
 std::string g_lastMessage;
 std::vector<io::OutputFile> g_exported;
 const io::Bytes* g_autosaved = nullptr;  // the session's last autosave piece
+io::Bytes g_fileBuffer;                   // bl_file_buffer's
 
 char* dupString(const std::string& s) {
   char* out = static_cast<char*>(std::malloc(s.size() + 1));
@@ -57,6 +59,12 @@ void installJsApi(bl::Session* session, ShowMessageFn showMessage) {
 }
 
 void setOpenFileHandler(OpenFileFn onFile) { g_openFile = std::move(onFile); }
+
+std::vector<uint8_t> takeFileBuffer() {
+  std::vector<uint8_t> bytes = std::move(g_fileBuffer);
+  g_fileBuffer = std::vector<uint8_t>();
+  return bytes;
+}
 
 const std::string& lastJsApiMessage() { return g_lastMessage; }
 
@@ -93,11 +101,24 @@ EMSCRIPTEN_KEEPALIVE char* bl_run(const char* commandJson) {
   }
 }
 
-EMSCRIPTEN_KEEPALIVE char* bl_load(const uint8_t* bytes, size_t size, const char* fileName) {
+// The page writes a file's bytes straight into this buffer (then bl_load or bl_file_picked takes
+// them), so a big file is held once: copying a 28 MB model a second time, into fresh memory,
+// had cost about 90 ms of its open. Null when there is no room.
+EMSCRIPTEN_KEEPALIVE uint8_t* bl_file_buffer(size_t size) {
+  try {
+    g_fileBuffer.assign(size, 0);
+  } catch (const std::bad_alloc&) {
+    g_fileBuffer = bl::io::Bytes();
+    return nullptr;
+  }
+  return g_fileBuffer.data();
+}
+
+EMSCRIPTEN_KEEPALIVE char* bl_load(const char* fileName) {
+  const bl::io::Bytes data = takeFileBuffer();
   if (!g_session) return fail("the editor is not ready");
   std::string name = fileName ? fileName : "";
   if (name.empty()) return fail("a file name is needed to know the format (e.g. model.brl)");
-  bl::io::Bytes data(bytes, bytes + (bytes ? size : 0));
   try {
     return reply(g_session->load(data, name));
   } catch (const std::exception& e) {

@@ -43,6 +43,8 @@ void installJsApi(bl::Session* session, ShowMessageFn showMessage);
 void setOpenFileHandler(OpenFileFn onFile);
 // Routes a file that arrived from the browser (drop or picker) — used by browser_files.cpp.
 void deliverBrowserFile(std::string name, std::vector<uint8_t> bytes, bool fromPicker);
+// The bytes the page wrote into bl_file_buffer's buffer (which is then empty).
+std::vector<uint8_t> takeFileBuffer();
 
 // The last message passed to showMessage through this API (for tests: bl_status()).
 const std::string& lastJsApiMessage();
@@ -55,8 +57,9 @@ std::string appDebugJson() __attribute__((weak));
 extern "C" {
 // {"op": ...} JSON in -> result JSON out ({"ok":true,...} / {"ok":false,"error":...}).
 char* bl_run(const char* commandJson);
-// Opens a file (bytes + name for the format) as one undoable step; on error nothing changes.
-char* bl_load(const uint8_t* bytes, size_t size, const char* fileName);
+// Opens the file in bl_file_buffer's buffer (its name tells the format) as one undoable step;
+// on error nothing changes.
+char* bl_load(const char* fileName);
 // Exports {"format": "glb"|"gltf"|"obj"|"stl"|"stl-ascii"|"brl"} with options JSON
 // ({"scale":1,"subdiv":-1,"baseName":"model"}). Result: {"ok":true,"files":[{"name","size"}]}.
 char* bl_export(const char* format, const char* optionsJson);
@@ -94,7 +97,9 @@ char* bl_status();
 // Shows a message in the app's status bar (showMessage of installJsApi).
 void bl_show_message(const char* text);
 void bl_free(void* p);
-// Called by the browser side with a file from the picker (fromPicker=1) or a drop (0).
-// `bytes` is owned by the caller.
-void bl_file_picked(const uint8_t* bytes, size_t size, const char* fileName, int fromPicker);
+// A file from the page, in two calls: bl_file_buffer(size) makes room for its bytes (null when
+// there is none) and the page writes them there; then bl_load opens them, or bl_file_picked
+// delivers them from the picker (fromPicker=1) or a drop (0) (browser_files.cpp).
+uint8_t* bl_file_buffer(size_t size);
+void bl_file_picked(const char* fileName, int fromPicker);
 }
