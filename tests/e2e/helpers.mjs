@@ -258,7 +258,17 @@ export async function meanColour(page, r) {
 
 // A tap on a widget (touch emulation: the context needs hasTouch).
 export async function tap(page, id) {
-  const r = await waitForWidget(page, id);
+  // Where the control is drawn: a menu or popup that has just opened is laid out over its first
+  // frames, and a finger taps what it sees (a tap at a rectangle of a frame before landed outside
+  // the View menu once, on a loaded machine, and closed it).
+  let r = await waitForWidget(page, id);
+  for (let i = 0; i < 10; ++i) {
+    await nextFrames(page, 1);
+    const now = await waitForWidget(page, id);
+    const same = now.x === r.x && now.y === r.y && now.w === r.w && now.h === r.h;
+    r = now;
+    if (same) break;
+  }
   await page.touchscreen.tap(r.x + r.w / 2, r.y + r.h / 2);
   await nextFrames(page, 3);
   return r;
