@@ -47,10 +47,12 @@ class Lexer {
     hasPeek_ = false;
     return t;
   }
-  // How often `word` occurs in what is left to read: an upper bound of the records to come.
+  // How often `word` occurs in what is left to read, a token looked at but not taken included:
+  // an upper bound of the records to come.
   size_t occurrencesLeft(std::string_view word) const {
     size_t n = 0;
-    for (std::string_view rest(p_, size_t(end_ - p_));;) {
+    const char* from = hasPeek_ && !peek_.eof() ? peek_.p : p_;
+    for (std::string_view rest(from, size_t(end_ - from));;) {
       const size_t at = rest.find(word);
       if (at == std::string_view::npos) return n;
       ++n;

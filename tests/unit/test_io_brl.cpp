@@ -88,6 +88,19 @@ TEST_CASE("BRL type 1 round trip is exact", "[io][brl]") {
   REQUIRE(write(&io::writeBrl, nullptr, &*r->cubes)[0].bytes == f1[0].bytes);
 }
 
+TEST_CASE("the BRL reader makes room for its cubes once: none grows past what the file holds", "[io][brl]") {
+  // Counting the records left out the first one (already looked at after "type 1"): the last
+  // cube then doubled the grid, 20 MB of fresh memory copied at 100k cubes.
+  for (const char* name : {"spaceship", "chair"}) {
+    INFO(name);
+    const CubeGrid g = loadExample(name);
+    const auto r = io::readBrl(write(&io::writeBrl, nullptr, &g)[0].bytes);
+    REQUIRE(r.ok());
+    REQUIRE(r->cubes->size() == g.size());
+    REQUIRE(r->cubes->cubes().capacity() == g.size());
+  }
+}
+
 TEST_CASE("BRL type 1 accepts comments, any whitespace and records over several lines", "[io][brl]") {
   std::string text = "# a comment\n\ntype 1 # trailing comment\ncube 1 2 3";
   for (int i = 0; i < 6; ++i) text += (i % 2 ? "\n" : "\t\r\n ") + std::string("0 0.25 1 1 1 0.5 0.333333343 1");
