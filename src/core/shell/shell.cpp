@@ -233,7 +233,8 @@ void Shell::beginRebuild(const CubeGrid& grid) {
   freeVerts_.clear();
   vertexSlotOf_.clear();
   vertexKeys_.clear();
-  cornerOfEdge_.clear();
+  firstOut_.clear();
+  nextOut_.clear();
   changed_.clear();
   entityUnitFaces_.clear();
   entityFaces_.clear();
@@ -252,7 +253,8 @@ void Shell::beginRebuild(const CubeGrid& grid) {
   if (grid.hasEntities()) faces += grid.size();
   faceSlotOf_.reserve(faces);
   vertexSlotOf_.reserve(faces + faces / 8 + 64);
-  cornerOfEdge_.reserve(4 * faces);
+  firstOut_.reserve(faces + faces / 8 + 64);
+  nextOut_.reserve(4 * faces);
   faces_.reserve(faces);
   rebuildNext_ = 0;
   rebuildCount_ = grid.size();
@@ -603,7 +605,31 @@ const std::vector<uint32_t>& Shell::entityFaceSlots(uint32_t id) const {
 }
 
 uint32_t Shell::cornerFromTo(uint32_t a, uint32_t b) const {
-  return cornerOfEdge_.find(edgeKey(a, b));
+  if (a >= firstOut_.size()) return kNone;
+  // A fan has at most a dozen faces; a longer list would be a broken one: stop, never loop.
+  uint32_t steps = 0;
+  for (uint32_t c = firstOut_[a]; c != kNone && steps < 64; c = nextOut_[c], ++steps)
+    if (faces_[c >> 2].verts[(c + 1) & 3] == b) return c;
+  return kNone;
+}
+
+void Shell::linkCorners(uint32_t slot) {
+  if (nextOut_.size() < 4 * faces_.size()) nextOut_.resize(4 * faces_.size(), kNone);
+  for (uint32_t i = 0; i < 4; ++i) {
+    const uint32_t c = 4 * slot + i, v = faces_[slot].verts[i];
+    nextOut_[c] = firstOut_[v];
+    firstOut_[v] = c;
+  }
+}
+
+void Shell::unlinkCorners(uint32_t slot) {
+  for (uint32_t i = 0; i < 4; ++i) {
+    const uint32_t c = 4 * slot + i;
+    uint32_t* link = &firstOut_[faces_[slot].verts[i]];
+    for (uint32_t steps = 0; *link != c && *link != kNone && steps < 64; ++steps) link = &nextOut_[*link];
+    if (*link == c) *link = nextOut_[c];
+    nextOut_[c] = kNone;
+  }
 }
 
 void Shell::removeFace(uint64_t key) {
@@ -614,7 +640,7 @@ void Shell::removeFace(uint64_t key) {
     forEachSpanCell(f.cell, f.span, [&](const glm::ivec3& c) {
       if (c != f.cell) entityUnitFaces_.erase(faceKey(c, f.dir));
     });
-  for (int i = 0; i < 4; ++i) cornerOfEdge_.erase(edgeKey(f.verts[i], f.verts[(i + 1) % 4]));
+  unlinkCorners(slot);  // while its vertices are still its own
   for (uint32_t v : f.verts) releaseVertex(v);
   f.dir = -1;
   freeFaces_.push_back(slot);
@@ -653,7 +679,7 @@ uint32_t Shell::addFace(const Occupancy& occupied, const glm::ivec3& cell, int d
     faces_.push_back(slot);
   }
   faceSlotOf_.set(faceKey(cell, dir), index);
-  for (int i = 0; i < 4; ++i) cornerOfEdge_.set(edgeKey(slot.verts[i], slot.verts[(i + 1) % 4]), 4 * index + uint32_t(i));
+  linkCorners(index);
   if (entity)
     forEachSpanCell(cell, span, [&](const glm::ivec3& c) {
       if (c != cell) entityUnitFaces_.set(faceKey(c, dir), index);
@@ -675,6 +701,7 @@ uint32_t Shell::acquireVertex(uint64_t key, const glm::ivec3& point) {
     index = uint32_t(verts_.size());
     verts_.emplace_back();
     vertexKeys_.push_back(0);
+    firstOut_.push_back(kNone);
   }
   verts_[index] = {point, 1};
   vertexKeys_[index] = key;

@@ -110,7 +110,6 @@ class Shell {
   static uint64_t faceKey(const glm::ivec3& cell, int dir) { return (CubeGrid::key(cell) << 3) | uint64_t(dir); }
   static uint64_t vertexKey(const glm::ivec3& point, int fan) { return (CubeGrid::key(point) << 3) | uint64_t(fan); }
 
-  static uint64_t edgeKey(uint32_t a, uint32_t b) { return (uint64_t(a) << 32) | b; }
   void removeFace(uint64_t key);
   uint32_t addFace(const Occupancy& occupied, const glm::ivec3& cell, int dir, uint32_t entity = 0,
                    const glm::ivec3& span = glm::ivec3(1));
@@ -140,7 +139,12 @@ class Shell {
   std::vector<uint32_t> freeVerts_;
   FlatMap64 vertexSlotOf_;  // vertex key -> vertex slot
   std::vector<uint64_t> vertexKeys_;  // per vertex slot, its key
-  FlatMap64 cornerOfEdge_;  // directed edge (vertex slots) -> corner
+  // The corners starting at each vertex slot, a list through nextOut_ (per corner; kNone ends
+  // it): a vertex has a handful, so finding the corner from a to b walks a's list. A map of
+  // directed edges took 25 MB at 100k cubes (the shell's largest part), these take 6.
+  std::vector<uint32_t> firstOut_, nextOut_;
+  void linkCorners(uint32_t slot);
+  void unlinkCorners(uint32_t slot);
   std::vector<uint32_t> changed_;
   // Entity rectangles: every unit face inside one except its anchor -> its slot; each entity's
   // slots, and the box it had when they were made (an edit near that box redoes them).
