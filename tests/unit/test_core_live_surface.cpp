@@ -93,6 +93,37 @@ void requireBatchNormals(const LiveSurface& s, uint32_t seed) {
   }
 }
 
+// What a view keeps of a surface, per shell slot: liveness, colour, and every corner's position
+// and shading normal. Rewritten for `slots` only (as the GPU upload does after an update).
+struct SlotCopy {
+  std::vector<uint8_t> alive;
+  std::vector<Rgba> color;
+  std::vector<glm::dvec3> pos;
+  std::vector<glm::vec3> normal;
+};
+void copySlots(const LiveSurface& s, SlotCopy& copy, const std::vector<uint32_t>* slots) {
+  const uint32_t per = 4 * s.facesPerBaseSlot();
+  if (!slots || copy.alive.size() != s.baseSlots()) {
+    copy.alive.assign(s.baseSlots(), 0);
+    copy.color.assign(s.baseSlots(), Rgba());
+    copy.pos.assign(s.baseSlots() * per, glm::dvec3(0.0));
+    copy.normal.assign(s.baseSlots() * per, glm::vec3(0.0f));
+    slots = nullptr;
+  }
+  auto write = [&](uint32_t slot) {
+    copy.alive[slot] = s.baseAlive(slot);
+    copy.color[slot] = s.baseAlive(slot) ? s.faceData(slot * s.facesPerBaseSlot()).color : Rgba();
+    for (uint32_t c = slot * per; c < (slot + 1) * per; ++c) {
+      copy.pos[c] = s.baseAlive(slot) ? s.cornerPosition(c) : glm::dvec3(0.0);
+      copy.normal[c] = s.baseAlive(slot) ? s.cornerNormal(c) : glm::vec3(0.0f);
+    }
+  };
+  if (slots)
+    for (uint32_t slot : *slots) write(slot);
+  else
+    for (uint32_t slot = 0; slot < s.baseSlots(); ++slot) write(slot);
+}
+
 Cube randomCube(std::mt19937& rng, const glm::ivec3& cell) {
   std::uniform_int_distribution<int> pick(0, 9);
   Cube c = test::cubeWith(cell, Preset::Block);
@@ -193,6 +224,8 @@ TEST_CASE("local updates of the live surface equal a build after random edits, u
     shell.rebuild(grid);
     LiveSurface live;
     live.build(shell, grid, level);
+    SlotCopy view;  // follows changedBaseSlots() alone: it must end up as a fresh build's
+    copySlots(live, view, nullptr);
     const int steps = level == 3 ? 60 : 150;
     int localSteps = 0;
     for (int step = 0; step < steps; ++step) {
@@ -220,6 +253,13 @@ TEST_CASE("local updates of the live surface equal a build after random edits, u
       fresh.build(shell, grid, level);
       requireSameSurface(live, fresh);
       requireBatchNormals(live, uint32_t(step));
+      copySlots(live, view, live.lastWasBuild() ? nullptr : &live.changedBaseSlots());
+      SlotCopy rebuilt;
+      copySlots(live, rebuilt, nullptr);
+      REQUIRE(view.alive == rebuilt.alive);
+      REQUIRE(view.color == rebuilt.color);
+      REQUIRE(view.pos == rebuilt.pos);
+      REQUIRE(view.normal == rebuilt.normal);
       if (step % 10 == 9 || step == steps - 1) {
         PolyMesh out;
         live.toPolyMesh(out);

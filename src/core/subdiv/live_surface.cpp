@@ -36,11 +36,11 @@ void LiveSurface::allocate(const Shell& shell, int level) {
   }
   for (size_t k = 0; k < levels_.size(); ++k) {
     Level& l = levels_[k];
-    if (k == 0 || int(k) < level) {  // the top level's topology is derived (vertAt, twinAt)
+    if (k == 0 || int(k) < level) {  // the top level's topology is derived (vertAt, twinAt, vertCornerAt)
       l.cornerVert.assign(4 * size_t(l.faceCap), 0);
       l.twin.assign(4 * size_t(l.faceCap), kNone);
+      l.vertCorner.assign(l.vertCap, kNone);
     }
-    l.vertCorner.assign(l.vertCap, kNone);
     l.pos.assign(l.vertCap, glm::dvec3(0.0));
   }
   const uint32_t cap = levels_[0].faceCap;
@@ -296,7 +296,7 @@ uint32_t LiveSurface::lowestCornerAround(int k, uint32_t corner) const {
 void LiveSurface::addRingFaces(int k, const std::vector<uint32_t>& verts, std::vector<uint32_t>& faces) {
   Level& l = levels_[k];
   for (uint32_t v : verts) {
-    const uint32_t c0 = l.vertCorner[v];
+    const uint32_t c0 = vertCornerAt(k, v);
     uint32_t c = c0, n = 0;
     do {
       const uint32_t f = c >> 2;
@@ -334,7 +334,7 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
     centroid /= 4.0;
     const FaceRule r = ruleOf(f, k);
     store(faceBase + f, r.useCentre ? r.face * centroid + (1.0 - r.face) * r.centre : centroid);
-    c.vertCorner[faceBase + f] = 4 * (4 * f) + 2;
+    if (!c.vertCorner.empty()) c.vertCorner[faceBase + f] = 4 * (4 * f) + 2;
   }
   // Edge points (4.11 with 6.1).
   if (pass == RefinePass::EdgePoints)
@@ -349,7 +349,7 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
       const glm::dvec3 faceMean = 0.5 * (c.pos[faceBase + f] + c.pos[faceBase + g]);
       const double fE = 0.5 * (ruleOf(f, k).edge + ruleOf(g, k).edge);
       store(edgeBase + e, fE * mid + (1.0 - fE) * faceMean);
-      c.vertCorner[edgeBase + e] = 4 * e + 1;
+      if (!c.vertCorner.empty()) c.vertCorner[edgeBase + e] = 4 * e + 1;
     }
   // Vertex points: each face's contribution on F -> CC -> V by its vertex factor (refine()).
   // The ring is summed from its lowest corner, so a local update and a build agree to the bit.
@@ -357,8 +357,8 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
   for (uint32_t f : faces)
     for (uint32_t i = 0; i < 4; ++i) {
       const uint32_t v = p.cornerVert[4 * f + i];
-      // Once per vertex: stamped in an update; in a build, done once its child corner is set.
-      if (recomputed ? c.vertMark[v] == stamp_ : c.vertCorner[v] != kNone) continue;
+      // Once per vertex: stamped in an update; in a build, from the corner the vertex keeps.
+      if (recomputed ? c.vertMark[v] == stamp_ : p.vertCorner[v] != 4 * f + i) continue;
       if (recomputed) c.vertMark[v] = stamp_;
       const uint32_t start = lowestCornerAround(k, p.vertCorner[v]);
       const glm::dvec3& V = p.pos[v];
@@ -382,7 +382,7 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
       R /= n;
       const glm::dvec3 cc = (F + 2.0 * R + (n - 3.0) * V) / n;
       store(v, (1.0 / n) * (w.F * F + w.CC * cc + w.V * V));
-      c.vertCorner[v] = 4 * p.vertCorner[v];
+      if (!c.vertCorner.empty()) c.vertCorner[v] = 4 * p.vertCorner[v];
     }
   // Child topology: corner c's quad is (V'_c, E_c, F, E_prev(c)) (at the top level, derived).
   if (pass != RefinePass::Topology || c.cornerVert.empty()) return;

@@ -113,7 +113,7 @@ class LiveSurface {
     uint32_t faceCap = 0, vertCap = 0;
     std::vector<uint32_t> cornerVert;  // 4 per face slot; empty at the top level (see vertAt)
     std::vector<uint32_t> twin;        // 4 per face slot (kNone in dead slots); empty at the top level
-    std::vector<uint32_t> vertCorner;  // per vertex: one live corner starting there
+    std::vector<uint32_t> vertCorner;  // per vertex: one live corner starting there; empty at the top level
     std::vector<glm::dvec3> pos;       // per vertex
     std::vector<uint32_t> faceMark, vertMark;  // visit stamps of local updates
   };
@@ -156,6 +156,16 @@ class LiveSurface {
       case 2: return p.vertCap + 4 * p.faceCap + (pc >> 2);
       default: return p.vertCap + std::min(prev(pc), p.twin[prev(pc)]);
     }
+  }
+  // A live corner starting at vertex v of level k: stored, except at the top level above 0,
+  // where it follows from the child rules as vertAt does (refineFaces() writes the same).
+  uint32_t vertCornerAt(int k, uint32_t v) const {
+    const Level& l = levels_[size_t(k)];
+    if (!l.vertCorner.empty()) return l.vertCorner[v];
+    const Level& p = levels_[size_t(k) - 1];
+    if (v < p.vertCap) return 4 * p.vertCorner[v];                      // a vertex point
+    if (v < p.vertCap + 4 * p.faceCap) return 4 * (v - p.vertCap) + 1;  // an edge point
+    return 4 * (4 * (v - p.vertCap - 4 * p.faceCap)) + 2;                // a face point
   }
   uint32_t twinAt(int k, uint32_t c) const {
     const Level& l = levels_[size_t(k)];
