@@ -168,11 +168,15 @@ bool TriangleBvh::visible(const glm::vec3& eye, const glm::vec3& point, float sl
 void SurfaceBvh::slotBox(uint32_t slot) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   if (surface_->baseAlive(slot)) {
-    const uint32_t per = surface_->facesPerBaseSlot();
-    for (uint32_t c = 4 * slot * per; c < 4 * (slot + 1) * per; ++c) {
-      const glm::vec3 p(surface_->cornerPosition(c));
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
+    // The surface's own bounds of the slot, in floats rounded outward: the box still holds every
+    // corner the rays test (as floats, the same conversion), and no corner is read twice.
+    glm::dvec3 dlo, dhi;
+    surface_->slotBounds(slot, dlo, dhi);
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = float(dlo[a]);
+      if (double(lo[a]) > dlo[a]) lo[a] = std::nextafter(lo[a], -INFINITY);
+      hi[a] = float(dhi[a]);
+      if (double(hi[a]) < dhi[a]) hi[a] = std::nextafter(hi[a], INFINITY);
     }
   }
   slotLo_[slot] = lo;
@@ -210,7 +214,7 @@ void SurfaceBvh::beginBuild(const LiveSurface& surface) {
   std::iota(order_.begin(), order_.end(), 0u);
   job_.active = slots > 0;
   job_.centres.resize(slots);
-  nodes_.reserve(2 * size_t(slots));  // leaves of one or two slots: up to 2n - 1 nodes, never a regrowth
+  nodes_.reserve(std::max<size_t>(slots, 1));  // leaves of two to four slots: fewer than n nodes, never a regrowth
   if (slots > 0) job_.ranges.push_back({0, slots, kNone, true});
 }
 
@@ -254,7 +258,7 @@ void SurfaceBvh::splitRange(const Range& r) {
   nodes_[index].parent = r.parent;
   if (r.parent != kNone) (r.left ? nodes_[r.parent].left : nodes_[r.parent].right) = index;
   const std::vector<glm::vec3>& centres = job_.centres;
-  if (r.end - r.begin <= 2) {
+  if (r.end - r.begin <= kLeafSlots) {
     nodes_[index].first = r.begin;
     nodes_[index].count = r.end - r.begin;
     for (uint32_t i = r.begin; i < r.end; ++i) leafOf_[order_[i]] = index;

@@ -79,6 +79,9 @@ class SurfaceBvh {
 
  private:
   static constexpr uint32_t kNone = UINT32_MAX;
+  // A leaf holds up to four slots (each with its own box, tested before its triangles): half the
+  // nodes of two-slot leaves, and a ray meets about as many triangles.
+  static constexpr uint32_t kLeafSlots = 4;
   struct Node {
     glm::vec3 lo, hi;
     uint32_t first = 0, count = 0;  // leaf: slots order_[first, first + count)

@@ -99,6 +99,12 @@ class LiveSurface {
   // Only stats()'s bounds (zero without live faces), from the same per-slot figures: no walk over
   // the shell's vertices (a view frames a new surface with it before its picking tree exists).
   void bounds(glm::dvec3& lo, glm::dvec3& hi) const;
+  // The bounds of one slot's faces at level() (zero in a dead slot): kept with its figures, so a
+  // picking tree takes them instead of walking the slot's corners again.
+  void slotBounds(uint32_t slot, glm::dvec3& lo, glm::dvec3& hi) const {
+    lo = slotFigures_[slot].lo;
+    hi = slotFigures_[slot].hi;
+  }
 
   // The live faces as a compact PolyMesh (the display mesh for exports, stats and commands).
   // Faces come in slot order, so base face i is the i-th live shell slot (as Shell::buildMesh).
