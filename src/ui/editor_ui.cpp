@@ -1047,13 +1047,22 @@ void EditorUi::backgroundExportOverlay() {
     else
       bottom -= kGizmoRoom;
   }
+  // The text wraps inside the bar's width. The window's height is worked out here, in the frame
+  // that draws it: an auto-fitted height lags a frame behind a stage whose text takes another
+  // line, and in that frame Cancel was drawn a line away from where the pointer aimed.
+  const std::string text = "Exporting " + backgroundExport_.format + ": " + backgroundExport_.stage + " ...";
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float textH = ImGui::CalcTextSize(text.c_str(), nullptr, false, bar).y;
+  const float h = 2 * style.WindowPadding.y + textH + 2 * (style.ItemSpacing.y + ImGui::GetFrameHeight());
   ImGui::SetNextWindowPos(ImVec2(x, bottom), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
-  ImGui::SetNextWindowSize(ImVec2(w, 0.0f));  // the text wraps inside the bar's width; the height fits
+  ImGui::SetNextWindowSize(ImVec2(w, h));
   ImGui::Begin("##backgroundexport", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing);
   ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());
-  ImGui::TextWrapped("Exporting %s: %s ...", backgroundExport_.format.c_str(), backgroundExport_.stage.c_str());
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + bar);
+  ImGui::TextUnformatted(text.c_str());
+  ImGui::PopTextWrapPos();
   ImGui::ProgressBar(float(backgroundExport_.fraction), ImVec2(bar, 0.0f));
   record("view.export_progress");
   if (ImGui::Button("Cancel")) cancelBackgroundExport();

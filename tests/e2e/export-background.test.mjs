@@ -38,6 +38,20 @@ test('mouse: a level-4 OBJ export runs in the background with its stages; the ed
   try {
     const before = await bigModel(page, 1500);
     assert.ok(before.faces > 50000, `a big export (${before.faces} faces)`);
+    // Every frame's Cancel while the bar shows: it stays where it is as the stage's text changes
+    // (a one-line stage and a two-line one), so a click or tap lands on it in any frame.
+    await page.evaluate(() => {
+      window.cancelRects = [];
+      const tick = () => {
+        const shown = window.bricklayer._widgetRects();
+        if (shown.some((w) => w.id === 'view.export_progress')) {
+          const c = shown.find((w) => w.id === 'view.cancel_export');
+          window.cancelRects.push(c ? `${c.x},${c.y},${c.w},${c.h}` : 'none');
+        }
+        if (!window.stopCancelRects) requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+    });
     const downloads = exportThroughMenu(page, 'file.export_obj', 2);
     await whileExporting(page);
     assert.match((await debug(page)).status, /Exporting OBJ in the background/);
@@ -56,6 +70,9 @@ test('mouse: a level-4 OBJ export runs in the background with its stages; the ed
       await page.waitForTimeout(30);
     }
     assert.ok(stages.has('Subdividing to level 4'), `stages seen: ${[...stages]}`);
+    const cancelAt = await page.evaluate(() => { window.stopCancelRects = true; return window.cancelRects; });
+    assert.ok(cancelAt.length > 10, `frames seen with the bar: ${cancelAt.length}`);
+    assert.deepEqual([...new Set(cancelAt)], [cancelAt[0]], 'Cancel stays put through every stage');
     assert.equal(edited && edited.ok, true, 'an edit ran while the file was written');
     const files = await downloads;
     assert.deepEqual(files.map((d) => d.suggestedFilename()).sort(), ['spaceship.mtl', 'spaceship.obj']);
