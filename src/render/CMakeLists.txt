@@ -1,9 +1,8 @@
-# bl_view: camera, CPU picking, the transform gizmo's maths and the GPU layout of the live surface — pure geometry, no GL (the unit tests link it).
+# bl_view: camera, CPU picking and the transform gizmo's maths — pure geometry, no GL (the unit tests link it).
 add_library(bl_view STATIC
   camera.cpp
   gizmo.cpp
   picking.cpp
-  surface_layout.cpp
 )
 target_include_directories(bl_view PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bl_view PUBLIC bl_core)

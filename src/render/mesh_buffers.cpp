@@ -5,40 +5,36 @@
 #include <limits>
 #include <unordered_set>
 
-#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "core/mesh/normals.h"
 #include "core/stopwatch.h"
 #include "render/gl.h"
-#include "render/surface_layout.h"
 
 namespace bl::render {
 
-using namespace surface_layout;
-
 namespace {
 
-// The post-processing mesh's vertex, 20 bytes: the normal packed as signed 10-bit x, y, z
-// (GL_INT_2_10_10_10_REV; 1/511 steps, finer than shading can show), the colour as RGBA8.
+// 20 bytes a vertex: the normal packed as signed 10-bit x, y, z (GL_INT_2_10_10_10_REV; 1/511
+// steps, finer than shading can show), where three floats made a level change upload 40% more.
 struct MeshVertex {
   glm::vec3 pos;
   uint32_t normal;
-  uint32_t colour;
+  uint8_t color[4];
 };
-
-// The live surface's vertex, 12 bytes (surface_layout.h): its position in whole steps from its
-// slot's origin, its normal packed as MeshVertex's.
-struct SurfaceVertex {
-  int16_t steps[3];
-  int16_t unused;
-  uint32_t normal;
-};
-static_assert(sizeof(SurfaceVertex) == 12, "the layout surface_layout::kGlsl reads");
 
 uint32_t packNormal(const glm::vec3& n) {
   auto q = [](float v) { return uint32_t(int32_t(std::lround(std::clamp(v, -1.0f, 1.0f) * 511.0f))) & 0x3FFu; };
   return q(n.x) | (q(n.y) << 10) | (q(n.z) << 20);
+}
+
+uint8_t channelByte(float v) { return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+
+void setColor(MeshVertex& v, const Rgba& c) {
+  v.color[0] = channelByte(c.r);
+  v.color[1] = channelByte(c.g);
+  v.color[2] = channelByte(c.b);
+  v.color[3] = channelByte(c.a);
 }
 
 // Calls fn(first, count) for runs of ascending `slots`, merging runs closer than `gap` (one
@@ -55,31 +51,17 @@ void forEachRun(const std::vector<uint32_t>& slots, uint32_t gap, Fn fn) {
   }
 }
 
-// Attribute pointers of the vertex buffer, from vertex `first` on, in the live surface's layout
-// or the post-processing mesh's.
-void bindVertexLayout(uint32_t first, bool surface, bool positionOnly) {
-  glEnableVertexAttribArray(0);
-  if (surface) {
-    const uintptr_t base = uintptr_t(first) * sizeof(SurfaceVertex);
-    glVertexAttribPointer(0, 3, GL_SHORT, GL_FALSE, sizeof(SurfaceVertex), (void*)(base + offsetof(SurfaceVertex, steps)));
-    if (positionOnly) return;
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_INT_2_10_10_10_REV, GL_TRUE, sizeof(SurfaceVertex), (void*)(base + offsetof(SurfaceVertex, normal)));
-    glDisableVertexAttribArray(2);  // colour and tint come from the slot textures
-    glDisableVertexAttribArray(3);
-    return;
-  }
+// Attribute pointers of the vertex buffer, from vertex `first` on.
+void bindMeshVertexLayout(uint32_t first, bool positionOnly) {
   const uintptr_t base = uintptr_t(first) * sizeof(MeshVertex);
+  glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, pos)));
   if (positionOnly) return;
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 4, GL_INT_2_10_10_10_REV, GL_TRUE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, normal)));
   glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, colour)));
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, color)));
 }
-
-// Rows of the slot textures for `slots` slots.
-int slotTextureRows(size_t slots) { return int(std::max<size_t>(1, (slots + kTextureWidth - 1) >> kTextureWidthLog2)); }
 
 // Faces of a surface chunk: 16-bit indices reach 65,536 vertices.
 constexpr uint32_t kChunkFaces = 16384;
@@ -118,8 +100,6 @@ MeshBuffers::~MeshBuffers() {
   clearRanges();
   for (unsigned b : {vbo_, tintVbo_, triangleIbo_, orderIbo_, cubeEdgeIbo_, subdivEdgeIbo_})
     if (b) glDeleteBuffers(1, &b);
-  for (unsigned t : {slotDataTex_, slotTintTex_})
-    if (t) glDeleteTextures(1, &t);
   if (transparentVao_) glDeleteVertexArrays(1, &transparentVao_);
 }
 
@@ -128,7 +108,6 @@ void MeshBuffers::addRange(uint32_t first, uint32_t triangleIndices, uint32_t cu
   r.triangleIndices = triangleIndices;
   r.cubeEdgeIndices = cubeEdgeIndices;
   r.subdivEdgeIndices = subdivEdgeIndices;
-  r.firstSlot = surfaceMode_ ? first / cornersPerSlot() : 0;
   unsigned arrays[3];
   glGenVertexArrays(3, arrays);
   r.faceVao = arrays[0];
@@ -137,18 +116,16 @@ void MeshBuffers::addRange(uint32_t first, uint32_t triangleIndices, uint32_t cu
   // Faces: position, normal, colour and tint; the element buffer is part of each VAO.
   glBindVertexArray(r.faceVao);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  bindVertexLayout(first, surfaceMode_, false);
-  if (!surfaceMode_) {
-    glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
-    glEnableVertexAttribArray(3);
-    glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, (void*)uintptr_t(first));
-  }
+  bindMeshVertexLayout(first, false);
+  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, (void*)uintptr_t(first));
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_);
   // Edges: positions only (the flat shader's colour comes as a constant attribute).
   for (auto [vao, ibo] : {std::pair{r.cubeEdgeVao, cubeEdgeIbo_}, std::pair{r.subdivEdgeVao, subdivEdgeIbo_}}) {
     glBindVertexArray(vao);
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    bindVertexLayout(first, surfaceMode_, true);
+    bindMeshVertexLayout(first, true);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
   }
   glBindVertexArray(0);
@@ -163,28 +140,25 @@ void MeshBuffers::clearRanges() {
   ranges_.clear();
 }
 
-void MeshBuffers::drawTriangles(int slotBase) const {
+void MeshBuffers::drawTriangles() const {
   for (const DrawRange& r : ranges_) {
     if (!r.triangleIndices) continue;
-    glUniform1i(slotBase, int(r.firstSlot));
     glBindVertexArray(r.faceVao);
     glDrawElements(GL_TRIANGLES, GLsizei(r.triangleIndices), indexType_, nullptr);
   }
 }
 
-void MeshBuffers::drawCubeEdges(int slotBase) const {
+void MeshBuffers::drawCubeEdges() const {
   for (const DrawRange& r : ranges_) {
     if (!r.cubeEdgeIndices) continue;
-    glUniform1i(slotBase, int(r.firstSlot));
     glBindVertexArray(r.cubeEdgeVao);
     glDrawElements(GL_LINES, GLsizei(r.cubeEdgeIndices), indexType_, nullptr);
   }
 }
 
-void MeshBuffers::drawSubdivEdges(int slotBase) const {
+void MeshBuffers::drawSubdivEdges() const {
   for (const DrawRange& r : ranges_) {
     if (!r.subdivEdgeIndices) continue;
-    glUniform1i(slotBase, int(r.firstSlot));
     glBindVertexArray(r.subdivEdgeVao);
     glDrawElements(GL_LINES, GLsizei(r.subdivEdgeIndices), indexType_, nullptr);
   }
@@ -206,70 +180,12 @@ void MeshBuffers::ensureObjects() {
   // WebGL fixes a buffer's kind at its first binding: make the index buffers element arrays
   // before bufferData() writes them through GL_COPY_WRITE_BUFFER.
   for (unsigned ibo : {triangleIbo_, cubeEdgeIbo_, subdivEdgeIbo_}) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, orderIbo_);
-  glBindVertexArray(0);
-  // The slot textures exist from the start, so that a program's samplers always find their kind.
-  unsigned textures[2];
-  glGenTextures(2, textures);
-  slotDataTex_ = textures[0];
-  slotTintTex_ = textures[1];
-  allocateSlotTextures(0);
-}
-
-void MeshBuffers::allocateSlotTextures(size_t slots) {
-  const int rows = slotTextureRows(slots);
-  for (unsigned t : {slotDataTex_, slotTintTex_}) {
-    glBindTexture(GL_TEXTURE_2D, t);
-    if (t == slotDataTex_)  // zero-filled by WebGL, as is the tint: no slot yet, none selected
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32I, int(kTextureWidth), rows, 0, GL_RGBA_INTEGER, GL_INT, nullptr);
-    else
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, int(kTextureWidth), rows, 0, GL_RED, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // integer textures filter no other way
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  }
-  glBindTexture(GL_TEXTURE_2D, 0);
-}
-
-void MeshBuffers::writeSlotTexels(unsigned texture, uint32_t first, uint32_t count, const void* texels) {
-  const bool data = texture == slotDataTex_;
-  const size_t texelBytes = data ? sizeof(SlotTexel) : 1;
-  const unsigned format = data ? GL_RGBA_INTEGER : GL_RED, type = data ? GL_INT : GL_UNSIGNED_BYTE;
-  const auto* bytes = static_cast<const uint8_t*>(texels);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  // Whole rows at once where the run covers them; the ends a row piece each.
-  while (count) {
-    const uint32_t x = first & (kTextureWidth - 1), y = first >> kTextureWidthLog2;
-    const uint32_t rows = x == 0 ? count >> kTextureWidthLog2 : 0;
-    const uint32_t width = rows ? kTextureWidth : std::min(count, kTextureWidth - x);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, int(x), int(y), int(width), int(std::max(rows, 1u)), format, type, bytes);
-    const uint32_t n = width * std::max(rows, 1u);
-    first += n;
-    count -= n;
-    bytes += n * texelBytes;
-  }
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glBindTexture(GL_TEXTURE_2D, 0);
-}
-
-void MeshBuffers::bindSlotTextures() const {
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, slotDataTex_);
-  glActiveTexture(GL_TEXTURE2);
-  glBindTexture(GL_TEXTURE_2D, slotTintTex_);
-  glActiveTexture(GL_TEXTURE0);
-}
-
-// The translucent pass reads the whole vertex buffer, in the layout of what it holds.
-void MeshBuffers::bindTransparentLayout() {
-  glBindVertexArray(transparentVao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  bindVertexLayout(0, surfaceMode_, false);
-  if (!surfaceMode_) {
-    glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
-    glEnableVertexAttribArray(3);
-    glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
-  }
+  bindMeshVertexLayout(0, false);
+  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, orderIbo_);
   glBindVertexArray(0);
 }
 
@@ -300,18 +216,17 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
   for (size_t f = 0; f < nf; ++f) {
     const uint32_t start = mesh.faceStart[f], n = mesh.faceSize(f);
     MeshVertex v;
-    v.colour = packColour(mesh.faces[f].color);
-    const bool translucent = translucentColour(v.colour);
+    setColor(v, mesh.faces[f].color);
     for (uint32_t c = start; c < start + n; ++c) {
       v.pos = glm::vec3(mesh.positions[mesh.corners[c]]);
       v.normal = packNormal(normals[c]);
       vertices[c] = v;
       vertexFace_[c] = uint32_t(f);
     }
-    std::vector<uint32_t>& tris = translucent ? transparentTris_ : triangles;
+    std::vector<uint32_t>& tris = v.color[3] < 255 ? transparentTris_ : triangles;
     for (uint32_t i = 1; i + 1 < n; ++i) {
       tris.insert(tris.end(), {start, start + i, start + i + 1});
-      if (translucent)
+      if (v.color[3] < 255)
         transparentCentroids_.push_back((vertices[start].pos + vertices[start + i].pos + vertices[start + i + 1].pos) / 3.0f);
     }
     // Edges once each (a closed mesh lists every edge twice, once per side).
@@ -328,8 +243,6 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
   // Translucent triangles go in the order buffer only; the opaque list skips them.
   faces_ = nf;
   vertexCount_ = nc;
-  surfacePer_ = 0;
-  bindTransparentLayout();
   clearRanges();
   indexType_ = GL_UNSIGNED_INT;
   addRange(0, uint32_t(triangles.size()), uint32_t(cubeEdges.size()), uint32_t(subdivEdges.size()));
@@ -367,7 +280,7 @@ size_t MeshBuffers::uploadSurface(const LiveSurface& s, const LiveSurface::Chang
   for (uint32_t slot : changes.slots) translucentTouched |= slotTranslucent_[slot] != 0;
   forEachRun(changes.slots, 8, [&](uint32_t first, uint32_t count) {
     writeSurfaceSlots(s, first, count);
-    bytes += size_t(count) * (per * 4 * sizeof(SurfaceVertex) + sizeof(SlotTexel));
+    bytes += size_t(count) * per * 4 * sizeof(MeshVertex);
   });
   for (uint32_t slot : changes.slots) translucentTouched |= slotTranslucent_[slot] != 0;
   if (translucentTouched || translucentSlots_ != translucentBefore) collectSurfaceTransparent(s);
@@ -393,11 +306,9 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   const size_t faces = slots * per;
   vertexCount_ = 4 * faces;
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_ * sizeof(SurfaceVertex)), nullptr, GL_DYNAMIC_DRAW);
-  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);  // the tint is per slot now: the per-vertex one goes
-  glBufferData(GL_ARRAY_BUFFER, 0, nullptr, GL_DYNAMIC_DRAW);
-  allocateSlotTextures(slots);  // zero-filled: every slot dead and unselected until written
-  bindTransparentLayout();
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_ * sizeof(MeshVertex)), nullptr, GL_DYNAMIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);  // WebGL zero-fills: no tint
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_), nullptr, GL_DYNAMIC_DRAW);
   // One chunk's index lists, slot after slot (so that the first n slots' lines are a prefix);
   // the layout is the same in every slot, so they serve every chunk.
   const uint32_t chunkSlots = std::max<uint32_t>(1, kChunkFaces / per), chunkFaces = chunkSlots * per;
@@ -432,8 +343,7 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   cubeEdgeCount_ = subdivEdgeCount_ = 0;
   vertexFace_.clear();
   collectSurfaceTransparent(s);  // none yet: the old ones are dropped
-  return vertexCount_ * sizeof(SurfaceVertex) + size_t(slotTextureRows(slots)) * kTextureWidth * (sizeof(SlotTexel) + 1) +
-         (triangles.size() + cube.size() + subdiv.size()) * 2;
+  return vertexCount_ * (sizeof(MeshVertex) + 1) + (triangles.size() + cube.size() + subdiv.size()) * 2;
 }
 
 bool MeshBuffers::continueSurface(const LiveSurface& s, double budgetMs) {
@@ -454,27 +364,23 @@ bool MeshBuffers::continueSurface(const LiveSurface& s, double budgetMs) {
 
 void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32_t count) {
   const uint32_t per = surfacePer_;
-  std::vector<SurfaceVertex> vertices(4 * size_t(count) * per);
-  std::vector<SlotTexel> texels(count, SlotTexel{0, 0, 0, 0});  // a dead slot's: nothing to draw
+  std::vector<MeshVertex> vertices(4 * size_t(count) * per);
   std::vector<glm::vec3> normals(vertices.size());
   s.cornerNormals(4 * first * per, uint32_t(normals.size()), normals.data());
   for (uint32_t slot = first; slot < first + count; ++slot) {
     const bool alive = s.baseAlive(slot);
     SlotEdges edges;
-    bool translucent = false;
-    if (alive) {
-      const SlotTexel t = slotTexel(s, slot);
-      texels[slot - first] = t;
-      translucent = translucentColour(t.colour);
+    MeshVertex v{};
+    if (alive) setColor(v, s.faceData(slot * per).color);
+    const bool translucent = alive && v.color[3] < 255;
+    if (alive)
       for (uint32_t c = 4 * slot * per; c < 4 * (slot + 1) * per; ++c) {
-        const glm::dvec3& p = s.cornerPosition(c);
-        SurfaceVertex& v = vertices[c - 4 * size_t(first) * per];
-        positionSteps(t, p, v.steps);
-        v.unused = 0;
+        v.pos = glm::vec3(s.cornerPosition(c));
         v.normal = packNormal(normals[c - 4 * size_t(first) * per]);
+        vertices[c - 4 * size_t(first) * per] = v;
         // Edge lengths (for fading dense edges), each edge once: from its lower corner.
         if (c > s.twin(c)) continue;
-        const float length = float(glm::length(s.cornerPosition((c & ~3u) | ((c + 1) & 3u)) - p));
+        const float length = float(glm::length(s.cornerPosition((c & ~3u) | ((c + 1) & 3u)) - s.cornerPosition(c)));
         if (s.cornerOnBaseEdge(c)) {
           edges.cubeLength += length;
           ++edges.cubeCount;
@@ -483,7 +389,6 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
           ++edges.subdivCount;
         }
       }
-    }
     // Running totals: take out what the slot held, add what it holds now.
     const SlotEdges& old = slotEdges_[slot];
     cubeEdgeLength_ += double(edges.cubeLength) - double(old.cubeLength);
@@ -497,7 +402,6 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
     slotTranslucent_[slot] = translucent;
   }
   bufferSubData(GL_ARRAY_BUFFER, vbo_, 4 * size_t(first) * per, vertices);
-  writeSlotTexels(slotDataTex_, first, count, texels.data());
 }
 
 void MeshBuffers::collectSurfaceTransparent(const LiveSurface& s) {
@@ -523,13 +427,13 @@ void MeshBuffers::collectSurfaceTransparent(const LiveSurface& s) {
 
 void MeshBuffers::setSurfaceTint(const std::vector<uint8_t>& slotTint, const std::vector<uint32_t>& slots) {
   if (!surfaceMode_) return;
+  const uint32_t per = surfacePer_;
   forEachRun(slots, 8, [&](uint32_t first, uint32_t count) {
-    if (first >= surfaceSlots_) return;
-    count = std::min<uint32_t>(count, uint32_t(surfaceSlots_ - first));
-    std::vector<uint8_t> bytes(count, 0);
+    std::vector<uint8_t> bytes(size_t(count) * per * 4, 0);
     for (uint32_t slot = first; slot < first + count; ++slot)
-      if (slot < slotTint.size() && slotTint[slot] == kTintSelected) bytes[slot - first] = 255;
-    writeSlotTexels(slotTintTex_, first, count, bytes.data());
+      if (slot < slotTint.size() && slotTint[slot] == kTintSelected)
+        std::fill_n(bytes.begin() + (size_t(slot - first) * per * 4), per * 4, uint8_t(255));
+    bufferSubData(GL_ARRAY_BUFFER, tintVbo_, size_t(first) * per * 4, bytes);
   });
 }
 

@@ -1,12 +1,9 @@
-// The GPU copy of the drawn mesh: a vertex per face corner, triangles and edges as index lists
-// into those vertices.
-//  - The post-processing mesh is uploaded whole: a vertex holds its position (3 floats), shading
-//    normal and colour; the selection tint is a byte per vertex in a buffer of its own (the
-//    selection changes alone).
+// The GPU copy of the drawn mesh, one layout for both kinds of mesh: a vertex per face corner
+// (position, shading normal, colour), triangles and edges as index lists into those vertices,
+// and the selection tint per vertex in a buffer of its own (the selection changes alone).
 //  - The live surface (modelling) keeps its slot layout on the GPU: corner c is vertex c, so an
-//    edit rewrites only the byte ranges of the shell slots it changed (glBufferSubData). Its
-//    vertices hold positions in 16-bit steps from their slot's origin, and what all corners of a
-//    slot share (origin, colour, tint) is a texel per slot: surface_layout.h.
+//    edit rewrites only the byte ranges of the shell slots it changed (glBufferSubData).
+//  - The post-processing mesh is uploaded whole.
 // Opaque faces are drawn from the triangle list (the opaque pass drops translucent fragments);
 // translucent triangles are drawn after, sorted back to front.
 // The surface is drawn in chunks of whole slots whose vertex arrays start at the chunk's first
@@ -53,16 +50,10 @@ class MeshBuffers {
   void setSurfaceTint(const std::vector<uint8_t>& slotTint, const std::vector<uint32_t>& slots);
   bool holdsSurface() const { return surfaceMode_; }
 
-  // Draw calls with the current program (vertex layout: 0 position, 1 normal, 2 colour, 3 tint;
-  // the live surface's as surface_layout::kGlsl reads it). `slotBase` is the program's uniform of
-  // the draw call's first slot (uSlotBase), set per chunk of the live surface.
-  void drawTriangles(int slotBase) const;
-  void drawCubeEdges(int slotBase) const;    // position only
-  void drawSubdivEdges(int slotBase) const;  // position only
-  // Binds the per-slot textures to texture units 1 and 2 (before a draw with them; they exist
-  // as soon as anything was uploaded, so that a program's samplers always find their kind).
-  void bindSlotTextures() const;
-  uint32_t cornersPerSlot() const { return 4 * surfacePer_; }
+  // Draw calls with the current program (vertex layout: 0 position, 1 normal, 2 colour, 3 tint).
+  void drawTriangles() const;
+  void drawCubeEdges() const;    // position only
+  void drawSubdivEdges() const;  // position only
   bool hasTriangles() const { return !ranges_.empty() && ranges_[0].triangleIndices > 0; }
   bool hasCubeEdges() const { return !ranges_.empty() && ranges_[0].cubeEdgeIndices > 0; }
   bool hasSubdivEdges() const { return !ranges_.empty() && ranges_[0].subdivEdgeIndices > 0; }
@@ -85,13 +76,9 @@ class MeshBuffers {
   // One draw call's vertex arrays, starting at vertex `first`, and its index counts.
   struct DrawRange {
     unsigned faceVao = 0, cubeEdgeVao = 0, subdivEdgeVao = 0;
-    uint32_t firstSlot = 0;  // live surface: the chunk's first slot
     uint32_t triangleIndices = 0, cubeEdgeIndices = 0, subdivEdgeIndices = 0;
   };
   void addRange(uint32_t first, uint32_t triangleIndices, uint32_t cubeEdgeIndices, uint32_t subdivEdgeIndices);
-  void bindTransparentLayout();
-  void allocateSlotTextures(size_t slots);
-  void writeSlotTexels(unsigned texture, uint32_t first, uint32_t count, const void* texels);
   void clearRanges();
   void sortTransparent(const glm::vec3& eye);
   void writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32_t count);
@@ -101,7 +88,6 @@ class MeshBuffers {
 
   unsigned transparentVao_ = 0;
   unsigned vbo_ = 0, tintVbo_ = 0, triangleIbo_ = 0, orderIbo_ = 0, cubeEdgeIbo_ = 0, subdivEdgeIbo_ = 0;
-  unsigned slotDataTex_ = 0, slotTintTex_ = 0;  // live surface: a texel per slot (RGBA32I, R8)
   std::vector<DrawRange> ranges_;
   unsigned indexType_ = 0;  // GL_UNSIGNED_SHORT (surface chunks) or GL_UNSIGNED_INT (PolyMesh)
   size_t faces_ = 0;  // live faces

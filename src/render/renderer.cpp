@@ -7,7 +7,6 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/gl.h"
-#include "render/surface_layout.h"
 
 namespace bl::render {
 
@@ -21,8 +20,6 @@ const char* glslHeader() {
 
 namespace {
 
-// The meshes' vertex shaders follow surface_layout.h: the live surface's
-// vertices take their slot's origin, colour and tint from its textures.
 const char* kLitVertex = R"(
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
@@ -34,18 +31,10 @@ out vec3 vNormal;
 out vec4 vColor;
 out float vSelected;
 void main() {
-  vec3 pos = aPos;
+  vNormal = mat3(uView) * aNormal;
   vColor = aColor;
   vSelected = aSelected;
-  if (uSurface != 0) {
-    ivec2 texel = surfaceSlotTexel();
-    ivec4 slot = texelFetch(uSlotData, texel, 0);
-    pos = surfacePosition(slot, aPos);
-    vColor = surfaceColour(slot);
-    vSelected = texelFetch(uSlotTint, texel, 0).r;
-  }
-  vNormal = mat3(uView) * aNormal;
-  gl_Position = uViewProj * vec4(pos, 1.0);
+  gl_Position = uViewProj * vec4(aPos, 1.0);
 }
 )";
 
@@ -90,20 +79,6 @@ void main() {
 }
 )";
 
-// The meshes' edges: positions only; the colour comes as a constant attribute.
-const char* kEdgeVertex = R"(
-layout(location = 0) in vec3 aPos;
-layout(location = 1) in vec4 aColor;
-uniform mat4 uViewProj;
-uniform float uAlphaScale;
-out vec4 vColor;
-void main() {
-  vColor = vec4(aColor.rgb, aColor.a * uAlphaScale);
-  vec3 pos = uSurface != 0 ? surfacePosition(texelFetch(uSlotData, surfaceSlotTexel(), 0), aPos) : aPos;
-  gl_Position = uViewProj * vec4(pos, 1.0);
-}
-)";
-
 const char* kFlatFragment = R"(
 in vec4 vColor;
 uniform int uRound;
@@ -142,10 +117,10 @@ void main() {
 }
 )";
 
-unsigned compile(unsigned type, const char* prelude, const char* body, std::string& error) {
+unsigned compile(unsigned type, const char* body, std::string& error) {
   const unsigned shader = glCreateShader(type);
-  const char* sources[3] = {glslHeader(), prelude, body};
-  glShaderSource(shader, 3, sources, nullptr);
+  const char* sources[2] = {glslHeader(), body};
+  glShaderSource(shader, 2, sources, nullptr);
   glCompileShader(shader);
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -159,9 +134,8 @@ unsigned compile(unsigned type, const char* prelude, const char* body, std::stri
   return shader;
 }
 
-// `vsPrelude`: GLSL put before the vertex shader's body (the meshes' layout), or "".
-unsigned link(const char* vsPrelude, const char* vs, const char* fs, std::string& error) {
-  const unsigned v = compile(GL_VERTEX_SHADER, vsPrelude, vs, error), f = compile(GL_FRAGMENT_SHADER, "", fs, error);
+unsigned link(const char* vs, const char* fs, std::string& error) {
+  const unsigned v = compile(GL_VERTEX_SHADER, vs, error), f = compile(GL_FRAGMENT_SHADER, fs, error);
   if (!v || !f) return 0;
   const unsigned program = glCreateProgram();
   glAttachShader(program, v);
@@ -297,17 +271,15 @@ void RenderTarget::unbind() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
 Renderer::~Renderer() {
   if (litProgram_) glDeleteProgram(litProgram_);
   if (flatProgram_) glDeleteProgram(flatProgram_);
-  if (edgeProgram_) glDeleteProgram(edgeProgram_);
   if (thickProgram_) glDeleteProgram(thickProgram_);
 }
 
 bool Renderer::init() {
   error_.clear();
-  litProgram_ = link(surface_layout::kGlsl, kLitVertex, kLitFragment, error_);
-  flatProgram_ = link("", kFlatVertex, kFlatFragment, error_);
-  edgeProgram_ = link(surface_layout::kGlsl, kEdgeVertex, kFlatFragment, error_);
-  thickProgram_ = link("", kThickVertex, kFlatFragment, error_);
-  if (!litProgram_ || !flatProgram_ || !edgeProgram_ || !thickProgram_) return false;
+  litProgram_ = link(kLitVertex, kLitFragment, error_);
+  flatProgram_ = link(kFlatVertex, kFlatFragment, error_);
+  thickProgram_ = link(kThickVertex, kFlatFragment, error_);
+  if (!litProgram_ || !flatProgram_ || !thickProgram_) return false;
   thickViewProj_ = glGetUniformLocation(thickProgram_, "uViewProj");
   thickViewport_ = glGetUniformLocation(thickProgram_, "uViewport");
   thickWidth_ = glGetUniformLocation(thickProgram_, "uWidth");
@@ -319,17 +291,6 @@ bool Renderer::init() {
   flatPointSize_ = glGetUniformLocation(flatProgram_, "uPointSize");
   flatRound_ = glGetUniformLocation(flatProgram_, "uRound");
   flatAlphaScale_ = glGetUniformLocation(flatProgram_, "uAlphaScale");
-  for (auto [program, layout] : {std::pair{litProgram_, &litLayout_}, std::pair{edgeProgram_, &edgeLayout_}}) {
-    layout->surface = glGetUniformLocation(program, "uSurface");
-    layout->slotBase = glGetUniformLocation(program, "uSlotBase");
-    layout->cornersPerSlot = glGetUniformLocation(program, "uCornersPerSlot");
-    glUseProgram(program);  // the slot textures' units (MeshBuffers::bindSlotTextures)
-    glUniform1i(glGetUniformLocation(program, "uSlotData"), 1);
-    glUniform1i(glGetUniformLocation(program, "uSlotTint"), 2);
-  }
-  edgeViewProj_ = glGetUniformLocation(edgeProgram_, "uViewProj");
-  edgeAlphaScale_ = glGetUniformLocation(edgeProgram_, "uAlphaScale");
-  glUseProgram(0);
 
   return true;
 }
@@ -445,12 +406,6 @@ void Renderer::drawMirrorPlanes(const std::vector<MirrorPlane>& planes, const gl
   glDepthMask(GL_TRUE);
 }
 
-void Renderer::useMeshLayout(const MeshLayoutUniforms& layout, const MeshBuffers& mesh) {
-  glUniform1i(layout.surface, mesh.holdsSurface() ? 1 : 0);
-  glUniform1i(layout.cornersPerSlot, int(std::max<uint32_t>(1, mesh.cornersPerSlot())));
-  mesh.bindSlotTextures();
-}
-
 void Renderer::drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4& viewProj, float pointSize) {
   if (batch.size() == 0) return;
   glUseProgram(flatProgram_);
@@ -506,8 +461,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glUniformMatrix4fv(litView_, 1, GL_FALSE, glm::value_ptr(view));
     glUniform1f(litStripe_, 10.0f * pixelScale);
     glUniform1i(litOpaquePass_, 1);
-    useMeshLayout(litLayout_, *mesh);
-    mesh->drawTriangles(litLayout_.slotBase);
+    mesh->drawTriangles();
     glDisable(GL_POLYGON_OFFSET_FILL);
     glEnable(GL_BLEND);
   }
@@ -515,9 +469,10 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
   if (haveMesh && settings.mode != DrawMode::BoundingBox) {
     const bool wire = settings.mode == DrawMode::Wireframe;
     if (wire) glDisable(GL_DEPTH_TEST);  // wireframe shows the hidden edges too
-    glUseProgram(edgeProgram_);
-    glUniformMatrix4fv(edgeViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
-    useMeshLayout(edgeLayout_, *mesh);
+    glUseProgram(flatProgram_);
+    glUniformMatrix4fv(flatViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
+    glUniform1f(flatPointSize_, 1.0f);
+    glUniform1i(flatRound_, 0);
     // Edges fade out as they get denser than a few pixels: a big model seen whole shows its
     // shape, not a solid mesh of lines. Wireframe keeps them (they are all there is).
     const float pixelsPerUnit = camera.viewport.y / (2.0f * camera.distance * std::tan(camera.fovY * 0.5f));
@@ -527,14 +482,14 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     };
     // Edge colours come as a constant attribute: the edge VAOs read positions only.
     if ((settings.showCubeEdges || wire) && mesh->hasCubeEdges()) {
-      glUniform1f(edgeAlphaScale_, fade(mesh->meanCubeEdge(), 3.0f, 6.0f, 0.15f));
+      glUniform1f(flatAlphaScale_, fade(mesh->meanCubeEdge(), 3.0f, 6.0f, 0.15f));
       glVertexAttrib4fv(1, glm::value_ptr(palette::kCubeEdge));
-      mesh->drawCubeEdges(edgeLayout_.slotBase);
+      mesh->drawCubeEdges();
     }
     if ((settings.showSubdivEdges || wire) && mesh->hasSubdivEdges()) {
-      glUniform1f(edgeAlphaScale_, fade(mesh->meanSubdivEdge(), 5.0f, 10.0f, 0.0f));
+      glUniform1f(flatAlphaScale_, fade(mesh->meanSubdivEdge(), 5.0f, 10.0f, 0.0f));
       glVertexAttrib4fv(1, glm::value_ptr(palette::kSubdivEdge));
-      mesh->drawSubdivEdges(edgeLayout_.slotBase);
+      mesh->drawSubdivEdges();
     }
     glEnable(GL_DEPTH_TEST);
   }
@@ -565,8 +520,6 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glUniformMatrix4fv(litView_, 1, GL_FALSE, glm::value_ptr(view));
     glUniform1f(litStripe_, 10.0f * pixelScale);
     glUniform1i(litOpaquePass_, 0);
-    useMeshLayout(litLayout_, *mesh);
-    glUniform1i(litLayout_.slotBase, 0);  // the whole buffer: vertex ids count from slot 0
     glBindVertexArray(mesh->transparentVao_);
     glDrawElements(GL_TRIANGLES, GLsizei(mesh->order_.size()), GL_UNSIGNED_INT, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);

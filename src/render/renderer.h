@@ -122,19 +122,12 @@ class Renderer {
   void endView();
 
  private:
-  // The uniforms of surface_layout::kGlsl in a program.
-  struct MeshLayoutUniforms {
-    int surface = -1, slotBase = -1, cornersPerSlot = -1;
-  };
-  void useMeshLayout(const MeshLayoutUniforms& layout, const MeshBuffers& mesh);
   void drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4& viewProj, float pointSize = 1.0f);
   void drawThick(const ThickLines& lines, const glm::mat4& viewProj, const glm::vec2& viewport, float widthPixels);
   void updateGrid(const Camera& camera);
   void drawMirrorPlanes(const std::vector<MirrorPlane>& planes, const glm::mat4& viewProj, const glm::vec2& viewport,
                         float pixelScale);
-  unsigned litProgram_ = 0, flatProgram_ = 0, edgeProgram_ = 0, thickProgram_ = 0;  // lit and edge: meshes
-  MeshLayoutUniforms litLayout_, edgeLayout_;
-  int edgeViewProj_ = -1, edgeAlphaScale_ = -1;
+  unsigned litProgram_ = 0, flatProgram_ = 0, thickProgram_ = 0;
   int thickViewProj_ = -1, thickViewport_ = -1, thickWidth_ = -1;
   int litViewProj_ = -1, litView_ = -1, litStripe_ = -1, litOpaquePass_ = -1, flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1, flatAlphaScale_ = -1;
   ColorBatch grid_, axes_, box_, mirrorFill_;
