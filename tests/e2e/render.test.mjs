@@ -1,0 +1,126 @@
+// What the view draws, read back from the screen: every face where it is and in its colour, the
+// selection's red, a translucent colour blended, after local edits, a level change and in
+// post-processing, on a 24-unit entity with a cube on it; and a floor drawn in many chunks of
+// slots (each chunk its own vertex arrays), every part in its place.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { openEditor, menu, press, nextFrames, project, meanColour, screenshot } from './helpers.mjs';
+
+const run = (page, cmd) => page.evaluate((c) => window.bricklayer.run(c), cmd);
+
+async function drawn(page) {
+  await page.waitForFunction(() => {
+    const b = window.bricklayer._debug().surfaceBuild;
+    return !b.building && !b.uploading;
+  }, null, { timeout: 60000 });
+  await page.mouse.move(5, 795);  // nothing hovered
+  await nextFrames(page, 4);
+}
+
+// The mean colour of 7 x 7 pixels around where the world point is drawn.
+async function colourAt(page, p) {
+  const s = await project(page, p);
+  return meanColour(page, { x: Math.round(s.x) - 3, y: Math.round(s.y) - 3, w: 7, h: 7 });
+}
+const show = (c) => c.map(Math.round).join(', ');
+function assertHue(c, hue, what) {
+  const [r, g, b] = c, other = { red: Math.max(g, b), green: Math.max(r, b), blue: Math.max(r, g) }[hue];
+  const mine = { red: r, green: g, blue: b }[hue];
+  assert.ok(mine > 60 && mine > 1.8 * other, `${what} is ${hue} (${show(c)})`);
+}
+function assertBackground(c, what) {
+  assert.ok(Math.max(...c) - Math.min(...c) < 14 && c[0] > 40 && c[0] < 110, `${what} shows the background (${show(c)})`);
+}
+
+// Top faces: the entity's at y = 1 (x = 0..24), the cube's on it at y = 2 (x = 6..7); z = 0..1.
+const entityLeft = [1.5, 1, 0.5], entityRight = [20.5, 1, 0.5], cubeTop = [6.5, 2, 0.5], air = [15, 3.2, 0.5];
+
+test('the view draws each face where it is in its colour, the selection red and a translucent colour blended, through edits, levels and post-processing', async () => {
+  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  try {
+    await run(page, { op: 'new' });
+    await run(page, { op: 'addCube', x: 0, y: 0, z: 0, nx: 24, ny: 1, nz: 1 });
+    await run(page, { op: 'setSelectMode', mode: 'body' });
+    await run(page, { op: 'selectAll' });
+    assert.equal((await run(page, { op: 'mergeCubes' })).ok, true);
+    await run(page, { op: 'setFaces', color: [0.9, 0.12, 0.1, 1] });
+    await run(page, { op: 'addCube', x: 6, y: 1, z: 0 });
+    await run(page, { op: 'select', cubes: [[6, 1, 0]] });
+    await run(page, { op: 'setFaces', color: [0.15, 0.8, 0.2, 1] });
+    await run(page, { op: 'selectNone' });
+    await run(page, { op: 'setSubdivLevel', level: 1 });
+    await page.mouse.move(640, 400);
+    await press(page, 'f');
+    await drawn(page);
+    await screenshot(page, 'render-level1');
+    assertHue(await colourAt(page, entityLeft), 'red', 'the entity near its left end');
+    assertHue(await colourAt(page, entityRight), 'red', 'the entity near its right end');
+    assertHue(await colourAt(page, cubeTop), 'green', 'the cube on it');
+    assertBackground(await colourAt(page, air), 'the air above the entity');
+
+    // Selected: red stripes over the green; then a new colour, one slot's texels rewritten.
+    await run(page, { op: 'select', cubes: [[6, 1, 0]] });
+    await drawn(page);
+    assertHue(await colourAt(page, cubeTop), 'red', 'the selected cube');
+    await run(page, { op: 'setFaces', color: [0.1, 0.2, 0.9, 1] });
+    await run(page, { op: 'selectNone' });
+    await drawn(page);
+    assertHue(await colourAt(page, cubeTop), 'blue', 'the recoloured cube');
+    assertHue(await colourAt(page, entityRight), 'red', 'the entity, untouched by that edit');
+
+    // Translucent: the entity's red over the background, lighter and greyer than before.
+    const opaque = await colourAt(page, entityRight);
+    await run(page, { op: 'select', cubes: [[20, 0, 0]] });
+    await run(page, { op: 'setFaces', color: [0.9, 0.12, 0.1, 0.35] });
+    await run(page, { op: 'selectNone' });
+    await drawn(page);
+    const seeThrough = await colourAt(page, entityRight);
+    assert.ok(seeThrough[0] > seeThrough[1] + 10, `still reddish (${show(seeThrough)})`);
+    assert.ok(seeThrough[1] > opaque[1] + 10, `blended with what is behind (${show(opaque)} -> ${show(seeThrough)})`);
+    await screenshot(page, 'render-translucent');
+
+    // A level change uploads everything again; post-processing draws its own mesh. (At level 2
+    // the subdivision edges crowd a small cube: off, so that its faces' colour shows.)
+    await menu(page, 'menu.View', 'view.subdiv_edges');
+    await run(page, { op: 'setSubdivLevel', level: 2 });
+    await drawn(page);
+    await screenshot(page, 'render-level2');
+    assertHue(await colourAt(page, cubeTop), 'blue', 'the cube at level 2');
+    assertHue(await colourAt(page, entityLeft), 'red', 'the entity at level 2');
+    assertBackground(await colourAt(page, air), 'the air at level 2');
+    assert.equal((await run(page, { op: 'enterPostProcessing', level: 1 })).ok, true);
+    await drawn(page);
+    await screenshot(page, 'render-post');
+    assertHue(await colourAt(page, cubeTop), 'blue', 'the cube in post-processing');
+    assertBackground(await colourAt(page, air), 'the air in post-processing');
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
+
+test('a floor of 1,600 cubes at level 2 is drawn whole in its colour: every chunk of slots in its place', async () => {
+  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  try {
+    await run(page, { op: 'new' });
+    await run(page, { op: 'addCube', x: 0, y: 0, z: 0, nx: 40, ny: 1, nz: 40 });
+    await run(page, { op: 'setSelectMode', mode: 'body' });
+    await run(page, { op: 'selectAll' });
+    await run(page, { op: 'setFaces', color: [0.15, 0.75, 0.2, 1] });
+    await run(page, { op: 'selectNone' });
+    await menu(page, 'menu.View', 'view.subdiv_edges');
+    await menu(page, 'menu.View', 'view.cube_edges');
+    // 3,360 shell faces of 16 quads each: drawn in chunks of 1,024 slots (16-bit indices).
+    await run(page, { op: 'setSubdivLevel', level: 2 });
+    await page.mouse.move(640, 400);
+    await press(page, 'f');
+    await drawn(page);
+    await screenshot(page, 'render-floor');
+    for (const x of [2.5, 20.5, 37.5])
+      for (const z of [2.5, 20.5, 37.5]) assertHue(await colourAt(page, [x, 1, z]), 'green', `the floor at ${x}, ${z}`);
+    assertBackground(await colourAt(page, [20, 6, -6]), 'the air beyond the floor');
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
