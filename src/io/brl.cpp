@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <tuple>
 #include <unordered_map>
 
@@ -60,6 +61,19 @@ class Lexer {
     }
   }
   size_t line() const { return line_; }
+  // Takes the text s..s+n if it comes next (after white space, within a line's tokens: it holds
+  // no newline or comment) as whole tokens; false, and nothing taken, otherwise.
+  bool takeRepeat(const char* s, size_t n) {
+    if (hasPeek_) return false;
+    const char* q = p_;
+    size_t lines = 0;
+    for (; q < end_ && space(*q); ++q) lines += *q == '\n';
+    if (size_t(end_ - q) < n || std::memcmp(q, s, n) != 0) return false;
+    if (q + n < end_ && !space(q[n]) && q[n] != '#') return false;
+    p_ = q + n;
+    line_ += lines;
+    return true;
+  }
 
  private:
   static bool space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
@@ -116,6 +130,55 @@ size_t readNumbers(Lexer& lx, std::vector<double>& vals, std::vector<Token>& tok
   return count;
 }
 
+// Appends up to `want` numbers to vals and toks; returns how many it took (fewer: a token that is
+// not a number comes next).
+size_t appendNumbers(Lexer& lx, std::vector<double>& vals, std::vector<Token>& toks, size_t want) {
+  size_t taken = 0;
+  for (; taken < want; ++taken) {
+    const Token& t = lx.peek();
+    double v;
+    if (t.eof() || !detail::parseNumber(t.p, t.n, v)) break;
+    vals.push_back(v);
+    toks.push_back(t);
+    lx.next();
+  }
+  return taken;
+}
+
+// The numbers after 'cube', as readNumbers(lx, vals, toks, 51) reads them: the cell, then 8 per
+// face. A face written exactly as the one before it (writers give a cube's faces one text when
+// they are alike) takes that face's values without reading its numbers again: a third of
+// opening a big file went into reading the same eight numbers six times.
+size_t readCubeNumbers(Lexer& lx, std::vector<double>& vals, std::vector<Token>& toks) {
+  constexpr size_t kFace = 8, kAll = 3 + 6 * kFace;
+  vals.clear();
+  toks.clear();
+  size_t count = appendNumbers(lx, vals, toks, 3 + kFace);
+  if (count < 3 + kFace) return count;
+  for (size_t face = 1; face < 6; ++face) {
+    const size_t from = 3 + (face - 1) * kFace;
+    const char* text = toks[from].p;
+    const size_t n = size_t(toks[from + kFace - 1].p + toks[from + kFace - 1].n - text);
+    const bool oneLine = std::find_if(text, text + n, [](char c) { return c == '\n' || c == '#'; }) == text + n;
+    if (oneLine && lx.takeRepeat(text, n)) {
+      for (size_t i = 0; i < kFace; ++i) {
+        vals.push_back(vals[from + i]);
+        Token t = toks[from + i];
+        t.line = lx.line();  // the repeat's own line (it holds no newline)
+        toks.push_back(t);
+      }
+      count += kFace;
+      continue;
+    }
+    const size_t taken = appendNumbers(lx, vals, toks, kFace);
+    count += taken;
+    if (taken < kFace) return count;
+  }
+  std::vector<double> noVals;
+  std::vector<Token> noToks;
+  return kAll + readNumbers(lx, noVals, noToks, 0);  // more numbers than a cube takes: an error
+}
+
 std::string unknownKeyword(const Token& t, const char* expected) {
   double v;
   if (detail::parseNumber(t.p, t.n, v))
@@ -139,7 +202,7 @@ Result<LoadedModel> readType1(Lexer& lx, bool entities) {
     Token kw = lx.next();
     if (kw.eof()) break;
     if (!kw.is("cube")) return Result<LoadedModel>::fail(unknownKeyword(kw, "'cube'"));
-    size_t count = readNumbers(lx, vals, toks, 51);
+    size_t count = readCubeNumbers(lx, vals, toks);
     if (count != 51)
       return Result<LoadedModel>::fail(at(kw.line) + "expected 51 numbers after 'cube', got " + std::to_string(count));
     glm::ivec3 cell;

@@ -118,6 +118,53 @@ TEST_CASE("BRL type 1 accepts comments, any whitespace and records over several 
   REQUIRE(r->cubes->find({1, 3, 3}));
 }
 
+TEST_CASE("BRL type 1: a face written as the one before it reads as that face, and one that differs by a character does not",
+          "[io][brl]") {
+  // The reader takes a repeated face's text whole; each line below differs from a repeat in one
+  // way (spacing, a longer last number, a newline or a comment between, the end of the file).
+  const std::string a = "0.5 0.25 0 1 1 1 1 1", b = "0.5 0.25 0 1 1 1 1 0";
+  struct Case {
+    std::string faces;  // after "cube 0 0 0 "
+    std::array<const std::string*, 6> expect;
+  };
+  const std::vector<Case> cases = {
+      {a + " " + a + " " + a + " " + a + " " + a + " " + a, {&a, &a, &a, &a, &a, &a}},
+      {a + " " + b + " " + b + " " + a + " " + a + " " + b, {&a, &b, &b, &a, &a, &b}},
+      {a + "  " + a + "\t" + a + "\n" + a + "\r\n" + a + " " + a, {&a, &a, &a, &a, &a, &a}},
+      {a + " 0.5 0.25 0 1 1 1 1 1 " + a + " 0.5  0.25 0 1 1 1 1 1 " + a + " " + a, {&a, &a, &a, &a, &a, &a}},
+      {a + " " + a + " # a comment\n" + a + " " + a + " " + a + "#x\n" + a, {&a, &a, &a, &a, &a, &a}},
+      {b + " " + b + " " + b + " " + b + " " + b + " " + b, {&b, &b, &b, &b, &b, &b}},
+  };
+  auto faceOf = [](const std::string& text) {
+    FaceAttr f;
+    const bool isA = text.back() == '1';
+    f.color = {0.5f, 0.25f, 0.0f, 1.0f};
+    f.factors = {1, 1, 1};
+    f.smooth = isA;
+    return f;
+  };
+  for (const Case& c : cases) {
+    const std::string text = "type 1\ncube 0 0 0 " + c.faces + "\ncube 1 0 0 " + c.faces;  // the last at the very end
+    INFO(text);
+    auto r = io::readBrl(bytesOf(text));
+    INFO(r.error());
+    REQUIRE(r.ok());
+    REQUIRE(r->cubes->size() == 2);
+    for (const glm::ivec3 cell : {glm::ivec3(0, 0, 0), glm::ivec3(1, 0, 0)})
+      for (int d = 0; d < kDirCount; ++d) CHECK(r->cubes->find(cell)->faces[d] == faceOf(*c.expect[d]));
+  }
+  // Not a repeat: a longer number; too many and too few numbers after repeats.
+  CHECK_ERR(readError, "type 1\ncube 0 0 0 " + a + " " + a + "0 " + a + " " + a + " " + a + " " + a + "\n",
+            "line 2: smooth flag of the " + std::string(dirName(1)) + " face is 10");
+  CHECK(readError("type 1\ncube 0 0 0 " + a + " " + a + " " + a + "\n" + a + " " + a + " " + a + " 1\n") ==
+        "line 2: expected 51 numbers after 'cube', got 52");
+  CHECK(readError("type 1\ncube 0 0 0 " + a + " " + a + " " + a + "\n" + a + " " + a + "\n") ==
+        "line 2: expected 51 numbers after 'cube', got 43");
+  // A repeated face's errors are the first face's, found there first; a later bad face names its line.
+  CHECK(readError("type 1\ncube 0 0 0 " + a + " " + a + "\n" + a + " " + a + " " + a + "\n0.5 0.25 0 1 1 1 1 2\n") ==
+        "line 4: smooth flag of the top face is 2, must be 0 or 1");
+}
+
 TEST_CASE("BRL type 2 round trip is exact", "[io][brl]") {
   PolyMesh m = subdivide(shellOf(loadExample("sphere")), 1);
   for (size_t f = 0; f < m.faceCount(); ++f) m.faces[f].smooth = f % 3 != 0;
