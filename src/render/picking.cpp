@@ -165,8 +165,9 @@ bool TriangleBvh::visible(const glm::vec3& eye, const glm::vec3& point, float sl
 
 // ---------------------------------------------------------------- SurfaceBvh
 
-void SurfaceBvh::slotBox(uint32_t slot) {
-  glm::vec3 lo(INFINITY), hi(-INFINITY);
+void SurfaceBvh::slotBox(uint32_t slot, glm::vec3& lo, glm::vec3& hi) const {
+  lo = glm::vec3(INFINITY);
+  hi = glm::vec3(-INFINITY);
   if (surface_->baseAlive(slot)) {
     // The surface's own bounds of the slot, in floats rounded outward: the box still holds every
     // corner the rays test (as floats, the same conversion), and no corner is read twice.
@@ -179,8 +180,6 @@ void SurfaceBvh::slotBox(uint32_t slot) {
       if (double(hi[a]) < dhi[a]) hi[a] = std::nextafter(hi[a], INFINITY);
     }
   }
-  slotLo_[slot] = lo;
-  slotHi_[slot] = hi;
 }
 
 void SurfaceBvh::fitNode(uint32_t index) {
@@ -189,8 +188,10 @@ void SurfaceBvh::fitNode(uint32_t index) {
   n.hi = glm::vec3(-INFINITY);
   if (n.count > 0) {
     for (uint32_t i = n.first; i < n.first + n.count; ++i) {
-      n.lo = glm::min(n.lo, slotLo_[order_[i]]);
-      n.hi = glm::max(n.hi, slotHi_[order_[i]]);
+      glm::vec3 lo, hi;
+      slotBox(order_[i], lo, hi);
+      n.lo = glm::min(n.lo, lo);
+      n.hi = glm::max(n.hi, hi);
     }
   } else {
     n.lo = glm::min(nodes_[n.left].lo, nodes_[n.right].lo);
@@ -207,13 +208,9 @@ void SurfaceBvh::beginBuild(const LiveSurface& surface) {
   clear();
   surface_ = &surface;
   const uint32_t slots = uint32_t(surface.baseSlots());
-  slotLo_.resize(slots);
-  slotHi_.resize(slots);
   leafOf_.assign(slots, kNone);
   order_.resize(slots);
-  std::iota(order_.begin(), order_.end(), 0u);
   job_.active = slots > 0;
-  job_.centres.resize(slots);
   nodes_.reserve(std::max<size_t>(slots, 1));  // leaves of two to four slots: fewer than n nodes, never a regrowth
   if (slots > 0) job_.ranges.push_back({0, slots, kNone, true});
 }
@@ -225,17 +222,66 @@ double SurfaceBvh::buildProgress() const {
   return 0.5 * double(job_.nextSlot) / slots + 0.5 * std::min(1.0, double(job_.rangesDone) / slots);
 }
 
+namespace {
+
+// The bits of v (10 used) spread to every third bit.
+uint32_t spreadBits(uint32_t v) {
+  v = (v | (v << 16)) & 0x030000FFu;
+  v = (v | (v << 8)) & 0x0300F00Fu;
+  v = (v | (v << 4)) & 0x030C30C3u;
+  v = (v | (v << 2)) & 0x09249249u;
+  return v;
+}
+
+}  // namespace
+
+void SurfaceBvh::sortSlotsAlongCurve() {
+  // Slots in the order of their box centres along a Morton curve (10 bits per axis over the
+  // centres' bounds), dead slots last: splitting that order at its middle gives as good a tree
+  // for picking as splitting each range along its longest axis, without an nth_element per
+  // range (the build's main cost).
+  const uint32_t slots = uint32_t(order_.size());
+  auto centre = [&](uint32_t s) {
+    glm::vec3 lo, hi;
+    slotBox(s, lo, hi);
+    return 0.5f * (lo + hi);
+  };
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (uint32_t s = 0; s < slots; ++s)
+    if (surface_->baseAlive(s)) {
+      const glm::vec3 c = centre(s);
+      lo = glm::min(lo, c);
+      hi = glm::max(hi, c);
+    }
+  const glm::vec3 scale = 1023.0f / glm::max(hi - lo, glm::vec3(1e-30f));
+  std::vector<uint32_t> key(slots, 0xFFFFFFFFu);
+  for (uint32_t s = 0; s < slots; ++s)
+    if (surface_->baseAlive(s)) {
+      const glm::vec3 q = glm::clamp((centre(s) - lo) * scale, 0.0f, 1023.0f);
+      key[s] = (spreadBits(uint32_t(q.x)) << 2) | (spreadBits(uint32_t(q.y)) << 1) | spreadBits(uint32_t(q.z));
+    }
+  // LSD radix sort of the slots by key, 11 bits a pass (stable: equal keys keep slot order),
+  // between order_ and leafOf_ (filled later): no memory of its own but the keys.
+  std::iota(order_.begin(), order_.end(), 0u);
+  std::vector<uint32_t>*from = &order_, *to = &leafOf_;
+  for (int shift = 0; shift < 32; shift += 11) {
+    uint32_t count[2049] = {};
+    for (uint32_t s : *from) ++count[((key[s] >> shift) & 2047u) + 1];
+    for (int i = 0; i < 2048; ++i) count[i + 1] += count[i];
+    for (uint32_t s : *from) (*to)[count[(key[s] >> shift) & 2047u]++] = s;
+    std::swap(from, to);
+  }
+  if (from != &order_) order_.swap(leafOf_);
+  std::fill(leafOf_.begin(), leafOf_.end(), kNone);
+}
+
 bool SurfaceBvh::continueBuild(double budgetMs) {
   if (!job_.active) return true;
   const Stopwatch clock;
   const uint32_t slots = uint32_t(order_.size());
-  while (job_.nextSlot < slots) {
-    const uint32_t end = std::min(slots, job_.nextSlot + 1024u);
-    for (uint32_t s = job_.nextSlot; s < end; ++s) {
-      slotBox(s);
-      job_.centres[s] = surface_->baseAlive(s) ? 0.5f * (slotLo_[s] + slotHi_[s]) : glm::vec3(0.0f);
-    }
-    job_.nextSlot = end;
+  if (job_.nextSlot < slots) {
+    sortSlotsAlongCurve();
+    job_.nextSlot = slots;
     if (clock.elapsedMs() > budgetMs) return false;
   }
   for (size_t n = 0; !job_.ranges.empty(); ++n) {
@@ -257,7 +303,6 @@ void SurfaceBvh::splitRange(const Range& r) {
   nodes_.push_back({});
   nodes_[index].parent = r.parent;
   if (r.parent != kNone) (r.left ? nodes_[r.parent].left : nodes_[r.parent].right) = index;
-  const std::vector<glm::vec3>& centres = job_.centres;
   if (r.end - r.begin <= kLeafSlots) {
     nodes_[index].first = r.begin;
     nodes_[index].count = r.end - r.begin;
@@ -265,16 +310,7 @@ void SurfaceBvh::splitRange(const Range& r) {
     fitNode(index);
     return;
   }
-  glm::vec3 clo(INFINITY), chi(-INFINITY);
-  for (uint32_t i = r.begin; i < r.end; ++i) {
-    clo = glm::min(clo, centres[order_[i]]);
-    chi = glm::max(chi, centres[order_[i]]);
-  }
-  const glm::vec3 ext = chi - clo;
-  const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
   const uint32_t mid = r.begin + (r.end - r.begin) / 2;
-  std::nth_element(order_.begin() + r.begin, order_.begin() + mid, order_.begin() + r.end,
-                   [&](uint32_t x, uint32_t y) { return centres[x][axis] < centres[y][axis]; });
   nodes_[index].count = 0;  // inner: fitted once its children are
   job_.ranges.push_back({mid, r.end, index, false});
   job_.ranges.push_back({r.begin, mid, index, true});  // popped first: the left subtree comes next
@@ -284,7 +320,6 @@ void SurfaceBvh::refit(const LiveSurface& surface, const std::vector<uint32_t>& 
   surface_ = &surface;
   for (uint32_t s : slots) {
     if (s >= leafOf_.size()) continue;
-    slotBox(s);
     for (uint32_t n = leafOf_[s]; n != kNone; n = nodes_[n].parent) fitNode(n);
   }
   refitted_ += slots.size();
@@ -296,7 +331,10 @@ std::optional<RayHit> SurfaceBvh::raycast(const glm::vec3& origin, const glm::ve
   return raycastBvh(nodes_, origin, dir, tMax, [&](const Node& node, Ray& ray) {
     for (uint32_t i = node.first; i < node.first + node.count; ++i) {
       const uint32_t slot = order_[i];
-      if (!surface_->baseAlive(slot) || !rayBox(origin, ray.invDir, slotLo_[slot], slotHi_[slot], ray.bestT)) continue;
+      if (!surface_->baseAlive(slot)) continue;
+      glm::vec3 lo, hi;
+      slotBox(slot, lo, hi);
+      if (!rayBox(origin, ray.invDir, lo, hi, ray.bestT)) continue;
       for (uint32_t f = slot * per; f < (slot + 1) * per; ++f) {
         const glm::vec3 a(surface_->cornerPosition(4 * f)), b(surface_->cornerPosition(4 * f + 1)),
             c(surface_->cornerPosition(4 * f + 2)), d(surface_->cornerPosition(4 * f + 3));

@@ -87,10 +87,13 @@ class SurfaceBvh {
     uint32_t first = 0, count = 0;  // leaf: slots order_[first, first + count)
     uint32_t left = 0, right = 0, parent = kNone;
   };
-  void slotBox(uint32_t slot);
+  // A slot's box: the surface's bounds of its faces, in floats rounded outward (empty when
+  // dead). Read from the surface each time rather than copied (24 bytes per slot).
+  void slotBox(uint32_t slot, glm::vec3& lo, glm::vec3& hi) const;
   void fitNode(uint32_t node);
-  // A build under way: the slot boxes up to nextSlot, then the ranges still to split (a stack,
-  // so that nodes are numbered depth-first, left first, as a recursion would number them).
+  // A build under way: the slots sorted along the curve (nextSlot: all of them once done), then
+  // the ranges still to split (a stack, so that nodes are numbered depth-first, left first, as
+  // a recursion would number them).
   struct Range {
     uint32_t begin, end, parent;
     bool left;
@@ -98,16 +101,15 @@ class SurfaceBvh {
   struct BuildJob {
     bool active = false;
     uint32_t nextSlot = 0;
-    std::vector<glm::vec3> centres;
     std::vector<Range> ranges;
     size_t rangesDone = 0;
   } job_;
+  void sortSlotsAlongCurve();
   void splitRange(const Range& r);
 
   const LiveSurface* surface_ = nullptr;
   std::vector<Node> nodes_;
   std::vector<uint32_t> order_, leafOf_;  // slots in leaf order; per slot its leaf
-  std::vector<glm::vec3> slotLo_, slotHi_;
   size_t refitted_ = 0;
 };
 

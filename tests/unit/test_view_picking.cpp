@@ -125,6 +125,7 @@ TEST_CASE("picking the live surface: the slot BVH finds what testing every trian
       REQUIRE(hit.has_value() == expected.has_value());
       if (!hit) continue;
       CHECK(hit->t == Approx(expected->second).margin(1e-4));
+      CHECK(hit->t <= expected->second + 1e-6f);  // never a farther face than the nearest
       if (std::abs(hit->t - expected->second) < 1e-6f) CHECK(compactOf[hit->face] == expected->first);
     }
   }
@@ -146,7 +147,7 @@ TEST_CASE("picking the live surface: a tree built over many steps answers as one
   stepped.beginBuild(live);
   int steps = 0;
   double progress = 0.0;
-  while (!stepped.continueBuild(0.0)) {  // the least share per call: a chunk of boxes or 256 splits
+  while (!stepped.continueBuild(0.0)) {  // the least share per call: the slots' sort, or 256 splits
     ++steps;
     CHECK(stepped.building());
     CHECK(stepped.empty());  // answers nothing while under way
