@@ -15,20 +15,16 @@ namespace bl::render {
 
 namespace {
 
-// 20 bytes a vertex: the normal packed as signed 10-bit x, y, z (GL_INT_2_10_10_10_REV; 1/511
-// steps, finer than shading can show), where three floats made a level change upload 40% more.
-struct MeshVertex {
-  glm::vec3 pos;
-  uint32_t normal;
-  uint8_t color[4];
-};
+using MeshVertex = MeshBuffers::Vertex;
 
+// Rounded with nearbyint (one wasm instruction, f32.nearest): lround is a libc call there, three
+// per corner of every upload.
 uint32_t packNormal(const glm::vec3& n) {
-  auto q = [](float v) { return uint32_t(int32_t(std::lround(std::clamp(v, -1.0f, 1.0f) * 511.0f))) & 0x3FFu; };
+  auto q = [](float v) { return uint32_t(int32_t(std::nearbyint(std::clamp(v, -1.0f, 1.0f) * 511.0f))) & 0x3FFu; };
   return q(n.x) | (q(n.y) << 10) | (q(n.z) << 20);
 }
 
-uint8_t channelByte(float v) { return uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+uint8_t channelByte(float v) { return uint8_t(std::nearbyint(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
 
 void setColor(MeshVertex& v, const Rgba& c) {
   v.color[0] = channelByte(c.r);
@@ -61,6 +57,17 @@ void bindMeshVertexLayout(uint32_t first, bool positionOnly) {
   glVertexAttribPointer(1, 4, GL_INT_2_10_10_10_REV, GL_TRUE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, normal)));
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, color)));
+}
+
+// `bytes` zeros in the buffer bound to `target`. WebGL zero-fills a new buffer; desktop GL leaves
+// it undefined, and the live surface's dead slots, never written, must draw nothing.
+void allocateZeroed(unsigned target, size_t bytes) {
+#ifdef __EMSCRIPTEN__
+  glBufferData(target, GLsizeiptr(bytes), nullptr, GL_DYNAMIC_DRAW);
+#else
+  const std::vector<uint8_t> zeros(bytes, 0);
+  glBufferData(target, GLsizeiptr(bytes), zeros.data(), GL_DYNAMIC_DRAW);
+#endif
 }
 
 // Faces of a surface chunk: 16-bit indices reach 65,536 vertices.
@@ -278,6 +285,7 @@ size_t MeshBuffers::uploadSurface(const LiveSurface& s, const LiveSurface::Chang
   const size_t translucentBefore = translucentSlots_;
   bool translucentTouched = false;
   for (uint32_t slot : changes.slots) translucentTouched |= slotTranslucent_[slot] != 0;
+  if (!changes.slots.empty()) growGpuSlots(changes.slots.back() + 1);
   forEachRun(changes.slots, 8, [&](uint32_t first, uint32_t count) {
     writeSurfaceSlots(s, first, count);
     bytes += size_t(count) * per * 4 * sizeof(MeshVertex);
@@ -303,16 +311,24 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   surfaceSlots_ = slots;
   surfaceNext_ = 0;
   surfacePer_ = per;
-  const size_t faces = slots * per;
-  vertexCount_ = 4 * faces;
+  // The GPU holds the slots up to the last live one; the layout's spare slots (an eighth, room
+  // for faces an edit adds) get GPU memory only when one is first used (growGpuSlots).
+  uint32_t used = uint32_t(slots);
+  while (used > 0 && !s.baseAlive(used - 1)) --used;
+  gpuSlots_ = used;
+  vertexCount_ = 4 * size_t(used) * per;
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_ * sizeof(MeshVertex)), nullptr, GL_DYNAMIC_DRAW);
-  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);  // WebGL zero-fills: no tint
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertexCount_), nullptr, GL_DYNAMIC_DRAW);
+  allocateZeroed(GL_ARRAY_BUFFER, vertexCount_ * sizeof(MeshVertex));  // dead slots draw nothing
+  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
+  allocateZeroed(GL_ARRAY_BUFFER, vertexCount_);  // no tint
   // One chunk's index lists, slot after slot (so that the first n slots' lines are a prefix);
   // the layout is the same in every slot, so they serve every chunk.
   const uint32_t chunkSlots = std::max<uint32_t>(1, kChunkFaces / per), chunkFaces = chunkSlots * per;
   std::vector<uint16_t> triangles(6 * size_t(chunkFaces)), cube, subdiv;
+  // What each corner's edge is, by its place in the slot (the same in every slot).
+  slotCornerEdge_.resize(4 * size_t(per));
+  for (uint32_t c = 0; c < 4 * per; ++c)
+    slotCornerEdge_[c] = s.cornerOnBaseEdge(c) ? kCubeEdge : c < s.innerTwin(c) ? kInnerEdge : kInnerEdgeOfTwin;
   for (uint32_t f = 0; f < chunkFaces; ++f) {
     const uint32_t c0 = 4 * f;
     const uint32_t quad[6] = {c0, c0 + 1, c0 + 2, c0, c0 + 2, c0 + 3};
@@ -328,12 +344,8 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   bufferData(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_, triangles, GL_STATIC_DRAW);
   bufferData(GL_ELEMENT_ARRAY_BUFFER, cubeEdgeIbo_, cube, GL_STATIC_DRAW);
   bufferData(GL_ELEMENT_ARRAY_BUFFER, subdivEdgeIbo_, subdiv, GL_STATIC_DRAW);
-  clearRanges();
   indexType_ = GL_UNSIGNED_SHORT;
-  for (uint32_t first = 0; first < slots; first += chunkSlots) {
-    const uint32_t n = std::min<uint32_t>(chunkSlots, uint32_t(slots - first));
-    addRange(4 * first * per, 6 * n * per, 2 * cubeLinesPerSlot_ * n, 2 * subdivLinesPerSlot_ * n);
-  }
+  addSurfaceRanges();
   slotTranslucent_.assign(slots, 0);
   slotAlive_.assign(slots, 0);
   slotEdges_.assign(slots, SlotEdges());
@@ -346,17 +358,66 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   return vertexCount_ * (sizeof(MeshVertex) + 1) + (triangles.size() + cube.size() + subdiv.size()) * 2;
 }
 
+void MeshBuffers::addSurfaceRanges() {
+  clearRanges();
+  const uint32_t per = surfacePer_, chunkSlots = std::max<uint32_t>(1, kChunkFaces / per);
+  for (uint32_t first = 0; first < gpuSlots_; first += chunkSlots) {
+    const uint32_t n = std::min<uint32_t>(chunkSlots, gpuSlots_ - first);
+    addRange(4 * first * per, 6 * n * per, 2 * cubeLinesPerSlot_ * n, 2 * subdivLinesPerSlot_ * n);
+  }
+}
+
+void MeshBuffers::growGpuSlots(uint32_t needed) {
+  if (needed <= gpuSlots_) return;
+  // Straight to the whole layout: at most one copy per layout. The copy stays on the GPU.
+  const size_t oldCorners = 4 * size_t(gpuSlots_) * surfacePer_;
+  const bool whole = surfaceNext_ >= gpuSlots_;  // no upload under way: the new slots are dead, zero
+  gpuSlots_ = uint32_t(surfaceSlots_);
+  if (whole) surfaceNext_ = gpuSlots_;
+  vertexCount_ = 4 * size_t(gpuSlots_) * surfacePer_;
+  for (auto [buffer, bytesPerCorner] : {std::pair{&vbo_, sizeof(MeshVertex)}, std::pair{&tintVbo_, size_t(1)}}) {
+    unsigned grown = 0;
+    glGenBuffers(1, &grown);
+    glBindBuffer(GL_ARRAY_BUFFER, grown);
+    allocateZeroed(GL_ARRAY_BUFFER, vertexCount_ * bytesPerCorner);
+    glBindBuffer(GL_COPY_READ_BUFFER, *buffer);
+    glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_ARRAY_BUFFER, 0, 0, GLsizeiptr(oldCorners * bytesPerCorner));
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    glDeleteBuffers(1, buffer);
+    *buffer = grown;
+  }
+  // The vertex arrays name the buffers: point them at the new ones.
+  glBindVertexArray(transparentVao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  bindMeshVertexLayout(0, false);
+  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
+  glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
+  glBindVertexArray(0);
+  addSurfaceRanges();
+}
+
 bool MeshBuffers::continueSurface(const LiveSurface& s, double budgetMs) {
   if (!surfaceUploading()) return true;
   // In pieces, so that the staging copy stays small for a big model.
   const uint32_t chunk = std::max<uint32_t>(1, 65536 / surfacePer_);
   const Stopwatch clock;
-  while (surfaceNext_ < surfaceSlots_) {
+  while (surfaceNext_ < gpuSlots_) {
     const uint32_t first = uint32_t(surfaceNext_);
-    const uint32_t count = std::min<uint32_t>(chunk, uint32_t(surfaceSlots_ - first));
-    writeSurfaceSlots(s, first, count);
+    const uint32_t count = std::min<uint32_t>(chunk, uint32_t(gpuSlots_ - first));
+    // Only the slots that hold faces: the others are zero since beginSurface() (the layout's
+    // spare slots, an eighth of it, and those of removed faces) and stay so.
+    for (uint32_t slot = first; slot < first + count;) {
+      if (!s.baseAlive(slot)) {
+        ++slot;
+        continue;
+      }
+      uint32_t end = slot + 1;
+      while (end < first + count && s.baseAlive(end)) ++end;
+      writeSurfaceSlots(s, slot, end - slot);
+      slot = end;
+    }
     surfaceNext_ += count;
-    if (surfaceNext_ < surfaceSlots_ && clock.elapsedMs() >= budgetMs) return false;
+    if (surfaceNext_ < gpuSlots_ && clock.elapsedMs() >= budgetMs) return false;
   }
   collectSurfaceTransparent(s);
   return true;
@@ -364,24 +425,40 @@ bool MeshBuffers::continueSurface(const LiveSurface& s, double budgetMs) {
 
 void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32_t count) {
   const uint32_t per = surfacePer_;
-  std::vector<MeshVertex> vertices(4 * size_t(count) * per);
-  std::vector<glm::vec3> normals(vertices.size());
-  s.cornerNormals(4 * first * per, uint32_t(normals.size()), normals.data());
+  // The staging arrays are kept between calls: allocating and zeroing them per piece cost a
+  // tenth of a big upload. Every element of the range is written below.
+  const size_t corners = 4 * size_t(count) * per;
+  if (stagingVertices_.size() < corners) stagingVertices_.resize(corners);
+  if (stagingNormals_.size() < corners) stagingNormals_.resize(corners);
+  MeshVertex* vertices = stagingVertices_.data();
+  glm::vec3* normals = stagingNormals_.data();
+  s.cornerNormals(4 * first * per, uint32_t(corners), normals);
+  if (stagingCorners_.size() < 4 * size_t(per)) stagingCorners_.resize(4 * size_t(per));
+  glm::dvec3* corner = stagingCorners_.data();  // one slot's corner positions
   for (uint32_t slot = first; slot < first + count; ++slot) {
     const bool alive = s.baseAlive(slot);
     SlotEdges edges;
     MeshVertex v{};
     if (alive) setColor(v, s.faceData(slot * per).color);
     const bool translucent = alive && v.color[3] < 255;
-    if (alive)
-      for (uint32_t c = 4 * slot * per; c < 4 * (slot + 1) * per; ++c) {
-        v.pos = glm::vec3(s.cornerPosition(c));
-        v.normal = packNormal(normals[c - 4 * size_t(first) * per]);
-        vertices[c - 4 * size_t(first) * per] = v;
-        // Edge lengths (for fading dense edges), each edge once: from its lower corner.
-        if (c > s.twin(c)) continue;
-        const float length = float(glm::length(s.cornerPosition((c & ~3u) | ((c + 1) & 3u)) - s.cornerPosition(c)));
-        if (s.cornerOnBaseEdge(c)) {
+    if (!alive) std::fill(vertices + 4 * size_t(slot - first) * per, vertices + 4 * size_t(slot + 1 - first) * per, v);
+    if (alive) {
+      const uint32_t c0 = 4 * slot * per;
+      MeshVertex* out = vertices + (c0 - 4 * size_t(first) * per);
+      const glm::vec3* normal = normals + (c0 - 4 * size_t(first) * per);
+      for (uint32_t i = 0; i < 4 * per; ++i) {
+        corner[i] = s.cornerPosition(c0 + i);
+        v.pos = glm::vec3(corner[i]);
+        v.normal = packNormal(normal[i]);
+        out[i] = v;
+      }
+      // Edge lengths (for fading dense edges), each edge once: from its lower corner. An inner
+      // edge's two corners are both in the slot; a cube edge's other one is in the next slot.
+      for (uint32_t i = 0; i < 4 * per; ++i) {
+        const uint8_t kind = slotCornerEdge_[i];
+        if (kind == kInnerEdgeOfTwin || (kind == kCubeEdge && c0 + i > s.twin(c0 + i))) continue;
+        const float length = float(glm::length(corner[(i & ~3u) | ((i + 1) & 3u)] - corner[i]));
+        if (kind == kCubeEdge) {
           edges.cubeLength += length;
           ++edges.cubeCount;
         } else {
@@ -389,6 +466,7 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
           ++edges.subdivCount;
         }
       }
+    }
     // Running totals: take out what the slot held, add what it holds now.
     const SlotEdges& old = slotEdges_[slot];
     cubeEdgeLength_ += double(edges.cubeLength) - double(old.cubeLength);
@@ -401,7 +479,9 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
     translucentSlots_ = translucentSlots_ + translucent - slotTranslucent_[slot];
     slotTranslucent_[slot] = translucent;
   }
-  bufferSubData(GL_ARRAY_BUFFER, vbo_, 4 * size_t(first) * per, vertices);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferSubData(GL_ARRAY_BUFFER, GLintptr(4 * size_t(first) * per * sizeof(MeshVertex)),
+                  GLsizeiptr(corners * sizeof(MeshVertex)), vertices);
 }
 
 void MeshBuffers::collectSurfaceTransparent(const LiveSurface& s) {
@@ -427,6 +507,7 @@ void MeshBuffers::collectSurfaceTransparent(const LiveSurface& s) {
 
 void MeshBuffers::setSurfaceTint(const std::vector<uint8_t>& slotTint, const std::vector<uint32_t>& slots) {
   if (!surfaceMode_) return;
+  if (!slots.empty()) growGpuSlots(std::min<uint32_t>(slots.back() + 1, uint32_t(surfaceSlots_)));
   const uint32_t per = surfacePer_;
   forEachRun(slots, 8, [&](uint32_t first, uint32_t count) {
     std::vector<uint8_t> bytes(size_t(count) * per * 4, 0);

@@ -30,6 +30,13 @@ class MeshBuffers {
   MeshBuffers(const MeshBuffers&) = delete;
   MeshBuffers& operator=(const MeshBuffers&) = delete;
   ~MeshBuffers();
+  // 20 bytes a vertex: the normal packed as signed 10-bit x, y, z (GL_INT_2_10_10_10_REV; 1/511
+  // steps, finer than shading can show), where three floats made a level change upload 40% more.
+  struct Vertex {
+    glm::vec3 pos;
+    uint32_t normal;
+    uint8_t color[4];
+  };
 
   // A whole PolyMesh (clears the tint). Shading normals from cornerNormals() (core/mesh/normals.h).
   void upload(const PolyMesh& mesh);
@@ -44,8 +51,8 @@ class MeshBuffers {
   // must be finished (continueSurface with no limit) before uploadSurface() writes changes.
   size_t beginSurface(const LiveSurface& surface);
   bool continueSurface(const LiveSurface& surface, double budgetMs);
-  bool surfaceUploading() const { return surfaceNext_ < surfaceSlots_; }
-  double surfaceUploadProgress() const { return surfaceSlots_ ? double(surfaceNext_) / double(surfaceSlots_) : 1.0; }
+  bool surfaceUploading() const { return surfaceNext_ < gpuSlots_; }
+  double surfaceUploadProgress() const { return gpuSlots_ ? double(surfaceNext_) / double(gpuSlots_) : 1.0; }
   // One FaceTint per shell slot; rewrites the given slots (ascending).
   void setSurfaceTint(const std::vector<uint8_t>& slotTint, const std::vector<uint32_t>& slots);
   bool holdsSurface() const { return surfaceMode_; }
@@ -80,6 +87,8 @@ class MeshBuffers {
   };
   void addRange(uint32_t first, uint32_t triangleIndices, uint32_t cubeEdgeIndices, uint32_t subdivEdgeIndices);
   void clearRanges();
+  void addSurfaceRanges();  // the live surface's chunks, over its first gpuSlots_ slots
+  void growGpuSlots(uint32_t needed);
   void sortTransparent(const glm::vec3& eye);
   void writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32_t count);
   void collectSurfaceTransparent(const LiveSurface& s);
@@ -103,11 +112,20 @@ class MeshBuffers {
   std::vector<uint32_t> vertexFace_;  // PolyMesh: the face of each vertex, for setTint
   // Live surface: its layout and what each slot holds.
   bool surfaceMode_ = false;
-  size_t surfaceSlots_ = 0;
+  size_t surfaceSlots_ = 0;  // the layout's slots
+  uint32_t gpuSlots_ = 0;    // those the GPU buffers hold and the chunks draw (the rest are dead)
   size_t surfaceNext_ = 0;  // slots before it are written (a whole upload in steps)
   uint32_t surfacePer_ = 0;
   std::vector<uint8_t> slotTranslucent_, slotAlive_;
   std::vector<SlotEdges> slotEdges_;
+  std::vector<Vertex> stagingVertices_;  // a piece of the surface on its way to the GPU
+  std::vector<glm::vec3> stagingNormals_;
+  std::vector<glm::dvec3> stagingCorners_;
+  // Per corner of a slot (by its place, the same in every slot): whether its edge is a cube edge
+  // (the other corner in the neighbouring slot) or inside the slot, counted at this corner or
+  // at its twin's.
+  enum : uint8_t { kCubeEdge, kInnerEdge, kInnerEdgeOfTwin };
+  std::vector<uint8_t> slotCornerEdge_;
   size_t translucentSlots_ = 0;
   uint32_t cubeLinesPerSlot_ = 0, subdivLinesPerSlot_ = 0;
 };

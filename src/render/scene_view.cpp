@@ -84,6 +84,7 @@ void SceneView::syncSurface(const Editor& editor, bool selectionChanged, double 
     times_.bytesUploaded = buffers_.beginSurface(s);
     times_.slotsRedone = s.baseSlots();
     surfaceBvh_.clear();
+    treePending_ = true;
     glm::dvec3 lo, hi;
     s.bounds(lo, hi);
     buffers_.setBounds(glm::vec3(lo), glm::vec3(hi));
@@ -133,8 +134,11 @@ void SceneView::stepUpload(double budgetMs) {
     times_.buffers += ms;
     if (!done) return;
     ++meshGeneration_;  // now drawn whole
-    surfaceBvh_.beginBuild(*surface_);
     budgetMs -= ms;  // the picking tree starts in the same step, with what is left of it
+  }
+  if (treePending_) {
+    surfaceBvh_.beginBuild(*surface_);
+    treePending_ = false;
   }
   // Then the picking tree, over frames too.
   surfaceBvh_.continueBuild(std::max(budgetMs, 0.0));
@@ -145,6 +149,7 @@ void SceneView::syncPostMesh(const Editor& editor, bool modelChanged) {
   Stopwatch stage;
   surface_ = nullptr;
   surfaceBvh_.clear();
+  treePending_ = false;
   slotTint_.clear();
   mesh_ = &editor.displayMesh();
   times_.mesh = stage.lapMs();

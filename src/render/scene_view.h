@@ -46,9 +46,10 @@ class SceneView {
   void sync(const Editor& editor, double uploadBudgetMs = kUploadStepMs);
   static constexpr double kUploadStepMs = 25.0;
   // The upload of a new surface: its vertices, then its picking tree (a fifth of the bar).
-  bool uploading() const { return buffers_.surfaceUploading() || surfaceBvh_.building(); }
+  bool uploading() const { return buffers_.surfaceUploading() || treePending_ || surfaceBvh_.building(); }
   double uploadProgress() const {
-    return buffers_.surfaceUploading() ? 0.8 * buffers_.surfaceUploadProgress() : 0.8 + 0.2 * surfaceBvh_.buildProgress();
+    if (buffers_.surfaceUploading()) return 0.8 * buffers_.surfaceUploadProgress();
+    return 0.8 + 0.2 * (treePending_ ? 0.0 : surfaceBvh_.buildProgress());
   }
   void setHover(const Highlight& hover);
   Scene scene();
@@ -91,6 +92,9 @@ class SceneView {
   MeshBuffers buffers_;
   TriangleBvh bvh_;         // post-processing
   SurfaceBvh surfaceBvh_;   // modelling
+  // A new surface's picking tree is still to begin: once its vertices are all written (at once
+  // when there are none to write, as for an empty model).
+  bool treePending_ = false;
   ColorBatch selectedPoints_, hoverTriangles_, hoverPoints_;
   ThickLines selectedLines_, hoverLines_;
   Highlight hover_;

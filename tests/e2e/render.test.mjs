@@ -1,7 +1,8 @@
 // What the view draws, read back from the screen: every face where it is and in its colour, the
 // selection's red, a translucent colour blended, after local edits, a level change and in
 // post-processing, on a 24-unit entity with a cube on it; and a floor drawn in many chunks of
-// slots (each chunk its own vertex arrays), every part in its place.
+// slots (each chunk its own vertex arrays), every part in its place, also after an edit made the
+// GPU buffers grow.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { openEditor, menu, press, nextFrames, project, meanColour, screenshot } from './helpers.mjs';
@@ -99,7 +100,7 @@ test('the view draws each face where it is in its colour, the selection red and 
   }
 });
 
-test('a floor of 1,600 cubes at level 2 is drawn whole in its colour: every chunk of slots in its place', async () => {
+test('a floor of 1,600 cubes at level 2 is drawn whole in its colour: every chunk of slots in its place, and a cube added past them', async () => {
   const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
   try {
     await run(page, { op: 'new' });
@@ -119,6 +120,19 @@ test('a floor of 1,600 cubes at level 2 is drawn whole in its colour: every chun
     for (const x of [2.5, 20.5, 37.5])
       for (const z of [2.5, 20.5, 37.5]) assertHue(await colourAt(page, [x, 1, z]), 'green', `the floor at ${x}, ${z}`);
     assertBackground(await colourAt(page, [20, 6, -6]), 'the air beyond the floor');
+
+    // The GPU holds the slots up to the last live one: a cube added on the floor takes slots past
+    // them (the layout's spare ones), so the buffers grow, copying what they held, and the new
+    // faces are drawn in their colour with the floor as it was.
+    await run(page, { op: 'addCube', x: 20, y: 1, z: 20 });
+    await run(page, { op: 'select', cubes: [[20, 1, 20]] });
+    await run(page, { op: 'setFaces', color: [0.9, 0.12, 0.1, 1] });
+    await run(page, { op: 'selectNone' });
+    await drawn(page);
+    await screenshot(page, 'render-floor-grown');
+    assertHue(await colourAt(page, [20.5, 2, 20.5]), 'red', 'the cube added on the floor');
+    for (const x of [2.5, 37.5])
+      for (const z of [2.5, 37.5]) assertHue(await colourAt(page, [x, 1, z]), 'green', `the floor at ${x}, ${z} after it grew`);
     assert.deepEqual(errors, [], 'no console errors');
   } finally {
     await browser.close();
