@@ -1,7 +1,7 @@
 // The editor's pipeline measured in the browser (tools/bench browser): headless Chromium opens
 // the benchmark models as a user would (bricklayer.open, like a dropped file), shows them at
 // levels 1 and 2 (the 100k-cube ones at level 1), and makes 20 single-cube edits (add, then undo)
-// through the JS API.
+// through the JS API. First, the 100k-cube sponge opened at level 1 in fresh pages.
 // Per edit it prints the median main-thread time of the call itself (the command: cubes, shell,
 // live surface) and of the frame's sync (GPU buffers, picking, selection), from the editor's
 // own stage timings (View > Frame times keeps them), and the wall time until the second
@@ -30,8 +30,40 @@ async function untilDrawn(page, fn) {
   }, fn);
 }
 
+// A file opened while level `level` is set, in a fresh browser, until drawn (as its bounding box)
+// and pickable (the picking tree built). Fresh: a second open in the same page reuses the heap
+// pages the first one touched (on these VMs about 2.5 ms per fresh MB), which flatters it.
+async function freshOpen(name, level) {
+  const { browser: b, page: p } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  try {
+    await menu(p, 'menu.View', 'view.bbox');
+    await p.evaluate((l) => window.bricklayer.run({ op: 'setSubdivLevel', level: l }), level);
+    await p.route(`**/bench-models/${name}`, (route) => route.fulfill({ path: path.join(dir, name), contentType: 'application/octet-stream' }));
+    await p.evaluate(async (file) => { window.benchBytes = new Uint8Array(await (await fetch(`bench-models/${file}`)).arrayBuffer()); }, name);
+    await p.waitForTimeout(1500);  // the start-up's work done
+    return await p.evaluate(async () => {
+      const two = () => new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+      const t0 = performance.now();
+      const r = window.bricklayer.open(window.benchBytes, 'model.brl');
+      if (!r.ok) throw new Error(JSON.stringify(r));
+      await two();
+      while (window.bricklayer._debug().surfaceBuild.building || window.bricklayer._debug().surfaceBuild.uploading) await two();
+      return performance.now() - t0;
+    });
+  } finally {
+    await b.close();
+  }
+}
+
 const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
 console.log(`${'browser benchmark (median of 20 edits; ms)'.padEnd(64)} ${'ms'.padStart(10)}`);
+const only = process.argv.slice(3);  // optional: the model files to measure
+if (!only.length || only.includes('sponge100k.brl')) {
+  const runs = [];
+  for (let run = 0; run < 7; ++run) runs.push(await freshOpen('sponge100k.brl', 1));
+  line(`open sponge100k.brl at level 1 in a fresh page (median of 7)`, median(runs));
+  console.log(`${'  (each run)'.padEnd(64)} ${runs.map((ms) => ms.toFixed(0)).join(' ')}`);
+}
 // Each model with its levels and the box its edits fall in (the model's own, so that the added
 // cubes land among others: the hard case, contacts all around).
 const models = [
@@ -42,7 +74,6 @@ const models = [
   { name: 'sponge100k.brl', levels: [1], box: [58, 58, 58], boundingBox: true },
   { name: 'terrain100k.brl', levels: [1], box: [183, 7, 183], boundingBox: true },
 ];
-const only = process.argv.slice(3);  // optional: the model files to measure
 for (const { name, levels, box, boundingBox } of models.filter((m) => !only.length || only.includes(m.name))) {
   await menu(page, 'menu.View', boundingBox ? 'view.bbox' : 'view.solid');
   // The page fetches the file (a 29 MB model is too big to pass through evaluate()); the
