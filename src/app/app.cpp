@@ -214,7 +214,7 @@ bool App::init(std::string& error) {
     session_.report(msg, false);
     ui_->followSessionReport();
   });
-  app::setOpenFileHandler([this](std::string name, std::vector<uint8_t> bytes) { ui_->openBytes(name, bytes); });
+  app::setOpenFileHandler([this](std::string name, std::vector<uint8_t> bytes) { ui_->openBytes(name, std::move(bytes)); });
 #ifdef __EMSCRIPTEN__
   // The export worker's reports arrive between frames; each wakes an idle loop to show it.
   const auto wake = [] {
@@ -266,7 +266,7 @@ void App::openStartFile() {
     std::vector<uint8_t> bytes;
     std::string error;
     if (!readWholeFile(path, bytes, error)) continue;
-    const Json r = ui_->openBytes(path, bytes);
+    const Json r = ui_->openBytes(path, std::move(bytes));
     if (!r.value("ok", false)) {
       std::fprintf(stderr, "%s: %s\n", path.c_str(), r.value("error", std::string()).c_str());
       exitCode_ = 1;
@@ -297,7 +297,7 @@ void App::handleEvent(const SDL_Event& e) {
       const std::string path = e.drop.file ? e.drop.file : "";
       SDL_free(e.drop.file);
       if (readWholeFile(path, bytes, error))
-        ui_->openBytes(path, bytes);
+        ui_->openBytes(path, std::move(bytes));
       else
         ui_->setStatus(error, true);
       break;

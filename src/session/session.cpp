@@ -27,8 +27,9 @@ std::string stemOf(const std::string& fileName) {
 }
 }  // namespace
 
-Json Session::load(const io::Bytes& bytes, const std::string& fileName) {
+Json Session::load(io::Bytes bytes, const std::string& fileName) {
   Result<io::LoadedModel> r = io::readModel(bytes, fileName);
+  io::Bytes().swap(bytes);
   if (!r.ok()) {
     report("Open " + baseNameOf(fileName) + ": " + r.error(), true);
     return {{"ok", false}, {"error", r.error()}};

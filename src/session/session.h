@@ -30,8 +30,9 @@ class Session {
   std::string documentName = "spaceship";  // without extension
 
   // Reads a file into the editor as one undoable step, or returns {"ok":false,"error":...}
-  // and leaves the open model untouched.
-  Json load(const io::Bytes& bytes, const std::string& fileName);
+  // and leaves the open model untouched. The bytes are freed once read, before the shell is
+  // built: its arrays then reuse their memory, where a 28 MB model's text had held fresh pages.
+  Json load(io::Bytes bytes, const std::string& fileName);
   // Runs an editor command; document-level effects (the name after "new") are kept here.
   // Menus and the JS API run commands through this, not through the Editor directly.
   Json run(const Json& command);

@@ -318,8 +318,8 @@ void EditorUi::frameSelection() {
   camera_.frame(lo - glm::vec3(0.5f), hi + glm::vec3(0.5f));  // a little room around a single face
 }
 
-Json EditorUi::openBytes(const std::string& name, const std::vector<uint8_t>& bytes) {
-  Json result = session_.load(bytes, name);
+Json EditorUi::openBytes(const std::string& name, std::vector<uint8_t> bytes) {
+  Json result = session_.load(std::move(bytes), name);
   if (result.value("ok", false)) {
     const size_t slash = name.find_last_of("/\\");
     setStatus("Opened " + (slash == std::string::npos ? name : name.substr(slash + 1)));
@@ -406,7 +406,7 @@ void EditorUi::newDocument() {
 
 void EditorUi::openDialog(const char* accept) {
   if (files_.pick) {
-    files_.pick(accept, [this](std::string name, std::vector<uint8_t> bytes) { openBytes(name, bytes); });
+    files_.pick(accept, [this](std::string name, std::vector<uint8_t> bytes) { openBytes(name, std::move(bytes)); });
   } else {
     openAccept_ = accept;
     wantOpenPath_ = true;
@@ -831,7 +831,7 @@ void EditorUi::dialogs() {
       std::vector<uint8_t> bytes;
       std::string error;
       if (files_.readPath && files_.readPath(pathField_, bytes, error)) {
-        openBytes(pathField_, bytes);
+        openBytes(pathField_, std::move(bytes));
         ImGui::CloseCurrentPopup();
       } else {
         setStatus(error.empty() ? std::string("cannot read ") + pathField_ : error, true);

@@ -119,7 +119,7 @@ class EditorUi {
   // Runs a command; a failure is shown (red) in the status bar. The result is returned.
   Json run(const Json& command);
   // Opens a file's bytes as the document (Open / Import / drop / JS API).
-  Json openBytes(const std::string& name, const std::vector<uint8_t>& bytes);
+  Json openBytes(const std::string& name, std::vector<uint8_t> bytes);
   // Writes the document in a format through PlatformFiles::save ("brl", "obj", "stl", "glb", ...),
   // with the export dialog's last scale, unit, up axis and MTL choice (the whole model, as shown).
   Json exportAs(const std::string& format);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -60,11 +61,7 @@ void installJsApi(bl::Session* session, ShowMessageFn showMessage) {
 
 void setOpenFileHandler(OpenFileFn onFile) { g_openFile = std::move(onFile); }
 
-std::vector<uint8_t> takeFileBuffer() {
-  std::vector<uint8_t> bytes = std::move(g_fileBuffer);
-  g_fileBuffer = std::vector<uint8_t>();
-  return bytes;
-}
+std::vector<uint8_t> takeFileBuffer() { return std::exchange(g_fileBuffer, std::vector<uint8_t>()); }
 
 const std::string& lastJsApiMessage() { return g_lastMessage; }
 
@@ -74,7 +71,7 @@ void deliverBrowserFile(std::string name, std::vector<uint8_t> bytes, bool /*fro
     return;
   }
   if (!g_session) return;
-  Json r = g_session->load(bytes, name);
+  Json r = g_session->load(std::move(bytes), name);
   if (r.value("ok", false))
     show("Opened " + name);
   else
@@ -115,12 +112,12 @@ EMSCRIPTEN_KEEPALIVE uint8_t* bl_file_buffer(size_t size) {
 }
 
 EMSCRIPTEN_KEEPALIVE char* bl_load(const char* fileName) {
-  const bl::io::Bytes data = takeFileBuffer();
+  bl::io::Bytes data = takeFileBuffer();
   if (!g_session) return fail("the editor is not ready");
   std::string name = fileName ? fileName : "";
   if (name.empty()) return fail("a file name is needed to know the format (e.g. model.brl)");
   try {
-    return reply(g_session->load(data, name));
+    return reply(g_session->load(std::move(data), name));
   } catch (const std::exception& e) {
     return fail(std::string("could not open ") + name + ": " + e.what());
   }

@@ -251,9 +251,14 @@ void Shell::beginRebuild(const CubeGrid& grid) {
     if (!c.entity)
       for (int d = 0; d < kDirCount; ++d) faces += !(*rebuildOccupancy_)(c.cell + dirNormal(d));
   if (grid.hasEntities()) faces += grid.size();
+  // Every per-vertex array too: grown by doubling, they touched twice their memory, fresh each
+  // time (12 MB more for a 100k-cube sponge, at a few milliseconds a megabyte in the browser).
+  const size_t vertices = faces + faces / 8 + 64;
   faceSlotOf_.reserve(faces);
-  vertexSlotOf_.reserve(faces + faces / 8 + 64);
-  firstOut_.reserve(faces + faces / 8 + 64);
+  vertexSlotOf_.reserve(vertices);
+  verts_.reserve(vertices);
+  vertexKeys_.reserve(vertices);
+  firstOut_.reserve(vertices);
   nextOut_.reserve(4 * faces);
   faces_.reserve(faces);
   rebuildNext_ = 0;
@@ -292,6 +297,7 @@ bool Shell::continueRebuild(const CubeGrid& grid, double budgetMs) {
   }
   rebuildEntities_.clear();
   rebuildOccupancy_.reset();
+  changed_.reserve(faces_.size());
   for (uint32_t s = 0; s < faces_.size(); ++s)
     if (faces_[s].dir >= 0) changed_.push_back(s);
   return true;

@@ -77,6 +77,7 @@ void LiveSurface::beginBuild(const Shell& shell, int level) {
   allocate(shell, level);
   job_ = BuildJob();
   job_.stage = BuildJob::kBaseFaces;
+  job_.faces.reserve(shell.faceCount());
   // Work items, for the progress: the shell's slots (faces), its faces (twins), four
   // passes over the faces of every level below the top, the top's faces (normals), the
   // layout's slots (figures).
@@ -150,6 +151,7 @@ bool LiveSurface::continueBuild(const Shell& shell, const CubeGrid& grid, double
       }
       case BuildJob::kFigures: {
         const size_t end = std::min(baseAlive_.size(), j.cursor + std::max<size_t>(1, kChunk >> (2 * level_)));
+        if (j.cursor == 0) changedBase_.reserve(baseAlive_.size());
         changedBase_.resize(end);
         for (size_t s = j.cursor; s < end; ++s) changedBase_[s] = uint32_t(s);
         updateSlotFigures({changedBase_.data() + j.cursor, changedBase_.data() + end});
