@@ -75,6 +75,9 @@ if(EMSCRIPTEN)
   target_compile_definitions(bl_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3
     "IMGUI_USER_CONFIG=\"${PROJECT_SOURCE_DIR}/src/ui/imgui_config.h\"")
   target_compile_options(bl_imgui PRIVATE -w)
+  # Its GL state reads that WebGL answers only after a round trip (src/ui/imgui_gl_queries.h).
+  set_source_files_properties(${BL_IMGUI_SRC}/backends/imgui_impl_opengl3.cpp PROPERTIES
+    COMPILE_OPTIONS "-include;${PROJECT_SOURCE_DIR}/src/ui/imgui_gl_queries.h")
   target_link_libraries(bl_imgui PUBLIC bl_sdl2)
   add_library(bl::imgui ALIAS bl_imgui)
 

@@ -9,7 +9,27 @@
 #include <imgui_impl_opengl3.h>
 #include <imgui_impl_sdl.h>
 
+#include "render/gl.h"
 #include "ui/editor_ui.h"
+
+#ifdef __EMSCRIPTEN__
+// ImGui's backend reads the GL state it restores after drawing (see imgui_gl_queries.h). The
+// blend state it finds is always the renderer's: Renderer::drawScene sets it (alpha over, added)
+// before anything it blends. The scissor box matters to no one after ImGui: whoever enables the
+// scissor test sets the box first. Both are answered here; WebGL answers the rest from its cache.
+extern "C" void blImGuiGetIntegerv(unsigned int pname, int* data) {
+  switch (pname) {
+    case GL_BLEND_SRC_RGB:
+    case GL_BLEND_SRC_ALPHA: *data = GL_SRC_ALPHA; return;
+    case GL_BLEND_DST_RGB:
+    case GL_BLEND_DST_ALPHA: *data = GL_ONE_MINUS_SRC_ALPHA; return;
+    case GL_BLEND_EQUATION_RGB:
+    case GL_BLEND_EQUATION_ALPHA: *data = GL_FUNC_ADD; return;
+    case GL_SCISSOR_BOX: glGetIntegerv(GL_VIEWPORT, data); return;
+    default: glGetIntegerv(GLenum(pname), data);
+  }
+}
+#endif
 
 namespace bl::ui {
 

@@ -2,7 +2,7 @@
 // selection's red, a translucent colour blended, after local edits, a level change and in
 // post-processing, on a 24-unit entity with a cube on it; and a floor drawn in many chunks of
 // slots (each chunk its own vertex arrays), every part in its place, also after an edit made the
-// GPU buffers grow.
+// GPU buffers grow. And frames read no GL state that WebGL fetches from the GPU process.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { openEditor, menu, press, nextFrames, project, meanColour, screenshot } from './helpers.mjs';
@@ -134,6 +134,46 @@ test('a floor of 1,600 cubes at level 2 is drawn whole in its colour: every chun
     for (const x of [2.5, 37.5])
       for (const z of [2.5, 37.5]) assertHue(await colourAt(page, [x, 1, z]), 'green', `the floor at ${x}, ${z} after it grew`);
     assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
+
+// WebGL answers most state queries from its own copy, but the blend state and the scissor box
+// take a round trip to the GPU process, which answers once all queued work is done: read in
+// every frame (ImGui's backend saves them to restore after drawing), they cost 1.3-7 ms a frame
+// here and made the main thread wait for the GPU. The editor answers those itself
+// (src/ui/imgui_gl_queries.h).
+test('frames read no GL state that WebGL must fetch from the GPU process', async () => {
+  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  try {
+    await page.evaluate(() => {
+      const gl = WebGL2RenderingContext;
+      const roundTrips = new Set([gl.BLEND_SRC_RGB, gl.BLEND_DST_RGB, gl.BLEND_SRC_ALPHA, gl.BLEND_DST_ALPHA,
+        gl.BLEND_EQUATION_RGB, gl.BLEND_EQUATION_ALPHA, gl.SCISSOR_BOX]);
+      window.glReads = { all: 0, roundTrips: 0 };
+      const original = gl.prototype.getParameter;
+      gl.prototype.getParameter = function (pname) {
+        ++window.glReads.all;
+        if (roundTrips.has(pname)) ++window.glReads.roundTrips;
+        return original.call(this, pname);
+      };
+    });
+    const frame0 = await page.evaluate(() => window.bricklayer._debug().frame);
+    // Frames with the menus, a hover in the view, an edit and a translucent face drawn.
+    await run(page, { op: 'addCube', x: 3, y: 0, z: 0 });
+    await run(page, { op: 'select', cubes: [[3, 0, 0]] });
+    await run(page, { op: 'setFaces', color: [0.2, 0.3, 0.9, 0.5] });
+    for (const [x, y] of [[640, 400], [660, 420], [30, 10], [700, 380]]) {
+      await page.mouse.move(x, y);
+      await nextFrames(page, 2);
+    }
+    const reads = await page.evaluate(() => window.glReads);
+    const frames = (await page.evaluate(() => window.bricklayer._debug().frame)) - frame0;
+    assert.ok(frames >= 4, `frames were drawn (${frames})`);
+    assert.ok(reads.all > 0, `the editor reads GL state at all (${reads.all} reads), so the count would see one`);
+    assert.equal(reads.roundTrips, 0, `${reads.roundTrips} reads of the blend state or scissor box in ${frames} frames`);
+    assert.deepEqual(errors, []);
   } finally {
     await browser.close();
   }
