@@ -96,9 +96,14 @@ void bufferData(unsigned target, unsigned buffer, const std::vector<T>& data, un
 }
 
 template <class T>
-void bufferSubData(unsigned target, unsigned buffer, size_t firstElement, const std::vector<T>& data) {
+void bufferSubData(unsigned target, unsigned buffer, size_t firstElement, const T* data, size_t count) {
   target = bindForWrite(target, buffer);
-  glBufferSubData(target, GLintptr(firstElement * sizeof(T)), GLsizeiptr(data.size() * sizeof(T)), data.data());
+  glBufferSubData(target, GLintptr(firstElement * sizeof(T)), GLsizeiptr(count * sizeof(T)), data);
+}
+
+template <class T>
+void bufferSubData(unsigned target, unsigned buffer, size_t firstElement, const std::vector<T>& data) {
+  bufferSubData(target, buffer, firstElement, data.data(), data.size());
 }
 
 }  // namespace
@@ -335,9 +340,10 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
     std::copy(quad, quad + 6, &triangles[6 * size_t(f)]);
     for (uint32_t i = 0; i < 4; ++i) {
       const uint32_t c = c0 + i, other = c0 + ((i + 1) & 3);
-      if (s.cornerOnBaseEdge(c))
+      const uint8_t kind = slotCornerEdge_[c % (4 * per)];
+      if (kind == kCubeEdge)
         cube.insert(cube.end(), {uint16_t(c), uint16_t(other)});
-      else if (c < s.innerTwin(c))
+      else if (kind == kInnerEdge)
         subdiv.insert(subdiv.end(), {uint16_t(c), uint16_t(other)});
     }
   }
@@ -441,8 +447,9 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
     MeshVertex v{};
     if (alive) setColor(v, s.faceData(slot * per).color);
     const bool translucent = alive && v.color[3] < 255;
-    if (!alive) std::fill(vertices + 4 * size_t(slot - first) * per, vertices + 4 * size_t(slot + 1 - first) * per, v);
-    if (alive) {
+    if (!alive) {
+      std::fill(vertices + 4 * size_t(slot - first) * per, vertices + 4 * size_t(slot + 1 - first) * per, v);
+    } else {
       const uint32_t c0 = 4 * slot * per;
       MeshVertex* out = vertices + (c0 - 4 * size_t(first) * per);
       const glm::vec3* normal = normals + (c0 - 4 * size_t(first) * per);
@@ -479,9 +486,7 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
     translucentSlots_ = translucentSlots_ + translucent - slotTranslucent_[slot];
     slotTranslucent_[slot] = translucent;
   }
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferSubData(GL_ARRAY_BUFFER, GLintptr(4 * size_t(first) * per * sizeof(MeshVertex)),
-                  GLsizeiptr(corners * sizeof(MeshVertex)), vertices);
+  bufferSubData(GL_ARRAY_BUFFER, vbo_, 4 * size_t(first) * per, vertices, corners);
 }
 
 void MeshBuffers::collectSurfaceTransparent(const LiveSurface& s) {
