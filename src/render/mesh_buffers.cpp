@@ -16,6 +16,7 @@ namespace bl::render {
 namespace {
 
 using MeshVertex = MeshBuffers::Vertex;
+using SurfaceVertex = MeshBuffers::SurfaceVertex;
 
 // Rounded with nearbyint (one wasm instruction, f32.nearest): lround is a libc call there, three
 // per corner of every upload.
@@ -26,11 +27,11 @@ uint32_t packNormal(const glm::vec3& n) {
 
 uint8_t channelByte(float v) { return uint8_t(std::nearbyint(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
 
-void setColor(MeshVertex& v, const Rgba& c) {
-  v.color[0] = channelByte(c.r);
-  v.color[1] = channelByte(c.g);
-  v.color[2] = channelByte(c.b);
-  v.color[3] = channelByte(c.a);
+void setColor(uint8_t* rgba, const Rgba& c) {
+  rgba[0] = channelByte(c.r);
+  rgba[1] = channelByte(c.g);
+  rgba[2] = channelByte(c.b);
+  rgba[3] = channelByte(c.a);
 }
 
 // Calls fn(first, count) for runs of ascending `slots`, merging runs closer than `gap` (one
@@ -47,18 +48,6 @@ void forEachRun(const std::vector<uint32_t>& slots, uint32_t gap, Fn fn) {
   }
 }
 
-// Attribute pointers of the vertex buffer, from vertex `first` on.
-void bindMeshVertexLayout(uint32_t first, bool positionOnly) {
-  const uintptr_t base = uintptr_t(first) * sizeof(MeshVertex);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, pos)));
-  if (positionOnly) return;
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_INT_2_10_10_10_REV, GL_TRUE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, normal)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(MeshVertex), (void*)(base + offsetof(MeshVertex, color)));
-}
-
 // `bytes` zeros in the buffer bound to `target`. WebGL zero-fills a new buffer; desktop GL leaves
 // it undefined, and the live surface's dead slots, never written, must draw nothing.
 void allocateZeroed(unsigned target, size_t bytes) {
@@ -68,6 +57,24 @@ void allocateZeroed(unsigned target, size_t bytes) {
   const std::vector<uint8_t> zeros(bytes, 0);
   glBufferData(target, GLsizeiptr(bytes), zeros.data(), GL_DYNAMIC_DRAW);
 #endif
+}
+
+// A width x rows texture of texels of `bytesPerTexel` (RGBA8 or R8), all zero (allocateZeroed's
+// reasons), read by texelFetch only.
+void allocateSlotTexture(unsigned texture, int width, int rows, int bytesPerTexel) {
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // no mipmaps: else incomplete
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  const bool rgba = bytesPerTexel == 4;
+#ifdef __EMSCRIPTEN__
+  const void* zeros = nullptr;
+#else
+  const std::vector<uint8_t> zeroBytes(size_t(width) * rows * bytesPerTexel, 0);
+  const void* zeros = zeroBytes.data();
+#endif
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, rgba ? GL_RGBA8 : GL_R8, width, rows, 0, rgba ? GL_RGBA : GL_RED, GL_UNSIGNED_BYTE, zeros);
+  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 // Faces of a surface chunk: 16-bit indices reach 65,536 vertices.
@@ -112,32 +119,68 @@ MeshBuffers::~MeshBuffers() {
   clearRanges();
   for (unsigned b : {vbo_, tintVbo_, triangleIbo_, orderIbo_, cubeEdgeIbo_, subdivEdgeIbo_})
     if (b) glDeleteBuffers(1, &b);
+  for (unsigned t : {slotColorTex_, slotTintTex_})
+    if (t) glDeleteTextures(1, &t);
   if (transparentVao_) glDeleteVertexArrays(1, &transparentVao_);
 }
 
-void MeshBuffers::addRange(uint32_t first, uint32_t triangleIndices, uint32_t cubeEdgeIndices, uint32_t subdivEdgeIndices) {
+void MeshBuffers::bindVertexLayout(uint32_t first, bool positionOnly) const {
+  const size_t stride = surfaceMode_ ? sizeof(SurfaceVertex) : sizeof(MeshVertex);
+  const uintptr_t base = uintptr_t(first) * stride;
+  static_assert(offsetof(SurfaceVertex, pos) == offsetof(MeshVertex, pos) && offsetof(SurfaceVertex, normal) == offsetof(MeshVertex, normal));
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, GLsizei(stride), (void*)(base + offsetof(MeshVertex, pos)));
+  if (positionOnly) return;
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_INT_2_10_10_10_REV, GL_TRUE, GLsizei(stride), (void*)(base + offsetof(MeshVertex, normal)));
+  if (surfaceMode_) {  // colour and tint come from the slot textures
+    glDisableVertexAttribArray(2);
+    glDisableVertexAttribArray(3);
+    return;
+  }
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, GLsizei(stride), (void*)(base + offsetof(MeshVertex, color)));
+  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, (void*)uintptr_t(first));
+}
+
+void MeshBuffers::bindTransparentVao() const {
+  glBindVertexArray(transparentVao_);
+  bindVertexLayout(0, false);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, orderIbo_);
+  glBindVertexArray(0);
+}
+
+void MeshBuffers::bindSlotTextures() const {
+  glActiveTexture(GL_TEXTURE0 + kSlotColorUnit);
+  glBindTexture(GL_TEXTURE_2D, slotColorTex_);
+  glActiveTexture(GL_TEXTURE0 + kSlotTintUnit);
+  glBindTexture(GL_TEXTURE_2D, slotTintTex_);
+  glActiveTexture(GL_TEXTURE0);
+}
+
+void MeshBuffers::addRange(uint32_t first, uint32_t triangleIndices, uint32_t cubeEdgeIndices, uint32_t subdivEdgeIndices,
+                           uint32_t firstSlot) {
   DrawRange r;
   r.triangleIndices = triangleIndices;
   r.cubeEdgeIndices = cubeEdgeIndices;
   r.subdivEdgeIndices = subdivEdgeIndices;
+  r.firstSlot = firstSlot;
   unsigned arrays[3];
   glGenVertexArrays(3, arrays);
   r.faceVao = arrays[0];
   r.cubeEdgeVao = arrays[1];
   r.subdivEdgeVao = arrays[2];
-  // Faces: position, normal, colour and tint; the element buffer is part of each VAO.
+  // Faces: position, normal (and a PolyMesh's colour and tint); the element buffer is part of each VAO.
   glBindVertexArray(r.faceVao);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  bindMeshVertexLayout(first, false);
-  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
-  glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, (void*)uintptr_t(first));
+  bindVertexLayout(first, false);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_);
   // Edges: positions only (the flat shader's colour comes as a constant attribute).
   for (auto [vao, ibo] : {std::pair{r.cubeEdgeVao, cubeEdgeIbo_}, std::pair{r.subdivEdgeVao, subdivEdgeIbo_}}) {
     glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-    bindMeshVertexLayout(first, true);
+    bindVertexLayout(first, true);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
   }
   glBindVertexArray(0);
@@ -152,9 +195,10 @@ void MeshBuffers::clearRanges() {
   ranges_.clear();
 }
 
-void MeshBuffers::drawTriangles() const {
+void MeshBuffers::drawTriangles(int firstSlotUniform) const {
   for (const DrawRange& r : ranges_) {
     if (!r.triangleIndices) continue;
+    if (surfaceMode_) glUniform1i(firstSlotUniform, GLint(r.firstSlot));
     glBindVertexArray(r.faceVao);
     glDrawElements(GL_TRIANGLES, GLsizei(r.triangleIndices), indexType_, nullptr);
   }
@@ -178,6 +222,11 @@ void MeshBuffers::drawSubdivEdges() const {
 
 void MeshBuffers::ensureObjects() {
   if (vbo_) return;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize_);  // WebGL answers it from its own cache
+  unsigned textures[2];
+  glGenTextures(2, textures);
+  slotColorTex_ = textures[0];
+  slotTintTex_ = textures[1];
   unsigned buffers[6];
   glGenBuffers(6, buffers);
   vbo_ = buffers[0];
@@ -186,18 +235,12 @@ void MeshBuffers::ensureObjects() {
   orderIbo_ = buffers[3];
   cubeEdgeIbo_ = buffers[4];
   subdivEdgeIbo_ = buffers[5];
-  // Translucent triangles: the whole vertex buffer, sorted 32-bit indices.
+  // Translucent triangles: the whole vertex buffer, sorted 32-bit indices (bindTransparentVao).
   glGenVertexArrays(1, &transparentVao_);
   glBindVertexArray(transparentVao_);
   // WebGL fixes a buffer's kind at its first binding: make the index buffers element arrays
   // before bufferData() writes them through GL_COPY_WRITE_BUFFER.
-  for (unsigned ibo : {triangleIbo_, cubeEdgeIbo_, subdivEdgeIbo_}) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  bindMeshVertexLayout(0, false);
-  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
-  glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, orderIbo_);
+  for (unsigned ibo : {triangleIbo_, cubeEdgeIbo_, subdivEdgeIbo_, orderIbo_}) glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
   glBindVertexArray(0);
 }
 
@@ -228,7 +271,7 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
   for (size_t f = 0; f < nf; ++f) {
     const uint32_t start = mesh.faceStart[f], n = mesh.faceSize(f);
     MeshVertex v;
-    setColor(v, mesh.faces[f].color);
+    setColor(v.color, mesh.faces[f].color);
     for (uint32_t c = start; c < start + n; ++c) {
       v.pos = glm::vec3(mesh.positions[mesh.corners[c]]);
       v.normal = packNormal(normals[c]);
@@ -258,6 +301,7 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
   clearRanges();
   indexType_ = GL_UNSIGNED_INT;
   addRange(0, uint32_t(triangles.size()), uint32_t(cubeEdges.size()), uint32_t(subdivEdges.size()));
+  bindTransparentVao();
   bufferData(GL_ARRAY_BUFFER, vbo_, vertices, GL_STATIC_DRAW);
   bufferData(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_, triangles, GL_STATIC_DRAW);
   bufferData(GL_ELEMENT_ARRAY_BUFFER, cubeEdgeIbo_, cubeEdges, GL_STATIC_DRAW);
@@ -293,8 +337,9 @@ size_t MeshBuffers::uploadSurface(const LiveSurface& s, const LiveSurface::Chang
   if (!changes.slots.empty()) growGpuSlots(changes.slots.back() + 1);
   forEachRun(changes.slots, 8, [&](uint32_t first, uint32_t count) {
     writeSurfaceSlots(s, first, count);
-    bytes += size_t(count) * per * 4 * sizeof(MeshVertex);
+    bytes += size_t(count) * per * 4 * sizeof(SurfaceVertex);
   });
+  bytes += flushSlotTextures();
   for (uint32_t slot : changes.slots) translucentTouched |= slotTranslucent_[slot] != 0;
   if (translucentTouched || translucentSlots_ != translucentBefore) collectSurfaceTransparent(s);
   return bytes;
@@ -323,9 +368,19 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   gpuSlots_ = used;
   vertexCount_ = 4 * size_t(used) * per;
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  allocateZeroed(GL_ARRAY_BUFFER, vertexCount_ * sizeof(MeshVertex));  // dead slots draw nothing
-  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
-  allocateZeroed(GL_ARRAY_BUFFER, vertexCount_);  // no tint
+  allocateZeroed(GL_ARRAY_BUFFER, vertexCount_ * sizeof(SurfaceVertex));  // dead slots draw nothing
+  // The slot textures cover the whole layout (a few bytes a slot): rows of 2048 texels, wider
+  // only if the rows would not fit (WebGL2 promises 2048 at least).
+  slotCornerShift_ = 2 + 2 * s.level();
+  slotRowShift_ = 11;
+  auto rowsFor = [&](int shift) { return int(std::max<size_t>(1, (slots + (size_t(1) << shift) - 1) >> shift)); };
+  while (rowsFor(slotRowShift_) > maxTextureSize_ && (1 << slotRowShift_) < maxTextureSize_) ++slotRowShift_;
+  const int rowWidth = 1 << slotRowShift_, rows = rowsFor(slotRowShift_);
+  allocateSlotTexture(slotColorTex_, rowWidth, rows, 4);
+  allocateSlotTexture(slotTintTex_, rowWidth, rows, 1);  // no tint
+  slotColors_.assign(size_t(rowWidth) * rows * 4, 0);
+  slotTints_.assign(size_t(rowWidth) * rows, 0);
+  slotRowsDirty_.assign(size_t(rows), 0);
   // One chunk's index lists, slot after slot (so that the first n slots' lines are a prefix);
   // the layout is the same in every slot, so they serve every chunk.
   const uint32_t chunkSlots = std::max<uint32_t>(1, kChunkFaces / per), chunkFaces = chunkSlots * per;
@@ -352,6 +407,7 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   bufferData(GL_ELEMENT_ARRAY_BUFFER, subdivEdgeIbo_, subdiv, GL_STATIC_DRAW);
   indexType_ = GL_UNSIGNED_SHORT;
   addSurfaceRanges();
+  bindTransparentVao();
   slotTranslucent_.assign(slots, 0);
   slotAlive_.assign(slots, 0);
   slotEdges_.assign(slots, SlotEdges());
@@ -361,7 +417,8 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   cubeEdgeCount_ = subdivEdgeCount_ = 0;
   vertexFace_.clear();
   collectSurfaceTransparent(s);  // none yet: the old ones are dropped
-  return vertexCount_ * (sizeof(MeshVertex) + 1) + (triangles.size() + cube.size() + subdiv.size()) * 2;
+  return vertexCount_ * sizeof(SurfaceVertex) + slotColors_.size() + slotTints_.size() +
+         (triangles.size() + cube.size() + subdiv.size()) * 2;
 }
 
 void MeshBuffers::addSurfaceRanges() {
@@ -369,7 +426,7 @@ void MeshBuffers::addSurfaceRanges() {
   const uint32_t per = surfacePer_, chunkSlots = std::max<uint32_t>(1, kChunkFaces / per);
   for (uint32_t first = 0; first < gpuSlots_; first += chunkSlots) {
     const uint32_t n = std::min<uint32_t>(chunkSlots, gpuSlots_ - first);
-    addRange(4 * first * per, 6 * n * per, 2 * cubeLinesPerSlot_ * n, 2 * subdivLinesPerSlot_ * n);
+    addRange(4 * first * per, 6 * n * per, 2 * cubeLinesPerSlot_ * n, 2 * subdivLinesPerSlot_ * n, first);
   }
 }
 
@@ -381,24 +438,18 @@ void MeshBuffers::growGpuSlots(uint32_t needed) {
   gpuSlots_ = uint32_t(surfaceSlots_);
   if (whole) surfaceNext_ = gpuSlots_;
   vertexCount_ = 4 * size_t(gpuSlots_) * surfacePer_;
-  for (auto [buffer, bytesPerCorner] : {std::pair{&vbo_, sizeof(MeshVertex)}, std::pair{&tintVbo_, size_t(1)}}) {
-    unsigned grown = 0;
-    glGenBuffers(1, &grown);
-    glBindBuffer(GL_ARRAY_BUFFER, grown);
-    allocateZeroed(GL_ARRAY_BUFFER, vertexCount_ * bytesPerCorner);
-    glBindBuffer(GL_COPY_READ_BUFFER, *buffer);
-    glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_ARRAY_BUFFER, 0, 0, GLsizeiptr(oldCorners * bytesPerCorner));
-    glBindBuffer(GL_COPY_READ_BUFFER, 0);
-    glDeleteBuffers(1, buffer);
-    *buffer = grown;
-  }
-  // The vertex arrays name the buffers: point them at the new ones.
-  glBindVertexArray(transparentVao_);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  bindMeshVertexLayout(0, false);
-  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
-  glVertexAttribPointer(3, 1, GL_UNSIGNED_BYTE, GL_TRUE, 1, nullptr);
-  glBindVertexArray(0);
+  unsigned grown = 0;
+  glGenBuffers(1, &grown);
+  glBindBuffer(GL_ARRAY_BUFFER, grown);
+  allocateZeroed(GL_ARRAY_BUFFER, vertexCount_ * sizeof(SurfaceVertex));
+  glBindBuffer(GL_COPY_READ_BUFFER, vbo_);
+  glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_ARRAY_BUFFER, 0, 0, GLsizeiptr(oldCorners * sizeof(SurfaceVertex)));
+  glBindBuffer(GL_COPY_READ_BUFFER, 0);
+  glDeleteBuffers(1, &vbo_);
+  vbo_ = grown;
+  // The vertex arrays name the buffer: point them at the new one. (The slot textures cover the
+  // whole layout already.)
+  bindTransparentVao();
   addSurfaceRanges();
 }
 
@@ -423,8 +474,12 @@ bool MeshBuffers::continueSurface(const LiveSurface& s, double budgetMs) {
       slot = end;
     }
     surfaceNext_ += count;
-    if (surfaceNext_ < gpuSlots_ && clock.elapsedMs() >= budgetMs) return false;
+    if (surfaceNext_ < gpuSlots_ && clock.elapsedMs() >= budgetMs) {
+      flushSlotTextures();
+      return false;
+    }
   }
+  flushSlotTextures();
   collectSurfaceTransparent(s);
   return true;
 }
@@ -436,35 +491,38 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
   const size_t corners = 4 * size_t(count) * per;
   if (stagingVertices_.size() < corners) stagingVertices_.resize(corners);
   if (stagingNormals_.size() < corners) stagingNormals_.resize(corners);
-  MeshVertex* vertices = stagingVertices_.data();
+  SurfaceVertex* vertices = stagingVertices_.data();
   glm::vec3* normals = stagingNormals_.data();
   s.cornerNormals(4 * first * per, uint32_t(corners), normals);
-  if (stagingCorners_.size() < 4 * size_t(per)) stagingCorners_.resize(4 * size_t(per));
-  glm::dvec3* corner = stagingCorners_.data();  // one slot's corner positions
   for (uint32_t slot = first; slot < first + count; ++slot) {
     const bool alive = s.baseAlive(slot);
     SlotEdges edges;
-    MeshVertex v{};
-    if (alive) setColor(v, s.faceData(slot * per).color);
-    const bool translucent = alive && v.color[3] < 255;
+    SurfaceVertex v{};
+    uint8_t* color = &slotColors_[4 * size_t(slot)];
+    if (alive)
+      setColor(color, s.faceData(slot * per).color);
+    else
+      std::fill_n(color, 4, uint8_t(0));
+    slotRowsDirty_[slot >> slotRowShift_] |= kColorRow;
+    const bool translucent = alive && color[3] < 255;
     if (!alive) {
       std::fill(vertices + 4 * size_t(slot - first) * per, vertices + 4 * size_t(slot + 1 - first) * per, v);
     } else {
       const uint32_t c0 = 4 * slot * per;
-      MeshVertex* out = vertices + (c0 - 4 * size_t(first) * per);
+      SurfaceVertex* out = vertices + (c0 - 4 * size_t(first) * per);
       const glm::vec3* normal = normals + (c0 - 4 * size_t(first) * per);
       for (uint32_t i = 0; i < 4 * per; ++i) {
-        corner[i] = s.cornerPosition(c0 + i);
-        v.pos = glm::vec3(corner[i]);
+        v.pos = glm::vec3(s.cornerPosition(c0 + i));
         v.normal = packNormal(normal[i]);
         out[i] = v;
       }
-      // Edge lengths (for fading dense edges), each edge once: from its lower corner. An inner
-      // edge's two corners are both in the slot; a cube edge's other one is in the next slot.
+      // Edge lengths (for fading dense edges, in floats: they only set how much edges fade), each
+      // edge once: from its lower corner. An inner edge's two corners are both in the slot; a cube
+      // edge's other one is in the next slot.
       for (uint32_t i = 0; i < 4 * per; ++i) {
         const uint8_t kind = slotCornerEdge_[i];
         if (kind == kInnerEdgeOfTwin || (kind == kCubeEdge && c0 + i > s.twin(c0 + i))) continue;
-        const float length = float(glm::length(corner[(i & ~3u) | ((i + 1) & 3u)] - corner[i]));
+        const float length = glm::length(out[(i & ~3u) | ((i + 1) & 3u)].pos - out[i].pos);
         if (kind == kCubeEdge) {
           edges.cubeLength += length;
           ++edges.cubeCount;
@@ -512,15 +570,39 @@ void MeshBuffers::collectSurfaceTransparent(const LiveSurface& s) {
 
 void MeshBuffers::setSurfaceTint(const std::vector<uint8_t>& slotTint, const std::vector<uint32_t>& slots) {
   if (!surfaceMode_) return;
-  if (!slots.empty()) growGpuSlots(std::min<uint32_t>(slots.back() + 1, uint32_t(surfaceSlots_)));
-  const uint32_t per = surfacePer_;
-  forEachRun(slots, 8, [&](uint32_t first, uint32_t count) {
-    std::vector<uint8_t> bytes(size_t(count) * per * 4, 0);
-    for (uint32_t slot = first; slot < first + count; ++slot)
-      if (slot < slotTint.size() && slotTint[slot] == kTintSelected)
-        std::fill_n(bytes.begin() + (size_t(slot - first) * per * 4), per * 4, uint8_t(255));
-    bufferSubData(GL_ARRAY_BUFFER, tintVbo_, size_t(first) * per * 4, bytes);
-  });
+  for (uint32_t slot : slots) {
+    if (slot >= surfaceSlots_) continue;
+    slotTints_[slot] = slot < slotTint.size() && slotTint[slot] == kTintSelected ? 255 : 0;
+    slotRowsDirty_[slot >> slotRowShift_] |= kTintRow;
+  }
+  flushSlotTextures();
+}
+
+size_t MeshBuffers::flushSlotTextures() {
+  size_t bytes = 0;
+  const int rowWidth = 1 << slotRowShift_, rows = int(slotRowsDirty_.size());
+  // Runs of rows, one upload each, per texture.
+  for (const uint8_t which : {kColorRow, kTintRow}) {
+    const bool color = which == kColorRow;
+    glBindTexture(GL_TEXTURE_2D, color ? slotColorTex_ : slotTintTex_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int row = 0; row < rows;) {
+      if (!(slotRowsDirty_[row] & which)) {
+        ++row;
+        continue;
+      }
+      int end = row + 1;
+      while (end < rows && (slotRowsDirty_[end] & which)) ++end;
+      const size_t texelBytes = color ? 4 : 1, at = size_t(row) * rowWidth * texelBytes;
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, row, rowWidth, end - row, color ? GL_RGBA : GL_RED, GL_UNSIGNED_BYTE,
+                      (color ? slotColors_.data() : slotTints_.data()) + at);
+      bytes += size_t(end - row) * rowWidth * texelBytes;
+      for (int r = row; r < end; ++r) slotRowsDirty_[r] &= uint8_t(~which);
+      row = end;
+    }
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return bytes;
 }
 
 void MeshBuffers::sortTransparent(const glm::vec3& eye) {

@@ -1,9 +1,12 @@
-// The GPU copy of the drawn mesh, one layout for both kinds of mesh: a vertex per face corner
-// (position, shading normal, colour), triangles and edges as index lists into those vertices,
-// and the selection tint per vertex in a buffer of its own (the selection changes alone).
+// The GPU copy of the drawn mesh: a vertex per face corner (position, shading normal), triangles
+// and edges as index lists into those vertices.
 //  - The live surface (modelling) keeps its slot layout on the GPU: corner c is vertex c, so an
-//    edit rewrites only the byte ranges of the shell slots it changed (glBufferSubData).
-//  - The post-processing mesh is uploaded whole.
+//    edit rewrites only the byte ranges of the shell slots it changed (glBufferSubData). Colour
+//    and selection tint are the same on all of a slot's corners: they are a texel per slot in two
+//    small textures, which the lit shader reads by gl_VertexID (a quarter fewer vertex bytes to
+//    fill and send than a colour and tint per corner; the tint changes alone).
+//  - The post-processing mesh (any polygons) is uploaded whole, with a colour per vertex and the
+//    tint per vertex in a buffer of its own.
 // Opaque faces are drawn from the triangle list (the opaque pass drops translucent fragments);
 // translucent triangles are drawn after, sorted back to front.
 // The surface is drawn in chunks of whole slots whose vertex arrays start at the chunk's first
@@ -30,9 +33,13 @@ class MeshBuffers {
   MeshBuffers(const MeshBuffers&) = delete;
   MeshBuffers& operator=(const MeshBuffers&) = delete;
   ~MeshBuffers();
-  // 20 bytes a vertex: the normal packed as signed 10-bit x, y, z (GL_INT_2_10_10_10_REV; 1/511
-  // steps, finer than shading can show), where three floats made a level change upload 40% more.
-  struct Vertex {
+  // The normal is packed as signed 10-bit x, y, z (GL_INT_2_10_10_10_REV; 1/511 steps, finer
+  // than shading can show), where three floats made a level change upload 40% more.
+  struct SurfaceVertex {  // 16 bytes
+    glm::vec3 pos;
+    uint32_t normal;
+  };
+  struct Vertex {  // PolyMesh: 20 bytes
     glm::vec3 pos;
     uint32_t normal;
     uint8_t color[4];
@@ -56,9 +63,18 @@ class MeshBuffers {
   // One FaceTint per shell slot; rewrites the given slots (ascending).
   void setSurfaceTint(const std::vector<uint8_t>& slotTint, const std::vector<uint32_t>& slots);
   bool holdsSurface() const { return surfaceMode_; }
+  // The live surface's slot textures, on texture units kSlotColorUnit and kSlotTintUnit: slot s
+  // is texel (s & (2^slotRowShift() - 1), s >> slotRowShift()).
+  static constexpr int kSlotColorUnit = 1, kSlotTintUnit = 2;
+  void bindSlotTextures() const;
+  int slotRowShift() const { return slotRowShift_; }
+  int slotCornerShift() const { return slotCornerShift_; }  // corners per slot: 4 * 4^level
 
-  // Draw calls with the current program (vertex layout: 0 position, 1 normal, 2 colour, 3 tint).
-  void drawTriangles() const;
+  // Draw calls with the current program (vertex layout: 0 position, 1 normal; a PolyMesh also
+  // 2 colour, 3 tint). The live surface's lit program reads colour and tint from the slot
+  // textures (bindSlotTextures) at slot uFirstSlot + gl_VertexID >> slotCornerShift(), whose
+  // location drawTriangles() is given to set per chunk.
+  void drawTriangles(int firstSlotUniform) const;
   void drawCubeEdges() const;    // position only
   void drawSubdivEdges() const;  // position only
   bool hasTriangles() const { return !ranges_.empty() && ranges_[0].triangleIndices > 0; }
@@ -84,8 +100,15 @@ class MeshBuffers {
   struct DrawRange {
     unsigned faceVao = 0, cubeEdgeVao = 0, subdivEdgeVao = 0;
     uint32_t triangleIndices = 0, cubeEdgeIndices = 0, subdivEdgeIndices = 0;
+    uint32_t firstSlot = 0;  // the live surface's slot at vertex `first`
   };
-  void addRange(uint32_t first, uint32_t triangleIndices, uint32_t cubeEdgeIndices, uint32_t subdivEdgeIndices);
+  void addRange(uint32_t first, uint32_t triangleIndices, uint32_t cubeEdgeIndices, uint32_t subdivEdgeIndices,
+                uint32_t firstSlot = 0);
+  // Attribute pointers of the vertex buffer from vertex `first` on, for this mode's vertex
+  // (positions only for the edges; a PolyMesh's faces add colour and tint).
+  void bindVertexLayout(uint32_t first, bool positionOnly) const;
+  void bindTransparentVao() const;  // the translucent pass: the whole vertex buffer
+  size_t flushSlotTextures();        // uploads the rows of slot texels written since; returns the bytes
   void clearRanges();
   void addSurfaceRanges();  // the live surface's chunks, over its first gpuSlots_ slots
   void growGpuSlots(uint32_t needed);
@@ -97,6 +120,7 @@ class MeshBuffers {
 
   unsigned transparentVao_ = 0;
   unsigned vbo_ = 0, tintVbo_ = 0, triangleIbo_ = 0, orderIbo_ = 0, cubeEdgeIbo_ = 0, subdivEdgeIbo_ = 0;
+  unsigned slotColorTex_ = 0, slotTintTex_ = 0;
   std::vector<DrawRange> ranges_;
   unsigned indexType_ = 0;  // GL_UNSIGNED_SHORT (surface chunks) or GL_UNSIGNED_INT (PolyMesh)
   size_t faces_ = 0;  // live faces
@@ -118,9 +142,16 @@ class MeshBuffers {
   uint32_t surfacePer_ = 0;
   std::vector<uint8_t> slotTranslucent_, slotAlive_;
   std::vector<SlotEdges> slotEdges_;
-  std::vector<Vertex> stagingVertices_;  // a piece of the surface on its way to the GPU
+  // The slot textures' texels (whole rows, so that a row uploads from here), and which rows
+  // changed since the last upload (bit 1 colour, bit 2 tint).
+  std::vector<uint8_t> slotColors_;  // RGBA per slot
+  std::vector<uint8_t> slotTints_;   // 255: selected
+  std::vector<uint8_t> slotRowsDirty_;
+  enum : uint8_t { kColorRow = 1, kTintRow = 2 };
+  int slotRowShift_ = 11, slotCornerShift_ = 2;
+  int maxTextureSize_ = 0;
+  std::vector<SurfaceVertex> stagingVertices_;  // a piece of the surface on its way to the GPU
   std::vector<glm::vec3> stagingNormals_;
-  std::vector<glm::dvec3> stagingCorners_;
   // Per corner of a slot (by its place, the same in every slot): whether its edge is a cube edge
   // (the other corner in the neighbouring slot) or inside the slot, counted at this corner or
   // at its twin's.

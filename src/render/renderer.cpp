@@ -20,11 +20,22 @@ const char* glslHeader() {
 
 namespace {
 
+// SURFACE (the live surface): colour and selection per shell slot from two textures, a texel
+// per slot; vertex gl_VertexID of a chunk is a corner of slot uFirstSlot + (gl_VertexID >>
+// uCornerShift). Otherwise (a PolyMesh) they are vertex attributes.
 const char* kLitVertex = R"(
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
+#ifdef SURFACE
+uniform int uFirstSlot;
+uniform int uCornerShift;
+uniform int uRowShift;
+uniform sampler2D uSlotColors;
+uniform sampler2D uSlotTint;
+#else
 layout(location = 2) in vec4 aColor;
 layout(location = 3) in float aSelected;  // from its own buffer: the selection changes alone
+#endif
 uniform mat4 uViewProj;
 uniform mat4 uView;
 out vec3 vNormal;
@@ -32,8 +43,15 @@ out vec4 vColor;
 out float vSelected;
 void main() {
   vNormal = mat3(uView) * aNormal;
+#ifdef SURFACE
+  int slot = uFirstSlot + (gl_VertexID >> uCornerShift);
+  ivec2 texel = ivec2(slot & ((1 << uRowShift) - 1), slot >> uRowShift);
+  vColor = texelFetch(uSlotColors, texel, 0);
+  vSelected = texelFetch(uSlotTint, texel, 0).r;
+#else
   vColor = aColor;
   vSelected = aSelected;
+#endif
   gl_Position = uViewProj * vec4(aPos, 1.0);
 }
 )";
@@ -117,10 +135,10 @@ void main() {
 }
 )";
 
-unsigned compile(unsigned type, const char* body, std::string& error) {
+unsigned compile(unsigned type, const char* body, const char* defines, std::string& error) {
   const unsigned shader = glCreateShader(type);
-  const char* sources[2] = {glslHeader(), body};
-  glShaderSource(shader, 2, sources, nullptr);
+  const char* sources[3] = {glslHeader(), defines, body};
+  glShaderSource(shader, 3, sources, nullptr);
   glCompileShader(shader);
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -134,8 +152,8 @@ unsigned compile(unsigned type, const char* body, std::string& error) {
   return shader;
 }
 
-unsigned link(const char* vs, const char* fs, std::string& error) {
-  const unsigned v = compile(GL_VERTEX_SHADER, vs, error), f = compile(GL_FRAGMENT_SHADER, fs, error);
+unsigned link(const char* vs, const char* fs, std::string& error, const char* defines = "") {
+  const unsigned v = compile(GL_VERTEX_SHADER, vs, defines, error), f = compile(GL_FRAGMENT_SHADER, fs, defines, error);
   if (!v || !f) return 0;
   const unsigned program = glCreateProgram();
   glAttachShader(program, v);
@@ -269,30 +287,62 @@ void RenderTarget::unbind() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
 // ---------------------------------------------------------------- Renderer
 
 Renderer::~Renderer() {
-  if (litProgram_) glDeleteProgram(litProgram_);
+  for (unsigned p : {lit_.id, litSurface_.id})
+    if (p) glDeleteProgram(p);
   if (flatProgram_) glDeleteProgram(flatProgram_);
   if (thickProgram_) glDeleteProgram(thickProgram_);
 }
 
 bool Renderer::init() {
   error_.clear();
-  litProgram_ = link(kLitVertex, kLitFragment, error_);
   flatProgram_ = link(kFlatVertex, kFlatFragment, error_);
   thickProgram_ = link(kThickVertex, kFlatFragment, error_);
-  if (!litProgram_ || !flatProgram_ || !thickProgram_) return false;
+  if (!initLit(lit_, false) || !initLit(litSurface_, true) || !flatProgram_ || !thickProgram_) return false;
   thickViewProj_ = glGetUniformLocation(thickProgram_, "uViewProj");
   thickViewport_ = glGetUniformLocation(thickProgram_, "uViewport");
   thickWidth_ = glGetUniformLocation(thickProgram_, "uWidth");
-  litViewProj_ = glGetUniformLocation(litProgram_, "uViewProj");
-  litView_ = glGetUniformLocation(litProgram_, "uView");
-  litStripe_ = glGetUniformLocation(litProgram_, "uStripeWidth");
-  litOpaquePass_ = glGetUniformLocation(litProgram_, "uOpaquePass");
   flatViewProj_ = glGetUniformLocation(flatProgram_, "uViewProj");
   flatPointSize_ = glGetUniformLocation(flatProgram_, "uPointSize");
   flatRound_ = glGetUniformLocation(flatProgram_, "uRound");
   flatAlphaScale_ = glGetUniformLocation(flatProgram_, "uAlphaScale");
 
   return true;
+}
+
+bool Renderer::initLit(LitProgram& lit, bool surface) {
+  lit.id = link(kLitVertex, kLitFragment, error_, surface ? "#define SURFACE\n" : "");
+  if (!lit.id) return false;
+  lit.viewProj = glGetUniformLocation(lit.id, "uViewProj");
+  lit.view = glGetUniformLocation(lit.id, "uView");
+  lit.stripe = glGetUniformLocation(lit.id, "uStripeWidth");
+  lit.opaquePass = glGetUniformLocation(lit.id, "uOpaquePass");
+  if (surface) {
+    lit.firstSlot = glGetUniformLocation(lit.id, "uFirstSlot");
+    lit.cornerShift = glGetUniformLocation(lit.id, "uCornerShift");
+    lit.rowShift = glGetUniformLocation(lit.id, "uRowShift");
+    glUseProgram(lit.id);
+    glUniform1i(glGetUniformLocation(lit.id, "uSlotColors"), MeshBuffers::kSlotColorUnit);
+    glUniform1i(glGetUniformLocation(lit.id, "uSlotTint"), MeshBuffers::kSlotTintUnit);
+    glUseProgram(0);
+  }
+  return true;
+}
+
+const Renderer::LitProgram& Renderer::useLit(const MeshBuffers& mesh, const glm::mat4& viewProj, const glm::mat4& view,
+                                             float pixelScale, bool opaquePass) {
+  const LitProgram& lit = mesh.holdsSurface() ? litSurface_ : lit_;
+  glUseProgram(lit.id);
+  glUniformMatrix4fv(lit.viewProj, 1, GL_FALSE, glm::value_ptr(viewProj));
+  glUniformMatrix4fv(lit.view, 1, GL_FALSE, glm::value_ptr(view));
+  glUniform1f(lit.stripe, 10.0f * pixelScale);
+  glUniform1i(lit.opaquePass, opaquePass ? 1 : 0);
+  if (mesh.holdsSurface()) {
+    glUniform1i(lit.cornerShift, mesh.slotCornerShift());
+    glUniform1i(lit.rowShift, mesh.slotRowShift());
+    glUniform1i(lit.firstSlot, 0);  // the translucent pass draws from vertex 0
+    mesh.bindSlotTextures();
+  }
+  return lit;
 }
 
 void Renderer::beginView(int x, int y, int width, int height, const glm::vec4& clear) {
@@ -456,12 +506,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glDisable(GL_BLEND);
     glEnable(GL_POLYGON_OFFSET_FILL);  // faces a little behind, so their edges stay on top
     glPolygonOffset(1.0f, 1.0f);
-    glUseProgram(litProgram_);
-    glUniformMatrix4fv(litViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
-    glUniformMatrix4fv(litView_, 1, GL_FALSE, glm::value_ptr(view));
-    glUniform1f(litStripe_, 10.0f * pixelScale);
-    glUniform1i(litOpaquePass_, 1);
-    mesh->drawTriangles();
+    mesh->drawTriangles(useLit(*mesh, viewProj, view, pixelScale, true).firstSlot);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glEnable(GL_BLEND);
   }
@@ -515,11 +560,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
     glDepthMask(GL_FALSE);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
-    glUseProgram(litProgram_);
-    glUniformMatrix4fv(litViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
-    glUniformMatrix4fv(litView_, 1, GL_FALSE, glm::value_ptr(view));
-    glUniform1f(litStripe_, 10.0f * pixelScale);
-    glUniform1i(litOpaquePass_, 0);
+    useLit(*mesh, viewProj, view, pixelScale, false);
     glBindVertexArray(mesh->transparentVao_);
     glDrawElements(GL_TRIANGLES, GLsizei(mesh->order_.size()), GL_UNSIGNED_INT, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);

@@ -127,9 +127,21 @@ class Renderer {
   void updateGrid(const Camera& camera);
   void drawMirrorPlanes(const std::vector<MirrorPlane>& planes, const glm::mat4& viewProj, const glm::vec2& viewport,
                         float pixelScale);
-  unsigned litProgram_ = 0, flatProgram_ = 0, thickProgram_ = 0;
+  // The lit faces' program, in two variants: a PolyMesh's colour and tint per vertex, the live
+  // surface's from its slot textures.
+  struct LitProgram {
+    unsigned id = 0;
+    int viewProj = -1, view = -1, stripe = -1, opaquePass = -1;
+    int firstSlot = -1, cornerShift = -1, rowShift = -1;  // the surface variant's
+  };
+  bool initLit(LitProgram& lit, bool surface);
+  // Binds the program for `mesh`'s variant with the frame's uniforms.
+  const LitProgram& useLit(const MeshBuffers& mesh, const glm::mat4& viewProj, const glm::mat4& view, float pixelScale,
+                           bool opaquePass);
+  LitProgram lit_, litSurface_;
+  unsigned flatProgram_ = 0, thickProgram_ = 0;
   int thickViewProj_ = -1, thickViewport_ = -1, thickWidth_ = -1;
-  int litViewProj_ = -1, litView_ = -1, litStripe_ = -1, litOpaquePass_ = -1, flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1, flatAlphaScale_ = -1;
+  int flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1, flatAlphaScale_ = -1;
   ColorBatch grid_, axes_, box_, mirrorFill_;
   ThickLines mirrorOutline_;
   std::vector<MirrorPlane> mirrorDrawn_;  // what mirrorFill_ and mirrorOutline_ hold

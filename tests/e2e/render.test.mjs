@@ -100,7 +100,10 @@ test('the view draws each face where it is in its colour, the selection red and 
   }
 });
 
-test('a floor of 1,600 cubes at level 2 is drawn whole in its colour: every chunk of slots in its place, and a cube added past them', async () => {
+// The live surface's colours and selection are a texel per shell slot, read by the vertex's
+// place in its chunk: a band of another colour and a selection, far from the first slots, show
+// that each chunk reads its own slots' texels, on every row of the textures.
+test('a floor of 1,600 cubes at level 2 is drawn whole in its colours: every chunk of slots in its place, and a cube added past them', async () => {
   const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
   try {
     await run(page, { op: 'new' });
@@ -108,6 +111,10 @@ test('a floor of 1,600 cubes at level 2 is drawn whole in its colour: every chun
     await run(page, { op: 'setSelectMode', mode: 'body' });
     await run(page, { op: 'selectAll' });
     await run(page, { op: 'setFaces', color: [0.15, 0.75, 0.2, 1] });
+    const band = [];
+    for (let x = 30; x < 34; ++x) for (let z = 0; z < 40; ++z) band.push([x, 0, z]);
+    await run(page, { op: 'select', cubes: band });
+    await run(page, { op: 'setFaces', color: [0.1, 0.2, 0.9, 1] });
     await run(page, { op: 'selectNone' });
     await menu(page, 'menu.View', 'view.subdiv_edges');
     await menu(page, 'menu.View', 'view.cube_edges');
@@ -119,7 +126,14 @@ test('a floor of 1,600 cubes at level 2 is drawn whole in its colour: every chun
     await screenshot(page, 'render-floor');
     for (const x of [2.5, 20.5, 37.5])
       for (const z of [2.5, 20.5, 37.5]) assertHue(await colourAt(page, [x, 1, z]), 'green', `the floor at ${x}, ${z}`);
+    for (const z of [2.5, 20.5, 37.5]) assertHue(await colourAt(page, [32, 1, z]), 'blue', `the blue band at z ${z}`);
     assertBackground(await colourAt(page, [20, 6, -6]), 'the air beyond the floor');
+    // Selected: red on those cubes only.
+    await run(page, { op: 'select', cubes: [[37, 0, 37], [37, 0, 2]] });
+    await drawn(page);
+    for (const z of [2.5, 37.5]) assertHue(await colourAt(page, [37.5, 1, z]), 'red', `the selected cube at z ${z}`);
+    assertHue(await colourAt(page, [35.5, 1, 37.5]), 'green', 'the cube beside the selected one');
+    await run(page, { op: 'selectNone' });
 
     // The GPU holds the slots up to the last live one: a cube added on the floor takes slots past
     // them (the layout's spare ones), so the buffers grow, copying what they held, and the new
