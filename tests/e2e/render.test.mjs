@@ -153,6 +153,40 @@ test('a floor of 1,600 cubes at level 2 is drawn whole in its colours: every chu
   }
 });
 
+// Merging cubes into one entity after the surface is drawn: an edit that turns 24 slots into one
+// 24 cubes long, whose texels and vertices are rewritten in place; then a paint of it.
+test('an entity merged while the surface is shown is drawn to its ends', async () => {
+  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  try {
+    await run(page, { op: 'new' });
+    await run(page, { op: 'setSubdivLevel', level: 1 });
+    await run(page, { op: 'addCube', x: 0, y: 0, z: 0, nx: 24, ny: 1, nz: 1 });
+    await run(page, { op: 'setSelectMode', mode: 'body' });
+    await run(page, { op: 'selectAll' });
+    await run(page, { op: 'setFaces', color: [0.9, 0.12, 0.1, 1] });
+    await run(page, { op: 'selectNone' });
+    await page.mouse.move(640, 400);
+    await press(page, 'f');
+    await drawn(page);
+    for (const p of [entityLeft, entityRight]) assertHue(await colourAt(page, p), 'red', `the row of cubes at x ${p[0]}`);
+    await run(page, { op: 'selectAll' });
+    assert.equal((await run(page, { op: 'mergeCubes' })).ok, true);
+    await run(page, { op: 'selectNone' });
+    await drawn(page);
+    await screenshot(page, 'render-merged');
+    for (const p of [entityLeft, entityRight]) assertHue(await colourAt(page, p), 'red', `the merged entity at x ${p[0]}`);
+    assertBackground(await colourAt(page, air), 'the air above the entity');
+    // A paint changes a colour and nothing else (no selection, so no tint to rewrite): the
+    // slot's new texel goes up with its vertices.
+    assert.equal((await run(page, { op: 'paint', color: [0.1, 0.2, 0.9, 1], faces: [[20, 0, 0, 'top']] })).ok, true);
+    await drawn(page);
+    for (const p of [entityLeft, entityRight]) assertHue(await colourAt(page, p), 'blue', `the painted entity at x ${p[0]}`);
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
+
 // WebGL answers most state queries from its own copy, but the blend state and the scissor box
 // take a round trip to the GPU process, which answers once all queued work is done: read in
 // every frame (ImGui's backend saves them to restore after drawing), they cost 1.3-7 ms a frame
