@@ -1,8 +1,10 @@
-# bl_view: camera, CPU picking and the transform gizmo's maths — pure geometry, no GL (the unit tests link it).
+# bl_view: camera, CPU picking, the transform gizmo's maths and the live surface's GPU vertex
+# pattern — pure geometry, no GL (the unit tests link it).
 add_library(bl_view STATIC
   camera.cpp
   gizmo.cpp
   picking.cpp
+  slot_grid.cpp
 )
 target_include_directories(bl_view PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bl_view PUBLIC bl_core)

@@ -18,13 +18,6 @@ namespace {
 using MeshVertex = MeshBuffers::Vertex;
 using SurfaceVertex = MeshBuffers::SurfaceVertex;
 
-// Rounded with nearbyint (one wasm instruction, f32.nearest): lround is a libc call there, three
-// per corner of every upload.
-uint32_t packNormal(const glm::vec3& n) {
-  auto q = [](float v) { return uint32_t(int32_t(std::nearbyint(std::clamp(v, -1.0f, 1.0f) * 511.0f))) & 0x3FFu; };
-  return q(n.x) | (q(n.y) << 10) | (q(n.z) << 20);
-}
-
 uint8_t channelByte(float v) { return uint8_t(std::nearbyint(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
 
 void setColor(uint8_t* rgba, const Rgba& c) {
@@ -329,7 +322,6 @@ size_t MeshBuffers::uploadSurface(const LiveSurface& s, const LiveSurface::Chang
     return bytes;
   }
   continueSurface(s, std::numeric_limits<double>::infinity());  // a whole upload under way ends first
-  const uint32_t per = s.facesPerBaseSlot();
   size_t bytes = 0;
   const size_t translucentBefore = translucentSlots_;
   bool translucentTouched = false;
@@ -337,7 +329,7 @@ size_t MeshBuffers::uploadSurface(const LiveSurface& s, const LiveSurface::Chang
   if (!changes.slots.empty()) growGpuSlots(changes.slots.back() + 1);
   forEachRun(changes.slots, 8, [&](uint32_t first, uint32_t count) {
     writeSurfaceSlots(s, first, count);
-    bytes += size_t(count) * per * 4 * sizeof(SurfaceVertex);
+    bytes += size_t(count) * grid_.vertices() * sizeof(SurfaceVertex);
   });
   bytes += flushSlotTextures();
   for (uint32_t slot : changes.slots) translucentTouched |= slotTranslucent_[slot] != 0;
@@ -366,12 +358,12 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   uint32_t used = uint32_t(slots);
   while (used > 0 && !s.baseAlive(used - 1)) --used;
   gpuSlots_ = used;
-  vertexCount_ = 4 * size_t(used) * per;
+  grid_ = SlotGrid(s);
+  vertexCount_ = size_t(used) * grid_.vertices();
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   allocateZeroed(GL_ARRAY_BUFFER, vertexCount_ * sizeof(SurfaceVertex));  // dead slots draw nothing
   // The slot textures cover the whole layout (a few bytes a slot): rows of 2048 texels, wider
   // only if the rows would not fit (WebGL2 promises 2048 at least).
-  slotCornerShift_ = 2 + 2 * s.level();
   slotRowShift_ = 11;
   auto rowsFor = [&](int shift) { return int(std::max<size_t>(1, (slots + (size_t(1) << shift) - 1) >> shift)); };
   while (rowsFor(slotRowShift_) > maxTextureSize_ && (1 << slotRowShift_) < maxTextureSize_) ++slotRowShift_;
@@ -385,21 +377,20 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   // the layout is the same in every slot, so they serve every chunk.
   const uint32_t chunkSlots = std::max<uint32_t>(1, kChunkFaces / per), chunkFaces = chunkSlots * per;
   std::vector<uint16_t> triangles(6 * size_t(chunkFaces)), cube, subdiv;
-  // What each corner's edge is, by its place in the slot (the same in every slot).
-  slotCornerEdge_.resize(4 * size_t(per));
-  for (uint32_t c = 0; c < 4 * per; ++c)
-    slotCornerEdge_[c] = s.cornerOnBaseEdge(c) ? kCubeEdge : c < s.innerTwin(c) ? kInnerEdge : kInnerEdgeOfTwin;
+  auto vertexOf = [&](uint32_t chunkCorner) {  // the vertex of a chunk's corner, from the chunk's first
+    return uint16_t(chunkCorner / (4 * per) * grid_.vertices() + grid_.cornerVertex[chunkCorner % (4 * per)]);
+  };
   for (uint32_t f = 0; f < chunkFaces; ++f) {
     const uint32_t c0 = 4 * f;
     const uint32_t quad[6] = {c0, c0 + 1, c0 + 2, c0, c0 + 2, c0 + 3};
-    std::copy(quad, quad + 6, &triangles[6 * size_t(f)]);
+    for (int i = 0; i < 6; ++i) triangles[6 * size_t(f) + i] = vertexOf(quad[i]);
     for (uint32_t i = 0; i < 4; ++i) {
       const uint32_t c = c0 + i, other = c0 + ((i + 1) & 3);
-      const uint8_t kind = slotCornerEdge_[c % (4 * per)];
-      if (kind == kCubeEdge)
-        cube.insert(cube.end(), {uint16_t(c), uint16_t(other)});
-      else if (kind == kInnerEdge)
-        subdiv.insert(subdiv.end(), {uint16_t(c), uint16_t(other)});
+      const uint8_t kind = grid_.cornerEdge[c % (4 * per)];
+      if (kind == SlotGrid::kCubeEdge)
+        cube.insert(cube.end(), {vertexOf(c), vertexOf(other)});
+      else if (kind == SlotGrid::kInnerEdge)
+        subdiv.insert(subdiv.end(), {vertexOf(c), vertexOf(other)});
     }
   }
   bufferData(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_, triangles, GL_STATIC_DRAW);
@@ -426,24 +417,24 @@ void MeshBuffers::addSurfaceRanges() {
   const uint32_t per = surfacePer_, chunkSlots = std::max<uint32_t>(1, kChunkFaces / per);
   for (uint32_t first = 0; first < gpuSlots_; first += chunkSlots) {
     const uint32_t n = std::min<uint32_t>(chunkSlots, gpuSlots_ - first);
-    addRange(4 * first * per, 6 * n * per, 2 * cubeLinesPerSlot_ * n, 2 * subdivLinesPerSlot_ * n, first);
+    addRange(first * grid_.vertices(), 6 * n * per, 2 * cubeLinesPerSlot_ * n, 2 * subdivLinesPerSlot_ * n, first);
   }
 }
 
 void MeshBuffers::growGpuSlots(uint32_t needed) {
   if (needed <= gpuSlots_) return;
   // Straight to the whole layout: at most one copy per layout. The copy stays on the GPU.
-  const size_t oldCorners = 4 * size_t(gpuSlots_) * surfacePer_;
+  const size_t oldVertices = size_t(gpuSlots_) * grid_.vertices();
   const bool whole = surfaceNext_ >= gpuSlots_;  // no upload under way: the new slots are dead, zero
   gpuSlots_ = uint32_t(surfaceSlots_);
   if (whole) surfaceNext_ = gpuSlots_;
-  vertexCount_ = 4 * size_t(gpuSlots_) * surfacePer_;
+  vertexCount_ = size_t(gpuSlots_) * grid_.vertices();
   unsigned grown = 0;
   glGenBuffers(1, &grown);
   glBindBuffer(GL_ARRAY_BUFFER, grown);
   allocateZeroed(GL_ARRAY_BUFFER, vertexCount_ * sizeof(SurfaceVertex));
   glBindBuffer(GL_COPY_READ_BUFFER, vbo_);
-  glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_ARRAY_BUFFER, 0, 0, GLsizeiptr(oldCorners * sizeof(SurfaceVertex)));
+  glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_ARRAY_BUFFER, 0, 0, GLsizeiptr(oldVertices * sizeof(SurfaceVertex)));
   glBindBuffer(GL_COPY_READ_BUFFER, 0);
   glDeleteBuffers(1, &vbo_);
   vbo_ = grown;
@@ -488,9 +479,10 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
   const uint32_t per = surfacePer_;
   // The staging arrays are kept between calls: allocating and zeroing them per piece cost a
   // tenth of a big upload. Every element of the range is written below.
-  const size_t corners = 4 * size_t(count) * per;
-  if (stagingVertices_.size() < corners) stagingVertices_.resize(corners);
+  const size_t corners = 4 * size_t(count) * per, slotVertices = grid_.vertices();
+  if (stagingVertices_.size() < count * slotVertices) stagingVertices_.resize(count * slotVertices);
   if (stagingNormals_.size() < corners) stagingNormals_.resize(corners);
+  stagingPacked_.resize(slotVertices);
   SurfaceVertex* vertices = stagingVertices_.data();
   glm::vec3* normals = stagingNormals_.data();
   s.cornerNormals(4 * first * per, uint32_t(corners), normals);
@@ -505,25 +497,24 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
       std::fill_n(color, 4, uint8_t(0));
     slotRowsDirty_[slot >> slotRowShift_] |= kColorRow;
     const bool translucent = alive && color[3] < 255;
+    SurfaceVertex* out = vertices + size_t(slot - first) * slotVertices;
     if (!alive) {
-      std::fill(vertices + 4 * size_t(slot - first) * per, vertices + 4 * size_t(slot + 1 - first) * per, v);
+      std::fill(out, out + slotVertices, v);
     } else {
       const uint32_t c0 = 4 * slot * per;
-      SurfaceVertex* out = vertices + (c0 - 4 * size_t(first) * per);
       const glm::vec3* normal = normals + (c0 - 4 * size_t(first) * per);
-      for (uint32_t i = 0; i < 4 * per; ++i) {
-        v.pos = glm::vec3(s.cornerPosition(c0 + i));
-        v.normal = packNormal(normal[i]);
-        out[i] = v;
-      }
+      for (uint32_t k = 0; k < slotVertices; ++k) out[k].pos = glm::vec3(s.cornerPosition(c0 + grid_.vertexCorner[k]));
+      grid_.vertexNormals(normal, s.faceData(c0 / 4).smooth, stagingPacked_.data());
+      for (uint32_t k = 0; k < slotVertices; ++k) out[k].normal = stagingPacked_[k];
       // Edge lengths (for fading dense edges, in floats: they only set how much edges fade), each
       // edge once: from its lower corner. An inner edge's two corners are both in the slot; a cube
       // edge's other one is in the next slot.
       for (uint32_t i = 0; i < 4 * per; ++i) {
-        const uint8_t kind = slotCornerEdge_[i];
-        if (kind == kInnerEdgeOfTwin || (kind == kCubeEdge && c0 + i > s.twin(c0 + i))) continue;
-        const float length = glm::length(out[(i & ~3u) | ((i + 1) & 3u)].pos - out[i].pos);
-        if (kind == kCubeEdge) {
+        const uint8_t kind = grid_.cornerEdge[i];
+        if (kind == SlotGrid::kInnerEdgeOfTwin || (kind == SlotGrid::kCubeEdge && c0 + i > s.twin(c0 + i))) continue;
+        const float length =
+            glm::length(out[grid_.cornerVertex[(i & ~3u) | ((i + 1) & 3u)]].pos - out[grid_.cornerVertex[i]].pos);
+        if (kind == SlotGrid::kCubeEdge) {
           edges.cubeLength += length;
           ++edges.cubeCount;
         } else {
@@ -544,7 +535,7 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
     translucentSlots_ = translucentSlots_ + translucent - slotTranslucent_[slot];
     slotTranslucent_[slot] = translucent;
   }
-  bufferSubData(GL_ARRAY_BUFFER, vbo_, 4 * size_t(first) * per, vertices, corners);
+  bufferSubData(GL_ARRAY_BUFFER, vbo_, size_t(first) * slotVertices, vertices, size_t(count) * slotVertices);
 }
 
 void MeshBuffers::collectSurfaceTransparent(const LiveSurface& s) {
@@ -560,7 +551,8 @@ void MeshBuffers::collectSurfaceTransparent(const LiveSurface& s) {
       const uint32_t c = 4 * f;
       const uint32_t tris[2][3] = {{c, c + 1, c + 2}, {c, c + 2, c + 3}};
       for (const auto& t : tris) {
-        transparentTris_.insert(transparentTris_.end(), t, t + 3);
+        for (uint32_t corner : t)
+          transparentTris_.push_back(slot * grid_.vertices() + grid_.cornerVertex[corner - 4 * slot * per]);
         transparentCentroids_.push_back(
             glm::vec3((s.cornerPosition(t[0]) + s.cornerPosition(t[1]) + s.cornerPosition(t[2])) / 3.0));
       }

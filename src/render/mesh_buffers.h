@@ -1,10 +1,11 @@
-// The GPU copy of the drawn mesh: a vertex per face corner (position, shading normal), triangles
-// and edges as index lists into those vertices.
-//  - The live surface (modelling) keeps its slot layout on the GPU: corner c is vertex c, so an
-//    edit rewrites only the byte ranges of the shell slots it changed (glBufferSubData). Colour
-//    and selection tint are the same on all of a slot's corners: they are a texel per slot in two
-//    small textures, which the lit shader reads by gl_VertexID (a quarter fewer vertex bytes to
-//    fill and send than a colour and tint per corner; the tint changes alone).
+// The GPU copy of the drawn mesh: vertices (position, shading normal), triangles and edges as
+// index lists into those vertices.
+//  - The live surface (modelling) keeps its slot layout on the GPU: slot s owns the vertices
+//    [s V, (s+1) V), the V = (2^level + 1)^2 points of its grid (slot_grid.h: the corners at a
+//    point share its vertex and normal), so an edit rewrites only the byte ranges of the shell
+//    slots it changed (glBufferSubData). Colour and selection tint are the same on all of a
+//    slot's corners: they are a texel per slot in two small textures, which the lit shader
+//    reads by gl_VertexID (the tint changes alone).
 //  - The post-processing mesh (any polygons) is uploaded whole, with a colour per vertex and the
 //    tint per vertex in a buffer of its own.
 // Opaque faces are drawn from the triangle list (the opaque pass drops translucent fragments);
@@ -21,6 +22,7 @@
 
 #include "core/mesh/poly_mesh.h"
 #include "core/subdiv/live_surface.h"
+#include "render/slot_grid.h"
 
 namespace bl::render {
 
@@ -68,11 +70,11 @@ class MeshBuffers {
   static constexpr int kSlotColorUnit = 1, kSlotTintUnit = 2;
   void bindSlotTextures() const;
   int slotRowShift() const { return slotRowShift_; }
-  int slotCornerShift() const { return slotCornerShift_; }  // corners per slot: 4 * 4^level
+  int slotVertices() const { return int(grid_.vertices()); }  // per slot: (2^level + 1)^2
 
   // Draw calls with the current program (vertex layout: 0 position, 1 normal; a PolyMesh also
   // 2 colour, 3 tint). The live surface's lit program reads colour and tint from the slot
-  // textures (bindSlotTextures) at slot uFirstSlot + gl_VertexID >> slotCornerShift(), whose
+  // textures (bindSlotTextures) at slot uFirstSlot + gl_VertexID / slotVertices(), whose
   // location drawTriangles() is given to set per chunk.
   void drawTriangles(int firstSlotUniform) const;
   void drawCubeEdges() const;    // position only
@@ -148,15 +150,12 @@ class MeshBuffers {
   std::vector<uint8_t> slotTints_;   // 255: selected
   std::vector<uint8_t> slotRowsDirty_;
   enum : uint8_t { kColorRow = 1, kTintRow = 2 };
-  int slotRowShift_ = 11, slotCornerShift_ = 2;
+  int slotRowShift_ = 11;
   int maxTextureSize_ = 0;
   std::vector<SurfaceVertex> stagingVertices_;  // a piece of the surface on its way to the GPU
-  std::vector<glm::vec3> stagingNormals_;
-  // Per corner of a slot (by its place, the same in every slot): whether its edge is a cube edge
-  // (the other corner in the neighbouring slot) or inside the slot, counted at this corner or
-  // at its twin's.
-  enum : uint8_t { kCubeEdge, kInnerEdge, kInnerEdgeOfTwin };
-  std::vector<uint8_t> slotCornerEdge_;
+  std::vector<glm::vec3> stagingNormals_;  // per corner
+  std::vector<uint32_t> stagingPacked_;    // a slot's vertex normals
+  SlotGrid grid_;  // which vertex of its slot each corner uses, which edges it draws
   size_t translucentSlots_ = 0;
   uint32_t cubeLinesPerSlot_ = 0, subdivLinesPerSlot_ = 0;
 };

@@ -21,14 +21,14 @@ const char* glslHeader() {
 namespace {
 
 // SURFACE (the live surface): colour and selection per shell slot from two textures, a texel
-// per slot; vertex gl_VertexID of a chunk is a corner of slot uFirstSlot + (gl_VertexID >>
-// uCornerShift). Otherwise (a PolyMesh) they are vertex attributes.
+// per slot; vertex gl_VertexID of a chunk is a point of slot uFirstSlot + gl_VertexID /
+// uSlotVertices. Otherwise (a PolyMesh) they are vertex attributes.
 const char* kLitVertex = R"(
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
 #ifdef SURFACE
 uniform int uFirstSlot;
-uniform int uCornerShift;
+uniform int uSlotVertices;
 uniform int uRowShift;
 uniform sampler2D uSlotColors;
 uniform sampler2D uSlotTint;
@@ -39,12 +39,14 @@ layout(location = 3) in float aSelected;  // from its own buffer: the selection 
 uniform mat4 uViewProj;
 uniform mat4 uView;
 out vec3 vNormal;
+out vec3 vViewPos;
 out vec4 vColor;
 out float vSelected;
 void main() {
   vNormal = mat3(uView) * aNormal;
+  vViewPos = (uView * vec4(aPos, 1.0)).xyz;
 #ifdef SURFACE
-  int slot = uFirstSlot + (gl_VertexID >> uCornerShift);
+  int slot = uFirstSlot + gl_VertexID / uSlotVertices;
   ivec2 texel = ivec2(slot & ((1 << uRowShift) - 1), slot >> uRowShift);
   vColor = texelFetch(uSlotColors, texel, 0);
   vSelected = texelFetch(uSlotTint, texel, 0).r;
@@ -57,8 +59,10 @@ void main() {
 )";
 
 // A headlight from the upper left of the eye, two-sided so the inside of a transparent model reads.
+// A zero normal (a faceted slot of the live surface) means the triangle's own, which faces the eye.
 const char* kLitFragment = R"(
 in vec3 vNormal;
+in vec3 vViewPos;
 in vec4 vColor;
 in float vSelected;
 uniform float uStripeWidth;
@@ -67,8 +71,11 @@ out vec4 fragColor;
 void main() {
   if (uOpaquePass != 0 && vColor.a < 0.998) discard;  // below 255/255, with room for interpolation
   float len = length(vNormal);
-  vec3 n = len > 1e-6 ? vNormal / len : vec3(0.0, 0.0, 1.0);
-  if (!gl_FrontFacing) n = -n;
+  vec3 n;
+  if (len > 1e-6)
+    n = gl_FrontFacing ? vNormal / len : -vNormal / len;
+  else
+    n = normalize(cross(dFdx(vViewPos), dFdy(vViewPos)));
   float diffuse = max(dot(n, normalize(vec3(-0.35, 0.55, 1.0))), 0.0);
   float rim = max(dot(n, vec3(0.0, 0.0, 1.0)), 0.0);
   vec3 base = vColor.rgb;
@@ -318,7 +325,7 @@ bool Renderer::initLit(LitProgram& lit, bool surface) {
   lit.opaquePass = glGetUniformLocation(lit.id, "uOpaquePass");
   if (surface) {
     lit.firstSlot = glGetUniformLocation(lit.id, "uFirstSlot");
-    lit.cornerShift = glGetUniformLocation(lit.id, "uCornerShift");
+    lit.slotVertices = glGetUniformLocation(lit.id, "uSlotVertices");
     lit.rowShift = glGetUniformLocation(lit.id, "uRowShift");
     glUseProgram(lit.id);
     glUniform1i(glGetUniformLocation(lit.id, "uSlotColors"), MeshBuffers::kSlotColorUnit);
@@ -337,7 +344,7 @@ const Renderer::LitProgram& Renderer::useLit(const MeshBuffers& mesh, const glm:
   glUniform1f(lit.stripe, 10.0f * pixelScale);
   glUniform1i(lit.opaquePass, opaquePass ? 1 : 0);
   if (mesh.holdsSurface()) {
-    glUniform1i(lit.cornerShift, mesh.slotCornerShift());
+    glUniform1i(lit.slotVertices, mesh.slotVertices());
     glUniform1i(lit.rowShift, mesh.slotRowShift());
     glUniform1i(lit.firstSlot, 0);  // the translucent pass draws from vertex 0
     mesh.bindSlotTextures();

@@ -5,7 +5,7 @@
 // GPU buffers grow. And frames read no GL state that WebGL fetches from the GPU process.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { openEditor, menu, press, nextFrames, project, meanColour, screenshot } from './helpers.mjs';
+import { openEditor, menu, press, nextFrames, project, meanColour, screenshot, decodePng } from './helpers.mjs';
 
 const run = (page, cmd) => page.evaluate((c) => window.bricklayer.run(c), cmd);
 
@@ -181,6 +181,45 @@ test('an entity merged while the surface is shown is drawn to its ends', async (
     assert.equal((await run(page, { op: 'paint', color: [0.1, 0.2, 0.9, 1], faces: [[20, 0, 0, 'top']] })).ok, true);
     await drawn(page);
     for (const p of [entityLeft, entityRight]) assertHue(await colourAt(page, p), 'blue', `the painted entity at x ${p[0]}`);
+    assert.deepEqual(errors, [], 'no console errors');
+  } finally {
+    await browser.close();
+  }
+});
+
+// The live surface shares a vertex among the corners at a point of a slot's grid; a slot whose
+// corners disagree across a crease inside it (an octahedron's edges) has zero normals, and the
+// fragment shader lights each triangle by its own. Post-processing draws the same surface with a
+// normal per corner: the two must look the same.
+test('an octahedron, creased inside its faces, is drawn at level 2 as post-processing draws it', async () => {
+  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  try {
+    await run(page, { op: 'new' });
+    await run(page, { op: 'addCube', x: 0, y: 0, z: 0, nx: 4, ny: 4, nz: 4, preset: 'octahedron', color: [0.85, 0.65, 0.35, 1] });
+    await run(page, { op: 'setSelectMode', mode: 'body' });
+    await run(page, { op: 'selectAll' });
+    assert.equal((await run(page, { op: 'mergeCubes' })).ok, true);
+    await run(page, { op: 'selectNone' });
+    await run(page, { op: 'setSubdivLevel', level: 2 });
+    await page.mouse.move(640, 400);
+    await press(page, 'f');
+    await drawn(page);
+    const view = (await page.evaluate(() => window.bricklayer._debug())).viewport;
+    const grab = async () => decodePng(await page.screenshot({ clip: { x: view.x, y: view.y, width: view.w, height: view.h } }));
+    const modelling = await grab();
+    await screenshot(page, 'render-octahedron');
+    assert.equal((await run(page, { op: 'enterPostProcessing' })).ok, true);
+    await run(page, { op: 'setSelectMode', mode: 'none' });
+    await drawn(page);
+    const post = await grab();
+    let model = 0, apart = 0;
+    for (let i = 0; i < modelling.data.length; i += 4) {
+      const [r, g, b] = [0, 1, 2].map((k) => post.data[i + k]);
+      if (r > g + 40 && g > b + 20) ++model;  // the orange surface
+      if (Math.max(...[0, 1, 2].map((k) => Math.abs(modelling.data[i + k] - post.data[i + k]))) > 25) ++apart;
+    }
+    assert.ok(model > 20000, `the octahedron fills the view (${model} orange pixels)`);
+    assert.ok(apart < model / 100, `${apart} of ${model} pixels of the surface differ from post-processing's`);
     assert.deepEqual(errors, [], 'no console errors');
   } finally {
     await browser.close();
