@@ -436,6 +436,18 @@
     });
   }
 
+  // ---- an idle editor's main loop sleeps (no tick per animation frame: src/app/web/js_api.h).
+  // Whatever SDL listens to wakes it; SDL then finds the event in its queue. Capture listeners on
+  // the window see every event before SDL's own handlers take it.
+  const wakeMainLoop = function () { if (Module._bl_wake) Module._bl_wake(); };
+  ['keydown', 'keyup', 'keypress', 'mousedown', 'mouseup', 'mousemove', 'wheel', 'touchstart', 'touchmove', 'touchend',
+    'touchcancel', 'pointerdown', 'pointermove', 'pointerup', 'pointercancel', 'focus', 'blur', 'resize', 'paste',
+    'dragenter', 'dragover', 'drop'].forEach(function (type) {
+    window.addEventListener(type, wakeMainLoop, { capture: true, passive: true });
+  });
+  document.addEventListener('visibilitychange', wakeMainLoop);
+  if (window.ResizeObserver && Module.canvas) new ResizeObserver(wakeMainLoop).observe(Module.canvas);
+
   // ---- the editor's Ctrl shortcuts are not the browser's (Ctrl+S would save the page, Ctrl+O open
   // a file, Ctrl+A select the page text). SDL still sees the key: only the default is prevented.
   // Ctrl+C/V/X (clipboard) and keys typed into the host page's own fields are left alone.

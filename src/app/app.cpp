@@ -359,7 +359,9 @@ bool App::frame() {
   }
   if (int32_t(now - busyUntilMs_) > 0 && settleFramesLeft_ <= 0) {
     ++idleTicks_;
-#ifndef __EMSCRIPTEN__
+#ifdef __EMSCRIPTEN__
+    app::sleepMainLoop();  // no more ticks until input or a call wakes it (js_api.h)
+#else
     SDL_WaitEventTimeout(nullptr, 50);  // natively nothing paces the loop without a buffer swap
 #endif
     return !quit_;
@@ -459,10 +461,11 @@ void setSurfaceBuildStepCapForTests(double ms) {
 void editFieldFromPage(const std::string& id, const std::string& text, bool done) {
   if (!theApp()) return;
   theApp()->ui().editField(id, text, done);
-  // The loop may be idle: an event wakes it to draw the field with its new text.
+  // The loop may be idle: an event makes it draw the field with its new text.
   SDL_Event wake{};
   wake.type = SDL_USEREVENT;
   SDL_PushEvent(&wake);
+  app::wakeMainLoop();
 }
 void setControlSize(int kind) {
   using C = EditorUi::ControlSize;

@@ -146,7 +146,9 @@ test('an idle editor draws no frames; input and changes from the JS API draw aga
     await page.waitForTimeout(1000);
     const b = await frameNow();
     assert.equal(b.frame, a.frame, 'no frame drawn while idle');
-    assert.ok(b.idleTicks > a.idleTicks, 'the main loop still ticks, drawing nothing');
+    // Not even a tick per animation frame: the loop sleeps until something wakes it (reading
+    // the debug state does not).
+    assert.equal(b.idleTicks, a.idleTicks, 'the main loop sleeps while idle');
     await page.mouse.move(300, 300);
     await page.waitForTimeout(300);
     const c = await frameNow();
@@ -165,6 +167,12 @@ test('an idle editor draws no frames; input and changes from the JS API draw aga
     await page.waitForTimeout(1000);
     const g = await frameNow();
     assert.equal(g.frame, f.frame, 'no frame drawn while idle in post-processing');
+    assert.equal(g.idleTicks, f.idleTicks, 'the main loop sleeps in post-processing too');
+    // A key press on the sleeping editor is seen: the Select mode shortcut (3: Face) takes effect.
+    await page.keyboard.press('3');
+    await page.waitForTimeout(300);
+    const h = await frameNow();
+    assert.ok(h.frame > g.frame, 'a key press wakes the loop and draws');
     assert.deepEqual(errors, []);
   } finally {
     await browser.close();

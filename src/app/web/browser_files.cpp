@@ -118,6 +118,7 @@ void storeSetting(const std::string& key, const std::string& value) {
 
 // The file in bl_file_buffer's buffer, from the picker (fromPicker=1) or dropped (0).
 extern "C" EMSCRIPTEN_KEEPALIVE void bl_file_picked(const char* fileName, int fromPicker) {
+  bl::app::wakeMainLoop();
   std::vector<uint8_t> data = bl::app::takeFileBuffer();
   std::string name = fileName ? fileName : "";
   if (g_pendingPicker) {
@@ -131,8 +132,10 @@ extern "C" EMSCRIPTEN_KEEPALIVE void bl_file_picked(const char* fileName, int fr
 
 // The export worker's reports (web/bricklayer-api.js): a stage and how far it is, then the end.
 extern "C" EMSCRIPTEN_KEEPALIVE void bl_background_export_progress(const char* stage, double fraction) {
+  bl::app::wakeMainLoop();
   if (g_exportProgress) g_exportProgress(stage ? stage : "", fraction);
 }
 extern "C" EMSCRIPTEN_KEEPALIVE void bl_background_export_done(const char* message, int isError) {
+  bl::app::wakeMainLoop();
   if (g_exportDone) g_exportDone(message ? message : "", isError != 0);
 }

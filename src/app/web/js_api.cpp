@@ -29,6 +29,7 @@ namespace {
 using Json = nlohmann::json;
 
 bl::Session* g_session = nullptr;
+bool g_loopAsleep = false;
 ShowMessageFn g_showMessage;
 OpenFileFn g_openFile;
 std::string g_lastMessage;
@@ -59,6 +60,22 @@ void installJsApi(bl::Session* session, ShowMessageFn showMessage) {
   g_showMessage = std::move(showMessage);
 }
 
+void sleepMainLoop() {
+#ifdef __EMSCRIPTEN__
+  if (g_loopAsleep) return;
+  g_loopAsleep = true;
+  emscripten_pause_main_loop();  // the tick running now is the last until a wake
+#endif
+}
+
+void wakeMainLoop() {
+#ifdef __EMSCRIPTEN__
+  if (!g_loopAsleep) return;
+  g_loopAsleep = false;
+  emscripten_resume_main_loop();  // the next tick at the next animation frame
+#endif
+}
+
 void setOpenFileHandler(OpenFileFn onFile) { g_openFile = std::move(onFile); }
 
 std::vector<uint8_t> takeFileBuffer() { return std::exchange(g_fileBuffer, std::vector<uint8_t>()); }
@@ -86,6 +103,7 @@ using Json = nlohmann::json;
 extern "C" {
 
 EMSCRIPTEN_KEEPALIVE char* bl_run(const char* commandJson) {
+  wakeMainLoop();
   if (!g_session) return fail("the editor is not ready");
   if (!commandJson) return fail("no command");
   Json cmd = Json::parse(commandJson, nullptr, /*allow_exceptions=*/false);
@@ -112,6 +130,7 @@ EMSCRIPTEN_KEEPALIVE uint8_t* bl_file_buffer(size_t size) {
 }
 
 EMSCRIPTEN_KEEPALIVE char* bl_load(const char* fileName) {
+  wakeMainLoop();
   bl::io::Bytes data = takeFileBuffer();
   if (!g_session) return fail("the editor is not ready");
   std::string name = fileName ? fileName : "";
@@ -134,6 +153,7 @@ static bl::Result<bl::ExportRequest> requestOf(const char* format, const char* o
 }
 
 EMSCRIPTEN_KEEPALIVE char* bl_export(const char* format, const char* optionsJson) {
+  wakeMainLoop();
   g_exported.clear();
   if (!g_session) return fail("the editor is not ready");
   try {
@@ -152,6 +172,7 @@ EMSCRIPTEN_KEEPALIVE char* bl_export(const char* format, const char* optionsJson
 
 // The same request as an export job's bytes (bl_export_data(0)), for the export worker.
 EMSCRIPTEN_KEEPALIVE char* bl_export_job(const char* format, const char* optionsJson) {
+  wakeMainLoop();
   g_exported.clear();
   if (!g_session) return fail("the editor is not ready");
   try {
@@ -177,6 +198,7 @@ EMSCRIPTEN_KEEPALIVE size_t bl_export_size(int i) {
 }
 
 EMSCRIPTEN_KEEPALIVE char* bl_autosave_begin() {
+  wakeMainLoop();
   g_autosaved = nullptr;
   if (!g_session) return fail("the editor is not ready");
   g_session->beginAutosave();
@@ -186,6 +208,7 @@ EMSCRIPTEN_KEEPALIVE char* bl_autosave_begin() {
 // One slice of at most about `maxBytes`: the page copies each piece out, and a big piece costs
 // its copy on the main thread.
 EMSCRIPTEN_KEEPALIVE int bl_autosave_step(double budgetMs, double maxBytes) {
+  wakeMainLoop();
   bool done = true;
   g_autosaved = g_session ? &g_session->stepAutosave(budgetMs, size_t(std::max(maxBytes, 1.0)), done) : nullptr;
   return done ? 1 : 0;
@@ -206,11 +229,13 @@ EMSCRIPTEN_KEEPALIVE char* bl_stats() {
 }
 
 EMSCRIPTEN_KEEPALIVE char* bl_undo() {
+  wakeMainLoop();
   if (!g_session) return fail("the editor is not ready");
   return reply(g_session->run({{"op", "undo"}}));
 }
 
 EMSCRIPTEN_KEEPALIVE char* bl_redo() {
+  wakeMainLoop();
   if (!g_session) return fail("the editor is not ready");
   return reply(g_session->run({{"op", "redo"}}));
 }
@@ -224,6 +249,7 @@ EMSCRIPTEN_KEEPALIVE char* bl_widget_rects() {
 }
 
 EMSCRIPTEN_KEEPALIVE void bl_field_edit(const char* id, const char* text, int done) {
+  wakeMainLoop();
 #ifdef BL_HAVE_WIDGET_RECTS
   if (id && text) bl::ui::editFieldFromPage(id, text, done != 0);
 #else
@@ -232,6 +258,7 @@ EMSCRIPTEN_KEEPALIVE void bl_field_edit(const char* id, const char* text, int do
 }
 
 EMSCRIPTEN_KEEPALIVE void bl_set_control_size(int kind) {
+  wakeMainLoop();
 #ifdef BL_HAVE_WIDGET_RECTS
   bl::ui::setControlSize(kind);
 #else
@@ -240,6 +267,7 @@ EMSCRIPTEN_KEEPALIVE void bl_set_control_size(int kind) {
 }
 
 EMSCRIPTEN_KEEPALIVE void bl_set_build_step_cap(double ms) {
+  wakeMainLoop();
 #ifdef BL_HAVE_WIDGET_RECTS
   bl::ui::setSurfaceBuildStepCapForTests(ms);
 #else
@@ -275,7 +303,13 @@ EMSCRIPTEN_KEEPALIVE char* bl_state() {
 
 EMSCRIPTEN_KEEPALIVE char* bl_status() { return reply(Json{{"status", g_lastMessage}}); }
 
-EMSCRIPTEN_KEEPALIVE void bl_show_message(const char* text) { show(text ? text : ""); }
+EMSCRIPTEN_KEEPALIVE void bl_show_message(const char* text) {
+  wakeMainLoop();
+  show(text ? text : "");
+}
+
+// The page's input listeners (web/bricklayer-api.js): SDL queues the event, the loop must run.
+EMSCRIPTEN_KEEPALIVE void bl_wake() { wakeMainLoop(); }
 
 EMSCRIPTEN_KEEPALIVE void bl_free(void* p) { std::free(p); }
 
