@@ -503,7 +503,7 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
     } else {
       const uint32_t c0 = 4 * slot * per;
       const glm::vec3* normal = normals + (c0 - 4 * size_t(first) * per);
-      for (uint32_t k = 0; k < slotVertices; ++k) out[k].pos = glm::vec3(s.cornerPosition(c0 + grid_.vertexCorner[k]));
+      for (uint32_t k = 0; k < slotVertices; ++k) out[k].pos = s.cornerPosition(c0 + grid_.vertexCorner[k]);
       grid_.vertexNormals(normal, s.faceData(c0 / 4).smooth, stagingPacked_.data());
       for (uint32_t k = 0; k < slotVertices; ++k) out[k].normal = stagingPacked_[k];
       // Edge lengths (for fading dense edges, in floats: they only set how much edges fade), each
@@ -554,7 +554,7 @@ void MeshBuffers::collectSurfaceTransparent(const LiveSurface& s) {
         for (uint32_t corner : t)
           transparentTris_.push_back(slot * grid_.vertices() + grid_.cornerVertex[corner - 4 * slot * per]);
         transparentCentroids_.push_back(
-            glm::vec3((s.cornerPosition(t[0]) + s.cornerPosition(t[1]) + s.cornerPosition(t[2])) / 3.0));
+            (s.cornerPosition(t[0]) + s.cornerPosition(t[1]) + s.cornerPosition(t[2])) / 3.0f);
       }
     }
   }

@@ -169,16 +169,9 @@ void SurfaceBvh::slotBox(uint32_t slot, glm::vec3& lo, glm::vec3& hi) const {
   lo = glm::vec3(INFINITY);
   hi = glm::vec3(-INFINITY);
   if (surface_->baseAlive(slot)) {
-    // The surface's own bounds of the slot, in floats rounded outward: the box still holds every
-    // corner the rays test (as floats, the same conversion), and no corner is read twice.
-    glm::dvec3 dlo, dhi;
-    surface_->slotBounds(slot, dlo, dhi);
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = float(dlo[a]);
-      if (double(lo[a]) > dlo[a]) lo[a] = std::nextafter(lo[a], -INFINITY);
-      hi[a] = float(dhi[a]);
-      if (double(hi[a]) < dhi[a]) hi[a] = std::nextafter(hi[a], INFINITY);
-    }
+    // The surface's own bounds of the slot (of the float corners the rays test): no corner is
+    // read twice.
+    surface_->slotBounds(slot, lo, hi);
   }
 }
 

@@ -119,7 +119,7 @@ void SceneView::syncSurface(const Editor& editor, bool selectionChanged, double 
   const uint32_t per = s.facesPerBaseSlot();
   for (uint32_t slot = 0; slot < slotTint_.size(); ++slot)
     if (slotTint_[slot] == kTintSelected)
-      for (uint32_t c = 4 * slot * per; c < 4 * (slot + 1) * per; ++c) growSelectionBounds(glm::vec3(s.cornerPosition(c)));
+      for (uint32_t c = 4 * slot * per; c < 4 * (slot + 1) * per; ++c) growSelectionBounds(s.cornerPosition(c));
   for (const glm::vec3& p : selectedPointPositions_) growSelectionBounds(p);
   times_.selection = stage.lapMs();
 }
@@ -200,7 +200,7 @@ bool SceneView::faceAlive(uint32_t f) const { return f < faceSlots() && (!surfac
 uint32_t SceneView::faceSize(uint32_t f) const { return surface_ ? 4 : mesh_->faceSize(f); }
 
 glm::vec3 SceneView::faceCorner(uint32_t f, uint32_t i) const {
-  if (surface_) return glm::vec3(surface_->cornerPosition(4 * f + i));
+  if (surface_) return surface_->cornerPosition(4 * f + i);
   return glm::vec3(mesh_->positions[mesh_->faceCorners(f)[i]]);
 }
 

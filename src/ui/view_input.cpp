@@ -254,7 +254,7 @@ void EditorUi::rectSelect(glm::vec2 a, glm::vec2 b, bool additive) {
       for (uint32_t v = 0; v < shell.vertexSlotCount(); ++v) {
         if (!shell.vertexAlive(v)) continue;
         const glm::ivec3 p = shell.vertexPoint(v);
-        if (!inside(glm::vec3(p)) || !pointVisible(glm::vec3(surface.position(v)))) continue;
+        if (!inside(glm::vec3(p)) || !pointVisible(surface.position(v))) continue;
         if (seen.insert(CubeGrid::key(p)).second) list.push_back(cellJson(p));
       }
     } else {

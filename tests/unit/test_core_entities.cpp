@@ -103,7 +103,7 @@ TEST_CASE("a 2 x 2 x 2 sphere entity cube subdivides as the unit cube scaled by 
   const PolyMesh reference = subdivide(shellMeshOf(big), 2);
   REQUIRE(sortedPositions(shown.positions).size() == sortedPositions(reference.positions).size());
   const auto p = sortedPositions(shown.positions), q = sortedPositions(reference.positions);
-  for (size_t i = 0; i < p.size(); ++i) REQUIRE(glm::length(p[i] - q[i]) < 1e-9);
+  for (size_t i = 0; i < p.size(); ++i) REQUIRE(glm::length(p[i] - q[i]) < 1e-6);  // its finest level is in floats
 }
 
 TEST_CASE("cubes touching an entity cube split its sides into rectangles that conform", "[entity][shell]") {

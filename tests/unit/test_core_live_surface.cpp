@@ -34,15 +34,23 @@ Canonical canonical(const PolyMesh& m) {
   return c;
 }
 
-void requireSameMesh(const PolyMesh& live, const PolyMesh& reference, double tolerance) {
+// The live surface keeps its finest level in floats: within two float steps of refine()'s
+// doubles (its own rounding, and that of the face points its edge and vertex points read back).
+bool withinFloatRounding(const glm::dvec3& live, const glm::dvec3& reference) {
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(live[a] - reference[a]) > std::ldexp(std::max(std::abs(reference[a]), 1.0), -22)) return false;
+  return true;
+}
+
+void requireSameMesh(const PolyMesh& live, const PolyMesh& reference) {
   REQUIRE(live.faceCount() == reference.faceCount());
   REQUIRE(live.faceStart == reference.faceStart);
   REQUIRE(live.cornerOnBaseEdge == reference.cornerOnBaseEdge);
   const Canonical a = canonical(live), b = canonical(reference);
   REQUIRE(a.corners == b.corners);
-  double worst = 0;
-  for (size_t v = 0; v < a.positions.size(); ++v) worst = std::max(worst, glm::length(a.positions[v] - b.positions[v]));
-  CHECK(worst <= tolerance);
+  size_t off = 0;
+  for (size_t v = 0; v < a.positions.size(); ++v) off += !withinFloatRounding(a.positions[v], b.positions[v]);
+  CHECK(off == 0);
   for (size_t f = 0; f < live.faceCount(); ++f) {
     REQUIRE(live.faces[f].source == reference.faces[f].source);
     REQUIRE(live.faces[f].color == reference.faces[f].color);
@@ -98,7 +106,7 @@ void requireBatchNormals(const LiveSurface& s, uint32_t seed) {
 struct SlotCopy {
   std::vector<uint8_t> alive;
   std::vector<Rgba> color;
-  std::vector<glm::dvec3> pos;
+  std::vector<glm::vec3> pos;
   std::vector<glm::vec3> normal;
 };
 void copySlots(const LiveSurface& s, SlotCopy& copy, const std::vector<uint32_t>* slots) {
@@ -106,7 +114,7 @@ void copySlots(const LiveSurface& s, SlotCopy& copy, const std::vector<uint32_t>
   if (!slots || copy.alive.size() != s.baseSlots()) {
     copy.alive.assign(s.baseSlots(), 0);
     copy.color.assign(s.baseSlots(), Rgba());
-    copy.pos.assign(s.baseSlots() * per, glm::dvec3(0.0));
+    copy.pos.assign(s.baseSlots() * per, glm::vec3(0.0f));
     copy.normal.assign(s.baseSlots() * per, glm::vec3(0.0f));
     slots = nullptr;
   }
@@ -114,7 +122,7 @@ void copySlots(const LiveSurface& s, SlotCopy& copy, const std::vector<uint32_t>
     copy.alive[slot] = s.baseAlive(slot);
     copy.color[slot] = s.baseAlive(slot) ? s.faceData(slot * s.facesPerBaseSlot()).color : Rgba();
     for (uint32_t c = slot * per; c < (slot + 1) * per; ++c) {
-      copy.pos[c] = s.baseAlive(slot) ? s.cornerPosition(c) : glm::dvec3(0.0);
+      copy.pos[c] = s.baseAlive(slot) ? s.cornerPosition(c) : glm::vec3(0.0f);
       copy.normal[c] = s.baseAlive(slot) ? s.cornerNormal(c) : glm::vec3(0.0f);
     }
   };
@@ -161,9 +169,9 @@ TEST_CASE("the live surface equals the shell subdivided by refine() at levels 0-
     PolyMesh out;
     live.toPolyMesh(out);
     const PolyMesh reference = subdivide(base, level);
-    requireSameMesh(out, reference, 1e-12);
+    requireSameMesh(out, reference);
     // What exports, the CLI and post-processing take: the same through a surface of its own.
-    requireSameMesh(subdividedSurface(grid, level), reference, 1e-12);
+    requireSameMesh(subdividedSurface(grid, level), reference);
   }
 }
 
@@ -201,7 +209,7 @@ TEST_CASE("a build spread over many small steps equals a build in one go, to the
     // And both equal refine(), which knows nothing of chunks.
     PolyMesh out;
     stepped.toPolyMesh(out);
-    requireSameMesh(out, subdivide(test::shellMesh(grid), level), 1e-12);
+    requireSameMesh(out, subdivide(test::shellMesh(grid), level));
     CHECK(stepped.changesSince(0).everything);
     // Both go on the same way: a local update after the stepped build equals one after the whole.
     grid.put(randomCube(rng, {9, 4, 4}));
@@ -267,7 +275,7 @@ TEST_CASE("local updates of the live surface equal a build after random edits, u
         std::vector<Shell::FaceSource> sources;
         shell.buildMesh(grid, base, sources);  // in the same slot order as the live surface
         REQUIRE(analyze(base).closed);
-        requireSameMesh(out, subdivide(base, level), 1e-12);
+        requireSameMesh(out, subdivide(base, level));
         // Shading normals are those of cornerNormals() on the same mesh.
         const std::vector<glm::vec3> reference = cornerNormals(out, LiveSurface::kCreaseDegrees);
         uint32_t corner = 0;
@@ -342,17 +350,19 @@ TEST_CASE("reference positions for every preset and intermediate factors at leve
     live.build(shell, grid, r.level);
     PolyMesh shown;
     live.toPolyMesh(shown);
-    for (const PolyMesh& m : {shown, subdivide(test::shellMesh(grid), r.level)}) {
-      const MeshStats s = analyze(m);
-      CHECK(s.volume == Approx(r.volume).margin(1e-12));
-      CHECK(glm::length(s.bboxMax - r.bboxMax) < 1e-12);
-    }
+    const MeshStats reference = analyze(subdivide(test::shellMesh(grid), r.level));
+    CHECK(reference.volume == Approx(r.volume).epsilon(0).margin(1e-12));
+    CHECK(glm::length(reference.bboxMax - r.bboxMax) < 1e-12);
+    // The shown surface, in floats: within their rounding.
+    const MeshStats s = analyze(shown);
+    CHECK(s.volume == Approx(r.volume).epsilon(1e-6).margin(0));
+    CHECK(withinFloatRounding(s.bboxMax, r.bboxMax));
     // The lattice point (0, 0, 0) is one shell vertex; vertex points keep its index.
     uint32_t origin = UINT32_MAX;
     for (uint32_t v = 0; v < shell.vertexSlotCount(); ++v)
       if (shell.vertexAlive(v) && shell.vertexPoint(v) == glm::ivec3(0)) origin = v;
     REQUIRE(origin != UINT32_MAX);
-    CHECK(glm::length(live.position(origin) - r.corner) < 1e-12);
+    CHECK(withinFloatRounding(live.position(origin), r.corner));
   }
 }
 
@@ -389,7 +399,7 @@ TEST_CASE("shading normals of the live surface: smooth where faces meet within 6
     live.build(shell, grid, 1);
     for (uint32_t f = 0; f < live.faceSlots(); ++f) {
       if (!live.faceAlive(f)) continue;
-      const glm::dvec3 a = live.cornerPosition(4 * f), b = live.cornerPosition(4 * f + 1), c = live.cornerPosition(4 * f + 2);
+      const glm::vec3 a = live.cornerPosition(4 * f), b = live.cornerPosition(4 * f + 1), c = live.cornerPosition(4 * f + 2);
       const glm::vec3 own(glm::normalize(glm::cross(b - a, c - a)));
       for (uint32_t i = 0; i < 4; ++i) CHECK(glm::length(live.cornerNormal(4 * f + i) - own) < 1e-6);
     }
@@ -494,7 +504,7 @@ TEST_CASE("the editor's shown surface equals a rebuild after random commands, un
     requireSameSurface(shown, fresh);
     if (step % 15 == 14) {
       INFO("step " << step << " level " << level << " after " << cmd.dump());
-      requireSameMesh(editor.displayMesh(), subdivide(editor.baseMesh(), level), 1e-12);
+      requireSameMesh(editor.displayMesh(), subdivide(editor.baseMesh(), level));
       const MeshStats s = analyze(editor.displayMesh()), kept = shown.stats();
       CHECK(s.closed);
       CHECK(s.manifold);

@@ -41,7 +41,10 @@ void LiveSurface::allocate(const Shell& shell, int level) {
       l.twin.assign(4 * size_t(l.faceCap), kNone);
       l.vertCorner.assign(l.vertCap, kNone);
     }
-    l.pos.assign(l.vertCap, glm::dvec3(0.0));
+    if (k + 1 == levels_.size())
+      l.posF.assign(l.vertCap, glm::vec3(0.0f));
+    else
+      l.pos.assign(l.vertCap, glm::dvec3(0.0));
   }
   const uint32_t cap = levels_[0].faceCap;
   baseAlive_.assign(cap, 0);
@@ -63,7 +66,10 @@ void LiveSurface::setBaseFace(const Shell& shell, const CubeGrid& grid, uint32_t
   const auto& verts = shell.faceVerts(slot);
   for (int i = 0; i < 4; ++i) {
     l0.cornerVert[4 * slot + i] = verts[i];
-    l0.pos[verts[i]] = glm::dvec3(shell.vertexPoint(verts[i]));
+    if (level_ == 0)
+      l0.posF[verts[i]] = glm::vec3(shell.vertexPoint(verts[i]));
+    else
+      l0.pos[verts[i]] = glm::dvec3(shell.vertexPoint(verts[i]));
   }
   baseData_[slot] = shell.faceData(grid, slot);
 }
@@ -322,11 +328,20 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
   const Level& p = levels_[k];
   Level& c = levels_[k + 1];
   const uint32_t edgeBase = p.vertCap, faceBase = p.vertCap + 4 * p.faceCap;
-  // Writes child vertex v; in an update, a vertex whose position changed is listed once.
+  // Writes child vertex v (rounded to floats at the top level); in an update, a vertex whose
+  // position changed is listed once.
+  const bool top = k + 1 == level_;
   auto store = [&](uint32_t v, const glm::dvec3& p) {
+    if (top) {
+      const glm::vec3 rounded(p);
+      if (recomputed && c.posF[v] != rounded) recomputed->push_back(v);
+      c.posF[v] = rounded;
+      return;
+    }
     if (recomputed && c.pos[v] != p) recomputed->push_back(v);
     c.pos[v] = p;
   };
+  auto facePoint = [&](uint32_t f) { return top ? glm::dvec3(c.posF[faceBase + f]) : c.pos[faceBase + f]; };
   // Face points (4.13), as refine(): the centroid, pulled toward the cube centre by fF.
   if (pass == RefinePass::FacePoints)
   for (uint32_t f : faces) {
@@ -348,7 +363,7 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
       if (recomputed) c.vertMark[edgeBase + e] = stamp_;
       const glm::dvec3 mid = 0.5 * (p.pos[p.cornerVert[corner]] + p.pos[p.cornerVert[next(corner)]]);
       const uint32_t g = twin >> 2;
-      const glm::dvec3 faceMean = 0.5 * (c.pos[faceBase + f] + c.pos[faceBase + g]);
+      const glm::dvec3 faceMean = 0.5 * (facePoint(f) + facePoint(g));
       const double fE = 0.5 * (ruleOf(f, k).edge + ruleOf(g, k).edge);
       store(edgeBase + e, fE * mid + (1.0 - fE) * faceMean);
       if (!c.vertCorner.empty()) c.vertCorner[edgeBase + e] = 4 * e + 1;
@@ -370,7 +385,7 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
       uint32_t valence = 0, walk = start;
       do {
         const uint32_t g = walk >> 2;
-        F += c.pos[faceBase + g];
+        F += facePoint(g);
         R += 0.5 * (V + p.pos[p.cornerVert[next(walk)]]);
         const VertexWeights fw = vertexWeights(ruleOf(g, k).vertex);
         w.F += fw.F;
@@ -411,7 +426,7 @@ void LiveSurface::computeFaceNormals(FaceSpan faces) {
     uint32_t cv[4];
     for (uint32_t i = 0; i < 4; ++i) cv[i] = vertAt(level_, 4 * f + i);
     glm::dvec3 n(0.0);
-    for (int i = 0; i < 4; ++i) n += glm::cross(t.pos[cv[i]], t.pos[cv[(i + 1) & 3]]);
+    for (int i = 0; i < 4; ++i) n += glm::cross(glm::dvec3(t.posF[cv[i]]), glm::dvec3(t.posF[cv[(i + 1) & 3]]));
     faceArea_[f] = glm::vec3(0.5 * n);
   }
 }
@@ -500,12 +515,12 @@ void LiveSurface::updateSlotFigures(FaceSpan slots) {
     if (baseAlive_[slot]) {
       fig.lo = fig.hi = cornerPosition(4 * slot * per);
       for (uint32_t f = slot * per; f < (slot + 1) * per; ++f) {
-        const glm::dvec3 &a = cornerPosition(4 * f), &b = cornerPosition(4 * f + 1), &c = cornerPosition(4 * f + 2),
-                         &d = cornerPosition(4 * f + 3);
+        const glm::dvec3 a(cornerPosition(4 * f)), b(cornerPosition(4 * f + 1)), c(cornerPosition(4 * f + 2)),
+            d(cornerPosition(4 * f + 3));
         fig.volume += glm::dot(a, glm::cross(b, c)) + glm::dot(a, glm::cross(c, d));  // as analyze(): fan of the quad
-        for (const glm::dvec3* p : {&a, &b, &c, &d}) {
-          fig.lo = glm::min(fig.lo, *p);
-          fig.hi = glm::max(fig.hi, *p);
+        for (uint32_t i = 0; i < 4; ++i) {
+          fig.lo = glm::min(fig.lo, cornerPosition(4 * f + i));
+          fig.hi = glm::max(fig.hi, cornerPosition(4 * f + i));
         }
       }
     }
@@ -540,8 +555,8 @@ MeshStats LiveSurface::stats() const {
     }
     const SlotFigures& fig = slotFigures_[s];
     volume += fig.volume;
-    st.bboxMin = first ? fig.lo : glm::min(st.bboxMin, fig.lo);
-    st.bboxMax = first ? fig.hi : glm::max(st.bboxMax, fig.hi);
+    st.bboxMin = first ? glm::dvec3(fig.lo) : glm::min(st.bboxMin, glm::dvec3(fig.lo));
+    st.bboxMax = first ? glm::dvec3(fig.hi) : glm::max(st.bboxMax, glm::dvec3(fig.hi));
     first = false;
   }
   size_t v0 = 0;
@@ -576,18 +591,17 @@ void LiveSurface::bounds(glm::dvec3& lo, glm::dvec3& hi) const {
   for (uint32_t s = 0; s < baseAlive_.size(); ++s) {
     if (!baseAlive_[s]) continue;
     const SlotFigures& fig = slotFigures_[s];
-    lo = first ? fig.lo : glm::min(lo, fig.lo);
-    hi = first ? fig.hi : glm::max(hi, fig.hi);
+    lo = first ? glm::dvec3(fig.lo) : glm::min(lo, glm::dvec3(fig.lo));
+    hi = first ? glm::dvec3(fig.hi) : glm::max(hi, glm::dvec3(fig.hi));
     first = false;
   }
 }
 
 size_t LiveSurface::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  size_t total = bytes(baseAlive_) + bytes(baseData_) + bytes(faceArea_) +
-                 bytes(changedBase_);
+  size_t total = bytes(baseAlive_) + bytes(baseData_) + bytes(faceArea_) + bytes(slotFigures_) + bytes(changedBase_);
   for (const Level& l : levels_)
-    total += bytes(l.cornerVert) + bytes(l.twin) + bytes(l.vertCorner) + bytes(l.pos) + bytes(l.faceMark) + bytes(l.vertMark);
+    total += bytes(l.cornerVert) + bytes(l.twin) + bytes(l.vertCorner) + bytes(l.pos) + bytes(l.posF) + bytes(l.faceMark) + bytes(l.vertMark);
   return total;
 }
 
@@ -630,7 +644,7 @@ void LiveSurface::toPolyMesh(PolyMesh& out) const {
       for (int i = 0; i < 4; ++i) {
         const uint32_t vertex = vertAt(level_, 4 * f + i);
         uint32_t& r = remap[vertex];
-        if (r == kNone) r = out.addVertex(t.pos[vertex]);
+        if (r == kNone) r = out.addVertex(glm::dvec3(t.posF[vertex]));
         v[i] = r;
       }
       out.addFace(v, 4, data);

@@ -9,6 +9,11 @@
 //   - the vertices of level k + 1 are [vertex points | edge points (indexed by the lower corner
 //     of the edge) | face points], each placed by its parent's index;
 //   - twin(c) is the corner of the neighbouring face along c's edge, in the other direction.
+// The levels below the top keep their positions in doubles (the next level is computed from
+// them); the top level keeps floats, within a float's rounding of refine() (its own edge and
+// vertex points read its face points back as floats). Every view draws and picks in floats, and
+// it is the largest array: a 100k-cube sponge at level 1 touches 22 instead of 44 MB of fresh
+// memory there, which on these VMs costs 2.4 ms a MB.
 // An edit marks the shell slots it changed; each level then recomputes the faces those reach
 // (one ring further per level) and nothing else. The positions, rules and arithmetic are those
 // of refine() (refine.cpp), so both give the same mesh; tests compare them after random edits.
@@ -57,8 +62,8 @@ class LiveSurface {
   bool baseAlive(uint32_t slot) const { return baseAlive_[slot] != 0; }
   const FaceData& faceData(uint32_t face) const { return baseData_[baseSlotOf(face)]; }
   uint32_t cornerVertex(uint32_t corner) const { return vertAt(level_, corner); }
-  const glm::dvec3& position(uint32_t vertex) const { return top().pos[vertex]; }
-  const glm::dvec3& cornerPosition(uint32_t corner) const { return top().pos[vertAt(level_, corner)]; }
+  const glm::vec3& position(uint32_t vertex) const { return top().posF[vertex]; }
+  const glm::vec3& cornerPosition(uint32_t corner) const { return top().posF[vertAt(level_, corner)]; }
   // The corner along the same edge in the neighbouring face (meaningless in dead slots).
   uint32_t twin(uint32_t corner) const { return twinAt(level_, corner); }
   // The twin of a corner whose edge lies inside its shell face (!cornerOnBaseEdge): it follows
@@ -101,7 +106,7 @@ class LiveSurface {
   void bounds(glm::dvec3& lo, glm::dvec3& hi) const;
   // The bounds of one slot's faces at level() (zero in a dead slot): kept with its figures, so a
   // picking tree takes them instead of walking the slot's corners again.
-  void slotBounds(uint32_t slot, glm::dvec3& lo, glm::dvec3& hi) const {
+  void slotBounds(uint32_t slot, glm::vec3& lo, glm::vec3& hi) const {
     lo = slotFigures_[slot].lo;
     hi = slotFigures_[slot].hi;
   }
@@ -120,7 +125,8 @@ class LiveSurface {
     std::vector<uint32_t> cornerVert;  // 4 per face slot; empty at the top level (see vertAt)
     std::vector<uint32_t> twin;        // 4 per face slot (kNone in dead slots); empty at the top level
     std::vector<uint32_t> vertCorner;  // per vertex: one live corner starting there; empty at the top level
-    std::vector<glm::dvec3> pos;       // per vertex
+    std::vector<glm::dvec3> pos;       // per vertex, below the top level (empty at the top)
+    std::vector<glm::vec3> posF;       // per vertex, at the top level only: pos rounded to floats
     std::vector<uint32_t> faceMark, vertMark;  // visit stamps of local updates
   };
   // A run of face (or slot) indices.
@@ -210,7 +216,7 @@ class LiveSurface {
   std::vector<glm::vec3> faceArea_;  // top level: half the Newell vector per face
   struct SlotFigures {
     double volume = 0;  // six times the signed volume under the slot's faces
-    glm::dvec3 lo{0.0}, hi{0.0};
+    glm::vec3 lo{0.0f}, hi{0.0f};  // of the top level's float positions: exact
   };
   std::vector<SlotFigures> slotFigures_;
   void updateSlotFigures(FaceSpan slots);
