@@ -157,10 +157,9 @@ bool cubesShareSplitFan(int mask, int b, int s) {
   return f.fan[oA][a] == f.fan[oB][a];
 }
 
-// Fan of slot (octant, axis) at lattice point p.
-int fanAt(const Occupancy& occupied, const glm::ivec3& p, int octant, int axis) {
+// Fan of slot (octant, axis) at lattice point p, whose occupancy mask is `mask`.
+int fanAt(const Occupancy& occupied, const glm::ivec3& p, int mask, int octant, int axis) {
   const FanTable& table = fanTable();
-  int mask = occupancyMask(occupied, p);
   int diagonal = table.diagonalHalfEdges[mask];
   if (!diagonal) return table.split[mask].fan[octant][axis];
   int joins = 0;
@@ -175,6 +174,31 @@ int fanAt(const Occupancy& occupied, const glm::ivec3& p, int octant, int axis) 
   if (!joins) return table.split[mask].fan[octant][axis];
   return buildFans(mask, joins).fan[octant][axis];
 }
+
+}  // namespace
+
+// The occupancy masks of a unit cube's eight corner points (index x | y << 1 | z << 2 of the
+// corner), from one look at each of the 26 cells around it: a rebuild asked each corner of each
+// face for its eight cells, about a hundred looks per cube of a sponge.
+Shell::CornerMasks Shell::cubeCornerMasks(const Occupancy& occupied, const glm::ivec3& cell) {
+  uint32_t near = 1u << 13;  // bit x + 3 y + 9 z: the cell at cell + (x, y, z) - 1; the cube itself
+  for (int z = 0; z < 3; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 3; ++x)
+        if ((x != 1 || y != 1 || z != 1) && occupied(cell + glm::ivec3(x - 1, y - 1, z - 1)))
+          near |= 1u << (x + 3 * y + 9 * z);
+  // As occupancyMask(): octant o = x | y << 1 | z << 2 of corner k is the cell at the corner's
+  // point - 1 + (x, y, z), bit (k's offset) + x + 3 y + 9 z of `near`: bits 0, 1, 3, 4, 9, 10,
+  // 12, 13 from there, in pairs.
+  CornerMasks masks;
+  for (int k = 0; k < 8; ++k) {
+    const uint32_t m = near >> ((k & 1) + 3 * ((k >> 1) & 1) + 9 * ((k >> 2) & 1));
+    masks[k] = uint8_t((m & 0x3u) | ((m >> 1) & 0xcu) | ((m >> 5) & 0x30u) | ((m >> 6) & 0xc0u));
+  }
+  return masks;
+}
+
+namespace {
 
 }  // namespace
 
@@ -278,8 +302,12 @@ bool Shell::continueRebuild(const CubeGrid& grid, double budgetMs) {
     for (; rebuildNext_ < end; ++rebuildNext_) {
       const Cube& c = cubes[rebuildNext_];
       if (c.entity) continue;  // entity cubes below, a rectangle per block of a side
+      int open = 0;
+      for (int d = 0; d < kDirCount; ++d) open |= int(!occupied(c.cell + dirNormal(d))) << d;
+      if (!open) continue;
+      const CornerMasks masks = cubeCornerMasks(occupied, c.cell);
       for (int d = 0; d < kDirCount; ++d)
-        if (!occupied(c.cell + dirNormal(d))) addFace(occupied, c.cell, d);
+        if ((open >> d) & 1) addFace(occupied, c.cell, d, 0, glm::ivec3(1), &masks);
     }
     if (rebuildNext_ < cubes.size() && clock.elapsedMs() >= budgetMs) return false;
   }
@@ -654,7 +682,7 @@ void Shell::removeFace(uint64_t key) {
 }
 
 std::array<uint64_t, 4> Shell::cornerKeys(const Occupancy& occupied, const glm::ivec3& cell, int dir,
-                                          const glm::ivec3& span) const {
+                                          const glm::ivec3& span, const CornerMasks* masks) const {
   std::array<uint64_t, 4> keys;
   const int axis = axisOfDir(dir);
   for (int i = 0; i < 4; ++i) {
@@ -662,18 +690,20 @@ std::array<uint64_t, 4> Shell::cornerKeys(const Occupancy& occupied, const glm::
     const glm::ivec3 off = kCorners[dir][i];
     const glm::ivec3 p = cell + off * (span - glm::ivec3(1)) + off;
     const int octant = (1 - off.x) | ((1 - off.y) << 1) | ((1 - off.z) << 2);
-    keys[i] = vertexKey(p, fanAt(occupied, p, octant, axis));
+    const int mask = masks ? (*masks)[off.x | (off.y << 1) | (off.z << 2)] : occupancyMask(occupied, p);
+    keys[i] = vertexKey(p, fanAt(occupied, p, mask, octant, axis));
   }
   return keys;
 }
 
-uint32_t Shell::addFace(const Occupancy& occupied, const glm::ivec3& cell, int dir, uint32_t entity, const glm::ivec3& span) {
+uint32_t Shell::addFace(const Occupancy& occupied, const glm::ivec3& cell, int dir, uint32_t entity, const glm::ivec3& span,
+                        const CornerMasks* cornerMasks) {
   FaceSlot slot;
   slot.cell = cell;
   slot.dir = int8_t(dir);
   slot.entity = entity;
   slot.span = span;
-  const std::array<uint64_t, 4> keys = cornerKeys(occupied, cell, dir, span);
+  const std::array<uint64_t, 4> keys = cornerKeys(occupied, cell, dir, span, cornerMasks);
   for (int i = 0; i < 4; ++i) slot.verts[i] = acquireVertex(keys[i], cell + kCorners[dir][i] * span);
   uint32_t index;
   if (!freeFaces_.empty()) {

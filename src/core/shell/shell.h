@@ -111,11 +111,15 @@ class Shell {
   static uint64_t vertexKey(const glm::ivec3& point, int fan) { return (CubeGrid::key(point) << 3) | uint64_t(fan); }
 
   void removeFace(uint64_t key);
+  // The occupancy masks of a unit cube's corner points (shell.cpp), known to a rebuild per cube.
+  using CornerMasks = std::array<uint8_t, 8>;
+  static CornerMasks cubeCornerMasks(const Occupancy& occupied, const glm::ivec3& cell);
   uint32_t addFace(const Occupancy& occupied, const glm::ivec3& cell, int dir, uint32_t entity = 0,
-                   const glm::ivec3& span = glm::ivec3(1));
-  // The (point, fan) keys of the corners face (cell, dir, span) has in the current grid.
+                   const glm::ivec3& span = glm::ivec3(1), const CornerMasks* cornerMasks = nullptr);
+  // The (point, fan) keys of the corners face (cell, dir, span) has in the current grid
+  // (cornerMasks: its unit cube's, else looked up).
   std::array<uint64_t, 4> cornerKeys(const Occupancy& occupied, const glm::ivec3& cell, int dir,
-                                     const glm::ivec3& span = glm::ivec3(1)) const;
+                                     const glm::ivec3& span = glm::ivec3(1), const CornerMasks* masks = nullptr) const;
   // Entity cubes: the rectangles of a group of touching entities (sharing their cuts); the slots of an entity's old rectangles that
   // are not among them are freed (first half of a redo, before the unit faces around it), then
   // the new ones are added (second half). A kept rectangle counts as changed when its anchor
