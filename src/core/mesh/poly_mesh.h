@@ -18,9 +18,10 @@ struct FaceData {
   FaceFactors factors;         // modelling phase only; post-processing uses the smooth flag alone
   bool smooth = true;
   bool hasCube = false;        // face of a cube: the face factor pulls toward cubeCentre (4.13)
-  glm::dvec3 cubeCentre{0.0};
+  glm::vec3 cubeCentre{0.0f};  // half-integer cell coordinates: exact in floats
   int32_t source = -1;         // the level-0 face this face descends from
 };
+static_assert(sizeof(FaceData) == 48, "a FaceData per shell slot and per mesh face: keep it small");
 
 struct PolyMesh {
   std::vector<glm::dvec3> positions;

@@ -762,11 +762,11 @@ FaceData Shell::faceData(const CubeGrid& grid, uint32_t slot) const {
     data.smooth = a.smooth;
   }
   data.hasCube = true;
-  data.cubeCentre = glm::dvec3(f.cell) + glm::dvec3(0.5);
+  data.cubeCentre = glm::vec3(f.cell) + glm::vec3(0.5f);
   // An entity cube's faces pull toward the centre of its box, so that it rounds as one big cube.
   if (f.entity)
     if (const CubeGrid::EntityBox* b = grid.entityBox(f.entity))
-      data.cubeCentre = (glm::dvec3(b->lo) + glm::dvec3(b->hi) + glm::dvec3(1.0)) * 0.5;
+      data.cubeCentre = glm::vec3((glm::dvec3(b->lo) + glm::dvec3(b->hi) + glm::dvec3(1.0)) * 0.5);
   return data;
 }
 

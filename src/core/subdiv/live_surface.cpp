@@ -43,11 +43,12 @@ void LiveSurface::allocate(const Shell& shell, int level) {
     }
     if (k + 1 == levels_.size())
       l.posF.assign(l.vertCap, glm::vec3(0.0f));
-    else
+    else if (k > 0)  // level 0's are the shell's (refineFaces)
       l.pos.assign(l.vertCap, glm::dvec3(0.0));
   }
   const uint32_t cap = levels_[0].faceCap;
   baseAlive_.assign(cap, 0);
+  baseSmooth_.assign(cap, 0);
   baseData_.assign(cap, FaceData());
   faceArea_.assign(top().faceCap, glm::vec3(0.0f));
   slotFigures_.assign(cap, SlotFigures());
@@ -66,12 +67,10 @@ void LiveSurface::setBaseFace(const Shell& shell, const CubeGrid& grid, uint32_t
   const auto& verts = shell.faceVerts(slot);
   for (int i = 0; i < 4; ++i) {
     l0.cornerVert[4 * slot + i] = verts[i];
-    if (level_ == 0)
-      l0.posF[verts[i]] = glm::vec3(shell.vertexPoint(verts[i]));
-    else
-      l0.pos[verts[i]] = glm::dvec3(shell.vertexPoint(verts[i]));
+    if (level_ == 0) l0.posF[verts[i]] = glm::vec3(shell.vertexPoint(verts[i]));  // (else read from the shell)
   }
   baseData_[slot] = shell.faceData(grid, slot);
+  baseSmooth_[slot] = baseData_[slot].smooth;
 }
 
 void LiveSurface::build(const Shell& shell, const CubeGrid& grid, int level) {
@@ -129,7 +128,7 @@ bool LiveSurface::continueBuild(const Shell& shell, const CubeGrid& grid, double
         // Four passes per level (face, edge and vertex points, then the children's topology),
         // each over every face: a pass reads only what the passes before it wrote.
         const size_t end = std::min(j.faces.size(), j.cursor + kChunk);
-        refineFaces(j.level, {j.faces.data() + j.cursor, j.faces.data() + end}, RefinePass(j.pass), nullptr);
+        refineFaces(shell, j.level, {j.faces.data() + j.cursor, j.faces.data() + end}, RefinePass(j.pass), nullptr);
         j.done += double(end - j.cursor);
         j.cursor = end;
         if (end < j.faces.size()) break;
@@ -252,7 +251,7 @@ void LiveSurface::update(const Shell& shell, const CubeGrid& grid) {
     }
   faces = topo;
   for (int k = 0; k < level_; ++k) {
-    refineFaces(k, faces, &moved);
+    refineFaces(shell, k, faces, &moved);
     Level& child = levels_[k + 1];
     std::vector<uint32_t> childTopo;
     childTopo.reserve(topo.size() * 4);
@@ -317,16 +316,18 @@ void LiveSurface::addRingFaces(int k, const std::vector<uint32_t>& verts, std::v
   }
 }
 
-void LiveSurface::refineFaces(int k, const std::vector<uint32_t>& faces, std::vector<uint32_t>* recomputed) {
+void LiveSurface::refineFaces(const Shell& shell, int k, const std::vector<uint32_t>& faces, std::vector<uint32_t>* recomputed) {
   if (recomputed) recomputed->clear();
   const FaceSpan all{faces.data(), faces.data() + faces.size()};
   for (RefinePass pass : {RefinePass::FacePoints, RefinePass::EdgePoints, RefinePass::VertexPoints, RefinePass::Topology})
-    refineFaces(k, all, pass, recomputed);
+    refineFaces(shell, k, all, pass, recomputed);
 }
 
-void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vector<uint32_t>* recomputed) {
+void LiveSurface::refineFaces(const Shell& shell, int k, FaceSpan faces, RefinePass pass, std::vector<uint32_t>* recomputed) {
   const Level& p = levels_[k];
   Level& c = levels_[k + 1];
+  // Level 0's positions are the shell's lattice points, read from it (not kept a second time).
+  auto parentPos = [&](uint32_t v) { return k == 0 ? glm::dvec3(shell.vertexPoint(v)) : p.pos[v]; };
   const uint32_t edgeBase = p.vertCap, faceBase = p.vertCap + 4 * p.faceCap;
   // Writes child vertex v (rounded to floats at the top level); in an update, a vertex whose
   // position changed is listed once.
@@ -346,8 +347,8 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
   if (pass == RefinePass::FacePoints)
   for (uint32_t f : faces) {
     const uint32_t* cv = &p.cornerVert[4 * size_t(f)];
-    glm::dvec3 centroid = p.pos[cv[0]];
-    for (int i = 1; i < 4; ++i) centroid += p.pos[cv[i]];
+    glm::dvec3 centroid = parentPos(cv[0]);
+    for (int i = 1; i < 4; ++i) centroid += parentPos(cv[i]);
     centroid /= 4.0;
     const FaceRule r = ruleOf(f, k);
     store(faceBase + f, r.useCentre ? r.face * centroid + (1.0 - r.face) * r.centre : centroid);
@@ -361,7 +362,7 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
       // Each edge once: a build meets it from both sides, an update may too (stamped).
       if (recomputed ? c.vertMark[edgeBase + e] == stamp_ : corner != e) continue;
       if (recomputed) c.vertMark[edgeBase + e] = stamp_;
-      const glm::dvec3 mid = 0.5 * (p.pos[p.cornerVert[corner]] + p.pos[p.cornerVert[next(corner)]]);
+      const glm::dvec3 mid = 0.5 * (parentPos(p.cornerVert[corner]) + parentPos(p.cornerVert[next(corner)]));
       const uint32_t g = twin >> 2;
       const glm::dvec3 faceMean = 0.5 * (facePoint(f) + facePoint(g));
       const double fE = 0.5 * (ruleOf(f, k).edge + ruleOf(g, k).edge);
@@ -378,7 +379,7 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
       if (recomputed ? c.vertMark[v] == stamp_ : p.vertCorner[v] != 4 * f + i) continue;
       if (recomputed) c.vertMark[v] = stamp_;
       const uint32_t start = lowestCornerAround(k, p.vertCorner[v]);
-      const glm::dvec3& V = p.pos[v];
+      const glm::dvec3 V = parentPos(v);
       glm::dvec3 F(0.0), R(0.0);
       VertexWeights w;
       w.V = 0.0;
@@ -386,7 +387,7 @@ void LiveSurface::refineFaces(int k, FaceSpan faces, RefinePass pass, std::vecto
       do {
         const uint32_t g = walk >> 2;
         F += facePoint(g);
-        R += 0.5 * (V + p.pos[p.cornerVert[next(walk)]]);
+        R += 0.5 * (V + parentPos(p.cornerVert[next(walk)]));
         const VertexWeights fw = vertexWeights(ruleOf(g, k).vertex);
         w.F += fw.F;
         w.CC += fw.CC;
@@ -441,13 +442,13 @@ glm::vec3 LiveSurface::cornerNormal(uint32_t corner) const {
   };
   const uint32_t f = corner >> 2;
   const glm::vec3 own = unit(f);
-  if (!baseData_[baseSlotOf(f)].smooth) return own;
+  if (!baseSmooth_[baseSlotOf(f)]) return own;
   const uint32_t start = lowestCornerAround(level_, corner);
   glm::vec3 sum(0.0f);
   uint32_t walk = start, n = 0;
   do {
     const uint32_t g = walk >> 2;
-    if (baseData_[baseSlotOf(g)].smooth && glm::dot(own, unit(g)) >= cosCrease) sum += faceArea_[g];
+    if (baseSmooth_[baseSlotOf(g)] && glm::dot(own, unit(g)) >= cosCrease) sum += faceArea_[g];
     walk = next(twinAt(level_, walk));
   } while (walk != start && ++n < kMaxValence);
   const float len = glm::length(sum);
@@ -482,7 +483,7 @@ void LiveSurface::cornerNormals(uint32_t first, uint32_t count, glm::vec3* out) 
       const uint32_t g = ring[i] >> 2;
       const float len = glm::length(faceArea_[g]);
       unit[i] = len > 0 ? faceArea_[g] / len : glm::vec3(0.0f);
-      smooth[i] = baseData_[baseSlotOf(g)].smooth;
+      smooth[i] = baseSmooth_[baseSlotOf(g)];
     }
     for (uint32_t j = 0; j < n; ++j) {
       const uint32_t r = ring[j];
@@ -599,7 +600,7 @@ void LiveSurface::bounds(glm::dvec3& lo, glm::dvec3& hi) const {
 
 size_t LiveSurface::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  size_t total = bytes(baseAlive_) + bytes(baseData_) + bytes(faceArea_) + bytes(slotFigures_) + bytes(changedBase_);
+  size_t total = bytes(baseAlive_) + bytes(baseSmooth_) + bytes(baseData_) + bytes(faceArea_) + bytes(slotFigures_) + bytes(changedBase_);
   for (const Level& l : levels_)
     total += bytes(l.cornerVert) + bytes(l.twin) + bytes(l.vertCorner) + bytes(l.pos) + bytes(l.posF) + bytes(l.faceMark) + bytes(l.vertMark);
   return total;

@@ -9,11 +9,12 @@
 //   - the vertices of level k + 1 are [vertex points | edge points (indexed by the lower corner
 //     of the edge) | face points], each placed by its parent's index;
 //   - twin(c) is the corner of the neighbouring face along c's edge, in the other direction.
-// The levels below the top keep their positions in doubles (the next level is computed from
-// them); the top level keeps floats, within a float's rounding of refine() (its own edge and
-// vertex points read its face points back as floats). Every view draws and picks in floats, and
-// it is the largest array: a 100k-cube sponge at level 1 touches 22 instead of 44 MB of fresh
-// memory there, which on these VMs costs 2.4 ms a MB.
+// Positions: level 0's are the shell's lattice points, read from it; the levels between keep
+// doubles (the next level is computed from them, as refine() does); the top level keeps floats,
+// within a float's rounding of refine() (its own edge and vertex points read its face points
+// back as floats). Every view draws and picks in floats, and it is the largest array: a
+// 100k-cube sponge at level 1 touches 22 instead of 44 MB of fresh memory there, which on these
+// VMs costs 2.4 ms a MB.
 // An edit marks the shell slots it changed; each level then recomputes the faces those reach
 // (one ring further per level) and nothing else. The positions, rules and arithmetic are those
 // of refine() (refine.cpp), so both give the same mesh; tests compare them after random edits.
@@ -125,7 +126,7 @@ class LiveSurface {
     std::vector<uint32_t> cornerVert;  // 4 per face slot; empty at the top level (see vertAt)
     std::vector<uint32_t> twin;        // 4 per face slot (kNone in dead slots); empty at the top level
     std::vector<uint32_t> vertCorner;  // per vertex: one live corner starting there; empty at the top level
-    std::vector<glm::dvec3> pos;       // per vertex, below the top level (empty at the top)
+    std::vector<glm::dvec3> pos;       // per vertex, between level 0 (the shell's points) and the top
     std::vector<glm::vec3> posF;       // per vertex, at the top level only: pos rounded to floats
     std::vector<uint32_t> faceMark, vertMark;  // visit stamps of local updates
   };
@@ -198,10 +199,10 @@ class LiveSurface {
   void setBaseFace(const Shell& shell, const CubeGrid& grid, uint32_t slot);
   // Recompute level k + 1 from level k for `faces` (live level-k faces, each once); in an update,
   // `recomputed` receives the level-(k + 1) vertices it wrote (nullptr in a build).
-  void refineFaces(int k, const std::vector<uint32_t>& faces, std::vector<uint32_t>* recomputed);
+  void refineFaces(const Shell& shell, int k, const std::vector<uint32_t>& faces, std::vector<uint32_t>* recomputed);
   // One of the four passes of that over some of the faces (each pass reads what the passes
   // before it wrote for every face, so a build runs each pass over all faces in turn).
-  void refineFaces(int k, FaceSpan faces, RefinePass pass, std::vector<uint32_t>* recomputed);
+  void refineFaces(const Shell& shell, int k, FaceSpan faces, RefinePass pass, std::vector<uint32_t>* recomputed);
   uint32_t lowestCornerAround(int k, uint32_t corner) const;
   // Live faces of level k with a vertex among `verts`, added to `faces` (stamped, each once).
   void addRingFaces(int k, const std::vector<uint32_t>& verts, std::vector<uint32_t>& faces);
@@ -213,6 +214,9 @@ class LiveSurface {
   std::vector<Level> levels_;
   std::vector<uint8_t> baseAlive_;
   std::vector<FaceData> baseData_;
+  // baseData_'s smooth flags alone: the shading normals ask them of every face around every
+  // vertex, and a whole FaceData per look missed the cache more often (7 % of their time).
+  std::vector<uint8_t> baseSmooth_;
   std::vector<glm::vec3> faceArea_;  // top level: half the Newell vector per face
   struct SlotFigures {
     double volume = 0;  // six times the signed volume under the slot's faces

@@ -17,7 +17,7 @@ FaceRule faceRule(const FaceData& face, int step) {
     r.edge = fE;
     r.vertex = fV;
     r.useCentre = face.hasCube && fF < 1.0;
-    r.centre = face.cubeCentre;
+    r.centre = glm::dvec3(face.cubeCentre);
   } else {
     r.face = 1.0;
     r.edge = fE >= 0.5 ? fE : 1.0 - fE;
