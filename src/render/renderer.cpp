@@ -114,6 +114,29 @@ void main() {
 }
 )";
 
+struct ClippedVertex {
+  glm::vec3 pos, other;
+  glm::vec4 color;
+};
+
+const char* kClippedVertex = R"(
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec3 aOther;
+layout(location = 2) in vec4 aColor;
+uniform mat4 uViewProj;
+out vec4 vColor;
+void main() {
+  vec4 a = uViewProj * vec4(aPos, 1.0);
+  vec4 b = uViewProj * vec4(aOther, 1.0);
+  // In front of the near plane z + w > 0. An end behind it slides along the line to just in
+  // front of it; a line wholly behind it stays so and is clipped away.
+  float da = a.z + a.w, db = b.z + b.w;
+  if (da < 0.0 && db > 0.0) a = mix(a, b, min(1.0, da / (da - db) + 1e-5));
+  gl_Position = a;
+  vColor = aColor;
+}
+)";
+
 struct ThickVertex {
   glm::vec3 pos, other;
   glm::vec4 color;
@@ -213,6 +236,38 @@ void ColorBatch::set(const std::vector<ColorVertex>& vertices) {
   count_ = vertices.size();
 }
 
+// ---------------------------------------------------------------- ClippedLines
+
+ClippedLines::~ClippedLines() {
+  if (vbo_) glDeleteBuffers(1, &vbo_);
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+}
+
+void ClippedLines::set(const std::vector<ColorVertex>& segments) {
+  if (!vao_) {
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &vbo_);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(ClippedVertex), (void*)offsetof(ClippedVertex, pos));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(ClippedVertex), (void*)offsetof(ClippedVertex, other));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(ClippedVertex), (void*)offsetof(ClippedVertex, color));
+    glBindVertexArray(0);
+  }
+  std::vector<ClippedVertex> ends;
+  ends.reserve(segments.size());
+  for (size_t i = 0; i + 1 < segments.size(); i += 2) {
+    ends.push_back({segments[i].pos, segments[i + 1].pos, segments[i].color});
+    ends.push_back({segments[i + 1].pos, segments[i].pos, segments[i + 1].color});
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(ends.size() * sizeof(ClippedVertex)), ends.data(), GL_DYNAMIC_DRAW);
+  count_ = ends.size();
+}
+
 // ---------------------------------------------------------------- ThickLines
 
 ThickLines::~ThickLines() {
@@ -297,6 +352,7 @@ Renderer::~Renderer() {
   for (unsigned p : {lit_.id, litSurface_.id})
     if (p) glDeleteProgram(p);
   if (flatProgram_) glDeleteProgram(flatProgram_);
+  if (clippedProgram_) glDeleteProgram(clippedProgram_);
   if (thickProgram_) glDeleteProgram(thickProgram_);
 }
 
@@ -304,7 +360,9 @@ bool Renderer::init() {
   error_.clear();
   flatProgram_ = link(kFlatVertex, kFlatFragment, error_);
   thickProgram_ = link(kThickVertex, kFlatFragment, error_);
-  if (!initLit(lit_, false) || !initLit(litSurface_, true) || !flatProgram_ || !thickProgram_) return false;
+  clippedProgram_ = link(kClippedVertex, kFlatFragment, error_);
+  if (!initLit(lit_, false) || !initLit(litSurface_, true) || !flatProgram_ || !thickProgram_ || !clippedProgram_) return false;
+  clippedViewProj_ = glGetUniformLocation(clippedProgram_, "uViewProj");
   thickViewProj_ = glGetUniformLocation(thickProgram_, "uViewProj");
   thickViewport_ = glGetUniformLocation(thickProgram_, "uViewport");
   thickWidth_ = glGetUniformLocation(thickProgram_, "uWidth");
@@ -371,8 +429,8 @@ void Renderer::endView() {
   glUseProgram(0);
 }
 
-// Long lines are cut into short segments: some WebGL rasterisers (ANGLE on SwiftShader) drop a
-// whole line when one end lies behind the eye instead of clipping it.
+// The symmetry planes' thick outlines are cut into short segments: a thick line's quad is laid
+// out from both ends' screen positions, which mean nothing for an end behind the eye.
 static void addSegmentedLine(std::vector<ColorVertex>& out, glm::vec3 a, glm::vec3 b, const glm::vec4& color, float maxLength) {
   const int pieces = std::max(1, int(std::ceil(glm::length(b - a) / maxLength)));
   for (int i = 0; i < pieces; ++i) {
@@ -388,17 +446,17 @@ void Renderer::updateGrid(const Camera& camera) {
   if (extent == gridExtent_) return;
   gridExtent_ = extent;
   // Unit lines while they lie a few pixels apart; past that every tenth (a unit grid 300 wide
-  // is a grey moire of 600 lines, and 200k line vertices cost a software GPU 0.2 s a frame).
+  // is a grey moire of 600 lines).
   const int step = extent > 200 ? 10 : 1;
-  const float piece = std::max(float(step), extent / 40.0f);
   const float e = float(extent);
   std::vector<ColorVertex> lines;
   for (int i = -extent; i <= extent; i += step) {
     if (i == 0) continue;  // the axes are drawn there
     const float alpha = (i % (step * 10) == 0) ? 0.45f : 0.18f;
     const glm::vec4 color(0.85f, 0.85f, 0.85f, alpha);
-    addSegmentedLine(lines, {float(i), 0.0f, -e}, {float(i), 0.0f, e}, color, piece);
-    addSegmentedLine(lines, {-e, 0.0f, float(i)}, {e, 0.0f, float(i)}, color, piece);
+    for (const glm::vec3& p : {glm::vec3(float(i), 0.0f, -e), glm::vec3(float(i), 0.0f, e), glm::vec3(-e, 0.0f, float(i)),
+                               glm::vec3(e, 0.0f, float(i))})
+      lines.push_back({p, color});
   }
   grid_.set(lines);
 
@@ -411,8 +469,9 @@ void Renderer::updateGrid(const Camera& camera) {
     const glm::vec4 dim = color * glm::vec4(0.55f, 0.55f, 0.55f, 0.8f);
     glm::vec3 dir(0.0f);
     dir[a] = e;
-    addSegmentedLine(axes, glm::vec3(0.0f), dir, color, piece);
-    addSegmentedLine(axes, glm::vec3(0.0f), -dir, dim, piece);
+    for (const ColorVertex& v : {ColorVertex{glm::vec3(0.0f), color}, ColorVertex{dir, color},
+                                 ColorVertex{glm::vec3(0.0f), dim}, ColorVertex{-dir, dim}})
+      axes.push_back(v);
   }
   axes_.set(axes);
 }
@@ -474,6 +533,14 @@ void Renderer::drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4
   glDrawArrays(mode, 0, GLsizei(batch.size()));
 }
 
+void Renderer::drawClipped(const ClippedLines& lines, const glm::mat4& viewProj) {
+  if (lines.size() == 0) return;
+  glUseProgram(clippedProgram_);
+  glUniformMatrix4fv(clippedViewProj_, 1, GL_FALSE, glm::value_ptr(viewProj));
+  glBindVertexArray(lines.vao_);
+  glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
+}
+
 void Renderer::drawThick(const ThickLines& lines, const glm::mat4& viewProj, const glm::vec2& viewport, float widthPixels) {
   if (lines.size() == 0) return;
   glUseProgram(thickProgram_);
@@ -503,7 +570,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
   if (settings.showGrid) {
     updateGrid(camera);
     glDepthMask(GL_FALSE);
-    drawBatch(grid_, GL_LINES, viewProj);
+    drawClipped(grid_, viewProj);
     glDepthMask(GL_TRUE);
   }
 
@@ -548,7 +615,7 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
 
   if (settings.showAxes) {
     updateGrid(camera);
-    drawBatch(axes_, GL_LINES, viewProj);
+    drawClipped(axes_, viewProj);
   }
 
   if (!scene.mirrorPlanes.empty()) drawMirrorPlanes(scene.mirrorPlanes, viewProj, camera.viewport, pixelScale);
@@ -580,11 +647,13 @@ void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSet
       boxMaxDrawn_ = scene.boxMax;
       std::vector<ColorVertex> lines;
       const glm::vec3 lo = scene.boxMin, hi = scene.boxMax;
-      for (const auto& [a, b] : boxEdges(lo, hi))
-        addSegmentedLine(lines, a, b, palette::kBoundingBox, std::max(1.0f, glm::length(hi - lo) / 20.0f));
+      for (const auto& [a, b] : boxEdges(lo, hi)) {
+        lines.push_back({a, palette::kBoundingBox});
+        lines.push_back({b, palette::kBoundingBox});
+      }
       box_.set(lines);
     }
-    drawBatch(box_, GL_LINES, viewProj);
+    drawClipped(box_, viewProj);
   }
 
   if (settings.mode != DrawMode::Solid) glDisable(GL_DEPTH_TEST);

@@ -46,6 +46,27 @@ class ColorBatch {
   size_t count_ = 0;
 };
 
+// Long one-pixel lines (the grid and the axes): each vertex also carries the other end of its
+// line, and the vertex shader moves an end that lies behind the near plane onto it, as clipping
+// would. Some WebGL rasterisers (ANGLE on SwiftShader) drop a whole line with an end behind the
+// eye instead of clipping it; cut into short pieces instead, the grid took 40,000 vertices and
+// 12 ms of a software GPU's frame, where it takes two a line now.
+class ClippedLines {
+ public:
+  ClippedLines() = default;
+  ClippedLines(const ClippedLines&) = delete;
+  ClippedLines& operator=(const ClippedLines&) = delete;
+  ~ClippedLines();
+  // Pairs of endpoints, as for GL_LINES.
+  void set(const std::vector<ColorVertex>& segments);
+  size_t size() const { return count_; }
+
+ private:
+  friend class Renderer;
+  unsigned vao_ = 0, vbo_ = 0;
+  size_t count_ = 0;
+};
+
 // Lines drawn several pixels wide (WebGL2 and GL core draw GL_LINES one pixel wide only):
 // each segment becomes a screen-aligned quad in the vertex shader. Selected and hovered edges.
 class ThickLines {
@@ -123,6 +144,7 @@ class Renderer {
 
  private:
   void drawBatch(const ColorBatch& batch, unsigned mode, const glm::mat4& viewProj, float pointSize = 1.0f);
+  void drawClipped(const ClippedLines& lines, const glm::mat4& viewProj);
   void drawThick(const ThickLines& lines, const glm::mat4& viewProj, const glm::vec2& viewport, float widthPixels);
   void updateGrid(const Camera& camera);
   void drawMirrorPlanes(const std::vector<MirrorPlane>& planes, const glm::mat4& viewProj, const glm::vec2& viewport,
@@ -139,10 +161,12 @@ class Renderer {
   const LitProgram& useLit(const MeshBuffers& mesh, const glm::mat4& viewProj, const glm::mat4& view, float pixelScale,
                            bool opaquePass);
   LitProgram lit_, litSurface_;
-  unsigned flatProgram_ = 0, thickProgram_ = 0;
+  unsigned flatProgram_ = 0, thickProgram_ = 0, clippedProgram_ = 0;
+  int clippedViewProj_ = -1;
   int thickViewProj_ = -1, thickViewport_ = -1, thickWidth_ = -1;
   int flatViewProj_ = -1, flatPointSize_ = -1, flatRound_ = -1, flatAlphaScale_ = -1;
-  ColorBatch grid_, axes_, box_, mirrorFill_;
+  ColorBatch mirrorFill_;
+  ClippedLines grid_, axes_, box_;
   ThickLines mirrorOutline_;
   std::vector<MirrorPlane> mirrorDrawn_;  // what mirrorFill_ and mirrorOutline_ hold
   int gridExtent_ = -1;
