@@ -439,7 +439,10 @@
   // ---- an idle editor's main loop sleeps (no tick per animation frame: src/app/web/js_api.h).
   // Whatever SDL listens to wakes it; SDL then finds the event in its queue. Capture listeners on
   // the window see every event before SDL's own handlers take it.
-  const wakeMainLoop = function () { if (Module._bl_wake) Module._bl_wake(); };
+  // Not before the runtime is up (the wasm instantiated, main running): Module._bl_wake exists
+  // from the start but throws until then, and the canvas's ResizeObserver fires as the page lays
+  // out.
+  const wakeMainLoop = function () { if (Module.calledRun && Module._bl_wake) Module._bl_wake(); };
   ['keydown', 'keyup', 'keypress', 'mousedown', 'mouseup', 'mousemove', 'wheel', 'touchstart', 'touchmove', 'touchend',
     'touchcancel', 'pointerdown', 'pointermove', 'pointerup', 'pointercancel', 'focus', 'blur', 'resize', 'paste',
     'dragenter', 'dragover', 'drop'].forEach(function (type) {

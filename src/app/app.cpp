@@ -1,6 +1,7 @@
 #include "app/app.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -343,26 +344,31 @@ bool App::frame() {
   // An idle editor draws nothing (a tablet showing a still model does no work): it draws on input,
   // on a change from anywhere (a command, a load, a message: the Session's report), while the
   // surface of a big model is being built or sent to the GPU over several frames, while a finger
-  // is down, while a script or screenshot runs, and for a moment after each of these (ImGui's
-  // hover timers, tooltips, popups that open a frame later). Skipping the frame leaves the canvas
-  // showing the last one.
+  // is down, while a script or screenshot runs, and for a few frames after each of these (popups
+  // that open a frame later, a hovered item's highlight); a tooltip due later asks for its own
+  // frame. Skipping the frame leaves the canvas showing the last one.
   const Editor& ed = session_.editor;
   const uint64_t state[3] = {ed.revision(), ed.selectionRevision(), session_.lastReport().serial};
   const bool changed = std::memcmp(state, lastState_, sizeof state) != 0;
   std::memcpy(lastState_, state, sizeof state);
   const uint32_t now = SDL_GetTicks();
   const bool surfaceToBuild = ui_->surfaceOnItsWay();
-  if (input || changed || surfaceToBuild || !fingers_.empty() || !script_.empty() ||
+  const bool timedFrameDue = timedFrameAtMs_ != 0 && int32_t(now - timedFrameAtMs_) >= 0;
+  if (timedFrameDue) timedFrameAtMs_ = 0;
+  if (input || changed || surfaceToBuild || timedFrameDue || !fingers_.empty() || !script_.empty() ||
       !options_.screenshotPath.empty() || frameCount_ < 3) {
     busyUntilMs_ = now + kSettleMs;
     settleFramesLeft_ = kSettleFrames;
   }
   if (int32_t(now - busyUntilMs_) > 0 && settleFramesLeft_ <= 0) {
     ++idleTicks_;
+    // A tooltip due later draws then (the last frame built knows when).
+    const double timed = ui_->msUntilTimedFrame();
+    if (timed >= 0) timedFrameAtMs_ = now + uint32_t(std::ceil(timed));
 #ifdef __EMSCRIPTEN__
-    app::sleepMainLoop();  // no more ticks until input or a call wakes it (js_api.h)
+    app::sleepMainLoop(timed);  // no more ticks until input, a call or that time wakes it (js_api.h)
 #else
-    SDL_WaitEventTimeout(nullptr, 50);  // natively nothing paces the loop without a buffer swap
+    SDL_WaitEventTimeout(nullptr, timed >= 0 ? std::clamp(int(timed) + 1, 1, 50) : 50);  // nothing else paces it
 #endif
     return !quit_;
   }
@@ -441,6 +447,7 @@ std::string App::debugJson() const {
   Json j = ui_ ? ui_->debugState() : Json::object();
   j["frame"] = frameCount_;       // frames drawn
   j["idleTicks"] = idleTicks_;    // main-loop ticks that drew nothing (idle)
+  j["asleep"] = app::mainLoopAsleep();  // no ticks until input or a call wakes the loop
   return j.dump();
 }
 

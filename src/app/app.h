@@ -66,10 +66,13 @@ class App {
   int frameCount_ = 0, framesAfterScript_ = 0;
   // Idle: no frame is drawn once nothing happened for kSettleMs and kSettleFrames frames (see
   // frame()): the frames count too, since a popup is laid out over two or three frames however
-  // long each takes (a slow device, a busy machine).
-  static constexpr uint32_t kSettleMs = 1000;
+  // long each takes (a slow device, a busy machine). It was a whole second (for ImGui's hover
+  // timer, now the tooltip's own timed frame): at 40 ms a frame of a software GPU that was 1.2
+  // s of CPU after every input, most of the 3.3 s a page load took.
+  static constexpr uint32_t kSettleMs = 150;
   static constexpr int kSettleFrames = 4;
   uint32_t busyUntilMs_ = 0;
+  uint32_t timedFrameAtMs_ = 0;  // a frame the UI asked for (EditorUi::msUntilTimedFrame), 0: none
   int settleFramesLeft_ = 0;
   uint64_t lastState_[3] = {0, 0, 0};
   uint64_t idleTicks_ = 0;

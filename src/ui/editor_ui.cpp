@@ -6,9 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 
 #include <imgui.h>
-#include <imgui_internal.h>  // the hover timer, for delayed tooltips (1.86 has no public one)
+#include <imgui_internal.h>  // the hovered id and current window, for delayed tooltips
 
 #include "core/edit/commands.h"
 #include "core/edit/paint.h"
@@ -201,9 +202,24 @@ void EditorUi::tip(const char* commandName) {
 void EditorUi::showDelayedTooltip() {
   // The status bar shows the tip at once; a tooltip follows after a moment of rest, except in
   // menus (their items say what they do) and while a mouse button is down.
+  // The rest is timed by the clock, not by ImGui's hover timer: an idle editor draws no frames
+  // (app.cpp), so it asks for one at the moment the tooltip is due (msUntilTimedFrame).
   const ImGuiContext& g = *ImGui::GetCurrentContext();
   const bool inPopup = g.CurrentWindow && (g.CurrentWindow->Flags & ImGuiWindowFlags_Popup);
-  if (!inPopup && g.HoveredIdTimer > 0.7f && !ImGui::IsAnyMouseDown()) ImGui::SetTooltip("%s", hoverTip_.c_str());
+  if (inPopup || ImGui::IsAnyMouseDown()) return;
+  // The item is known by its id and its tip (a text has no id).
+  const size_t item = std::hash<std::string>{}(hoverTip_) ^ g.HoveredId;
+  tooltipAsked_ = true;
+  if (item != tooltipItem_) {
+    tooltipItem_ = item;
+    tooltipHover_.lapMs();
+  }
+  const double left = kTooltipDelayMs - tooltipHover_.elapsedMs();
+  if (left <= 0) {
+    ImGui::SetTooltip("%s", hoverTip_.c_str());
+    tooltipShown_ = hoverTip_;
+  } else
+    timedFrameMs_ = timedFrameMs_ < 0 ? left : std::min(timedFrameMs_, left);
 }
 
 const char* EditorUi::shortcut(const char* commandName) const {
@@ -420,6 +436,10 @@ void EditorUi::build() {
   pixelScale_ = io.DisplayFramebufferScale.x > 0 ? io.DisplayFramebufferScale.x : 1.0f;
   rects_.clear();
   hoverTip_.clear();
+  timedFrameMs_ = -1;
+  tooltipShown_.clear();
+  if (!tooltipAsked_) tooltipItem_ = 0;  // nothing with a tip was under the pointer last frame
+  tooltipAsked_ = false;
   applyControlSize();  // from the next frame on (the font's size is fixed for this one)
   // A phone (either way up) or a small window: nothing fits beside the view.
   compact_ = io.DisplaySize.x < 700.0f || io.DisplaySize.y < 500.0f;
@@ -1192,6 +1212,7 @@ Json EditorUi::debugState() const {
       // A menu, popup, dialog or help window is open; a text field has the keyboard.
       {"popupOpen", dialogOpen()},
       {"textInput", ImGui::GetIO().WantTextInput},
+      {"tooltip", tooltipShown_},  // the tooltip drawn in the last frame ("": none)
       {"batch", batch_},
       {"backgroundExport", {{"active", backgroundExport_.active}, {"format", backgroundExport_.format}, {"stage", backgroundExport_.stage}, {"fraction", backgroundExport_.fraction}}},
       {"surfaceBuild", {{"building", editor().surfaceBuilding()}, {"shell", editor().shellBuilding()}, {"uploading", mainView_.uploading()}, {"progress", editor().surfaceBuildProgress()}}},

@@ -159,6 +159,9 @@ class EditorUi {
   // A new surface still on its way to the screen: built over frames by the editor, then sent
   // to the GPU over frames by the main view. The app keeps drawing; the view picks nothing.
   bool surfaceOnItsWay() const;
+  // Milliseconds until the UI wants a frame though nothing happens (a tooltip coming up after its
+  // delay), or -1: an idle app sleeps until then.
+  double msUntilTimedFrame() const { return timedFrameMs_; }
   const std::string& statusText() const { return status_; }
   bool statusIsError() const { return statusError_; }
   // Camera, viewport and view state as JSON (for the tests' coordinate maths).
@@ -373,6 +376,13 @@ class EditorUi {
 
   // Status bar
   std::string status_, hoverTip_;
+  // A tooltip shows after the pointer rests this long on an item (its tip is in the status bar at once).
+  static constexpr double kTooltipDelayMs = 700;
+  size_t tooltipItem_ = 0;  // what has been hovered since tooltipHover_ began
+  bool tooltipAsked_ = false;  // a hovered item had a tip in the frame built last
+  Stopwatch tooltipHover_;
+  double timedFrameMs_ = -1;  // see msUntilTimedFrame()
+  std::string tooltipShown_;  // in the frame built last
   bool statusError_ = false;
   bool statusClipped_ = false;  // the message or tip did not fit beside the counters
   uint64_t shownReport_ = 0;

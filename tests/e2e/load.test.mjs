@@ -7,7 +7,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import os from 'node:os';
-import { openEditor, screenshot, nextFrames, root, stats, debug, menu, decodePng } from './helpers.mjs';
+import { openEditor, screenshot, nextFrames, root, stats, debug, menu, decodePng, waitAsleep, waitFrameAfter, waitForWidget, url } from './helpers.mjs';
 
 // Distinct colours of a screenshot (decoded in node: the page's strict CSP lets no data: URL be fetched).
 function distinctColours(png) {
@@ -83,6 +83,30 @@ test('without WebGL2 the page says so clearly', async () => {
   }
 });
 
+test('input while the wasm is still loading throws nothing and is not lost', async () => {
+  const { browser, page, errors } = await openEditor({ waitReady: false, address: 'about:blank' });
+  try {
+    // The wasm held back until the page has had input, a resize and a canvas size change: each
+    // wakes the main loop, which must wait for the runtime (Module._bl_wake throws before it).
+    let release;
+    const held = new Promise((resolve) => { release = resolve; });
+    await page.route('**/bricklayer.wasm', async (route) => { await held; await route.continue(); });
+    await page.goto(url);
+    await page.waitForFunction(() => typeof Module !== 'undefined' && !Module.calledRun);
+    await page.mouse.move(200, 200);
+    await page.keyboard.press('Shift');
+    await page.setViewportSize({ width: 1200, height: 780 });
+    await page.evaluate(() => window.dispatchEvent(new Event('resize')));
+    release();
+    await page.evaluate(() => window.bricklayerReady);
+    await waitAsleep(page);
+    assert.deepEqual(errors, [], 'no page errors');
+    assert.equal((await stats(page)).ok, true, 'the editor runs');
+  } finally {
+    await browser.close();
+  }
+});
+
 test('a lost WebGL context is reported on the page', async () => {
   const { browser, page } = await openEditor();
   try {
@@ -104,7 +128,8 @@ test('startup time and download size (build/web/metrics.json)', async () => {
   const load = [];
   for (let i = 0; i < 5; ++i) {
     load.push(os.loadavg()[0]);
-    const { browser, page } = await openEditor();
+    // A cold load each time: a new context and page (a page used before has the wasm compiled).
+    const { browser, page } = await openEditor({ fresh: true, antialias: true });
     try {
       runs.push(await page.evaluate(() => window.bricklayer._metrics.startupMs));
     } finally {
@@ -141,38 +166,55 @@ test('an idle editor draws no frames; input and changes from the JS API draw aga
   const { browser, page, errors } = await openEditor();
   try {
     const frameNow = () => page.evaluate(() => window.bricklayer._debug());
-    await page.waitForTimeout(1600);  // past the settle time after start-up
-    const a = await frameNow();
+    // Asleep once the start-up has settled; a second later still nothing was drawn.
+    const a = await waitAsleep(page);
     await page.waitForTimeout(1000);
     const b = await frameNow();
     assert.equal(b.frame, a.frame, 'no frame drawn while idle');
     // Not even a tick per animation frame: the loop sleeps until something wakes it (reading
     // the debug state does not).
     assert.equal(b.idleTicks, a.idleTicks, 'the main loop sleeps while idle');
+    assert.ok(b.asleep, 'still asleep');
+    // Each of these wakes it and draws (a wait with a limit: never drawn fails the test).
     await page.mouse.move(300, 300);
-    await page.waitForTimeout(300);
-    const c = await frameNow();
+    const c = await waitFrameAfter(page, b.frame, 10000).catch(() => frameNow());
     assert.ok(c.frame > b.frame, 'a mouse move draws');
-    await page.waitForTimeout(1600);
-    const d = await frameNow();
+    const d = await waitAsleep(page);
     await page.evaluate(() => window.bricklayer.run({ op: 'addCube', x: 40, y: 0, z: 0 }));
-    await page.waitForTimeout(300);
-    const e = await frameNow();
+    const e = await waitFrameAfter(page, d.frame, 10000).catch(() => frameNow());
     assert.ok(e.frame > d.frame, 'a command from the JS API draws');
     // The post-processing phase idles too (the cube surface it no longer shows is not waited for).
     const entered = await page.evaluate(() => window.bricklayer.run({ op: 'enterPostProcessing', level: 1 }));
     assert.equal(entered.ok, true, JSON.stringify(entered));
-    await page.waitForTimeout(1600);
-    const f = await frameNow();
+    const f = await waitAsleep(page);
     await page.waitForTimeout(1000);
     const g = await frameNow();
     assert.equal(g.frame, f.frame, 'no frame drawn while idle in post-processing');
     assert.equal(g.idleTicks, f.idleTicks, 'the main loop sleeps in post-processing too');
     // A key press on the sleeping editor is seen: the Select mode shortcut (3: Face) takes effect.
     await page.keyboard.press('3');
-    await page.waitForTimeout(300);
-    const h = await frameNow();
+    const h = await waitFrameAfter(page, g.frame, 10000).catch(() => frameNow());
     assert.ok(h.frame > g.frame, 'a key press wakes the loop and draws');
+    assert.deepEqual(errors, []);
+  } finally {
+    await browser.close();
+  }
+});
+
+test('a tooltip comes up after the pointer rests on a control, while the loop sleeps in between', async () => {
+  const { browser, page, errors } = await openEditor();
+  try {
+    await waitAsleep(page);
+    const r = await waitForWidget(page, 'addcube.add');
+    await page.mouse.move(r.x + r.w / 2, r.y + r.h / 2);
+    // The move draws a few frames (the status bar shows the tip at once), then the loop sleeps
+    // with no tooltip yet: the tooltip's own frame comes at its time.
+    const early = await waitAsleep(page);
+    assert.match(early.statusShown, /Add a cube/, 'the status bar shows the tip at once');
+    const tip = await page.waitForFunction(() => window.bricklayer._debug().tooltip, null, { polling: 'raf', timeout: 10000 });
+    assert.match(await tip.jsonValue(), /Add a cube/, 'the tooltip says what the control does');
+    assert.ok(early.tooltip === '' || early.frame < (await debug(page)).frame, 'the tooltip was drawn in a frame of its own');
+    assert.ok((await waitAsleep(page)).tooltip, 'asleep again, the tooltip on the screen');
     assert.deepEqual(errors, []);
   } finally {
     await browser.close();

@@ -19,6 +19,7 @@
 
 #ifdef __EMSCRIPTEN__
 #include <emscripten.h>
+#include <emscripten/eventloop.h>
 #else
 #define EMSCRIPTEN_KEEPALIVE
 #endif
@@ -60,11 +61,14 @@ void installJsApi(bl::Session* session, ShowMessageFn showMessage) {
   g_showMessage = std::move(showMessage);
 }
 
-void sleepMainLoop() {
+void sleepMainLoop(double wakeInMs) {
 #ifdef __EMSCRIPTEN__
   if (g_loopAsleep) return;
   g_loopAsleep = true;
   emscripten_pause_main_loop();  // the tick running now is the last until a wake
+  if (wakeInMs >= 0) emscripten_set_timeout([](void*) { wakeMainLoop(); }, wakeInMs + 1, nullptr);
+#else
+  (void)wakeInMs;
 #endif
 }
 
@@ -75,6 +79,8 @@ void wakeMainLoop() {
   emscripten_resume_main_loop();  // the next tick at the next animation frame
 #endif
 }
+
+bool mainLoopAsleep() { return g_loopAsleep; }
 
 void setOpenFileHandler(OpenFileFn onFile) { g_openFile = std::move(onFile); }
 
@@ -197,8 +203,8 @@ EMSCRIPTEN_KEEPALIVE size_t bl_export_size(int i) {
   return g_exported[size_t(i)].bytes.size();
 }
 
+// The autosave changes nothing that is shown: it leaves a sleeping loop asleep.
 EMSCRIPTEN_KEEPALIVE char* bl_autosave_begin() {
-  wakeMainLoop();
   g_autosaved = nullptr;
   if (!g_session) return fail("the editor is not ready");
   g_session->beginAutosave();
@@ -208,7 +214,6 @@ EMSCRIPTEN_KEEPALIVE char* bl_autosave_begin() {
 // One slice of at most about `maxBytes`: the page copies each piece out, and a big piece costs
 // its copy on the main thread.
 EMSCRIPTEN_KEEPALIVE int bl_autosave_step(double budgetMs, double maxBytes) {
-  wakeMainLoop();
   bool done = true;
   g_autosaved = g_session ? &g_session->stepAutosave(budgetMs, size_t(std::max(maxBytes, 1.0)), done) : nullptr;
   return done ? 1 : 0;

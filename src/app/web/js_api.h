@@ -43,8 +43,10 @@ void installJsApi(bl::Session* session, ShowMessageFn showMessage);
 // (ticking at 60 Hz, an idle page's Chromium took 0.81 s of CPU in 5 s here; asleep 0.47). The app puts it to
 // sleep (sleepMainLoop, from its idle frame); the page's input listeners (bl_wake), every bl_*
 // call that may change what is shown and the export worker's reports wake it. Natively: no-ops.
-void sleepMainLoop();
+// wakeInMs >= 0: also wake after that long (a tooltip due then).
+void sleepMainLoop(double wakeInMs = -1);
 void wakeMainLoop();
+bool mainLoopAsleep();  // tests wait for it (_debug().asleep) instead of for a time
 
 // What happens to a file dropped onto the page (also used when no picker is pending).
 void setOpenFileHandler(OpenFileFn onFile);
