@@ -37,16 +37,19 @@ const progress = path.join(artifacts, 'controls-progress.log');
 fs.writeFileSync(progress, '');
 const log = (line) => fs.appendFileSync(progress, `${line}\n`);
 
-// What a press may have changed: the model, the selection, an open popup or text field.
-async function look(page) {
-  return page.evaluate(() => {
+// What a press may have changed: the model, the selection, an open popup or text field. Read in
+// the page after `frames` more animation frames (one round trip: the walk's time is round trips,
+// each a frame or more of a software GPU's drawing).
+async function look(page, frames = 0) {
+  return page.evaluate(async (count) => {
+    for (let i = 0; i < count; ++i) await new Promise((resolve) => requestAnimationFrame(resolve));
     const bl = window.bricklayer, d = bl._debug(), st = bl.state(), s = bl.stats();
     return {
       frame: d.frame, popupOpen: d.popupOpen, textInput: d.textInput, stopped: bl._metrics.stopped || null,
       model: `${st.revision}/${st.selectionRevision}/${s.phase}/${s.subdivLevel}`, stats: s,
       rects: bl._widgetRects(),
     };
-  });
+  }, frames);
 }
 
 function visibleOf(seen) {
@@ -62,18 +65,14 @@ async function setUp(page, state, baseline, last = null) {
   // finger-sized ones push panel controls out of sight, and the walk does not scroll.
   const resized = await page.evaluate(() => {
     const was = window.bricklayer._widgetRects().find((r) => r.id === 'menu.File');
-    window.bricklayer.setControlSize('mouse');
-    return !was || was.h > 30;
+    const wrong = !was || was.h > 30;
+    if (wrong) window.bricklayer.setControlSize('mouse');
+    return wrong;
   });
-  if (resized) {
-    await nextFrames(page, 2);
-    last = null;
-  }
-  let seen = last || (await look(page));
+  let seen = resized ? await look(page, 2) : last || (await look(page));
   for (let i = 0; i < 3 && (seen.popupOpen || seen.textInput); ++i) {
     await page.keyboard.press('Escape');
-    await nextFrames(page, 1);
-    seen = await look(page);
+    seen = await look(page, 1);
   }
   if (baseline && seen.model === baseline.model) return seen;
   const failed = await page.evaluate(([text, commands]) => {
@@ -83,24 +82,24 @@ async function setUp(page, state, baseline, last = null) {
     return out.filter((r) => !r.ok);
   }, [chair, state.commands]);
   assert.deepEqual(failed, [], `setting up "${state.name}"`);
-  await nextFrames(page, 1);
-  return look(page);
+  return look(page, 1);
 }
 
 // ImGui sees the pointer move and the button go down in one frame and takes it as a press.
-async function press(page, r, input, button = 'left') {
+// Returns what the page looks like `settle` frames after the release (ImGui shows some results
+// a frame later: a tab's content, a popup that is hidden for its first frame while it is sized).
+async function press(page, r, input, button = 'left', settle = 1) {
   const x = r.x + r.w / 2, y = r.y + r.h / 2;
   if (input === 'touch' && button === 'left') {
     await page.touchscreen.tap(x, y);
-    await nextFrames(page, 2);
-  } else {
-    await page.mouse.move(x, y);
-    await page.mouse.down({ button });
-    await nextFrames(page, 1);
-    await page.mouse.up({ button });
-    // A right click opens the view's context menu on the frame after the release.
-    await nextFrames(page, button === 'right' ? 2 : 1);
+    return look(page, 2 + settle);
   }
+  await page.mouse.move(x, y);
+  await page.mouse.down({ button });
+  await nextFrames(page, 1);
+  await page.mouse.up({ button });
+  // A right click opens the view's context menu on the frame after the release.
+  return look(page, (button === 'right' ? 2 : 1) + settle);
 }
 
 // Frames still come, nothing went wrong, and the model is sound.
@@ -116,7 +115,7 @@ function problemOf(seen, frameBefore, errors) {
 // 900 px high: with a touch screen's Undo and Redo the toolbar takes two rows, and the walk does
 // not scroll the side panel to the Post-processing tab's last controls.
 test('every control, pressed by mouse and by touch, in both phases and every select mode', async () => {
-  let session = await openEditor({ viewport: { width: 1280, height: 900 }, hasTouch: true });
+  let session = await openEditor({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 0.5, hasTouch: true });
   const failures = [];
   const pressedIds = new Set();
   const coverage = new Map();  // control -> "modelling by mouse", "post-processing by touch", ...
@@ -147,9 +146,7 @@ test('every control, pressed by mouse and by touch, in both phases and every sel
             let now = visibleOf(seen);
             for (const parent of via) {
               if (now.has(id) || !now.has(parent.id)) break;
-              await press(session.page, now.get(parent.id), input, parent.button);
-              await nextFrames(session.page, 1);  // as after every press: results a frame later
-              seen = await look(session.page);
+              seen = await press(session.page, now.get(parent.id), input, parent.button);
               now = visibleOf(seen);
             }
             const r = now.get(id);
@@ -157,16 +154,12 @@ test('every control, pressed by mouse and by touch, in both phases and every sel
               log(`unreachable ${where} (visible: ${[...now.keys()].filter((k) => !baseIds.has(k)).join(' ')}; popup ${seen.popupOpen})`);
               continue;
             }
-            await press(session.page, r, input, button);
+            const after = await press(session.page, r, input, button);
             ++presses;
             pressedIds.add(step);
             const phase = state.name.split(',')[0];
             if (!coverage.has(step)) coverage.set(step, new Set());
             coverage.get(step).add(`${phase} by ${input}`);
-            // One frame more: ImGui shows some results a frame later (a tab's content, a popup
-            // that is hidden for its first frame while it is sized).
-            await nextFrames(session.page, 1);
-            const after = await look(session.page);
             lastSeen = after;
             const problem = problemOf(after, seen.frame, session.errors);
             if (problem) throw new Error(problem);
@@ -189,7 +182,7 @@ test('every control, pressed by mouse and by touch, in both phases and every sel
             log(`FAILED ${where}: ${e.message.split('\n')[0]}`);
             lastSeen = null;
             await session.browser.close().catch(() => {});
-            session = await openEditor({ viewport: { width: 1280, height: 900 }, hasTouch: true });
+            session = await openEditor({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 0.5, hasTouch: true });
           }
         }
       }

@@ -5,11 +5,8 @@
 // edits, exports (a download) and autosaves, nothing violates the policy.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { createRequire } from 'node:module';
-import { chromiumArgs, url, click, menu, stats, nextFrames, waitForWidget, screenshot } from './helpers.mjs';
+import { launchBrowser, url, click, menu, stats, nextFrames, waitForWidget, screenshot } from './helpers.mjs';
 
-const require = createRequire(import.meta.url);
-const { chromium } = require('../node_modules/playwright-core');
 
 async function policyOf(address) {
   const response = await fetch(new URL(address, url));
@@ -45,7 +42,7 @@ test('every page is sent with the strict policy; embed.html names the parents of
 
 // A browser whose pages report every violation of their policy (in every frame) into window.__csp.
 async function strictBrowser() {
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: chromiumArgs });
+  const browser = await launchBrowser();
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true, permissions: ['clipboard-read', 'clipboard-write'] });
   await context.addInitScript(() => {
     window.__csp = [];

@@ -10,11 +10,8 @@ import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { createRequire } from 'node:module';
-import { chromiumArgs, url as editorUrl, root, screenshot } from './helpers.mjs';
+import { launchBrowser, url as editorUrl, root, screenshot } from './helpers.mjs';
 
-const require = createRequire(import.meta.url);
-const { chromium } = require('../node_modules/playwright-core');
 const editorOrigin = new URL(editorUrl).origin;
 
 // The host site: a page that frames ?editor= and keeps every message it gets in window.got.
@@ -53,7 +50,7 @@ after(() => {
 // withoutFrameAncestors: embed.html as from a server that sends no frame-ancestors (the header
 // is taken out on the way), to see the editor's own guard.
 async function hostWith(embedQuery, { waitReady = true, withoutFrameAncestors = false } = {}) {
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: chromiumArgs });
+  const browser = await launchBrowser();
   const page = await browser.newPage({ viewport: { width: 1000, height: 700 } });
   const consoleLines = [];
   page.on('console', (m) => consoleLines.push(`${m.type()}: ${m.text()}`));

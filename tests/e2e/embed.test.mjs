@@ -1,14 +1,11 @@
 // shell/embed.html in an <iframe>: ?model= opens a file, the postMessage protocol answers calls.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { createRequire } from 'node:module';
-import { chromiumArgs, url, screenshot } from './helpers.mjs';
+import { launchBrowser, url, screenshot } from './helpers.mjs';
 
-const require = createRequire(import.meta.url);
-const { chromium } = require('../node_modules/playwright-core');
 
 test('embed.html in an iframe: ?model= and the postMessage protocol', async () => {
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: chromiumArgs });
+  const browser = await launchBrowser();
   try {
     const page = await browser.newPage({ viewport: { width: 1000, height: 700 } });
     const errors = [];

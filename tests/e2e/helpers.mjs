@@ -5,9 +5,10 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import zlib from 'node:zlib';
+import { after } from 'node:test';
 
 const require = createRequire(import.meta.url);
-const { chromium } = require('../node_modules/playwright-core');
+export const { chromium } = require('../node_modules/playwright-core');
 
 export const here = path.dirname(fileURLToPath(import.meta.url));
 export const root = path.resolve(here, '../..');
@@ -21,13 +22,111 @@ export const chromiumArgs = [
   '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
 ];
 
+// One Chromium per test file (a test file is one process of node's test runner): a launch costs
+// about 0.4 s and a process of its own, a context about 10 ms. Each test gets contexts of its own
+// through a handle whose close() closes only them; the browser closes when the file is done.
+// A test that needs other command-line flags gets a browser of its own (extraArgs).
+let sharedBrowser = null;
+after(async () => { if (sharedBrowser) await (await sharedBrowser).close(); });
+function realBrowser(extraArgs = []) {
+  const launch = () => chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: [...chromiumArgs, ...extraArgs] });
+  if (extraArgs.length) return launch();
+  if (!sharedBrowser) sharedBrowser = launch();
+  return sharedBrowser;
+}
+
+// SwiftShader rasterises on the CPU, and 4x multisampling is most of a frame's cost there (13
+// frames a second at 1280 x 900 with it, 25 without, 42 with half as many device pixels too; 2
+// cores). `antialias: false` asks for a context without it, as a device without multisampling
+// gets (the app's own fallback, app.cpp): every widget, pick and pixel colour is the same, only
+// polygon edges are not smoothed. Tests that look at edges or show the editor keep it on.
+async function withoutMultisampling(context) {
+  await context.addInitScript(() => {
+    const getContext = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (type, attributes) {
+      return getContext.call(this, type, type === 'webgl2' ? { ...(attributes || {}), antialias: false } : attributes);
+    };
+  });
+}
+
+// Editors kept for the next test of the same file: a new context and page cost about 4 CPU-s
+// to open the editor in (a renderer process, the wasm compiled, a GL context, the service
+// worker), the same page about 1.3 CPU-s to open it again. A page goes back to the pool when its
+// test closes the browser handle: its listeners, routes and other pages gone, its origins'
+// storage cleared (autosave, settings, service worker, caches), at about:blank; the next test's
+// openEditor navigates it to its address afresh. Pages differ in what their context was made
+// with (touch, device scale, permissions, multisampling): each such kind has its own pool.
+const pool = new Map();  // kind -> [{context, page, origins}]
+const poolKind = (o) => JSON.stringify([o.hasTouch, o.deviceScaleFactor, [...o.permissions].sort(), o.antialias]);
+
+async function releaseToPool(kind, slot) {
+  const { context, page } = slot;
+  try {
+    if (page.isClosed()) throw new Error('closed');
+    page.removeAllListeners();
+    await page.unrouteAll({ behavior: 'ignoreErrors' });
+    for (const other of context.pages()) if (other !== page) await other.close();
+    await page.goto('about:blank');
+    const cdp = await context.newCDPSession(page);
+    for (const origin of slot.origins) await cdp.send('Storage.clearDataForOrigin', { origin, storageTypes: 'all' });
+    await cdp.detach();
+    await context.clearCookies();
+    slot.origins.clear();
+    if (!pool.has(kind)) pool.set(kind, []);
+    pool.get(kind).push(slot);
+  } catch {
+    await context.close().catch(() => {});
+  }
+}
+
+// A browser for a test: newContext and newPage as Playwright's, close() closes what it opened
+// (and gives an editor page of openEditor back to the pool).
+// `antialias`: the default of the contexts it makes (see withoutMultisampling).
+export async function launchBrowser({ extraArgs = [], antialias = false } = {}) {
+  const browser = await realBrowser(extraArgs);
+  const contexts = [];
+  const pooled = [];  // [kind, slot]
+  const handle = {
+    async newContext(options = {}) {
+      const context = await browser.newContext(options);
+      contexts.push(context);
+      if (!antialias) await withoutMultisampling(context);
+      return context;
+    },
+    async newPage(options = {}) { return (await handle.newContext(options)).newPage(); },
+    // openEditor's page: from the pool, or new (and kept when the test is done).
+    async editorPage(kind, options) {
+      let slot = extraArgs.length ? null : (pool.get(kind) || []).pop();
+      if (slot) {
+        await slot.page.setViewportSize(options.viewport);
+      } else {
+        const context = await browser.newContext(options);
+        if (!antialias) await withoutMultisampling(context);
+        slot = { context, page: await context.newPage(), origins: new Set() };
+      }
+      slot.page.on('framenavigated', (f) => { const o = new URL(f.url()).origin; if (o.startsWith('http')) slot.origins.add(o); });
+      if (extraArgs.length) contexts.push(slot.context); else pooled.push([kind, slot]);
+      return slot;
+    },
+    async close() {
+      await Promise.all(contexts.map((c) => c.close().catch(() => {})));
+      for (const [kind, slot] of pooled.splice(0)) await releaseToPool(kind, slot);
+      if (extraArgs.length) await browser.close();
+    },
+  };
+  return handle;
+}
+
 // SwiftShader's performance notes (e.g. "GPU stall due to ReadPixels" after a screenshot) are
 // driver chatter, logged as warnings; everything at level "error" counts as a failure.
 // `address`: the page with its query or fragment, relative to the site (default: index.html).
-export async function openEditor({ viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, extraArgs = [], waitReady = true, hasTouch = false, address = '', permissions = [] } = {}) {
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: [...chromiumArgs, ...extraArgs] });
-  const context = await browser.newContext({ viewport, deviceScaleFactor, hasTouch, acceptDownloads: true, permissions });
-  const page = await context.newPage();
+// `antialias`: 4x multisampling as a user's browser has it (off by default: see withoutMultisampling).
+// `fresh`: a new context and page, never one a test had before (the start-up measurement).
+export async function openEditor({ viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, extraArgs = [], waitReady = true, hasTouch = false, address = '', permissions = [], antialias = false, fresh = false } = {}) {
+  const browser = await launchBrowser({ extraArgs, antialias });
+  const options = { viewport, deviceScaleFactor, hasTouch, acceptDownloads: true, permissions };
+  const { context, page } = fresh ? await (async () => { const c = await browser.newContext(options); return { context: c, page: await c.newPage() }; })()
+    : await browser.editorPage(poolKind({ hasTouch, deviceScaleFactor, permissions, antialias }), options);
   const errors = [];
   const logs = [];
   page.on('console', (m) => {
@@ -73,6 +172,18 @@ export async function nextFrames(page, n = 2) {
   }), n);
 }
 
+// Waits until the editor idles: its main loop sleeps (no tick until input or a call wakes it).
+export async function waitAsleep(page, timeout = 30000) {
+  await page.waitForFunction(() => window.bricklayer._debug().asleep, null, { polling: 'raf', timeout });
+  return debug(page);
+}
+
+// Waits until the app has drawn a frame after `frame` (a _debug().frame).
+export async function waitFrameAfter(page, frame, timeout = 30000) {
+  await page.waitForFunction((f) => window.bricklayer._debug().frame > f, frame, { polling: 'raf', timeout });
+  return debug(page);
+}
+
 export async function hover(page, id) {
   const r = await waitForWidget(page, id);
   await page.mouse.move(r.x + r.w / 2, r.y + r.h / 2);
@@ -80,30 +191,32 @@ export async function hover(page, id) {
   return r;
 }
 
-// A real mouse click in the middle of widget `id` (ImGui needs the press and the release on
-// separate frames to see a click).
+// A real mouse click in the middle of widget `id`: ImGui needs the press and the release on
+// separate frames to see a click; what the click did shows in the frame of the release, a popup
+// it opens in the frame after. (Each frame a test waits for costs 20-50 ms of a software GPU,
+// and a suite of tests waits for tens of thousands: wait for what is needed.)
 export async function click(page, id, { dx = 0.5, dy = 0.5 } = {}) {
   const r = await waitForWidget(page, id);
   const x = r.x + r.w * dx, y = r.y + r.h * dy;
   await page.mouse.move(x, y);
-  await nextFrames(page, 2);
+  await nextFrames(page, 1);
   await page.mouse.down();
-  await nextFrames(page, 2);
+  await nextFrames(page, 1);
   await page.mouse.up();
-  await nextFrames(page, 3);
+  await nextFrames(page, 2);
   return r;
 }
 
 export async function clickAt(page, x, y, { button = 'left', modifiers = [] } = {}) {
   await page.mouse.move(x, y);
-  await nextFrames(page, 2);
+  await nextFrames(page, 1);
   for (const m of modifiers) await page.keyboard.down(m);
   await page.mouse.down({ button });
-  await nextFrames(page, 2);
+  await nextFrames(page, 1);
   await page.mouse.up({ button });
-  await nextFrames(page, 2);
+  await nextFrames(page, 1);
   for (const m of modifiers) await page.keyboard.up(m);
-  await nextFrames(page, 2);
+  await nextFrames(page, 1);
 }
 
 // Opens a menu of the menu bar and clicks one of its items.
@@ -114,7 +227,7 @@ export async function menu(page, menuId, itemId) {
 
 export async function press(page, keys) {
   await page.keyboard.press(keys);
-  await nextFrames(page, 3);
+  await nextFrames(page, 2);
 }
 
 // Types a number into an ImGui InputInt/InputFloat field: click, select all, type, Enter.

@@ -9,11 +9,8 @@ import { spawn, execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { createRequire } from 'node:module';
-import { chromiumArgs, root, click, menu, stats, waitForWidget, nextFrames, screenshot, decodePng } from './helpers.mjs';
+import { chromium, launchBrowser, chromiumArgs, root, click, menu, stats, waitForWidget, nextFrames, screenshot, decodePng } from './helpers.mjs';
 
-const require = createRequire(import.meta.url);
-const { chromium } = require('../node_modules/playwright-core');
 const built = path.join(root, 'build/web');
 
 // The site's files: those sw-version.js lists, and the worker's two scripts.
@@ -126,7 +123,7 @@ async function edits(page) {
 test('after one visit the editor starts and edits with no network; a new build replaces the kept one whole', async () => {
   const v1 = build('v1');
   const address = await startServer();
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: chromiumArgs });
+  const browser = await launchBrowser();
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
     const errors = [];

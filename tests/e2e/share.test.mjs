@@ -219,15 +219,8 @@ test('a broken link says what is wrong, opens nothing and leaves the editor usab
     ];
     const start = (await stats(first)).cubes;
     for (const [what, hash, message] of cases) {
-      // A context of its own: no autosave of the case before.
-      const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
-      const page = await context.newPage();
-      const pageErrors = [];
-      page.on('pageerror', (e) => pageErrors.push(e.message));
-      page.on('console', (m) => { if (m.type() === 'error') pageErrors.push(m.text()); });
-      await page.goto(new URL(hash, url).href);
-      await page.evaluate(() => window.bricklayerReady);
-      await waitForWidget(page, 'menu.File');
+      // An editor of its own (its storage cleared: no autosave of the case before).
+      const { browser: own, page, errors: pageErrors } = await openEditor({ address: hash });
       const said = await waitForStatus(page, message);
       if (what === 'a BRL file with an error') assert.equal((await debug(page)).statusIsError, true, 'the reader\'s error is red');
       assert.ok(said.length < 200, `${what}: a message that fits the status bar: "${said}"`);
@@ -238,7 +231,7 @@ test('a broken link says what is wrong, opens nothing and leaves the editor usab
       await click(page, 'addcube.add');
       assert.equal((await stats(page)).cubes, 1, `${what}: the editor still edits`);
       assert.deepEqual(pageErrors, [], `${what}: no page errors`);
-      await context.close();
+      await own.close();
     }
     assert.deepEqual(errors, [], 'no console errors');
   } finally {
