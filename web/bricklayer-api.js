@@ -289,14 +289,20 @@
     // ---- for tests ----
     // [{id, x, y, w, h}]: ImGui widgets of the last frame, CSS pixels from the canvas' top-left.
     _widgetRects: guarded(function () { return takeJson(Module._bl_widget_rects()); }),
-    // The page's text field over an editor field typed `text` (web/bricklayer-keyboard.js).
-    _fieldEdit: guarded(function (id, text, done) {
+    // The text field a tap at (x, y) reaches, or null (none under a menu, list or dialog).
+    _fieldAt: guarded(function (x, y) { return takeJson(Module._bl_field_at(x, y))[0] || null; }),
+    // The page's text field over an editor field typed `text` (web/bricklayer-keyboard.js); end:
+    // 0 still typing, 1 the field was left, 2 Enter.
+    _fieldEdit: guarded(function (id, text, end) {
+      const how = end === 2 ? 2 : end ? 1 : 0;
       withString(String(id), function (ip) {
-        withString(String(text), function (tp) { Module._bl_field_edit(ip, tp, done ? 1 : 0); });
+        withString(String(text), function (tp) { Module._bl_field_edit(ip, tp, how); });
       });
     }),
     // Tests: at most `ms` of surface building per frame (0: the default), to press Cancel in time.
     _setBuildStepCap: guarded(function (ms) { Module._bl_set_build_step_cap(ms); }),
+    // Tests: how long the editor draws on after the last input (ms; default 150, -1 restores it).
+    _setSettle: guarded(function (ms) { Module._bl_set_settle_ms(Number(ms)); }),
     // The app's debug JSON (camera, viewport, status) + {jsApi: {status, ready}}.
     _debug: guarded(function () { return takeJson(Module._bl_debug()); }),
     _status: guarded(function () { return takeJson(Module._bl_status()).status; }),
@@ -340,7 +346,8 @@
         reject(new Error('the export worker cannot start here (' + (e.message || e) + ')'));
         return;
       }
-      const end = function () { worker.terminate(); exportJob = null; };
+      const end = function () { terminateExportWorker(worker); exportJob = null; };
+      api._metrics.exportWorkers = (api._metrics.exportWorkers || 0) + 1;
       exportJob = { worker: worker, reject: reject };
       // Tests replay the worker's messages one per exportHoldMs (the worker itself is not slowed).
       const queue = [];
@@ -376,10 +383,15 @@
       worker.postMessage({ op: 'run', job: job.buffer }, [job.buffer]);
     });
   }
+  // A terminated worker posts nothing more (tests: _metrics.exportWorkers counts the live ones).
+  function terminateExportWorker(worker) {
+    worker.terminate();
+    api._metrics.exportWorkers -= 1;
+  }
   function cancelExportJob() {
     if (!exportJob) return;
     const job = exportJob;
-    job.worker.terminate();
+    terminateExportWorker(job.worker);
     exportJob = null;
     const e = new Error('cancelled');
     e.cancelled = true;

@@ -35,21 +35,22 @@
   var editing = null;  // {id, kind, before}
   var start = null;    // where the one finger of a possible tap came down
 
-  function call(id, text, done) {
+  // end: 0 still typing, 1 the field was left (a tap elsewhere, Escape), 2 Enter / "Done" (which
+  // also acts, as Enter in the editor's own field: the Export dialog's name exports; leaving
+  // the field never does).
+  var TYPING = 0, LEFT = 1, ENTER = 2;
+  function call(id, text, end) {
     var api = window.bricklayer;
-    if (api && api._fieldEdit) api._fieldEdit(id, text, done);
+    if (api && api._fieldEdit) api._fieldEdit(id, text, end);
   }
 
+  // The field the editor says a tap there reaches: a field under an open menu, list or dialog
+  // is not reached (the tap is the menu's).
   function fieldAt(x, y) {
     var api = window.bricklayer;
-    if (!api || !api._widgetRects) return null;
-    var rects = api._widgetRects();
-    if (!Array.isArray(rects)) return null;
-    for (var i = 0; i < rects.length; ++i) {
-      var r = rects[i];
-      if (r.field && x >= r.x && x < r.x + r.fieldW && y >= r.y && y < r.y + r.h) return r;
-    }
-    return null;
+    if (!api || !api._fieldAt) return null;
+    var r = api._fieldAt(x, y);
+    return r && r.field ? r : null;
   }
 
   function open(r) {
@@ -58,22 +59,28 @@
     // 'numeric' keypads (counts), 'decimal' (signed numbers, with the sign key), or letters.
     input.inputMode = r.field === 'text' ? 'text' : r.field === 'float' ? 'decimal' : 'numeric';
     sign.hidden = !(r.field === 'int' || r.field === 'float');
+    // The box covers the editor's field and nothing beside it (a tap on the next field must
+    // reach that field): the sign key goes over the field's own steppers or label where it
+    // has them, else inside the field, beside the text.
     var canvasBox = canvas.getBoundingClientRect();
+    var own = r.w - r.fieldW;  // the widget's steppers and label, after its text part
+    var signW = sign.hidden ? 0 : own >= 36 ? Math.min(44, own) : Math.min(44, Math.round(r.fieldW * 0.4));
+    sign.style.flexBasis = signW + 'px';
     box.style.left = (canvasBox.left + r.x) + 'px';
     box.style.top = (canvasBox.top + r.y) + 'px';
-    box.style.width = (Math.max(r.fieldW, 48) + (sign.hidden ? 0 : 48)) + 'px';
+    box.style.width = (r.fieldW + (own >= 36 ? signW : 0)) + 'px';
     box.style.height = r.h + 'px';
     box.hidden = false;
     input.focus();
     input.select();
-    call(editing.id, input.value, 0);  // the editor's own editing of the field gives way
+    call(editing.id, input.value, TYPING);  // the editor's own editing of the field gives way
   }
 
-  function close(keep) {
+  function close(keep, end) {
     if (!editing) return;
     var e = editing;
     editing = null;
-    call(e.id, keep ? input.value : e.before, 1);
+    call(e.id, keep ? input.value : e.before, end || LEFT);
     box.hidden = true;
     input.blur();
   }
@@ -97,7 +104,7 @@
   }, { capture: true, passive: true });
 
   input.addEventListener('input', function () {
-    if (editing) call(editing.id, input.value, 0);
+    if (editing) call(editing.id, input.value, TYPING);
   });
   // The keys are the field's: the editor's keyboard shortcuts (SDL listens on the window) must not
   // see them, nor stop the browser from typing them.
@@ -105,17 +112,17 @@
     input.addEventListener(type, function (ev) {
       ev.stopPropagation();
       if (type !== 'keydown') return;
-      if (ev.key === 'Enter') { ev.preventDefault(); close(true); }
-      else if (ev.key === 'Escape') { ev.preventDefault(); close(false); }
+      if (ev.key === 'Enter') { ev.preventDefault(); close(true, ENTER); }
+      else if (ev.key === 'Escape') { ev.preventDefault(); close(false, LEFT); }
     });
   });
-  input.addEventListener('blur', function () { close(true); });
+  input.addEventListener('blur', function () { close(true, LEFT); });
   // The sign key acts on its press and keeps the focus (and the keyboard) on the field.
   function toggleSign(ev) {
     ev.preventDefault();
     var v = input.value.trim();
     input.value = v.charAt(0) === '-' ? v.slice(1) : '-' + v;
-    if (editing) call(editing.id, input.value, 0);
+    if (editing) call(editing.id, input.value, TYPING);
   }
   sign.addEventListener('touchstart', toggleSign, { passive: false });
   sign.addEventListener('mousedown', toggleSign);

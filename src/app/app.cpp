@@ -357,7 +357,7 @@ bool App::frame() {
   if (timedFrameDue) timedFrameAtMs_ = 0;
   if (input || changed || surfaceToBuild || timedFrameDue || !fingers_.empty() || !script_.empty() ||
       !options_.screenshotPath.empty() || frameCount_ < 3) {
-    busyUntilMs_ = now + kSettleMs;
+    busyUntilMs_ = now + settleMs_;
     settleFramesLeft_ = kSettleFrames;
   }
   if (int32_t(now - busyUntilMs_) > 0 && settleFramesLeft_ <= 0) {
@@ -458,16 +458,21 @@ std::string appDebugJson() { return theApp() ? theApp()->debugJson() : "{}"; }
 
 namespace ui {
 // Declared in widget_rects.h; the table lives in the App's one EditorUi.
-const std::vector<WidgetRect>& lastFrameWidgetRects() {
-  static const std::vector<WidgetRect> none;
-  return theApp() ? theApp()->ui().widgetRects() : none;
+std::vector<WidgetRect> lastFrameWidgetRects() {
+  return theApp() ? theApp()->ui().widgetRectsWithLayers() : std::vector<WidgetRect>{};
+}
+const WidgetRect* fieldAtPoint(float x, float y) {
+  return theApp() ? theApp()->ui().fieldAt(x, y) : nullptr;
 }
 void setSurfaceBuildStepCapForTests(double ms) {
   if (theApp()) theApp()->ui().setSurfaceBuildStepCap(ms);
 }
-void editFieldFromPage(const std::string& id, const std::string& text, bool done) {
+void setSettleMsForTests(double ms) {
+  if (theApp()) theApp()->setSettleMs(ms < 0 ? App::kSettleMs : uint32_t(std::min(ms, 10000.0)));
+}
+void editFieldFromPage(const std::string& id, const std::string& text, FieldEnd end) {
   if (!theApp()) return;
-  theApp()->ui().editField(id, text, done);
+  theApp()->ui().editField(id, text, end);
   // The loop may be idle: an event makes it draw the field with its new text.
   SDL_Event wake{};
   wake.type = SDL_USEREVENT;

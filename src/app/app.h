@@ -45,7 +45,10 @@ class App {
   int exitCode() const { return exitCode_; }
 
   Session& session() { return session_; }
+  static constexpr uint32_t kSettleMs = 150;
+  static constexpr int kSettleFrames = 4;
   ui::EditorUi& ui() { return *ui_; }
+  void setSettleMs(uint32_t ms) { settleMs_ = ms; }
   // Camera matrices, viewport and UI state as JSON (the JS API's bl_debug).
   std::string debugJson() const;
 
@@ -69,8 +72,7 @@ class App {
   // long each takes (a slow device, a busy machine). It was a whole second (for ImGui's hover
   // timer, now the tooltip's own timed frame): at 40 ms a frame of a software GPU that was 1.2
   // s of CPU after every input, most of the 3.3 s a page load took.
-  static constexpr uint32_t kSettleMs = 150;
-  static constexpr int kSettleFrames = 4;
+  uint32_t settleMs_ = kSettleMs;  // tests may shorten it (setSettleMsForTests): fewer frames drawn
   uint32_t busyUntilMs_ = 0;
   uint32_t timedFrameAtMs_ = 0;  // a frame the UI asked for (EditorUi::msUntilTimedFrame), 0: none
   int settleFramesLeft_ = 0;

@@ -65,7 +65,7 @@ in vec3 vNormal;
 in vec3 vViewPos;
 in vec4 vColor;
 in float vSelected;
-uniform float uStripeWidth;
+uniform float uStripeWidth;  // 0: the selection is not shown (a paint tool is on)
 uniform int uOpaquePass;  // the opaque pass leaves translucent faces to the sorted pass
 out vec4 fragColor;
 void main() {
@@ -80,10 +80,16 @@ void main() {
   float rim = max(dot(n, vec3(0.0, 0.0, 1.0)), 0.0);
   vec3 base = vColor.rgb;
   float alpha = vColor.a;
-  if (vSelected > 0.5) {
-    // Red with diagonal stripes in screen space: selected faces read as such on any colour.
+  if (vSelected > 0.5 && uStripeWidth > 0.0) {
+    // Diagonal stripes in screen space, red and pale red, or on a face whose own colour is near
+    // those, blue and pale blue: selected faces read as such on every colour.
+    vec3 mark = vec3(0.95, 0.10, 0.06), pale = vec3(1.0, 0.62, 0.56);
+    if (min(distance(base, mark), distance(base, pale)) < 0.45) {
+      mark = vec3(0.05, 0.45, 1.0);
+      pale = vec3(0.62, 0.86, 1.0);
+    }
     float stripe = step(0.5, fract((gl_FragCoord.x + gl_FragCoord.y) / uStripeWidth));
-    base = mix(vec3(0.95, 0.10, 0.06), vec3(1.0, 0.55, 0.50), 0.55 * stripe);
+    base = mix(mark, pale, stripe);
     alpha = max(alpha, 0.75);
   }
   fragColor = vec4(base * (0.30 + 0.55 * diffuse + 0.15 * rim), alpha);
@@ -399,7 +405,7 @@ const Renderer::LitProgram& Renderer::useLit(const MeshBuffers& mesh, const glm:
   glUseProgram(lit.id);
   glUniformMatrix4fv(lit.viewProj, 1, GL_FALSE, glm::value_ptr(viewProj));
   glUniformMatrix4fv(lit.view, 1, GL_FALSE, glm::value_ptr(view));
-  glUniform1f(lit.stripe, 10.0f * pixelScale);
+  glUniform1f(lit.stripe, showSelection_ ? 10.0f * pixelScale : 0.0f);
   glUniform1i(lit.opaquePass, opaquePass ? 1 : 0);
   if (mesh.holdsSurface()) {
     glUniform1i(lit.slotVertices, mesh.slotVertices());
@@ -558,6 +564,7 @@ void Renderer::drawThick(const ThickLines& lines, const glm::mat4& viewProj, con
 
 void Renderer::drawScene(const Scene& scene, const Camera& camera, const ViewSettings& settings, float pixelScale) {
   const glm::mat4 view = camera.view(), viewProj = camera.projection() * view;
+  showSelection_ = settings.showSelection;
 #ifndef __EMSCRIPTEN__
   glEnable(GL_PROGRAM_POINT_SIZE);  // always on in GLES / WebGL2
 #endif

@@ -172,6 +172,7 @@ class Renderer {
   int gridExtent_ = -1;
   glm::vec3 boxMinDrawn_{NAN}, boxMaxDrawn_{NAN};
   std::string error_;
+  bool showSelection_ = true;  // this drawScene's ViewSettings::showSelection
 };
 
 }  // namespace bl::render

@@ -18,6 +18,7 @@ struct ViewSettings {
   bool showGrid = true, showAxes = true;
   bool showCubeEdges = true;    // level-0 edges, black
   bool showSubdivEdges = true;  // edges made by subdivision, orange
+  bool showSelection = true;    // the selected faces' stripes (off while a paint tool is on)
 };
 
 // Orbit camera around a target (Blender/Goxel-like): yaw/pitch/distance, y up.

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <functional>
 
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
 #include <imgui.h>
 #include <imgui_internal.h>  // the hovered id and current window, for delayed tooltips
 
@@ -27,6 +29,8 @@ std::string widgetRectsJson(const std::vector<WidgetRect>& rects) {
   Json out = Json::array();
   for (const WidgetRect& r : rects) {
     Json j = {{"id", r.id}, {"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h}};
+    j["layer"] = r.layer;
+    if (r.popup) j["popup"] = true;
     if (!r.field.empty()) {
       j["field"] = r.field;
       j["fieldW"] = r.fieldW > 0 ? r.fieldW : r.w;
@@ -114,6 +118,51 @@ void EditorUi::record(const char* id) {
   b = ImVec2(std::min(b.x, clipMax.x), std::min(b.y, clipMax.y));
   if (b.x - a.x < 2.0f || b.y - a.y < 2.0f) return;
   rects_.push_back({id, a.x, a.y, b.x - a.x, b.y - a.y});
+  rects_.back().window = ImGui::GetCurrentWindow()->RootWindow->ID;
+}
+
+namespace {
+// The windows that take the pointer, back to front as ImGui draws them (a child is drawn with
+// its root): ImGui's own order, which decides what a click reaches.
+std::vector<ImGuiWindow*> windowsBackToFront() {
+  std::vector<ImGuiWindow*> out;
+  for (ImGuiWindow* w : ImGui::GetCurrentContext()->Windows) {
+    if (!w->WasActive || w->Hidden || w->RootWindow != w || (w->Flags & ImGuiWindowFlags_NoMouseInputs)) continue;
+    out.push_back(w);
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<WidgetRect> EditorUi::widgetRectsWithLayers() const {
+  const std::vector<ImGuiWindow*> windows = windowsBackToFront();
+  std::vector<WidgetRect> out = lastRects_;
+  for (WidgetRect& r : out) {
+    for (size_t i = 0; i < windows.size(); ++i) {
+      if (windows[i]->ID != r.window) continue;
+      r.layer = int(i);
+      r.popup = (windows[i]->Flags & (ImGuiWindowFlags_Popup | ImGuiWindowFlags_Modal)) != 0;
+    }
+  }
+  return out;
+}
+
+unsigned EditorUi::windowAt(float x, float y) const {
+  const std::vector<ImGuiWindow*> windows = windowsBackToFront();
+  for (auto it = windows.rbegin(); it != windows.rend(); ++it) {
+    const ImRect r = (*it)->OuterRectClipped;
+    if (x >= r.Min.x && x < r.Max.x && y >= r.Min.y && y < r.Max.y) return (*it)->ID;
+  }
+  return 0;
+}
+
+const WidgetRect* EditorUi::fieldAt(float x, float y) const {
+  const unsigned top = windowAt(x, y);
+  for (const WidgetRect& r : lastRects_) {
+    const float w = r.fieldW > 0 ? r.fieldW : r.w;
+    if (!r.field.empty() && r.window == top && x >= r.x && x < r.x + w && y >= r.y && y < r.y + r.h) return &r;
+  }
+  return nullptr;
 }
 
 void EditorUi::recordField(const char* id, const char* kind, std::string value, float fieldW) {
@@ -125,11 +174,11 @@ void EditorUi::recordField(const char* id, const char* kind, std::string value, 
   rects_.back().value = std::move(value);
 }
 
-bool EditorUi::takeFieldEdit(const char* id, std::string& text, bool& done) {
+bool EditorUi::takeFieldEdit(const char* id, std::string& text, FieldEnd& end) {
   const auto it = fieldEdits_.find(id);
   if (it == fieldEdits_.end()) return false;
   text = std::move(it->second.text);
-  done = it->second.done;
+  end = it->second.end;
   fieldEdits_.erase(it);
   // ImGui's own editing of the field (begun by the same tap) gives way to the page's, which
   // would otherwise keep ImGui's copy of the text and write it back.
@@ -139,8 +188,9 @@ bool EditorUi::takeFieldEdit(const char* id, std::string& text, bool& done) {
 
 bool EditorUi::intField(const char* label, const char* id, int* value, bool count) {
   std::string text;
-  bool done = false, changed = false;
-  if (takeFieldEdit(id, text, done)) {
+  FieldEnd end = FieldEnd::Typing;
+  bool changed = false;
+  if (takeFieldEdit(id, text, end)) {
     char* end = nullptr;
     const long v = std::strtol(text.c_str(), &end, 10);
     if (end != text.c_str()) changed = *value != int(v), *value = int(std::clamp(v, -2147483647L, 2147483647L));
@@ -154,8 +204,9 @@ bool EditorUi::intField(const char* label, const char* id, int* value, bool coun
 
 bool EditorUi::floatField(const char* label, const char* id, float* value, float step, float stepFast, const char* format) {
   std::string text;
-  bool done = false, changed = false;
-  if (takeFieldEdit(id, text, done)) {
+  FieldEnd end = FieldEnd::Typing;
+  bool changed = false;
+  if (takeFieldEdit(id, text, end)) {
     char* end = nullptr;
     const float v = std::strtof(text.c_str(), &end);
     if (end != text.c_str() && std::isfinite(v)) changed = *value != v, *value = v;
@@ -174,14 +225,16 @@ bool EditorUi::floatField(const char* label, const char* id, float* value, float
 
 bool EditorUi::textField(const char* label, const char* id, char* buffer, size_t size, bool enterReturns) {
   std::string text;
-  bool done = false;
-  const bool edited = takeFieldEdit(id, text, done);
+  FieldEnd end = FieldEnd::Typing;
+  const bool edited = takeFieldEdit(id, text, end);
   if (edited) std::snprintf(buffer, size, "%s", text.c_str());
   ImGui::PushID(id);
   const bool enter = ImGui::InputText(label, buffer, size, enterReturns ? ImGuiInputTextFlags_EnterReturnsTrue : 0);
   ImGui::PopID();
   recordField(id, "text", buffer);
-  return enter || (edited && (done || !enterReturns));
+  // With enterReturns only Enter acts (a dialog acts on its button or Enter, never on a tap
+  // elsewhere that ended the typing); without, every change counts.
+  return enter || (edited && (end == FieldEnd::Enter || !enterReturns));
 }
 
 void EditorUi::tipText(const char* text) {
@@ -233,7 +286,10 @@ void EditorUi::toggleBuildMode() {
     endStroke();
     paintTool_ = PaintTool::None;
   }
-  setStatus(buildMode_ ? "Build mode: click a face to place a cube against it (B to leave)" : "Build mode off");
+  // On a touch screen the hints name the buttons, not keys a tablet has no way to press.
+  setStatus(!buildMode_       ? "Build mode off"
+            : touchScreen_ ? "Build mode: tap a face to place a cube against it (tap Build to leave)"
+                           : "Build mode: click a face to place a cube against it (B to leave)");
 }
 
 namespace {
@@ -253,11 +309,17 @@ void EditorUi::togglePaintTool(PaintTool tool) {
   if (paintTool_ != PaintTool::None) buildMode_ = false;
   switch (paintTool_) {
     case PaintTool::Brush:
-      setStatus(touchScreen_ ? "Paint: one finger paints the faces it passes over, two fingers orbit and zoom (P to leave)"
+      setStatus(touchScreen_ ? "Paint: one finger paints the faces it passes over, two fingers orbit and zoom (tap Paint to leave)"
                              : "Paint: drag over faces to colour them; right or middle drag orbits (P to leave)");
       break;
-    case PaintTool::Fill: setStatus("Fill: click a face to colour it and the faces of its colour joined to it (Shift+P to leave)"); break;
-    case PaintTool::Eyedropper: setStatus("Eyedropper: click a face to take its colour (I to leave)"); break;
+    case PaintTool::Fill:
+      setStatus(touchScreen_ ? "Fill: tap a face to colour it and the faces of its colour joined to it (tap Fill to leave)"
+                             : "Fill: click a face to colour it and the faces of its colour joined to it (Shift+P to leave)");
+      break;
+    case PaintTool::Eyedropper:
+      setStatus(touchScreen_ ? "Eyedropper: tap a face to take its colour (tap Pick to leave)"
+                             : "Eyedropper: click a face to take its colour (I to leave)");
+      break;
     default: setStatus("Paint tools off"); break;
   }
 }
@@ -324,6 +386,30 @@ void EditorUi::frameModel() {
     camera_.frame(mainView_.bboxMin(), mainView_.bboxMax());
   else
     camera_.frame(glm::vec3(-2.0f, 0.0f, -2.0f), glm::vec3(2.0f, 1.0f, 2.0f));
+}
+
+// An edit of an empty model (or of one far smaller: the first cube, then a batch floor) that
+// puts cubes out of the view frames the model; a model that only grew a little, or is still in
+// view, keeps the user's camera.
+void EditorUi::frameIfOutgrown() {
+  if (editor().phase() != Phase::Modelling || !editor().surfaceReady() || viewRect_.w <= 1) return;
+  const bool has = mainView_.hasGeometry();
+  const float size = has ? glm::length(mainView_.bboxMax() - mainView_.bboxMin()) : 0.0f;
+  const uint64_t revision = editor().revision();
+  if (revision == outgrowRevision_) return;
+  outgrowRevision_ = revision;
+  const float before = outgrowSize_;
+  outgrowSize_ = size;
+  if (!has || size <= std::max(before, 0.5f) * 3.0f) return;
+  camera_.viewport = glm::vec2(viewRect_.w, viewRect_.h) * pixelScale_;
+  const glm::mat4 clip = camera_.projection() * camera_.view();
+  const glm::vec3 lo = mainView_.bboxMin(), hi = mainView_.bboxMax();
+  bool outside = false;
+  for (int corner = 0; corner < 8 && !outside; ++corner) {
+    const glm::vec4 p = clip * glm::vec4(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z, 1.0f);
+    outside = p.w <= 0.0f || std::fabs(p.x) > p.w || std::fabs(p.y) > p.w;
+  }
+  if (outside) frameModel();
 }
 
 void EditorUi::frameSelection() {
@@ -479,6 +565,7 @@ void EditorUi::build() {
     framedOnce_ = true;
     frameModel();
   }
+  frameIfOutgrown();
 
   // The mirror plane hovered in a menu last frame is drawn in the view this frame.
   mirrorPreviewShown_ = mirrorPreview_;

@@ -114,7 +114,7 @@ class EditorUi {
   bool fingerSized() const { return controlSize_ == ControlSize::Finger || (controlSize_ == ControlSize::Auto && coarsePointer_); }
 
   // The page's text field over a field (see widget_rects.h editFieldFromPage).
-  void editField(const std::string& id, const std::string& text, bool done) { fieldEdits_[id] = {text, done}; }
+  void editField(const std::string& id, const std::string& text, FieldEnd end) { fieldEdits_[id] = {text, end}; }
 
   // Runs a command; a failure is shown (red) in the status bar. The result is returned.
   Json run(const Json& command);
@@ -154,6 +154,11 @@ class EditorUi {
   float pixelScale() const { return pixelScale_; }
   bool buildMode() const { return buildMode_; }
   const std::vector<WidgetRect>& widgetRects() const { return lastRects_; }
+  // The same with each rectangle's window layer and popup flag (see WidgetRect).
+  std::vector<WidgetRect> widgetRectsWithLayers() const;
+  // The front window at a point (its id; 0 for none), and the text field a tap there reaches.
+  unsigned windowAt(float x, float y) const;
+  const WidgetRect* fieldAt(float x, float y) const;
   // Tests: the surface's build and its upload at most `ms` a frame (0: as in use).
   void setSurfaceBuildStepCap(double ms) { surfaceBuildStepCapMs_ = ms; }
   // A new surface still on its way to the screen: built over frames by the editor, then sent
@@ -182,7 +187,7 @@ class EditorUi {
   bool floatField(const char* label, const char* id, float* value, float step, float stepFast, const char* format = "%.3f");
   bool textField(const char* label, const char* id, char* buffer, size_t size, bool enterReturns);
   void recordField(const char* id, const char* kind, std::string value, float fieldW = 0);
-  bool takeFieldEdit(const char* id, std::string& text, bool& done);
+  bool takeFieldEdit(const char* id, std::string& text, FieldEnd& end);
   void tip(const char* commandName);
   void tipText(const char* text);
   void showDelayedTooltip();
@@ -229,6 +234,7 @@ class EditorUi {
   void handleViewInput(bool hovered);
   PickTarget pick(glm::vec2 viewPixel);
   void clickSelect(const PickTarget& target, bool additive);
+  void selectAt(glm::vec2 viewPixel, bool additive);  // a click's selection at that pixel
   void rectSelect(glm::vec2 a, glm::vec2 b, bool additive);
   void buildAt(glm::vec2 viewPixel);
   // Painting: a click or tap with the tool on, and a stroke's path (view pixels). A stroke sends
@@ -282,6 +288,10 @@ class EditorUi {
   bool graphicsReady_ = false;
   bool swapped_ = false;  // main view shows the next cube, the small window the model
   bool framedOnce_ = false;
+  // frameIfOutgrown(): the model's size (bounding-box diagonal) at the last revision seen.
+  void frameIfOutgrown();
+  uint64_t outgrowRevision_ = 0;
+  float outgrowSize_ = 0.0f;
   bool frameWhenBuilt_ = false;  // frame the model once its surface is whole
   // A frame's share of a big model's stepped work: its shell and surface (Editor::stepSurface),
   // then their upload and picking tree (the main view's syncs); see stepBudgetMs().
@@ -455,6 +465,8 @@ class EditorUi {
     float worldLength = 0;
     float startParam = 0;
     float amount = 0;    // the snapped distance (move) or factor (scale) it would commit now
+    glm::vec2 startPixel{0.0f};  // where it was grabbed (view pixels) and how far it went since:
+    float furthestPx = 0;        // one that never went further than a tap's slop is a tap
   } gizmoDrag_;
   // A finger that grabbed a handle also sends an emulated mouse press (maybe a frame late):
   // it is no click.
@@ -472,7 +484,7 @@ class EditorUi {
   std::vector<WidgetRect> rects_, lastRects_;
   struct FieldEdit {
     std::string text;
-    bool done = false;
+    FieldEnd end = FieldEnd::Typing;
   };
   std::map<std::string, FieldEdit> fieldEdits_;  // by widget id, until the field is drawn
 };

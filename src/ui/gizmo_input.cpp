@@ -97,6 +97,7 @@ bool EditorUi::startGizmoDrag(glm::vec2 viewPixel, bool byTouch, int64_t finger)
   gizmoDrag_.worldLength = layout.worldLength;
   gizmoDrag_.startParam = *param;
   gizmoDrag_.amount = handle.part == render::GizmoPart::Scale ? 1.0f : 0.0f;
+  gizmoDrag_.startPixel = viewPixel;
   drag_ = Drag::Gizmo;
   dragByTouch_ = byTouch;
   gizmoHover_ = handle;
@@ -105,6 +106,7 @@ bool EditorUi::startGizmoDrag(glm::vec2 viewPixel, bool byTouch, int64_t finger)
 
 void EditorUi::updateGizmoDrag(glm::vec2 viewPixel) {
   if (!gizmoDrag_.active) return;
+  gizmoDrag_.furthestPx = std::max(gizmoDrag_.furthestPx, glm::length(viewPixel - gizmoDrag_.startPixel));
   // Where the pointer's ray passes nearest the axis line: exact under perspective, and a
   // pointer that strays sideways off the arrow still counts along it.
   const auto param = render::axisParameter(camera_, gizmoDrag_.target.centre, gizmoDrag_.handle.axis, viewPixel);
@@ -128,6 +130,14 @@ void EditorUi::finishGizmoDrag(bool commit) {
   dragButton_ = -1;
   if (!commit) {
     setStatus("Drag cancelled: nothing changed");
+    return;
+  }
+  // A tap or click that did not drag is meant for what lies under the handle (the arrows are
+  // long, and lie over the faces beside the selection): it selects there as in the view.
+  // (A finger wobbles; a mouse that moved at all meant to drag.)
+  if (d.furthestPx < (d.byTouch ? kTouchSlopPx : 2.5f) * pixelScale_) {
+    const ImGuiIO& io = ImGui::GetIO();
+    selectAt(d.startPixel, multiSelect_ || (!d.byTouch && (io.KeyCtrl || io.KeySuper)));
     return;
   }
   const std::string axis = kAxisNames[d.handle.axis];

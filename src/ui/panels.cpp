@@ -549,10 +549,14 @@ void EditorUi::viewWindow() {
   }
   // An empty model says how to begin.
   if (!swapped_ && !mainView_.hasGeometry()) {
-    const char* hint = "Empty model: Add (toolbar) places a cube at x y z,\nor press B and click the grid to build.";
-    const ImVec2 size = ImGui::CalcTextSize(hint);
-    ImGui::SetCursorPos(ImVec2((viewRect_.w - size.x) * 0.5f, viewRect_.h * 0.25f));
-    ImGui::TextDisabled("%s", hint);
+    // Each line centred; on a touch screen it names the buttons (and fits a phone's width).
+    const char* lines[] = {"Empty model:", "Add (toolbar) places a cube at x y z,", "or press B and click the grid to build."};
+    const char* touchLines[] = {"Empty model:", "Add places a cube at x y z,", "or tap Build, then the grid."};
+    ImGui::SetCursorPosY(viewRect_.h * 0.25f);
+    for (const char* line : touchScreen_ ? touchLines : lines) {
+      ImGui::SetCursorPosX(std::max(4.0f, (viewRect_.w - ImGui::CalcTextSize(line).x) * 0.5f));
+      ImGui::TextDisabled("%s", line);
+    }
   }
   // View overlay: the mode of the mouse, top-left.
   ImGui::SetCursorPos(ImVec2(8, 6));
@@ -689,7 +693,10 @@ void EditorUi::renderViews(int fbWidth, int fbHeight) {
   } else {
     render::Scene scene = mainView_.scene();
     scene.mirrorPlanes = symmetryPlanes();  // the symmetry planes, where edits are mirrored
-    renderer_.drawScene(scene, camera_, settings_, s);
+    // While a paint tool is on the faces show their colours, not the selection's stripes.
+    render::ViewSettings settings = settings_;
+    settings.showSelection = paintTool_ == PaintTool::None;
+    renderer_.drawScene(scene, camera_, settings, s);
   }
   renderer_.endView();
 }

@@ -350,7 +350,7 @@ bool modeAvailable(int mode, bool modelling) {
   return !(modelling && mode == int(SelectMode::Edge)) && !(!modelling && mode == int(SelectMode::Body));
 }
 const char* const kModeTips[6] = {
-    "No selection: clicks only orbit   [1]",
+    "Orbit only: a click selects nothing and the selection stays as it is (Select none clears it)   [1]",
     "Select vertices (in modelling: shows a corner's coordinates)   [2]",
     "Select edges (post-processing)   [3]",
     "Select faces; Ctrl+click adds, drag a rectangle   [4]",
@@ -371,6 +371,10 @@ void EditorUi::selectModeButtons() {
     record((std::string("mode.") + kModeNames[m]).c_str());
     tipText(kModeTips[m]);
   }
+  ImGui::SameLine(0, 8);
+  if (ImGui::Button("Select none")) run({{"op", "selectNone"}});
+  record("mode.select_none");
+  tip("selectNone");
   // A finger has no Ctrl key.
   if (touchScreen_) {
     ImGui::SameLine(0, 8);
@@ -391,6 +395,9 @@ void EditorUi::selectModeItems() {
     tipText(kModeTips[m]);
   }
   ImGui::Separator();
+  if (ImGui::MenuItem("Select none")) run({{"op", "selectNone"}});
+  record("mode.select_none");
+  tip("selectNone");
   ImGui::MenuItem("Multi-select", nullptr, &multiSelect_);
   record("mode.multi");
   tipText(kMultiTip);

@@ -190,6 +190,8 @@ EditorUi::PickTarget EditorUi::pick(glm::vec2 viewPixel) {
   return target;
 }
 
+void EditorUi::selectAt(glm::vec2 viewPixel, bool additive) { clickSelect(pick(viewPixel), additive); }
+
 void EditorUi::clickSelect(const PickTarget& target, bool additive) {
   const SelectMode mode = editor().selectMode();
   if (mode == SelectMode::None) return;
@@ -464,7 +466,11 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
   if (fingers_.empty() && !fingers.empty()) {
     gesture_ = TouchGesture();
     gesture_.start = now;
-    gesture_.startedInView = inViewRect(fingers[0]) && !dialogOpen();
+    // In the view, and on it: not on a window over it (the colour picker, a menu, a list), whose
+    // drags are that window's.
+    const unsigned front = windowAt(fingers[0].x, fingers[0].y);
+    const ImGuiWindow* view = ImGui::FindWindowByName("##view");
+    gesture_.startedInView = inViewRect(fingers[0]) && !dialogOpen() && (front == 0 || (view && front == view->ID));
     // One finger coming down on a handle of the gizmo drags that handle instead of orbiting.
     if (gesture_.startedInView && fingers.size() == 1 && !swapped_ && drag_ == Drag::None &&
         startGizmoDrag(toViewPixel(fingers[0].x, fingers[0].y), true, fingers[0].id)) {
@@ -506,7 +512,7 @@ void EditorUi::onFingers(const std::vector<Finger>& fingers) {
   if (fingers.size() == fingers_.size() && !fingers.empty() && !swapped_) {
     bool sameIds = true;
     for (size_t i = 0; i < fingers.size(); ++i) sameIds &= fingers[i].id == fingers_[i].id;
-    if (sameIds && inViewRect(fingers_[0]) && !gesture_.longPressed && !gesture_.onGizmo) {
+    if (sameIds && gesture_.startedInView && inViewRect(fingers_[0]) && !gesture_.longPressed && !gesture_.onGizmo) {
       // With the brush one finger paints (handleViewInput), and two fingers orbit instead of
       // panning: orbiting stays a finger's gesture.
       const bool brush = paintTool_ == PaintTool::Brush;

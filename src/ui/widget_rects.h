@@ -16,7 +16,7 @@ namespace bl::ui {
 //            view.frame view.frame_all view.swap; view.mode (draw-mode combo in the side panel)
 //  Help      help.shortcuts help.about shortcuts.window
 //  toolbars  addcube.x addcube.y addcube.z addcube.batch addcube.nx addcube.ny addcube.nz addcube.add
-//            mode.none mode.vertex mode.edge mode.face mode.body mode.all
+//            mode.none ("Orbit") mode.vertex mode.edge mode.face mode.body mode.all mode.select_none
 //            move.distance move.+x move.-x move.+y move.-y move.+z move.-z build.toggle extrude
 //  preview   preview.image preview.block preview.sphere preview.octahedron preview.face preview.edge
 //            preview.vertex preview.smooth preview.color preview.swap preview.level
@@ -41,21 +41,42 @@ struct WidgetRect {
   std::string field = "";
   float fieldW = 0;
   std::string value = "";
+  // The window that drew it (its root window's id): what lies above what is the windows' order.
+  unsigned window = 0;
+  // Filled in when the table is listed: the place of that window from the back (0) to the front,
+  // and whether it is a popup (menu, list, dialog) drawn over the windows below it.
+  int layer = 0;
+  bool popup = false;
 };
 
 // The table as JSON: [{"id": "...", "x": .., "y": .., "w": .., "h": .. [, "field", "fieldW", "value"]}, ...]
 std::string widgetRectsJson(const std::vector<WidgetRect>& rects);
 
-// The rectangles of the one editor window (defined by the app, which owns it).
-const std::vector<WidgetRect>& lastFrameWidgetRects();
+// The rectangles of the one editor window (defined by the app, which owns it), each with its
+// window's layer and popup flag.
+std::vector<WidgetRect> lastFrameWidgetRects();
+
+// The text field that a tap at (x, y) would reach, or null: a field under a menu, a list or a
+// dialog is not reached (web/bricklayer-keyboard.js opens the on-screen keyboard only over this).
+const WidgetRect* fieldAtPoint(float x, float y);
+
+// How the page's typing in a field stands: still typing, ended by leaving the field (a tap
+// elsewhere, Escape), or ended by Enter / "Done" (which, like Enter in ImGui, also acts: the
+// Export dialog's name field exports; leaving it must not).
+enum class FieldEnd { Typing = 0, Left = 1, Enter = 2 };
 
 // Text typed into the page's own field over the widget `id` (web/bricklayer-keyboard.js): the
-// field takes it when it is next drawn; `done` when the typing ended (Enter, or the field left).
-void editFieldFromPage(const std::string& id, const std::string& text, bool done);
+// field takes it when it is next drawn.
+void editFieldFromPage(const std::string& id, const std::string& text, FieldEnd end);
 
 // For tests: the most time a frame gives to building a new surface (normally 25-100 ms), so
 // that a browser test can press Cancel while a build is under way. 0 restores the default.
 void setSurfaceBuildStepCapForTests(double ms);
+
+// For tests: how long the editor goes on drawing after the last input or change (normally
+// 150 ms, then at least four frames more); the control walk sets 0, so that each of its
+// presses costs the frames ImGui needs and no more. A negative value restores the default.
+void setSettleMsForTests(double ms);
 
 // The size of the controls: 0 automatic (finger-sized where the main pointer is coarse), 1 mouse,
 // 2 finger (View > Control size; the JS API's setControlSize).

@@ -9,7 +9,9 @@ namespace bl::ui {
 
 // The selection modes' command names and labels, by SelectMode, and the colour of an error.
 inline const char* const kModeNames[6] = {"none", "vertex", "edge", "face", "body", "all"};
-inline const char* const kModeLabels[6] = {"None", "Vertex", "Edge", "Face", "Body", "All"};
+// Mode "none" selects nothing by a click (it leaves the selection as it is): its button says
+// what a click then does. Clearing the selection is Select none (its own button).
+inline const char* const kModeLabels[6] = {"Orbit", "Vertex", "Edge", "Face", "Body", "All"};
 inline const ImVec4 kErrorColor(1.0f, 0.32f, 0.28f, 1.0f);
 
 // Style colour pushed for the scope, when `on`.

@@ -253,12 +253,25 @@ EMSCRIPTEN_KEEPALIVE char* bl_widget_rects() {
 #endif
 }
 
-EMSCRIPTEN_KEEPALIVE void bl_field_edit(const char* id, const char* text, int done) {
+// The text field a tap at (x, y) reaches (JSON array of zero or one rectangle): none under a
+// menu, list or dialog.
+EMSCRIPTEN_KEEPALIVE char* bl_field_at(float x, float y) {
+#ifdef BL_HAVE_WIDGET_RECTS
+  std::vector<bl::ui::WidgetRect> hit;
+  if (const bl::ui::WidgetRect* r = bl::ui::fieldAtPoint(x, y)) hit.push_back(*r);
+  return dupString(bl::ui::widgetRectsJson(hit));
+#else
+  (void)x, (void)y;
+  return reply(Json::array());
+#endif
+}
+
+EMSCRIPTEN_KEEPALIVE void bl_field_edit(const char* id, const char* text, int end) {
   wakeMainLoop();
 #ifdef BL_HAVE_WIDGET_RECTS
-  if (id && text) bl::ui::editFieldFromPage(id, text, done != 0);
+  if (id && text && end >= 0 && end <= 2) bl::ui::editFieldFromPage(id, text, bl::ui::FieldEnd(end));
 #else
-  (void)id, (void)text, (void)done;
+  (void)id, (void)text, (void)end;
 #endif
 }
 
@@ -268,6 +281,14 @@ EMSCRIPTEN_KEEPALIVE void bl_set_control_size(int kind) {
   bl::ui::setControlSize(kind);
 #else
   (void)kind;
+#endif
+}
+
+EMSCRIPTEN_KEEPALIVE void bl_set_settle_ms(double ms) {
+#ifdef BL_HAVE_WIDGET_RECTS
+  bl::ui::setSettleMsForTests(ms);
+#else
+  (void)ms;
 #endif
 }
 

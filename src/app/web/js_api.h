@@ -10,8 +10,8 @@
 //   - std::string bl::app::appDebugJson();   defined by the app: a JSON object (camera matrices,
 //     viewport, ...; please include "status": the status-bar text). Declared weak here: when
 //     the app does not define it, bl_debug() returns {}.
-//   - src/ui/widget_rects.h: const std::vector<WidgetRect>& lastFrameWidgetRects() (fields id, x,
-//     y, w, h) — bl_widget_rects() returns them unchanged. They are ImGui coordinates: with
+//   - src/ui/widget_rects.h: lastFrameWidgetRects() (fields id, x, y, w, h, layer, ...) —
+//     bl_widget_rects() returns them unchanged; fieldAtPoint(x, y) for bl_field_at. They are ImGui coordinates: with
 //     SDL_WINDOW_ALLOW_HIGHDPI on Emscripten, ImGui's DisplaySize is the canvas' CSS size, so
 //     these are CSS pixels relative to the canvas' top-left corner (what page.mouse uses).
 //   - a file dropped on the page (or picked with no openFilePicker pending) goes to the handler
