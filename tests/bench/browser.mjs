@@ -7,9 +7,13 @@
 // own stage timings (View > Frame times keeps them), and the wall time until the second
 // animation frame after the call minus an idle one. SwiftShader's raster is in that last figure
 // only: it is the software GPU's, not the editor's.
-//   BL_E2E_URL=http://127.0.0.1:PORT/ node tests/bench/browser.mjs MODEL_DIR [MODEL.brl ...]
+// Before all that, the start-up time of cold loads and the download size (build/web/metrics.json).
+//   BL_E2E_URL=http://127.0.0.1:PORT/ node tests/bench/browser.mjs MODEL_DIR [startup] [MODEL.brl ...]
+import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
-import { menu, openEditor } from '../e2e/helpers.mjs';
+import zlib from 'node:zlib';
+import { menu, openEditor, root } from '../e2e/helpers.mjs';
 
 const dir = process.argv[2];
 if (!dir) throw new Error('usage: browser.mjs MODEL_DIR (written by bl_bench models DIR)');
@@ -34,7 +38,7 @@ async function untilDrawn(page, fn) {
 // and pickable (the picking tree built). Fresh: a second open in the same page reuses the heap
 // pages the first one touched (on these VMs about 2.5 ms per fresh MB), which flatters it.
 async function freshOpen(name, level) {
-  const { browser: b, page: p } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  const { browser: b, page: p } = await openEditor({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, antialias: true });
   try {
     await menu(p, 'menu.View', 'view.bbox');
     await p.evaluate((l) => window.bricklayer.run({ op: 'setSubdivLevel', level: l }), level);
@@ -55,9 +59,48 @@ async function freshOpen(name, level) {
   }
 }
 
-const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
-console.log(`${'browser benchmark (median of 20 edits; ms)'.padEnd(64)} ${'ms'.padStart(10)}`);
+// Start-up: navigation start to the first drawn frame (window.bricklayerReady) in 5 cold loads,
+// each in a browser of its own; with the download size, written to build/web/metrics.json.
+async function startup() {
+  const web = path.join(root, 'build/web');
+  const gz = (f) => zlib.gzipSync(fs.readFileSync(path.join(web, f)), { level: 9 }).length;
+  const wasmGz = gz('bricklayer.wasm'), jsGz = gz('bricklayer.js'), apiGz = gz('web/bricklayer-api.js'), htmlGz = gz('index.html');
+  const runs = [], load = [];
+  for (let i = 0; i < 5; ++i) {
+    load.push(os.loadavg()[0]);
+    const { browser: b, page: p } = await openEditor({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, antialias: true });
+    try {
+      runs.push(await p.evaluate(() => window.bricklayer._metrics.startupMs));
+    } finally {
+      await b.close();
+    }
+  }
+  runs.sort((a, b) => a - b);
+  const metrics = {
+    startupMs: runs[2],  // median of 5 cold loads
+    startupRunsMs: runs,
+    startupMeasures: 'navigation start to the first drawn frame (window.bricklayerReady), headless Chromium, SwiftShader, 127.0.0.1',
+    wasmBytes: fs.statSync(path.join(web, 'bricklayer.wasm')).size,
+    wasmGzipBytes: wasmGz,
+    jsBytes: fs.statSync(path.join(web, 'bricklayer.js')).size,
+    jsGzipBytes: jsGz,
+    totalGzipBytes: wasmGz + jsGz + apiGz + htmlGz,
+    targets: { startupMs: 2000, wasmPlusJsGzipBytes: 1.5e6 },
+    meetsStartupTarget: runs[2] < 2000,
+    loadAverage1min: Math.round(Math.max(...load) * 100) / 100,
+    cpus: os.cpus().length,
+    measuredAt: new Date().toISOString(),
+  };
+  fs.writeFileSync(path.join(web, 'metrics.json'), JSON.stringify(metrics, null, 2) + '\n');
+  line('start-up: navigation to the first drawn frame, cold (median of 5)', metrics.startupMs);
+  console.log(`${'  (each run; build/web/metrics.json)'.padEnd(64)} ${runs.map((ms) => ms.toFixed(0)).join(' ')}`);
+  console.log(`${'  download: wasm + js gzipped (bytes)'.padEnd(64)} ${String(wasmGz + jsGz).padStart(10)}`);
+}
+
 const only = process.argv.slice(3);  // optional: the model files to measure
+console.log(`${'browser benchmark (median of 20 edits; ms)'.padEnd(64)} ${'ms'.padStart(10)}`);
+if (!only.length || only.includes('startup')) await startup();
+const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, antialias: true });
 if (!only.length || only.includes('sponge100k.brl')) {
   const runs = [];
   for (let run = 0; run < 7; ++run) runs.push(await freshOpen('sponge100k.brl', 1));

@@ -11,7 +11,7 @@ import { menu, openEditor } from '../e2e/helpers.mjs';
 const [file, phase = 'edits', levelArg = '1'] = process.argv.slice(2);
 if (!file) throw new Error('usage: profile.mjs MODEL.brl open|level|edits [LEVEL]');
 const level = Number(levelArg);
-const { browser, page } = await openEditor({ viewport: { width: 1280, height: 800 } });
+const { browser, page } = await openEditor({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, antialias: true });
 await menu(page, 'menu.View', 'view.bbox');
 await page.route('**/bench-models/model.brl', (route) => route.fulfill({ path: path.resolve(file) }));
 await page.evaluate(() => { window.benchBytes = null; });

@@ -4,6 +4,14 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { openEditor, click, menu, press, stats, debug, nextFrames, screenshot, waitForWidget } from './helpers.mjs';
 
+// The autosave (every 2 s) has stored the model as it is now.
+async function waitAutosaved(page) {
+  await page.waitForFunction(() => {
+    const a = window.bricklayer._metrics.autosave;
+    return a?.stored === true && a.revision === window.bricklayer.state().revision;
+  }, null, { timeout: 15000 });
+}
+
 async function reload(page) {
   await page.reload();
   await page.evaluate(() => window.bricklayerReady);
@@ -20,7 +28,7 @@ test('autosave: unsaved work comes back after a reload; saving clears it', async
     await menu(page, 'menu.File', 'file.new');
     await click(page, 'addcube.add');
     assert.equal((await stats(page)).cubes, 1);
-    await page.waitForTimeout(3000);  // the autosave runs every 2 s
+    await waitAutosaved(page);
     await reload(page);
     assert.ok(dialogs.includes('beforeunload'), 'leaving with unsaved changes asked first');
     let d;
@@ -45,7 +53,7 @@ test('autosave: unsaved work comes back after a reload; saving clears it', async
     dialogs.length = 0;
     await reload(page);
     assert.deepEqual(dialogs, [], 'nothing unsaved: no question');
-    await page.waitForTimeout(500);
+    await page.evaluate(() => window.bricklayer._startOpened);  // a restore would have opened by now
     assert.equal((await stats(page)).cubes, ship);
     assert.doesNotMatch((await debug(page)).status, /Restored/);
     assert.deepEqual(errors, [], 'no console errors');
@@ -60,7 +68,7 @@ test('autosave: embed.html?model= opens its model after the restored work, never
     page.on('dialog', (d) => d.accept());
     await menu(page, 'menu.File', 'file.new');
     await click(page, 'addcube.add');
-    await page.waitForFunction(() => window.bricklayer._metrics.autosave?.stored === true, null, { timeout: 10000 });
+    await waitAutosaved(page);
     // The same origin's embed shares the autosave: the restore and the ?model= file both come
     // at start, the file (served at once) before the restore (IndexedDB through a worker).
     const embed = await page.context().newPage();
@@ -68,7 +76,7 @@ test('autosave: embed.html?model= opens its model after the restored work, never
     await embed.goto(new URL('embed.html?model=examples/chair.brl', page.url()).href);
     await embed.evaluate(() => window.bricklayerReady);
     await embed.waitForFunction(() => /Opened chair/.test(window.bricklayer._debug().status), null, { timeout: 20000 });
-    await embed.waitForTimeout(1000);  // a restore that came late would open over the chair now
+    await embed.evaluate(() => window.bricklayer._startOpened);  // a restore that came late would open over the chair now
     assert.equal(await embed.evaluate(() => window.bricklayer.stats().cubes), 48, 'the host\'s model is open');
     assert.equal(await embed.evaluate(() => window.bricklayer.undo().ok), true);
     assert.equal(await embed.evaluate(() => window.bricklayer.stats().cubes), 1, 'Ctrl+Z goes back to the restored work');

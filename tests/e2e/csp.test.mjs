@@ -62,7 +62,8 @@ async function assertPolicyInForce(frame) {
     const s = document.createElement('script');
     s.textContent = 'window.__inlineRan = true';
     document.body.appendChild(s);
-    await new Promise((r) => setTimeout(r, 100));
+    // The report is an event of its own: wait for it (5 s at most), not for a time.
+    for (let i = 0; i < 250 && !window.__csp.length; ++i) await new Promise((r) => setTimeout(r, 20));
     return { ran: !!window.__inlineRan, reported: window.__csp.splice(0) };
   });
   assert.equal(inline.ran, false, 'an inline script does not run');

@@ -21,7 +21,7 @@ async function typeIntoField(page, id, text) {
 }
 
 test('Batch adds a block of cubes; Build toggles build mode; the toolbar keeps its colours', async () => {
-  const { browser, page, errors } = await openEditor();
+  const { browser, page, errors } = await openEditor({ deviceScaleFactor: 1 });  // reads the toolbar's colours
   try {
     await menu(page, 'menu.File', 'file.new');
     // The Batch button shows the count fields and stays alive (it used to pop a colour it never pushed).

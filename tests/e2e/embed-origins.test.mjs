@@ -81,6 +81,12 @@ async function hostWith(embedQuery, { waitReady = true, withoutFrameAncestors = 
   }
 }
 
+// Console lines matching every pattern have been logged (10 s at most).
+async function waitForLines(lines, patterns) {
+  for (let i = 0; i < 200 && !patterns.every((p) => lines.some((l) => p.test(l))); ++i) await new Promise((r) => setTimeout(r, 50));
+  for (const p of patterns) assert.ok(lines.some((l) => p.test(l)), `logged ${p}: ${lines.join(' | ')}`);
+}
+
 const got = (page) => page.evaluate(() => window.got);
 async function waitForMessage(page, predicate, ms = 10000) {
   for (let t = 0; t < ms; t += 100) {
@@ -126,7 +132,7 @@ test('embed: a host that is not allowed may not frame the editor (frame-ancestor
       if (!refused) await page.waitForTimeout(100);
     }
     assert.ok(refused, `Chromium refused the frame: ${consoleLines.join(' | ')}`);
-    await page.waitForTimeout(1000);
+    await page.waitForLoadState('load');  // the host's load waits for its frame, refused or not
     const editorFrames = page.frames().filter((f) => f.url().startsWith(editorOrigin));
     for (const f of editorFrames) assert.equal(await f.evaluate(() => typeof window.bricklayer).catch(() => 'none'), 'none', 'no editor runs in it');
     assert.deepEqual(await got(page), [], 'no event (not even ready) reached the host');
@@ -143,7 +149,9 @@ test('embed: where the server names no frame-ancestors, a host that is not allow
       { bricklayer: 1, call: 'run', args: [{ op: 'addCube', x: 30, y: 0, z: 0 }] }, '*'));
     await page.evaluate(() => document.getElementById('f').contentWindow.postMessage(
       { bricklayer: 2, call: 'load', args: [new Uint8Array([1, 2, 3]), 'x.brl'] }, '*'));
-    await page.waitForTimeout(1500);
+    // Both messages were taken and ignored (the frame says so as it takes each one).
+    await waitForLines(consoleLines, [/ignored a 'run' message/, /ignored a 'load' message/]);
+    await frame.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
     assert.equal(await frame.evaluate(() => window.bricklayer.stats().cubes), before, 'the model is unchanged');
     assert.deepEqual(await got(page), [], 'no reply and no event (not even ready) reached the host');
     assert.ok(consoleLines.some((l) => /ignored a 'run' message/.test(l)), 'the frame logged what it ignored');

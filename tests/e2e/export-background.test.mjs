@@ -113,13 +113,17 @@ test('mouse: Cancel stops a background export and saves nothing; a second export
     const after = await debug(page);
     assert.equal(after.backgroundExport.active, false);
     assert.match(after.status, /Export GLB cancelled: nothing was saved/);
-    await page.waitForTimeout(3000);
+    // Its worker is gone (terminated: it can post nothing more), and the held messages it had
+    // posted are dropped: nothing is downloaded, then or after the next export.
+    assert.equal(await page.evaluate(() => window.bricklayer._metrics.exportWorkers), 0, 'the worker was terminated');
+    await nextFrames(page, 3);
     assert.deepEqual(got, [], 'nothing was downloaded');
     assert.match((await debug(page)).status, /cancelled/, 'and nothing said otherwise later');
     // The next export works (at full speed).
     await page.evaluate(() => window.bricklayer._setExportHold(0));
     const [glb] = await exportThroughMenu(page, 'file.export_glb');
     assert.equal(glb.suggestedFilename(), 'spaceship.glb');
+    assert.deepEqual(got, ['spaceship.glb'], 'only the second export was downloaded');
     const bytes = fs.readFileSync(await saveDownload(glb, 'background.glb'));
     assert.equal(bytes.subarray(0, 4).toString(), 'glTF');
     assert.deepEqual(errors, [], 'no console errors');

@@ -22,16 +22,21 @@ export const chromiumArgs = [
   '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
 ];
 
-// One Chromium per test file (a test file is one process of node's test runner): a launch costs
-// about 0.4 s and a process of its own, a context about 10 ms. Each test gets contexts of its own
-// through a handle whose close() closes only them; the browser closes when the file is done.
-// A test that needs other command-line flags gets a browser of its own (extraArgs).
+// One Chromium for every test file (a test file is one process of node's test runner): run.sh
+// starts it (browser-server.mjs) and each file connects to it (BL_E2E_BROWSER); without run.sh
+// a file launches its own. A launch costs about 2 CPU-s, a fresh browser's first editor page
+// 4 CPU-s instead of 1.3, a context about 10 ms. Each test gets contexts of its own through a
+// handle whose close() closes only them; the connection closes when the file is done. A test
+// that needs other command-line flags gets a browser of its own (extraArgs), and so does every
+// handle outside the test runner (the benchmarks: they measure fresh browsers).
+const underTestRunner = Boolean(process.env.NODE_TEST_CONTEXT);
 let sharedBrowser = null;
-after(async () => { if (sharedBrowser) await (await sharedBrowser).close(); });
+if (underTestRunner) after(async () => { if (sharedBrowser) await (await sharedBrowser).close(); });
+function ownBrowser(extraArgs) { return !underTestRunner || extraArgs.length > 0; }
 function realBrowser(extraArgs = []) {
   const launch = () => chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: [...chromiumArgs, ...extraArgs] });
-  if (extraArgs.length) return launch();
-  if (!sharedBrowser) sharedBrowser = launch();
+  if (ownBrowser(extraArgs)) return launch();
+  if (!sharedBrowser) sharedBrowser = process.env.BL_E2E_BROWSER ? chromium.connect(process.env.BL_E2E_BROWSER) : launch();
   return sharedBrowser;
 }
 
@@ -96,7 +101,7 @@ export async function launchBrowser({ extraArgs = [], antialias = false } = {}) 
     async newPage(options = {}) { return (await handle.newContext(options)).newPage(); },
     // openEditor's page: from the pool, or new (and kept when the test is done).
     async editorPage(kind, options) {
-      let slot = extraArgs.length ? null : (pool.get(kind) || []).pop();
+      let slot = ownBrowser(extraArgs) ? null : (pool.get(kind) || []).pop();
       if (slot) {
         await slot.page.setViewportSize(options.viewport);
       } else {
@@ -105,13 +110,13 @@ export async function launchBrowser({ extraArgs = [], antialias = false } = {}) 
         slot = { context, page: await context.newPage(), origins: new Set() };
       }
       slot.page.on('framenavigated', (f) => { const o = new URL(f.url()).origin; if (o.startsWith('http')) slot.origins.add(o); });
-      if (extraArgs.length) contexts.push(slot.context); else pooled.push([kind, slot]);
+      if (ownBrowser(extraArgs)) contexts.push(slot.context); else pooled.push([kind, slot]);
       return slot;
     },
     async close() {
       await Promise.all(contexts.map((c) => c.close().catch(() => {})));
       for (const [kind, slot] of pooled.splice(0)) await releaseToPool(kind, slot);
-      if (extraArgs.length) await browser.close();
+      if (ownBrowser(extraArgs)) await browser.close();
     },
   };
   return handle;
@@ -122,7 +127,15 @@ export async function launchBrowser({ extraArgs = [], antialias = false } = {}) 
 // `address`: the page with its query or fragment, relative to the site (default: index.html).
 // `antialias`: 4x multisampling as a user's browser has it (off by default: see withoutMultisampling).
 // `fresh`: a new context and page, never one a test had before (the start-up measurement).
-export async function openEditor({ viewport = { width: 1280, height: 800 }, deviceScaleFactor = 1, extraArgs = [], waitReady = true, hasTouch = false, address = '', permissions = [], antialias = false, fresh = false } = {}) {
+// `deviceScaleFactor`: by default 0.5 (a browser zoomed out to 50 %: the same layout in CSS
+// pixels, a quarter of the device pixels to draw, about a third less of SwiftShader's frame at
+// 1280 x 800; the touch layouts too, 10 % less CPU for their files). A test that reads pixels
+// off the screen, or whose screenshots are looked at closely, asks for 1.
+// `settle`: the editor draws on for 150 ms after each input or change, as for a user; by default
+// (false) a test's editor draws only the four frames after it that ImGui needs (each frame is
+// work for a software GPU), bricklayer._setSettle(0).
+export async function openEditor({ viewport = { width: 1280, height: 800 }, deviceScaleFactor, extraArgs = [], waitReady = true, hasTouch = false, address = '', permissions = [], antialias = false, fresh = false, settle = false } = {}) {
+  if (deviceScaleFactor === undefined) deviceScaleFactor = 0.5;
   const browser = await launchBrowser({ extraArgs, antialias });
   const options = { viewport, deviceScaleFactor, hasTouch, acceptDownloads: true, permissions };
   const { context, page } = fresh ? await (async () => { const c = await browser.newContext(options); return { context: c, page: await c.newPage() }; })()
@@ -141,6 +154,7 @@ export async function openEditor({ viewport = { width: 1280, height: 800 }, devi
   await page.goto(new URL(address, url).href);
   if (waitReady) {
     await page.evaluate(() => window.bricklayerReady);
+    if (!settle && process.env.BL_SETTLE !== "1") await page.evaluate(() => window.bricklayer._setSettle(0));
     await waitForWidget(page, 'menu.File');
   }
   return { browser, context, page, errors, logs };

@@ -37,7 +37,7 @@ function assertBackground(c, what) {
 const entityLeft = [1.5, 1, 0.5], entityRight = [20.5, 1, 0.5], cubeTop = [6.5, 2, 0.5], air = [15, 3.2, 0.5];
 
 test('the view draws each face where it is in its colour, the selection red and a translucent colour blended, through edits, levels and post-processing', async () => {
-  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
   try {
     await run(page, { op: 'new' });
     await run(page, { op: 'addCube', x: 0, y: 0, z: 0, nx: 24, ny: 1, nz: 1 });
@@ -104,7 +104,7 @@ test('the view draws each face where it is in its colour, the selection red and 
 // place in its chunk: a band of another colour and a selection, far from the first slots, show
 // that each chunk reads its own slots' texels, on every row of the textures.
 test('a floor of 1,600 cubes at level 2 is drawn whole in its colours: every chunk of slots in its place, and a cube added past them', async () => {
-  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
   try {
     await run(page, { op: 'new' });
     await run(page, { op: 'addCube', x: 0, y: 0, z: 0, nx: 40, ny: 1, nz: 40 });
@@ -156,7 +156,7 @@ test('a floor of 1,600 cubes at level 2 is drawn whole in its colours: every chu
 // Merging cubes into one entity after the surface is drawn: an edit that turns 24 slots into one
 // 24 cubes long, whose texels and vertices are rewritten in place; then a paint of it.
 test('an entity merged while the surface is shown is drawn to its ends', async () => {
-  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
   try {
     await run(page, { op: 'new' });
     await run(page, { op: 'setSubdivLevel', level: 1 });
@@ -192,7 +192,7 @@ test('an entity merged while the surface is shown is drawn to its ends', async (
 // fragment shader lights each triangle by its own. Post-processing draws the same surface with a
 // normal per corner: the two must look the same.
 test('an octahedron, creased inside its faces, is drawn at level 2 as post-processing draws it', async () => {
-  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
   try {
     await run(page, { op: 'new' });
     await run(page, { op: 'addCube', x: 0, y: 0, z: 0, nx: 4, ny: 4, nz: 4, preset: 'octahedron', color: [0.85, 0.65, 0.35, 1] });
@@ -232,7 +232,7 @@ test('an octahedron, creased inside its faces, is drawn at level 2 as post-proce
 // here and made the main thread wait for the GPU. The editor answers those itself
 // (src/ui/imgui_gl_queries.h).
 test('frames read no GL state that WebGL must fetch from the GPU process', async () => {
-  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 } });
+  const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
   try {
     await page.evaluate(() => {
       const gl = WebGL2RenderingContext;

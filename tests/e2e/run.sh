@@ -1,16 +1,31 @@
 #!/usr/bin/env bash
 # End-to-end tests of the web editor: serves build/web on a free 127.0.0.1 port and runs
 # tests/e2e/*.test.mjs with node's test runner (Playwright + Debian's Chromium).
-#   tests/e2e/run.sh [--no-build] [test files...]
+#   tests/e2e/run.sh [--no-build] [--only REGEX] [test files...]
+#   tests/e2e/run.sh [--no-build] --script FILE.mjs   (runs one node script against the server:
+#                                                       tools/screenshots)
 # First brings build/web up to date (tools/lib/build-web.sh, incremental: seconds when nothing
-# changed) unless --no-build is given.
+# changed) unless --no-build is given. --only runs the files whose name matches REGEX (grep -E).
+# Files run E2E_CONCURRENCY at a time (default 3: most of a browser test's time is spent waiting
+# on frames and timers), the longest first so that the short ones fill in around them; each file
+# has its own Chromium (helpers.mjs). Each file's wall time goes to artifacts/e2e-times.txt.
 # Screenshots and downloads go to tests/e2e/artifacts/ (git-ignored).
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/../.." && pwd)"
 mkdir -p "$HERE/artifacts"
 BUILD=1
-if [ "${1:-}" = "--no-build" ]; then BUILD=0; shift; fi
+ONLY=""
+SCRIPT=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --no-build) BUILD=0 ;;
+    --only) ONLY="$2"; shift ;;
+    --script) SCRIPT="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"; shift ;;
+    *) break ;;
+  esac
+  shift
+done
 if [ $BUILD -eq 1 ] || [ ! -f "$ROOT/build/web/bricklayer.wasm" ]; then
   bash "$ROOT/tools/lib/build-web.sh" >"$HERE/artifacts/build-web.log" 2>&1 || { cat "$HERE/artifacts/build-web.log"; exit 1; }
   tail -1 "$HERE/artifacts/build-web.log"
@@ -20,7 +35,6 @@ if [ ! -d "$ROOT/tests/node_modules/playwright-core" ] || [ ! -d "$ROOT/tests/no
   source "$ROOT/tools/lib/deps.sh"
   npm_install
 fi
-mkdir -p "$HERE/artifacts"
 
 LOG="$HERE/artifacts/server.log"
 python3 "$ROOT/tools/lib/serve.py" "$ROOT/build/web" 0 >"$LOG" 2>&1 &
@@ -34,6 +48,50 @@ URL="$(sed -n 's/^serving //p' "$LOG" | head -1)"
 [ -n "$URL" ] || { echo "run.sh: the server did not start:"; cat "$LOG"; exit 1; }
 echo "== e2e: serving build/web at $URL"
 
+# One Chromium for all the files (helpers.mjs connects to it): see browser-server.mjs.
+BLOG="$HERE/artifacts/browser-server.log"
+node "$HERE/browser-server.mjs" >"$BLOG" 2>&1 &
+BROWSER_SERVER=$!
+trap 'kill "$SERVER" "$BROWSER_SERVER" 2>/dev/null || true' EXIT
+for _ in $(seq 200); do
+  grep -q '^ws://' "$BLOG" 2>/dev/null && break
+  sleep 0.1
+done
+export BL_E2E_BROWSER="$(grep -m1 '^ws://' "$BLOG" || true)"
+[ -n "$BL_E2E_BROWSER" ] || { echo "run.sh: the browser did not start:"; cat "$BLOG"; exit 1; }
+
 cd "$HERE"
-if [ $# -gt 0 ]; then FILES=("$@"); else FILES=(*.test.mjs); fi
-BL_E2E_URL="$URL" node --test --test-concurrency=1 "${FILES[@]}"
+if [ -n "$SCRIPT" ]; then BL_E2E_URL="$URL" node "$SCRIPT"; exit; fi
+# The control walk's four files first, side by side and on their own (its files are long and
+# wait on frames: together they take about the time of one), then the others E2E_CONCURRENCY at
+# a time, the longest first so that the short ones fill in around them.
+WALK=(controls-modelling-face.test.mjs controls-modelling-none.test.mjs controls-post-face.test.mjs controls-post-vertex.test.mjs)
+LONG=(progress.test.mjs share.test.mjs offline.test.mjs)
+if [ $# -gt 0 ]; then
+  FILES=("$@")
+else
+  FILES=("${WALK[@]}" "${LONG[@]}")
+  for f in *.test.mjs; do [[ " ${WALK[*]} ${LONG[*]} " == *" $f "* ]] || FILES+=("$f"); done
+fi
+if [ -n "$ONLY" ]; then
+  mapfile -t FILES < <(printf '%s\n' "${FILES[@]}" | grep -E -- "$ONLY" || true)
+  [ ${#FILES[@]} -gt 0 ] || { echo "run.sh: no test file matches '$ONLY'"; exit 1; }
+fi
+FIRST=() REST=()
+for f in "${FILES[@]}"; do if [[ " ${WALK[*]} " == *" $f "* ]]; then FIRST+=("$f"); else REST+=("$f"); fi; done
+: >artifacts/e2e-times.txt
+status=0
+run_files() {  # run_files CONCURRENCY FILE...
+  local concurrency="$1"; shift
+  [ $# -gt 0 ] || return 0
+  echo "== e2e: $# files, $concurrency at a time"
+  BL_E2E_URL="$URL" node --test --test-concurrency="$concurrency" --test-reporter=spec \
+    --test-reporter-destination=stdout --test-reporter=./file-times.mjs \
+    --test-reporter-destination=artifacts/e2e-times.part "$@" || status=1
+  cat artifacts/e2e-times.part >>artifacts/e2e-times.txt
+}
+start=$SECONDS
+run_files "${#FIRST[@]}" "${FIRST[@]}"
+[ ${#FIRST[@]} -gt 0 ] && echo "== e2e: the control walk took $((SECONDS - start)) s"
+run_files "${E2E_CONCURRENCY:-3}" "${REST[@]}"
+exit $status

@@ -133,10 +133,14 @@ test('a pasted link opens in an open editor, a post-processing mesh too; embed.h
     const asked = [];
     embed.on('request', (r) => asked.push(new URL(r.url()).pathname));
     embed.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+    const warnings = [];
+    embed.on('console', (m) => { if (m.type() === 'warning') warnings.push(m.text()); });
     await embed.goto(new URL(`embed.html?model=examples/chair.brl${sphereLink}`, url).href);
     await embed.evaluate(() => window.bricklayerReady);
     await waitForStatus(embed, /Opened ball from the link/);
-    await embed.waitForTimeout(1500);  // ?model= would have opened by now
+    await embed.evaluate(() => window.bricklayer._startOpened);  // ?model= would be fetched now
+    await nextFrames(embed, 3);
+    assert.ok(warnings.some((w) => /\?model= is not opened: the link carries its own model/.test(w)), warnings.join('\n'));
     assert.equal((await stats(embed)).cubes, sphere, 'the link, not the chair of ?model=');
     assert.ok(!asked.some((p) => p.endsWith('/chair.brl')), `?model= was not even fetched (${asked.join(' ')})`);
     await embed.evaluate(() => window.bricklayer.undo());

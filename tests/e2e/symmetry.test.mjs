@@ -46,7 +46,7 @@ async function assertOnScreen(page, viewport, prefix) {
 
 test('symmetry by mouse: the toolbar turns it on, adds, build clicks and extrudes are mirrored, one undo each', async () => {
   const viewport = { width: 1280, height: 800 };
-  const { browser, page, errors } = await openEditor({ viewport });
+  const { browser, page, errors } = await openEditor({ viewport, deviceScaleFactor: 1 });  // reads the view's colours
   try {
     await menu(page, 'menu.File', 'file.new');
     // The view is still framed on the example model around the origin: the plane x = 0 runs through its middle.

@@ -1,11 +1,12 @@
-// Presses every control of the editor, by mouse and by touch tap, in the modelling phase and in
-// post-processing, with and without a selection (the states whose panels differ). The controls are whatever
+// The control walk (controls-*.test.mjs): presses every control of the editor, by mouse and by
+// touch tap, in the modelling phase and in post-processing, with and without a selection (the
+// states whose panels differ). One test file per state, so that the four quarters run beside
+// each other (tests/e2e/run.sh starts them first). The controls are whatever
 // `_widgetRects()` lists, plus whatever appears after pressing one (menu items, submenus,
 // dialogs, batch fields): a new widget is covered without touching this test.
 // After each press: frames keep coming, no page or console error, no "Bricklayer stopped", and
 // stats() answers with a closed, manifold, oriented model. One page for everything; a fresh page
 // only after a failure.
-import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -17,7 +18,7 @@ const chair = fs.readFileSync(path.join(root, 'examples/chair.brl'), 'utf8');
 // it. Within a phase the two states split the inputs between them: a control pressed by mouse in
 // one is tapped by finger in the other, so every control gets both in each phase (and each state
 // costs one walk, not two).
-const states = [
+export const states = [
   { name: 'modelling, Face mode, a face selected', parity: 0, commands: [
     { op: 'setSelectMode', mode: 'face' }, { op: 'select', faces: [[0, 0, 0, 'bottom']] }] },
   { name: 'modelling, None mode, nothing selected', parity: 1, commands: [{ op: 'setSelectMode', mode: 'none' }] },
@@ -33,8 +34,7 @@ function inputFor(id, state) {
 }
 const MAX_DEPTH = 3;
 // Progress, one line a press (the test runner shows output only at the end).
-const progress = path.join(artifacts, 'controls-progress.log');
-fs.writeFileSync(progress, '');
+let progress = null;
 const log = (line) => fs.appendFileSync(progress, `${line}\n`);
 
 // What a press may have changed: the model, the selection, an open popup or text field. Read in
@@ -112,19 +112,26 @@ function problemOf(seen, frameBefore, errors) {
   return null;
 }
 
+// One page for the walk: device scale 0.25 (the same layout, a sixteenth of the pixels), and, as
+// in every test, the editor drawing only the frames a press needs (openEditor's `settle`).
+const openWalkEditor = () => openEditor({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 0.25, hasTouch: true });
+
 // 900 px high: with a touch screen's Undo and Redo the toolbar takes two rows, and the walk does
 // not scroll the side panel to the Post-processing tab's last controls.
-test('every control, pressed by mouse and by touch, in both phases and every select mode', async () => {
-  let session = await openEditor({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 0.5, hasTouch: true });
+// Walks the state states[index]; fails the test when a press broke the editor or a control in
+// `mustPress` was not reached.
+export async function walkControls(index, mustPress) {
+  const phase = states[index].name.split(',').slice(0, 2).join(',');
+  progress = path.join(artifacts, `controls-progress-${index}.log`);
+  fs.writeFileSync(progress, '');
+  let session = await openWalkEditor();
   const failures = [];
   const pressedIds = new Set();
   const coverage = new Map();  // control -> "modelling by mouse", "post-processing by touch", ...
   let presses = 0;
   const start = Date.now();
   try {
-    // BL_CONTROLS_STATES=0,2 walks only those states (for a quick look while working on the UI).
-    const only = process.env.BL_CONTROLS_STATES ? process.env.BL_CONTROLS_STATES.split(',').map(Number) : null;
-    for (const state of states.filter((_, i) => !only || only.includes(i))) {
+    for (const state of [states[index]]) {
       {
         const baseline = await setUp(session.page, state, null);
         const baseIds = visibleOf(baseline);
@@ -182,7 +189,7 @@ test('every control, pressed by mouse and by touch, in both phases and every sel
             log(`FAILED ${where}: ${e.message.split('\n')[0]}`);
             lastSeen = null;
             await session.browser.close().catch(() => {});
-            session = await openEditor({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 0.5, hasTouch: true });
+            session = await openWalkEditor();
           }
         }
       }
@@ -190,11 +197,8 @@ test('every control, pressed by mouse and by touch, in both phases and every sel
   } finally {
     await session.browser.close();
   }
-  const both = [...coverage.values()].filter((c) => [...c].some((x) => x.endsWith('mouse')) && [...c].some((x) => x.endsWith('touch'))).length;
-  console.log(`# pressed ${pressedIds.size} distinct controls (${both} by mouse and by touch), ${presses} presses, in ${Math.round((Date.now() - start) / 1000)} s`);
+  const byTouch = [...coverage.values()].filter((c) => [...c].some((x) => x.endsWith('touch'))).length;
+  console.log(`# ${phase}: pressed ${pressedIds.size} distinct controls (${byTouch} by touch, the others by mouse), ${presses} presses, in ${Math.round((Date.now() - start) / 1000)} s`);
   assert.deepEqual(failures, [], 'controls that broke the editor');
-  // The walk reached the controls that once crashed and the ones behind menus and dialogs.
-  for (const id of ['addcube.batch', 'addcube.nx', 'build.toggle', 'file.export_glb', 'edit.mirror_plus_x',
-    'context.extrude', 'post.confirm', 'post.scale', 'post.move', 'saveas.ok', 'mode.edge', 'colour.picker'])
-    assert.ok(pressedIds.has(id), `the walk pressed ${id}`);
-});
+  for (const id of mustPress) assert.ok(pressedIds.has(id), `the walk pressed ${id}`);
+}

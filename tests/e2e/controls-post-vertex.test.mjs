@@ -1,0 +1,9 @@
+// The control walk (controls-walk.mjs) in state 3, "post-processing, Vertex mode, a vertex selected";
+// the other state of its phase presses each control with the other input (mouse / finger).
+import { test } from 'node:test';
+import { walkControls, states } from './controls-walk.mjs';
+
+test(`every control, pressed by mouse or by finger: ${states[3].name}`, async () => {
+  // The controls that once crashed, and the ones behind menus and dialogs, that this state shows.
+  await walkControls(3, ['post.scale', 'post.move', 'mode.edge', 'file.export_glb', 'saveas.ok']);
+});
