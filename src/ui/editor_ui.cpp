@@ -147,6 +147,17 @@ std::vector<WidgetRect> EditorUi::widgetRectsWithLayers() const {
   return out;
 }
 
+// The windows that take input, back to front (tests: what lies over what).
+Json EditorUi::windowsJson() const {
+  Json out = Json::array();
+  for (const ImGuiWindow* w : windowsBackToFront()) {
+    const ImRect r = w->OuterRectClipped;
+    out.push_back({{"name", w->Name}, {"x", r.Min.x}, {"y", r.Min.y}, {"w", r.GetWidth()}, {"h", r.GetHeight()},
+                   {"popup", (w->Flags & (ImGuiWindowFlags_Popup | ImGuiWindowFlags_Modal)) != 0}});
+  }
+  return out;
+}
+
 unsigned EditorUi::windowAt(float x, float y) const {
   const std::vector<ImGuiWindow*> windows = windowsBackToFront();
   for (auto it = windows.rbegin(); it != windows.rend(); ++it) {
@@ -973,7 +984,8 @@ void EditorUi::dialogs() {
   if (ImGui::BeginPopupModal("Enter post-processing?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("The cubes become a free vertex / edge / face mesh,");
     ImGui::TextUnformatted("subdivided at the level shown. Adding and moving cubes");
-    ImGui::TextUnformatted("ends here; Undo brings the cubes back.");
+    ImGui::TextUnformatted("ends here; Back to modelling (Post tab) brings the cubes");
+    ImGui::TextUnformatted("back, and Redo the post-processing edits.");
     if (ImGui::Button("Enter post-processing")) {
       run({{"op", "enterPostProcessing"}, {"level", editor().subdivLevel()}});
       ImGui::CloseCurrentPopup();
@@ -1315,6 +1327,9 @@ Json EditorUi::debugState() const {
        {{"values", {ppPos_[0], ppPos_[1], ppPos_[2]}},
         {"relative", {ppRelative_[0], ppRelative_[1], ppRelative_[2]}},
         {"centre", {ppCentre_[0], ppCentre_[1], ppCentre_[2]}}}},
+      {"selected", editor().selection().faces.size() + editor().selection().cubes.size() +
+                       editor().selection().vertices.size() + editor().selection().edges.size()},
+      {"windows", windowsJson()},
       {"status", status_},
       {"statusIsError", statusError_},
       {"statusShown", shownStatus()},

@@ -158,6 +158,7 @@ class EditorUi {
   std::vector<WidgetRect> widgetRectsWithLayers() const;
   // The front window at a point (its id; 0 for none), and the text field a tap there reaches.
   unsigned windowAt(float x, float y) const;
+  Json windowsJson() const;
   const WidgetRect* fieldAt(float x, float y) const;
   // Tests: the surface's build and its upload at most `ms` a frame (0: as in use).
   void setSurfaceBuildStepCap(double ms) { surfaceBuildStepCapMs_ = ms; }
@@ -288,6 +289,7 @@ class EditorUi {
   bool graphicsReady_ = false;
   bool swapped_ = false;  // main view shows the next cube, the small window the model
   bool framedOnce_ = false;
+  bool rectThrough_ = false;  // a rectangle selects hidden elements too (Select > Through)
   // frameIfOutgrown(): the model's size (bounding-box diagonal) at the last revision seen.
   void frameIfOutgrown();
   uint64_t outgrowRevision_ = 0;

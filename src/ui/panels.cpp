@@ -393,15 +393,25 @@ void EditorUi::postProcessingTab() {
     tip("enterPostProcessing");
     return;
   }
+  // The way back: the cubes as post-processing began from them (its edits kept for Redo).
+  const bool canGoBack = editor().stepsBackToModelling().has_value();
+  ImGui::BeginDisabled(!canGoBack);
+  if (ImGui::Button("Back to modelling")) run({{"op", "backToModelling"}});
+  ImGui::EndDisabled();
+  record("post.back");
+  if (canGoBack) tip("backToModelling");
+  else tipText("No cubes to go back to: the step that began post-processing is no longer in the history");
   if (ImGui::Button("Apply subdivision")) run({{"op", "ppSubdivide"}, {"level", 1}});
   record("post.subdivide");
   tip("ppSubdivide");
   ImGui::SameLine();
-  ImGui::BeginDisabled(editor().selection().faces.empty());
+  const bool noFaces = editor().selection().faces.empty();
+  ImGui::BeginDisabled(noFaces);
   if (ImGui::Button("Subdivide selected")) run({{"op", "ppSubdivideSelected"}});
-  record("post.subdivide_selected");
-  tip("ppSubdivideSelected");
   ImGui::EndDisabled();
+  record("post.subdivide_selected");
+  if (noFaces) tipText("Select faces first (Face mode): only they are subdivided");
+  else tip("ppSubdivideSelected");
 
   // The gizmo's arrows and boxes in the view: how far apart the places are where a drag lands.
   sectionTitle("Arrows in the view");

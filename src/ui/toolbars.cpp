@@ -356,6 +356,7 @@ const char* const kModeTips[6] = {
     "Select faces; Ctrl+click adds, drag a rectangle   [4]",
     "Select whole cubes (modelling)   [5]",
     "Select the whole model   [6]"};
+const char* const kThroughTip = "Through: a rectangle selects everything inside it, hidden behind or inside the model too";
 const char* const kMultiTip = "Multi-select: a tap adds to the selection, or takes away what is selected (Ctrl+click)";
 }  // namespace
 
@@ -375,6 +376,10 @@ void EditorUi::selectModeButtons() {
   if (ImGui::Button("Select none")) run({{"op", "selectNone"}});
   record("mode.select_none");
   tip("selectNone");
+  ImGui::SameLine(0, 2);
+  toggleButton("Through", &rectThrough_);
+  record("mode.through");
+  tipText(kThroughTip);
   // A finger has no Ctrl key.
   if (touchScreen_) {
     ImGui::SameLine(0, 8);
@@ -398,6 +403,9 @@ void EditorUi::selectModeItems() {
   if (ImGui::MenuItem("Select none")) run({{"op", "selectNone"}});
   record("mode.select_none");
   tip("selectNone");
+  ImGui::MenuItem("Through (rectangle)", nullptr, &rectThrough_);
+  record("mode.through");
+  tipText(kThroughTip);
   ImGui::MenuItem("Multi-select", nullptr, &multiSelect_);
   record("mode.multi");
   tipText(kMultiTip);

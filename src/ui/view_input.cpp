@@ -231,8 +231,9 @@ void EditorUi::rectSelect(glm::vec2 a, glm::vec2 b, bool additive) {
     const glm::vec3 p = camera_.project(world);
     return p.z >= 0.0f && p.z <= 1.0f && p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y;
   };
-  // In solid mode only what is seen counts; in wireframe and box mode hidden elements too.
-  const bool needVisible = settings_.mode == render::DrawMode::Solid;
+  // In solid mode only what is seen counts, unless Through is on; in wireframe and box mode
+  // hidden elements too.
+  const bool needVisible = settings_.mode == render::DrawMode::Solid && !rectThrough_;
   const glm::vec3 eye = camera_.eye();
   auto faceVisible = [&](uint32_t f, const glm::vec3& c) {
     if (!needVisible) return true;
@@ -267,6 +268,12 @@ void EditorUi::rectSelect(glm::vec2 a, glm::vec2 b, bool additive) {
         if (inside(c) && faceVisible(f, c)) slotsIn.insert(mainView_.baseSlotOf(f));
       }
       std::set<uint64_t> cells;
+      // Through the model: every cube whose centre lies inside, also those with no face outside.
+      if (mode == SelectMode::Body && rectThrough_) {
+        key = "cubes";
+        for (const Cube& cube : editor().grid().cubes())
+          if (inside(glm::vec3(cube.cell) + glm::vec3(0.5f)) && cells.insert(CubeGrid::key(cube.cell)).second) list.push_back(cellJson(cube.cell));
+      }
       for (uint32_t slot : slotsIn) {
         const Shell::FaceSource s = shell.faceSource(slot);
         if (mode == SelectMode::Body) {
@@ -308,7 +315,9 @@ void EditorUi::rectSelect(glm::vec2 a, glm::vec2 b, bool additive) {
   Json cmd = {{"op", "select"}, {key, list}};
   if (additive) cmd["add"] = true;
   const Json result = run(cmd);
-  if (result.value("ok", false)) setStatus("Rectangle: " + std::to_string(list.size()) + " " + key);
+  if (result.value("ok", false))
+    setStatus("Rectangle: " + std::to_string(list.size()) + " " + key +
+              (rectThrough_ ? " (through the model)" : needVisible ? " (the ones in sight; Through takes hidden ones too)" : ""));
 }
 
 void EditorUi::buildAt(glm::vec2 viewPixel) {

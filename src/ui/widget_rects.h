@@ -16,7 +16,7 @@ namespace bl::ui {
 //            view.frame view.frame_all view.swap; view.mode (draw-mode combo in the side panel)
 //  Help      help.shortcuts help.about shortcuts.window
 //  toolbars  addcube.x addcube.y addcube.z addcube.batch addcube.nx addcube.ny addcube.nz addcube.add
-//            mode.none ("Orbit") mode.vertex mode.edge mode.face mode.body mode.all mode.select_none
+//            mode.none ("Orbit") mode.vertex mode.edge mode.face mode.body mode.all mode.select_none mode.through
 //            move.distance move.+x move.-x move.+y move.-y move.+z move.-z build.toggle extrude
 //  preview   preview.image preview.block preview.sphere preview.octahedron preview.face preview.edge
 //            preview.vertex preview.smooth preview.color preview.swap preview.level
@@ -24,7 +24,7 @@ namespace bl::ui {
 //  Face form face.<dir>.shape face.<dir>.face face.<dir>.edge face.<dir>.vertex (dir: bottom front
 //            right back left top), face.all_block face.all_sphere face.all_octahedron
 //  Colour    colour.picker colour.apply colour.smooth
-//  Post      post.enter post.confirm post.cancel (confirm dialog) post.subdivide post.subdivide_selected
+//  Post      post.enter post.confirm post.cancel (confirm dialog) post.back post.subdivide post.subdivide_selected
 //            post.x post.y post.z post.rel_x post.rel_y post.rel_z post.move
 //            post.scale_x post.scale_y post.scale_z post.scale
 //  view      view (the 3D view), context (its right-click menu) context.extrude context.delete

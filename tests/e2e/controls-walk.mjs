@@ -114,9 +114,9 @@ function problemOf(seen, frameBefore, errors) {
 
 // One page for the walk: device scale 0.25 (the same layout, a sixteenth of the pixels), and, as
 // in every test, the editor drawing only the frames a press needs (openEditor's `settle`).
-const openWalkEditor = () => openEditor({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 0.25, hasTouch: true });
+const openWalkEditor = () => openEditor({ viewport: { width: 1280, height: 960 }, deviceScaleFactor: 0.25, hasTouch: true });
 
-// 900 px high: with a touch screen's Undo and Redo the toolbar takes two rows, and the walk does
+// 960 px high: with a touch screen's Undo and Redo the toolbar takes two rows, and the walk does
 // not scroll the side panel to the Post-processing tab's last controls.
 // Walks the state states[index]; fails the test when a press broke the editor or a control in
 // `mustPress` was not reached.

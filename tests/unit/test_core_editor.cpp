@@ -588,3 +588,47 @@ TEST_CASE("a level change built over several steps: the last surface stays whole
     requireSameStats(e.stats(), freshStats(other, e.subdivLevel()));
   }
 }
+
+TEST_CASE("Back to modelling: the cubes post-processing began from, its edits kept for Redo", "[editor][post]") {
+  Editor e;
+  CHECK(failure(e, {{"op", "backToModelling"}}).find("not in post-processing") != std::string::npos);
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 3}});
+  ok(e, {{"op", "enterPostProcessing"}, {"level", 0}});
+  ok(e, {{"op", "setSelectMode"}, {"mode", "vertex"}});
+  ok(e, {{"op", "selectAll"}});
+  ok(e, {{"op", "ppMove"}, {"mode", "relative"}, {"x", 2}});
+  ok(e, {{"op", "ppScale"}, {"y", 3}});
+  const Json moved = e.stats();
+  REQUIRE(e.stepsBackToModelling() == std::optional<size_t>(3));
+
+  Json back = run(e, {{"op", "backToModelling"}});
+  REQUIRE(back["ok"] == true);
+  CHECK(back["steps"] == 3);
+  CHECK(back["message"].get<std::string>().find("Redo returns to its 2 edits") != std::string::npos);
+  CHECK(e.phase() == Phase::Modelling);
+  CHECK(e.grid().size() == 3);
+  CHECK(e.stats()["bbox"]["min"] == Json::array({0.0, 0.0, 0.0}));
+  requireSoundModel(e);
+  // Redo returns to post-processing, then to each of its edits.
+  ok(e, {{"op", "redo"}});
+  CHECK(e.phase() == Phase::PostProcessing);
+  ok(e, {{"op", "redo"}});
+  ok(e, {{"op", "redo"}});
+  CHECK(e.stats()["bbox"] == moved["bbox"]);
+  CHECK(!e.canRedo());
+}
+
+TEST_CASE("Back to modelling changes nothing where no cubes came before", "[editor][post]") {
+  Editor e;
+  e.history().setLimit(1);  // the step that entered post-processing leaves the history at once
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}});
+  ok(e, {{"op", "enterPostProcessing"}, {"level", 0}});
+  ok(e, {{"op", "setSelectMode"}, {"mode", "vertex"}});
+  ok(e, {{"op", "selectAll"}});
+  ok(e, {{"op", "ppMove"}, {"mode", "relative"}, {"x", 2}});
+  const Json before = e.stats();
+  REQUIRE(!e.stepsBackToModelling());
+  CHECK(failure(e, {{"op", "backToModelling"}}).find("no cubes to go back to") != std::string::npos);
+  CHECK(e.phase() == Phase::PostProcessing);
+  CHECK(e.stats() == before);
+}

@@ -986,6 +986,22 @@ Json redo(CommandContext& c, const Json&) {
   return Json{{"ok", true}, {"redone", label}, {"message", "Redo: " + label}};
 }
 
+// Back to modelling: the cubes as they were when post-processing began, by going back through
+// the history to before it in one step; the post-processing edits stay in the history, and Redo
+// returns to them one by one. Nothing changes when there are no cubes to go back to.
+Json backToModelling(CommandContext& c, const Json&) {
+  Editor& ed = c.editor();
+  if (ed.phase() != Phase::PostProcessing) fail("not in post-processing: the model is cubes already");
+  const std::optional<size_t> steps = ed.stepsBackToModelling();
+  if (!steps) fail("no cubes to go back to: the step that began post-processing is no longer in the history");
+  for (size_t i = 0; i < *steps; ++i) ed.undo();
+  const size_t edits = *steps - 1;
+  return Json{{"ok", true}, {"steps", *steps},
+              {"message", "Back to modelling: the cubes as post-processing began from them" +
+                              (edits ? "; Redo returns to its " + std::to_string(edits) + (edits == 1 ? " edit" : " edits")
+                                     : std::string("; Redo returns to post-processing"))}};
+}
+
 struct Entry {
   CommandInfo info;
   Handler handler;
@@ -1025,6 +1041,7 @@ const std::vector<Entry>& registry() {
       {{"selectAll", "Select all", "Select everything of the current mode", "Ctrl+A", false, "none (everything the select mode picks)"}, selectAll},
       {{"selectNone", "Select none", "Clear the selection", "Escape", false, "none"}, selectNone},
       {{"new", "New", "Start an empty model", "Ctrl+N", true, "none"}, newModel},
+      {{"backToModelling", "Back to modelling", "Leave post-processing for the cubes it began from; its edits stay in the history for Redo", "", false, "none"}, backToModelling},
       {{"undo", "Undo", "Undo the last edit", "Ctrl+Z", false, "none"}, undo},
       {{"redo", "Redo", "Redo the edit undone last", "Ctrl+Shift+Z", false, "none"}, redo},
   };

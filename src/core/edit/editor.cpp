@@ -187,6 +187,15 @@ bool Editor::redo() {
   return true;
 }
 
+std::optional<size_t> Editor::stepsBackToModelling() const {
+  if (phase_ != Phase::PostProcessing) return std::nullopt;
+  for (size_t i = history_.cursor(); i > 0; --i) {
+    const HistoryEntry& e = history_.at(i - 1);
+    if (e.before && e.before->phase == Phase::Modelling) return history_.cursor() - (i - 1);
+  }
+  return std::nullopt;
+}
+
 std::string Editor::undoLabel() const { return history_.undoEntry() ? history_.undoEntry()->label : ""; }
 std::string Editor::redoLabel() const { return history_.redoEntry() ? history_.redoEntry()->label : ""; }
 

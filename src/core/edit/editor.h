@@ -4,6 +4,7 @@
 // picking) read the current state and never change it.
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ class Editor {
 
   bool undo();
   bool redo();
+  // In post-processing: how many undo steps lead back to the cubes it began from (the entry
+  // that entered it, or opened a mesh into it, has the cubes on its other side); none when
+  // that entry has left the history (trimmed) or no cubes came before.
+  std::optional<size_t> stepsBackToModelling() const;
   bool canUndo() const { return history_.canUndo(); }
   bool canRedo() const { return history_.canRedo(); }
   std::string undoLabel() const;

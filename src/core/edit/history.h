@@ -53,6 +53,7 @@ class History {
   bool canRedo() const { return cursor_ < entries_.size(); }
   const HistoryEntry* undoEntry() const { return canUndo() ? &entries_[cursor_ - 1] : nullptr; }
   const HistoryEntry* redoEntry() const { return canRedo() ? &entries_[cursor_] : nullptr; }
+  const HistoryEntry& at(size_t i) const { return entries_[i]; }  // 0: the oldest kept
   void stepBack() { --cursor_; }
   void stepForward() { ++cursor_; }
   void clear() { entries_.clear(); cursor_ = 0; bytes_ = 0; }
