@@ -75,7 +75,7 @@ else
 fi
 if [ -n "$ONLY" ]; then
   mapfile -t FILES < <(printf '%s\n' "${FILES[@]}" | grep -E -- "$ONLY" || true)
-  [ ${#FILES[@]} -gt 0 ] || { echo "run.sh: no test file matches '$ONLY'"; exit 1; }
+  [ ${#FILES[@]} -gt 0 ] || { echo "run.sh: no browser test file matches '$ONLY'"; exit 0; }
 fi
 FIRST=() REST=()
 for f in "${FILES[@]}"; do if [[ " ${WALK[*]} " == *" $f "* ]]; then FIRST+=("$f"); else REST+=("$f"); fi; done
