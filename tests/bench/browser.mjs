@@ -162,6 +162,31 @@ for (const { name, levels, box, boundingBox } of models.filter((m) => !only.leng
     line(`  level ${level}: edit, JS call (command: cubes, shell, surface)`, median(call));
     line(`  level ${level}: edit, frame sync (buffers ${median(stages.buffers).toFixed(2)}, picking ${median(stages.picking).toFixed(2)}, tint ${median(stages.selection).toFixed(2)})`, median(sync));
     line(`  level ${level}: edit, until drawn minus an idle frame (with raster)`, median(drawn));
+    if (name === 'sponge.brl' && level === 2) {
+      // A GLB of what is shown: written at once (the page is held for it), and through the export
+      // worker (the page's longest frame meanwhile is what a user feels).
+      const atOnce = await page.evaluate(() => {
+        const t0 = performance.now();
+        const bytes = window.bricklayer.export('glb');
+        return { ms: performance.now() - t0, size: bytes.byteLength };
+      });
+      line(`  level ${level}: GLB export at once (${(atOnce.size / 1048576).toFixed(1)} MB), the page held`, atOnce.ms);
+      // Drawn as its box meanwhile: SwiftShader's seconds of raster per frame of this level would
+      // be the longest frame, not the export.
+      await menu(page, 'menu.View', 'view.bbox');
+      const worker = await page.evaluate(async () => {
+        let longest = 0, last = performance.now(), going = true;
+        const tick = () => { const now = performance.now(); longest = Math.max(longest, now - last); last = now; if (going) requestAnimationFrame(tick); };
+        requestAnimationFrame(tick);
+        const t0 = performance.now();
+        await window.bricklayer.exportInBackground('glb');
+        going = false;
+        return { ms: performance.now() - t0, longest };
+      });
+      line(`  level ${level}: GLB export through the worker, until its bytes`, worker.ms);
+      line(`  level ${level}:   the page's longest frame meanwhile (drawn as its box)`, worker.longest);
+      await menu(page, 'menu.View', 'view.solid');
+    }
   }
   await page.evaluate(() => window.bricklayer.run({ op: 'setSubdivLevel', level: 0 }));
   if (name.includes('100k')) continue;  // the autosave is measured on the 10k-cube models
