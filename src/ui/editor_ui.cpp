@@ -403,12 +403,11 @@ void EditorUi::frameModel() {
 // puts cubes out of the view frames the model; a model that only grew a little, or is still in
 // view, keeps the user's camera.
 void EditorUi::frameIfOutgrown() {
-  if (editor().phase() != Phase::Modelling || !editor().surfaceReady() || viewRect_.w <= 1) return;
+  const uint64_t revision = editor().revision();
+  if (revision == outgrowRevision_ || editor().phase() != Phase::Modelling || !editor().surfaceReady() || viewRect_.w <= 1) return;
+  outgrowRevision_ = revision;
   const bool has = mainView_.hasGeometry();
   const float size = has ? glm::length(mainView_.bboxMax() - mainView_.bboxMin()) : 0.0f;
-  const uint64_t revision = editor().revision();
-  if (revision == outgrowRevision_) return;
-  outgrowRevision_ = revision;
   const float before = outgrowSize_;
   outgrowSize_ = size;
   if (!has || size <= std::max(before, 0.5f) * 3.0f) return;

@@ -154,7 +154,7 @@ export async function openEditor({ viewport = { width: 1280, height: 800 }, devi
   await page.goto(new URL(address, url).href);
   if (waitReady) {
     await page.evaluate(() => window.bricklayerReady);
-    if (!settle && process.env.BL_SETTLE !== "1") await page.evaluate(() => window.bricklayer._setSettle(0));
+    if (!settle) await page.evaluate(() => window.bricklayer._setSettle(0));
     await waitForWidget(page, 'menu.File');
   }
   return { browser, context, page, errors, logs };

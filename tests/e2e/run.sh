@@ -36,29 +36,26 @@ if [ ! -d "$ROOT/tests/node_modules/playwright-core" ] || [ ! -d "$ROOT/tests/no
   npm_install
 fi
 
-LOG="$HERE/artifacts/server.log"
-python3 "$ROOT/tools/lib/serve.py" "$ROOT/build/web" 0 >"$LOG" 2>&1 &
-SERVER=$!
-trap 'kill "$SERVER" 2>/dev/null || true' EXIT
-for _ in $(seq 100); do
-  grep -q '^serving ' "$LOG" 2>/dev/null && break
-  sleep 0.1
-done
-URL="$(sed -n 's/^serving //p' "$LOG" | head -1)"
-[ -n "$URL" ] || { echo "run.sh: the server did not start:"; cat "$LOG"; exit 1; }
-echo "== e2e: serving build/web at $URL"
+# start_service NAME LOG PREFIX COMMAND...: starts COMMAND in the background (stopped when this
+# script ends), waits up to 20 s for a line of LOG that begins with PREFIX, and sets STARTED to
+# that line without the prefix.
+PIDS=()
+trap 'kill "${PIDS[@]}" 2>/dev/null || true' EXIT
+start_service() {
+  local name="$1" log="$2" prefix="$3"; shift 3
+  "$@" >"$log" 2>&1 &
+  PIDS+=($!)
+  for _ in $(seq 200); do
+    grep -q "^$prefix" "$log" 2>/dev/null && break
+    sleep 0.1
+  done
+  STARTED="$(sed -n "s|^$prefix||p" "$log" | head -1)"
+  [ -n "$STARTED" ] || { echo "run.sh: the $name did not start:"; cat "$log"; exit 1; }
+}
 
-# One Chromium for all the files (helpers.mjs connects to it): see browser-server.mjs.
-BLOG="$HERE/artifacts/browser-server.log"
-node "$HERE/browser-server.mjs" >"$BLOG" 2>&1 &
-BROWSER_SERVER=$!
-trap 'kill "$SERVER" "$BROWSER_SERVER" 2>/dev/null || true' EXIT
-for _ in $(seq 200); do
-  grep -q '^ws://' "$BLOG" 2>/dev/null && break
-  sleep 0.1
-done
-export BL_E2E_BROWSER="$(grep -m1 '^ws://' "$BLOG" || true)"
-[ -n "$BL_E2E_BROWSER" ] || { echo "run.sh: the browser did not start:"; cat "$BLOG"; exit 1; }
+start_service server "$HERE/artifacts/server.log" 'serving ' python3 "$ROOT/tools/lib/serve.py" "$ROOT/build/web" 0
+URL="$STARTED"
+echo "== e2e: serving build/web at $URL"
 
 cd "$HERE"
 if [ -n "$SCRIPT" ]; then BL_E2E_URL="$URL" node "$SCRIPT"; exit; fi
@@ -77,6 +74,9 @@ if [ -n "$ONLY" ]; then
   mapfile -t FILES < <(printf '%s\n' "${FILES[@]}" | grep -E -- "$ONLY" || true)
   [ ${#FILES[@]} -gt 0 ] || { echo "run.sh: no browser test file matches '$ONLY'"; exit 0; }
 fi
+# One Chromium for all the files (helpers.mjs connects to it): see browser-server.mjs.
+start_service browser "$HERE/artifacts/browser-server.log" 'ws://' node "$HERE/browser-server.mjs"
+export BL_E2E_BROWSER="ws://$STARTED"
 FIRST=() REST=()
 for f in "${FILES[@]}"; do if [[ " ${WALK[*]} " == *" $f "* ]]; then FIRST+=("$f"); else REST+=("$f"); fi; done
 : >artifacts/e2e-times.txt
