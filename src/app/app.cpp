@@ -355,7 +355,7 @@ bool App::frame() {
   const bool surfaceToBuild = ui_->surfaceOnItsWay();
   const bool timedFrameDue = timedFrameAtMs_ != 0 && int32_t(now - timedFrameAtMs_) >= 0;
   if (timedFrameDue) timedFrameAtMs_ = 0;
-  if (input || changed || surfaceToBuild || timedFrameDue || !fingers_.empty() || !script_.empty() ||
+  if (input || changed || surfaceToBuild || timedFrameDue || ui_->layoutSettling() || !fingers_.empty() || !script_.empty() ||
       !options_.screenshotPath.empty() || frameCount_ < 3) {
     busyUntilMs_ = now + settleMs_;
     settleFramesLeft_ = kSettleFrames;

@@ -4,6 +4,7 @@ add_library(bl_ui STATIC
   export_dialog.cpp
   gizmo_input.cpp
   imgui_host.cpp
+  item_labels.cpp
   panels.cpp
   shortcuts.cpp
   toolbars.cpp

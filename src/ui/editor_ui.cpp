@@ -1,6 +1,7 @@
 // The editor window: frame layout, menus, dialogs, overlays, keys. The toolbars and the status
 // bar are in toolbars.cpp, panels with tabs in panels.cpp, the 3D view's input in view_input.cpp.
 #include "ui/editor_ui.h"
+#include "ui/item_labels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,6 +32,14 @@ std::string widgetRectsJson(const std::vector<WidgetRect>& rects) {
     Json j = {{"id", r.id}, {"x", r.x}, {"y", r.y}, {"w", r.w}, {"h", r.h}};
     j["layer"] = r.layer;
     if (r.popup) j["popup"] = true;
+    if (r.cut) j["cut"] = true;
+    if (r.partly) j["partly"] = true;
+    if (r.disabled) j["disabled"] = true;
+    if (!r.text.empty()) {
+      j["text"] = r.text;
+      j["textW"] = r.textW;
+      j["room"] = r.room;
+    }
     if (!r.field.empty()) {
       j["field"] = r.field;
       j["fieldW"] = r.fieldW > 0 ? r.fieldW : r.w;
@@ -109,16 +118,40 @@ void EditorUi::applyControlSize() {
 
 // ---------------------------------------------------------------- helpers
 
-void EditorUi::record(const char* id) {
+void EditorUi::record(const char* id, float textInset) {
   // Only the part that can be seen (and clicked): a panel scrolled or too short for its
   // content clips its widgets, and a widget out of sight is left out of the list.
-  ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  // A popup's first frame is laid out unseen (ImGui measures it there): nothing to tap yet.
+  const ImGuiWindow* window = ImGui::GetCurrentWindow();
+  if (window->HiddenFramesCannotSkipItems > 0 || window->HiddenFramesCanSkipItems > 0) return;
+  const ImVec2 itemMin = ImGui::GetItemRectMin(), itemMax = ImGui::GetItemRectMax();
   const ImVec2 clipMin = ImGui::GetWindowDrawList()->GetClipRectMin(), clipMax = ImGui::GetWindowDrawList()->GetClipRectMax();
-  a = ImVec2(std::max(a.x, clipMin.x), std::max(a.y, clipMin.y));
-  b = ImVec2(std::min(b.x, clipMax.x), std::min(b.y, clipMax.y));
+  const ImVec2 a(std::max(itemMin.x, clipMin.x), std::max(itemMin.y, clipMin.y));
+  const ImVec2 b(std::min(itemMax.x, clipMax.x), std::min(itemMax.y, clipMax.y));
   if (b.x - a.x < 2.0f || b.y - a.y < 2.0f) return;
-  rects_.push_back({id, a.x, a.y, b.x - a.x, b.y - a.y});
-  rects_.back().window = ImGui::GetCurrentWindow()->RootWindow->ID;
+  WidgetRect r{id, a.x, a.y, b.x - a.x, b.y - a.y};
+  r.window = ImGui::GetCurrentWindow()->RootWindow->ID;
+  r.cut = itemMin.x < clipMin.x - 0.5f || itemMax.x > clipMax.x + 0.5f;
+  r.partly = itemMin.y < clipMin.y - 0.5f || itemMax.y > clipMax.y + 0.5f;
+  r.disabled = (ImGui::GetItemFlags() & ImGuiItemFlags_Disabled) != 0;
+  // The label ImGui drew inside it (a checkbox, menu or menu item is sized to its label).
+  const ItemLabel& label = lastItemLabel();
+  if (label.id == ImGui::GetItemID() && !label.text.empty() && !label.sizedToText) {
+    if (textInset < 0) textInset = ImGui::GetStyle().FramePadding.x;
+    r.text = label.text;
+    r.textW = ImGui::CalcTextSize(label.text.c_str()).x;
+    r.room = itemMax.x - itemMin.x - 2 * textInset;
+  }
+  rects_.push_back(std::move(r));
+}
+
+void EditorUi::recordText(const char* id, const char* text, float room) {
+  const size_t before = rects_.size();
+  record(id);
+  if (rects_.size() == before) return;
+  rects_.back().text = text;
+  rects_.back().textW = ImGui::CalcTextSize(text, nullptr, true).x;
+  rects_.back().room = room;
 }
 
 namespace {
@@ -167,11 +200,37 @@ unsigned EditorUi::windowAt(float x, float y) const {
   return 0;
 }
 
+bool EditorUi::beginList(const char* label, const char* id, const char* shown, int flags) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float arrow = (flags & ImGuiComboFlags_NoArrowButton) ? 0.0f : ImGui::GetFrameHeight();
+  const float room = ImGui::CalcItemWidth() - arrow - 2 * style.FramePadding.x;
+  // A finger's rows are taller: the list takes the screen's height before it scrolls.
+  if (fingerSized()) flags |= ImGuiComboFlags_HeightLargest;
+  const bool open = ImGui::BeginCombo(label, shown, flags);
+  recordText(id, shown, room);
+  return open;
+}
+
+bool EditorUi::listRow(const char* label, bool selected, const char* id) {
+  const FingerSpacing spacing(fingerSized());
+  const bool chosen = ImGui::Selectable(label, selected);
+  const float inset = 0.5f * ImGui::GetStyle().ItemSpacing.x;  // a row's text sits half a spacing in
+  const size_t before = rects_.size();
+  record(id, inset);
+  // A row's highlight may pass under the list's rim: it is cut only where its text is.
+  if (rects_.size() > before)
+    rects_.back().cut = ImGui::GetItemRectMin().x + inset + rects_.back().textW > ImGui::GetWindowDrawList()->GetClipRectMax().x + 0.5f;
+  if (selected) ImGui::SetItemDefaultFocus();
+  return chosen;
+}
+
+void EditorUi::endList() { ImGui::EndCombo(); }
+
 const WidgetRect* EditorUi::fieldAt(float x, float y) const {
   const unsigned top = windowAt(x, y);
   for (const WidgetRect& r : lastRects_) {
     const float w = r.fieldW > 0 ? r.fieldW : r.w;
-    if (!r.field.empty() && r.window == top && x >= r.x && x < r.x + w && y >= r.y && y < r.y + r.h) return &r;
+    if (!r.field.empty() && !r.disabled && r.window == top && x >= r.x && x < r.x + w && y >= r.y && y < r.y + r.h) return &r;
   }
   return nullptr;
 }
@@ -234,13 +293,73 @@ bool EditorUi::floatField(const char* label, const char* id, float* value, float
   return changed;
 }
 
-bool EditorUi::textField(const char* label, const char* id, char* buffer, size_t size, bool enterReturns) {
+bool EditorUi::valueSlider(const char* label, const char* id, int type, void* value, const void* min,
+                           const void* max, const char* format) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float frameW = ImGui::CalcItemWidth();
+  const bool changed = ImGui::SliderScalar(label, type, value, min, max, "", ImGuiSliderFlags_AlwaysClamp);
+  // Where the handle is (ImGui's layout: the grab's travel is the frame less 2 px a side).
+  const double v = type == ImGuiDataType_Float ? *static_cast<float*>(value) : *static_cast<int*>(value);
+  const double lo = type == ImGuiDataType_Float ? *static_cast<const float*>(min) : *static_cast<const int*>(min);
+  const double hi = type == ImGuiDataType_Float ? *static_cast<const float*>(max) : *static_cast<const int*>(max);
+  const float t = hi > lo ? float((v - lo) / (hi - lo)) : 0.0f;
+  const ImVec2 a = ImGui::GetItemRectMin(), b(a.x + frameW, ImGui::GetItemRectMax().y);
+  const float grabW = type == ImGuiDataType_Float ? style.GrabMinSize
+                                                  : std::max((frameW - 4.0f) / float(hi - lo + 1), style.GrabMinSize);
+  const float grabX = a.x + 2.0f + t * (frameW - 4.0f - grabW);
+  char text[32];
+  if (type == ImGuiDataType_Float) std::snprintf(text, sizeof text, format, *static_cast<float*>(value));
+  else std::snprintf(text, sizeof text, format, *static_cast<int*>(value));
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  // The side of the handle with more room.
+  const float leftRoom = grabX - a.x - style.FramePadding.x, rightRoom = b.x - (grabX + grabW) - style.FramePadding.x;
+  const float x = leftRoom >= rightRoom ? a.x + std::max(style.FramePadding.x, 0.5f * (leftRoom + style.FramePadding.x - size.x))
+                                        : grabX + grabW + std::max(0.0f, 0.5f * (rightRoom - size.x));
+  ImGui::GetWindowDrawList()->AddText(ImVec2(x, 0.5f * (a.y + b.y - size.y)), ImGui::GetColorU32(ImGuiCol_Text), text);
+  const size_t before = rects_.size();
+  record(id);
+  if (rects_.size() > before) {
+    rects_.back().w = std::min(rects_.back().w, frameW);  // the part a press moves (its label follows)
+    rects_.back().text = text;
+    rects_.back().textW = size.x;
+    rects_.back().room = std::max(leftRoom, rightRoom);
+  }
+  return changed;
+}
+
+bool EditorUi::factorField(const char* label, const char* id, float* value) {
+  std::string text;
+  FieldEnd end = FieldEnd::Typing;
+  bool done = false;
+  if (takeFieldEdit(id, text, end)) {
+    char* stop = nullptr;
+    const float v = std::strtof(text.c_str(), &stop);
+    if (stop != text.c_str() && std::isfinite(v)) *value = std::clamp(v, 0.0f, 1.0f);
+    done = end != FieldEnd::Typing;
+  }
+  ImGui::PushID(id);
+  ImGui::DragFloat(label, value, 0.005f, 0.0f, 1.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp);
+  ImGui::PopID();
+  done |= ImGui::IsItemDeactivatedAfterEdit();
+  char shown[16];
+  std::snprintf(shown, sizeof shown, "%.2f", *value);
+  const size_t before = rects_.size();
+  recordField(id, "float", shown);
+  if (rects_.size() > before) {  // the number, centred in its frame
+    rects_.back().text = shown;
+    rects_.back().textW = ImGui::CalcTextSize(shown).x;
+    rects_.back().room = rects_.back().w - 2 * ImGui::GetStyle().FramePadding.x;
+  }
+  return done;
+}
+
+bool EditorUi::textField(const char* label, const char* id, char* buffer, size_t size, bool enterReturns, int inputFlags) {
   std::string text;
   FieldEnd end = FieldEnd::Typing;
   const bool edited = takeFieldEdit(id, text, end);
   if (edited) std::snprintf(buffer, size, "%s", text.c_str());
   ImGui::PushID(id);
-  const bool enter = ImGui::InputText(label, buffer, size, enterReturns ? ImGuiInputTextFlags_EnterReturnsTrue : 0);
+  const bool enter = ImGui::InputText(label, buffer, size, inputFlags | (enterReturns ? ImGuiInputTextFlags_EnterReturnsTrue : 0));
   ImGui::PopID();
   recordField(id, "text", buffer);
   // With enterReturns only Enter acts (a dialog acts on its button or Enter, never on a tap
@@ -532,6 +651,7 @@ void EditorUi::build() {
   pixelScale_ = io.DisplayFramebufferScale.x > 0 ? io.DisplayFramebufferScale.x : 1.0f;
   rects_.clear();
   hoverTip_.clear();
+  layoutSettling_ = false;
   timedFrameMs_ = -1;
   tooltipShown_.clear();
   if (!tooltipAsked_) tooltipItem_ = 0;  // nothing with a tip was under the pointer last frame
@@ -539,6 +659,10 @@ void EditorUi::build() {
   applyControlSize();  // from the next frame on (the font's size is fixed for this one)
   // A phone (either way up) or a small window: nothing fits beside the view.
   compact_ = io.DisplaySize.x < 700.0f || io.DisplaySize.y < 500.0f;
+  // Finger-sized controls at full width would take three or four toolbar rows of a tablet's
+  // height: a finger gets the phone's one row of lists everywhere.
+  rowOfLists_ = compact_ || fingerSized();
+  if (!compact_) undoInToolbar_ = touchScreen_;  // (a phone's menu bar may have room for them)
 
   followSessionReport();
   if (closeDialogs_) {
@@ -1310,6 +1434,7 @@ Json EditorUi::debugState() const {
       // A menu, popup, dialog or help window is open; a text field has the keyboard.
       {"popupOpen", dialogOpen()},
       {"textInput", ImGui::GetIO().WantTextInput},
+      {"activeItem", ImGui::GetActiveID() ? activeItemLabel() : std::string()},  // the label of what has the pointer or keys
       {"tooltip", tooltipShown_},  // the tooltip drawn in the last frame ("": none)
       {"batch", batch_},
       {"backgroundExport", {{"active", backgroundExport_.active}, {"format", backgroundExport_.format}, {"stage", backgroundExport_.stage}, {"fraction", backgroundExport_.fraction}}},

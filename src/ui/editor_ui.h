@@ -3,6 +3,7 @@
 // Post-processing tabs and the status bar. Every edit it makes is a command run on the
 // Session's editor. This header is free of ImGui; only the .cpp files include it.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -111,6 +112,9 @@ class EditorUi {
   // unless the View menu (or the JS API's setControlSize) says otherwise.
   enum class ControlSize { Auto, Mouse, Finger };
   void setControlSize(ControlSize c) { controlSize_ = c; }
+  // Something placed by last frame's sizes moved this frame (a popup kept on the screen): the
+  // loop draws another frame even when idle, so that it settles where it belongs.
+  bool layoutSettling() const { return layoutSettling_; }
   bool fingerSized() const { return controlSize_ == ControlSize::Finger || (controlSize_ == ControlSize::Auto && coarsePointer_); }
 
   // The page's text field over a field (see widget_rects.h editFieldFromPage).
@@ -181,12 +185,35 @@ class EditorUi {
 
   Editor& editor() { return session_.editor; }
   const Editor& editor() const { return session_.editor; }
-  void record(const char* id);
+  // textInset: how far the widget's label sits from each side (negative: the frame padding of
+  // a button or tab); a list row's is half the item spacing.
+  void record(const char* id, float textInset = -1.0f);
+  // The same for a widget whose shown text ImGui does not report (a combo's choice, a line of
+  // text): that text and the width it has.
+  void recordText(const char* id, const char* text, float room);
+  // A drop-down list (ImGui's combo) recorded with the choice it shows, and its rows: 44 px high
+  // for a finger. beginList returns whether the list is open (then endList closes it).
+  bool beginList(const char* label, const char* id, const char* shown, int comboFlags = 0);
+  bool listRow(const char* label, bool selected, const char* id);
+  void endList();
   // Fields that take typed text: drawn, recorded (with their kind and text) and given what the
   // page's own text field typed into them (a finger's on-screen keyboard).
   bool intField(const char* label, const char* id, int* value, bool count = false);
   bool floatField(const char* label, const char* id, float* value, float step, float stepFast, const char* format = "%.3f");
-  bool textField(const char* label, const char* id, char* buffer, size_t size, bool enterReturns);
+  bool textField(const char* label, const char* id, char* buffer, size_t size, bool enterReturns, int inputFlags = 0);
+  // A colour picker that fits the screen (phone included): saturation/value square, hue and
+  // alpha bars, a hex field (#RRGGBB or #RRGGBBAA, typed through the page's keyboard on a
+  // touch screen). `color` changes while it is dragged; true on every change.
+  bool colourPicker(const char* id, Rgba& color, float width);
+  // A colour swatch (square, a button's height) with its label: a tap opens the picker and the
+  // palette in a popup that fits the screen. onPick gets each colour chosen there.
+  void colourSwatch(const char* label, const char* id, const Rgba& color, const char* tipLine,
+                    const std::function<void(const Rgba&)>& onPick, bool withPalette);
+  // A slider whose value is written beside its handle, never under it (ImGui centres it).
+  bool valueSlider(const char* label, const char* id, int dataType, void* value, const void* min, const void* max,
+                   const char* format);
+  // A factor (0 to 1) as a number dragged sideways or typed: true once an edit is finished.
+  bool factorField(const char* label, const char* id, float* value);
   void recordField(const char* id, const char* kind, std::string value, float fieldW = 0);
   bool takeFieldEdit(const char* id, std::string& text, FieldEnd& end);
   void tip(const char* commandName);
@@ -209,6 +236,9 @@ class EditorUi {
   void paintToolItems();       // the same as a list (the phone's Paint menu, the Edit menu)
   // The current colour (its picker: any colour), the model's colours and the recent ones.
   void paletteControls(bool inPopup);
+  // The model's colours and the recent ones as swatches (a tap makes one the current colour),
+  // in rows at most `width` wide (0: the room there is).
+  void paletteSwatches(bool inPopup, float width = 0);
   void paintTab();
   void sidePanel();
   void previewPanel();
@@ -316,6 +346,8 @@ class EditorUi {
   // A narrow or low screen (a phone): one toolbar row whose groups open as lists, and the side
   // panel folded away; Panel (menu bar) shows it as a bottom sheet (portrait) or a drawer.
   bool compact_ = false;
+  bool rowOfLists_ = false;
+  bool layoutSettling_ = false;  // the toolbar as one row of lists (a phone; any finger-sized layout)
   bool panelOpen_ = false;
   bool undoInToolbar_ = false;  // the menu bar has no room for Undo and Redo
   float pixelScale_ = 1.0f;
@@ -363,6 +395,9 @@ class EditorUi {
   Rgba formColor_;
   bool formSmooth_ = true;
   bool colourPending_ = false;  // the picker changed the colour; sent when it is let go
+  float swatchPopupW_ = 0, swatchPopupH_ = 0;  // the colour popup's size last frame (to keep it on screen)
+  float swatchPopupX_ = 0, swatchPopupY_ = 0;  // and where it was put
+  std::map<std::string, std::array<char, 16>> hexFields_;  // each picker's hex field
   uint64_t formRevision_ = 0, formSelectionRevision_ = 0;
   void refreshForm();
 

@@ -101,29 +101,31 @@ void EditorUi::exportDialog() {
   label("Format");
   const io::FileFormat* current = io::formatById(format);
   ImGui::SetNextItemWidth(fieldW);
-  const bool formatOpen = ImGui::BeginCombo("##format", current ? current->label : format.c_str());
-  record("export.format");
-  if (formatOpen) {
+  // The format's whole name where it fits; else without its extension, else its short name (a phone).
+  std::string shownFormat = current ? current->label : format;
+  const float formatRoom = fieldW - ImGui::GetFrameHeight() - 2 * style.FramePadding.x;
+  if (current && ImGui::CalcTextSize(shownFormat.c_str()).x > formatRoom) {
+    shownFormat = shownFormat.substr(0, shownFormat.rfind(" ("));
+    if (ImGui::CalcTextSize(shownFormat.c_str()).x > formatRoom) shownFormat = io::shortName(*current);
+  }
+  if (beginList("##format", "export.format", shownFormat.c_str())) {
     for (const io::FileFormat& f : io::formats()) {
       if (!f.write) continue;  // formats added later appear by themselves
-      if (ImGui::Selectable(f.label, format == f.id)) c.format = f.id;
-      record(("export.format." + std::string(f.id)).c_str());
+      if (listRow(f.label, format == f.id, ("export.format." + std::string(f.id)).c_str())) c.format = f.id;
     }
-    ImGui::EndCombo();
+    endList();
   }
 
   label("Level");
   const std::string shownLevel = "As shown (" + std::to_string(editor().subdivLevel()) + ")";
   ImGui::SetNextItemWidth(fieldW);
-  const bool levelOpen = ImGui::BeginCombo("##level", c.level < 0 ? shownLevel.c_str() : std::to_string(c.level).c_str());
-  record("export.level");
-  if (levelOpen) {
+  if (beginList("##level", "export.level", c.level < 0 ? shownLevel.c_str() : std::to_string(c.level).c_str())) {
     for (int level = -1; level <= kMaxSubdivLevel; ++level) {
       const std::string text = level < 0 ? shownLevel : std::to_string(level);
-      if (ImGui::Selectable(text.c_str(), c.level == level)) c.level = level;
-      record(("export.level." + (level < 0 ? std::string("shown") : std::to_string(level))).c_str());
+      if (listRow(text.c_str(), c.level == level, ("export.level." + (level < 0 ? std::string("shown") : std::to_string(level))).c_str()))
+        c.level = level;
     }
-    ImGui::EndCombo();
+    endList();
   }
 
   {

@@ -15,3 +15,8 @@ namespace bl::ui {
 }  // namespace bl::ui
 
 #define IM_ASSERT(expr) ((expr) ? (void)0 : ::bl::ui::imguiCheckFailed(#expr, __FILE__, __LINE__))
+
+// ImGui's item hooks (meant for its test engine) are how the editor learns the label each
+// widget draws: src/ui/item_labels.cpp keeps the last one, and the widget table
+// (widget_rects.h) says whether that text fits its widget - the tests' "nothing clipped" check.
+#define IMGUI_ENABLE_TEST_ENGINE

@@ -1,4 +1,5 @@
 #include "ui/imgui_host.h"
+#include "ui/item_labels.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -61,7 +62,28 @@ void ImGuiHost::shutdown() {
 }
 
 void ImGuiHost::processEvent(const SDL_Event& event) {
+  if (event.type == SDL_KEYUP) {
+    const int key = event.key.keysym.scancode;
+    if (std::find(keysDownSinceFrame_.begin(), keysDownSinceFrame_.end(), key) != keysDownSinceFrame_.end()) {
+      keyUpsHeld_.push_back(key);
+      return;
+    }
+  }
   ImGui_ImplSDL2_ProcessEvent(&event);
+  if (event.type == SDL_KEYDOWN || event.type == SDL_KEYUP) {
+    // The modifiers as they were at this key (SDL's state is already that after every queued event).
+    const Uint16 mod = event.key.keysym.mod;
+    ImGuiIO& io = ImGui::GetIO();
+    io.KeyShift = (mod & KMOD_SHIFT) != 0;
+    io.KeyCtrl = (mod & KMOD_CTRL) != 0;
+    io.KeyAlt = (mod & KMOD_ALT) != 0;
+    io.KeySuper = (mod & KMOD_GUI) != 0;
+  }
+  if (event.type == SDL_KEYDOWN) {
+    const int key = event.key.keysym.scancode;
+    keysDownSinceFrame_.push_back(key);
+    keyUpsDue_.erase(std::remove(keyUpsDue_.begin(), keyUpsDue_.end(), key), keyUpsDue_.end());
+  }
   if (event.type == SDL_FINGERDOWN) {
     ++fingersDown_;
     fingerLifted_ = false;
@@ -128,6 +150,18 @@ void ImGuiHost::beginFrame(const SyntheticInput* input) {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplSDL2_NewFrame();
   ImGuiIO& io = ImGui::GetIO();
+  // The releases held back from the frame before (see keyUpsHeld_); this frame's wait for the next.
+  for (const int key : keyUpsDue_) io.KeysDown[key] = false;
+  if (!keyUpsDue_.empty()) {
+    const SDL_Keymod mod = SDL_GetModState();
+    io.KeyShift = (mod & KMOD_SHIFT) != 0;
+    io.KeyCtrl = (mod & KMOD_CTRL) != 0;
+    io.KeyAlt = (mod & KMOD_ALT) != 0;
+    io.KeySuper = (mod & KMOD_GUI) != 0;
+  }
+  keyUpsDue_.swap(keyUpsHeld_);
+  keyUpsHeld_.clear();
+  keysDownSinceFrame_.clear();
   if (input) {
     io.MousePos = ImVec2(input->x, input->y);
     for (int b = 0; b < 3; ++b) io.MouseDown[b] = input->down[b];
@@ -169,6 +203,7 @@ void ImGuiHost::beginFrame(const SyntheticInput* input) {
   // Headless browsers under virtual time can report a zero step; ImGui asserts on it.
   if (!(io.DeltaTime > 0.0f)) io.DeltaTime = 1.0f / 60.0f;
   io.DeltaTime = std::min(io.DeltaTime, 0.25f);
+  enableItemLabels();
   ImGui::NewFrame();
 }
 

@@ -1,6 +1,7 @@
 // Dear ImGui's context and its SDL2 + OpenGL3 backends, behind a header without ImGui or SDL,
 // so that src/ui stays the only code that includes imgui.h.
 #pragma once
+#include <vector>
 
 union SDL_Event;
 struct ImGuiIO;
@@ -35,6 +36,10 @@ class ImGuiHost {
   float lastMousePos_[2] = {-1e9f, -1e9f};
   bool lastMouseDown_[3] = {false, false, false};
   bool heldPress_[3] = {false, false, false};  // a press delivered on the next frame (see beginFrame)
+  // A key pressed and released between two frames (a quick tap, a test's key press, a slow frame
+  // of a big model) would never be seen down by ImGui 1.86, which reads the keys' state once a
+  // frame: its release waits for the next frame. Scancodes.
+  std::vector<int> keysDownSinceFrame_, keyUpsHeld_, keyUpsDue_;
   // A finger's emulated press, held back until the finger taps, holds still or drags sideways
   // (see settleTouchPress). Scroll: it is never delivered.
   enum class TouchPress { None, Waiting, Scroll, Pressed };

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include "core/edit/commands.h"
 #include "core/mesh/mesh_ops.h"
@@ -62,11 +65,15 @@ void EditorUi::sidePanel() {
   ImGui::Spacing();
 
   // Draw mode (the thesis' polygon-mode combo box), also in the View menu.
-  int mode = int(settings_.mode);
+  const int mode = int(settings_.mode);
   const char* modes[3] = {"Solid", "Wireframe", "Bounding box"};
+  const char* modeIds[3] = {"view.mode.solid", "view.mode.wireframe", "view.mode.bbox"};
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
-  if (ImGui::Combo("Draw mode", &mode, modes, 3)) settings_.mode = render::DrawMode(mode);
-  record("view.mode");
+  if (beginList("Draw mode", "view.mode", modes[mode])) {
+    for (int m = 0; m < 3; ++m)
+      if (listRow(modes[m], m == mode, modeIds[m])) settings_.mode = render::DrawMode(m);
+    endList();
+  }
   tipText("How the model is drawn: solid faces, edges only, or its bounding box");
 
   refreshForm();
@@ -164,17 +171,15 @@ void EditorUi::previewPanel() {
   bool changed = false;
   // Sliders take what their labels leave.
   const float sliderWidth = std::max(60.0f, width - ImGui::CalcTextSize("Vertex factor").x - ImGui::GetStyle().ItemInnerSpacing.x - 4.0f);
+  const float zero = 0.0f, one = 1.0f;
   ImGui::SetNextItemWidth(sliderWidth);
-  changed |= ImGui::SliderFloat("Face factor", &f.face, 0.0f, 1.0f, "%.2f");
-  record("preview.face");
+  changed |= valueSlider("Face factor", "preview.face", ImGuiDataType_Float, &f.face, &zero, &one, "%.2f");
   tipText("Face point: from the cube centre (0) to the face centroid (1)");
   ImGui::SetNextItemWidth(sliderWidth);
-  changed |= ImGui::SliderFloat("Edge factor", &f.edge, 0.0f, 1.0f, "%.2f");
-  record("preview.edge");
+  changed |= valueSlider("Edge factor", "preview.edge", ImGuiDataType_Float, &f.edge, &zero, &one, "%.2f");
   tipText("Edge point: from the mean of the face points (0) to the edge midpoint (1)");
   ImGui::SetNextItemWidth(sliderWidth);
-  changed |= ImGui::SliderFloat("Vertex factor", &f.vertex, 0.0f, 1.0f, "%.2f");
-  record("preview.vertex");
+  changed |= valueSlider("Vertex factor", "preview.vertex", ImGuiDataType_Float, &f.vertex, &zero, &one, "%.2f");
   tipText("New vertex: from the face-point average F (0) to the old vertex V (1)");
   if (changed) run({{"op", "setNewCube"}, {"factors", factorsJson(f)}});  // not undoable: live while dragging
 
@@ -183,15 +188,12 @@ void EditorUi::previewPanel() {
   record("preview.smooth");
   tipText("Smooth: Catmull-Clark with the factors; off: subdivide without changing the shape");
   ImGui::SameLine();
-  float color[4] = {attr.color.r, attr.color.g, attr.color.b, attr.color.a};
-  if (ImGui::ColorEdit4("Colour##next", color, ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_AlphaBar |
-                                                     ImGuiColorEditFlags_AlphaPreviewHalf))
-    run({{"op", "setNewCube"}, {"color", {color[0], color[1], color[2], color[3]}}});
-  record("preview.color");
-  tipText("Colour and transparency of the next cube");
+  colourSwatch("Colour##next", "preview.color", attr.color, "Colour and transparency of the next cube: tap for a picker and the palette",
+               [this](const Rgba& c) { run({{"op", "setNewCube"}, {"color", colorJson(c)}}); }, true);
   ImGui::EndDisabled();
 
-  ImGui::SameLine();
+  // Swap views on the same row where it fits, else on the next.
+  sameLineIfFits(buttonWidth("Swap views"));
   if (ImGui::Button("Swap views")) swapped_ = !swapped_;
   record("preview.swap");
   tipText("Show the next cube in the main view and the model here (and back)");
@@ -199,8 +201,9 @@ void EditorUi::previewPanel() {
   int level = editor().subdivLevel();
   ImGui::BeginDisabled(!modelling);  // post-processing subdivides with "Apply subdivision"
   ImGui::SetNextItemWidth(sliderWidth);
-  if (ImGui::SliderInt("Subdivision", &level, 0, kMaxSubdivLevel)) run({{"op", "setSubdivLevel"}, {"level", level}});
-  record("preview.level");
+  const int minLevel = 0, maxLevel = kMaxSubdivLevel;
+  if (valueSlider("Subdivision", "preview.level", ImGuiDataType_S32, &level, &minLevel, &maxLevel, "%d"))
+    run({{"op", "setSubdivLevel"}, {"level", level}});
   tip("setSubdivLevel");
   ImGui::EndDisabled();
   if (editor().subdivLevel() >= 4)
@@ -253,43 +256,61 @@ void EditorUi::faceFormTab() {
     return;
   }
   if (editor().selection().faces.empty() && editor().selection().cubes.empty())
-    ImGui::TextDisabled("Select faces or cubes to shape them.");
+    hintText("Select faces or cubes to shape them.");
   ImGui::BeginDisabled(editor().selection().faces.empty() && editor().selection().cubes.empty());
   const char* shapes[4] = {"Block", "Sphere", "Octahedron", "Custom"};
   const char* presetIds[3] = {"block", "sphere", "octahedron"};
+  // A finger's frames keep their height but less padding at the sides: five columns in a
+  // tablet's panel.
+  const ScopedStyleVar tight(fingerSized(), ImGuiStyleVar_FramePadding, ImVec2(4.0f, ImGui::GetStyle().FramePadding.y));
+  const ImGuiStyle& style = ImGui::GetStyle();
+  // Columns as wide as their text: the face's name, the shape list (without its arrow where
+  // the panel is narrow, "Octahedron" shortened), then the three factors share the rest.
   const float w = ImGui::GetContentRegionAvail().x;
-  if (ImGui::BeginTable("faceform", 5, ImGuiTableFlags_SizingStretchProp)) {
-    ImGui::TableSetupColumn("Face", ImGuiTableColumnFlags_WidthFixed, w * 0.17f);
-    ImGui::TableSetupColumn("Shape", ImGuiTableColumnFlags_WidthFixed, w * 0.27f);
-    ImGui::TableSetupColumn("F");
-    ImGui::TableSetupColumn("E");
-    ImGui::TableSetupColumn("V");
+  const float nameW = ImGui::CalcTextSize("bottom").x + style.CellPadding.x * 2;
+  const float factorW = ImGui::CalcTextSize("0.00").x + 2 * style.FramePadding.x + 2 * style.CellPadding.x + 2.0f;
+  const float shapeRoom = w - nameW - 3 * factorW - 2 * style.CellPadding.x - 2 * style.FramePadding.x;
+  // The list's arrow and "Octahedron" where they fit; the arrow before the long name; else neither.
+  const float arrow = ImGui::GetFrameHeight(), longest = ImGui::CalcTextSize("Octahedron").x, shortest = ImGui::CalcTextSize("Custom").x;
+  const bool longShapeNames = shapeRoom >= longest + arrow || (shapeRoom < shortest + arrow && shapeRoom >= longest);
+  const bool roomForArrow = shapeRoom >= (longShapeNames ? longest : shortest) + arrow;
+  const char* shapeLabels[4] = {"Block", "Sphere", longShapeNames ? "Octahedron" : "Octa", "Custom"};
+  if (ImGui::BeginTable("faceform", 5, ImGuiTableFlags_SizingFixedFit)) {
+    ImGui::TableSetupColumn("Face", ImGuiTableColumnFlags_WidthFixed, nameW - 2 * style.CellPadding.x);
+    ImGui::TableSetupColumn("Shape", ImGuiTableColumnFlags_WidthStretch);
+    for (const char* name : {"F", "E", "V"}) ImGui::TableSetupColumn(name, ImGuiTableColumnFlags_WidthFixed, factorW - 2 * style.CellPadding.x);
     ImGui::TableHeadersRow();
     for (int d = 0; d < kDirCount; ++d) {
       ImGui::PushID(d);
       const std::string dir = dirName(d);
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
+      ImGui::AlignTextToFramePadding();
       ImGui::TextUnformatted(dir.c_str());
       ImGui::TableSetColumnIndex(1);
       const std::optional<Preset> preset = presetOf(formFactors_[d]);
-      int shape = preset ? int(*preset) : 3;
+      const int shape = preset ? int(*preset) : 3;
       ImGui::SetNextItemWidth(-1);
-      if (ImGui::Combo("##shape", &shape, shapes, 4) && shape < 3)
-        run({{"op", "setFaces"}, {"preset", presetIds[shape]}, {"dir", dir}});
-      record(("face." + dir + ".shape").c_str());
-      tipText("Ready-made shape for this face of every selected cube");
+      if (beginList("##shape", ("face." + dir + ".shape").c_str(), shapeLabels[shape], roomForArrow ? 0 : ImGuiComboFlags_NoArrowButton)) {
+        for (int p = 0; p < 3; ++p)
+          if (listRow(shapes[p], p == shape, ("face." + dir + ".shape." + presetIds[p]).c_str()))
+            run({{"op", "setFaces"}, {"preset", presetIds[p]}, {"dir", dir}});
+        endList();
+      } else {
+        tipText("Ready-made shape for this face of every selected cube");
+      }
       float* values[3] = {&formFactors_[d].face, &formFactors_[d].edge, &formFactors_[d].vertex};
       const char* which[3] = {"face", "edge", "vertex"};
       for (int k = 0; k < 3; ++k) {
         ImGui::TableSetColumnIndex(2 + k);
         ImGui::SetNextItemWidth(-1);
-        ImGui::SliderFloat((std::string("##") + which[k]).c_str(), values[k], 0.0f, 1.0f, "%.2f");
-        // One undo step per drag: the edit is sent when the slider is let go.
-        if (ImGui::IsItemDeactivatedAfterEdit())
+        // A number to drag sideways or type (no slider handle to hide it in a narrow column);
+        // one undo step per drag or typed value.
+        if (factorField(("##" + std::string(which[k])).c_str(), ("face." + dir + "." + which[k]).c_str(), values[k]))
           run({{"op", "setFaces"}, {"factors", factorsJson(formFactors_[d])}, {"dir", dir}});
-        record(("face." + dir + "." + which[k]).c_str());
-        tipText(k == 0 ? "Face factor of this face" : k == 1 ? "Edge factor of this face" : "Vertex factor of this face");
+        tipText(k == 0 ? "Face factor of this face: drag sideways or type (0 to 1)"
+                : k == 1 ? "Edge factor of this face: drag sideways or type (0 to 1)"
+                         : "Vertex factor of this face: drag sideways or type (0 to 1)");
       }
       ImGui::PopID();
     }
@@ -312,19 +333,111 @@ void EditorUi::faceFormTab() {
   ImGui::EndDisabled();
 }
 
+namespace {
+std::string hexOf(const Rgba& c) {
+  auto byte = [](float v) { return unsigned(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+  char text[12];
+  if (byte(c.a) == 255) std::snprintf(text, sizeof text, "#%02X%02X%02X", byte(c.r), byte(c.g), byte(c.b));
+  else std::snprintf(text, sizeof text, "#%02X%02X%02X%02X", byte(c.r), byte(c.g), byte(c.b), byte(c.a));
+  return text;
+}
+// "#RRGGBB" or "#RRGGBBAA" (the # optional, either case); anything else is no colour.
+std::optional<Rgba> colourOfHex(const std::string& text) {
+  std::string digits = text;
+  digits.erase(std::remove_if(digits.begin(), digits.end(), [](char ch) { return ch == ' '; }), digits.end());
+  if (!digits.empty() && digits[0] == '#') digits.erase(0, 1);
+  if (digits.size() != 6 && digits.size() != 8) return std::nullopt;
+  unsigned v[4] = {0, 0, 0, 255};
+  for (size_t i = 0; i < digits.size(); i += 2) {
+    char* end = nullptr;
+    const std::string pair = digits.substr(i, 2);
+    v[i / 2] = unsigned(std::strtoul(pair.c_str(), &end, 16));
+    if (end != pair.c_str() + 2) return std::nullopt;
+  }
+  return Rgba{v[0] / 255.0f, v[1] / 255.0f, v[2] / 255.0f, v[3] / 255.0f};
+}
+}  // namespace
+
+bool EditorUi::colourPicker(const char* id, Rgba& color, float width) {
+  float c[4] = {color.r, color.g, color.b, color.a};
+  ImGui::SetNextItemWidth(width);
+  bool changed = ImGui::ColorPicker4((std::string("##") + id).c_str(), c,
+                                     ImGuiColorEditFlags_AlphaBar | ImGuiColorEditFlags_AlphaPreviewHalf | ImGuiColorEditFlags_NoSidePreview |
+                                         ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_NoLabel);
+  if (changed) color = {c[0], c[1], c[2], c[3]};
+  record(id);
+  // The colour as it is, and its hex code to type (the page's own field on a touch screen).
+  const std::string hexId = std::string(id) + ".hex";
+  auto& buffer = hexFields_[hexId];
+  ImGui::PushID(hexId.c_str());
+  const bool typing = ImGui::GetActiveID() == ImGui::GetID("##hex");
+  ImGui::PopID();
+  if (!typing) std::snprintf(buffer.data(), buffer.size(), "%s", hexOf(color).c_str());
+  const float side = ImGui::GetFrameHeight();
+  ImGui::ColorButton("##shown", ImVec4(color.r, color.g, color.b, color.a),
+                     ImGuiColorEditFlags_AlphaPreviewHalf | ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop, ImVec2(side * 1.5f, side));
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(std::min(width - side * 1.5f - ImGui::GetStyle().ItemSpacing.x, ImGui::CalcTextSize("#DDDDDDDD").x * 1.6f));
+  // A click selects the whole code, to type a new one over it.
+  if (textField("##hex", hexId.c_str(), buffer.data(), buffer.size(), false, ImGuiInputTextFlags_AutoSelectAll))
+    if (const std::optional<Rgba> typed = colourOfHex(buffer.data()); typed && *typed != color) {
+      color = *typed;
+      changed = true;
+    }
+  tipText("The colour as #RRGGBB, or #RRGGBBAA with its alpha (00 clear to FF opaque): type one");
+  return changed;
+}
+
+void EditorUi::colourSwatch(const char* label, const char* id, const Rgba& color, const char* tipLine,
+                            const std::function<void(const Rgba&)>& onPick, bool withPalette) {
+  const float side = ImGui::GetFrameHeight();
+  const std::string popup = std::string("##popup.") + id;
+  if (ImGui::ColorButton((std::string("##") + id).c_str(), ImVec4(color.r, color.g, color.b, color.a),
+                         ImGuiColorEditFlags_AlphaPreviewHalf | ImGuiColorEditFlags_NoTooltip, ImVec2(side, side)))
+    ImGui::OpenPopup(popup.c_str());
+  record(id);
+  tipText(tipLine);
+  const ImVec2 swatchMin = ImGui::GetItemRectMin(), swatchMax = ImGui::GetItemRectMax();
+  const char* labelEnd = ImGui::FindRenderedTextEnd(label);
+  if (labelEnd != label) {
+    ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(label, labelEnd);
+  }
+  // Below the swatch, kept on the screen: above it, or as low as fits, when there is no room.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImVec2 at(swatchMin.x, swatchMax.y + 2.0f);
+  const ImVec2 size(swatchPopupW_, swatchPopupH_);
+  if (size.x > 0) {
+    at.x = std::max(0.0f, std::min(at.x, display.x - size.x - 4.0f));
+    if (at.y + size.y > display.y - 4.0f) at.y = swatchMin.y - 2.0f - size.y >= 4.0f ? swatchMin.y - 2.0f - size.y : std::max(0.0f, display.y - size.y - 4.0f);
+  }
+  ImGui::SetNextWindowPos(at);
+  if (ImGui::BeginPopup(popup.c_str())) {
+    if (at.x != swatchPopupX_ || at.y != swatchPopupY_) layoutSettling_ = true;
+    swatchPopupX_ = at.x;
+    swatchPopupY_ = at.y;
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float width = std::min(fingerSized() ? 300.0f : 240.0f, display.x - 2 * style.WindowPadding.x - 8.0f);
+    Rgba c = color;
+    if (colourPicker((std::string(id) + ".picker").c_str(), c, width)) onPick(c);
+    if (withPalette) {
+      ImGui::Separator();
+      paletteSwatches(true, width);
+    }
+    swatchPopupW_ = ImGui::GetWindowSize().x;
+    swatchPopupH_ = ImGui::GetWindowSize().y;
+    ImGui::EndPopup();
+  }
+}
+
 void EditorUi::colourTab() {
   const bool modelling = editor().phase() == Phase::Modelling;
   const bool hasFaces = !editor().selection().faces.empty() || (modelling && !editor().selection().cubes.empty());
-  if (!hasFaces) ImGui::TextDisabled("Select faces (or cubes) to colour them.");
+  if (!hasFaces) hintText("Select faces (or cubes) to colour them.");
   ImGui::BeginDisabled(!hasFaces);
-  float color[4] = {formColor_.r, formColor_.g, formColor_.b, formColor_.a};
-  ImGui::SetNextItemWidth(std::min(ImGui::GetContentRegionAvail().x, 260.0f));
-  if (ImGui::ColorPicker4("##colour", color, ImGuiColorEditFlags_AlphaBar | ImGuiColorEditFlags_AlphaPreviewHalf |
-                                                 ImGuiColorEditFlags_DisplayRGB)) {
-    formColor_ = {color[0], color[1], color[2], color[3]};
+  if (colourPicker("colour.picker", formColor_, std::min(ImGui::GetContentRegionAvail().x, fingerSized() ? 320.0f : 260.0f)))
     colourPending_ = true;
-  }
-  record("colour.picker");
   tip(modelling ? "setFaces" : "ppColor");
   // One undo step per pick: the colour is sent once the picker (any of its parts) is let go.
   if (colourPending_ && !ImGui::IsAnyItemActive()) {
@@ -342,7 +455,7 @@ void EditorUi::colourTab() {
   }
   record("colour.apply");
   tip(modelling ? "setFaces" : "ppColor");
-  ImGui::SameLine();
+  sameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize("Smooth faces").x);
   if (ImGui::Checkbox("Smooth faces", &formSmooth_)) {
     if (modelling)
       run({{"op", "setFaces"}, {"smooth", formSmooth_}});
@@ -352,7 +465,7 @@ void EditorUi::colourTab() {
   record("colour.smooth");
   tip(modelling ? "setFaces" : "ppSmooth");
   ImGui::EndDisabled();
-  ImGui::TextDisabled("Alpha below 1 makes faces transparent.");
+  hintText("Alpha below 1 makes faces transparent.");
 }
 
 void EditorUi::paintTab() {
@@ -380,7 +493,7 @@ void EditorUi::paintTab() {
     tipText(tools[i].tip);
   }
   paletteControls(false);
-  ImGui::TextDisabled(touchScreen_ ? "One finger paints; two fingers orbit and zoom." : "Right or middle drag orbits while painting.");
+  hintText(touchScreen_ ? "One finger paints; two fingers orbit and zoom." : "Right or middle drag orbits while painting.");
 }
 
 void EditorUi::postProcessingTab() {
@@ -404,7 +517,7 @@ void EditorUi::postProcessingTab() {
   if (ImGui::Button("Apply subdivision")) run({{"op", "ppSubdivide"}, {"level", 1}});
   record("post.subdivide");
   tip("ppSubdivide");
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth("Subdivide selected"));
   const bool noFaces = editor().selection().faces.empty();
   ImGui::BeginDisabled(noFaces);
   if (ImGui::Button("Subdivide selected")) run({{"op", "ppSubdivideSelected"}});
@@ -423,14 +536,10 @@ void EditorUi::postProcessingTab() {
   for (int i = 0; i < 6; ++i)
     if (steps[i] == ppDragSnap_) current = i;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
-  const bool open = ImGui::BeginCombo("drag snap", stepNames[current]);
-  record("post.drag_snap");
-  if (open) {
-    for (int i = 0; i < 6; ++i) {
-      if (ImGui::Selectable(stepNames[i], i == current)) ppDragSnap_ = steps[i];
-      record(stepIds[i]);
-    }
-    ImGui::EndCombo();
+  if (beginList("drag snap", "post.drag_snap", stepNames[current])) {
+    for (int i = 0; i < 6; ++i)
+      if (listRow(stepNames[i], i == current, stepIds[i])) ppDragSnap_ = steps[i];
+    endList();
   }
   tipText("Dragging an arrow moves the selection by multiples of this (off: freely); a box scales by steps of 0.1 "
           "unless off");
@@ -484,7 +593,7 @@ void EditorUi::postProcessingTab() {
   record("post.scale");
   tip("ppScale");
   ImGui::EndDisabled();
-  if (!hasSelection) ImGui::TextDisabled("Select vertices, edges or faces to move or scale them.");
+  if (!hasSelection) hintText("Select vertices, edges or faces to move or scale them.");
 
 }
 

@@ -80,7 +80,7 @@ void EditorUi::symmetryControls(const std::string& idPrefix) {
     const bool on = sym.twicePlane[axis].has_value();
     const std::string id = idPrefix + names[axis];
     const std::string axisLabel = std::string(1, "XYZ"[axis]) + " =##symaxis";
-    if (activeButton(axisLabel.c_str(), on)) apply(axis, -1);
+    if (activeButton(axisLabel.c_str(), on, buttonSize(axisLabel.c_str(), fingerSized()))) apply(axis, -1);
     record((id + ".toggle").c_str());
     tipText(on ? "Mirroring in this axis: click to stop" : "Mirror in this axis, about the plane at the coordinate beside it");
     ImGui::SameLine(0, 4);
@@ -101,7 +101,7 @@ void EditorUi::symmetryControls(const std::string& idPrefix) {
   }
   {
     ScopedDisabled disabled(!sym.on());
-    if (ImGui::Button("Off##symoff")) {
+    if (ImGui::Button("Off##symoff", buttonSize("Off", fingerSized()))) {
       run({{"op", "setSymmetry"}});
       ImGui::CloseCurrentPopup();
     }
@@ -151,20 +151,25 @@ void EditorUi::toolbars() {
   ImGui::SetNextWindowPos(ImVec2(0, top));
   ImGui::SetNextWindowSizeConstraints(ImVec2(io.DisplaySize.x, 0), ImVec2(io.DisplaySize.x, 400));
   // A phone keeps the toolbar's rim thin: the screen's height is scarce, in landscape above all.
-  if (compact_) ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(ImGui::GetStyle().WindowPadding.x, 6.0f));
+  if (rowOfLists_) ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(ImGui::GetStyle().WindowPadding.x, 6.0f));
   ImGui::Begin("##toolbars", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
-  if (compact_) ImGui::PopStyleVar();  // Begin has taken it; the lists keep the usual padding
+  if (rowOfLists_) ImGui::PopStyleVar();  // Begin has taken it; the lists keep the usual padding
   // Toolbar groups flow like words: a group that would not fit (by its width last frame)
   // starts a new row.
   int groupIndex = 0;
-  const float gap = compact_ ? 6.0f : 18.0f;
+  const float gap = rowOfLists_ ? 6.0f : 18.0f;
   // A group `onlyIfRoom` is left out rather than start a row of its own (a phone's one row).
-  auto group = [&](auto&& controls, bool onlyIfRoom = false) {
+  // A group not `shown` keeps its place in the count (each group's width is remembered by it).
+  auto group = [&](auto&& controls, bool onlyIfRoom = false, bool shown = true) {
+    if (!shown) {
+      ++groupIndex;
+      return;
+    }
     if (groupIndex > 0) {
       const float used = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
-      const float need = compact_ ? gap : 2 * gap + 8.0f;
+      const float need = rowOfLists_ ? gap : 2 * gap + 8.0f;
       const bool fits = used + need + toolbarGroupWidth_[groupIndex] <= ImGui::GetWindowContentRegionMax().x;
       if (!fits && onlyIfRoom) {
         ++groupIndex;
@@ -172,7 +177,7 @@ void EditorUi::toolbars() {
       }
       if (fits) {
         ImGui::SameLine(0, gap);
-        if (!compact_) {
+        if (!rowOfLists_) {
           ImGui::TextDisabled("|");
           ImGui::SameLine(0, gap);
         }
@@ -183,9 +188,9 @@ void EditorUi::toolbars() {
     ImGui::EndGroup();
     toolbarGroupWidth_[groupIndex++] = ImGui::GetItemRectSize().x;
   };
-  if (compact_) {
-    // A phone: Add, Select and Move open their controls in a list below their button. Narrower
-    // padding keeps the row on a 390 px screen (the buttons stay 44 px high).
+  if (rowOfLists_) {
+    // A phone or tablet: Add, Select and Move open their controls in a list below their button.
+    // Narrower padding keeps the row on a 390 px screen (the buttons stay 44 px high).
     const ScopedStyleVar narrower(true, ImGuiStyleVar_FramePadding, ImVec2(7.0f, ImGui::GetStyle().FramePadding.y));
     const bool modelling = editor().phase() == Phase::Modelling;
     auto dropdown = [&](const char* label, const char* id, const char* popup, const char* tipLine, bool enabled,
@@ -261,16 +266,17 @@ void EditorUi::toolbars() {
         moveControls();
       });
     });
-    group([&] { buildButtons(); });
-    if (!paintInSelect) group([&] {
+    // One row where it fits (Build and Extrude start a second on the narrowest phones, or beside
+    // a long Select label); post-processing leaves out the modelling tools it cannot use. What
+    // has no room is in Edit too (Symmetry, Entity cube).
+    group([&] { buildButtons(); }, false, modelling);
+    group([&] {
       dropdown("Paint", "toolbar.paint", "##paintmenu", "Paint brush, fill, eyedropper and the palette", modelling, paintList);
       markTool();
-    });
-    if (undoInToolbar_) group([&] { undoRedoButtons(); });
-    // Where the row has no room for them (a phone upright), Edit > Symmetry and Edit > Entity cube
-    // hold the same lists.
-    group([&] { symmetryDropdown(true); }, true);
-    group([&] { entityDropdown(); }, true);
+    }, true, !paintInSelect && modelling);
+    group([&] { undoRedoButtons(); }, false, undoInToolbar_);
+    group([&] { symmetryDropdown(true); }, true, modelling);
+    group([&] { entityDropdown(); }, true, modelling);
   } else {
     group([&] {
       ImGui::TextUnformatted("Add cube");
@@ -302,6 +308,8 @@ void EditorUi::toolbars() {
 }
 
 void EditorUi::addCubeControls(bool stacked) {
+  // x y z, Add, then Batch and its counts (shown greyed out until Batch is on): turning Batch on
+  // or off moves no control. In a list (stacked) Batch and the counts take a second row.
   const bool modelling = editor().phase() == Phase::Modelling;
   ScopedDisabled disabled(!modelling);
   const float field = ImGui::GetFontSize() * 3.2f;
@@ -313,26 +321,7 @@ void EditorUi::addCubeControls(bool stacked) {
     tipText(i == 0 ? "x of the new cube" : i == 1 ? "y of the new cube (up)" : "z of the new cube");
   }
   ImGui::SameLine();
-  toggleButton("Batch", &batch_);
-  record("addcube.batch");
-  tipText("Batch mode: add nx x ny x nz cubes from x y z");
-  // On a narrow screen the batch counts and Add go on a second row rather than off the edge.
-  const ImGuiStyle& style = ImGui::GetStyle();
-  const float countsWidth = 3 * (field + style.ItemSpacing.x) + ImGui::CalcTextSize("Add").x + 2 * style.FramePadding.x;
-  const bool wrap = batch_ && (stacked || ImGui::GetItemRectMax().x + style.ItemSpacing.x + countsWidth >
-                                              ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x);
-  if (batch_) {
-    const char* counts[3] = {"nx", "ny", "nz"};
-    for (int i = 0; i < 3; ++i) {
-      if (!(wrap && i == 0)) ImGui::SameLine();
-      ImGui::SetNextItemWidth(field);
-      intField("##count", (std::string("addcube.") + counts[i]).c_str(), &batchCount_[i], true);
-      batchCount_[i] = std::clamp(batchCount_[i], 1, 1000);
-      tipText("Number of cubes along this axis");
-    }
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("Add")) {
+  if (ImGui::Button("Add", buttonSize("Add", fingerSized()))) {
     Json cmd = {{"op", "addCube"}, {"x", addPos_[0]}, {"y", addPos_[1]}, {"z", addPos_[2]}};
     if (batch_) {
       cmd["nx"] = batchCount_[0];
@@ -343,6 +332,20 @@ void EditorUi::addCubeControls(bool stacked) {
   }
   record("addcube.add");
   tip("addCube");
+  if (!stacked) ImGui::SameLine();
+  toggleButton("Batch", &batch_);
+  record("addcube.batch");
+  tipText(batch_ ? "Batch on: Add places nx x ny x nz cubes from x y z; click to add one cube again"
+                 : "Batch mode: add nx x ny x nz cubes from x y z");
+  ScopedDisabled countsOff(!batch_);
+  const char* counts[3] = {"nx", "ny", "nz"};
+  for (int i = 0; i < 3; ++i) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(field);
+    intField("##count", (std::string("addcube.") + counts[i]).c_str(), &batchCount_[i], true);
+    batchCount_[i] = std::clamp(batchCount_[i], 1, 1000);
+    tipText("Number of cubes along this axis (with Batch on)");
+  }
 }
 
 namespace {
@@ -421,7 +424,7 @@ void EditorUi::moveControls() {
   const char* dirLabels[6] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
   for (int d = 0; d < 6; ++d) {
     ImGui::SameLine(0, 2);
-    if (ImGui::Button(dirLabels[d])) run({{"op", "move"}, {"direction", dirs[d]}, {"distance", moveDistance_}});
+    if (ImGui::Button(dirLabels[d], buttonSize(dirLabels[d], fingerSized()))) run({{"op", "move"}, {"direction", dirs[d]}, {"distance", moveDistance_}});
     record((std::string("move.") + dirs[d]).c_str());
     tip("move");
   }
@@ -500,14 +503,15 @@ std::string colourName(const Rgba& c) {
 void EditorUi::paletteControls(bool inPopup) {
   const bool modelling = editor().phase() == Phase::Modelling;
   ScopedDisabled disabled(!modelling);
-  const Rgba current = editor().newCubeAttr().color;
   // The custom colour: the picker of the current colour.
-  float color[4] = {current.r, current.g, current.b, current.a};
-  if (ImGui::ColorEdit4("Current colour##palette", color, ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_AlphaBar |
-                                                         ImGuiColorEditFlags_AlphaPreviewHalf | ImGuiColorEditFlags_NoTooltip))
-    run({{"op", "setNewCube"}, {"color", {color[0], color[1], color[2], color[3]}}});
-  record("palette.custom");
-  tipText("The current colour (brush, fill and the next cube): click for a picker with any colour and transparency");
+  colourSwatch("Current colour", "palette.custom", editor().newCubeAttr().color,
+               "The current colour (brush, fill and the next cube): tap for a picker with any colour and transparency",
+               [this](const Rgba& c) { run({{"op", "setNewCube"}, {"color", {c.r, c.g, c.b, c.a}}}); }, false);
+  paletteSwatches(inPopup);
+}
+
+void EditorUi::paletteSwatches(bool inPopup, float width) {
+  const Rgba current = editor().newCubeAttr().color;
   if (!stroke_.active && modelColorsRevision_ != editor().revision()) {
     modelColors_ = colorsInUse(editor().grid(), 48);
     modelColorsRevision_ = editor().revision();
@@ -515,8 +519,9 @@ void EditorUi::paletteControls(bool inPopup) {
   // Swatches as big as a button: a finger's 44 px, a mouse's frame height.
   const float size = ImGui::GetFrameHeight();
   const float spacing = 4.0f;
-  const float right = inPopup ? ImGui::GetCursorScreenPos().x + std::max(6 * (size + spacing), ImGui::GetContentRegionAvail().x)
-                              : ImGui::GetCursorScreenPos().x + ImGui::GetContentRegionAvail().x;
+  const float right = width > 0 ? ImGui::GetCursorScreenPos().x + width
+                      : inPopup ? ImGui::GetCursorScreenPos().x + std::max(6 * (size + spacing), ImGui::GetContentRegionAvail().x)
+                                : ImGui::GetCursorScreenPos().x + ImGui::GetContentRegionAvail().x;
   auto swatches = [&](const std::vector<Rgba>& colors, const char* idPrefix) {
     for (size_t i = 0; i < colors.size(); ++i) {
       if (i > 0) {
@@ -545,7 +550,10 @@ void EditorUi::paletteControls(bool inPopup) {
   if (modelColors_.empty()) ImGui::TextDisabled("(no cubes yet)");
   swatches(modelColors_, "palette.model.");
   ImGui::TextDisabled("Recent");
-  if (editor().recentColors().empty()) ImGui::TextDisabled("(colours painted or picked come here)");
+  if (editor().recentColors().empty()) {
+    if (inPopup) ImGui::TextDisabled("(colours painted or picked come here)");
+    else hintText("(colours painted or picked come here)");
+  }
   swatches(editor().recentColors(), "palette.recent.");
 }
 

@@ -47,9 +47,18 @@ struct WidgetRect {
   // and whether it is a popup (menu, list, dialog) drawn over the windows below it.
   int layer = 0;
   bool popup = false;
+  // Whether it can be seen whole: `cut` when its window's edge cuts it at the side (a panel
+  // scrolled up or down only hides it), and the text it shows inside itself (a button's label,
+  // a list's choice) with its width and the room the widget leaves for it (room 0: not known).
+  bool cut = false;
+  bool partly = false;
+  bool disabled = false;  // drawn greyed out: a press does nothing (and a field takes no typing)  // cut at the top or bottom: only part of it can be seen (scroll to it)
+  std::string text = "";
+  float textW = 0, room = 0;
 };
 
-// The table as JSON: [{"id": "...", "x": .., "y": .., "w": .., "h": .. [, "field", "fieldW", "value"]}, ...]
+// The table as JSON: [{"id": "...", "x": .., "y": .., "w": .., "h": .., "layer": .. [, "popup"] [, "cut"] [, "partly"] [, "disabled"]
+//                      [, "text", "textW", "room"] [, "field", "fieldW", "value"]}, ...]
 std::string widgetRectsJson(const std::vector<WidgetRect>& rects);
 
 // The rectangles of the one editor window (defined by the app, which owns it), each with its

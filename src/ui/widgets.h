@@ -14,6 +14,30 @@ inline const char* const kModeNames[6] = {"none", "vertex", "edge", "face", "bod
 inline const char* const kModeLabels[6] = {"Orbit", "Vertex", "Edge", "Face", "Body", "All"};
 inline const ImVec4 kErrorColor(1.0f, 0.32f, 0.28f, 1.0f);
 
+// The size of a button for `label`: at least 44 px wide for a finger (a short label such as
+// "+X" would make it narrower than a fingertip), as wide as its label otherwise.
+inline ImVec2 buttonSize(const char* label, bool finger) {
+  if (!finger) return ImVec2(0, 0);
+  const float text = ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
+  return ImVec2(text < 44.0f ? 44.0f : text, 0);
+}
+
+// The next item on the same row when `width` of it still fits the window, else on the next row.
+inline void sameLineIfFits(float width, float spacing = -1.0f) {
+  const float gap = spacing >= 0 ? spacing : ImGui::GetStyle().ItemSpacing.x;
+  if (ImGui::GetItemRectMax().x + gap + width <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine(0, gap);
+}
+inline float buttonWidth(const char* label) {
+  return ImGui::CalcTextSize(label, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
+}
+
+// A hint (greyed text) wrapped at the window's edge rather than cut off there.
+inline void hintText(const char* text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+  ImGui::TextWrapped("%s", text);
+  ImGui::PopStyleColor();
+}
+
 // Style colour pushed for the scope, when `on`.
 class ScopedColor {
  public:

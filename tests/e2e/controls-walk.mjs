@@ -5,12 +5,15 @@
 // `_widgetRects()` lists, plus whatever appears after pressing one (menu items, submenus,
 // dialogs, batch fields): a new widget is covered without touching this test.
 // After each press: frames keep coming, no page or console error, no "Bricklayer stopped", and
-// stats() answers with a closed, manifold, oriented model. One page for everything; a fresh page
+// stats() answers with a closed, manifold, oriented model; and in every state a press leads to,
+// no control lies over another (unless in a popup above it) and nothing is cut off
+// (layout-checks.mjs). One page for everything; a fresh page
 // only after a failure.
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { openEditor, rects, nextFrames, root, artifacts } from './helpers.mjs';
+import { overlaps, clipped } from './layout-checks.mjs';
 
 const chair = fs.readFileSync(path.join(root, 'examples/chair.brl'), 'utf8');
 
@@ -126,6 +129,7 @@ export async function walkControls(index, mustPress) {
   fs.writeFileSync(progress, '');
   let session = await openWalkEditor();
   const failures = [];
+  const layoutProblems = new Map();  // problem -> the first press that showed it
   const pressedIds = new Set();
   const coverage = new Map();  // control -> "modelling by mouse", "post-processing by touch", ...
   let presses = 0;
@@ -170,6 +174,7 @@ export async function walkControls(index, mustPress) {
             lastSeen = after;
             const problem = problemOf(after, seen.frame, session.errors);
             if (problem) throw new Error(problem);
+            for (const p of [...overlaps(after.rects), ...clipped(after.rects)]) if (!layoutProblems.has(p)) layoutProblems.set(p, where);
 
             // What the press revealed comes next, while the state that shows it (a toggle such as
             // Batch, Build or Swap views stays as pressed) is still there.
@@ -200,5 +205,6 @@ export async function walkControls(index, mustPress) {
   const byTouch = [...coverage.values()].filter((c) => [...c].some((x) => x.endsWith('touch'))).length;
   console.log(`# ${phase}: pressed ${pressedIds.size} distinct controls (${byTouch} by touch, the others by mouse), ${presses} presses, in ${Math.round((Date.now() - start) / 1000)} s`);
   assert.deepEqual(failures, [], 'controls that broke the editor');
+  assert.deepEqual([...layoutProblems].map(([p, where]) => `${p}, after ${where}`), [], 'controls covered or cut off');
   for (const id of mustPress) assert.ok(pressedIds.has(id), `the walk pressed ${id}`);
 }

@@ -35,9 +35,16 @@ test('Batch adds a block of cubes; Build toggles build mode; the toolbar keeps i
     assert.equal(s.cubes, 6, 'a 3 x 2 x 1 batch');
     assert.ok(s.closed && s.manifold && s.oriented);
     assert.match(await status(page), /^Added 6 cubes \(3 x 2 x 1\) from \(0, 0, 0\)$/);
+    const before = await rects(page);
     await click(page, 'addcube.batch');
     assert.equal((await debug(page)).batch, false, 'batch mode is off again');
-    assert.ok(!(await rects(page)).some((r) => r.id === 'addcube.nx'), 'the count fields are gone');
+    const later = await rects(page);
+    assert.ok(later.find((r) => r.id === 'addcube.nx').disabled, 'the count fields are greyed out');
+    // Batch moves no control: every toolbar control stays where it was.
+    for (const r of before.filter((b) => /^(addcube|mode|move|build|extrude|paint|toolbar)\./.test(b.id))) {
+      const a = later.find((x) => x.id === r.id);
+      assert.deepEqual([a.x, a.y, a.w, a.h], [r.x, r.y, r.w, r.h], `${r.id} stays where it was`);
+    }
 
     // The colour of an inactive select-mode button, before build mode.
     const vertexButton = await waitForWidget(page, 'mode.vertex');

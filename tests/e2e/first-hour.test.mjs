@@ -131,6 +131,76 @@ for (const viewport of sizes) {
       await browser.close();
     }
   });
+  test(`${W} x ${H} by finger: the colour picker opens at any tap length and takes no colour from it; it fits, and hue, alpha, hex and the palette work by finger`, async () => {
+    const { browser, page, errors } = await openEditor({ viewport, hasTouch: true });
+    try {
+      const cdp = await page.context().newCDPSession(page);
+      const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points });
+      const colour = async () => (await debug(page)).paint.color;
+      const pickerOpen = async () => (await rects(page)).some((r) => r.id === 'preview.color.picker');
+      if (W < 700) await tap(page, 'layout.panel');
+      const swatch = await waitForWidget(page, 'preview.color');
+      const at = { x: swatch.x + swatch.w / 2, y: swatch.y + swatch.h / 2 };
+      const start = await colour();
+      // A tap of no length (press and release in one go) and one of 250 ms both open it, and
+      // neither takes a colour from under the finger.
+      for (const holdMs of [0, 250]) {
+        await touch('touchStart', [{ ...at, id: 1 }]);
+        if (holdMs) await page.waitForTimeout(holdMs);
+        await touch('touchEnd', []);
+        for (let i = 0; i < 20 && !(await pickerOpen()); ++i) await nextFrames(page, 1);
+        assert.ok(await pickerOpen(), `a ${holdMs} ms tap opened the picker`);
+        await nextFrames(page, 4);
+        assert.deepEqual(await colour(), start, `the ${holdMs} ms tap that opened it took no colour`);
+        await page.keyboard.press('Escape');
+        await nextFrames(page, 4);
+        assert.ok(!(await pickerOpen()), 'Escape closed it');
+      }
+      await page.touchscreen.tap(at.x, at.y);
+      await waitForWidget(page, 'preview.color.picker');
+      await nextFrames(page, 4);  // (placed on the screen by its size: it settles in a frame or two)
+      const shown = await rects(page);
+      const picker = shown.find((r) => r.id === 'preview.color.picker');
+      // All of it on the screen: the square, both bars, the hex field and the palette.
+      for (const r of shown.filter((c) => /^preview\.color\.picker|^palette\./.test(c.id)))
+        assert.ok(r.x >= 0 && r.y >= 0 && r.x + r.w <= W && r.y + r.h <= H && !r.partly, `${r.id} is on the screen (${JSON.stringify(r)})`);
+      assert.ok(shown.some((r) => r.id === 'palette.model.0'), 'the model\'s colours are there');
+      await screenshot(page, `first-hour-colour-${W}x${H}`);
+      // ImGui's picker: the saturation/value square, then the hue bar and the alpha bar, a
+      // button's height wide each, a spacing apart.
+      const bar = 44, gap = 8, sv = picker.w - 2 * (bar + gap);
+      const tapAt = async (x, y) => {
+        await page.touchscreen.tap(x, y);
+        await nextFrames(page, 4);
+      };
+      await tapAt(picker.x + sv * 0.95, picker.y + sv * 0.05);  // saturated and bright
+      const saturated = await colour();
+      assert.ok(Math.max(...saturated.slice(0, 3)) - Math.min(...saturated.slice(0, 3)) > 0.6, `the square gave a saturated colour (${saturated})`);
+      await tapAt(picker.x + sv + gap + bar / 2, picker.y + sv * 0.4);  // another hue
+      const hued = await colour();
+      assert.ok(hued.slice(0, 3).some((v, k) => Math.abs(v - saturated[k]) > 0.3), `the hue bar changed the hue (${saturated} -> ${hued})`);
+      await tapAt(picker.x + sv + 2 * gap + bar * 1.5, picker.y + sv * 0.5);  // half transparent
+      assert.ok(Math.abs((await colour())[3] - 0.5) < 0.1, `the alpha bar set alpha (${(await colour())[3]})`);
+      // The hex field takes the on-screen keyboard (the page's own field over it).
+      await tap(page, 'preview.color.picker.hex');
+      const field = await page.evaluate(() => ({ shown: !document.getElementById('bl-field').hidden, focused: document.activeElement === document.getElementById('bl-field-input') }));
+      assert.deepEqual(field, { shown: true, focused: true }, 'the hex field brings up the keyboard');
+      await page.keyboard.press('Control+a');
+      await page.keyboard.type('#33CC66');
+      await page.keyboard.press('Enter');
+      await nextFrames(page, 4);
+      const typed = await colour();
+      assert.deepEqual(typed.map((v) => Math.round(v * 255)), [0x33, 0xcc, 0x66, 255], `the typed colour (${typed})`);
+      // A swatch of the palette makes its colour current and closes the popup.
+      const model0 = (await debug(page)).paint.modelColors[0];
+      await tap(page, 'palette.model.0');
+      assert.deepEqual(await colour(), model0, 'the palette\'s first colour is current');
+      assert.ok(!(await pickerOpen()), 'and the popup closed');
+      assert.deepEqual(errors, [], 'no console errors');
+    } finally {
+      await browser.close();
+    }
+  });
 }
 
 test('1024 x 768 by finger: a tap on a move arrow over a face is a tap on that face; hints name the buttons', async () => {

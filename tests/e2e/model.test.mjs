@@ -60,12 +60,11 @@ test('build a model with the mouse and keyboard', async () => {
     await menu(page, 'menu.View', 'view.frame');
     await clickWorld(page, [0.5, 3, 0.5]);
     await click(page, 'tab.faceform');
-    const combo = await click(page, 'face.top.shape');
+    await click(page, 'face.top.shape');
     await nextFrames(page, 2);
     await screenshot(page, '04-shape-combo');
-    // The combo's list opens under it: Block, Sphere, Octahedron, Custom (one text line each).
-    const line = combo.h - 2 * 3 + 4;  // font size + item spacing (FramePadding.y 3, ItemSpacing.y 4)
-    await clickAt(page, combo.x + combo.w / 2, combo.y + combo.h + 8 + line * 1.5);
+    // The list opens under it: Block, Sphere, Octahedron.
+    await click(page, 'face.top.shape.sphere');
     let cubes = parseBrl(await brlText(page));
     const top = cubeAt(cubes, 0, 2, 0).faces[TOP];
     assert.notDeepEqual(top.factors, [1, 1, 1], `the top face has the sphere factors now (${top.factors})`);
@@ -121,8 +120,10 @@ test('touch: taps press buttons, one finger orbits, two fingers zoom and pan', a
     await tap('menu.File');
     await tap('file.new');
     assert.equal((await stats(page)).cubes, 0, 'File > New by taps');
+    await tap('toolbar.add');  // a finger's toolbar is one row of lists
     await tap('addcube.add');
     assert.equal((await stats(page)).cubes, 1, 'Add by a tap');
+    await tap('toolbar.add');
     const before = (await debug(page)).camera.yaw;
     const vp = (await debug(page)).viewport;
     const cdp = await page.context().newCDPSession(page);

@@ -91,7 +91,7 @@ test('touch: a finger drag over the side panel scrolls it (landscape phone 844 x
     await touch('touchStart', [{ x, y: y0, id: 1 }]);
     for (let i = 1; i <= 10; ++i) {
       await nextFrames(page, 1);
-      await touch('touchMove', [{ x, y: y0 - i * 25, id: 1 }]);
+      await touch('touchMove', [{ x, y: y0 - i * 30, id: 1 }]);
     }
     await nextFrames(page, 2);
     await touch('touchEnd', []);
