@@ -18,6 +18,9 @@ const std::string& activeItemLabel() { return active; }
 }  // namespace bl::ui
 
 // The hooks ImGui calls with IMGUI_ENABLE_TEST_ENGINE (imgui_internal.h). Only the label is kept.
+// (The web build's ImGui is compiled with them; a native build against a packaged ImGui is not,
+// and its widget table has no labels.)
+#ifdef IMGUI_ENABLE_TEST_ENGINE
 void ImGuiTestEngineHook_ItemAdd(ImGuiContext*, const ImRect&, ImGuiID) {}
 void ImGuiTestEngineHook_ItemInfo(ImGuiContext* ctx, ImGuiID id, const char* label, ImGuiItemStatusFlags flags) {
   if (ctx->ActiveId == 0) bl::ui::active.clear();
@@ -30,3 +33,4 @@ void ImGuiTestEngineHook_ItemInfo(ImGuiContext* ctx, ImGuiID id, const char* lab
 }
 void ImGuiTestEngineHook_Log(ImGuiContext*, const char*, ...) {}
 const char* ImGuiTestEngine_FindItemDebugLabel(ImGuiContext*, ImGuiID) { return nullptr; }
+#endif  // IMGUI_ENABLE_TEST_ENGINE

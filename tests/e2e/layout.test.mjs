@@ -20,7 +20,8 @@ for (const { viewport, finger } of sizes) {
   const { width: W, height: H } = viewport;
   const how = finger ? 'by finger' : 'with a mouse';
   test(`layout ${W} x ${H} ${how}: no control covers another, nothing is cut off${finger ? ', every control is 44 px' : ''}`, async () => {
-    const { browser, page, errors } = await openEditor({ viewport, hasTouch: finger });
+    // Device scale 0.25: the same layout, a sixteenth of the pixels (it reads rectangles only).
+    const { browser, page, errors } = await openEditor({ viewport, hasTouch: finger, deviceScaleFactor: 0.25 });
     const problems = new Map();  // problem -> the state that showed it
     const press = (id) => (finger ? tap(page, id) : click(page, id));
     const has = async (id) => (await rects(page)).some((r) => r.id === id);
@@ -90,7 +91,7 @@ for (const { viewport, finger } of sizes) {
           const now = JSON.stringify((await rects(page)).map((r) => [r.id, r.y]));
           if (now === last) break;
           last = now;
-          await page.mouse.wheel(0, 150);
+          await page.mouse.wheel(0, 300);
           await nextFrames(page, 2);
         }
         await toTop();
