@@ -148,7 +148,11 @@ void EditorUi::record(const char* id, float textInset) {
 void EditorUi::recordText(const char* id, const char* text, float room) {
   const size_t before = rects_.size();
   record(id);
-  if (rects_.size() == before) return;
+  noteShownText(before, text, room);
+}
+
+void EditorUi::noteShownText(size_t rectsBefore, const char* text, float room) {
+  if (rects_.size() == rectsBefore) return;  // out of sight: not recorded
   rects_.back().text = text;
   rects_.back().textW = ImGui::CalcTextSize(text, nullptr, true).x;
   rects_.back().room = room;
@@ -318,12 +322,8 @@ bool EditorUi::valueSlider(const char* label, const char* id, int type, void* va
   ImGui::GetWindowDrawList()->AddText(ImVec2(x, 0.5f * (a.y + b.y - size.y)), ImGui::GetColorU32(ImGuiCol_Text), text);
   const size_t before = rects_.size();
   record(id);
-  if (rects_.size() > before) {
-    rects_.back().w = std::min(rects_.back().w, frameW);  // the part a press moves (its label follows)
-    rects_.back().text = text;
-    rects_.back().textW = size.x;
-    rects_.back().room = std::max(leftRoom, rightRoom);
-  }
+  noteShownText(before, text, std::max(leftRoom, rightRoom));
+  if (rects_.size() > before) rects_.back().w = std::min(rects_.back().w, frameW);  // the part a press moves (its label follows)
   return changed;
 }
 
@@ -345,11 +345,7 @@ bool EditorUi::factorField(const char* label, const char* id, float* value) {
   std::snprintf(shown, sizeof shown, "%.2f", *value);
   const size_t before = rects_.size();
   recordField(id, "float", shown);
-  if (rects_.size() > before) {  // the number, centred in its frame
-    rects_.back().text = shown;
-    rects_.back().textW = ImGui::CalcTextSize(shown).x;
-    rects_.back().room = rects_.back().w - 2 * ImGui::GetStyle().FramePadding.x;
-  }
+  noteShownText(before, shown, ImGui::GetItemRectSize().x - 2 * ImGui::GetStyle().FramePadding.x);  // centred in its frame
   return done;
 }
 

@@ -191,6 +191,7 @@ class EditorUi {
   // The same for a widget whose shown text ImGui does not report (a combo's choice, a line of
   // text): that text and the width it has.
   void recordText(const char* id, const char* text, float room);
+  void noteShownText(size_t rectsBefore, const char* text, float room);  // on the rect just recorded, if any
   // A drop-down list (ImGui's combo) recorded with the choice it shows, and its rows: 44 px high
   // for a finger. beginList returns whether the list is open (then endList closes it).
   bool beginList(const char* label, const char* id, const char* shown, int comboFlags = 0);
@@ -346,8 +347,8 @@ class EditorUi {
   // A narrow or low screen (a phone): one toolbar row whose groups open as lists, and the side
   // panel folded away; Panel (menu bar) shows it as a bottom sheet (portrait) or a drawer.
   bool compact_ = false;
-  bool rowOfLists_ = false;
-  bool layoutSettling_ = false;  // the toolbar as one row of lists (a phone; any finger-sized layout)
+  bool rowOfLists_ = false;  // the toolbar as one row of lists (a phone; any finger-sized layout)
+  bool layoutSettling_ = false;
   bool panelOpen_ = false;
   bool undoInToolbar_ = false;  // the menu bar has no room for Undo and Redo
   float pixelScale_ = 1.0f;
