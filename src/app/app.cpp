@@ -18,6 +18,7 @@
 
 #ifdef __EMSCRIPTEN__
 #include <emscripten.h>
+#include <emscripten/heap.h>
 #include <emscripten/html5.h>
 #else
 #define STB_IMAGE_WRITE_STATIC
@@ -134,6 +135,9 @@ bool App::init(std::string& error) {
     return false;
   }
 #ifdef __EMSCRIPTEN__
+  // How big a model may grow here: from the wasm heap's ceiling, at most the 2 GB seen to work in
+  // Chromium (a 2.5 million-face mesh took 1.8 GB; the next subdivision, needing 7 GB, failed).
+  session_.editor.setFaceLimitsForHeap(std::min(double(emscripten_get_heap_max()), 2.0 * (1u << 30)));
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_ES);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
   SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 0);
@@ -421,6 +425,10 @@ bool App::frame() {
   }
   SDL_GL_SwapWindow(window_);
   return !quit_;
+}
+
+void App::frameOutOfMemory() {
+  if (ui_) ui_->recoverFromFailedFrame("Out of memory while drawing: the view shows the last state that fitted. Undo, a lower level or a smaller model frees memory.");
 }
 
 bool App::saveScreenshot(const std::string& path, int w, int h, std::string& error) {

@@ -42,6 +42,9 @@ class App {
   bool init(std::string& error);
   // One iteration of the main loop; false once the app should quit.
   bool frame();
+  // A frame that ran out of memory (an upload, a build): the view keeps the last state it
+  // drew, the status bar says so, and the next frame starts clean (main.cpp catches it).
+  void frameOutOfMemory();
   int exitCode() const { return exitCode_; }
 
   Session& session() { return session_; }

@@ -1,6 +1,7 @@
 // bricklayer: the editor. Natively a window (or, with --screenshot, a few frames into a PNG);
 // under Emscripten the same program in a canvas, driven by the browser's frame loop.
 #include <cstdio>
+#include <new>
 
 #include "app/app.h"
 
@@ -23,10 +24,24 @@ int main(int argc, char** argv) {
     return 1;
   }
 #ifdef __EMSCRIPTEN__
-  emscripten_set_main_loop_arg([](void* a) { static_cast<bl::App*>(a)->frame(); }, &app, 0, 1);
+  // An allocation that fails in a frame is caught here: no exception reaches the browser's event
+  // loop (it would stop the editor with a bare number in the console).
+  emscripten_set_main_loop_arg([](void* a) {
+    bl::App& app = *static_cast<bl::App*>(a);
+    try {
+      app.frame();
+    } catch (const std::bad_alloc&) {
+      app.frameOutOfMemory();
+    }
+  }, &app, 0, 1);
   return 0;
 #else
-  while (app.frame()) {
+  for (;;) {
+    try {
+      if (!app.frame()) break;
+    } catch (const std::bad_alloc&) {
+      app.frameOutOfMemory();
+    }
   }
   return app.exitCode();
 #endif

@@ -712,6 +712,16 @@ void EditorUi::build() {
   lastRects_.swap(rects_);
 }
 
+void EditorUi::recoverFromFailedFrame(const std::string& message) {
+  ImGuiContext* g = ImGui::GetCurrentContext();
+  if (g && g->WithinFrameScope) {
+    ImGui::ErrorCheckEndFrameRecover(nullptr);  // the windows and style pushes left open
+    ImGui::EndFrame();
+  }
+  drag_ = Drag::None;
+  setStatus(message, true);
+}
+
 void EditorUi::layout() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float top = toolbarBottom_, height = std::max(display.y - toolbarBottom_ - statusHeight_, 1.0f);

@@ -139,6 +139,9 @@ class EditorUi {
   void frameModel();
   void frameSelection();  // the selection if there is one, else the model (key F)
   void setStatus(const std::string& text, bool isError = false);
+  // After a frame that threw (out of memory): ImGui's frame is closed as it stands, the message
+  // goes to the status bar.
+  void recoverFromFailedFrame(const std::string& message);
   void followSessionReport();  // shows what the Session's last command or load did
   void toggleBuildMode();      // key B, the Build button and Edit > Build mode
   // The painting tools (issue 10): what a press in the view does while one is on. Each is a

@@ -632,3 +632,56 @@ TEST_CASE("Back to modelling changes nothing where no cubes came before", "[edit
   CHECK(e.phase() == Phase::PostProcessing);
   CHECK(e.stats() == before);
 }
+
+TEST_CASE("What would pass the face limit is refused before it starts, saying the size and the limit", "[editor][memory]") {
+  Editor e;
+  e.setFaceLimits(2000, 2000);
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 3}});  // a 3 x 1 x 1 bar: 14 faces
+  const Json before = e.stats();
+  // Level 3: 14 x 64 = 896 faces fit; level 4: 14 x 256 = 3584 do not.
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 3}});
+  std::string error = failure(e, {{"op", "setSubdivLevel"}, {"level", 4}});
+  CHECK(error == "Level 4 would give 3584 faces; the limit here is 2000 faces");
+  CHECK(e.subdivLevel() == 3);
+  // A batch whose box could show more than the limit at the level shown.
+  error = failure(e, {{"op", "addCube"}, {"x", 0}, {"y", 5}, {"z", 0}, {"nx", 2}, {"ny", 2}, {"nz", 2}});
+  CHECK(error.find("Adding 8 cubes at level 3 would give") == 0);
+  CHECK(e.grid().size() == 3);
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 0}});
+  error = failure(e, {{"op", "enterPostProcessing"}, {"level", 4}});
+  CHECK(error == "Post-processing at level 4 would give 3584 faces; the limit here is 2000 faces");
+  CHECK(e.phase() == Phase::Modelling);
+  // In post-processing: Apply subdivision gives four faces a quad (its corners), each level.
+  ok(e, {{"op", "enterPostProcessing"}, {"level", 1}});  // 56 quads
+  ok(e, {{"op", "ppSubdivide"}, {"level", 2}});          // 56 x 16 = 896
+  const Json mesh = e.stats();
+  error = failure(e, {{"op", "ppSubdivide"}});            // 896 x 4 = 3584
+  CHECK(error == "Subdividing would give 3584 faces; the limit here is 2000 faces");
+  CHECK(e.stats() == mesh);
+  ok(e, {{"op", "setSelectMode"}, {"mode", "face"}});
+  ok(e, {{"op", "selectAll"}});
+  error = failure(e, {{"op", "ppSubdivideSelected"}});
+  CHECK(error == "Subdividing the selected faces would give 3584 faces; the limit here is 2000 faces");
+  CHECK(e.stats() == mesh);
+  // A refusal changes nothing: the next edit works, and undo goes back past it as before.
+  ok(e, {{"op", "ppColor"}, {"color", {1, 0, 0, 1}}});
+  ok(e, {{"op", "undo"}});
+  CHECK(e.stats() == mesh);
+  ok(e, {{"op", "undo"}});
+  ok(e, {{"op", "undo"}});
+  CHECK(e.phase() == Phase::Modelling);
+  CHECK(e.stats()["faces"] == before["faces"]);
+  // The live surface and the mesh have limits of their own (a face of the mesh costs seven
+  // times the heap); millions are said as such.
+  e.setFaceLimits(100, 1'000'000);
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 2}});  // 224 faces of surface: over the mesh's limit, within the surface's
+  CHECK(failure(e, {{"op", "enterPostProcessing"}, {"level", 2}}) == "Post-processing at level 2 would give 224 faces; the limit here is 100 faces");
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 0}});
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 2}, {"nx", 1000}, {"ny", 1}, {"nz", 1}});  // 4002 more faces
+  error = failure(e, {{"op", "setSubdivLevel"}, {"level", 4}});
+  CHECK(error == "Level 4 would give 1.03 million faces; the limit here is 1 million faces");
+  // A heap of 2 GB: about 2.2 million faces of mesh, 15 million of live surface.
+  e.setFaceLimitsForHeap(2.0 * (1u << 30));
+  CHECK(e.meshFaceLimit() / 100'000 == 21);
+  CHECK(e.surfaceFaceLimit() / 1'000'000 == 15);
+}

@@ -237,7 +237,25 @@ struct CommandContext {
   Editor& editor() { return e; }
   FaceAttr& newCubeAttr() { return e.newCubeAttr_; }
   int subdivLevel() const { return e.subdivLevel_; }
+  Phase phase() const { return e.phase_; }
   void setSubdivLevel(int level) { e.setSubdivLevel(level); }
+  // Refuse (before anything starts) what would make the live surface or the post-processing
+  // mesh bigger than the editor's limit: "Subdividing would give 6.3 million faces; the limit
+  // here is 2 million faces".
+  void requireSurfaceRoom(size_t faces, const std::string& doing) { requireRoom(faces, e.surfaceFaceLimit_, doing); }
+  void requireMeshRoom(size_t faces, const std::string& doing) { requireRoom(faces, e.meshFaceLimit_, doing); }
+  static void requireRoom(size_t faces, size_t limit, const std::string& doing) {
+    if (faces > limit) fail(doing + " would give " + facesText(faces) + "; the limit here is " + facesText(limit));
+  }
+  // The faces of the shell (the cubes' exposed faces) and of its surface at `level`.
+  size_t shellFaces() { return e.shell().faceCount(); }
+  static size_t atLevel(size_t faces, int level) { return faces << (2 * level); }
+  static std::string facesText(size_t n) {
+    char text[64];
+    if (n >= 1'000'000) std::snprintf(text, sizeof text, "%.3g million faces", double(n) / 1e6);  // "6.3", "1.03", "4"
+    else std::snprintf(text, sizeof text, "%zu faces", n);
+    return text;
+  }
   void setSymmetry(const Symmetry& s) { e.symmetry_ = s; }
   SelectMode& selectMode() { return e.selectMode_; }
 };
@@ -257,6 +275,13 @@ Json addCube(CommandContext& c, const Json& a) {
   size_t total = size_t(n.x) * n.y * n.z;
   if (c.grid().size() + total > CubeGrid::kMaxCubes)
     fail("the model would exceed " + std::to_string(CubeGrid::kMaxCubes) + " cubes");
+  // A block shows at most its box's surface (2 (xy + yz + zx) faces): refused when the model's
+  // faces and those, at the level shown, would pass the limit.
+  if (total > 1) {
+    const size_t exposed = 2 * (size_t(n.x) * n.y + size_t(n.y) * n.z + size_t(n.x) * n.z);
+    c.requireSurfaceRoom(CommandContext::atLevel(c.shellFaces() + exposed, c.subdivLevel()),
+                  "Adding " + std::to_string(total) + " cubes at level " + std::to_string(c.subdivLevel()));
+  }
   AttrPatch patch = parsePatch(a);
   std::vector<CubeChange> changes;
   changes.reserve(total);
@@ -637,6 +662,8 @@ Json setNewCube(CommandContext& c, const Json& a) {
 Json setSubdivLevel(CommandContext& c, const Json& a) {
   int level = integer(a, "level");
   if (level < 0 || level > kMaxSubdivLevel) fail("subdivision level must be 0 to " + std::to_string(kMaxSubdivLevel));
+  if (c.phase() == Phase::Modelling && level > c.subdivLevel())
+    c.requireSurfaceRoom(CommandContext::atLevel(c.shellFaces(), level), "Level " + std::to_string(level));
   c.setSubdivLevel(level);
   c.selectionChanged();
   return Json{{"ok", true}, {"message", "Subdivision level " + std::to_string(level)}};
@@ -684,6 +711,7 @@ Json enterPostProcessing(CommandContext& c, const Json& a) {
   int level = integer(a, "level", c.subdivLevel());
   if (level < 0 || level > kMaxSubdivLevel) fail("subdivision level must be 0 to " + std::to_string(kMaxSubdivLevel));
   if (c.grid().empty()) fail("there is no model to post-process: add cubes first");
+  c.requireMeshRoom(CommandContext::atLevel(c.shellFaces(), level), "Post-processing at level " + std::to_string(level));
   c.enterPost(level);
   return Json{{"ok", true},
               {"message", "Post-processing at level " + std::to_string(level) + ": " + nVertices(c.post().vertexCount()) + ", " +
@@ -819,7 +847,8 @@ Json ppSubdivide(CommandContext& c, const Json& a) {
   c.requirePost("Apply subdivision");
   int level = integer(a, "level", 1);
   if (level < 1 || level > 3) fail("apply 1 to 3 levels at a time");
-  if ((c.post().corners.size() << (2 * (level - 1))) > kMaxEditorFaces) fail("the mesh would become too large (over " + std::to_string(kMaxEditorFaces) + " faces)");
+  // Level 1 makes a quad of each corner of each face; each further level four of each quad.
+  c.requireMeshRoom(CommandContext::atLevel(c.post().corners.size(), level - 1), "Subdividing");
   c.commitPost(subdivide(c.post(), level), "Apply subdivision", true);
   return Json{{"ok", true}, {"faces", c.post().faceCount()}, {"message", "Subdivided the mesh: " + nFaces(c.post().faceCount())}};
 }
@@ -828,8 +857,13 @@ Json ppSubdivideSelected(CommandContext& c, const Json& a) {
   c.requirePost("Subdivide selected");
   if (c.sel().faces.empty()) fail("select the faces to subdivide first (Face mode)");
   std::vector<uint8_t> mark(c.post().faceCount(), 0);
-  for (uint64_t f : c.sel().faces) mark[f] = 1;
+  size_t corners = 0;
+  for (uint64_t f : c.sel().faces) {
+    mark[f] = 1;
+    corners += c.post().faceSize(uint32_t(f));
+  }
   const size_t selected = c.sel().faces.size();
+  c.requireMeshRoom(c.post().faceCount() - selected + corners, "Subdividing the selected faces");
   c.commitPost(subdivideSelectedFaces(c.post(), mark), "Subdivide selected faces", true);
   return Json{{"ok", true}, {"faces", c.post().faceCount()},
               {"message", "Subdivided " + nFaces(selected) + ": the mesh has " + nFaces(c.post().faceCount())}};

@@ -105,6 +105,24 @@ class Editor {
   // The fields of `bricklayer-cli info`.
   Json stats() const;
 
+  // The most faces the editor lets what it holds grow to: the post-processing mesh (a free
+  // polygon mesh, about 740 bytes of heap a face with its history, buffers and picking: measured
+  // in Chromium) and the modelling phase's live surface (about 105 bytes a face). A command that
+  // would pass one is refused before it starts, with the size and the limit in its message. The
+  // web build sets them from the wasm heap's ceiling (App::init); natively both are kMaxEditorFaces.
+  static constexpr double kMeshBytesPerFace = 740, kSurfaceBytesPerFace = 105;
+  size_t meshFaceLimit() const { return meshFaceLimit_; }
+  size_t surfaceFaceLimit() const { return surfaceFaceLimit_; }
+  void setFaceLimits(size_t mesh, size_t surface) {
+    meshFaceLimit_ = mesh;
+    surfaceFaceLimit_ = surface;
+  }
+  // The limits for a heap of `bytes` (three quarters of it: a command holds its input and its
+  // result at once).
+  void setFaceLimitsForHeap(double bytes) {
+    setFaceLimits(size_t(0.75 * bytes / kMeshBytesPerFace), size_t(0.75 * bytes / kSurfaceBytesPerFace));
+  }
+
   // Post-processing: vertices the selection moves (from selected vertices, edges and faces).
   std::vector<uint32_t> selectedPostVertices() const;
   // Modelling: the cells of the selected cubes and of the cubes of selected faces.
@@ -139,6 +157,7 @@ class Editor {
   Selection selection_;
   SelectMode selectMode_ = SelectMode::Face;
   int subdivLevel_ = 0;
+  size_t meshFaceLimit_ = kMaxEditorFaces, surfaceFaceLimit_ = kMaxEditorFaces;
   Symmetry symmetry_;
   FaceAttr newCubeAttr_;
   std::vector<Rgba> recentColors_;
