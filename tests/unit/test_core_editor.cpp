@@ -685,3 +685,31 @@ TEST_CASE("What would pass the face limit is refused before it starts, saying th
   CHECK(e.meshFaceLimit() / 100'000 == 21);
   CHECK(e.surfaceFaceLimit() / 1'000'000 == 15);
 }
+
+TEST_CASE("Under memory pressure the history gives way first: its oldest undo steps go, and the message says so", "[editor][memory]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 4}, {"ny", 4}, {"nz", 4}});
+  ok(e, {{"op", "enterPostProcessing"}, {"level", 1}});  // 384 faces
+  ok(e, {{"op", "setSelectMode"}, {"mode", "face"}});
+  ok(e, {{"op", "selectAll"}});
+  for (int i = 0; i < 4; ++i) ok(e, {{"op", "ppColor"}, {"color", {0.1 * i, 0.5, 0.5, 1}}});
+  const size_t steps = e.history().size();
+  const size_t historyBytes = e.history().bytes();
+  REQUIRE(steps == 6);
+  // A budget that holds the subdivided mesh (1536 faces) and about half of the history.
+  e.setMemoryBudget(size_t(1536 * Editor::kMeshBytesPerFace) + historyBytes / 2);
+  const Json r = run(e, {{"op", "ppSubdivide"}});
+  REQUIRE(r["ok"] == true);
+  CHECK(r["droppedUndoSteps"].get<size_t>() >= 1);
+  CHECK(r["message"].get<std::string>().find("oldest undo step") != std::string::npos);
+  CHECK(e.history().size() < steps + 1);
+  CHECK(e.history().bytes() <= size_t(1536 * Editor::kMeshBytesPerFace) + historyBytes / 2 + e.history().at(e.history().size() - 1).bytes);
+  // What is left still undoes: the subdivision first.
+  ok(e, {{"op", "undo"}});
+  CHECK(e.postMesh().faceCount() == 384);
+  // A refusal drops nothing.
+  e.setFaceLimits(1000, kMaxEditorFaces);
+  const size_t left = e.history().size();
+  failure(e, {{"op", "ppSubdivide"}});
+  CHECK(e.history().size() == left);
+}

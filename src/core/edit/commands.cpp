@@ -242,8 +242,24 @@ struct CommandContext {
   // Refuse (before anything starts) what would make the live surface or the post-processing
   // mesh bigger than the editor's limit: "Subdividing would give 6.3 million faces; the limit
   // here is 2 million faces".
-  void requireSurfaceRoom(size_t faces, const std::string& doing) { requireRoom(faces, e.surfaceFaceLimit_, doing); }
-  void requireMeshRoom(size_t faces, const std::string& doing) { requireRoom(faces, e.meshFaceLimit_, doing); }
+  // Each makes room at once (called right before the command builds its result), unless told
+  // not to (a command whose later checks may still refuse it makes room itself, before it builds).
+  void requireSurfaceRoom(size_t faces, const std::string& doing, bool makeRoomNow = true) {
+    requireRoom(faces, e.surfaceFaceLimit_, doing);
+    if (makeRoomNow) makeRoom(double(faces) * Editor::kSurfaceBytesPerFace);
+  }
+  void requireMeshRoom(size_t faces, const std::string& doing) {
+    requireRoom(faces, e.meshFaceLimit_, doing);
+    makeRoom(double(faces) * Editor::kMeshBytesPerFace);
+  }
+  // The history gives way first: what the result will take and the history together stay
+  // within the editor's memory budget (its oldest undo steps dropped, said in the message).
+  size_t droppedUndoSteps = 0;
+  void makeRoom(double resultBytes) {
+    if (e.memoryBudget_ == 0) return;
+    const double room = double(e.memoryBudget_) - resultBytes;
+    droppedUndoSteps += e.history_.makeRoom(room > 0 ? size_t(room) : 0);
+  }
   static void requireRoom(size_t faces, size_t limit, const std::string& doing) {
     if (faces > limit) fail(doing + " would give " + facesText(faces) + "; the limit here is " + facesText(limit));
   }
@@ -277,11 +293,10 @@ Json addCube(CommandContext& c, const Json& a) {
     fail("the model would exceed " + std::to_string(CubeGrid::kMaxCubes) + " cubes");
   // A block shows at most its box's surface (2 (xy + yz + zx) faces): refused when the model's
   // faces and those, at the level shown, would pass the limit.
-  if (total > 1) {
-    const size_t exposed = 2 * (size_t(n.x) * n.y + size_t(n.y) * n.z + size_t(n.x) * n.z);
-    c.requireSurfaceRoom(CommandContext::atLevel(c.shellFaces() + exposed, c.subdivLevel()),
-                  "Adding " + std::to_string(total) + " cubes at level " + std::to_string(c.subdivLevel()));
-  }
+  const size_t exposed = 2 * (size_t(n.x) * n.y + size_t(n.y) * n.z + size_t(n.x) * n.z);
+  const size_t facesAfter = CommandContext::atLevel(c.shellFaces() + exposed, c.subdivLevel());
+  if (total > 1)
+    c.requireSurfaceRoom(facesAfter, "Adding " + std::to_string(total) + " cubes at level " + std::to_string(c.subdivLevel()), false);
   AttrPatch patch = parsePatch(a);
   std::vector<CubeChange> changes;
   changes.reserve(total);
@@ -295,6 +310,7 @@ Json addCube(CommandContext& c, const Json& a) {
         for (FaceAttr& f : cube.faces) patch.applyTo(f);
         changes.push_back({cell, std::nullopt, cube});
       }
+  if (total > 1) c.makeRoom(double(facesAfter) * Editor::kSurfaceBytesPerFace);
   c.commit(std::move(changes), total == 1 ? "Add cube" : "Add " + std::to_string(total) + " cubes");
   const std::string message = total == 1 ? "Added a cube at " + cellText(origin)
                                          : "Added " + nCubes(total) + " (" + std::to_string(n.x) + " x " + std::to_string(n.y) + " x " +
@@ -1109,6 +1125,11 @@ Json runCommand(Editor& editor, const Json& command) {
         CommandContext context{editor};
         context.mirrored = kMirroredCommands.count(e.info.name) > 0;
         Json result = e.handler(context, command);
+        if (context.droppedUndoSteps > 0 && result.value("ok", false)) {
+          result["droppedUndoSteps"] = context.droppedUndoSteps;
+          result["message"] = result.value("message", std::string()) + " (the " + count(context.droppedUndoSteps, "oldest undo step", "oldest undo steps") +
+                              " dropped to make room)";
+        }
         if (context.mirroredChanges > 0) {
           result["mirrored"] = context.mirroredChanges;
           result["message"] = result.value("message", std::string()) + " and " + count(context.mirroredChanges, "mirrored cube", "mirrored cubes");

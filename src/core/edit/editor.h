@@ -121,7 +121,13 @@ class Editor {
   // result at once).
   void setFaceLimitsForHeap(double bytes) {
     setFaceLimits(size_t(0.75 * bytes / kMeshBytesPerFace), size_t(0.75 * bytes / kSurfaceBytesPerFace));
+    setMemoryBudget(size_t(0.75 * bytes));
   }
+  // The bytes the model, its history and what a command builds may take together (0: no
+  // budget). Before a command that grows the model would pass it, the history gives way
+  // first: its oldest undo steps are dropped, and the command's message says so.
+  void setMemoryBudget(size_t bytes) { memoryBudget_ = bytes; }
+  size_t memoryBudget() const { return memoryBudget_; }
 
   // Post-processing: vertices the selection moves (from selected vertices, edges and faces).
   std::vector<uint32_t> selectedPostVertices() const;
@@ -158,6 +164,7 @@ class Editor {
   SelectMode selectMode_ = SelectMode::Face;
   int subdivLevel_ = 0;
   size_t meshFaceLimit_ = kMaxEditorFaces, surfaceFaceLimit_ = kMaxEditorFaces;
+  size_t memoryBudget_ = 0;
   Symmetry symmetry_;
   FaceAttr newCubeAttr_;
   std::vector<Rgba> recentColors_;

@@ -46,6 +46,17 @@ void History::amendLast(const std::vector<CubeChange>& changes, const std::strin
   bytes_ += entry.bytes;
 }
 
+size_t History::makeRoom(size_t bytes) {
+  size_t dropped = 0;
+  while (bytes_ > bytes && cursor_ > 0) {
+    bytes_ -= entries_.front().bytes;
+    entries_.pop_front();
+    --cursor_;
+    ++dropped;
+  }
+  return dropped;
+}
+
 void History::trim() {
   // Keep at least the newest entry so that the last edit can always be undone.
   while (bytes_ > limit_ && entries_.size() > 1 && cursor_ > 1) {

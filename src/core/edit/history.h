@@ -61,6 +61,9 @@ class History {
   size_t cursor() const { return cursor_; }
   size_t bytes() const { return bytes_; }
   void setLimit(size_t bytes) { limit_ = bytes; trim(); }
+  // Under memory pressure: drops the oldest undo steps (never a redo step) until the history
+  // holds at most `bytes`, or nothing is left to undo. Returns how many it dropped.
+  size_t makeRoom(size_t bytes);
 
   static size_t estimateBytes(const HistoryEntry& e);
 
