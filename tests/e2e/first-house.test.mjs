@@ -84,10 +84,12 @@ for (const { viewport, finger } of sessions) {
     const fingersTap = async (n) => {
       const vp = (await debug(page)).viewport;
       const x = vp.x + vp.w / 2, y = vp.y + vp.h * 0.9;
+      const revision = (await page.evaluate(() => window.bricklayer.state())).revision;
       await touch('touchStart', Array.from({ length: n }, (_, i) => ({ x: x + (i - (n - 1) / 2) * 40, y, id: i + 1 })));
-      await nextFrames(page, 1);
+      await nextFrames(page, 2);  // all fingers seen down together before they lift
       await touch('touchEnd', []);
-      await nextFrames(page, 4);
+      // The undo or redo it makes shows as a new revision (a loaded machine may take frames).
+      for (let i = 0; i < 20 && (await page.evaluate(() => window.bricklayer.state())).revision === revision; ++i) await nextFrames(page, 1);
     };
     const undo = () => (finger ? fingersTap(2) : page.keyboard.press('Control+z').then(() => nextFrames(page, 3)));
     const redo = () => (finger ? fingersTap(3) : page.keyboard.press('Control+Shift+z').then(() => nextFrames(page, 3)));
