@@ -260,6 +260,15 @@ bool EditorUi::takeFieldEdit(const char* id, std::string& text, FieldEnd& end) {
   return true;
 }
 
+bool EditorUi::takeTypedFloat(const char* id, std::optional<float>& typed, FieldEnd& end) {
+  std::string text;
+  if (!takeFieldEdit(id, text, end)) return false;
+  char* stop = nullptr;
+  const float v = std::strtof(text.c_str(), &stop);
+  typed = stop != text.c_str() && std::isfinite(v) ? std::optional<float>(v) : std::nullopt;
+  return true;
+}
+
 bool EditorUi::intField(const char* label, const char* id, int* value, bool count) {
   std::string text;
   FieldEnd end = FieldEnd::Typing;
@@ -277,14 +286,10 @@ bool EditorUi::intField(const char* label, const char* id, int* value, bool coun
 }
 
 bool EditorUi::floatField(const char* label, const char* id, float* value, float step, float stepFast, const char* format) {
-  std::string text;
+  std::optional<float> typed;
   FieldEnd end = FieldEnd::Typing;
   bool changed = false;
-  if (takeFieldEdit(id, text, end)) {
-    char* end = nullptr;
-    const float v = std::strtof(text.c_str(), &end);
-    if (end != text.c_str() && std::isfinite(v)) changed = *value != v, *value = v;
-  }
+  if (takeTypedFloat(id, typed, end) && typed) changed = *value != *typed, *value = *typed;
   // The text part is what the steppers (two square buttons) and the label leave.
   const ImGuiStyle& style = ImGui::GetStyle();
   const float textW = ImGui::CalcItemWidth() - 2 * (ImGui::GetFrameHeight() + style.ItemInnerSpacing.x);
@@ -328,13 +333,11 @@ bool EditorUi::valueSlider(const char* label, const char* id, int type, void* va
 }
 
 bool EditorUi::factorField(const char* label, const char* id, float* value) {
-  std::string text;
+  std::optional<float> typed;
   FieldEnd end = FieldEnd::Typing;
   bool done = false;
-  if (takeFieldEdit(id, text, end)) {
-    char* stop = nullptr;
-    const float v = std::strtof(text.c_str(), &stop);
-    if (stop != text.c_str() && std::isfinite(v)) *value = std::clamp(v, 0.0f, 1.0f);
+  if (takeTypedFloat(id, typed, end)) {
+    if (typed) *value = std::clamp(*typed, 0.0f, 1.0f);
     done = end != FieldEnd::Typing;
   }
   ImGui::PushID(id);

@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -220,6 +221,8 @@ class EditorUi {
   bool factorField(const char* label, const char* id, float* value);
   void recordField(const char* id, const char* kind, std::string value, float fieldW = 0);
   bool takeFieldEdit(const char* id, std::string& text, FieldEnd& end);
+  // The same for a number: true when the page typed into `id`; `typed` is its value if it is one.
+  bool takeTypedFloat(const char* id, std::optional<float>& typed, FieldEnd& end);
   void tip(const char* commandName);
   void tipText(const char* text);
   void showDelayedTooltip();

@@ -140,6 +140,11 @@ for (const { viewport, finger } of sessions) {
         await nextFrames(page, 1);
       }
     };
+    const openTab = async (id) => {  // a tab of the side panel, from its top
+      await panelToTop();
+      await panelShows(id);
+      await press(id);
+    };
     const foldPanel = async () => {  // a phone's sheet covers half the view
       if ((await shown('layout.panel')) && !(await sheetClosed())) await tap(page, 'layout.panel');
     };
@@ -194,17 +199,14 @@ for (const { viewport, finger } of sessions) {
         await closeList('toolbar.select');
       }
       assert.equal((await debug(page)).selected, 2, 'the two roof faces selected');
-      await panelShows('tab.colour');
-      await press('tab.colour');
+      await openTab('tab.colour');
       await panelShows('colour.picker.hex');
       await type('colour.picker.hex', '#B03A2E');
       for (const cell of roofCells) assert.equal(hex((await face(cell)).color), 'b03a2e', `the roof face of (${cell}) is red`);
       await shot('roof-colour');
 
       // 6. Sphere on the roof's top faces (Face form: the top face's Shape list).
-      await panelToTop();
-      await panelShows('tab.faceform');
-      await press('tab.faceform');
+      await openTab('tab.faceform');
       await panelShows('face.top.shape');
       await press('face.top.shape');
       await press('face.top.shape.sphere');
@@ -301,9 +303,7 @@ for (const { viewport, finger } of sessions) {
       await shot('merged');
 
       // 14. Post-processing: enter, select a vertex of the roof, drag the gizmo's y arrow, come back.
-      await panelToTop();
-      await panelShows('tab.post');
-      await press('tab.post');
+      await openTab('tab.post');
       await panelShows('post.enter');
       await press('post.enter');
       await press('post.confirm');
