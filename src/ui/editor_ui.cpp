@@ -1409,6 +1409,7 @@ Json colorsJson(const std::vector<Rgba>& colors) {
 }  // namespace
 
 Json EditorUi::debugState() const {
+  const bool modelling = editor().phase() == Phase::Modelling;
   auto mat = [](const glm::mat4& m) {
     Json a = Json::array();
     for (int c = 0; c < 4; ++c)
@@ -1447,7 +1448,8 @@ Json EditorUi::debugState() const {
       {"tooltip", tooltipShown_},  // the tooltip drawn in the last frame ("": none)
       {"batch", batch_},
       {"backgroundExport", {{"active", backgroundExport_.active}, {"format", backgroundExport_.format}, {"stage", backgroundExport_.stage}, {"fraction", backgroundExport_.fraction}}},
-      {"surfaceBuild", {{"building", editor().surfaceBuilding()}, {"shell", editor().shellBuilding()}, {"uploading", mainView_.uploading()}, {"progress", editor().surfaceBuildProgress()}}},
+      // Only the modelling phase builds a surface (post-processing leaves an empty grid's shell unbuilt).
+      {"surfaceBuild", {{"building", modelling && editor().surfaceBuilding()}, {"shell", modelling && editor().shellBuilding()}, {"uploading", mainView_.uploading()}, {"progress", editor().surfaceBuildProgress()}}},
       {"frameTimes",
        {{"shown", showFrameTimes_},
         {"frameMs", frameMs_},

@@ -3,7 +3,7 @@
 // and BRL/OBJ text writing and reading (what the browser's autosave does every 2 s).
 // Prints one line per measurement: best of N wall-clock runs (io: the median).
 //   bl_bench [RUNS] [all|core|io|pipeline]
-//   bl_bench models DIR     writes sponge.brl, terrain.brl and their 100k-cube kin there (for tests/bench/browser.mjs)
+//   bl_bench models DIR     writes sponge.brl, terrain.brl, their 100k-cube kin and box128.obj there (for tests/bench/browser.mjs)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -226,6 +226,21 @@ static void osdRefine(const PolyMesh& m, int levels) {
 }
 #endif
 
+// The box surface of an n^3 block as a free mesh in an OBJ file, every face smooth: what
+// `bricklayer-cli convert` and bl_osd_convert both read.
+static bool writeBoxObj(int n, const std::string& path) {
+  PolyMesh m = shellMeshOf(box(n));
+  for (FaceData& d : m.faces) d.smooth = true;
+  io::ExportInput in;
+  in.mesh = &m;
+  auto r = io::writeObj(in, io::ExportOptions());
+  if (!r.ok()) return false;
+  const io::Bytes& bytes = r->front().bytes;
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) return false;
+  return std::fclose(f) == 0;
+}
+
 // Writes the benchmark models as .brl files (the browser benchmark opens them as a user would).
 static int writeModels(const std::string& dir) {
   struct Model {
@@ -243,22 +258,8 @@ static int writeModels(const std::string& dir) {
     if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) return 1;
     std::fclose(f);
   }
-  return 0;
-}
-
-// The box surface of an n^3 block as a free mesh in an OBJ file, every face smooth: what
-// `bricklayer-cli convert` and bl_osd_convert both read.
-static bool writeBoxObj(int n, const std::string& path) {
-  PolyMesh m = shellMeshOf(box(n));
-  for (FaceData& d : m.faces) d.smooth = true;
-  io::ExportInput in;
-  in.mesh = &m;
-  auto r = io::writeObj(in, io::ExportOptions());
-  if (!r.ok()) return false;
-  const io::Bytes& bytes = r->front().bytes;
-  FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) return false;
-  return std::fclose(f) == 0;
+  // A closed quad mesh of 98,304 faces as a user brings it from Blender (post-processing's benchmark).
+  return writeBoxObj(128, dir + "/box128.obj") ? 0 : 1;
 }
 
 static size_t objVertexLines(const std::string& path) {

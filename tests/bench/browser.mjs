@@ -101,6 +101,8 @@ const only = process.argv.slice(3);  // optional: the model files to measure
 console.log(`${'browser benchmark (median of 20 edits; ms)'.padEnd(64)} ${'ms'.padStart(10)}`);
 if (!only.length || only.includes('startup')) await startup();
 const { browser, page, errors } = await openEditor({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, antialias: true });
+page.on('crash', () => console.log('page crashed'));
+page.on('console', (m) => { if (m.type() === 'error') console.log('console error:', m.text()); });
 if (!only.length || only.includes('sponge100k.brl')) {
   const runs = [];
   for (let run = 0; run < 7; ++run) runs.push(await freshOpen('sponge100k.brl', 1));
@@ -201,5 +203,52 @@ for (const { name, levels, box, boundingBox } of models.filter((m) => !only.leng
     await page.evaluate(() => window.bricklayer.undo());
   }
 }
+// Post-processing at the size of real meshes: a closed quad mesh of 98,304 faces opened as an OBJ
+// (as from Blender), subdivided once to 393,216 faces, then single edits as a user makes them:
+// one vertex selected, moved, the select mode switched, a face coloured. Drawn as its box.
+async function postProcessing() {
+  const name = 'box128.obj';
+  await menu(page, 'menu.View', 'view.bbox');
+  await page.route(`**/bench-models/${name}`, (route) => route.fulfill({ path: path.join(dir, name), contentType: 'text/plain' }));
+  await page.evaluate(async (file) => { window.benchBytes = new Uint8Array(await (await fetch(`bench-models/${file}`)).arrayBuffer()); }, name);
+  const opened = await untilDrawn(page, `return api.open(window.benchBytes, '${name}')`);
+  if (!opened.result.ok) throw new Error(`${name}: ${JSON.stringify(opened.result)}`);
+  line(`open ${name} (${(await page.evaluate(() => window.bricklayer.stats())).faces} faces), until drawn`, opened.ms);
+  const subdivided = await untilDrawn(page, "return api.run({op: 'ppSubdivide', level: 1})");
+  if (!subdivided.result.ok) throw new Error(JSON.stringify(subdivided.result));
+  const faces = subdivided.result.faces;
+  line(`  Subdivide once (${faces} faces), until drawn`, subdivided.ms);
+  const idle = [];
+  for (let i = 0; i < 5; ++i) idle.push((await untilDrawn(page, 'return null')).ms);
+  const verts = (await page.evaluate(() => window.bricklayer.stats())).vertices;
+  // Each of 20 edits timed (`setup` first, untimed); RND_V, RND_F: a random vertex, face; ODD: 0, 1, 0, ...
+  // The frame's sync stages are shown for edits of the model (the editor times those only).
+  const measure = async (what, src, setup = '', edit = true) => {
+    const drawn = [], sync = [], stages = { buffers: [], picking: [], selection: [] };
+    let seed = 4242;
+    const rnd = (n) => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed % n; };
+    for (let i = 0; i < 20; ++i) {
+      if (setup) await untilDrawn(page, setup);
+      const r = await untilDrawn(page, src.replace(/RND_V/g, String(rnd(verts))).replace(/RND_F/g, String(rnd(faces))).replace(/ODD/g, String(i % 2)));
+      if (r.result && r.result.ok === false) throw new Error(`${what}: ${JSON.stringify(r.result)}`);
+      const t = (await page.evaluate(() => window.bricklayer._debug())).frameTimes.lastEdit;
+      drawn.push(r.ms - median(idle));
+      sync.push(t.mesh + t.buffers + t.picking + t.selection);
+      for (const k of Object.keys(stages)) stages[k].push(t[k]);
+    }
+    line(`  ${what}, until drawn minus an idle frame`, median(drawn));
+    if (edit) line(`    frame sync (buffers ${median(stages.buffers).toFixed(2)}, picking ${median(stages.picking).toFixed(2)}, tint ${median(stages.selection).toFixed(2)})`, median(sync));
+  };
+  await page.evaluate(() => window.bricklayer.run({ op: 'setSelectMode', mode: 'vertex' }));
+  await measure('select one vertex', "return api.run({op: 'select', vertices: [RND_V]})", '', false);
+  await measure('move the selected vertex', "return api.run({op: 'ppMove', mode: 'relative', y: ODD ? -0.05 : 0.05})");
+  await measure('undo a move', 'return api.undo()', "api.run({op: 'ppMove', mode: 'relative', y: 0.05}); return null");
+  await measure('switch the select mode (face / vertex)', "return api.run({op: 'setSelectMode', mode: ODD ? 'vertex' : 'face'})", '', false);
+  await page.evaluate(() => window.bricklayer.run({ op: 'setSelectMode', mode: 'face' }));
+  await measure('select one face', "return api.run({op: 'select', faces: [RND_F]})", '', false);
+  await measure('colour the selected face', "return api.run({op: 'ppColor', color: [ODD, 0.5, 0.2]})");
+  await menu(page, 'menu.View', 'view.solid');
+}
+if (!only.length || only.includes('box128.obj')) await postProcessing();
 if (errors.length) console.log('page errors:', errors.join('\n'));
 await browser.close();
