@@ -305,6 +305,8 @@
     _setSettle: guarded(function (ms) { Module._bl_set_settle_ms(Number(ms)); }),
     // The app's debug JSON (camera, viewport, status) + {jsApi: {status, ready}}.
     _debug: guarded(function () { return takeJson(Module._bl_debug()); }),
+    // Tests: the GPU's copy of the post-processing mesh against a whole upload ({corners, wrong}).
+    _checkView: guarded(function () { return takeJson(Module._bl_check_view()); }),
     _status: guarded(function () { return takeJson(Module._bl_status()).status; }),
     _markSaved: function () { const r = revision(); if (r !== null) savedRevision = r; autosave(); },
     _deliverFile: function (bytes, name, fromPicker) {

@@ -459,9 +459,12 @@ std::string App::debugJson() const {
   return j.dump();
 }
 
+std::string App::checkViewJson() const { return ui_ ? ui_->checkView().dump() : "{}"; }
+
 namespace app {
-// Declared (weak) in js_api.h: the JS API's bl_debug() returns it.
+// Declared (weak) in js_api.h: the JS API's bl_debug() and bl_check_view() return them.
 std::string appDebugJson() { return theApp() ? theApp()->debugJson() : "{}"; }
+std::string appCheckViewJson() { return theApp() ? theApp()->checkViewJson() : "{}"; }
 }  // namespace app
 
 namespace ui {

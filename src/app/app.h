@@ -54,6 +54,7 @@ class App {
   void setSettleMs(uint32_t ms) { settleMs_ = ms; }
   // Camera matrices, viewport and UI state as JSON (the JS API's bl_debug).
   std::string debugJson() const;
+  std::string checkViewJson() const;
 
  private:
   void handleEvent(const SDL_Event& e);

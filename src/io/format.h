@@ -70,6 +70,9 @@ struct FileFormat {
   const char* extension;   // ".brl"
   Result<LoadedModel> (*read)(const Bytes& bytes);                                   // null: cannot read
   Result<std::vector<OutputFile>> (*write)(const ExportInput& in, const ExportOptions& o);  // null: cannot write
+  // The faces a file holds, counted without reading it (an open is refused before it starts
+  // when they would not fit); null where only reading tells.
+  size_t (*countFaces)(const Bytes& bytes) = nullptr;
 };
 
 // All formats; lookup by id or by a file name's extension (case-insensitive).
@@ -80,6 +83,10 @@ std::string shortName(const FileFormat& f);  // its extension in capitals: "GLB"
 
 // Convenience: read by file name's extension.
 Result<LoadedModel> readModel(const Bytes& bytes, const std::string& fileName);
+// The faces the file holds by its format's countFaces (0 where that is not known before reading).
+size_t countFaces(const Bytes& bytes, const std::string& fileName);
+size_t countObjFaces(const Bytes& bytes);  // its f lines
+size_t countStlFaces(const Bytes& bytes);  // a binary STL's header, an ASCII STL's facets
 
 // The readers and writers themselves (also reachable through formats()).
 Result<LoadedModel> readBrl(const Bytes& bytes);

@@ -9,9 +9,9 @@ namespace bl::io {
 const std::vector<FileFormat>& formats() {
   static const std::vector<FileFormat> all = {
       {"brl", "Bricklayer (.brl)", ".brl", &readBrl, &writeBrl},
-      {"obj", "Wavefront OBJ + MTL (.obj)", ".obj", &readObj, &writeObj},
-      {"stl", "STL, binary (.stl)", ".stl", &readStl, &writeStlBinary},
-      {"stl-ascii", "STL, ASCII (.stl)", ".stl", &readStl, &writeStlAscii},
+      {"obj", "Wavefront OBJ + MTL (.obj)", ".obj", &readObj, &writeObj, &countObjFaces},
+      {"stl", "STL, binary (.stl)", ".stl", &readStl, &writeStlBinary, &countStlFaces},
+      {"stl-ascii", "STL, ASCII (.stl)", ".stl", &readStl, &writeStlAscii, &countStlFaces},
       {"glb", "glTF 2.0, binary (.glb)", ".glb", &readGlb, &writeGlb},
       {"gltf", "glTF 2.0, embedded (.gltf)", ".gltf", &readGltf, &writeGltf},
       {"3mf", "3MF, for 3D printing (.3mf)", ".3mf", nullptr, &writeThreeMf},
@@ -93,6 +93,11 @@ Result<LoadedModel> readModel(const Bytes& bytes, const std::string& fileName) {
   if (!f) return Result<LoadedModel>::fail("unknown file type: " + fileName + " (open .brl, .obj, .glb, .gltf or .stl)");
   if (!f->read) return Result<LoadedModel>::fail(std::string("cannot open ") + f->extension + " files (open .brl, .obj, .glb, .gltf or .stl)");
   return f->read(bytes);
+}
+
+size_t countFaces(const Bytes& bytes, const std::string& fileName) {
+  const FileFormat* f = formatForFileName(fileName);
+  return f && f->countFaces ? f->countFaces(bytes) : 0;
 }
 
 }  // namespace bl::io

@@ -219,6 +219,24 @@ Result<LoadedModel> readObjWithMtl(const Bytes& objBytes, const Bytes& mtlBytes)
 
 Result<LoadedModel> readObj(const Bytes& bytes) { return readObjWithMtl(bytes, {}); }
 
+size_t countObjFaces(const Bytes& bytes) {
+  // Lines that start (after blanks) with "f" and a blank: one polygon each.
+  size_t faces = 0;
+  bool lineStart = true;
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    const uint8_t ch = bytes[i];
+    if (ch == '\n') {
+      lineStart = true;
+    } else if (lineStart && (ch == ' ' || ch == '\t')) {
+      continue;
+    } else {
+      if (lineStart && ch == 'f' && i + 1 < bytes.size() && (bytes[i + 1] == ' ' || bytes[i + 1] == '\t')) ++faces;
+      lineStart = false;
+    }
+  }
+  return faces;
+}
+
 Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOptions& o) {
   using R = Result<std::vector<OutputFile>>;
   Status s = detail::checkExportMesh(in, o);

@@ -153,6 +153,25 @@ bool startsWithSolid(const Bytes& b) {
 
 }  // namespace
 
+size_t countStlFaces(const Bytes& b) {
+  uint32_t n = 0;
+  if (b.size() >= 84) std::memcpy(&n, b.data() + 80, 4);
+  if (b.size() >= 84 && 84 + uint64_t(n) * 50 == b.size()) return n;
+  // ASCII: one "endfacet" per triangle.
+  static const char kEnd[] = "endfacet";
+  size_t faces = 0;
+  const uint8_t* p = b.data();
+  const uint8_t* end = b.data() + b.size();
+  while (p + 8 <= end) {
+    const void* hit = std::memchr(p, 'e', size_t(end - p));
+    if (!hit) break;
+    p = static_cast<const uint8_t*>(hit);
+    if (p + 8 <= end && std::memcmp(p, kEnd, 8) == 0) ++faces;
+    ++p;
+  }
+  return faces;
+}
+
 Result<LoadedModel> readStl(const Bytes& b) {
   if (b.size() > kMaxFileBytes) return R::fail("stl: file is too large (more than 512 MiB)");
   const bool canBeBinary = b.size() >= 84;

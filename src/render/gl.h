@@ -2,6 +2,8 @@
 #pragma once
 #ifdef __EMSCRIPTEN__
 #include <GLES3/gl3.h>
+// WebGL2's getBufferSubData (tests read buffers back): in Emscripten's GL library, not in GLES 3.0's header.
+extern "C" void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void* data);
 #else
 #ifndef GL_GLEXT_PROTOTYPES
 #define GL_GLEXT_PROTOTYPES 1

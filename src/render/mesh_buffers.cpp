@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
-#include <unordered_set>
 
 #include <glm/geometric.hpp>
 
@@ -25,6 +25,15 @@ void setColor(uint8_t* rgba, const Rgba& c) {
   rgba[1] = channelByte(c.g);
   rgba[2] = channelByte(c.b);
   rgba[3] = channelByte(c.a);
+}
+
+// A PolyMesh corner as the GPU holds it (face f's colour; the shading normal given).
+MeshVertex meshVertexAt(const PolyMesh& mesh, uint32_t corner, uint32_t face, const glm::vec3& normal) {
+  MeshVertex v;
+  v.pos = glm::vec3(mesh.positions[mesh.corners[corner]]);
+  v.normal = packNormal(normal);
+  setColor(v.color, mesh.faces[face].color);
+  return v;
 }
 
 // Calls fn(first, count) for runs of ascending `slots`, merging runs closer than `gap` (one
@@ -243,11 +252,32 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
   ensureObjects();
   surfaceMode_ = false;
   const size_t nf = mesh.faceCount(), nc = mesh.corners.size();
-  const std::vector<glm::vec3> normals = cornerNormals(mesh, LiveSurface::kCreaseDegrees);
-  std::vector<MeshVertex> vertices(nc);
-  std::vector<uint32_t> triangles, cubeEdges, subdivEdges;
-  triangles.reserve(nc * 3);
+  meshCorners_ = vertexCorners(mesh);
+  faceTranslucent_.assign(nf, 0);
   vertexFace_.resize(nc);
+  for (uint32_t f = 0; f < nf; ++f)
+    for (uint32_t c = mesh.faceStart[f]; c < mesh.faceStart[f + 1]; ++c) vertexFace_[c] = f;
+  // The vertices and their normals go to the GPU a piece at a time through small staging arrays
+  // (whole copies of a 400k-face mesh's corners were 50 MB of fresh memory, which on the web costs
+  // more than the writing).
+  const std::vector<FaceNormal> faceNormal = faceNormals(mesh);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(nc * sizeof(MeshVertex)), nullptr, GL_STATIC_DRAW);
+  constexpr size_t kPiece = 65536;
+  stagingMesh_.resize(std::min(nc, kPiece));
+  stagingNormals_.resize(std::min(nc, kPiece));
+  for (size_t at = 0; at < nc; at += kPiece) {
+    const size_t n = std::min(kPiece, nc - at);
+    cornerNormalsRange(mesh, meshCorners_, vertexFace_, faceNormal, uint32_t(at), uint32_t(n), stagingNormals_.data(),
+                       LiveSurface::kCreaseDegrees);
+    for (size_t i = 0; i < n; ++i) {
+      const uint32_t c = uint32_t(at + i);
+      stagingMesh_[i] = meshVertexAt(mesh, c, vertexFace_[c], stagingNormals_[i]);
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(at * sizeof(MeshVertex)), GLsizeiptr(n * sizeof(MeshVertex)), stagingMesh_.data());
+  }
+  std::vector<uint32_t> triangles, cubeEdges, subdivEdges;
+  triangles.reserve(3 * (nc - 2 * nf));
   transparentTris_.clear();
   transparentCentroids_.clear();
   cubeEdgeLength_ = subdivEdgeLength_ = 0;
@@ -259,32 +289,34 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
     bboxMax_ = glm::max(bboxMax_, glm::vec3(p));
   }
   if (mesh.positions.empty()) bboxMin_ = bboxMax_ = glm::vec3(0.0f);
-  std::unordered_set<uint64_t> seen;
-  seen.reserve(nc);
-  for (size_t f = 0; f < nf; ++f) {
+  const VertexCorners& vc = meshCorners_;
+  auto nextCorner = [&](uint32_t c) { return c + 1 < mesh.faceStart[vertexFace_[c] + 1] ? c + 1 : mesh.faceStart[vertexFace_[c]]; };
+  // Whether some face has the edge b -> a (the other side of a -> b).
+  auto otherSide = [&](uint32_t a, uint32_t b) {
+    for (uint32_t i = vc.start[b]; i < vc.start[b + 1]; ++i)
+      if (mesh.corners[nextCorner(vc.around[i])] == a) return true;
+    return false;
+  };
+  auto at = [&](uint32_t c) { return glm::vec3(mesh.positions[mesh.corners[c]]); };
+  for (uint32_t f = 0; f < nf; ++f) {
     const uint32_t start = mesh.faceStart[f], n = mesh.faceSize(f);
-    MeshVertex v;
-    setColor(v.color, mesh.faces[f].color);
-    for (uint32_t c = start; c < start + n; ++c) {
-      v.pos = glm::vec3(mesh.positions[mesh.corners[c]]);
-      v.normal = packNormal(normals[c]);
-      vertices[c] = v;
-      vertexFace_[c] = uint32_t(f);
-    }
-    std::vector<uint32_t>& tris = v.color[3] < 255 ? transparentTris_ : triangles;
+    const bool translucent = channelByte(mesh.faces[f].color.a) < 255;
+    faceTranslucent_[f] = translucent;
+    std::vector<uint32_t>& tris = translucent ? transparentTris_ : triangles;
     for (uint32_t i = 1; i + 1 < n; ++i) {
       tris.insert(tris.end(), {start, start + i, start + i + 1});
-      if (v.color[3] < 255)
-        transparentCentroids_.push_back((vertices[start].pos + vertices[start + i].pos + vertices[start + i + 1].pos) / 3.0f);
+      if (translucent) transparentCentroids_.push_back((at(start) + at(start + i) + at(start + i + 1)) / 3.0f);
     }
-    // Edges once each (a closed mesh lists every edge twice, once per side).
+    // Edges once each: a closed mesh has every edge twice, a -> b and b -> a; the side with
+    // a < b draws it, the other one only where that side is missing (an open or inconsistently
+    // oriented import).
     for (uint32_t i = 0; i < n; ++i) {
-      const uint32_t a = mesh.corners[start + i], b = mesh.corners[start + (i + 1) % n];
-      if (!seen.insert(a < b ? (uint64_t(a) << 32) | b : (uint64_t(b) << 32) | a).second) continue;
-      const bool onBase = start + i >= mesh.cornerOnBaseEdge.size() || mesh.cornerOnBaseEdge[start + i];
-      const float length = glm::length(vertices[start + i].pos - vertices[start + (i + 1) % n].pos);
-      (onBase ? cubeEdges : subdivEdges).insert((onBase ? cubeEdges : subdivEdges).end(), {start + i, start + (i + 1) % n});
-      (onBase ? cubeEdgeLength_ : subdivEdgeLength_) += length;
+      const uint32_t c = start + i, d = start + (i + 1) % n;
+      const uint32_t a = mesh.corners[c], b = mesh.corners[d];
+      if (a > b && otherSide(a, b)) continue;
+      const bool onBase = c >= mesh.cornerOnBaseEdge.size() || mesh.cornerOnBaseEdge[c];
+      (onBase ? cubeEdges : subdivEdges).insert((onBase ? cubeEdges : subdivEdges).end(), {c, d});
+      (onBase ? cubeEdgeLength_ : subdivEdgeLength_) += glm::length(at(c) - at(d));
       ++(onBase ? cubeEdgeCount_ : subdivEdgeCount_);
     }
   }
@@ -295,20 +327,125 @@ void MeshBuffers::upload(const PolyMesh& mesh) {
   indexType_ = GL_UNSIGNED_INT;
   addRange(0, uint32_t(triangles.size()), uint32_t(cubeEdges.size()), uint32_t(subdivEdges.size()));
   bindTransparentVao();
-  bufferData(GL_ARRAY_BUFFER, vbo_, vertices, GL_STATIC_DRAW);
   bufferData(GL_ELEMENT_ARRAY_BUFFER, triangleIbo_, triangles, GL_STATIC_DRAW);
   bufferData(GL_ELEMENT_ARRAY_BUFFER, cubeEdgeIbo_, cubeEdges, GL_STATIC_DRAW);
   bufferData(GL_ELEMENT_ARRAY_BUFFER, subdivEdgeIbo_, subdivEdges, GL_STATIC_DRAW);
   sortedFor_ = glm::vec3(NAN);
   order_.clear();
+  faceTint_.clear();  // setTint() clears the tint buffer
   setTint({});
 }
 
-void MeshBuffers::setTint(const std::vector<uint8_t>& faceTint) {
-  std::vector<uint8_t> perVertex(vertexFace_.size(), 0);
-  for (size_t v = 0; v < vertexFace_.size(); ++v)
-    if (vertexFace_[v] < faceTint.size() && faceTint[vertexFace_[v]] == kTintSelected) perVertex[v] = 255;
-  bufferData(GL_ARRAY_BUFFER, tintVbo_, perVertex, GL_DYNAMIC_DRAW);
+bool MeshBuffers::updateMesh(const PolyMesh& mesh, const std::vector<uint32_t>& moved, const std::vector<uint32_t>& changed,
+                             std::vector<uint32_t>& movedFaces, size_t& bytesWritten) {
+  bytesWritten = 0;
+  movedFaces.clear();
+  if (surfaceMode_ || vertexFace_.size() != mesh.corners.size() || faceTranslucent_.size() != mesh.faceCount() ||
+      meshCorners_.start.size() != mesh.vertexCount() + 1)
+    return false;
+  uint8_t rgba[4];
+  for (uint32_t f : changed) {
+    setColor(rgba, mesh.faces[f].color);
+    if ((rgba[3] < 255) != (faceTranslucent_[f] != 0)) return false;  // the triangle lists change
+  }
+  const VertexCorners& vc = meshCorners_;
+  for (uint32_t v : moved)
+    for (uint32_t i = vc.start[v]; i < vc.start[v + 1]; ++i) movedFaces.push_back(vertexFace_[vc.around[i]]);
+  std::sort(movedFaces.begin(), movedFaces.end());
+  movedFaces.erase(std::unique(movedFaces.begin(), movedFaces.end()), movedFaces.end());
+  // Normals change at every corner of a vertex of a face that moved or changed (its smooth flag).
+  std::vector<uint32_t> corners;
+  bool translucentTouched = false;
+  auto addFace = [&](uint32_t f) {
+    translucentTouched |= faceTranslucent_[f] != 0;
+    for (uint32_t k = mesh.faceStart[f]; k < mesh.faceStart[f + 1]; ++k) {
+      const uint32_t v = mesh.corners[k];
+      corners.insert(corners.end(), vc.around.begin() + vc.start[v], vc.around.begin() + vc.start[v + 1]);
+    }
+  };
+  for (uint32_t f : movedFaces) addFace(f);
+  for (uint32_t f : changed) addFace(f);
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  // Past a quarter of the mesh the whole upload (one pass, shared face normals) costs less.
+  if (corners.size() * 4 > mesh.corners.size()) {
+    movedFaces.clear();
+    return false;
+  }
+  const std::vector<glm::vec3> normals = cornerNormalsAt(mesh, vc, vertexFace_, corners, LiveSurface::kCreaseDegrees);
+  stagingMesh_.resize(corners.size());
+  for (size_t i = 0; i < corners.size(); ++i) stagingMesh_[i] = meshVertexAt(mesh, corners[i], vertexFace_[corners[i]], normals[i]);
+  // One call per run of consecutive corners (a face's corners are consecutive). The summed edge
+  // lengths that fade dense edges are left as uploaded: a few moved vertices barely change them.
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  size_t i = 0;
+  while (i < corners.size()) {
+    size_t j = i;
+    while (j + 1 < corners.size() && corners[j + 1] == corners[j] + 1) ++j;
+    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(size_t(corners[i]) * sizeof(Vertex)), GLsizeiptr((j - i + 1) * sizeof(Vertex)),
+                    stagingMesh_.data() + i);
+    bytesWritten += (j - i + 1) * sizeof(Vertex);
+    i = j + 1;
+  }
+  if (translucentTouched) {  // their centroids moved: sorted anew before the next draw
+    for (size_t t = 0; t < transparentCentroids_.size(); ++t) {
+      glm::vec3 sum(0.0f);
+      for (int k = 0; k < 3; ++k) sum += glm::vec3(mesh.positions[mesh.corners[transparentTris_[3 * t + k]]]);
+      transparentCentroids_[t] = sum / 3.0f;
+    }
+    sortedFor_ = glm::vec3(NAN);
+  }
+  return true;
+}
+
+size_t MeshBuffers::mismatchedMeshVertices(const PolyMesh& mesh, const std::vector<uint8_t>& faceTint) const {
+  const size_t nc = mesh.corners.size();
+  if (surfaceMode_ || vertexFace_.size() != nc) return nc + 1;
+  std::vector<MeshVertex> gpu(nc);
+  std::vector<uint8_t> gpuTint(nc);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glGetBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(nc * sizeof(MeshVertex)), gpu.data());
+  glBindBuffer(GL_ARRAY_BUFFER, tintVbo_);
+  glGetBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(nc), gpuTint.data());
+  const std::vector<glm::vec3> normals = cornerNormals(mesh, LiveSurface::kCreaseDegrees);
+  size_t wrong = 0;
+  for (size_t f = 0; f < mesh.faceCount(); ++f)
+    for (uint32_t c = mesh.faceStart[f]; c < mesh.faceStart[f + 1]; ++c) {
+      const MeshVertex want = meshVertexAt(mesh, c, uint32_t(f), normals[c]);
+      const uint8_t tint = f < faceTint.size() && faceTint[f] == kTintSelected ? 255 : 0;
+      wrong += std::memcmp(&want, &gpu[c], sizeof want) != 0 || gpuTint[c] != tint;
+    }
+  return wrong;
+}
+
+size_t MeshBuffers::setTint(const std::vector<uint8_t>& faceTint) {
+  const size_t nf = faceTranslucent_.size();
+  if (faceTint_.size() != nf || cornerTint_.size() != vertexFace_.size()) {  // after upload(): all clear
+    faceTint_.assign(nf, kTintNone);
+    cornerTint_.assign(vertexFace_.size(), 0);
+    bufferData(GL_ARRAY_BUFFER, tintVbo_, cornerTint_, GL_DYNAMIC_DRAW);
+  }
+  // The faces whose tint changed, as runs of their corners (faces are stored in order).
+  size_t bytes = 0, runStart = 0, runEnd = 0;
+  auto flush = [&]() {
+    if (runEnd > runStart) bufferSubData(GL_ARRAY_BUFFER, tintVbo_, runStart, cornerTint_.data() + runStart, runEnd - runStart);
+    bytes += runEnd - runStart;
+    runStart = runEnd = 0;
+  };
+  for (size_t f = 0; f < nf; ++f) {
+    const uint8_t t = f < faceTint.size() ? faceTint[f] : kTintNone;
+    if (t == faceTint_[f]) continue;
+    faceTint_[f] = t;
+    // The corners of face f are the GPU vertices [first, last): vertexFace_ is ascending.
+    const size_t first = size_t(std::lower_bound(vertexFace_.begin(), vertexFace_.end(), uint32_t(f)) - vertexFace_.begin());
+    size_t last = first;
+    while (last < vertexFace_.size() && vertexFace_[last] == f) cornerTint_[last++] = t == kTintSelected ? 255 : 0;
+    if (runEnd > runStart && first > runEnd + 64) flush();
+    if (runEnd == runStart) runStart = first;
+    runEnd = last;
+  }
+  flush();
+  return bytes;
 }
 
 // ---------------------------------------------------------------- live surface

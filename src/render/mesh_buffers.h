@@ -6,8 +6,10 @@
 //    slots it changed (glBufferSubData). Colour and selection tint are the same on all of a
 //    slot's corners: they are a texel per slot in two small textures, which the lit shader
 //    reads by gl_VertexID (the tint changes alone).
-//  - The post-processing mesh (any polygons) is uploaded whole, with a colour per vertex and the
-//    tint per vertex in a buffer of its own.
+//  - The post-processing mesh (any polygons) has a GPU vertex per face corner, with a colour and,
+//    in a buffer of its own, the tint. A new mesh is uploaded whole; an edit that keeps the
+//    topology (a move, a scale, a colour) rewrites the corners whose position, normal or colour
+//    it can change, and a selection change the tint of the faces whose tint changed, by ranges.
 // Opaque faces are drawn from the triangle list (the opaque pass drops translucent fragments);
 // translucent triangles are drawn after, sorted back to front.
 // The surface is drawn in chunks of whole slots whose vertex arrays start at the chunk's first
@@ -20,6 +22,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/mesh/normals.h"
 #include "core/mesh/poly_mesh.h"
 #include "core/subdiv/live_surface.h"
 #include "render/slot_grid.h"
@@ -49,8 +52,20 @@ class MeshBuffers {
 
   // A whole PolyMesh (clears the tint). Shading normals from cornerNormals() (core/mesh/normals.h).
   void upload(const PolyMesh& mesh);
-  // One FaceTint per face of the uploaded PolyMesh (empty: none).
-  void setTint(const std::vector<uint8_t>& faceTint);
+  // The uploaded PolyMesh after an edit that kept its topology: `moved` vertices and faces whose
+  // data `changed` (ascending, each once; Editor::postEditsSince). Rewrites the corners at moved
+  // vertices (positions), at every vertex of a face around one or of a changed face (normals) and
+  // of changed faces (colours). Returns false, writing nothing, where uploading it whole costs
+  // less (most of the mesh touched) or is needed (a face turned translucent or opaque).
+  // movedFaces receives the faces around moved vertices (what the picking tree refits).
+  bool updateMesh(const PolyMesh& mesh, const std::vector<uint32_t>& moved, const std::vector<uint32_t>& changed,
+                  std::vector<uint32_t>& movedFaces, size_t& bytesWritten);
+  // One FaceTint per face of the uploaded PolyMesh (empty: none); rewrites the faces whose tint
+  // changed. Returns the bytes written.
+  size_t setTint(const std::vector<uint8_t>& faceTint);
+  // Tests: how many GPU vertices (read back) differ from what a whole upload of `mesh` with this
+  // tint would hold (more than the mesh has corners when it holds no such mesh).
+  size_t mismatchedMeshVertices(const PolyMesh& mesh, const std::vector<uint8_t>& faceTint) const;
 
   // The live surface: everything, or only the slots in `changes`. Returns the bytes written.
   size_t uploadSurface(const LiveSurface& surface, const LiveSurface::Changes& changes);
@@ -135,7 +150,12 @@ class MeshBuffers {
   glm::vec3 sortedFor_{NAN};
   glm::vec3 bboxMin_{0.0f}, bboxMax_{0.0f};
 
-  std::vector<uint32_t> vertexFace_;  // PolyMesh: the face of each vertex, for setTint
+  // PolyMesh: the face of each GPU vertex (= face corner), each vertex's corners, and per face
+  // whether it is translucent and its tint as uploaded; per corner the tint as uploaded.
+  std::vector<uint32_t> vertexFace_;
+  VertexCorners meshCorners_;
+  std::vector<uint8_t> faceTranslucent_, faceTint_, cornerTint_;
+  std::vector<Vertex> stagingMesh_;  // corners on their way to the GPU
   // Live surface: its layout and what each slot holds.
   bool surfaceMode_ = false;
   size_t surfaceSlots_ = 0;  // the layout's slots

@@ -81,6 +81,26 @@ std::optional<RayHit> raycastBvh(const std::vector<Node>& nodes, const glm::vec3
   return ray.best;
 }
 
+// Fits node `index`'s box: a leaf's around its items order[first, first + count) (boxOf(item,
+// lo, hi)), an inner node's around its children's.
+template <class Node, class BoxOf>
+void fitNodeBox(std::vector<Node>& nodes, const std::vector<uint32_t>& order, uint32_t index, const BoxOf& boxOf) {
+  Node& n = nodes[index];
+  n.lo = glm::vec3(INFINITY);
+  n.hi = glm::vec3(-INFINITY);
+  if (n.count > 0) {
+    for (uint32_t i = n.first; i < n.first + n.count; ++i) {
+      glm::vec3 lo, hi;
+      boxOf(order[i], lo, hi);
+      n.lo = glm::min(n.lo, lo);
+      n.hi = glm::max(n.hi, hi);
+    }
+  } else {
+    n.lo = glm::min(nodes[n.left].lo, nodes[n.right].lo);
+    n.hi = glm::max(nodes[n.left].hi, nodes[n.right].hi);
+  }
+}
+
 // Whether `point` is seen from `eye`: nothing is hit before it, except within `slack`.
 template <class Bvh>
 bool visibleIn(const Bvh& bvh, const glm::vec3& eye, const glm::vec3& point, float slack) {
@@ -92,74 +112,131 @@ bool visibleIn(const Bvh& bvh, const glm::vec3& eye, const glm::vec3& point, flo
 
 }  // namespace
 
-void TriangleBvh::build(const PolyMesh& mesh) {
-  clear();
-  tris_.reserve(mesh.corners.size());
-  for (size_t f = 0; f < mesh.faceCount(); ++f) {
-    const uint32_t n = mesh.faceSize(f);
-    const uint32_t* c = mesh.faceCorners(f);
-    for (uint32_t i = 1; i + 1 < n; ++i)
-      tris_.push_back({glm::vec3(mesh.positions[c[0]]), glm::vec3(mesh.positions[c[i]]),
-                       glm::vec3(mesh.positions[c[i + 1]]), uint32_t(f)});
-  }
-  if (tris_.empty()) return;
-  std::vector<glm::vec3> centroids(tris_.size()), boxes(2 * tris_.size());
-  for (size_t i = 0; i < tris_.size(); ++i) {
-    const Triangle& t = tris_[i];
-    centroids[i] = (t.a + t.b + t.c) / 3.0f;
-    boxes[2 * i] = glm::min(t.a, glm::min(t.b, t.c));
-    boxes[2 * i + 1] = glm::max(t.a, glm::max(t.b, t.c));
-  }
-  // Build over an index array partitioned in place, then put the triangles in leaf order once.
-  std::vector<uint32_t> ids(tris_.size());
-  std::iota(ids.begin(), ids.end(), 0u);
-  nodes_.reserve(2 * tris_.size() / kLeafSize + 1);
-  buildNode(0, uint32_t(tris_.size()), ids, centroids, boxes);
-  std::vector<Triangle> ordered(tris_.size());
-  for (size_t i = 0; i < ids.size(); ++i) ordered[i] = tris_[ids[i]];
-  tris_.swap(ordered);
+void MeshBvh::build(const PolyMesh& mesh) {
+  beginBuild(mesh);
+  continueBuild(std::numeric_limits<double>::infinity());
 }
 
-uint32_t TriangleBvh::buildNode(uint32_t begin, uint32_t end, std::vector<uint32_t>& ids,
-                                const std::vector<glm::vec3>& centroids, const std::vector<glm::vec3>& boxes) {
-  const uint32_t index = uint32_t(nodes_.size());
-  nodes_.push_back({});
-  glm::vec3 lo(INFINITY), hi(-INFINITY), clo(INFINITY), chi(-INFINITY);
-  for (uint32_t i = begin; i < end; ++i) {
-    const uint32_t id = ids[i];
-    lo = glm::min(lo, boxes[2 * id]);
-    hi = glm::max(hi, boxes[2 * id + 1]);
-    clo = glm::min(clo, centroids[id]);
-    chi = glm::max(chi, centroids[id]);
+void MeshBvh::beginBuild(const PolyMesh& mesh) {
+  clear();
+  const size_t nf = mesh.faceCount();
+  if (nf == 0) return;
+  pos_.resize(mesh.vertexCount());
+  for (size_t v = 0; v < pos_.size(); ++v) pos_[v] = glm::vec3(mesh.positions[v]);
+  faceStart_ = mesh.faceStart;
+  corners_ = mesh.corners;
+  centroids_.resize(nf);
+  boxes_.resize(2 * nf);
+  for (uint32_t f = 0; f < nf; ++f) {
+    faceBox(f, boxes_[2 * f], boxes_[2 * f + 1]);
+    centroids_[f] = 0.5f * (boxes_[2 * f] + boxes_[2 * f + 1]);
   }
-  nodes_[index].lo = lo;
-  nodes_[index].hi = hi;
+  // Built over the face order, partitioned in place, a node at a time from a stack (depth first,
+  // so that a node's index is above its parent's, as refit() needs).
+  order_.resize(nf);
+  std::iota(order_.begin(), order_.end(), 0u);
+  nodes_.reserve(2 * nf / kLeafSize + 1);
+  nodes_.push_back({});
+  jobs_.push_back({0, 0, uint32_t(nf)});
+}
+
+bool MeshBvh::continueBuild(double budgetMs) {
+  const Stopwatch clock;
+  while (!jobs_.empty()) {
+    const Job job = jobs_.back();
+    jobs_.pop_back();
+    buildNode(job);
+    if (!jobs_.empty() && clock.elapsedMs() >= budgetMs) return false;
+  }
+  if (centroids_.empty()) return true;  // finished before
+  std::vector<glm::vec3>().swap(centroids_);
+  std::vector<glm::vec3>().swap(boxes_);
+  leafOf_.resize(order_.size());
+  parent_.assign(nodes_.size(), 0);
+  for (uint32_t n = 0; n < nodes_.size(); ++n) {
+    const Node& node = nodes_[n];
+    if (node.count > 0)
+      for (uint32_t i = node.first; i < node.first + node.count; ++i) leafOf_[order_[i]] = n;
+    else
+      parent_[node.left] = parent_[node.right] = n;
+  }
+  return true;
+}
+
+void MeshBvh::faceBox(uint32_t f, glm::vec3& lo, glm::vec3& hi) const {
+  lo = glm::vec3(INFINITY);
+  hi = glm::vec3(-INFINITY);
+  for (uint32_t c = faceStart_[f]; c < faceStart_[f + 1]; ++c) {
+    lo = glm::min(lo, pos_[corners_[c]]);
+    hi = glm::max(hi, pos_[corners_[c]]);
+  }
+}
+
+void MeshBvh::refit(const PolyMesh& mesh, const std::vector<uint32_t>& faces) {
+  std::vector<uint32_t> dirty;
+  dirty.reserve(faces.size());
+  for (uint32_t f : faces) {
+    for (uint32_t c = faceStart_[f]; c < faceStart_[f + 1]; ++c) pos_[corners_[c]] = glm::vec3(mesh.positions[corners_[c]]);
+    dirty.push_back(leafOf_[f]);
+  }
+  // Leaves first, then each ancestor once, deepest first: a node's index is above its parent's
+  // (the build numbers them depth first), so descending order refits children before parents.
+  for (size_t i = 0, n = dirty.size(); i < n; ++i)
+    for (uint32_t node = dirty[i]; node != 0;) {
+      node = parent_[node];
+      dirty.push_back(node);
+    }
+  std::sort(dirty.begin(), dirty.end(), std::greater<uint32_t>());
+  dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
+  for (uint32_t n : dirty)
+    fitNodeBox(nodes_, order_, n, [&](uint32_t f, glm::vec3& lo, glm::vec3& hi) { faceBox(f, lo, hi); });
+}
+
+void MeshBvh::buildNode(const Job& job) {
+  glm::vec3 lo(INFINITY), hi(-INFINITY), clo(INFINITY), chi(-INFINITY);
+  for (uint32_t i = job.begin; i < job.end; ++i) {
+    const uint32_t id = order_[i];
+    lo = glm::min(lo, boxes_[2 * id]);
+    hi = glm::max(hi, boxes_[2 * id + 1]);
+    clo = glm::min(clo, centroids_[id]);
+    chi = glm::max(chi, centroids_[id]);
+  }
+  Node& node = nodes_[job.node];
+  node.lo = lo;
+  node.hi = hi;
   const glm::vec3 ext = chi - clo;
   const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
-  if (end - begin <= kLeafSize || ext[axis] <= 0.0f) {
-    nodes_[index].first = begin;
-    nodes_[index].count = end - begin;
-    return index;
+  if (job.end - job.begin <= kLeafSize || ext[axis] <= 0.0f) {
+    node.first = job.begin;
+    node.count = job.end - job.begin;
+    placed_ += node.count;
+    return;
   }
   // Median split on the longest axis of the centroids: balanced depth whatever the distribution.
-  const uint32_t mid = begin + (end - begin) / 2;
-  std::nth_element(ids.begin() + begin, ids.begin() + mid, ids.begin() + end,
-                   [&](uint32_t x, uint32_t y) { return centroids[x][axis] < centroids[y][axis]; });
-  const uint32_t left = buildNode(begin, mid, ids, centroids, boxes);
-  const uint32_t right = buildNode(mid, end, ids, centroids, boxes);
-  nodes_[index].left = left;  // after the recursion: nodes_ may have reallocated
-  nodes_[index].right = right;
-  nodes_[index].count = 0;
-  return index;
+  const uint32_t mid = job.begin + (job.end - job.begin) / 2;
+  std::nth_element(order_.begin() + job.begin, order_.begin() + mid, order_.begin() + job.end,
+                   [&](uint32_t x, uint32_t y) { return centroids_[x][axis] < centroids_[y][axis]; });
+  node.count = 0;
+  node.left = uint32_t(nodes_.size());
+  node.right = node.left + 1;
+  jobs_.push_back({node.left + 1, mid, job.end});  // the left half first (on top)
+  jobs_.push_back({node.left, job.begin, mid});
+  nodes_.push_back({});  // (`node` is not used after this: nodes_ may reallocate)
+  nodes_.push_back({});
 }
 
-std::optional<RayHit> TriangleBvh::raycast(const glm::vec3& origin, const glm::vec3& dir, float tMax) const {
+std::optional<RayHit> MeshBvh::raycast(const glm::vec3& origin, const glm::vec3& dir, float tMax) const {
+  if (building()) return std::nullopt;
   return raycastBvh(nodes_, origin, dir, tMax, [&](const Node& node, Ray& ray) {
-    for (uint32_t i = node.first; i < node.first + node.count; ++i) ray.triangle(tris_[i].face, tris_[i].a, tris_[i].b, tris_[i].c);
+    for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+      const uint32_t f = order_[i], start = faceStart_[f], n = faceStart_[f + 1] - start;
+      const glm::vec3& a = pos_[corners_[start]];
+      for (uint32_t k = 1; k + 1 < n; ++k) ray.triangle(f, a, pos_[corners_[start + k]], pos_[corners_[start + k + 1]]);
+    }
   });
 }
 
-bool TriangleBvh::visible(const glm::vec3& eye, const glm::vec3& point, float slack) const {
+bool MeshBvh::visible(const glm::vec3& eye, const glm::vec3& point, float slack) const {
   return visibleIn(*this, eye, point, slack);
 }
 
@@ -176,20 +253,7 @@ void SurfaceBvh::slotBox(uint32_t slot, glm::vec3& lo, glm::vec3& hi) const {
 }
 
 void SurfaceBvh::fitNode(uint32_t index) {
-  Node& n = nodes_[index];
-  n.lo = glm::vec3(INFINITY);
-  n.hi = glm::vec3(-INFINITY);
-  if (n.count > 0) {
-    for (uint32_t i = n.first; i < n.first + n.count; ++i) {
-      glm::vec3 lo, hi;
-      slotBox(order_[i], lo, hi);
-      n.lo = glm::min(n.lo, lo);
-      n.hi = glm::max(n.hi, hi);
-    }
-  } else {
-    n.lo = glm::min(nodes_[n.left].lo, nodes_[n.right].lo);
-    n.hi = glm::max(nodes_[n.left].hi, nodes_[n.right].hi);
-  }
+  fitNodeBox(nodes_, order_, index, [&](uint32_t slot, glm::vec3& lo, glm::vec3& hi) { slotBox(slot, lo, hi); });
 }
 
 void SurfaceBvh::build(const LiveSurface& surface) {

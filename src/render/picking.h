@@ -1,5 +1,6 @@
-// Ray casting against the mesh as it is drawn (CPU, no GL): a bounding volume hierarchy over
-// the fan triangles of a PolyMesh, so picking stays interactive for 100k+ triangles.
+// Ray casting against the mesh as it is drawn (CPU, no GL): a bounding volume hierarchy over the
+// faces of a PolyMesh (a leaf tests its faces' fan triangles, as drawn), so picking stays
+// interactive for 100k+ faces.
 #pragma once
 #include <cstdint>
 #include <limits>
@@ -19,12 +20,25 @@ struct RayHit {
   glm::vec3 point{0.0f};
 };
 
-class TriangleBvh {
+class MeshBvh {
  public:
   void build(const PolyMesh& mesh);
-  void clear() { *this = TriangleBvh(); }
-  bool empty() const { return tris_.empty(); }
-  size_t triangleCount() const { return tris_.size(); }
+  // The same build over several calls (a big mesh's share per frame: at 400k faces the whole
+  // build held the frame after a Subdivide for 0.15 s in the browser): beginBuild() takes the
+  // mesh's positions and faces, each continueBuild() splits nodes for about budgetMs and returns
+  // true once the tree is whole. Meanwhile raycasts hit nothing. Gives the same tree as build().
+  void beginBuild(const PolyMesh& mesh);
+  bool continueBuild(double budgetMs);
+  bool building() const { return !jobs_.empty(); }
+  double buildProgress() const { return order_.empty() ? 1.0 : double(placed_) / double(order_.size()); }
+  // After vertices moved (the topology as built): `faces` (the faces around them) take their
+  // new positions and the boxes above them grow or shrink to fit. The tree keeps its shape.
+  void refit(const PolyMesh& mesh, const std::vector<uint32_t>& faces);
+  void clear() { *this = MeshBvh(); }
+  bool empty() const { return order_.empty(); }
+  size_t triangleCount() const { return corners_.size() - 2 * order_.size(); }
+  glm::vec3 lo() const { return nodes_.empty() ? glm::vec3(0.0f) : nodes_[0].lo; }
+  glm::vec3 hi() const { return nodes_.empty() ? glm::vec3(0.0f) : nodes_[0].hi; }
 
   // Nearest hit along origin + t*dir, t in (0, tMax). Both sides of a triangle count.
   std::optional<RayHit> raycast(const glm::vec3& origin, const glm::vec3& dir,
@@ -33,21 +47,29 @@ class TriangleBvh {
   bool visible(const glm::vec3& eye, const glm::vec3& point, float slack = 1e-3f) const;
 
  private:
-  struct Triangle {
-    glm::vec3 a, b, c;
-    uint32_t face;
-  };
   struct Node {
     glm::vec3 lo, hi;
-    uint32_t first = 0, count = 0;  // leaf: triangles [first, first + count)
+    uint32_t first = 0, count = 0;  // leaf: faces order_[first, first + count)
     uint32_t left = 0, right = 0;   // inner node (count == 0): children
   };
-  // boxes: per triangle its min and max corner.
-  uint32_t buildNode(uint32_t begin, uint32_t end, std::vector<uint32_t>& ids, const std::vector<glm::vec3>& centroids,
-                     const std::vector<glm::vec3>& boxes);
+  // One node of a build under way: its faces order_[begin, end), split further or made a leaf.
+  struct Job {
+    uint32_t node, begin, end;
+  };
+  void buildNode(const Job& job);
+  void faceBox(uint32_t f, glm::vec3& lo, glm::vec3& hi) const;
 
-  std::vector<Triangle> tris_;
+  // The mesh as drawn: its vertices in floats and its faces (a copy: the editor's mesh may be
+  // replaced or freed before the view syncs again, and picking in between must stay safe).
+  std::vector<glm::vec3> pos_;
+  std::vector<uint32_t> faceStart_, corners_;
   std::vector<Node> nodes_;
+  std::vector<uint32_t> order_;           // faces in leaf order
+  std::vector<uint32_t> leafOf_, parent_;  // per face its leaf, per node its parent (for refit)
+  // A build under way: nodes still to split, and per face its box centre and box (2 per face).
+  std::vector<Job> jobs_;
+  std::vector<glm::vec3> centroids_, boxes_;
+  size_t placed_ = 0;  // faces in finished leaves
 };
 
 // Ray casting against the live surface: a BVH over its shell slots (each leaf tests the quads
@@ -72,7 +94,7 @@ class SurfaceBvh {
   glm::vec3 hi() const { return empty() ? glm::vec3(0.0f) : nodes_[0].hi; }
   size_t refitsSinceBuild() const { return refitted_; }
 
-  // As TriangleBvh; RayHit::face is a face of the surface.
+  // As MeshBvh; RayHit::face is a face of the surface.
   std::optional<RayHit> raycast(const glm::vec3& origin, const glm::vec3& dir,
                                 float tMax = std::numeric_limits<float>::infinity()) const;
   bool visible(const glm::vec3& eye, const glm::vec3& point, float slack = 1e-3f) const;

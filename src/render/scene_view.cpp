@@ -38,10 +38,20 @@ void SceneView::sync(const Editor& editor, double uploadBudgetMs) {
   if (uploading() && surface_ && editor_ == &editor && editor.revision() == revision_ &&
       editor.subdivLevel() == level_ && editor.phase() == phase_ && uploadBudgetMs > 0)
     stepUpload(uploadBudgetMs);
+  if (bvh_.building() && editor_ == &editor && editor.revision() == revision_ && editor.phase() == phase_ && uploadBudgetMs > 0) {
+    Stopwatch step;  // a new post-processing mesh's picking tree, a frame's share at a time
+    bvh_.continueBuild(uploadBudgetMs);
+    times_.picking += step.elapsedMs();
+  }
   const bool modelChanged = editor_ != &editor || editor.revision() != revision_ ||
                             editor.subdivLevel() != level_ || editor.phase() != phase_;
   const bool selectionChanged = modelChanged || editor.selectionRevision() != selectionRevision_;
   if (!selectionChanged) return;
+  // The post-processing mesh follows locally what changed since this view last looked at the same
+  // mesh; anything else (another editor, phase or mesh) is taken whole.
+  const bool sameMesh = editor_ == &editor && phase_ == Phase::PostProcessing && editor.phase() == Phase::PostProcessing &&
+                        mesh_ == &editor.displayMesh();
+  const uint64_t since = revision_;
   editor_ = &editor;
   revision_ = editor.revision();
   selectionRevision_ = editor.selectionRevision();
@@ -52,7 +62,7 @@ void SceneView::sync(const Editor& editor, double uploadBudgetMs) {
   if (editor.phase() == Phase::Modelling)
     syncSurface(editor, selectionChanged, uploadBudgetMs);
   else
-    syncPostMesh(editor, modelChanged);
+    syncPostMesh(editor, modelChanged, sameMesh ? std::optional<uint64_t>(since) : std::nullopt, uploadBudgetMs);
   if (modelChanged) {
     ++meshGeneration_;
     // The hover's faces are the old mesh's: dropped (the next hover test sets it anew). Through
@@ -145,7 +155,7 @@ void SceneView::stepUpload(double budgetMs) {
   times_.picking += stage.lapMs();
 }
 
-void SceneView::syncPostMesh(const Editor& editor, bool modelChanged) {
+void SceneView::syncPostMesh(const Editor& editor, bool modelChanged, std::optional<uint64_t> since, double uploadBudgetMs) {
   Stopwatch stage;
   surface_ = nullptr;
   surfaceBvh_.clear();
@@ -154,21 +164,46 @@ void SceneView::syncPostMesh(const Editor& editor, bool modelChanged) {
   mesh_ = &editor.displayMesh();
   times_.mesh = stage.lapMs();
   if (modelChanged) {
-    buffers_.upload(*mesh_);
-    times_.buffers = stage.lapMs();
-    bvh_.build(*mesh_);
-    times_.picking = stage.lapMs();
-    times_.slotsRedone = mesh_->faceCount();
+    // An edit that kept the topology rewrites what it touched (buffers by ranges, the picking
+    // tree refitted); a new mesh, or one changed all over, is uploaded and indexed whole.
+    bool local = false;
+    if (since) {
+      const Editor::MeshEdits edits = editor.postEditsSince(*since);
+      std::vector<uint32_t> movedFaces;
+      local = !edits.everything && buffers_.updateMesh(*mesh_, edits.vertices, edits.faces, movedFaces, times_.bytesUploaded);
+      if (local) {
+        times_.buffers = stage.lapMs();
+        bvh_.continueBuild(std::numeric_limits<double>::infinity());  // a tree under way is finished first
+        bvh_.refit(*mesh_, movedFaces);
+        buffers_.setBounds(bvh_.lo(), bvh_.hi());
+        times_.picking = stage.lapMs();
+        times_.slotsRedone = movedFaces.size() + edits.faces.size();
+      }
+    }
+    if (!local) {
+      buffers_.upload(*mesh_);
+      times_.buffers = stage.lapMs();
+      // Drawn now, picked once its tree is whole: built in this and the next syncs (a frame's
+      // share each), as the live surface's.
+      bvh_.beginBuild(*mesh_);
+      bvh_.continueBuild(uploadBudgetMs);
+      times_.picking = stage.lapMs();
+      times_.slotsRedone = mesh_->faceCount();
+    }
   }
   const std::vector<uint8_t> tint = selectedFaceTint(editor, *mesh_);
-  buffers_.setTint(tint);
+  times_.bytesUploaded += buffers_.setTint(tint);
   rebuildSelectionOverlay(editor);
   haveSelectionBounds_ = false;
-  for (size_t f = 0; f < tint.size(); ++f)
-    if (tint[f] == kTintSelected)
+  for (uint64_t f : editor.selection().faces)
+    if (f < mesh_->faceCount())
       for (uint32_t i = 0; i < mesh_->faceSize(f); ++i) growSelectionBounds(glm::vec3(mesh_->positions[mesh_->faceCorners(f)[i]]));
   for (const glm::vec3& p : selectedPointPositions_) growSelectionBounds(p);
   times_.selection = stage.lapMs();
+}
+
+size_t SceneView::mismatchedGpuVertices(const Editor& editor) const {
+  return buffers_.mismatchedMeshVertices(*mesh_, selectedFaceTint(editor, *mesh_));
 }
 
 void SceneView::growSelectionBounds(const glm::vec3& p) {

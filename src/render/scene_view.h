@@ -3,7 +3,8 @@
 //  - Modelling: the view reads the editor's live surface and, after an edit, rewrites only the
 //    shell slots the surface reports changed (buffers, picking boxes, tint). Display faces are
 //    surface faces: face f belongs to shell slot f / 4^level.
-//  - Post-processing: the free mesh, uploaded and indexed whole (users edit it by hand).
+//  - Post-processing: the free mesh. A new one is uploaded and indexed whole; an edit that keeps
+//    the topology rewrites only what it touched and refits the picking tree (Editor::postEditsSince).
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -45,9 +46,11 @@ class SceneView {
   // finishes both first.
   void sync(const Editor& editor, double uploadBudgetMs = kUploadStepMs);
   static constexpr double kUploadStepMs = 25.0;
-  // The upload of a new surface: its vertices, then its picking tree (a fifth of the bar).
-  bool uploading() const { return buffers_.surfaceUploading() || treePending_ || surfaceBvh_.building(); }
+  // The upload of a new surface: its vertices, then its picking tree (a fifth of the bar); in
+  // post-processing the picking tree of a new mesh (drawn at once, picked once it is whole).
+  bool uploading() const { return buffers_.surfaceUploading() || treePending_ || surfaceBvh_.building() || bvh_.building(); }
   double uploadProgress() const {
+    if (bvh_.building()) return bvh_.buildProgress();
     if (buffers_.surfaceUploading()) return 0.8 * buffers_.surfaceUploadProgress();
     return 0.8 + 0.2 * (treePending_ ? 0.0 : surfaceBvh_.buildProgress());
   }
@@ -62,6 +65,9 @@ class SceneView {
   // Bumps whenever the drawn model changed (for callers caching model-derived data).
   uint64_t meshGeneration() const { return meshGeneration_; }
   const SyncTimes& lastSyncTimes() const { return times_; }
+  // Tests: post-processing's GPU vertices that differ from a whole upload of the mesh and tint
+  // (read back from the GPU; more than its corners when the view holds no such mesh).
+  size_t mismatchedGpuVertices(const Editor& editor) const;
 
   // ---- display faces ----
   bool modelling() const { return surface_ != nullptr; }
@@ -85,12 +91,13 @@ class SceneView {
   void syncSurface(const Editor& editor, bool selectionChanged, double uploadBudgetMs);
   // The next piece of a whole upload, then the picking tree once it is all written.
   void stepUpload(double budgetMs);
-  void syncPostMesh(const Editor& editor, bool modelChanged);
+  // since: the model revision this view last drew of the same mesh (none: take it whole).
+  void syncPostMesh(const Editor& editor, bool modelChanged, std::optional<uint64_t> since, double uploadBudgetMs);
   void rebuildSelectionOverlay(const Editor& editor);
   void growSelectionBounds(const glm::vec3& p);
 
   MeshBuffers buffers_;
-  TriangleBvh bvh_;         // post-processing
+  MeshBvh bvh_;         // post-processing
   SurfaceBvh surfaceBvh_;   // modelling
   // A new surface's picking tree is still to begin: once its vertices are all written (at once
   // when there are none to write, as for an empty model).

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
+#include <optional>
 
 #include "core/mesh/mesh_ops.h"
 #include "core/stopwatch.h"
@@ -27,30 +29,72 @@ std::string stemOf(const std::string& fileName) {
 }
 }  // namespace
 
+namespace {
+// The faces of the cubes' shell: each cube face with no cube against it.
+size_t exposedFaces(const CubeGrid& grid) {
+  size_t faces = 0;
+  for (const Cube& c : grid.cubes())
+    for (int d = 0; d < kDirCount; ++d) faces += !grid.occupied(c.cell + dirNormal(d));
+  return faces;
+}
+std::string undoStepsDropped(size_t n) {
+  return n == 0 ? std::string() : " (the " + std::to_string(n) + " oldest undo steps dropped to make room)";
+}
+}  // namespace
+
 Json Session::load(io::Bytes bytes, const std::string& fileName) {
-  Result<io::LoadedModel> r = io::readModel(bytes, fileName);
-  io::Bytes().swap(bytes);
-  if (!r.ok()) {
-    report("Open " + baseNameOf(fileName) + ": " + r.error(), true);
-    return {{"ok", false}, {"error", r.error()}};
+  const std::string name = baseNameOf(fileName);
+  auto refuse = [&](const std::string& why) {
+    report("Open " + name + ": " + why, true);
+    return Json{{"ok", false}, {"error", why}};
+  };
+  // What would not fit is refused before it is read where the file tells its size (OBJ, STL),
+  // else once read, before it replaces the model; the model open stays as it is either way.
+  std::string refusal = Editor::roomRefusal(io::countFaces(bytes, fileName), editor.meshFaceLimit(), "Opening " + name);
+  if (!refusal.empty()) return refuse(refusal);
+  std::optional<Result<io::LoadedModel>> read;
+  try {
+    read = io::readModel(bytes, fileName);
+  } catch (const std::bad_alloc&) {
+    return refuse("out of memory while reading it; the model open is unchanged");
   }
-  const std::string label = "Open " + baseNameOf(fileName);
+  Result<io::LoadedModel>& r = *read;
+  io::Bytes().swap(bytes);
+  if (!r.ok()) return refuse(r.error());
+  const std::string label = "Open " + name;
   Json out = {{"ok", true}};
+  std::string note;
   if (r->cubes) {
+    // Shown at the level set, or at the highest one whose surface fits.
+    const size_t shellFaces = exposedFaces(*r->cubes);
+    const int asked = editor.subdivLevel();
+    int level = asked;
+    while (level > 0 && (shellFaces << (2 * level)) > editor.surfaceFaceLimit()) --level;
+    if (level != asked) {
+      note = " at level " + std::to_string(level) + ": " +
+             Editor::roomRefusal(shellFaces << (2 * asked), editor.surfaceFaceLimit(), "level " + std::to_string(asked));
+      editor.run({{"op", "setSubdivLevel"}, {"level", level}});
+    }
+    note += undoStepsDropped(editor.makeRoom(double(shellFaces << (2 * level)) * Editor::kSurfaceBytesPerFace));
     out["kind"] = "cubes";
     out["cubes"] = r->cubes->size();
     editor.replaceWithCubes(std::move(*r->cubes), label);
   } else if (r->mesh) {
+    const size_t faces = r->mesh->faceCount();
+    refusal = Editor::roomRefusal(faces, editor.meshFaceLimit(), "Opening " + name);
+    if (!refusal.empty()) return refuse(refusal);
+    note = undoStepsDropped(editor.makeRoom(double(faces) * Editor::kMeshBytesPerFace));
     out["kind"] = "mesh";
     out["vertices"] = r->mesh->vertexCount();
-    out["faces"] = r->mesh->faceCount();
+    out["faces"] = faces;
     editor.replaceWithMesh(std::move(*r->mesh), label);
   } else {
     return {{"ok", false}, {"error", fileName + ": the file holds no model"}};
   }
   documentName = stemOf(fileName);
   out["name"] = documentName;
-  report("Opened " + baseNameOf(fileName), false);
+  report("Opened " + name + note, false);
+  if (!note.empty()) out["message"] = "Opened " + name + note;
   return out;
 }
 
@@ -117,6 +161,8 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
   using R = Result<std::vector<io::OutputFile>>;
   Result<io::ExportOptions> opt = exportOptionsOf(request, documentName);
   if (!opt.ok()) return R::fail(opt.error());
+  const std::string tooBig = exportRefusal(request);
+  if (!tooBig.empty()) return R::fail(tooBig);
   const io::FileFormat* fmt = io::formatById(request.format);
   const bool brl = std::string(fmt->id) == "brl";
   io::ExportInput in;
@@ -154,6 +200,20 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
   return fmt->write(in, *opt);
 }
 
+std::string Session::exportRefusal(const ExportRequest& request) const {
+  if (request.format == "brl" && editor.phase() == Phase::Modelling && request.subdiv <= 0 &&
+      (request.subdiv == 0 || editor.subdivLevel() == 0))
+    return std::string();  // the cubes themselves
+  size_t faces = exportFaces(request);
+  // A shell still being built is counted by a bound (six faces a cube): before refusing by it,
+  // the shell is finished and counted.
+  if (faces > editor.exportFaceLimit() && editor.phase() == Phase::Modelling && editor.shellBuilding()) {
+    editor.shell();
+    faces = exportFaces(request);
+  }
+  return Editor::roomRefusal(faces, editor.exportFaceLimit(), "Exporting");
+}
+
 size_t Session::exportFaces(const ExportRequest& request) const {
   if (!exportOptionsOf(request, documentName).ok()) return 0;
   const auto times4 = [](size_t faces, int level) { return faces << (2 * std::max(level, 0)); };
@@ -176,6 +236,8 @@ Result<ExportJob> Session::exportJob(const ExportRequest& request) const {
   using R = Result<ExportJob>;
   Result<io::ExportOptions> opt = exportOptionsOf(request, documentName);
   if (!opt.ok()) return R::fail(opt.error());
+  const std::string tooBig = exportRefusal(request);
+  if (!tooBig.empty()) return R::fail(tooBig);
   ExportJob job;
   job.format = request.format;
   job.options = *opt;

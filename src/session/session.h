@@ -59,6 +59,9 @@ class Session {
   // copying anything: the choice between writing at once and a job is made on it. 0 for a
   // request exportFiles refuses (its message then comes from there).
   size_t exportFaces(const ExportRequest& request) const;
+  // Why the export would not fit in memory ("Exporting would give 9 million faces; the limit
+  // here is 4 million faces"), or "" when it fits: exportFiles and exportJob refuse it first.
+  std::string exportRefusal(const ExportRequest& request) const;
 
   // The browser's autosave: a BRL file of the model as it is now, written a slice at a time
   // (io::BrlCubeWriter) so that a big model never holds a frame for long. A post-processing

@@ -1200,7 +1200,8 @@ void EditorUi::noteEditTimes() {
   if (mainView_.meshGeneration() == timedGeneration_ || mainView_.uploading()) return;
   timedGeneration_ = mainView_.meshGeneration();
   const render::SyncTimes& t = mainView_.lastSyncTimes();
-  const size_t slotsTotal = mainView_.surface() ? mainView_.surface()->baseSlots() : t.slotsRedone;
+  // Post-processing: the faces rewritten of all (a local update rewrites a few).
+  const size_t slotsTotal = mainView_.surface() ? mainView_.surface()->baseSlots() : mainView_.liveFaceCount();
   lastEdit_ = {session_.lastReport().ms, t.mesh + surfaceBuildMs_, t.buffers, t.picking, t.selection,
                mainView_.liveFaceCount(), t.slotsRedone, slotsTotal, t.bytesUploaded};
   surfaceBuildMs_ = 0;
@@ -1240,7 +1241,7 @@ void EditorUi::syncMainView() {
 
 bool EditorUi::surfaceOnItsWay() const {
   const Editor& ed = session_.editor;
-  return ed.phase() == Phase::Modelling && (!ed.surfaceReady() || mainView_.uploading());
+  return (ed.phase() == Phase::Modelling && !ed.surfaceReady()) || mainView_.uploading();
 }
 
 void EditorUi::surfaceBuildOverlay() {
@@ -1408,6 +1409,11 @@ Json colorsJson(const std::vector<Rgba>& colors) {
 }
 }  // namespace
 
+Json EditorUi::checkView() const {
+  if (editor().phase() != Phase::PostProcessing) return Json{{"ok", false}, {"error", "post-processing only"}};
+  return Json{{"ok", true}, {"corners", editor().postMesh().corners.size()}, {"wrong", mainView_.mismatchedGpuVertices(editor())}};
+}
+
 Json EditorUi::debugState() const {
   const bool modelling = editor().phase() == Phase::Modelling;
   auto mat = [](const glm::mat4& m) {
@@ -1456,7 +1462,12 @@ Json EditorUi::debugState() const {
         {"lastEdit",
          {{"command", lastEdit_.command}, {"mesh", lastEdit_.mesh}, {"buffers", lastEdit_.buffers},
           {"picking", lastEdit_.picking}, {"selection", lastEdit_.selection}, {"faces", lastEdit_.faces},
-          {"slots", lastEdit_.slots}, {"slotsTotal", lastEdit_.slotsTotal}, {"bytes", lastEdit_.bytes}}}}},
+          {"slots", lastEdit_.slots}, {"slotsTotal", lastEdit_.slotsTotal}, {"bytes", lastEdit_.bytes}}},
+        // The main view's last sync that did anything (an edit, or a selection change: its tint).
+        {"lastSync",
+         {{"mesh", mainView_.lastSyncTimes().mesh}, {"buffers", mainView_.lastSyncTimes().buffers},
+          {"picking", mainView_.lastSyncTimes().picking}, {"selection", mainView_.lastSyncTimes().selection},
+          {"bytes", mainView_.lastSyncTimes().bytesUploaded}}}}},
       // The Post-processing tab's Position fields: values, relative flags, the selection's centre.
       {"postFields",
        {{"values", {ppPos_[0], ppPos_[1], ppPos_[2]}},

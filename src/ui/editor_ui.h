@@ -171,7 +171,8 @@ class EditorUi {
   // Tests: the surface's build and its upload at most `ms` a frame (0: as in use).
   void setSurfaceBuildStepCap(double ms) { surfaceBuildStepCapMs_ = ms; }
   // A new surface still on its way to the screen: built over frames by the editor, then sent
-  // to the GPU over frames by the main view. The app keeps drawing; the view picks nothing.
+  // to the GPU over frames by the main view (in post-processing: a new mesh's picking tree
+  // still being built). The app keeps drawing; the view picks nothing.
   bool surfaceOnItsWay() const;
   // Milliseconds until the UI wants a frame though nothing happens (a tooltip coming up after its
   // delay), or -1: an idle app sleeps until then.
@@ -180,6 +181,9 @@ class EditorUi {
   bool statusIsError() const { return statusError_; }
   // Camera, viewport and view state as JSON (for the tests' coordinate maths).
   Json debugState() const;
+  // Tests: whether what the main view holds is what a whole upload would (post-processing's
+  // local updates): {"corners", "wrong"} (read back from the GPU; slow).
+  Json checkView() const;
   // The app's timing of the last frame drawn (ms): the whole frame, building the widgets, drawing.
   void setFrameTiming(double frameMs, double widgetsMs, double drawMs);
 

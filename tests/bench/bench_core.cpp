@@ -2,7 +2,7 @@
 // through the Editor with the live view, OpenSubdiv's Far on the same meshes as the reference,
 // and BRL/OBJ text writing and reading (what the browser's autosave does every 2 s).
 // Prints one line per measurement: best of N wall-clock runs (io: the median).
-//   bl_bench [RUNS] [all|core|io|pipeline]
+//   bl_bench [RUNS] [all|core|io|pipeline|post]
 //   bl_bench models DIR     writes sponge.brl, terrain.brl, their 100k-cube kin and box128.obj there (for tests/bench/browser.mjs)
 #include <algorithm>
 #include <chrono>
@@ -20,7 +20,10 @@
 #include "core/stopwatch.h"
 #include "core/shell/shell.h"
 #include "core/subdiv/live_surface.h"
+#include "core/mesh/mesh_ops.h"
+#include "core/mesh/normals.h"
 #include "core/subdiv/refine.h"
+#include "core/subdiv/topology.h"
 #include "io/format.h"
 
 #ifdef BL_HAVE_OPENSUBDIV
@@ -304,6 +307,38 @@ static int benchCli(int runs, const std::string& cli, const std::string& osd, co
   return 0;
 }
 
+// Post-processing at the size of real meshes: the 98,304-quad free mesh of box128.obj (every
+// face smooth), subdivided once, then single edits through the Editor on the 393,216-face result.
+static void benchPost(int runs) {
+  PolyMesh m = shellMeshOf(box(128));
+  for (FaceData& d : m.faces) d.smooth = true;
+  m = toPostProcessing(m);
+  const std::string what = std::to_string(m.faceCount()) + " free quads";
+  std::printf("%-52s %12.2f\n", ("  topology, " + what).c_str(), bestMs(runs, [&] { Topology::build(m); }));
+  std::printf("%-52s %12.2f\n", ("subdivide once (ours), " + what).c_str(), bestMs(runs, [&] { subdivide(m, 1); }));
+#ifdef BL_HAVE_OPENSUBDIV
+  std::printf("%-52s %12.2f\n", ("subdivide once (OpenSubdiv Far), " + what).c_str(), bestMs(runs, [&] { osdRefine(m, 1); }));
+#endif
+  Editor e;
+  double command = 1e30;
+  for (int r = 0; r < runs; ++r) {
+    e.replaceWithMesh(m, "bench");
+    const Stopwatch clock;
+    e.run({{"op", "ppSubdivide"}});
+    command = std::min(command, clock.elapsedMs());
+  }
+  std::printf("%-52s %12.2f\n", ("ppSubdivide through the Editor, " + what).c_str(), command);
+  const PolyMesh& big = e.postMesh();
+  std::printf("%-52s %12.2f\n", ("  shading normals (a whole upload's), " + std::to_string(big.faceCount()) + " faces").c_str(),
+              bestMs(runs, [&] { cornerNormals(big); }));
+  e.run({{"op", "setSelectMode"}, {"mode", "vertex"}});
+  e.run({{"op", "select"}, {"vertices", {12345}}});
+  std::printf("%-52s %12.3f\n", ("  move one vertex (command), " + std::to_string(big.faceCount()) + " faces").c_str(),
+              bestMs(runs, [&] { e.run({{"op", "ppMove"}, {"y", 0.01}}); }));
+  std::printf("%-52s %12.3f\n", "  its undo", bestMs(runs, [&] { e.undo(); }));
+  std::printf("%-52s %12.3f\n", "  select one vertex", bestMs(runs, [&] { e.run({{"op", "select"}, {"vertices", {777}}}); }));
+}
+
 int main(int argc, char** argv) {
   if (argc > 2 && std::strcmp(argv[1], "models") == 0) return writeModels(argv[2]);
   if (argc > 5 && std::strcmp(argv[1], "cli") == 0) return benchCli(std::stoi(argv[2]), argv[3], argv[4], argv[5]);
@@ -312,8 +347,13 @@ int main(int argc, char** argv) {
   std::printf("%-52s %12s\n", "benchmark (best of runs; io: median)", "ms");
   if (std::strcmp(which, "core") != 0) benchIo(runs);
   if (std::strcmp(which, "io") == 0) return 0;
+  if (std::strcmp(which, "post") == 0) {
+    benchPost(runs);
+    return 0;
+  }
   benchPipeline(runs);
   if (std::strcmp(which, "pipeline") == 0) return 0;
+  benchPost(runs);
   for (int n : {32, 64}) {
     CubeGrid g = box(n);
     Shell shell;

@@ -27,10 +27,12 @@ async function untilDrawn(page, fn) {
     const two = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
     const t0 = performance.now();
     const result = run(window.bricklayer);
+    const callMs = performance.now() - t0;
     await two();
+    const drawnMs = performance.now() - t0;  // the first frame that shows it
     // A big level change is built over several frames: until it is whole and drawn.
     while (window.bricklayer._debug().surfaceBuild.building || window.bricklayer._debug().surfaceBuild.uploading) await two();
-    return { ms: performance.now() - t0, result };
+    return { ms: performance.now() - t0, result, callMs, drawnMs };
   }, fn);
 }
 
@@ -217,35 +219,46 @@ async function postProcessing() {
   const subdivided = await untilDrawn(page, "return api.run({op: 'ppSubdivide', level: 1})");
   if (!subdivided.result.ok) throw new Error(JSON.stringify(subdivided.result));
   const faces = subdivided.result.faces;
-  line(`  Subdivide once (${faces} faces), until drawn`, subdivided.ms);
+  line(`  Subdivide once (${faces} faces), until drawn`, subdivided.drawnMs);
+  line(`    until pickable (its picking tree built over the next frames)`, subdivided.ms);
+  const afterSubdivide = (await page.evaluate(() => window.bricklayer._debug())).frameTimes.lastSync;
+  line(`    the command`, subdivided.callMs);
+  line(`    the view's sync (buffers ${afterSubdivide.buffers.toFixed(1)}, picking ${afterSubdivide.picking.toFixed(1)})`,
+    afterSubdivide.mesh + afterSubdivide.buffers + afterSubdivide.picking + afterSubdivide.selection);
   const idle = [];
   for (let i = 0; i < 5; ++i) idle.push((await untilDrawn(page, 'return null')).ms);
   const verts = (await page.evaluate(() => window.bricklayer.stats())).vertices;
   // Each of 20 edits timed (`setup` first, untimed); RND_V, RND_F: a random vertex, face; ODD: 0, 1, 0, ...
-  // The frame's sync stages are shown for edits of the model (the editor times those only).
-  const measure = async (what, src, setup = '', edit = true) => {
-    const drawn = [], sync = [], stages = { buffers: [], picking: [], selection: [] };
+  // What it costs the main thread more than a redraw: the call and the view's sync in the next
+  // frame (buffers, picking tree, selection tint); and the wall time until drawn, minus an idle
+  // frame's (it moves in steps of the display's 16.7 ms frames).
+  const measure = async (what, src, setup = '') => {
+    const drawn = [], sync = [], over = [], stages = { buffers: [], picking: [], selection: [] };
     let seed = 4242;
     const rnd = (n) => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed % n; };
     for (let i = 0; i < 20; ++i) {
       if (setup) await untilDrawn(page, setup);
       const r = await untilDrawn(page, src.replace(/RND_V/g, String(rnd(verts))).replace(/RND_F/g, String(rnd(faces))).replace(/ODD/g, String(i % 2)));
       if (r.result && r.result.ok === false) throw new Error(`${what}: ${JSON.stringify(r.result)}`);
-      const t = (await page.evaluate(() => window.bricklayer._debug())).frameTimes.lastEdit;
+      const t = (await page.evaluate(() => window.bricklayer._debug())).frameTimes.lastSync;
       drawn.push(r.ms - median(idle));
       sync.push(t.mesh + t.buffers + t.picking + t.selection);
+      over.push(r.callMs + t.mesh + t.buffers + t.picking + t.selection);
       for (const k of Object.keys(stages)) stages[k].push(t[k]);
     }
-    line(`  ${what}, until drawn minus an idle frame`, median(drawn));
-    if (edit) line(`    frame sync (buffers ${median(stages.buffers).toFixed(2)}, picking ${median(stages.picking).toFixed(2)}, tint ${median(stages.selection).toFixed(2)})`, median(sync));
+    line(`  ${what}: main thread over a redraw (call + sync)`, median(over));
+    line(`    sync (buffers ${median(stages.buffers).toFixed(2)}, picking ${median(stages.picking).toFixed(2)}, tint ${median(stages.selection).toFixed(2)})`, median(sync));
+    line(`    until drawn minus an idle frame`, median(drawn));
   };
+  // A redraw: a command that changes nothing (refused) still has the editor draw a frame.
+  await measure('a redraw (a refused command; its sync is the last edit\'s)', "api.run({op: 'ppMove'}); return null");
   await page.evaluate(() => window.bricklayer.run({ op: 'setSelectMode', mode: 'vertex' }));
-  await measure('select one vertex', "return api.run({op: 'select', vertices: [RND_V]})", '', false);
+  await measure('select one vertex', "return api.run({op: 'select', vertices: [RND_V]})");
   await measure('move the selected vertex', "return api.run({op: 'ppMove', mode: 'relative', y: ODD ? -0.05 : 0.05})");
   await measure('undo a move', 'return api.undo()', "api.run({op: 'ppMove', mode: 'relative', y: 0.05}); return null");
-  await measure('switch the select mode (face / vertex)', "return api.run({op: 'setSelectMode', mode: ODD ? 'vertex' : 'face'})", '', false);
+  await measure('switch the select mode (face / vertex)', "return api.run({op: 'setSelectMode', mode: ODD ? 'vertex' : 'face'})");
   await page.evaluate(() => window.bricklayer.run({ op: 'setSelectMode', mode: 'face' }));
-  await measure('select one face', "return api.run({op: 'select', faces: [RND_F]})", '', false);
+  await measure('select one face', "return api.run({op: 'select', faces: [RND_F]})");
   await measure('colour the selected face', "return api.run({op: 'ppColor', color: [ODD, 0.5, 0.2]})");
   await menu(page, 'menu.View', 'view.solid');
 }

@@ -85,11 +85,19 @@ for (const { viewport, finger } of sessions) {
       const vp = (await debug(page)).viewport;
       const x = vp.x + vp.w / 2, y = vp.y + vp.h * 0.9;
       const revision = (await page.evaluate(() => window.bricklayer.state())).revision;
-      await touch('touchStart', Array.from({ length: n }, (_, i) => ({ x: x + (i - (n - 1) / 2) * 40, y, id: i + 1 })));
-      await nextFrames(page, 2);  // all fingers seen down together before they lift
-      await touch('touchEnd', []);
-      // The undo or redo it makes shows as a new revision (a loaded machine may take frames).
-      for (let i = 0; i < 20 && (await page.evaluate(() => window.bricklayer.state())).revision === revision; ++i) await nextFrames(page, 1);
+      const changed = async () => (await page.evaluate(() => window.bricklayer.state())).revision !== revision;
+      // A tap is shorter than 0.6 s: on a loaded machine two frames can take longer, and such a
+      // tap is rightly no tap; it is tapped again then (a quick tap that does nothing is not).
+      for (let attempt = 0; attempt < 3; ++attempt) {
+        const t0 = Date.now();
+        await touch('touchStart', Array.from({ length: n }, (_, i) => ({ x: x + (i - (n - 1) / 2) * 40, y, id: i + 1 })));
+        await nextFrames(page, 2);  // all fingers seen down together before they lift
+        await touch('touchEnd', []);
+        const held = Date.now() - t0;
+        // The undo or redo it makes shows as a new revision (a loaded machine may take frames).
+        for (let i = 0; i < 20 && !(await changed()); ++i) await nextFrames(page, 1);
+        if ((await changed()) || held < 500) return;
+      }
     };
     const undo = () => (finger ? fingersTap(2) : page.keyboard.press('Control+z').then(() => nextFrames(page, 3)));
     const redo = () => (finger ? fingersTap(3) : page.keyboard.press('Control+Shift+z').then(() => nextFrames(page, 3)));

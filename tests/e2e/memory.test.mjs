@@ -41,15 +41,29 @@ test(`random commands for ${seconds} s, repeated subdivisions among them: refuse
         () => ({ op: 'selectAll' }),
         () => ({ op: 'ppSubdivideSelected' }),
         () => ({ op: 'ppColor', color: [rnd(256) / 255, 0.5, 0.5, 1] }),
+        () => ({ op: 'setSelectMode', mode: 'vertex' }),
+        () => ({ op: 'ppMove', y: 0.1 * (rnd(5) - 2) }),
+        () => ({ op: 'ppScale', x: 1.1, z: 0.9 }),
         () => ({ op: 'undo' }),
         () => ({ op: 'backToModelling' }),
       ];
+      // Besides commands: exports at any level (refused past their limit) and opens of what was
+      // exported (refused before reading when too big).
+      const exportOrOpen = () => {
+        const format = ['glb', 'obj', 'stl'][rnd(3)];
+        const out = bl.export(format, { subdiv: rnd(5) });
+        if (!(out instanceof Uint8Array)) return out;
+        if (format === 'glb' || rnd(3) !== 0) return { ok: true };
+        const opened = bl.open(out, `exported.${format}`);
+        return opened && typeof opened === 'object' && 'ok' in opened ? opened : { ok: true };
+      };
       const phase = () => bl.stats().phase;
       while (performance.now() < stop) {
         const list = phase() === 'post-processing' ? post : modelling;
-        const cmd = list[rnd(list.length)]();
+        const io = rnd(12) === 0;
+        const cmd = io ? { op: 'export or open' } : list[rnd(list.length)]();
         const before = bl.stats();
-        const r = bl.run(cmd);
+        const r = io ? exportOrOpen() : bl.run(cmd);
         ++commands;
         if (!r || typeof r !== 'object') { problems.push(`${JSON.stringify(cmd)} answered ${r}`); break; }
         if (!r.ok) {

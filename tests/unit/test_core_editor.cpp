@@ -298,19 +298,29 @@ TEST_CASE("undo and redo across opens, edits and post-processing give back every
   struct State {
     CubeGrid grid;
     Phase phase;
-    size_t postFaces;
+    PolyMesh post;
   };
-  const auto now = [&] { return State{e.grid(), e.phase(), e.phase() == Phase::PostProcessing ? e.postMesh().faceCount() : 0}; };
+  const auto now = [&] { return State{e.grid(), e.phase(), e.phase() == Phase::PostProcessing ? e.postMesh() : PolyMesh()}; };
+  // Post-processing edits change the mesh in place and share it with the history's snapshots:
+  // every state must come back exactly.
   const auto same = [&](const State& s) {
     REQUIRE(e.phase() == s.phase);
     REQUIRE(e.grid().sameModel(s.grid));
-    if (s.phase == Phase::PostProcessing) REQUIRE(e.postMesh().faceCount() == s.postFaces);
+    if (s.phase != Phase::PostProcessing) return;
+    const PolyMesh& m = e.postMesh();
+    REQUIRE(m.corners == s.post.corners);
+    REQUIRE(m.positions == s.post.positions);
+    for (size_t f = 0; f < m.faceCount(); ++f) {
+      REQUIRE(m.faces[f].color == s.post.faces[f].color);
+      REQUIRE(m.faces[f].smooth == s.post.faces[f].smooth);
+    }
   };
   std::vector<State> states{now()};  // states[i]: the model at history cursor i
-  size_t cursor = 0, opens = 0, undos = 0, redos = 0;
-  for (int step = 0; step < 400; ++step) {
+  size_t cursor = 0, opens = 0, undos = 0, redos = 0, postEdits = 0;
+  for (int step = 0; step < 600; ++step) {
     const size_t before = e.history().cursor();
-    switch (rng() % 12) {
+    const bool post = e.phase() == Phase::PostProcessing;
+    switch (rng() % 15) {
       case 0: e.replaceWithCubes(randomGrid(1 + int(rng() % 30)), "open"); ++opens; break;
       case 1: e.run({{"op", "new"}}); break;
       case 2: e.run({{"op", "enterPostProcessing"}}); break;
@@ -332,6 +342,31 @@ TEST_CASE("undo and redo across opens, edits and post-processing give back every
           ++undos;
         }
         continue;
+      case 12:  // move or scale a few vertices
+        if (post && e.postMesh().vertexCount() > 0) {
+          Json verts = Json::array();
+          for (int i = 0; i < 3; ++i) verts.push_back(rng() % e.postMesh().vertexCount());
+          e.run({{"op", "setSelectMode"}, {"mode", "vertex"}});
+          e.run({{"op", "select"}, {"vertices", verts}});
+          if (rng() % 2) e.run({{"op", "ppMove"}, {"x", 0.25 * double(rng() % 5)}, {"y", -0.5}});
+          else e.run({{"op", "ppScale"}, {"x", 1.5}, {"z", 0.5}});
+          postEdits += e.history().cursor() != before;
+        }
+        break;
+      case 13:  // colour or smooth a few faces
+        if (post && e.postMesh().faceCount() > 0) {
+          Json faces = Json::array();
+          for (int i = 0; i < 3; ++i) faces.push_back(rng() % e.postMesh().faceCount());
+          e.run({{"op", "setSelectMode"}, {"mode", "face"}});
+          e.run({{"op", "select"}, {"faces", faces}});
+          if (rng() % 2) e.run({{"op", "ppColor"}, {"color", {float(rng() % 4) / 3.0f, 0.25, 1.0}}});
+          else e.run({{"op", "ppSmooth"}, {"smooth", rng() % 2 == 0}});
+          postEdits += e.history().cursor() != before;
+        }
+        break;
+      case 14:  // a topology change between them
+        if (post && e.postMesh().faceCount() < 3000) e.run({{"op", "ppSubdivide"}});
+        break;
       default:
         if (e.redo()) {
           same(states[++cursor]);
@@ -346,6 +381,7 @@ TEST_CASE("undo and redo across opens, edits and post-processing give back every
     ++cursor;
   }
   CHECK(opens > 20);
+  CHECK(postEdits > 20);
   CHECK(undos > 20);
   CHECK(redos > 10);
   while (e.undo()) same(states[--cursor]);
@@ -403,6 +439,58 @@ TEST_CASE("post-processing: enter, move, scale, colour, subdivide, undo back to 
   while (e.phase() == Phase::PostProcessing) REQUIRE(e.undo());
   CHECK(e.grid().size() == 2);
   CHECK(e.stats()["closed"] == true);
+}
+
+TEST_CASE("post-processing edits that keep the topology store what they changed, and say so to views", "[editor][post]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 8}, {"ny", 8}, {"nz", 8}});
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 2}});
+  ok(e, {{"op", "enterPostProcessing"}});
+  const PolyMesh start = e.postMesh();
+  const PolyMesh* object = &e.postMesh();
+  const uint64_t entered = e.revision();
+  CHECK(e.postEditsSince(entered).vertices.empty());
+  CHECK_FALSE(e.postEditsSince(entered).everything);
+  CHECK(e.postEditsSince(entered - 1).everything);  // entering was a whole change
+
+  ok(e, {{"op", "setSelectMode"}, {"mode", "vertex"}});
+  ok(e, {{"op", "select"}, {"vertices", {7, 3}}});
+  ok(e, {{"op", "ppMove"}, {"y", 0.5}});
+  ok(e, {{"op", "setSelectMode"}, {"mode", "face"}});
+  ok(e, {{"op", "select"}, {"faces", {9, 2}}});
+  ok(e, {{"op", "ppColor"}, {"color", {1, 0, 0}}});
+  CHECK(&e.postMesh() == object);  // changed in place, not copied
+  // Undo stores the change alone: a few hundred bytes where the mesh takes hundreds of kilobytes.
+  CHECK(e.history().undoEntry()->isMeshChange());
+  CHECK(e.history().undoEntry()->bytes < 1000);
+  CHECK(start.faceCount() * sizeof(FaceData) > 250000);
+
+  Editor::MeshEdits both = e.postEditsSince(entered);
+  CHECK_FALSE(both.everything);
+  CHECK(both.vertices == std::vector<uint32_t>{3, 7});
+  CHECK(both.faces == std::vector<uint32_t>{2, 9});
+  Editor::MeshEdits last = e.postEditsSince(e.revision() - 1);
+  CHECK(last.vertices.empty());
+  CHECK(last.faces == std::vector<uint32_t>{2, 9});
+  CHECK(e.postEditsSince(e.revision()).faces.empty());
+
+  REQUIRE(e.undo());
+  REQUIRE(e.undo());
+  CHECK(e.postMesh().positions == start.positions);
+  CHECK(e.postMesh().faces[9].color == start.faces[9].color);
+  Editor::MeshEdits undone = e.postEditsSince(entered);  // four changes back and forth
+  CHECK(undone.vertices == std::vector<uint32_t>{3, 7});
+  CHECK(undone.faces == std::vector<uint32_t>{2, 9});
+
+  // A topology change is a whole change; so is anything older than the journal keeps.
+  ok(e, {{"op", "ppSubdivide"}});
+  CHECK(e.postEditsSince(entered).everything);
+  const uint64_t subdivided = e.revision();
+  ok(e, {{"op", "setSelectMode"}, {"mode", "vertex"}});
+  ok(e, {{"op", "select"}, {"vertices", {1}}});
+  for (int i = 0; i < 100; ++i) ok(e, {{"op", "ppMove"}, {"x", 0.01}});
+  CHECK(e.postEditsSince(subdivided).everything);
+  CHECK(e.postEditsSince(e.revision() - 10).vertices == std::vector<uint32_t>{1});
 }
 
 TEST_CASE("post-processing selection: edges must exist, indices in range", "[editor][post]") {
@@ -712,4 +800,33 @@ TEST_CASE("Under memory pressure the history gives way first: its oldest undo st
   const size_t left = e.history().size();
   failure(e, {{"op", "ppSubdivide"}});
   CHECK(e.history().size() == left);
+}
+
+TEST_CASE("post-processing's Apply subdivision of a cube model's mesh gives what the live surface shows", "[editor][post]") {
+  // Sphere faces are textbook Catmull-Clark in both phases: entering post-processing at level 0 and
+  // applying two levels gives the surface the modelling phase shows at level 2, vertex for vertex.
+  Editor shown, post;
+  for (Editor* e : {&shown, &post}) {
+    ok(*e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 3}, {"ny", 2}, {"nz", 2}, {"preset", "sphere"}});
+    ok(*e, {{"op", "addCube"}, {"x", 1}, {"y", 2}, {"z", 0}, {"preset", "sphere"}});
+  }
+  ok(shown, {{"op", "setSubdivLevel"}, {"level", 2}});
+  ok(post, {{"op", "enterPostProcessing"}, {"level", 0}});
+  ok(post, {{"op", "ppSubdivide"}, {"level", 2}});
+  const PolyMesh& a = shown.displayMesh();
+  const PolyMesh& b = post.postMesh();
+  REQUIRE(a.faceCount() == b.faceCount());
+  REQUIRE(a.vertexCount() == b.vertexCount());
+  // The live surface's finest level is in floats: the same points within a float's rounding.
+  // (Sorted by a key on a 1/1000 grid: distinct points here lie at least 1/16 apart.)
+  auto sorted = [](const PolyMesh& m) {
+    std::vector<std::pair<std::array<long long, 3>, glm::dvec3>> p;
+    for (const glm::dvec3& v : m.positions) p.push_back({{std::llround(v.x * 1e3), std::llround(v.y * 1e3), std::llround(v.z * 1e3)}, v});
+    std::sort(p.begin(), p.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    return p;
+  };
+  const auto pa = sorted(a), pb = sorted(b);
+  size_t differ = 0;
+  for (size_t i = 0; i < pa.size(); ++i) differ += glm::length(pa[i].second - pb[i].second) > 1e-5;
+  CHECK(differ == 0);
 }

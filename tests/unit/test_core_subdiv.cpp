@@ -253,3 +253,18 @@ TEST_CASE("shading normals: flat faces flat, smooth blocks crisp at 90 degrees, 
   n = cornerNormals(sphere);
   CHECK(glm::length(glm::dvec3(n[0]) - sphere.normal(0)) < 1e-6);
 }
+
+TEST_CASE("shading normals at some corners only are those of all corners, bit for bit", "[normals]") {
+  PolyMesh m = subdivide(shellMesh(gridOf({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, Preset::Sphere)), 2);
+  for (size_t f = 0; f < m.faceCount(); f += 7) m.faces[f].smooth = false;
+  m.positions[5] += glm::dvec3(0.3, -0.2, 0.1);
+  const VertexCorners vc = vertexCorners(m);
+  std::vector<uint32_t> cornerFace(m.corners.size());
+  for (uint32_t f = 0; f < m.faceCount(); ++f)
+    for (uint32_t c = m.faceStart[f]; c < m.faceStart[f + 1]; ++c) cornerFace[c] = f;
+  std::vector<uint32_t> some;
+  for (uint32_t c = 0; c < m.corners.size(); c += 3) some.push_back(c);
+  const std::vector<glm::vec3> all = cornerNormals(m, vc), local = cornerNormalsAt(m, vc, cornerFace, some);
+  REQUIRE(local.size() == some.size());
+  for (size_t i = 0; i < some.size(); ++i) REQUIRE(local[i] == all[some[i]]);
+}

@@ -39,7 +39,7 @@ TEST_CASE("picking: the BVH finds the same nearest face as testing every triangl
   std::vector<glm::ivec3> cells;
   for (int i = 0; i < 40; ++i) cells.push_back({coord(rng), coord(rng), coord(rng)});
   PolyMesh m = subdivide(shellMesh(gridOf(cells, Preset::Sphere)), 2);
-  render::TriangleBvh bvh;
+  render::MeshBvh bvh;
   bvh.build(m);
   REQUIRE(bvh.triangleCount() == analyze(m).triangles);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
@@ -60,9 +60,75 @@ TEST_CASE("picking: the BVH finds the same nearest face as testing every triangl
   CHECK(hits > 150);
 }
 
+TEST_CASE("picking: a tree refitted after vertices moved answers as one built anew", "[view][post]") {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> coord(0, 4);
+  std::vector<glm::ivec3> cells;
+  for (int i = 0; i < 40; ++i) cells.push_back({coord(rng), coord(rng), coord(rng)});
+  PolyMesh m = subdivide(shellMesh(gridOf(cells, Preset::Sphere)), 1);
+  render::MeshBvh refitted;
+  refitted.build(m);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  for (int round = 0; round < 5; ++round) {
+    // Some vertices pulled far out (the boxes up to the root must grow), the faces around them refitted.
+    std::vector<uint8_t> touched(m.faceCount(), 0);
+    for (int i = 0; i < 20; ++i) {
+      const uint32_t v = uint32_t(rng() % m.vertexCount());
+      m.positions[v] += glm::dvec3(3.0 * unit(rng), 3.0 * unit(rng), 3.0 * unit(rng));
+      for (size_t f = 0; f < m.faceCount(); ++f)
+        for (uint32_t k = 0; k < m.faceSize(f); ++k) touched[f] |= m.faceCorners(f)[k] == v;
+    }
+    std::vector<uint32_t> faces;
+    for (uint32_t f = 0; f < touched.size(); ++f)
+      if (touched[f]) faces.push_back(f);
+    refitted.refit(m, faces);
+    render::MeshBvh fresh;
+    fresh.build(m);
+    CHECK(refitted.lo() == fresh.lo());
+    CHECK(refitted.hi() == fresh.hi());
+    for (int i = 0; i < 200; ++i) {
+      const glm::vec3 origin = glm::vec3(2.5f) + 14.0f * glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)));
+      const glm::vec3 dir = glm::normalize(glm::vec3(2.5f) + 4.0f * glm::vec3(unit(rng), unit(rng), unit(rng)) - origin);
+      const auto a = refitted.raycast(origin, dir), b = fresh.raycast(origin, dir);
+      const auto c = bruteForce(m, origin, dir);
+      REQUIRE(bool(a) == bool(b));
+      REQUIRE(bool(a) == bool(c));
+      if (a) CHECK(a->t == Approx(c->second).margin(1e-4));
+    }
+  }
+}
+
+TEST_CASE("picking: a mesh tree built over many steps answers as one built at once", "[view][post]") {
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> coord(0, 5);
+  std::vector<glm::ivec3> cells;
+  for (int i = 0; i < 60; ++i) cells.push_back({coord(rng), coord(rng), coord(rng)});
+  const PolyMesh m = subdivide(shellMesh(gridOf(cells, Preset::Sphere)), 2);
+  render::MeshBvh whole, stepped;
+  whole.build(m);
+  stepped.beginBuild(m);
+  int steps = 0;
+  while (!stepped.continueBuild(0.0)) {  // one node a step
+    CHECK_FALSE(stepped.raycast(glm::vec3(3, 3, 20), glm::vec3(0, 0, -1)).has_value());  // nothing picked meanwhile
+    ++steps;
+  }
+  CHECK(steps > 100);
+  CHECK_FALSE(stepped.building());
+  CHECK(stepped.lo() == whole.lo());
+  CHECK(stepped.hi() == whole.hi());
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  for (int i = 0; i < 300; ++i) {
+    const glm::vec3 origin = glm::vec3(3.0f) + 14.0f * glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)));
+    const glm::vec3 dir = glm::normalize(glm::vec3(3.0f) + 3.0f * glm::vec3(unit(rng), unit(rng), unit(rng)) - origin);
+    const auto a = whole.raycast(origin, dir), b = stepped.raycast(origin, dir);
+    REQUIRE(bool(a) == bool(b));
+    if (a) CHECK((a->face == b->face && a->t == b->t));
+  }
+}
+
 TEST_CASE("picking: visibility of a point seen from the eye", "[view]") {
   PolyMesh m = shellMesh(gridOf({{0, 0, 0}}));
-  render::TriangleBvh bvh;
+  render::MeshBvh bvh;
   bvh.build(m);
   glm::vec3 eye(0.5f, 0.5f, 5.0f);
   CHECK(bvh.visible(eye, {0.5f, 0.5f, 1.0f}));    // the front face's centre

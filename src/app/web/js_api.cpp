@@ -312,6 +312,13 @@ EMSCRIPTEN_KEEPALIVE char* bl_debug() {
   return reply(d);
 }
 
+// Tests: EditorUi::checkView() (the GPU's copy of the post-processing mesh against a whole upload).
+EMSCRIPTEN_KEEPALIVE char* bl_check_view() {
+  if (!&bl::app::appCheckViewJson) return fail("no app");
+  Json j = Json::parse(bl::app::appCheckViewJson(), nullptr, false);
+  return reply(j.is_discarded() ? Json{{"ok", false}} : j);
+}
+
 EMSCRIPTEN_KEEPALIVE char* bl_state() {
   if (!g_session) return fail("the editor is not ready");
   const bl::Editor& ed = g_session->editor;

@@ -60,6 +60,7 @@ const std::string& lastJsApiMessage();
 
 // Defined by the app (src/app); weak so that a missing definition links (bl_debug gives {}).
 std::string appDebugJson() __attribute__((weak));
+std::string appCheckViewJson() __attribute__((weak));
 
 }  // namespace bl::app
 

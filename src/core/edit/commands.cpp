@@ -221,16 +221,18 @@ struct CommandContext {
   void commitPost(PolyMesh mesh, const std::string& label, bool topologyChanged = false) {
     if (topologyChanged) e.selection_.clear();
     ModelSnapshot before = e.snapshotNow(false), after = before;
-    after.mesh = std::make_shared<const PolyMesh>(std::move(mesh));
+    after.mesh = std::make_shared<PolyMesh>(std::move(mesh));
     e.commitSnapshot(std::move(before), std::move(after), label);
   }
   const PolyMesh& post() { return *e.postMesh_; }
+  // A post-processing edit that keeps the topology: only what it changed is stored and redrawn.
+  void commitPostChange(MeshChange change, const std::string& label) { e.commitMeshChange(std::move(change), label); }
   void enterPost(int level) {
     ModelSnapshot before = e.snapshotNow(false);
     ModelSnapshot after;
     after.phase = Phase::PostProcessing;
     // The shown surface when it is the level asked for; else one built for it.
-    after.mesh = std::make_shared<const PolyMesh>(toPostProcessing(
+    after.mesh = std::make_shared<PolyMesh>(toPostProcessing(
         level == e.subdivLevel_ ? e.displayMesh() : subdividedSurface(e.shell(), e.grid(), level)));
     e.commitSnapshot(std::move(before), std::move(after), "Enter post-processing");
   }
@@ -255,23 +257,14 @@ struct CommandContext {
   // The history gives way first: what the result will take and the history together stay
   // within the editor's memory budget (its oldest undo steps dropped, said in the message).
   size_t droppedUndoSteps = 0;
-  void makeRoom(double resultBytes) {
-    if (e.memoryBudget_ == 0) return;
-    const double room = double(e.memoryBudget_) - resultBytes;
-    droppedUndoSteps += e.history_.makeRoom(room > 0 ? size_t(room) : 0);
-  }
+  void makeRoom(double resultBytes) { droppedUndoSteps += e.makeRoom(resultBytes); }
   static void requireRoom(size_t faces, size_t limit, const std::string& doing) {
-    if (faces > limit) fail(doing + " would give " + facesText(faces) + "; the limit here is " + facesText(limit));
+    const std::string refusal = Editor::roomRefusal(faces, limit, doing);
+    if (!refusal.empty()) fail(refusal);
   }
   // The faces of the shell (the cubes' exposed faces) and of its surface at `level`.
   size_t shellFaces() { return e.shell().faceCount(); }
   static size_t atLevel(size_t faces, int level) { return faces << (2 * level); }
-  static std::string facesText(size_t n) {
-    char text[64];
-    if (n >= 1'000'000) std::snprintf(text, sizeof text, "%.3g million faces", double(n) / 1e6);  // "6.3", "1.03", "4"
-    else std::snprintf(text, sizeof text, "%zu faces", n);
-    return text;
-  }
   void setSymmetry(const Symmetry& s) { e.symmetry_ = s; }
   SelectMode& selectMode() { return e.selectMode_; }
 };
@@ -820,10 +813,13 @@ Json ppMove(CommandContext& c, const Json& a) {
     }
   if (!value[0] && !value[1] && !value[2]) fail("give x, y or z");
   std::vector<uint32_t> verts = requirePostVertices(c, "Position");
-  PolyMesh mesh = c.post();
-  moveVertices(mesh, verts, mode, value);
-  c.commitPost(std::move(mesh), "Position");
-  return Json{{"ok", true}, {"vertices", verts.size()}, {"message", "Moved " + nVertices(verts.size()) + " (" + modeName + ")"}};
+  MeshChange change;
+  change.positionsAfter = movedPositions(c.post(), verts, mode, value);
+  change.positionsBefore = positionsOf(c.post(), verts);
+  change.vertices = std::move(verts);
+  c.commitPostChange(std::move(change), "Position");
+  const size_t moved = c.editor().history().undoEntry()->meshChange.vertices.size();
+  return Json{{"ok", true}, {"vertices", moved}, {"message", "Moved " + nVertices(moved) + " (" + modeName + ")"}};
 }
 
 Json ppScale(CommandContext& c, const Json& a) {
@@ -832,29 +828,39 @@ Json ppScale(CommandContext& c, const Json& a) {
   for (int i = 0; i < 3; ++i)
     if (std::abs(f[i]) > 1e4) fail("scale factors are limited to +-10000");
   std::vector<uint32_t> verts = requirePostVertices(c, "Scale");
-  PolyMesh mesh = c.post();
-  scaleVertices(mesh, verts, f);
-  c.commitPost(std::move(mesh), "Scale");
-  return Json{{"ok", true}, {"vertices", verts.size()}, {"message", "Scaled " + nVertices(verts.size())}};
+  const size_t n = verts.size();
+  MeshChange change;
+  change.positionsAfter = scaledPositions(c.post(), verts, f);
+  change.positionsBefore = positionsOf(c.post(), verts);
+  change.vertices = std::move(verts);
+  c.commitPostChange(std::move(change), "Scale");
+  return Json{{"ok", true}, {"vertices", n}, {"message", "Scaled " + nVertices(n)}};
 }
 
 Json ppFaces(CommandContext& c, const Json& a, bool colour) {
   c.requirePost(colour ? "Face colour" : "Smooth");
   if (c.sel().faces.empty()) fail("select faces first (Face mode)");
-  PolyMesh mesh = c.post();
   Rgba color;
   bool smooth = true;
   if (colour) color = parseColor(a.contains("color") ? a["color"] : Json());
   else smooth = flag(a, "smooth", true);
-  for (uint64_t f : c.sel().faces) {
-    if (colour) mesh.faces[f].color = color;
+  const size_t n = c.sel().faces.size();
+  MeshChange change;
+  change.faces.reserve(n);
+  change.facesBefore.reserve(n);
+  for (uint64_t f : c.sel().faces) {  // ascending: a std::set
+    change.faces.push_back(uint32_t(f));
+    change.facesBefore.push_back(c.post().faces[f]);
+  }
+  change.facesAfter = change.facesBefore;
+  for (FaceData& d : change.facesAfter) {
+    if (colour) d.color = color;
     else {
-      mesh.faces[f].smooth = smooth;
-      mesh.faces[f].factors = presetFactors(smooth ? Preset::Sphere : Preset::Block);
+      d.smooth = smooth;
+      d.factors = presetFactors(smooth ? Preset::Sphere : Preset::Block);
     }
   }
-  c.commitPost(std::move(mesh), colour ? "Face colour" : "Smooth");
-  const size_t n = c.sel().faces.size();
+  c.commitPostChange(std::move(change), colour ? "Face colour" : "Smooth");
   return Json{{"ok", true}, {"faces", n},
               {"message", colour ? "Coloured " + nFaces(n) : (smooth ? "Smooth on for " : "Smooth off for ") + nFaces(n)}};
 }

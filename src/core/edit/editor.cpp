@@ -3,6 +3,7 @@
 #include "core/edit/entities.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 
 #include "core/edit/paint.h"
@@ -81,7 +82,7 @@ Result<size_t> Editor::commitCubeChanges(std::vector<CubeChange> changes, const 
   // The edit and its mirror images are one step; the label says so ("Undo: Add cube (mirrored)").
   const std::string shownLabel = mirrorCount > 0 ? label + " (mirrored)" : label;
   const HistoryEntry* last = history_.undoEntry();
-  if (options.mergeWithLast && last && !last->before && !history_.canRedo()) {
+  if (options.mergeWithLast && last && last->isCubeEdit() && !history_.canRedo()) {
     history_.amendLast(changes, shownLabel);
     return mirrorCount;
   }
@@ -90,6 +91,23 @@ Result<size_t> Editor::commitCubeChanges(std::vector<CubeChange> changes, const 
   entry.cubeChanges = std::move(changes);
   history_.push(std::move(entry));
   return mirrorCount;
+}
+
+std::string Editor::facesText(size_t n) {
+  char text[64];
+  if (n >= 1'000'000) std::snprintf(text, sizeof text, "%.3g million faces", double(n) / 1e6);  // "6.3", "1.03", "4"
+  else std::snprintf(text, sizeof text, "%zu faces", n);
+  return text;
+}
+
+std::string Editor::roomRefusal(size_t faces, size_t limit, const std::string& doing) {
+  return faces > limit ? doing + " would give " + facesText(faces) + "; the limit here is " + facesText(limit) : std::string();
+}
+
+size_t Editor::makeRoom(double resultBytes) {
+  if (memoryBudget_ == 0) return 0;
+  const double room = double(memoryBudget_) - resultBytes;
+  return history_.makeRoom(room > 0 ? size_t(room) : 0);
 }
 
 void Editor::noteRecentColor(const Rgba& color) {
@@ -113,8 +131,54 @@ ModelSnapshot Editor::snapshotNow(bool withGrid) const {
   return s;
 }
 
-void Editor::setPostMesh(std::shared_ptr<const PolyMesh> mesh) {
+void Editor::setPostMesh(std::shared_ptr<PolyMesh> mesh) {
   postMesh_ = mesh ? std::move(mesh) : std::make_shared<PolyMesh>();
+}
+
+void Editor::commitMeshChange(MeshChange change, const std::string& label) {
+  HistoryEntry entry;
+  entry.label = label;
+  entry.meshChange = std::move(change);
+  history_.push(std::move(entry));  // before the mesh changes: an allocation failing here changes nothing
+  applyMeshChange(history_.undoEntry()->meshChange, true);
+}
+
+void Editor::applyMeshChange(const MeshChange& change, bool forward) {
+  MeshJournalEntry noted{revision_ + 1, change.vertices, change.faces};
+  change.apply(*postMesh_, forward);
+  touchModel();
+  // The journal keeps the last few changes (what views that missed some frames catch up on); a
+  // view further behind takes the whole mesh anew.
+  constexpr size_t kJournalEntries = 64, kJournalItems = size_t(1) << 22;
+  meshJournalItems_ += noted.vertices.size() + noted.faces.size();
+  meshJournal_.push_back(std::move(noted));
+  while (meshJournal_.size() > kJournalEntries || (meshJournal_.size() > 1 && meshJournalItems_ > kJournalItems)) {
+    meshJournalItems_ -= meshJournal_.front().vertices.size() + meshJournal_.front().faces.size();
+    meshJournal_.pop_front();
+  }
+}
+
+Editor::MeshEdits Editor::postEditsSince(uint64_t since) const {
+  MeshEdits out;
+  if (since == revision_) return out;
+  // Every revision after `since` must be a journalled change; anything else was a whole change.
+  const bool covered = !meshJournal_.empty() && since < revision_ && meshJournal_.back().revision == revision_ &&
+                       meshJournal_.front().revision <= since + 1 &&
+                       meshJournal_.back().revision - meshJournal_.front().revision + 1 == meshJournal_.size();
+  if (!covered) {
+    out.everything = true;
+    return out;
+  }
+  for (const MeshJournalEntry& e : meshJournal_) {
+    if (e.revision <= since) continue;
+    out.vertices.insert(out.vertices.end(), e.vertices.begin(), e.vertices.end());
+    out.faces.insert(out.faces.end(), e.faces.begin(), e.faces.end());
+  }
+  for (std::vector<uint32_t>* v : {&out.vertices, &out.faces}) {
+    std::sort(v->begin(), v->end());
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+  }
+  return out;
 }
 
 void Editor::applySnapshot(const ModelSnapshot& s, const ModelSnapshot& from) {
@@ -130,6 +194,8 @@ void Editor::applySnapshot(const ModelSnapshot& s, const ModelSnapshot& from) {
   }
   phase_ = s.phase;
   setPostMesh(s.mesh);
+  meshJournal_.clear();  // a whole change: views take the mesh anew
+  meshJournalItems_ = 0;
   if (phaseChanged || s.grid) selection_.clear();
   if (phase_ == Phase::PostProcessing && selectMode_ == SelectMode::Body) selectMode_ = SelectMode::Face;
   touchModel();
@@ -160,7 +226,7 @@ void Editor::replaceWithMesh(PolyMesh mesh, const std::string& label) {
   ModelSnapshot after;
   after.phase = Phase::PostProcessing;
   after.grid = std::make_shared<CubeGrid>();
-  after.mesh = std::make_shared<const PolyMesh>(std::move(mesh));
+  after.mesh = std::make_shared<PolyMesh>(std::move(mesh));
   selection_.clear();
   commitSnapshot(std::move(before), std::move(after), label);
 }
@@ -168,8 +234,10 @@ void Editor::replaceWithMesh(PolyMesh mesh, const std::string& label) {
 bool Editor::undo() {
   const HistoryEntry* e = history_.undoEntry();
   if (!e) return false;
-  if (e->before)
+  if (e->isSnapshot())
     applySnapshot(*e->before, *e->after);
+  else if (e->isMeshChange())
+    applyMeshChange(e->meshChange, false);
   else
     applyCubeChanges(e->cubeChanges, false);
   history_.stepBack();
@@ -179,8 +247,10 @@ bool Editor::undo() {
 bool Editor::redo() {
   const HistoryEntry* e = history_.redoEntry();
   if (!e) return false;
-  if (e->after)
+  if (e->isSnapshot())
     applySnapshot(*e->after, *e->before);
+  else if (e->isMeshChange())
+    applyMeshChange(e->meshChange, true);
   else
     applyCubeChanges(e->cubeChanges, true);
   history_.stepForward();

@@ -3,6 +3,7 @@
 // not at all, records what undo needs, and reports what changed. Queries (meshes, stats,
 // picking) read the current state and never change it.
 #pragma once
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -74,6 +75,15 @@ class Editor {
   // Bumps on every change of the model (not of selection or view settings).
   uint64_t revision() const { return revision_; }
   uint64_t selectionRevision() const { return selectionRevision_; }
+  // What changed in the post-processing mesh since model revision `since`, for a view that
+  // follows it locally: the vertices that moved and the faces whose data (colour, smooth flag)
+  // changed, each once, ascending; or everything (a new mesh, a topology change, a phase
+  // change, or changes too long ago to be kept).
+  struct MeshEdits {
+    bool everything = false;
+    std::vector<uint32_t> vertices, faces;
+  };
+  MeshEdits postEditsSince(uint64_t since) const;
 
   // ---- derived meshes (cached, rebuilt lazily) ----
   // Level 0: the shell of the cube model, or the post-processing mesh.
@@ -128,6 +138,16 @@ class Editor {
   // first: its oldest undo steps are dropped, and the command's message says so.
   void setMemoryBudget(size_t bytes) { memoryBudget_ = bytes; }
   size_t memoryBudget() const { return memoryBudget_; }
+  // An export writes the mesh at its level and the file's bytes at once: about 400 bytes a face.
+  static constexpr double kExportBytesPerFace = 400;
+  size_t exportFaceLimit() const { return memoryBudget_ ? size_t(double(memoryBudget_) / kExportBytesPerFace) : kMaxEditorFaces; }
+  // The refusal of what would pass a limit ("Opening big.obj would give 6.3 million faces; the
+  // limit here is 2.18 million faces"), or "" when `faces` is within it.
+  static std::string roomRefusal(size_t faces, size_t limit, const std::string& doing);
+  static std::string facesText(size_t n);  // "6.3 million faces", "420 faces"
+  // Right before something that fits its limit builds a result of about `resultBytes`: the
+  // history's oldest undo steps are dropped until both fit the memory budget. Returns how many.
+  size_t makeRoom(double resultBytes);
 
   // Post-processing: vertices the selection moves (from selected vertices, edges and faces).
   std::vector<uint32_t> selectedPostVertices() const;
@@ -148,7 +168,10 @@ class Editor {
   void applySnapshot(const ModelSnapshot& to, const ModelSnapshot& from);
   ModelSnapshot snapshotNow(bool withGrid) const;
   void commitSnapshot(ModelSnapshot before, ModelSnapshot after, const std::string& label);
-  void setPostMesh(std::shared_ptr<const PolyMesh> mesh);
+  void setPostMesh(std::shared_ptr<PolyMesh> mesh);
+  // A post-processing edit that keeps the topology, changed in place (undo stores the change).
+  void commitMeshChange(MeshChange change, const std::string& label);
+  void applyMeshChange(const MeshChange& change, bool forward);
   void pruneSelection();
   void touchModel();
   void touchSelection() { ++selectionRevision_; }
@@ -159,7 +182,15 @@ class Editor {
   Phase phase_ = Phase::Modelling;
   CubeGrid grid_;
   mutable Shell shell_;  // rebuilt in steps by the const stepSurface()
-  std::shared_ptr<const PolyMesh> postMesh_;
+  std::shared_ptr<PolyMesh> postMesh_;
+  // postEditsSince's record: the MeshChanges applied at model revisions (journalBase_, revision_],
+  // one entry per revision (a revision without one was a whole change).
+  struct MeshJournalEntry {
+    uint64_t revision;
+    std::vector<uint32_t> vertices, faces;
+  };
+  std::deque<MeshJournalEntry> meshJournal_;
+  size_t meshJournalItems_ = 0;
   Selection selection_;
   SelectMode selectMode_ = SelectMode::Face;
   int subdivLevel_ = 0;

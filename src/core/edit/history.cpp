@@ -4,8 +4,17 @@
 
 namespace bl {
 
+void MeshChange::apply(PolyMesh& mesh, bool forward) const {
+  const std::vector<glm::dvec3>& positions = forward ? positionsAfter : positionsBefore;
+  for (size_t i = 0; i < vertices.size(); ++i) mesh.positions[vertices[i]] = positions[i];
+  const std::vector<FaceData>& data = forward ? facesAfter : facesBefore;
+  for (size_t i = 0; i < faces.size(); ++i) mesh.faces[faces[i]] = data[i];
+}
+
 size_t History::estimateBytes(const HistoryEntry& e) {
-  size_t b = sizeof(HistoryEntry) + e.label.size() + e.cubeChanges.size() * sizeof(CubeChange);
+  size_t b = sizeof(HistoryEntry) + e.label.size() + e.cubeChanges.size() * sizeof(CubeChange) +
+             e.meshChange.vertices.size() * (sizeof(uint32_t) + 2 * sizeof(glm::dvec3)) +
+             e.meshChange.faces.size() * (sizeof(uint32_t) + 2 * sizeof(FaceData));
   auto snap = [](const std::optional<ModelSnapshot>& s) -> size_t {
     if (!s) return 0;
     size_t n = 0;

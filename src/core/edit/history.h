@@ -1,6 +1,7 @@
 // Undo/redo: every undoable command leaves one Entry that can be applied backwards and forwards.
-// Cube edits store per-cell before/after states (small, exact); phase changes and
-// post-processing edits store immutable snapshots shared between neighbouring entries.
+// Cube edits store per-cell before/after states (small, exact); post-processing edits that keep
+// the topology (move, scale, colour, smooth) the vertices and faces they changed, before and
+// after; phase changes, opens and subdivisions snapshots of the whole model.
 // The history is unlimited in steps and bounded in bytes: the oldest entries go first.
 #pragma once
 #include <cstddef>
@@ -31,14 +32,33 @@ struct ModelSnapshot {
   // through this entry; otherwise the side's grid is empty.
   std::shared_ptr<CubeGrid> grid;
   size_t gridCubes = 0;  // the cubes of this side's model, wherever they are (for bytes)
-  std::shared_ptr<const PolyMesh> mesh;  // the post-processing mesh (phase PostProcessing)
+  // The post-processing mesh (phase PostProcessing). Shared by the two entries on either side of
+  // its state and by the editor while it is there; the editor changes it in place by MeshChanges
+  // only while it holds it, so it always is the state where the editor last was with it (the
+  // changes between are undone before any entry's side is used again).
+  std::shared_ptr<PolyMesh> mesh;
+};
+
+// A post-processing edit that keeps the topology: the positions and face data it changed
+// (indices ascending, each once), as they were and as they became.
+struct MeshChange {
+  std::vector<uint32_t> vertices;
+  std::vector<glm::dvec3> positionsBefore, positionsAfter;
+  std::vector<uint32_t> faces;
+  std::vector<FaceData> facesBefore, facesAfter;
+  bool empty() const { return vertices.empty() && faces.empty(); }
+  void apply(PolyMesh& mesh, bool forward) const;
 };
 
 struct HistoryEntry {
   std::string label;
   std::vector<CubeChange> cubeChanges;  // cube edit, or
+  MeshChange meshChange;                // post-processing edit, or
   std::optional<ModelSnapshot> before, after;  // snapshot edit
   size_t bytes = 0;
+  bool isSnapshot() const { return before.has_value(); }
+  bool isMeshChange() const { return !before && !meshChange.empty(); }
+  bool isCubeEdit() const { return !before && meshChange.empty(); }
 };
 
 class History {

@@ -14,26 +14,47 @@ glm::dvec3 centreOf(const PolyMesh& m, const std::vector<uint32_t>& verts) {
   return verts.empty() ? c : c / double(verts.size());
 }
 
-void moveVertices(PolyMesh& m, const std::vector<uint32_t>& verts, MoveMode mode,
-                  const std::array<std::optional<double>, 3>& value) {
-  glm::dvec3 centre = centreOf(m, verts);
+std::vector<glm::dvec3> positionsOf(const PolyMesh& m, const std::vector<uint32_t>& verts) {
+  std::vector<glm::dvec3> out;
+  out.reserve(verts.size());
+  for (uint32_t v : verts) out.push_back(m.positions[v]);
+  return out;
+}
+
+std::vector<glm::dvec3> movedPositions(const PolyMesh& m, const std::vector<uint32_t>& verts, MoveMode mode,
+                                       const std::array<std::optional<double>, 3>& value) {
+  const glm::dvec3 centre = centreOf(m, verts);
+  std::vector<glm::dvec3> out = positionsOf(m, verts);
   for (int axis = 0; axis < 3; ++axis) {
     if (!value[axis]) continue;
-    double x = *value[axis];
-    for (uint32_t v : verts) {
-      double& p = m.positions[v][axis];
+    const double x = *value[axis];
+    for (glm::dvec3& p : out) {
       switch (mode) {
-        case MoveMode::Relative: p += x; break;
-        case MoveMode::Absolute: p = x; break;
-        case MoveMode::Centre: p += x - centre[axis]; break;
+        case MoveMode::Relative: p[axis] += x; break;
+        case MoveMode::Absolute: p[axis] = x; break;
+        case MoveMode::Centre: p[axis] += x - centre[axis]; break;
       }
     }
   }
+  return out;
+}
+
+std::vector<glm::dvec3> scaledPositions(const PolyMesh& m, const std::vector<uint32_t>& verts, const glm::dvec3& factors) {
+  const glm::dvec3 centre = centreOf(m, verts);
+  std::vector<glm::dvec3> out = positionsOf(m, verts);
+  for (glm::dvec3& p : out) p = centre + (p - centre) * factors;
+  return out;
+}
+
+void moveVertices(PolyMesh& m, const std::vector<uint32_t>& verts, MoveMode mode,
+                  const std::array<std::optional<double>, 3>& value) {
+  const std::vector<glm::dvec3> to = movedPositions(m, verts, mode, value);
+  for (size_t i = 0; i < verts.size(); ++i) m.positions[verts[i]] = to[i];
 }
 
 void scaleVertices(PolyMesh& m, const std::vector<uint32_t>& verts, const glm::dvec3& factors) {
-  glm::dvec3 centre = centreOf(m, verts);
-  for (uint32_t v : verts) m.positions[v] = centre + (m.positions[v] - centre) * factors;
+  const std::vector<glm::dvec3> to = scaledPositions(m, verts, factors);
+  for (size_t i = 0; i < verts.size(); ++i) m.positions[verts[i]] = to[i];
 }
 
 PolyMesh toPostProcessing(const PolyMesh& mesh) {

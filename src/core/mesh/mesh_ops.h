@@ -18,6 +18,13 @@ void moveVertices(PolyMesh& mesh, const std::vector<uint32_t>& verts, MoveMode m
 // Scales about the centre of the selected vertices (the mean of their positions).
 void scaleVertices(PolyMesh& mesh, const std::vector<uint32_t>& verts, const glm::dvec3& factors);
 
+// Where moveVertices and scaleVertices would put `verts` (in that order), the mesh unchanged;
+// and where they are now.
+std::vector<glm::dvec3> movedPositions(const PolyMesh& mesh, const std::vector<uint32_t>& verts, MoveMode mode,
+                                       const std::array<std::optional<double>, 3>& value);
+std::vector<glm::dvec3> scaledPositions(const PolyMesh& mesh, const std::vector<uint32_t>& verts, const glm::dvec3& factors);
+std::vector<glm::dvec3> positionsOf(const PolyMesh& mesh, const std::vector<uint32_t>& verts);
+
 // The free mesh made from a modelling-phase mesh: cube structure gone, colours and smooth flags
 // kept, smooth faces follow textbook Catmull-Clark from here on.
 PolyMesh toPostProcessing(const PolyMesh& mesh);

@@ -24,5 +24,20 @@ VertexCorners vertexCorners(const PolyMesh& mesh);
 std::vector<glm::vec3> cornerNormals(const PolyMesh& mesh, double creaseDegrees = kDefaultCreaseDegrees);
 // The same, given vertexCorners(mesh) (for a caller that needs it as well).
 std::vector<glm::vec3> cornerNormals(const PolyMesh& mesh, const VertexCorners& vc, double creaseDegrees = kDefaultCreaseDegrees);
+// A face's area vector (half Newell's), unit normal and smooth flag: what the corner normals blend.
+struct FaceNormal {
+  glm::dvec3 area{0.0}, unit{0.0};
+  bool smooth = false;
+};
+std::vector<FaceNormal> faceNormals(const PolyMesh& mesh);
+// cornerNormals() a piece at a time: corners [first, first + count) into out, given faceNormals()
+// and the face of each corner (the renderer's upload, without a normal array for all corners).
+void cornerNormalsRange(const PolyMesh& mesh, const VertexCorners& vc, const std::vector<uint32_t>& cornerFace,
+                        const std::vector<FaceNormal>& normals, uint32_t first, uint32_t count, glm::vec3* out,
+                        double creaseDegrees = kDefaultCreaseDegrees);
+// The same normals at the listed corners only (a view's local update after a few vertices moved):
+// out[i] is corner corners[i]'s. cornerFace: the face of each corner of the mesh.
+std::vector<glm::vec3> cornerNormalsAt(const PolyMesh& mesh, const VertexCorners& vc, const std::vector<uint32_t>& cornerFace,
+                                       const std::vector<uint32_t>& corners, double creaseDegrees = kDefaultCreaseDegrees);
 
 }  // namespace bl
