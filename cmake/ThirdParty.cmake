@@ -89,7 +89,7 @@ if(EMSCRIPTEN)
   set(BL_WEB_START_FILE /examples/spaceship.brl)
   set(BL_WEB_EXPORTED_FUNCTIONS
     _main _malloc _free
-    _bl_run _bl_load _bl_export _bl_export_job _bl_export_data _bl_export_size _bl_stats _bl_undo _bl_redo
+    _bl_run _bl_load _bl_export _bl_export_job _bl_export_data _bl_export_size _bl_export_release _bl_stats _bl_undo _bl_redo
     _bl_widget_rects _bl_field_at _bl_debug _bl_set_build_step_cap _bl_set_settle_ms _bl_set_control_size _bl_field_edit _bl_free _bl_file_buffer _bl_file_picked _bl_status _bl_state _bl_show_message
     _bl_autosave_begin _bl_autosave_step _bl_autosave_data _bl_autosave_size
     _bl_background_export_progress _bl_background_export_done)

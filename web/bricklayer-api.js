@@ -120,11 +120,15 @@
       return withString(optionsText(options), function (op) { return takeJson(Module._bl_export(fp, op)); });
     });
     if (!result.ok) return result;
-    return result.files.map(function (f, i) {
-      const ptr = Module._bl_export_data(i);
-      const size = Module._bl_export_size(i);
-      return { name: f.name, bytes: Module.HEAPU8.slice(ptr, ptr + size) };
-    });
+    try {
+      return result.files.map(function (f, i) {
+        const ptr = Module._bl_export_data(i);
+        const size = Module._bl_export_size(i);
+        return { name: f.name, bytes: Module.HEAPU8.slice(ptr, ptr + size) };
+      });
+    } finally {
+      Module._bl_export_release();
+    }
   });
 
   // The job of an export (the same format and options) for the export worker, or {ok:false,error}.
@@ -134,8 +138,12 @@
       return withString(optionsText(options), function (op) { return takeJson(Module._bl_export_job(fp, op)); });
     });
     if (!result.ok) return result;
-    const ptr = Module._bl_export_data(0);
-    return Module.HEAPU8.slice(ptr, ptr + result.size);
+    try {
+      const ptr = Module._bl_export_data(0);
+      return Module.HEAPU8.slice(ptr, ptr + result.size);
+    } finally {
+      Module._bl_export_release();
+    }
   });
 
   // ---- unsaved changes: the revision when the model was last opened or saved as .brl ----

@@ -12,7 +12,9 @@ target_link_libraries(bricklayer PRIVATE bl_ui bl_render bl_session bl::imgui bl
 target_compile_definitions(bricklayer PRIVATE BL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(EMSCRIPTEN)
   # The JS API catches whatever escapes a call (see cmake/ThirdParty.cmake).
-  set_source_files_properties(web/js_api.cpp PROPERTIES COMPILE_OPTIONS -fexceptions)
+  # main.cpp catches an allocation that fails in a frame; only files compiled with -fexceptions
+  # can catch (elsewhere a try block is compiled as if nothing could throw).
+  set_source_files_properties(web/js_api.cpp main.cpp PROPERTIES COMPILE_OPTIONS -fexceptions)
   target_link_options(bricklayer PRIVATE ${BL_WEB_LINK_FLAGS})
 else()
   # Put the binary at build/<dir>/bricklayer.

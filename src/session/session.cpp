@@ -82,6 +82,7 @@ Json Session::load(io::Bytes bytes, const std::string& fileName) {
   } else if (r->mesh) {
     const size_t faces = r->mesh->faceCount();
     refusal = Editor::roomRefusal(faces, editor.meshFaceLimit(), "Opening " + name);
+    if (refusal.empty()) refusal = editor.memoryRefusal(double(faces) * Editor::kMeshBytesPerFace, "Opening " + name);
     if (!refusal.empty()) return refuse(refusal);
     note = undoStepsDropped(editor.makeRoom(double(faces) * Editor::kMeshBytesPerFace));
     out["kind"] = "mesh";
@@ -157,11 +158,11 @@ Result<PolyMesh> Session::selectedPostFaces() const {
   return facesOnly(editor.postMesh(), std::vector<uint32_t>(sel.begin(), sel.end()));
 }
 
-Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& request) const {
+Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& request) {
   using R = Result<std::vector<io::OutputFile>>;
   Result<io::ExportOptions> opt = exportOptionsOf(request, documentName);
   if (!opt.ok()) return R::fail(opt.error());
-  const std::string tooBig = exportRefusal(request);
+  const std::string tooBig = roomForExport(request);
   if (!tooBig.empty()) return R::fail(tooBig);
   const io::FileFormat* fmt = io::formatById(request.format);
   const bool brl = std::string(fmt->id) == "brl";
@@ -200,7 +201,7 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
   return fmt->write(in, *opt);
 }
 
-std::string Session::exportRefusal(const ExportRequest& request) const {
+std::string Session::roomForExport(const ExportRequest& request) {
   if (request.format == "brl" && editor.phase() == Phase::Modelling && request.subdiv <= 0 &&
       (request.subdiv == 0 || editor.subdivLevel() == 0))
     return std::string();  // the cubes themselves
@@ -211,7 +212,11 @@ std::string Session::exportRefusal(const ExportRequest& request) const {
     editor.shell();
     faces = exportFaces(request);
   }
-  return Editor::roomRefusal(faces, editor.exportFaceLimit(), "Exporting");
+  std::string refusal = Editor::roomRefusal(faces, editor.exportFaceLimit(), "Exporting");
+  if (refusal.empty()) refusal = editor.memoryRefusal(double(faces) * Editor::kExportBytesPerFace, "Exporting");
+  // What the export builds, beside the model and its history: the history gives way first.
+  if (refusal.empty()) editor.makeRoom(double(faces) * Editor::kExportBytesPerFace);
+  return refusal;
 }
 
 size_t Session::exportFaces(const ExportRequest& request) const {
@@ -232,11 +237,11 @@ size_t Session::exportFaces(const ExportRequest& request) const {
   return times4(faces, request.subdiv);
 }
 
-Result<ExportJob> Session::exportJob(const ExportRequest& request) const {
+Result<ExportJob> Session::exportJob(const ExportRequest& request) {
   using R = Result<ExportJob>;
   Result<io::ExportOptions> opt = exportOptionsOf(request, documentName);
   if (!opt.ok()) return R::fail(opt.error());
-  const std::string tooBig = exportRefusal(request);
+  const std::string tooBig = roomForExport(request);
   if (!tooBig.empty()) return R::fail(tooBig);
   ExportJob job;
   job.format = request.format;

@@ -51,17 +51,18 @@ class Session {
   void report(std::string text, bool isError);
 
   // The files an export writes (OBJ gives .obj and .mtl).
-  Result<std::vector<io::OutputFile>> exportFiles(const ExportRequest& request) const;
+  Result<std::vector<io::OutputFile>> exportFiles(const ExportRequest& request);
   // The same export as a job to be written elsewhere (export_job.h): copies of what it needs,
   // so that the editor can go on meanwhile. Refuses what exportFiles refuses.
-  Result<ExportJob> exportJob(const ExportRequest& request) const;
+  Result<ExportJob> exportJob(const ExportRequest& request);
   // What exportJob(request)->outputFaces() would say (the file's faces, or a bound), without
   // copying anything: the choice between writing at once and a job is made on it. 0 for a
   // request exportFiles refuses (its message then comes from there).
   size_t exportFaces(const ExportRequest& request) const;
   // Why the export would not fit in memory ("Exporting would give 9 million faces; the limit
-  // here is 4 million faces"), or "" when it fits: exportFiles and exportJob refuse it first.
-  std::string exportRefusal(const ExportRequest& request) const;
+  // here is 4 million faces"); or, when it fits, "" once room is made for it (the history's
+  // oldest undo steps give way first). exportFiles and exportJob call it before they start.
+  std::string roomForExport(const ExportRequest& request);
 
   // The browser's autosave: a BRL file of the model as it is now, written a slice at a time
   // (io::BrlCubeWriter) so that a big model never holds a frame for long. A post-processing

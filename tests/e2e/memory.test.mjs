@@ -76,7 +76,10 @@ test(`random commands for ${seconds} s, repeated subdivisions among them: refuse
             const now = bl.stats();
             if (JSON.stringify(now) !== JSON.stringify(before)) problems.push(`${JSON.stringify(cmd)} refused but changed the model`);
             const small = now.phase === 'post-processing' ? { op: 'ppColor', color: [1, 0, 0, 1] } : { op: 'addCube', x: 500, y: 0, z: 500 };
-            if (now.phase === 'post-processing') bl.run({ op: 'selectAll' });
+            if (now.phase === 'post-processing') {
+              bl.run({ op: 'setSelectMode', mode: 'face' });
+              bl.run({ op: 'selectAll' });
+            }
             const s = bl.run(small);
             if (!s.ok) problems.push(`after "${r.error}", ${small.op} failed: ${s.error}`);
             else {

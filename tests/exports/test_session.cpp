@@ -16,7 +16,7 @@ static io::Bytes readFile(const std::string& path) {
 }
 static std::string textOf(const io::Bytes& b) { return std::string(b.begin(), b.end()); }
 
-static std::vector<io::OutputFile> exportOk(const Session& s, const std::string& format, int subdiv = -1) {
+static std::vector<io::OutputFile> exportOk(Session& s, const std::string& format, int subdiv = -1) {
   ExportRequest r;
   r.format = format;
   r.subdiv = subdiv;

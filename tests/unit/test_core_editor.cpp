@@ -784,14 +784,16 @@ TEST_CASE("Under memory pressure the history gives way first: its oldest undo st
   const size_t steps = e.history().size();
   const size_t historyBytes = e.history().bytes();
   REQUIRE(steps == 6);
-  // A budget that holds the subdivided mesh (1536 faces) and about half of the history.
-  e.setMemoryBudget(size_t(1536 * Editor::kMeshBytesPerFace) + historyBytes / 2);
+  // A budget that holds the subdivided mesh (1536 faces) beside the one shown, and about half of
+  // the history.
+  const size_t budget = size_t((1536 + 384) * Editor::kMeshBytesPerFace) + historyBytes / 2;
+  e.setMemoryBudget(budget);
   const Json r = run(e, {{"op", "ppSubdivide"}});
   REQUIRE(r["ok"] == true);
   CHECK(r["droppedUndoSteps"].get<size_t>() >= 1);
   CHECK(r["message"].get<std::string>().find("oldest undo step") != std::string::npos);
   CHECK(e.history().size() < steps + 1);
-  CHECK(e.history().bytes() <= size_t(1536 * Editor::kMeshBytesPerFace) + historyBytes / 2 + e.history().at(e.history().size() - 1).bytes);
+  CHECK(e.history().bytes() <= budget + e.history().at(e.history().size() - 1).bytes);
   // What is left still undoes: the subdivision first.
   ok(e, {{"op", "undo"}});
   CHECK(e.postMesh().faceCount() == 384);
@@ -829,4 +831,52 @@ TEST_CASE("post-processing's Apply subdivision of a cube model's mesh gives what
   size_t differ = 0;
   for (size_t i = 0; i < pa.size(); ++i) differ += glm::length(pa[i].second - pb[i].second) > 1e-5;
   CHECK(differ == 0);
+}
+
+TEST_CASE("The model shown counts when the history gives way", "[editor][memory]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 4}, {"ny", 4}, {"nz", 4}});
+  ok(e, {{"op", "enterPostProcessing"}, {"level", 2}});  // 1536 faces
+  ok(e, {{"op", "ppSubdivide"}});                        // 6144 faces; the 1536-face mesh stays in the history
+  ok(e, {{"op", "undo"}});
+  ok(e, {{"op", "redo"}});
+  const size_t steps = e.history().size();
+  CHECK(e.modelBytes() == Approx(6144 * Editor::kMeshBytesPerFace));
+  // Room for a result of 100 faces and the whole history, but not for them and the model together.
+  e.setMemoryBudget(size_t(100 * Editor::kMeshBytesPerFace) + e.history().bytes() + 1000);
+  CHECK(e.makeRoom(100 * Editor::kMeshBytesPerFace) >= 1);
+  CHECK(e.history().size() < steps);
+  e.setMemoryBudget(0);  // no budget: nothing is dropped
+  const size_t left = e.history().size();
+  CHECK(e.makeRoom(1e12) == 0);
+  CHECK(e.history().size() == left);
+}
+
+TEST_CASE("A result that would not fit beside the model shown is refused, whatever the history", "[editor][memory]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 4}, {"ny", 4}, {"nz", 4}});
+  ok(e, {{"op", "enterPostProcessing"}, {"level", 1}});  // 384 faces
+  e.setMemoryBudget(size_t(1000 * Editor::kMeshBytesPerFace));  // 1536 + 384 faces do not fit
+  const std::string why = failure(e, {{"op", "ppSubdivide"}});
+  CHECK(why.find("Subdividing would need about") == 0);
+  CHECK(why.find("beside the model shown") != std::string::npos);
+  CHECK(e.postMesh().faceCount() == 384);
+}
+
+TEST_CASE("A small batch on a big model needs room for what it adds only", "[editor][memory]") {
+  Editor e;
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 2}});
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 30}, {"ny", 1}, {"nz", 30}});
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 5}, {"z", 0}});
+  e.surface();
+  const size_t steps = e.history().size();
+  // Room for the model and a little more, not for a second model beside it.
+  e.setMemoryBudget(size_t(1.2 * e.modelBytes()) + e.history().bytes());
+  const Json r = run(e, {{"op", "addCube"}, {"x", 0}, {"y", 1}, {"z", 0}, {"nx", 2}});
+  REQUIRE(r["ok"] == true);
+  CHECK(r.value("droppedUndoSteps", size_t(0)) == 0);
+  CHECK(e.history().size() == steps + 1);
+  // A level change builds a whole surface beside the model: refused, nothing dropped.
+  CHECK(failure(e, {{"op", "setSubdivLevel"}, {"level", 3}}).find("beside the model shown") != std::string::npos);
+  CHECK(e.history().size() == steps + 1);
 }

@@ -45,7 +45,7 @@ io::LoadedModel readBack(const std::vector<io::OutputFile>& files) {
   return std::move(*r);
 }
 
-std::vector<io::OutputFile> throughJob(const Session& s, const ExportRequest& req) {
+std::vector<io::OutputFile> throughJob(Session& s, const ExportRequest& req) {
   Result<ExportJob> job = s.exportJob(req);
   REQUIRE(job.ok());
   Result<ExportJob> carried = unpackExportJob(packExportJob(*job));
@@ -55,7 +55,7 @@ std::vector<io::OutputFile> throughJob(const Session& s, const ExportRequest& re
   return std::move(*files);
 }
 
-void checkSame(const Session& s, const ExportRequest& req) {
+void checkSame(Session& s, const ExportRequest& req) {
   INFO("format " << req.format << ", subdiv " << req.subdiv << (req.selectionOnly ? ", selection" : ""));
   Result<std::vector<io::OutputFile>> direct = s.exportFiles(req);
   REQUIRE(direct.ok());

@@ -193,6 +193,10 @@ EMSCRIPTEN_KEEPALIVE char* bl_export_job(const char* format, const char* options
   return reply(Json{{"ok", true}, {"size", g_exported[0].bytes.size()}});
 }
 
+// The page has copied the files out: their memory goes back at once (a big export's bytes were
+// kept until the next export, hundreds of MB the next command could not have).
+EMSCRIPTEN_KEEPALIVE void bl_export_release() { std::vector<bl::io::OutputFile>().swap(g_exported); }
+
 EMSCRIPTEN_KEEPALIVE const uint8_t* bl_export_data(int i) {
   if (i < 0 || size_t(i) >= g_exported.size()) return nullptr;
   return g_exported[size_t(i)].bytes.data();

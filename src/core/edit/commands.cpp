@@ -241,18 +241,27 @@ struct CommandContext {
   int subdivLevel() const { return e.subdivLevel_; }
   Phase phase() const { return e.phase_; }
   void setSubdivLevel(int level) { e.setSubdivLevel(level); }
+  size_t surfaceFaceLimit() const { return e.surfaceFaceLimit_; }
   // Refuse (before anything starts) what would make the live surface or the post-processing
-  // mesh bigger than the editor's limit: "Subdividing would give 6.3 million faces; the limit
-  // here is 2 million faces".
-  // Each makes room at once (called right before the command builds its result), unless told
-  // not to (a command whose later checks may still refuse it makes room itself, before it builds).
-  void requireSurfaceRoom(size_t faces, const std::string& doing, bool makeRoomNow = true) {
+  // mesh bigger than the editor's limit ("Subdividing would give 6.3 million faces; the limit
+  // here is 2 million faces"), or not fit in memory beside the model; then make room at once
+  // (called right before the command builds its result, a new surface or mesh of `faces`; a
+  // command that builds less, or whose later checks may still refuse it, checks and makes room
+  // itself: addCube).
+  void requireSurfaceRoom(size_t faces, const std::string& doing) {
     requireRoom(faces, e.surfaceFaceLimit_, doing);
-    if (makeRoomNow) makeRoom(double(faces) * Editor::kSurfaceBytesPerFace);
+    requireMemory(double(faces) * Editor::kSurfaceBytesPerFace, doing);
+    makeRoom(double(faces) * Editor::kSurfaceBytesPerFace);
   }
   void requireMeshRoom(size_t faces, const std::string& doing) {
     requireRoom(faces, e.meshFaceLimit_, doing);
+    requireMemory(double(faces) * Editor::kMeshBytesPerFace, doing);
     makeRoom(double(faces) * Editor::kMeshBytesPerFace);
+  }
+  // The result and the model shown, which stays while it is built, must fit together.
+  void requireMemory(double resultBytes, const std::string& doing) {
+    const std::string refusal = e.memoryRefusal(resultBytes, doing);
+    if (!refusal.empty()) fail(refusal);
   }
   // The history gives way first: what the result will take and the history together stay
   // within the editor's memory budget (its oldest undo steps dropped, said in the message).
@@ -288,8 +297,16 @@ Json addCube(CommandContext& c, const Json& a) {
   // faces and those, at the level shown, would pass the limit.
   const size_t exposed = 2 * (size_t(n.x) * n.y + size_t(n.y) * n.z + size_t(n.x) * n.z);
   const size_t facesAfter = CommandContext::atLevel(c.shellFaces() + exposed, c.subdivLevel());
-  if (total > 1)
-    c.requireSurfaceRoom(facesAfter, "Adding " + std::to_string(total) + " cubes at level " + std::to_string(c.subdivLevel()), false);
+  // What is built beside the model: the added faces, updated in place; or, for a batch big enough
+  // to rebuild the shell (Editor::applyCubeChanges), a whole new surface.
+  const bool rebuilds = total > 256 && total * 16 > c.grid().size();
+  const double resultBytes =
+      double(rebuilds ? facesAfter : CommandContext::atLevel(exposed, c.subdivLevel())) * Editor::kSurfaceBytesPerFace;
+  const std::string adding = "Adding " + std::to_string(total) + " cubes at level " + std::to_string(c.subdivLevel());
+  if (total > 1) {
+    CommandContext::requireRoom(facesAfter, c.surfaceFaceLimit(), adding);
+    c.requireMemory(resultBytes, adding);
+  }
   AttrPatch patch = parsePatch(a);
   std::vector<CubeChange> changes;
   changes.reserve(total);
@@ -303,7 +320,7 @@ Json addCube(CommandContext& c, const Json& a) {
         for (FaceAttr& f : cube.faces) patch.applyTo(f);
         changes.push_back({cell, std::nullopt, cube});
       }
-  if (total > 1) c.makeRoom(double(facesAfter) * Editor::kSurfaceBytesPerFace);
+  if (total > 1) c.makeRoom(resultBytes);
   c.commit(std::move(changes), total == 1 ? "Add cube" : "Add " + std::to_string(total) + " cubes");
   const std::string message = total == 1 ? "Added a cube at " + cellText(origin)
                                          : "Added " + nCubes(total) + " (" + std::to_string(n.x) + " x " + std::to_string(n.y) + " x " +

@@ -104,9 +104,24 @@ std::string Editor::roomRefusal(size_t faces, size_t limit, const std::string& d
   return faces > limit ? doing + " would give " + facesText(faces) + "; the limit here is " + facesText(limit) : std::string();
 }
 
+double Editor::modelBytes() const {
+  // Both, whatever the phase: the live surface stays built in post-processing (for the way back).
+  return double(postMesh_->faceCount()) * kMeshBytesPerFace + double(surface_.aliveFaceCount()) * kSurfaceBytesPerFace;
+}
+
+std::string Editor::memoryRefusal(double resultBytes, const std::string& doing) const {
+  const double model = modelBytes();
+  if (memoryBudget_ == 0 || resultBytes <= model || resultBytes + model <= double(memoryBudget_)) return std::string();
+  char text[160];
+  std::snprintf(text, sizeof text, " would need about %.3g GB beside the model shown (%.2g GB); the limit here is %.3g GB",
+                resultBytes / 1e9, model / 1e9, double(memoryBudget_) / 1e9);
+  return doing + text;
+}
+
 size_t Editor::makeRoom(double resultBytes) {
   if (memoryBudget_ == 0) return 0;
-  const double room = double(memoryBudget_) - resultBytes;
+  // The model shown (with its buffers and picking) stays while the result is built beside it.
+  const double room = double(memoryBudget_) - resultBytes - modelBytes();
   return history_.makeRoom(room > 0 ? size_t(room) : 0);
 }
 

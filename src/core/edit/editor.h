@@ -146,8 +146,17 @@ class Editor {
   static std::string roomRefusal(size_t faces, size_t limit, const std::string& doing);
   static std::string facesText(size_t n);  // "6.3 million faces", "420 faces"
   // Right before something that fits its limit builds a result of about `resultBytes`: the
-  // history's oldest undo steps are dropped until both fit the memory budget. Returns how many.
+  // history's oldest undo steps are dropped until the result, the model as it is and the history
+  // fit the memory budget together. Returns how many.
   size_t makeRoom(double resultBytes);
+  // What the model held takes, with its buffers and picking (estimated per face, as the limits):
+  // the post-processing mesh and the live surface (kept built in post-processing).
+  double modelBytes() const;
+  // The refusal of a result of `resultBytes` that would not fit the memory budget beside the model
+  // shown, even with the history empty ("Level 4 would need about 1.61 GB beside the model shown
+  // (0.35 GB); the limit here is 1.5 GB"), or "". A result smaller than the model (a lower level)
+  // is never refused: it frees memory.
+  std::string memoryRefusal(double resultBytes, const std::string& doing) const;
 
   // Post-processing: vertices the selection moves (from selected vertices, edges and faces).
   std::vector<uint32_t> selectedPostVertices() const;
