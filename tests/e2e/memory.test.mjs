@@ -1,7 +1,7 @@
 // Memory is never fatal (issue 28): a random sequence of commands through the JS API, in the
 // real wasm build - modelling and post-processing, repeated subdivisions and big batches among
-// them - for BL_MEMORY_SECONDS (20 s in the suite; `BL_MEMORY_SECONDS=300 tests/e2e/run.sh --only
-// memory` soaks it for minutes). No page error, no stopped editor, no closed tab; every refusal
+// them, exports and reopens too - for BL_MEMORY_SECONDS (20 s in the suite; `BL_MEMORY_SECONDS=300
+// tests/e2e/run.sh --only memory` soaks it for minutes, BL_MEMORY_SEED=N another sequence). No page error, no stopped editor, no closed tab; every refusal
 // says why; after a refusal a small edit works, and undo from there gives back the state from
 // before the refusal exactly.
 import { test } from 'node:test';
@@ -9,13 +9,15 @@ import assert from 'node:assert/strict';
 import { openEditor } from './helpers.mjs';
 
 const seconds = Number(process.env.BL_MEMORY_SECONDS || 20);
+// The random sequence's seed (BL_MEMORY_SEED=N runs another one; the suite's is fixed).
+const seed0 = Number(process.env.BL_MEMORY_SEED || 12345);
 
 test(`random commands for ${seconds} s, repeated subdivisions among them: refused with a message, never fatal`, async () => {
   const { browser, page, errors } = await openEditor({ viewport: { width: 800, height: 600 } });
   try {
-    const result = await page.evaluate(async (seconds) => {
+    const result = await page.evaluate(async ([seconds, seed0]) => {
       const bl = window.bricklayer;
-      let seed = 12345;
+      let seed = seed0;
       const rnd = (n) => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) >>> 8) % n;
       const stop = performance.now() + seconds * 1000;
       const problems = [], refusals = {};
@@ -96,8 +98,8 @@ test(`random commands for ${seconds} s, repeated subdivisions among them: refuse
         if (commands % 8 === 0) await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
       }
       return { commands, refused, maxFaces, problems, refusals, heap: Module.HEAPU8.length };
-    }, seconds);
-    console.log(`# ${result.commands} commands, ${result.refused} refused for their size, at most ${result.maxFaces} faces, heap ${result.heap} bytes`);
+    }, [seconds, seed0]);
+    console.log(`# seed ${seed0}: ${result.commands} commands, ${result.refused} refused for their size, at most ${result.maxFaces} faces, heap ${result.heap} bytes`);
     console.log(`# refusals: ${JSON.stringify(result.refusals)}`);
     assert.deepEqual(result.problems, [], 'what went wrong');
     assert.ok(result.commands > 20, `commands ran (${result.commands})`);
