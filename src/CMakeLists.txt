@@ -11,6 +11,7 @@ add_library(bl_core STATIC
   core/subdiv/topology.cpp
   core/subdiv/rules.cpp
   core/subdiv/refine.cpp
+  core/subdiv/subdivide.cpp
   core/subdiv/live_surface.cpp
   core/edit/history.cpp
   core/edit/selection.cpp

@@ -15,6 +15,7 @@ namespace bl::render {
 namespace {
 
 constexpr uint32_t kLeafSize = 4;
+constexpr uint32_t kSpatialSplitFaces = 65536;  // nodes above this split in one pass (buildNode)
 
 bool rayBox(const glm::vec3& o, const glm::vec3& invDir, const glm::vec3& lo, const glm::vec3& hi, float tMax) {
   float t0 = 0.0f, t1 = tMax;
@@ -113,35 +114,67 @@ bool visibleIn(const Bvh& bvh, const glm::vec3& eye, const glm::vec3& point, flo
 }  // namespace
 
 void MeshBvh::build(const PolyMesh& mesh) {
-  beginBuild(mesh);
+  beginBuild(std::shared_ptr<const PolyMesh>(std::shared_ptr<void>(), &mesh));  // held only in here
   continueBuild(std::numeric_limits<double>::infinity());
 }
 
-void MeshBvh::beginBuild(const PolyMesh& mesh) {
+void MeshBvh::beginBuild(std::shared_ptr<const PolyMesh> mesh) {
   clear();
-  const size_t nf = mesh.faceCount();
-  if (nf == 0) return;
-  pos_.resize(mesh.vertexCount());
-  for (size_t v = 0; v < pos_.size(); ++v) pos_[v] = glm::vec3(mesh.positions[v]);
-  faceStart_ = mesh.faceStart;
-  corners_ = mesh.corners;
-  centroids_.resize(nf);
-  boxes_.resize(2 * nf);
-  for (uint32_t f = 0; f < nf; ++f) {
-    faceBox(f, boxes_[2 * f], boxes_[2 * f + 1]);
-    centroids_[f] = 0.5f * (boxes_[2 * f] + boxes_[2 * f + 1]);
+  if (mesh && mesh->faceCount() > 0) source_ = std::move(mesh);
+}
+
+double MeshBvh::buildProgress() const {
+  if (!building()) return 1.0;
+  if (source_) {  // the copy as the first half
+    const double items = double(source_->vertexCount() + source_->faceCount());
+    return 0.5 * double(copied_) / std::max(items, 1.0);
   }
-  // Built over the face order, partitioned in place, a node at a time from a stack (depth first,
-  // so that a node's index is above its parent's, as refit() needs).
-  order_.resize(nf);
-  std::iota(order_.begin(), order_.end(), 0u);
-  nodes_.reserve(2 * nf / kLeafSize + 1);
-  nodes_.push_back({});
-  jobs_.push_back({0, 0, uint32_t(nf)});
+  return 0.5 + 0.5 * double(placed_) / double(order_.size());
 }
 
 bool MeshBvh::continueBuild(double budgetMs) {
   const Stopwatch clock;
+  if (source_) {
+    // The copy, a piece between two looks at the clock: vertices, then faces (their corners and
+    // boxes). The arrays grow a piece at a time too: fresh memory costs more than the copying.
+    constexpr size_t kChunk = size_t(1) << 15;
+    const PolyMesh& mesh = *source_;
+    const size_t nv = mesh.vertexCount(), nf = mesh.faceCount();
+    while (copied_ < nv + nf) {
+      if (copied_ == 0) {
+        pos_.reserve(nv);
+        faceStart_.reserve(nf + 1);
+        faceStart_.push_back(0);
+        corners_.reserve(mesh.corners.size());
+        centroids_.reserve(nf);
+        boxes_.reserve(2 * nf);
+      }
+      if (copied_ < nv) {
+        const size_t end = std::min(nv, copied_ + kChunk);
+        for (size_t v = copied_; v < end; ++v) pos_.push_back(glm::vec3(mesh.positions[v]));
+        copied_ = end;
+      } else {
+        const uint32_t first = uint32_t(copied_ - nv), last = uint32_t(std::min(nv + nf, copied_ + kChunk) - nv);
+        faceStart_.insert(faceStart_.end(), mesh.faceStart.begin() + first + 1, mesh.faceStart.begin() + last + 1);
+        corners_.insert(corners_.end(), mesh.corners.begin() + mesh.faceStart[first], mesh.corners.begin() + mesh.faceStart[last]);
+        boxes_.resize(2 * size_t(last));
+        for (uint32_t f = first; f < last; ++f) {
+          faceBox(f, boxes_[2 * f], boxes_[2 * f + 1]);
+          centroids_.push_back(0.5f * (boxes_[2 * f] + boxes_[2 * f + 1]));
+        }
+        copied_ = nv + last;
+      }
+      if (copied_ < nv + nf && clock.elapsedMs() >= budgetMs) return false;
+    }
+    source_.reset();
+    // Built over the face order, partitioned in place, a node at a time from a stack (depth
+    // first, so that a node's index is above its parent's, as refit() needs).
+    order_.resize(nf);
+    std::iota(order_.begin(), order_.end(), 0u);
+    nodes_.reserve(4 * nf / kLeafSize + 1);  // leaves hold from half to all of kLeafSize faces
+    nodes_.push_back({});
+    jobs_.push_back({0, 0, uint32_t(nf)});
+  }
   while (!jobs_.empty()) {
     const Job job = jobs_.back();
     jobs_.pop_back();
@@ -213,9 +246,19 @@ void MeshBvh::buildNode(const Job& job) {
     return;
   }
   // Median split on the longest axis of the centroids: balanced depth whatever the distribution.
-  const uint32_t mid = job.begin + (job.end - job.begin) / 2;
-  std::nth_element(order_.begin() + job.begin, order_.begin() + mid, order_.begin() + job.end,
-                   [&](uint32_t x, uint32_t y) { return centroids_[x][axis] < centroids_[y][axis]; });
+  // Nodes of many faces split at the middle of the centroids' extent instead (one pass where the
+  // median's selection took several: the root of a 400k-face mesh held a frame for 0.1 s on the
+  // web); the median still where that leaves one side empty.
+  uint32_t mid = job.begin + (job.end - job.begin) / 2;
+  const auto first = order_.begin() + job.begin, last = order_.begin() + job.end;
+  bool split = false;
+  if (job.end - job.begin > kSpatialSplitFaces) {
+    const float middle = 0.5f * (clo[axis] + chi[axis]);
+    const auto at = std::partition(first, last, [&](uint32_t x) { return centroids_[x][axis] < middle; });
+    split = at != first && at != last;
+    if (split) mid = uint32_t(at - order_.begin());
+  }
+  if (!split) std::nth_element(first, order_.begin() + mid, last, [&](uint32_t x, uint32_t y) { return centroids_[x][axis] < centroids_[y][axis]; });
   node.count = 0;
   node.left = uint32_t(nodes_.size());
   node.right = node.left + 1;

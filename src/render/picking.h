@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -24,19 +25,21 @@ class MeshBvh {
  public:
   void build(const PolyMesh& mesh);
   // The same build over several calls (a big mesh's share per frame: at 400k faces the whole
-  // build held the frame after a Subdivide for 0.15 s in the browser): beginBuild() takes the
-  // mesh's positions and faces, each continueBuild() splits nodes for about budgetMs and returns
-  // true once the tree is whole. Meanwhile raycasts hit nothing. Gives the same tree as build().
-  void beginBuild(const PolyMesh& mesh);
+  // build held the frame after a Subdivide for 0.2 s in the browser): beginBuild() only holds
+  // the mesh; each continueBuild() works for about budgetMs (copying its positions and faces,
+  // then splitting nodes) and returns true once the tree is whole, when the mesh is let go.
+  // Meanwhile raycasts hit nothing. The mesh may change in place between calls (a local edit:
+  // refit() after the build has finished takes the faces it moved). Gives the same tree as build().
+  void beginBuild(std::shared_ptr<const PolyMesh> mesh);
   bool continueBuild(double budgetMs);
-  bool building() const { return !jobs_.empty(); }
-  double buildProgress() const { return order_.empty() ? 1.0 : double(placed_) / double(order_.size()); }
+  bool building() const { return source_ != nullptr || !jobs_.empty(); }
+  double buildProgress() const;
   // After vertices moved (the topology as built): `faces` (the faces around them) take their
   // new positions and the boxes above them grow or shrink to fit. The tree keeps its shape.
   void refit(const PolyMesh& mesh, const std::vector<uint32_t>& faces);
   void clear() { *this = MeshBvh(); }
   bool empty() const { return order_.empty(); }
-  size_t triangleCount() const { return corners_.size() - 2 * order_.size(); }
+  size_t triangleCount() const { return building() ? 0 : corners_.size() - 2 * order_.size(); }
   glm::vec3 lo() const { return nodes_.empty() ? glm::vec3(0.0f) : nodes_[0].lo; }
   glm::vec3 hi() const { return nodes_.empty() ? glm::vec3(0.0f) : nodes_[0].hi; }
 
@@ -61,6 +64,8 @@ class MeshBvh {
 
   // The mesh as drawn: its vertices in floats and its faces (a copy: the editor's mesh may be
   // replaced or freed before the view syncs again, and picking in between must stay safe).
+  // While the copy is made, the mesh is held (source_) and copied_ counts its vertices, then
+  // its faces, done.
   std::vector<glm::vec3> pos_;
   std::vector<uint32_t> faceStart_, corners_;
   std::vector<Node> nodes_;
@@ -70,6 +75,8 @@ class MeshBvh {
   std::vector<Job> jobs_;
   std::vector<glm::vec3> centroids_, boxes_;
   size_t placed_ = 0;  // faces in finished leaves
+  std::shared_ptr<const PolyMesh> source_;
+  size_t copied_ = 0;
 };
 
 // Ray casting against the live surface: a BVH over its shell slots (each leaf tests the quads

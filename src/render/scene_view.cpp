@@ -86,6 +86,7 @@ void SceneView::syncSurface(const Editor& editor, bool selectionChanged, double 
     changes = s.changesSince(surfaceSerial_);
   surface_ = &s;
   mesh_ = &kNoMesh;
+  bvh_.clear();  // the post-processing mesh's (its copy, or the mesh held while it is built)
   surfaceSerial_ = s.serial();
   if (changes.everything) {
     // The layout now, the vertices over this and the next syncs; the bounds (framing, the box
@@ -183,10 +184,9 @@ void SceneView::syncPostMesh(const Editor& editor, bool modelChanged, std::optio
     if (!local) {
       buffers_.upload(*mesh_);
       times_.buffers = stage.lapMs();
-      // Drawn now, picked once its tree is whole: built in this and the next syncs (a frame's
-      // share each), as the live surface's.
-      bvh_.beginBuild(*mesh_);
-      bvh_.continueBuild(uploadBudgetMs);
+      // Drawn now, picked once its tree is whole: built over the next syncs (a frame's share
+      // each), as the live surface's; this frame has spent its share on the upload.
+      bvh_.beginBuild(editor.postMeshShared());
       times_.picking = stage.lapMs();
       times_.slotsRedone = mesh_->faceCount();
     }

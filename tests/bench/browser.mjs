@@ -28,11 +28,13 @@ async function untilDrawn(page, fn) {
     const t0 = performance.now();
     const result = run(window.bricklayer);
     const callMs = performance.now() - t0;
-    await two();
-    const drawnMs = performance.now() - t0;  // the first frame that shows it
+    await new Promise((r) => requestAnimationFrame(r));
+    const frameMs = performance.now() - t0;  // the editor's frame that syncs and draws it has run
+    await new Promise((r) => requestAnimationFrame(r));
+    const drawnMs = performance.now() - t0;  // the first frame that shows it (and the next frame's work)
     // A big level change is built over several frames: until it is whole and drawn.
     while (window.bricklayer._debug().surfaceBuild.building || window.bricklayer._debug().surfaceBuild.uploading) await two();
-    return { ms: performance.now() - t0, result, callMs, drawnMs };
+    return { ms: performance.now() - t0, result, callMs, frameMs, drawnMs };
   }, fn);
 }
 
@@ -220,6 +222,7 @@ async function postProcessing() {
   if (!subdivided.result.ok) throw new Error(JSON.stringify(subdivided.result));
   const faces = subdivided.result.faces;
   line(`  Subdivide once (${faces} faces), until drawn`, subdivided.drawnMs);
+  line(`    until its frame has run (command, upload, draw; the next frame starts on the picking tree)`, subdivided.frameMs);
   line(`    until pickable (its picking tree built over the next frames)`, subdivided.ms);
   const afterSubdivide = (await page.evaluate(() => window.bricklayer._debug())).frameTimes.lastSync;
   line(`    the command`, subdivided.callMs);

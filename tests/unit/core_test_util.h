@@ -78,4 +78,23 @@ inline std::vector<long> shellEulerCharacteristics(const PolyMesh& m) {
   return out;
 }
 
+// Vertices renumbered in order of first use, so meshes with the same faces in the same order
+// compare equal whatever their vertex numbering.
+struct Canonical {
+  std::vector<uint32_t> corners;
+  std::vector<glm::dvec3> positions;
+};
+inline Canonical canonical(const PolyMesh& m) {
+  Canonical c;
+  std::vector<uint32_t> remap(m.vertexCount(), UINT32_MAX);
+  for (uint32_t v : m.corners) {
+    if (remap[v] == UINT32_MAX) {
+      remap[v] = uint32_t(c.positions.size());
+      c.positions.push_back(m.positions[v]);
+    }
+    c.corners.push_back(remap[v]);
+  }
+  return c;
+}
+
 }  // namespace bl::test

@@ -12,27 +12,10 @@
 #include "core_test_util.h"
 
 using namespace bl;
+using bl::test::canonical;
+using bl::test::Canonical;
 
 namespace {
-
-// Vertices renumbered in order of first use, so meshes with the same faces in the same order
-// compare equal whatever their vertex numbering.
-struct Canonical {
-  std::vector<uint32_t> corners;
-  std::vector<glm::dvec3> positions;
-};
-Canonical canonical(const PolyMesh& m) {
-  Canonical c;
-  std::vector<uint32_t> remap(m.vertexCount(), UINT32_MAX);
-  for (uint32_t v : m.corners) {
-    if (remap[v] == UINT32_MAX) {
-      remap[v] = uint32_t(c.positions.size());
-      c.positions.push_back(m.positions[v]);
-    }
-    c.corners.push_back(remap[v]);
-  }
-  return c;
-}
 
 // The live surface keeps its finest level in floats: within two float steps of refine()'s
 // doubles (its own rounding, and that of the face points its edge and vertex points read back).

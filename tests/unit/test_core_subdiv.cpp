@@ -141,6 +141,100 @@ TEST_CASE("two cubes in a row, sphere preset: the four valence-4 vertices by han
     if (base.positions[v] == glm::dvec3(1, 0, 0)) checkVec(l1.positions[v], {1, 0.125, 0.125});
 }
 
+
+namespace {
+// refine() step by step: the reference subdivide() must equal.
+PolyMesh refineSteps(const PolyMesh& base, int levels) {
+  PolyMesh m = base;
+  for (int step = 1; step <= levels; ++step) m = refine(m, Topology::build(m), step);
+  return m;
+}
+
+void requireSameAsRefine(const PolyMesh& base, int levels) {
+  INFO("level " << levels);
+  const PolyMesh fast = subdivide(base, levels), reference = refineSteps(base, levels);
+  REQUIRE(validateMesh(fast).ok());
+  REQUIRE(fast.vertexCount() == reference.vertexCount());
+  REQUIRE(fast.faceStart == reference.faceStart);
+  REQUIRE(fast.cornerOnBaseEdge == reference.cornerOnBaseEdge);
+  const Canonical a = canonical(fast), b = canonical(reference);
+  REQUIRE(a.corners == b.corners);
+  size_t off = 0;
+  for (size_t v = 0; v < a.positions.size(); ++v)
+    for (int k = 0; k < 3; ++k) off += std::abs(a.positions[v][k] - b.positions[v][k]) > 1e-12 * std::max(1.0, std::abs(b.positions[v][k]));
+  CHECK(off == 0);
+  for (size_t f = 0; f < fast.faceCount(); ++f) {
+    REQUIRE(fast.faces[f].source == reference.faces[f].source);
+    REQUIRE(fast.faces[f].color == reference.faces[f].color);
+    REQUIRE(fast.faces[f].smooth == reference.faces[f].smooth);
+  }
+}
+
+FaceData randomFace(std::mt19937& rng, int32_t source) {
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  FaceData d;
+  d.smooth = unit(rng) < 0.8f;
+  d.factors = {unit(rng), unit(rng), unit(rng)};
+  d.color = {unit(rng), unit(rng), unit(rng), 1.0f};
+  d.source = source;
+  return d;
+}
+}  // namespace
+
+TEST_CASE("subdivide() is refine() step by step on cube shells of mixed shapes", "[subdiv]") {
+  std::mt19937 rng(GENERATE(21u, 22u, 23u));
+  std::uniform_int_distribution<int> coord(0, 3), preset(0, 2);
+  CubeGrid g;
+  for (int i = 0; i < 20; ++i) {
+    Cube c = cubeWith({coord(rng), coord(rng), coord(rng)}, Preset(preset(rng)));
+    c.faces[size_t(preset(rng))].smooth = preset(rng) != 0;
+    c.faces[size_t(preset(rng))].factors = {0.3f, 0.7f, 0.2f};
+    g.put(c);
+  }
+  const PolyMesh base = shellMesh(g);
+  for (int level = 1; level <= 3; ++level) requireSameAsRefine(base, level);
+}
+
+TEST_CASE("subdivide() is refine() step by step on imported meshes: n-gons, open borders, fins, bow ties", "[subdiv]") {
+  std::mt19937 rng(GENERATE(31u, 32u, 33u));
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  PolyMesh m;
+  // An open 5 x 4 patch of quads, some split into triangles, one pair merged into a hexagon.
+  const int w = 5, h = 4;
+  for (int y = 0; y <= h; ++y)
+    for (int x = 0; x <= w; ++x) m.addVertex({x + jitter(rng), y + jitter(rng), jitter(rng)});
+  auto at = [&](int x, int y) { return uint32_t(y * (w + 1) + x); };
+  int32_t source = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (x == 1 && y == 1) {  // a hexagon over two cells
+        const uint32_t hex[6] = {at(1, 1), at(2, 1), at(3, 1), at(3, 2), at(2, 2), at(1, 2)};
+        m.addFace(hex, 6, randomFace(rng, source++));
+        continue;
+      }
+      if (x == 2 && y == 1) continue;
+      const uint32_t q[4] = {at(x, y), at(x + 1, y), at(x + 1, y + 1), at(x, y + 1)};
+      if ((x + y + int(rng() % 3)) % 3 == 0) {
+        const uint32_t t0[3] = {q[0], q[1], q[2]}, t1[3] = {q[0], q[2], q[3]};
+        m.addFace(t0, 3, randomFace(rng, source++));
+        m.addFace(t1, 3, randomFace(rng, source++));
+      } else {
+        m.addFace(q, 4, randomFace(rng, source++));
+      }
+    }
+  // A fin: a third face on the inner edge (4,1)-(4,2) (non-manifold), a bow tie at (5,4),
+  // and a vertex no face uses.
+  const uint32_t top = m.addVertex({4.0, 1.5, 1.0});
+  const uint32_t fin[3] = {at(4, 1), at(4, 2), top};
+  m.addFace(fin, 3, randomFace(rng, source++));
+  const uint32_t b0 = m.addVertex({6, 4, 0}), b1 = m.addVertex({6, 5, 0.3});
+  const uint32_t tie[3] = {at(w, h), b0, b1};
+  m.addFace(tie, 3, randomFace(rng, source++));
+  m.addVertex({9, 9, 9});
+  REQUIRE(validateMesh(m).ok());
+  for (int level = 1; level <= 3; ++level) requireSameAsRefine(m, level);
+}
+
 #ifdef BL_HAVE_OPENSUBDIV
 // Textbook Catmull-Clark by OpenSubdiv (Far), the independent implementation.
 namespace {

@@ -106,14 +106,17 @@ TEST_CASE("picking: a mesh tree built over many steps answers as one built at on
   const PolyMesh m = subdivide(shellMesh(gridOf(cells, Preset::Sphere)), 2);
   render::MeshBvh whole, stepped;
   whole.build(m);
-  stepped.beginBuild(m);
+  auto held = std::make_shared<const PolyMesh>(m);
+  stepped.beginBuild(held);
+  CHECK(held.use_count() == 2);  // held while it is copied
   int steps = 0;
-  while (!stepped.continueBuild(0.0)) {  // one node a step
+  while (!stepped.continueBuild(0.0)) {  // one piece of the copy, then one node, a step
     CHECK_FALSE(stepped.raycast(glm::vec3(3, 3, 20), glm::vec3(0, 0, -1)).has_value());  // nothing picked meanwhile
     ++steps;
   }
   CHECK(steps > 100);
   CHECK_FALSE(stepped.building());
+  CHECK(held.use_count() == 1);  // and let go
   CHECK(stepped.lo() == whole.lo());
   CHECK(stepped.hi() == whole.hi());
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
@@ -124,6 +127,50 @@ TEST_CASE("picking: a mesh tree built over many steps answers as one built at on
     REQUIRE(bool(a) == bool(b));
     if (a) CHECK((a->face == b->face && a->t == b->t));
   }
+}
+
+TEST_CASE("picking: a mesh moved in place while its tree is under way, then refitted, answers as a fresh tree", "[view][post]") {
+  std::mt19937 rng(10);
+  std::uniform_int_distribution<int> coord(0, 4);
+  std::vector<glm::ivec3> cells;
+  for (int i = 0; i < 40; ++i) cells.push_back({coord(rng), coord(rng), coord(rng)});
+  auto mesh = std::make_shared<PolyMesh>(subdivide(shellMesh(gridOf(cells, Preset::Sphere)), 2));
+  render::MeshBvh tree;
+  tree.beginBuild(mesh);
+  for (int i = 0; i < 3; ++i) REQUIRE_FALSE(tree.continueBuild(0.0));  // part of the copy made
+  // A local edit meanwhile (as a post-processing move): every vertex above y = 2 up by 0.7.
+  std::vector<uint8_t> moved(mesh->vertexCount(), 0);
+  for (size_t v = 0; v < mesh->vertexCount(); ++v)
+    if (mesh->positions[v].y > 2.0) {
+      mesh->positions[v].y += 0.7;
+      moved[v] = 1;
+    }
+  std::vector<uint32_t> faces;
+  for (uint32_t f = 0; f < mesh->faceCount(); ++f)
+    for (uint32_t i = 0; i < mesh->faceSize(f); ++i)
+      if (moved[mesh->faceCorners(f)[i]]) {
+        faces.push_back(f);
+        break;
+      }
+  REQUIRE(tree.continueBuild(std::numeric_limits<double>::infinity()));
+  tree.refit(*mesh, faces);
+  render::MeshBvh fresh;
+  fresh.build(*mesh);
+  CHECK(tree.lo() == fresh.lo());
+  CHECK(tree.hi() == fresh.hi());
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  size_t hits = 0;
+  for (int i = 0; i < 300; ++i) {
+    const glm::vec3 origin = glm::vec3(2.5f) + 14.0f * glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)));
+    const glm::vec3 dir = glm::normalize(glm::vec3(2.5f) + 3.0f * glm::vec3(unit(rng), unit(rng), unit(rng)) - origin);
+    const auto a = tree.raycast(origin, dir), b = fresh.raycast(origin, dir);
+    REQUIRE(bool(a) == bool(b));
+    if (a) {
+      CHECK(a->t == Approx(b->t).margin(1e-5));
+      ++hits;
+    }
+  }
+  CHECK(hits > 100);
 }
 
 TEST_CASE("picking: visibility of a point seen from the eye", "[view]") {

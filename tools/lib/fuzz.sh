@@ -20,7 +20,7 @@ mkdir -p "$OUT/artifacts"
 FLAGS=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -DFMT_HEADER_ONLY -I"$ROOT/src")
 # Every format file (the registry in io/formats.cpp names them all), and the core they use.
 SOURCES=(core/types.cpp core/grid/cube_grid.cpp core/mesh/poly_mesh.cpp core/mesh/normals.cpp core/shell/shell.cpp
-         core/subdiv/topology.cpp core/subdiv/rules.cpp core/subdiv/refine.cpp
+         core/subdiv/topology.cpp core/subdiv/rules.cpp core/subdiv/refine.cpp core/subdiv/subdivide.cpp
          $(cd "$ROOT/src" && ls io/*.cpp))
 
 TARGETS=(${FUZZ_TARGETS:-brl obj stl gltf})

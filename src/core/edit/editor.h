@@ -59,6 +59,9 @@ class Editor {
   Phase phase() const { return phase_; }
   const CubeGrid& grid() const { return grid_; }
   const PolyMesh& postMesh() const { return *postMesh_; }
+  // The same mesh shared: a view that reads it over several frames holds it (the editor changes
+  // it in place only by local edits, which that view is told of; a new mesh replaces the pointer).
+  std::shared_ptr<const PolyMesh> postMeshShared() const { return postMesh_; }
   const Selection& selection() const { return selection_; }
   SelectMode selectMode() const { return selectMode_; }
   int subdivLevel() const { return subdivLevel_; }

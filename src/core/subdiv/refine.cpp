@@ -114,13 +114,4 @@ PolyMesh refine(const PolyMesh& m, const Topology& t, int step) {
   return out;
 }
 
-PolyMesh subdivide(const PolyMesh& mesh, int levels) {
-  PolyMesh current = mesh;
-  for (int step = 1; step <= levels; ++step) {
-    Topology t = Topology::build(current);
-    current = refine(current, t, step);
-  }
-  return current;
-}
-
 }  // namespace bl

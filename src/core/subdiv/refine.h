@@ -17,6 +17,9 @@ VertexStencil catmullClarkVertex(const PolyMesh& mesh, const Topology& topo, con
 PolyMesh refine(const PolyMesh& mesh, const Topology& topo, int step);
 
 // `levels` uniform steps (0 returns a copy). Levels beyond kMaxSubdivLevel are refused by callers.
+// The same mesh as `levels` calls of refine() (faces, corners and face data exactly, points within
+// a few ulps; vertices numbered otherwise), on flat halfedge arrays whose edges follow from level
+// 0's by arithmetic: no sort or topology per level (subdivide.cpp).
 constexpr int kMaxSubdivLevel = 4;
 PolyMesh subdivide(const PolyMesh& mesh, int levels);
 
