@@ -19,7 +19,7 @@ if(EMSCRIPTEN)
   # (never /usr/include itself: glibc headers would shadow Emscripten's).
   set(BL_WASM_INCLUDE ${CMAKE_BINARY_DIR}/wasm-include)
   file(MAKE_DIRECTORY ${BL_WASM_INCLUDE})
-  foreach(dep glm nlohmann tiny_obj_loader.h tiny_gltf.h fmt fast_float)
+  foreach(dep glm nlohmann tiny_obj_loader.h tiny_gltf.h fmt fast_float stb)
     if(NOT EXISTS ${BL_WASM_INCLUDE}/${dep})
       file(CREATE_LINK /usr/include/${dep} ${BL_WASM_INCLUDE}/${dep} SYMBOLIC)
     endif()

@@ -3,6 +3,9 @@
 # core: the geometry kernel, no GL/SDL/ImGui/browser/file I/O.
 add_library(bl_core STATIC
   core/types.cpp
+  core/base64.cpp
+  core/look/atlas.cpp
+  core/look/materials.cpp
   core/grid/cube_grid.cpp
   core/shell/shell.cpp
   core/mesh/poly_mesh.cpp

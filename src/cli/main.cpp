@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base64.h"
 #include "core/edit/commands.h"
 #include "core/mesh/poly_mesh.h"
 #include "core/shell/shell.h"
@@ -245,6 +246,8 @@ int cmdConvert(const std::vector<std::string>& args) {
   bl::io::ExportInput in;
   in.mesh = &m.mesh;
   if (m.loaded.cubes && o.subdiv <= 0) in.cubes = &*m.loaded.cubes;
+  in.atlas = m.loaded.atlas ? &*m.loaded.atlas : nullptr;
+  in.materials = &m.loaded.materials;
   bl::io::ExportOptions opt = o.exportOptions;
   opt.baseName = stemOf(out);
   auto files = fmt->write(in, opt);
@@ -302,6 +305,13 @@ int cmdApply(const std::vector<std::string>& args) {
   if (!opened.value("ok", false)) fail(inPath + ": " + opened.value("error", std::string("cannot open")));
 
   for (size_t i = 0; i < list.size(); ++i) {
+    // loadTexture's path (relative to the working directory) is read here: the editor takes bytes.
+    if (list[i].is_object() && list[i].value("op", std::string()) == "loadTexture" && list[i].contains("path") &&
+        list[i]["path"].is_string()) {
+      const bl::io::Bytes png = readFile(list[i]["path"].get<std::string>());
+      list[i].erase("path");
+      list[i]["png"] = bl::base64Encode(png);
+    }
     bl::Json result = session.run(list[i]);
     if (!result.value("ok", false))
       fail(listName + ": " + commandAt(i) + ", " + list[i]["op"].get<std::string>() + ", failed: " +

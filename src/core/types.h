@@ -26,11 +26,31 @@ struct FaceFactors {
   bool operator!=(const FaceFactors& o) const { return !(*this == o); }
 };
 
+// A face's tile of the model's texture atlas: none, or the tile [column, row] counted from the
+// atlas's top left, turned by `rotation` quarter turns counter-clockwise (seen from outside),
+// then mirrored left to right when `mirror` is set. The face's colour tints it (multiplies).
+struct FaceTile {
+  int16_t column = -1, row = -1;  // -1, -1: no tile
+  uint8_t rotation = 0;           // 0..3
+  bool mirror = false;
+  bool has() const { return column >= 0; }
+  bool operator==(const FaceTile& o) const { return column == o.column && row == o.row && rotation == o.rotation && mirror == o.mirror; }
+  bool operator!=(const FaceTile& o) const { return !(*this == o); }
+};
+
+// Material ids (MaterialLibrary, core/look/materials.h): 0 is none (plastic in the face's colour).
+using MaterialId = uint16_t;
+constexpr MaterialId kNoMaterial = 0;
+
 struct FaceAttr {
   Rgba color;
   FaceFactors factors;
   bool smooth = true;
-  bool operator==(const FaceAttr& o) const { return color == o.color && factors == o.factors && smooth == o.smooth; }
+  FaceTile tile;
+  MaterialId material = kNoMaterial;
+  bool operator==(const FaceAttr& o) const {
+    return color == o.color && factors == o.factors && smooth == o.smooth && tile == o.tile && material == o.material;
+  }
   bool operator!=(const FaceAttr& o) const { return !(*this == o); }
 };
 

@@ -4,6 +4,10 @@
 //   type 1.1: type 1 with entity cubes: a cube line may end in "entity N", the id (1 or more) of
 //           the entity cube the cell belongs to. Readers that know type 1 only refuse the file at
 //           its type line instead of opening the entity cubes as unit cubes.
+//   type 1.2: type 1.1 with the model's look: "texture TILESIZE PNG-AS-BASE64" (at most once),
+//           "material ID NAME r g b a metallic roughness er eg eb strength transmission" records
+//           before the cubes, and cube lines that may end in "look D COLUMN ROW ROTATION MIRROR
+//           MATERIAL" for each face D (0-5) with a tile (column -1: none) or a material (0: none).
 //   type 2: "v x y z", "e a b" (0-based vertex ids), "f v0..vn-1 e0..en-1 r g b a smooth"
 //           where edge i joins vertex i and i+1.
 // The reader works on tokens, not lines; '#' starts a comment that runs to the end of the line.
@@ -16,6 +20,7 @@
 
 #include "io/format.h"
 
+#include "core/base64.h"
 #include "core/stopwatch.h"
 #include "io/io_util.h"
 
@@ -186,7 +191,70 @@ std::string unknownKeyword(const Token& t, const char* expected) {
   return at(t.line) + "unknown keyword " + detail::quoteToken(t.p, t.n) + " (expected " + expected + ")";
 }
 
-Result<LoadedModel> readType1(Lexer& lx, bool entities) {
+// Type 1.2's records before the cubes: the texture and the materials.
+Status readLookRecords(Lexer& lx, std::optional<TextureAtlas>& atlas, MaterialLibrary& materials) {
+  std::vector<MaterialLibrary::Entry> entries;
+  for (;;) {
+    if (lx.peek().is("texture")) {
+      const Token kw = lx.next();
+      if (atlas) return Status::fail(at(kw.line) + "a second 'texture'");
+      std::vector<double> size;
+      std::vector<Token> sizeTok;
+      if (readNumbers(lx, size, sizeTok, 1) != 1 || size[0] != std::floor(size[0]))
+        return Status::fail(at(kw.line) + "'texture' takes the tile size and the PNG (base64)");
+      const Token png = lx.next();
+      if (png.eof()) return Status::fail(at(kw.line) + "'texture' takes the tile size and the PNG (base64)");
+      Result<std::vector<uint8_t>> bytes = base64Decode(std::string_view(png.p, png.n));
+      if (!bytes.ok()) return Status::fail(at(png.line) + "texture: " + bytes.error());
+      Result<TextureAtlas> a = atlasFromPng(bytes->data(), bytes->size(), int(size[0]));
+      if (!a.ok()) return Status::fail(at(png.line) + "texture: " + a.error());
+      atlas = std::move(*a);
+      continue;
+    }
+    if (lx.peek().is("material")) {
+      const Token kw = lx.next();
+      std::vector<double> id;
+      std::vector<Token> idTok;
+      if (readNumbers(lx, id, idTok, 1) != 1 || id[0] < 1 || id[0] > 65535 || id[0] != std::floor(id[0]))
+        return Status::fail(at(kw.line) + "'material' takes an id from 1 to 65535, a name and 11 numbers");
+      const Token name = lx.next();
+      Material m;
+      m.name = name.eof() ? std::string() : std::string(name.p, name.n);
+      if (std::string p = materialNameProblem(m.name); !p.empty()) return Status::fail(at(kw.line) + p);
+      std::vector<double> v;
+      std::vector<Token> vTok;
+      if (readNumbers(lx, v, vTok, 11) != 11)
+        return Status::fail(at(kw.line) + "'material' takes an id, a name and 11 numbers: r g b a metallic roughness er eg eb strength transmission");
+      for (size_t i = 0; i < 11; ++i) {
+        const bool strength = i == 9;
+        if (!(v[i] >= 0.0 && v[i] <= (strength ? 1000.0 : 1.0)))
+          return Status::fail(at(vTok[i].line) + "material " + m.name + ": " + fmtDouble(v[i]) + " is outside [0, " + (strength ? "1000" : "1") + "]");
+      }
+      auto f = [&](size_t i) { return detail::toFloat(v[i], vTok[i].p, vTok[i].n); };
+      m.baseColor = {f(0), f(1), f(2), f(3)};
+      m.metallic = f(4);
+      m.roughness = f(5);
+      m.emissive = {f(6), f(7), f(8)};
+      m.emissiveStrength = f(9);
+      m.transmission = f(10);
+      for (const auto& e : entries)
+        if (e.id == MaterialId(id[0]) || e.material.name == m.name)
+          return Status::fail(at(kw.line) + "material " + m.name + " (id " + fmtDouble(id[0]) + ") is defined twice");
+      if (entries.size() >= MaterialLibrary::kMaxMaterials) return Status::fail(at(kw.line) + "too many materials");
+      entries.push_back({MaterialId(id[0]), m});
+      continue;
+    }
+    break;
+  }
+  materials.restore(std::move(entries));
+  return Status::success();
+}
+
+Result<LoadedModel> readType1(Lexer& lx, bool entities, bool look) {
+  std::optional<TextureAtlas> atlas;
+  MaterialLibrary materials;
+  if (look)
+    if (Status s = readLookRecords(lx, atlas, materials); !s.ok()) return Result<LoadedModel>::fail(s.error);
   CubeGrid grid;
   std::vector<double> vals;
   std::vector<Token> toks;
@@ -229,6 +297,27 @@ Result<LoadedModel> readType1(Lexer& lx, bool entities) {
         return Result<LoadedModel>::fail(at(ek.line) + "'entity' takes one whole number from 1 to " + std::to_string(kMaxEntityId));
       cube.entity = uint32_t(v);
     }
+    std::array<std::optional<std::array<double, 6>>, kDirCount> looks;
+    while (lx.peek().is("look")) {
+      const Token lk = lx.next();
+      if (!look) return Result<LoadedModel>::fail(at(lk.line) + "'look' needs a file of type 1.2");
+      std::vector<double> nums;
+      std::vector<Token> numToks;
+      if (readNumbers(lx, nums, numToks, 6) != 6)
+        return Result<LoadedModel>::fail(at(lk.line) + "'look' takes six numbers: face, column, row, rotation, mirror, material");
+      for (double x : nums)
+        if (x != std::floor(x)) return Result<LoadedModel>::fail(at(lk.line) + "'look' takes whole numbers");
+      const double d = nums[0], col = nums[1], row = nums[2], rot = nums[3], mir = nums[4], mat = nums[5];
+      if (d < 0 || d > 5) return Result<LoadedModel>::fail(at(lk.line) + "'look' face must be 0 to 5");
+      if (looks[size_t(d)]) return Result<LoadedModel>::fail(at(lk.line) + "a second 'look' for the " + dirName(int(d)) + " face");
+      if (col < -1 || row < -1 || col > 4095 || row > 4095 || (col < 0) != (row < 0))
+        return Result<LoadedModel>::fail(at(lk.line) + "'look' tile column and row are from 0 (or both -1: no tile)");
+      if (rot < 0 || rot > 3 || (mir != 0 && mir != 1))
+        return Result<LoadedModel>::fail(at(lk.line) + "'look' rotation is 0 to 3 and mirror 0 or 1");
+      if (mat < 0 || mat > 65535 || (mat > 0 && !materials.find(MaterialId(mat))))
+        return Result<LoadedModel>::fail(at(lk.line) + "'look' names material " + fmtDouble(mat) + ", which the file does not define");
+      looks[size_t(d)] = std::array<double, 6>{d, col, row, rot, mir, mat};
+    }
     for (int d = 0; d < kDirCount; ++d) {
       const size_t base = 3 + size_t(d) * 8;
       for (int i = 0; i < 7; ++i) {
@@ -247,6 +336,13 @@ Result<LoadedModel> readType1(Lexer& lx, bool entities) {
       fa.color = {f(base), f(base + 1), f(base + 2), f(base + 3)};
       fa.factors = {f(base + 4), f(base + 5), f(base + 6)};
       fa.smooth = s == 1.0;
+      if (const auto& l = looks[size_t(d)]) {
+        fa.tile.column = int16_t((*l)[1]);
+        fa.tile.row = int16_t((*l)[2]);
+        fa.tile.rotation = (*l)[1] < 0 ? 0 : uint8_t((*l)[3]);
+        fa.tile.mirror = (*l)[1] >= 0 && (*l)[4] == 1.0;
+        fa.material = MaterialId((*l)[5]);
+      }
     }
     if (const Cube* first = grid.find(cell))
       return Result<LoadedModel>::fail(at(kw.line) + "duplicate cube at " + std::to_string(cell.x) + " " +
@@ -263,6 +359,8 @@ Result<LoadedModel> readType1(Lexer& lx, bool entities) {
   if (std::string why = grid.checkEntities(); !why.empty()) return Result<LoadedModel>::fail(why);
   LoadedModel m;
   m.cubes = std::move(grid);
+  m.atlas = std::move(atlas);
+  m.materials = std::move(materials);
   return m;
 }
 
@@ -396,7 +494,44 @@ void appendCube(detail::TextOut& out, const Cube& c) {
   out << "cube " << c.cell.x << ' ' << c.cell.y << ' ' << c.cell.z;
   for (const FaceAttr& a : c.faces) appendFace(out, a);
   if (c.entity) out << " entity " << c.entity;
+  for (int d = 0; d < kDirCount; ++d) {
+    const FaceAttr& a = c.faces[d];
+    if (!a.tile.has() && a.material == kNoMaterial) continue;
+    out << " look " << d << ' ' << a.tile.column << ' ' << a.tile.row << ' ' << int(a.tile.rotation) << ' '
+        << (a.tile.mirror ? 1 : 0) << ' ' << a.material;
+  }
   out << '\n';
+}
+
+bool hasLook(const CubeGrid& grid, const TextureAtlas* atlas, const MaterialLibrary* materials) {
+  if ((atlas && !atlas->empty()) || (materials && !materials->empty())) return true;
+  for (const Cube& c : grid.cubes())
+    for (const FaceAttr& a : c.faces)
+      if (a.tile.has() || a.material != kNoMaterial) return true;
+  return false;
+}
+
+// The type line and, for type 1.2, the texture and material records.
+void appendCubeHeader(detail::TextOut& out, const CubeGrid& grid, const TextureAtlas* atlas, const MaterialLibrary* materials) {
+  if (!hasLook(grid, atlas, materials)) {
+    out << (grid.hasEntities() ? "type 1.1\n" : "type 1\n");
+    return;
+  }
+  out << "type 1.2\n";
+  if (atlas && !atlas->empty()) {
+    const std::string png = base64Encode(atlas->pngBytes());
+    out.reserve(png.size() + 64);
+    out << "texture " << atlas->tileSize << ' ' << std::string_view(png) << '\n';
+  }
+  if (materials)
+    for (const MaterialLibrary::Entry& e : materials->entries()) {
+      const Material& m = e.material;
+      out << "material " << e.id << ' ' << std::string_view(m.name);
+      for (float v : {m.baseColor.r, m.baseColor.g, m.baseColor.b, m.baseColor.a, m.metallic, m.roughness, m.emissive.x,
+                      m.emissive.y, m.emissive.z, m.emissiveStrength, m.transmission})
+        out << ' ' << v;
+      out << '\n';
+    }
 }
 
 }  // namespace
@@ -411,9 +546,9 @@ Result<LoadedModel> readBrl(const Bytes& bytes) {
   std::vector<double> vals;
   std::vector<Token> toks;
   size_t count = readNumbers(lx, vals, toks, 1);
-  if (count != 1 || (vals[0] != 1.0 && vals[0] != 1.1 && vals[0] != 2.0))
-    return Result<LoadedModel>::fail(at(t.line) + "expected 'type 1', 'type 1.1' or 'type 2'");
-  return vals[0] == 2.0 ? readType2(lx) : readType1(lx, vals[0] == 1.1);
+  if (count != 1 || (vals[0] != 1.0 && vals[0] != 1.1 && vals[0] != 1.2 && vals[0] != 2.0))
+    return Result<LoadedModel>::fail(at(t.line) + "expected 'type 1', 'type 1.1', 'type 1.2' or 'type 2'");
+  return vals[0] == 2.0 ? readType2(lx) : readType1(lx, vals[0] >= 1.1, vals[0] == 1.2);
 }
 
 Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOptions& o) {
@@ -422,8 +557,9 @@ Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOpti
   detail::TextOut out(file.bytes);
   out << kHeader;
   if (in.cubes) {
-    // Type 1: cells are integers, so the scale does not apply. Entity cubes need type 1.1.
-    out << (in.cubes->hasEntities() ? "type 1.1\n" : "type 1\n");
+    // Type 1: cells are integers, so the scale does not apply. Entity cubes need type 1.1, a
+    // texture, materials or faces using them type 1.2.
+    appendCubeHeader(out, *in.cubes, in.atlas, in.materials);
     std::vector<const Cube*> cubes;
     cubes.reserve(in.cubes->size());
     for (const Cube& c : in.cubes->cubes()) cubes.push_back(&c);
@@ -470,14 +606,15 @@ Result<std::vector<OutputFile>> writeBrl(const ExportInput& in, const ExportOpti
 
 // ---- BrlCubeWriter ----
 
-void BrlCubeWriter::begin(const CubeGrid& grid) {
+void BrlCubeWriter::begin(const CubeGrid& grid, const TextureAtlas* atlas, const MaterialLibrary* materials) {
   cubes_ = grid.cubes();
   next_ = 0;
   writing_ = true;
   ++pass_;
   out_.clear();
   detail::TextOut out(out_);
-  out << kHeader << (grid.hasEntities() ? "type 1.1\n" : "type 1\n");
+  out << kHeader;
+  appendCubeHeader(out, grid, atlas, materials);
 }
 
 bool BrlCubeWriter::step(double budgetMs, size_t maxBytes) {

@@ -11,6 +11,8 @@
 #include <glm/vec3.hpp>
 
 #include "core/grid/cube_grid.h"
+#include "core/look/atlas.h"
+#include "core/look/materials.h"
 #include "core/mesh/poly_mesh.h"
 #include "core/result.h"
 
@@ -22,6 +24,9 @@ using Bytes = std::vector<uint8_t>;
 struct LoadedModel {
   std::optional<CubeGrid> cubes;
   std::optional<PolyMesh> mesh;
+  // The model's look (BRL type 1.2): its texture atlas and materials.
+  std::optional<TextureAtlas> atlas;
+  MaterialLibrary materials;
 };
 
 struct OutputFile {
@@ -62,6 +67,8 @@ std::optional<UpAxis> upAxisFromName(const std::string& name);
 struct ExportInput {
   const CubeGrid* cubes = nullptr;  // modelling phase and no subdivision: BRL writes type 1
   const PolyMesh* mesh = nullptr;   // always set (BRL type 1 needs only cubes)
+  const TextureAtlas* atlas = nullptr;       // the model's texture (none: null)
+  const MaterialLibrary* materials = nullptr;  // its materials (none: null or empty)
 };
 
 struct FileFormat {
@@ -117,7 +124,7 @@ Result<std::vector<OutputFile>> writeFbx(const ExportInput& in, const ExportOpti
 // The file comes in pieces too: takeWritten() gives what was written since it was last called.
 class BrlCubeWriter {
  public:
-  void begin(const CubeGrid& grid);
+  void begin(const CubeGrid& grid, const TextureAtlas* atlas = nullptr, const MaterialLibrary* materials = nullptr);
   // Writes cubes for about `budgetMs`, or until about `maxBytes` are written (the caller copies
   // each piece out; a big piece costs its copy); true when the file is complete.
   bool step(double budgetMs, size_t maxBytes = SIZE_MAX);

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base64.h"
 #include "io/format.h"
 #include "io/io_util.h"
 
@@ -169,28 +170,6 @@ void writeBin(const PolyMesh& m, const Built& b, Bytes& out) {
   }
 }
 
-std::string base64(const Bytes& b) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string s;
-  s.reserve((b.size() + 2) / 3 * 4);
-  size_t i = 0;
-  for (; i + 2 < b.size(); i += 3) {
-    uint32_t v = (uint32_t(b[i]) << 16) | (uint32_t(b[i + 1]) << 8) | b[i + 2];
-    s += k[v >> 18];
-    s += k[(v >> 12) & 63];
-    s += k[(v >> 6) & 63];
-    s += k[v & 63];
-  }
-  if (i < b.size()) {
-    uint32_t v = uint32_t(b[i]) << 16;
-    if (i + 1 < b.size()) v |= uint32_t(b[i + 1]) << 8;
-    s += k[v >> 18];
-    s += k[(v >> 12) & 63];
-    s += i + 1 < b.size() ? k[(v >> 6) & 63] : '=';
-    s += '=';
-  }
-  return s;
-}
 
 }  // namespace
 
@@ -226,7 +205,7 @@ Result<std::vector<OutputFile>> writeGltf(const ExportInput& in, const ExportOpt
   if (!b.ok()) return R::fail(b.error());
   Bytes bin;
   writeBin(*in.mesh, *b, bin);
-  b->doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(bin);
+  b->doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64Encode(bin);
   std::string json = b->doc.dump(1) + "\n";
   OutputFile file{o.baseName + ".gltf", Bytes(json.begin(), json.end())};
   return detail::outputFiles(std::move(file));

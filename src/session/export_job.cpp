@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base64.h"
 #include "core/mesh/poly_mesh.h"
 #include "core/shell/shell.h"
 #include "core/subdiv/live_surface.h"
@@ -60,6 +61,8 @@ Result<std::vector<io::OutputFile>> runExportJob(const ExportJob& job, const Exp
     return R::fail("export: the job holds no model");
   }
   in.mesh = &written;
+  in.atlas = job.atlas ? &*job.atlas : nullptr;
+  in.materials = &job.materials;
   tell("Writing " + io::shortName(*fmt), 1.0);
   return fmt->write(in, job.options);
 }
@@ -104,6 +107,14 @@ io::Bytes packExportJob(const ExportJob& job) {
   if (job.options.unit) h["unit"] = io::lengthUnitName(*job.options.unit);
   if (job.options.up) h["up"] = io::upAxisName(*job.options.up);
   if (job.cubes) h["cubes"] = job.cubes->size();
+  // The look as a BRL file would keep it: the PNG (base64) and the materials' fields.
+  if (job.atlas && !job.atlas->empty()) h["texture"] = {{"tileSize", job.atlas->tileSize}, {"png", base64Encode(job.atlas->pngBytes())}};
+  for (const MaterialLibrary::Entry& e : job.materials.entries()) {
+    const Material& m = e.material;
+    h["materials"].push_back({{"id", e.id}, {"name", m.name},
+                              {"values", {m.baseColor.r, m.baseColor.g, m.baseColor.b, m.baseColor.a, m.metallic, m.roughness,
+                                          m.emissive.x, m.emissive.y, m.emissive.z, m.emissiveStrength, m.transmission}}});
+  }
   if (job.mesh) {
     h["positions"] = job.mesh->positions.size();
     h["faceStart"] = job.mesh->faceStart.size();
@@ -156,6 +167,40 @@ Result<ExportJob> unpackExportJob(const io::Bytes& bytes) {
   job.subdiv = level("subdiv");
   if (job.level < 0 || job.level > kMaxSubdivLevel || job.subdiv < 0 || job.subdiv > kMaxSubdivLevel)
     return R::fail("export job: level out of range");
+  if (h.contains("texture")) {
+    const nlohmann::json& t = h["texture"];
+    if (!t.is_object() || !t.contains("tileSize") || !t["tileSize"].is_number_integer() || !t.contains("png") || !t["png"].is_string())
+      return R::fail("export job: a broken texture");
+    Result<std::vector<uint8_t>> png = base64Decode(t["png"].get<std::string>());
+    if (!png.ok()) return R::fail("export job: texture: " + png.error());
+    Result<TextureAtlas> atlas = atlasFromPng(png->data(), png->size(), t["tileSize"].get<int>());
+    if (!atlas.ok()) return R::fail("export job: texture: " + atlas.error());
+    job.atlas = std::move(*atlas);
+  }
+  if (h.contains("materials")) {
+    std::vector<MaterialLibrary::Entry> entries;
+    if (!h["materials"].is_array()) return R::fail("export job: broken materials");
+    for (const nlohmann::json& m : h["materials"]) {
+      if (!m.is_object() || !m.contains("id") || !m["id"].is_number_unsigned() || !m.contains("name") || !m["name"].is_string() ||
+          !m.contains("values") || !m["values"].is_array() || m["values"].size() != 11)
+        return R::fail("export job: a broken material");
+      float v[11];
+      for (size_t i = 0; i < 11; ++i) {
+        if (!m["values"][i].is_number()) return R::fail("export job: a broken material");
+        v[i] = m["values"][i].get<float>();
+      }
+      Material mat;
+      mat.name = m["name"].get<std::string>();
+      mat.baseColor = {v[0], v[1], v[2], v[3]};
+      mat.metallic = v[4];
+      mat.roughness = v[5];
+      mat.emissive = {v[6], v[7], v[8]};
+      mat.emissiveStrength = v[9];
+      mat.transmission = v[10];
+      entries.push_back({MaterialId(m["id"].get<unsigned>()), mat});
+    }
+    job.materials.restore(std::move(entries));
+  }
   Reader r(bytes);
   r.at_ = 8 + size_t(n);
   if (h.contains("cubes")) {

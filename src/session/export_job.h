@@ -25,6 +25,9 @@ struct ExportJob {
   // Post-processing: this mesh (the model, or the selected faces) subdivided `subdiv` times.
   std::optional<PolyMesh> mesh;
   int subdiv = 0;
+  // The model's look (BRL keeps it; a copy: the job runs while the editor edits on).
+  std::optional<TextureAtlas> atlas;
+  MaterialLibrary materials;
   // The faces of the level-0 surface when known (the editor's shell, for the whole model);
   // 0: at most six per cube.
   size_t baseFaces = 0;

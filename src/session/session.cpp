@@ -78,7 +78,10 @@ Json Session::load(io::Bytes bytes, const std::string& fileName) {
     note += undoStepsDropped(editor.makeRoom(double(shellFaces << (2 * level)) * Editor::kSurfaceBytesPerFace));
     out["kind"] = "cubes";
     out["cubes"] = r->cubes->size();
-    editor.replaceWithCubes(std::move(*r->cubes), label);
+    ModelLook look;
+    if (r->atlas) look.atlas = std::make_shared<TextureAtlas>(std::move(*r->atlas));
+    look.materials = std::move(r->materials);
+    editor.replaceWithCubes(std::move(*r->cubes), label, std::move(look));
   } else if (r->mesh) {
     const size_t faces = r->mesh->faceCount();
     refusal = Editor::roomRefusal(faces, editor.meshFaceLimit(), "Opening " + name);
@@ -167,6 +170,8 @@ Result<std::vector<io::OutputFile>> Session::exportFiles(const ExportRequest& re
   const io::FileFormat* fmt = io::formatById(request.format);
   const bool brl = std::string(fmt->id) == "brl";
   io::ExportInput in;
+  in.atlas = editor.atlas();
+  in.materials = &editor.materials();
   PolyMesh owned;
   CubeGrid selected;
   if (editor.phase() == Phase::Modelling) {
@@ -246,6 +251,8 @@ Result<ExportJob> Session::exportJob(const ExportRequest& request) {
   ExportJob job;
   job.format = request.format;
   job.options = *opt;
+  if (editor.atlas()) job.atlas = *editor.atlas();
+  job.materials = editor.materials();
   if (editor.phase() == Phase::Modelling) {
     job.level = request.subdiv < 0 ? editor.subdivLevel() : request.subdiv;
     job.cubes = request.selectionOnly ? selectedCubes() : editor.grid();
@@ -310,7 +317,7 @@ void Session::beginAutosave() {
   autosaveMeshPending_ = false;
   autosavePiece_.clear();
   if (editor.phase() == Phase::Modelling) {
-    autosaveCubes_.begin(editor.grid());
+    autosaveCubes_.begin(editor.grid(), editor.atlas(), &editor.materials());
     return;
   }
   io::ExportInput in;

@@ -82,5 +82,6 @@ add_dependencies(bl_cli_tests bricklayer-cli)
 file(MAKE_DIRECTORY ${BL_EXPORT_OUT}/cli)
 target_compile_definitions(bl_cli_tests PRIVATE BL_CLI="$<TARGET_FILE:bricklayer-cli>"
                                                 BL_CLI_TEST_OUT="${BL_EXPORT_OUT}/cli"
-                                                BL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+                                                BL_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+                                                BL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 catch_discover_tests(bl_cli_tests TEST_PREFIX "cli: ")

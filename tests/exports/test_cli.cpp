@@ -171,6 +171,35 @@ TEST_CASE("apply merges cubes into an entity cube, saved as type 1.1; info count
   CHECK(j["volume"].get<double>() == Approx(12.0));
 }
 
+TEST_CASE("apply reads loadTexture's path; the model is saved as type 1.2 and converts to the same bytes", "[cli][look]") {
+  // tests/data/textured.brl was made so (from the commands below); it must come out the same.
+  const std::string commands = scratch("texture.json"), out = scratch("textured.brl"), again = scratch("again.brl");
+  put(commands, std::string(R"([
+    {"op": "new"},
+    {"op": "addCube", "x": 0, "y": 0, "z": 0, "nx": 2, "ny": 1, "nz": 1},
+    {"op": "loadTexture", "path": ")") + BL_TEST_DATA_DIR + R"(/tiles.png", "tileSize": 4},
+    {"op": "defineMaterial", "name": "steel", "preset": "metal"},
+    {"op": "defineMaterial", "name": "lamp", "preset": "emit", "emissive": [1, 0.8, 0.3]},
+    {"op": "setFaces", "faces": [[0, 0, 0, "top"], [1, 0, 0, "front"]], "tile": [1, 0], "tileRotation": 1},
+    {"op": "setFaces", "faces": [[1, 0, 0, "top"]], "tile": [0, 1], "tileMirror": true, "material": "lamp"},
+    {"op": "setFaces", "faces": [[0, 0, 0, "left"]], "material": "steel"},
+    {"op": "paintPixels", "tile": [1, 1], "pixels": [[0, 0, [1, 1, 1, 1]], [3, 3, [0, 0, 0, 1]]]}
+  ])");
+  Run r = cli({"apply", kChair, out, commands});
+  REQUIRE(r.code == 0);
+  CHECK(lines(r.out).size() == 9);
+  CHECK(slurp(out) == slurp(std::string(BL_TEST_DATA_DIR) + "/textured.brl"));
+  REQUIRE(cli({"convert", out, again}).code == 0);
+  CHECK(slurp(again) == slurp(out));
+  // A path that is no PNG: the command fails with the reason, nothing is written.
+  const std::string bad = scratch("bad.json"), none = scratch("none.brl");
+  put(bad, std::string(R"([{"op": "loadTexture", "path": ")") + commands + R"("}])");
+  Run refused = cli({"apply", kChair, none, bad});
+  CHECK(refused.code != 0);
+  CHECK(refused.err.find("not a PNG") != std::string::npos);
+  CHECK_FALSE(exists(none));
+}
+
 TEST_CASE("apply stops at the first failing command and writes nothing", "[cli]") {
   const std::string commands = scratch("fails_at_1.json");
   put(commands, R"([

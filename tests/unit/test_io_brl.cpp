@@ -37,13 +37,20 @@ TEST_CASE("the thesis's Figure 5.7 (one cube over three lines) loads", "[io][brl
   const Rgba grey{0.5f, 0.5f, 0.5f, 1.0f};
   const FaceFactors block{1, 1, 1}, soft{1.0f, 0.5f, 0.3f};
   // bottom, front, right, back, left, top
+  auto attr = [](Rgba color, FaceFactors factors, bool smooth) {
+    FaceAttr a;
+    a.color = color;
+    a.factors = factors;
+    a.smooth = smooth;
+    return a;
+  };
   const FaceAttr expected[6] = {
-      {grey, block, false},
-      {{0.5f, 1.0f, 0.5f, 1.0f}, soft, true},
-      {grey, block, false},
-      {grey, block, false},
-      {{1.0f, 0.5f, 0.5f, 1.0f}, soft, true},
-      {{0.5f, 0.5f, 1.0f, 1.0f}, block, false},
+      attr(grey, block, false),
+      attr({0.5f, 1.0f, 0.5f, 1.0f}, soft, true),
+      attr(grey, block, false),
+      attr(grey, block, false),
+      attr({1.0f, 0.5f, 0.5f, 1.0f}, soft, true),
+      attr({0.5f, 0.5f, 1.0f, 1.0f}, block, false),
   };
   for (int d = 0; d < 6; ++d) {
     INFO(dirName(d));
@@ -221,7 +228,7 @@ TEST_CASE("bad BRL files are rejected with the line of the problem", "[io][brl]"
   const std::string head = "# BRL\ntype 1\n";
   const std::string good = cubeLine(0, 0, 0);
   CHECK(readError("") == "line 1: empty file (expected 'type 1' or 'type 2')");
-  CHECK(readError("type 1.2\n") == "line 1: expected 'type 1', 'type 1.1' or 'type 2'");
+  CHECK(readError("type 1.3\n") == "line 1: expected 'type 1', 'type 1.1', 'type 1.2' or 'type 2'");
   CHECK_ERR(readError, "type 3\n", "line 1:");
   CHECK_ERR(readError, "cube 0 0 0\n", "line 1:");
   CHECK_ERR(readError, "\n\ntype\n", "line 3:");

@@ -5,7 +5,7 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 
-APT_NATIVE=(cmake ninja-build g++ clang libclang-rt-14-dev pkg-config libsdl2-dev libglm-dev catch2 libtinyobjloader-dev libimgui-dev admesh libosd-dev nlohmann-json3-dev libfmt-dev libfast-float-dev lib3mf-dev libtinygltf-dev)
+APT_NATIVE=(cmake ninja-build g++ clang libclang-rt-14-dev pkg-config libsdl2-dev libglm-dev catch2 libtinyobjloader-dev libimgui-dev admesh libosd-dev nlohmann-json3-dev libfmt-dev libfast-float-dev lib3mf-dev libtinygltf-dev libstb-dev)
 APT_WEB=(emscripten chromium python3)
 
 apt_missing() {

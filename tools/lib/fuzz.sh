@@ -21,6 +21,7 @@ FLAGS=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recov
 # Every format file (the registry in io/formats.cpp names them all), and the core they use.
 SOURCES=(core/types.cpp core/grid/cube_grid.cpp core/mesh/poly_mesh.cpp core/mesh/normals.cpp core/shell/shell.cpp
          core/subdiv/topology.cpp core/subdiv/rules.cpp core/subdiv/refine.cpp core/subdiv/subdivide.cpp
+         core/base64.cpp core/look/atlas.cpp core/look/materials.cpp
          $(cd "$ROOT/src" && ls io/*.cpp))
 
 TARGETS=(${FUZZ_TARGETS:-brl obj stl gltf})

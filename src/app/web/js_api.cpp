@@ -327,7 +327,8 @@ EMSCRIPTEN_KEEPALIVE char* bl_state() {
   if (!g_session) return fail("the editor is not ready");
   const bl::Editor& ed = g_session->editor;
   return reply(Json{{"ok", true},
-                    {"revision", ed.revision()},
+                    // The model's and its look's (a texture or material change is an unsaved change too).
+                    {"revision", ed.revision() + ed.lookRevision()},
                     {"selectionRevision", ed.selectionRevision()},
                     {"phase", ed.phase() == bl::Phase::Modelling ? "modelling" : "post-processing"},
                     {"canUndo", ed.canUndo()},

@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/base64.h"
 #include "core/edit/entities.h"
 #include "core/edit/paint.h"
 #include "core/mesh/mesh_ops.h"
@@ -123,18 +124,62 @@ struct AttrPatch {
   std::optional<Rgba> color;
   std::optional<float> face, edge, vertex;
   std::optional<bool> smooth;
-  bool empty() const { return !color && !face && !edge && !vertex && !smooth; }
+  std::optional<FaceTile> tile;  // the tile's place (none: no tile); its turn and mirror below
+  std::optional<uint8_t> tileRotation;
+  std::optional<bool> tileMirror;
+  std::optional<MaterialId> material;
+  bool empty() const { return !color && !face && !edge && !vertex && !smooth && !tile && !tileRotation && !tileMirror && !material; }
   void applyTo(FaceAttr& a) const {
     if (color) a.color = *color;
     if (face) a.factors.face = *face;
     if (edge) a.factors.edge = *edge;
     if (vertex) a.factors.vertex = *vertex;
     if (smooth) a.smooth = *smooth;
+    if (tile) {
+      a.tile.column = tile->column;
+      a.tile.row = tile->row;
+      if (!tile->has()) a.tile = FaceTile();
+    }
+    if (tileRotation && a.tile.has()) a.tile.rotation = *tileRotation;
+    if (tileMirror && a.tile.has()) a.tile.mirror = *tileMirror;
+    if (material) a.material = *material;
   }
 };
 
-AttrPatch parsePatch(const Json& args) {
+// `tile`: [column, row] of the model's atlas, or null (none).
+FaceTile parseTile(const Editor& e, const Json& j) {
+  if (j.is_null()) return FaceTile();
+  if (!j.is_array() || j.size() != 2 || !j[0].is_number_integer() || !j[1].is_number_integer())
+    fail("a tile is [column, row] (whole numbers from 0, from the atlas's top left) or null");
+  const int64_t col = j[0].get<int64_t>(), row = j[1].get<int64_t>();
+  if (col < 0 || row < 0 || col > 4096 || row > 4096) fail("a tile's column and row count from 0");
+  FaceTile t;
+  t.column = int16_t(col);
+  t.row = int16_t(row);
+  static const TextureAtlas kNone;
+  if (std::string p = tileProblem(e.atlas() ? *e.atlas() : kNone, t); !p.empty()) fail(p);
+  return t;
+}
+
+// `material`: the name of one of the model's materials, or null (none).
+MaterialId parseMaterialName(const Editor& e, const Json& j) {
+  if (j.is_null()) return kNoMaterial;
+  if (!j.is_string()) fail("material must be a material's name or null");
+  const MaterialId id = e.materials().idOf(j.get<std::string>());
+  if (id == kNoMaterial) fail("no material named '" + j.get<std::string>() + "' (defineMaterial makes one)");
+  return id;
+}
+
+AttrPatch parsePatch(const Json& args, const Editor& e) {
   AttrPatch p;
+  if (args.contains("tile")) p.tile = parseTile(e, args["tile"]);
+  if (args.contains("tileRotation")) {
+    const int64_t r = integer(args, "tileRotation");
+    if (r < 0 || r > 3) fail("tileRotation is 0 to 3 (quarter turns counter-clockwise)");
+    p.tileRotation = uint8_t(r);
+  }
+  if (args.contains("tileMirror")) p.tileMirror = flag(args, "tileMirror", false);
+  if (args.contains("material")) p.material = parseMaterialName(e, args["material"]);
   if (args.contains("color")) p.color = parseColor(args["color"]);
   if (args.contains("alpha")) {
     Rgba c = p.color.value_or(Rgba{});
@@ -190,6 +235,19 @@ struct CommandContext {
   }
   void noteRecentColor(const Rgba& color) { e.noteRecentColor(color); }
   void selectionChanged() { e.touchSelection(); }
+  // The look (atlas, materials): replaced as one undo step with the cube changes it needs.
+  const ModelLook& look() const { return e.look_; }
+  void commitLook(ModelLook after, std::vector<CubeChange> changes, const std::string& label) {
+    e.commitLook(std::move(after), std::move(changes), label);
+  }
+  bool pixelStrokeOpen() const {
+    return e.pixelStroke_.lookRevision == e.lookRevision_ && e.pixelStroke_.historySize == e.history_.size() && !e.history_.canRedo();
+  }
+  void commitPixels(PixelChange change, const std::string& label, bool continuing) {
+    e.commitPixels(std::move(change), label, continuing);
+    e.pixelStroke_.lookRevision = e.lookRevision_;
+    e.pixelStroke_.historySize = e.history_.size();
+  }
 
   void requireModelling(const char* what) {
     if (e.phase_ != Phase::Modelling)
@@ -307,7 +365,7 @@ Json addCube(CommandContext& c, const Json& a) {
     CommandContext::requireRoom(facesAfter, c.surfaceFaceLimit(), adding);
     c.requireMemory(resultBytes, adding);
   }
-  AttrPatch patch = parsePatch(a);
+  AttrPatch patch = parsePatch(a, c.editor());
   std::vector<CubeChange> changes;
   changes.reserve(total);
   for (int z = 0; z < n.z; ++z)
@@ -524,6 +582,10 @@ Json mirrorCubes(CommandContext& c, const Json& a) {
     Cube m = cube;
     m.cell[*axis] = 2 * plane - cube.cell[*axis] - 1;
     std::swap(m.faces[swapA], m.faces[swapB]);
+    for (int d = 0; d < kDirCount; ++d) {  // each face shows its tile's mirror image
+      const int to = d == swapA ? swapB : (d == swapB ? swapA : d);
+      m.faces[to].tile = reflectedTile(cube.faces[d].tile, d, *axis);
+    }
     return m;
   }, true, "Mirror");
   r["plane"] = plane;
@@ -533,8 +595,8 @@ Json mirrorCubes(CommandContext& c, const Json& a) {
 
 Json setFaces(CommandContext& c, const Json& a) {
   c.requireModelling("Set faces");
-  AttrPatch patch = parsePatch(a);
-  if (patch.empty()) fail("give color, preset, factors or smooth");
+  AttrPatch patch = parsePatch(a, c.editor());
+  if (patch.empty()) fail("give color, preset, factors, smooth, tile, tileRotation, tileMirror or material");
   std::set<uint64_t> targets;
   if (a.contains("faces")) {
     for (const Json& f : a["faces"]) {
@@ -570,6 +632,8 @@ Json setFaces(CommandContext& c, const Json& a) {
   add(bool(patch.color), "colour");
   add(patch.face || patch.edge || patch.vertex, "shape");
   add(bool(patch.smooth), "smooth flag");
+  add(patch.tile || patch.tileRotation || patch.tileMirror, "tile");
+  add(bool(patch.material), "material");
   const std::string message = n == 0 ? "No change: the " + nFaces(targets.size()) + " already had that " + what
                                      : "Changed the " + what + " of " + nFaces(targets.size());
   return Json{{"ok", true}, {"cubes", n}, {"faces", targets.size()}, {"message", message}};
@@ -588,8 +652,33 @@ uint64_t exposedFace(CommandContext& c, const Json& j) {
   return faceSelKey(cell, dir);
 }
 
-// The colour given, or the current one (the next cube's, see Editor::newCubeAttr).
-Rgba paintColor(CommandContext& c, const Json& a) { return a.contains("color") ? parseColor(a["color"]) : c.newCubeAttr().color; }
+// What the brush and the fill put on a face: the colour, tile and material given, or the current
+// ones (the next cube's, see Editor::newCubeAttr).
+struct FacePaint {
+  Rgba color;
+  FaceTile tile;
+  MaterialId material = kNoMaterial;
+  bool on(const FaceAttr& a) const { return a.color == color && a.tile == tile && a.material == material; }
+  void applyTo(FaceAttr& a) const {
+    a.color = color;
+    a.tile = tile;
+    a.material = material;
+  }
+};
+FacePaint paintOf(CommandContext& c, const Json& a) {
+  const FaceAttr& current = c.newCubeAttr();
+  FacePaint p{a.contains("color") ? parseColor(a["color"]) : current.color, current.tile, current.material};
+  if (a.contains("tile")) {
+    p.tile = parseTile(c.editor(), a["tile"]);
+    if (a.contains("tileRotation")) p.tile.rotation = uint8_t(std::clamp(integer(a, "tileRotation"), 0, 3));
+    if (a.contains("tileMirror")) p.tile.mirror = flag(a, "tileMirror", false);
+  }
+  if (a.contains("material")) p.material = parseMaterialName(c.editor(), a["material"]);
+  // A tile or material that is gone (a new atlas, a deleted material) paints none.
+  if (!c.editor().atlas() || !c.editor().atlas()->holds(p.tile)) p.tile = FaceTile();
+  if (!c.editor().materials().find(p.material)) p.material = kNoMaterial;
+  return p;
+}
 
 std::string colorText(const Rgba& c) {
   char text[48];
@@ -603,16 +692,16 @@ std::string colorText(const Rgba& c) {
   return out;
 }
 
-// The per-cell changes that give the faces the colour; `changed` gets the faces that did not
+// The per-cell changes that give the faces the paint; `changed` gets the faces that did not
 // have it yet (the others change nothing).
-std::vector<CubeChange> recolor(CommandContext& c, const std::set<uint64_t>& faces, const Rgba& color, std::vector<uint64_t>& changed) {
+std::vector<CubeChange> repaint(CommandContext& c, const std::set<uint64_t>& faces, const FacePaint& paint, std::vector<uint64_t>& changed) {
   std::map<CellKey, CubeChange> byCell;
   for (uint64_t f : faces) {
     const glm::ivec3 cell = faceSelCell(f);
     const Cube& cube = *c.grid().find(cell);
-    if (cube.faces[faceSelDir(f)].color == color) continue;
+    if (paint.on(cube.faces[faceSelDir(f)])) continue;
     auto [it, inserted] = byCell.try_emplace(CubeGrid::key(cell), CubeChange{cell, cube, cube});
-    it->second.after->faces[faceSelDir(f)].color = color;
+    paint.applyTo(it->second.after->faces[faceSelDir(f)]);
     changed.push_back(f);
   }
   std::vector<CubeChange> list;
@@ -627,10 +716,11 @@ Json paint(CommandContext& c, const Json& a) {
   std::set<uint64_t> faces;
   for (const Json& f : a["faces"]) faces.insert(exposedFace(c, f));
   if (faces.empty()) fail("give the faces to paint: faces [[x, y, z, \"top\"], ...]");
-  const Rgba color = paintColor(c, a);
+  const FacePaint paint = paintOf(c, a);
+  const Rgba& color = paint.color;
   const bool continuing = flag(a, "continue", false) && c.strokeOpen();
   std::vector<uint64_t> changed;
-  std::vector<CubeChange> changes = recolor(c, faces, color, changed);
+  std::vector<CubeChange> changes = repaint(c, faces, paint, changed);
   auto& stroke = c.stroke();
   if (!continuing) {
     stroke.faces.clear();
@@ -649,7 +739,8 @@ Json fill(CommandContext& c, const Json& a) {
   c.requireModelling("Fill");
   if (!a.contains("face")) fail("give the face to fill from: face [x, y, z, \"top\"]");
   const uint64_t start = exposedFace(c, a["face"]);
-  const Rgba color = paintColor(c, a);
+  const FacePaint paint = paintOf(c, a);
+  const Rgba& color = paint.color;
   const Shell& shell = c.editor().shell();
   const uint32_t slot = shell.faceSlot(faceSelCell(start), faceSelDir(start));
   if (slot == Shell::kNone) fail("the face is not on the model's surface");
@@ -659,7 +750,7 @@ Json fill(CommandContext& c, const Json& a) {
     faces.insert(faceSelKey(src.cell, src.dir));
   }
   std::vector<uint64_t> changed;
-  std::vector<CubeChange> changes = recolor(c, faces, color, changed);
+  std::vector<CubeChange> changes = repaint(c, faces, paint, changed);
   c.commit(std::move(changes), "Fill " + nFaces(changed.size()));
   c.noteRecentColor(color);
   const std::string message = changed.empty() ? "No change: the " + nFaces(faces.size()) + " there already have that colour"
@@ -671,16 +762,172 @@ Json pickColor(CommandContext& c, const Json& a) {
   c.requireModelling("Eyedropper");
   if (!a.contains("face")) fail("give the face to take the colour of: face [x, y, z, \"top\"]");
   const uint64_t f = exposedFace(c, a["face"]);
-  const Rgba color = c.grid().find(faceSelCell(f))->faces[faceSelDir(f)].color;
+  const FaceAttr& face = c.grid().find(faceSelCell(f))->faces[faceSelDir(f)];
+  const Rgba color = face.color;
   c.newCubeAttr().color = color;
+  c.newCubeAttr().tile = face.tile;
+  c.newCubeAttr().material = face.material;
   c.noteRecentColor(color);
+  const Material* material = c.editor().materials().find(face.material);
+  std::string also;
+  if (face.tile.has()) also += ", tile " + tileText(face.tile);
+  if (material) also += ", material " + material->name;
   return Json{{"ok", true},
               {"color", {color.r, color.g, color.b, color.a}},
-              {"message", "Colour " + colorText(color) + " from the " + dirName(faceSelDir(f)) + " face of " + cellText(faceSelCell(f))}};
+              {"tile", face.tile.has() ? Json::array({face.tile.column, face.tile.row}) : Json(nullptr)},
+              {"tileRotation", face.tile.rotation},
+              {"tileMirror", face.tile.mirror},
+              {"material", material ? Json(material->name) : Json(nullptr)},
+              {"message", "Colour " + colorText(color) + also + " from the " + dirName(faceSelDir(f)) + " face of " + cellText(faceSelCell(f))}};
+}
+
+// ---- textures and materials ----
+
+// The atlas's message part: "a 64 x 32 atlas of 16-pixel tiles (4 x 2)".
+std::string atlasText(const TextureAtlas& t) {
+  return "a " + std::to_string(t.width) + " x " + std::to_string(t.height) + " atlas of " + std::to_string(t.tileSize) +
+         "-pixel tiles (" + std::to_string(t.columns()) + " x " + std::to_string(t.rows()) + ")";
+}
+
+// Faces whose tile the atlas does not hold (they show none until a bigger one comes).
+size_t facesOutside(const CubeGrid& grid, const TextureAtlas& atlas) {
+  size_t n = 0;
+  for (const Cube& cube : grid.cubes())
+    for (const FaceAttr& f : cube.faces) n += f.tile.has() && !atlas.holds(f.tile);
+  return n;
+}
+
+Json replaceAtlas(CommandContext& c, TextureAtlas atlas, const std::string& label, const std::string& what) {
+  ModelLook after = c.look();
+  after.atlas = std::make_shared<TextureAtlas>(std::move(atlas));
+  const TextureAtlas& t = *after.atlas;
+  const size_t outside = facesOutside(c.grid(), t);
+  c.commitLook(std::move(after), {}, label);
+  std::string message = what + ": " + atlasText(t);
+  if (outside) message += "; " + nFaces(outside) + " use tiles outside it and show none";
+  return Json{{"ok", true}, {"width", t.width}, {"height", t.height}, {"tileSize", t.tileSize},
+              {"columns", t.columns()}, {"rows", t.rows()}, {"message", message}};
+}
+
+Json loadTexture(CommandContext& c, const Json& a) {
+  if (a.contains("path")) fail("loadTexture takes the PNG's bytes here (png: base64); a path is read by the command-line tool");
+  if (!a.contains("png") || !a["png"].is_string()) fail("give the PNG image: png (its bytes as base64)");
+  const int tileSize = integer(a, "tileSize", kDefaultTileSize);
+  Result<std::vector<uint8_t>> bytes = base64Decode(a["png"].get<std::string>());
+  if (!bytes.ok()) fail("png: " + bytes.error());
+  Result<TextureAtlas> atlas = atlasFromPng(bytes->data(), bytes->size(), tileSize);
+  if (!atlas.ok()) fail(atlas.error());
+  return replaceAtlas(c, std::move(*atlas), "Load texture", "Loaded the texture");
+}
+
+Json newTexture(CommandContext& c, const Json& a) {
+  Result<TextureAtlas> atlas = blankAtlas(integer(a, "columns", 16), integer(a, "rows", 16), integer(a, "tileSize", kDefaultTileSize));
+  if (!atlas.ok()) fail(atlas.error());
+  return replaceAtlas(c, std::move(*atlas), "New texture", "New texture");
+}
+
+Json defineMaterial(CommandContext& c, const Json& a) {
+  const std::string name = text(a, "name");
+  if (std::string p = materialNameProblem(name); !p.empty()) fail(p);
+  MaterialLibrary library = c.look().materials;
+  const MaterialId existing = library.idOf(name);
+  Material m = existing != kNoMaterial ? *library.find(existing) : presetMaterial(MaterialPreset::Plastic, name);
+  if (a.contains("preset")) {
+    const std::optional<MaterialPreset> preset = materialPresetFromName(text(a, "preset"));
+    if (!preset) fail("unknown material preset '" + text(a, "preset") + "' (plastic, metal, glass, emit)");
+    m = presetMaterial(*preset, name);
+  }
+  if (a.contains("baseColor")) m.baseColor = parseColor(a["baseColor"]);
+  if (a.contains("metallic")) m.metallic = unit(number(a, "metallic"), "metallic");
+  if (a.contains("roughness")) m.roughness = unit(number(a, "roughness"), "roughness");
+  if (a.contains("transmission")) m.transmission = unit(number(a, "transmission"), "transmission");
+  if (a.contains("emissive")) {
+    const Rgba e = parseColor(a["emissive"]);
+    m.emissive = glm::vec3(e.r, e.g, e.b);
+  }
+  if (a.contains("emissiveStrength")) {
+    const double s = number(a, "emissiveStrength");
+    if (!(s >= 0.0 && s <= 1000.0)) fail("emissiveStrength must be 0 to 1000");
+    m.emissiveStrength = float(s);
+  }
+  if (existing == kNoMaterial && library.entries().size() >= MaterialLibrary::kMaxMaterials)
+    fail("a model has at most " + std::to_string(MaterialLibrary::kMaxMaterials) + " materials");
+  if (existing != kNoMaterial && *library.find(existing) == m)
+    return Json{{"ok", true}, {"message", "No change: material " + name + " already is so"}};
+  library.define(m);
+  ModelLook after = c.look();
+  after.materials = std::move(library);
+  c.commitLook(std::move(after), {}, existing ? "Change material " + name : "New material " + name);
+  return Json{{"ok", true}, {"message", (existing ? "Changed material " : "New material ") + name}};
+}
+
+Json deleteMaterial(CommandContext& c, const Json& a) {
+  const std::string name = text(a, "name");
+  const MaterialId id = c.look().materials.idOf(name);
+  if (id == kNoMaterial) fail("no material named '" + name + "'");
+  // Faces that used it fall back to none, in the same undo step.
+  std::vector<CubeChange> changes;
+  size_t faces = 0;
+  for (const Cube& cube : c.grid().cubes()) {
+    Cube after = cube;
+    for (FaceAttr& f : after.faces)
+      if (f.material == id) {
+        f.material = kNoMaterial;
+        ++faces;
+      }
+    if (after != cube) changes.push_back({cube.cell, cube, after});
+  }
+  ModelLook look = c.look();
+  look.materials.remove(id);
+  c.commitLook(std::move(look), std::move(changes), "Delete material " + name);
+  if (c.newCubeAttr().material == id) c.newCubeAttr().material = kNoMaterial;
+  return Json{{"ok", true}, {"faces", faces},
+              {"message", "Deleted material " + name + (faces ? "; " + nFaces(faces) + " now use none" : std::string())}};
+}
+
+// Pixels of one tile: [[x, y, [r, g, b, a]], ...], x and y within the tile from its top left.
+Json paintPixels(CommandContext& c, const Json& a) {
+  const TextureAtlas* atlas = c.look().atlas.get();
+  if (!atlas) fail("the model has no texture: load one (loadTexture) or make one (newTexture) first");
+  if (!a.contains("tile")) fail("give the tile to paint in: tile [column, row]");
+  const FaceTile tile = parseTile(c.editor(), a["tile"]);
+  if (!tile.has()) fail("give the tile to paint in: tile [column, row]");
+  if (!a.contains("pixels") || !a["pixels"].is_array()) fail("pixels must be a list of [x, y, [r, g, b, a]]");
+  const int size = atlas->tileSize;
+  std::map<uint32_t, uint32_t> painted;  // pixel -> packed RGBA (the last one given wins)
+  for (const Json& p : a["pixels"]) {
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number_integer() || !p[1].is_number_integer())
+      fail("a pixel is [x, y, [r, g, b, a]] with x and y whole numbers");
+    const int64_t x = p[0].get<int64_t>(), y = p[1].get<int64_t>();
+    if (x < 0 || y < 0 || x >= size || y >= size)
+      fail("pixel [" + std::to_string(x) + ", " + std::to_string(y) + "] is outside the " + std::to_string(size) + "-pixel tile");
+    const Rgba col = parseColor(p[2]);
+    uint32_t packed = 0;
+    const float ch[4] = {col.r, col.g, col.b, col.a};
+    for (int k = 0; k < 4; ++k) packed |= uint32_t(std::lround(std::clamp(ch[k], 0.0f, 1.0f) * 255.0f)) << (8 * k);
+    const uint32_t px = uint32_t(tile.column * size + int(x)), py = uint32_t(tile.row * size + int(y));
+    painted[py * uint32_t(atlas->width) + px] = packed;
+  }
+  if (painted.size() > (size_t(1) << 20)) fail("at most a million pixels at a time");
+  PixelChange change;
+  for (const auto& [pixel, rgba] : painted) {
+    const uint8_t* old = atlas->rgba.data() + size_t(pixel) * 4;
+    const uint32_t before = uint32_t(old[0]) | uint32_t(old[1]) << 8 | uint32_t(old[2]) << 16 | uint32_t(old[3]) << 24;
+    if (before == rgba) continue;
+    change.pixels.push_back(pixel);
+    change.before.push_back(before);
+    change.after.push_back(rgba);
+  }
+  const bool continuing = flag(a, "continue", false) && c.pixelStrokeOpen();
+  const size_t n = change.pixels.size();
+  if (n > 0) c.commitPixels(std::move(change), "Paint pixels in tile " + tileText(tile), continuing);
+  return Json{{"ok", true}, {"painted", n},
+              {"message", n ? "Painted " + std::to_string(n) + (n == 1 ? " pixel" : " pixels") + " of tile " + tileText(tile)
+                            : "No change: the pixels already had those colours"}};
 }
 
 Json setNewCube(CommandContext& c, const Json& a) {
-  AttrPatch patch = parsePatch(a);
+  AttrPatch patch = parsePatch(a, c.editor());
   patch.applyTo(c.newCubeAttr());
   return Json{{"ok", true}, {"message", "Next cube changed"}};
 }
@@ -1095,11 +1342,16 @@ const std::vector<Entry>& registry() {
       {{"mergeCubes", "Merge", "Merge the selected cubes, which must fill a box, into one entity cube that rounds as one big cube", "", true, "cubes=selection: [[x, y, z], ...] (unit cubes filling their bounding box, at least two; every side takes the attributes of that side of the box's minimum cube)"}, mergeCubes},
       {{"splitCube", "Split", "Split the selected entity cubes back into unit cubes", "", true, "cubes=selection: [[x, y, z], ...] (any cell of each entity cube to split)"}, splitCube},
       {{"scaleCube", "Scale of Cube", "Grow or shrink the selected entity cube by whole cubes along an axis", "", true, "axis \"x\"|\"y\"|\"z\"; by (whole cubes, negative shrinks); side=\"+\" (at the far side of the box on that axis) or \"-\" (the near side); cubes=selection: [[x, y, z], ...] (a cell of one whole entity cube)"}, scaleCube},
-      {{"setFaces", "Set faces", "Change colour, shape or smooth flag of the selected faces or cubes", "", true, "any of color [r, g, b] or [r, g, b, a] (0..1), preset \"block\"|\"sphere\"|\"octahedron\", factors {\"face\", \"edge\", \"vertex\"} (0..1), smooth true|false; faces=selection: [[x, y, z, dir], ...], or dir (that face of each selected cube); from the selection, every face of selected cubes"}, setFaces},
-      {{"paint", "Paint", "Paint brush: drag over faces to give them the current colour (a stroke is one undo step)", "", true, "faces [[x, y, z, dir], ...]; color=the current colour (setNewCube's) [r, g, b] or [r, g, b, a]; continue=false (true: join the stroke the last paint began, one undo step, if nothing else changed the model since)"}, paint},
-      {{"fill", "Fill", "Fill: colour the face and every face joined to it across edges that has the same colour", "", true, "face [x, y, z, dir]; color=the current colour"}, fill},
-      {{"pickColor", "Eyedropper", "Eyedropper: take a face's colour as the current colour", "", false, "face [x, y, z, dir]"}, pickColor},
-      {{"setNewCube", "Next cube", "Shape, colour and smooth flag of the next cube", "", false, "any of color, preset, factors, smooth (as in setFaces)"}, setNewCube},
+      {{"setFaces", "Set faces", "Change colour, shape, smooth flag, tile or material of the selected faces or cubes", "", true, "any of color [r, g, b] or [r, g, b, a] (0..1), preset \"block\"|\"sphere\"|\"octahedron\", factors {\"face\", \"edge\", \"vertex\"} (0..1), smooth true|false, tile [column, row]|null (of the atlas), tileRotation 0..3 (quarter turns counter-clockwise), tileMirror true|false, material NAME|null; faces=selection: [[x, y, z, dir], ...], or dir (that face of each selected cube); from the selection, every face of selected cubes"}, setFaces},
+      {{"paint", "Paint", "Paint brush: drag over faces to give them the current colour (a stroke is one undo step)", "", true, "faces [[x, y, z, dir], ...]; color=the current colour (setNewCube's) [r, g, b] or [r, g, b, a]; tile=the current tile [column, row]|null, tileRotation, tileMirror; material=the current material NAME|null; continue=false (true: join the stroke the last paint began, one undo step, if nothing else changed the model since)"}, paint},
+      {{"fill", "Fill", "Fill: colour the face and every face joined to it across edges that has the same colour", "", true, "face [x, y, z, dir]; color, tile, material=the current ones (as paint)"}, fill},
+      {{"pickColor", "Eyedropper", "Eyedropper: take a face's colour, tile and material as the current ones", "", false, "face [x, y, z, dir]"}, pickColor},
+      {{"setNewCube", "Next cube", "Shape, colour and smooth flag of the next cube", "", false, "any of color, preset, factors, smooth, tile, tileRotation, tileMirror, material (as in setFaces)"}, setNewCube},
+      {{"loadTexture", "Import texture", "Use a PNG image as the model's texture atlas, cut into square tiles", "", true, "png (the PNG's bytes, base64; the command-line tool also takes path, relative to the working directory); tileSize=16 (4..64 pixels, dividing the image; at most 4096 x 4096)"}, loadTexture},
+      {{"newTexture", "New texture", "Make a blank texture atlas (white tiles to draw on)", "", true, "columns=16, rows=16; tileSize=16 (4..64 pixels)"}, newTexture},
+      {{"paintPixels", "Paint pixels", "Paint pixels of one tile of the atlas (a stroke is one undo step)", "", true, "tile [column, row]; pixels [[x, y, [r, g, b, a]], ...] (x, y in the tile from its top left); continue=false (true: join the stroke the last paintPixels began)"}, paintPixels},
+      {{"defineMaterial", "Material", "Add a material to the model's library, or change one", "", true, "name (letters, digits, _ - .); preset=\"plastic\" (\"plastic\"|\"metal\"|\"glass\"|\"emit\"; for a new one, or to start again from it); baseColor [r, g, b, a], metallic, roughness, transmission (0..1), emissive [r, g, b], emissiveStrength (0..1000)"}, defineMaterial},
+      {{"deleteMaterial", "Delete material", "Remove a material; the faces that used it use none", "", true, "name"}, deleteMaterial},
       {{"setSymmetry", "Symmetry", "Mirror every add, extrude, delete and face change in the chosen x, y, z planes", "", false, "x, y, z: each a plane (a whole number: between cells; a half number: through cell centres; \"centre\": the middle of the selected cubes, or of the model) or null (that axis off); none given: symmetry off. While on, addCube, extrude, delete and setFaces also edit the mirrored cells in the same undo step; move and mirror are not mirrored"}, setSymmetry},
       {{"setSubdivLevel", "Subdivision level", "How many times the shown model is subdivided (0-4)", "", false, "level 0..4"}, setSubdivLevel},
       {{"enterPostProcessing", "Enter post-processing", "Turn the model into a free vertex/edge/face mesh (undo brings the cubes back)", "", true, "level=the shown level (0..4)"}, enterPostProcessing},

@@ -217,23 +217,28 @@ void Editor::applySnapshot(const ModelSnapshot& s, const ModelSnapshot& from) {
   pruneSelection();
 }
 
-void Editor::commitSnapshot(ModelSnapshot before, ModelSnapshot after, const std::string& label) {
+void Editor::commitSnapshot(ModelSnapshot before, ModelSnapshot after, const std::string& label, std::optional<ModelLook> look) {
   applySnapshot(after, before);
   HistoryEntry entry;
   entry.label = label;
   entry.before = std::move(before);
   entry.after = std::move(after);
+  if (look) {  // the model's look replaced with it (an open): one step
+    entry.lookBefore = look_;
+    entry.lookAfter = std::move(*look);
+    setLook(*entry.lookAfter);
+  }
   history_.push(std::move(entry));
 }
 
-void Editor::replaceWithCubes(CubeGrid grid, const std::string& label) {
+void Editor::replaceWithCubes(CubeGrid grid, const std::string& label, ModelLook look) {
   ModelSnapshot before = snapshotNow(true);
   ModelSnapshot after;
   after.phase = Phase::Modelling;
   after.gridCubes = grid.size();
   after.grid = std::make_shared<CubeGrid>(std::move(grid));
   selection_.clear();
-  commitSnapshot(std::move(before), std::move(after), label);
+  commitSnapshot(std::move(before), std::move(after), label, std::move(look));
 }
 
 void Editor::replaceWithMesh(PolyMesh mesh, const std::string& label) {
@@ -249,11 +254,13 @@ void Editor::replaceWithMesh(PolyMesh mesh, const std::string& label) {
 bool Editor::undo() {
   const HistoryEntry* e = history_.undoEntry();
   if (!e) return false;
+  if (!e->pixelChange.empty()) applyPixels(e->pixelChange, false);  // (in place: before the look it belongs to)
+  if (e->lookBefore) setLook(*e->lookBefore);
   if (e->isSnapshot())
     applySnapshot(*e->before, *e->after);
   else if (e->isMeshChange())
     applyMeshChange(e->meshChange, false);
-  else
+  else if (!e->cubeChanges.empty() || (!e->lookBefore && e->pixelChange.empty()))
     applyCubeChanges(e->cubeChanges, false);
   history_.stepBack();
   return true;
@@ -262,14 +269,80 @@ bool Editor::undo() {
 bool Editor::redo() {
   const HistoryEntry* e = history_.redoEntry();
   if (!e) return false;
+  if (e->lookAfter) setLook(*e->lookAfter);
+  if (!e->pixelChange.empty()) applyPixels(e->pixelChange, true);
   if (e->isSnapshot())
     applySnapshot(*e->after, *e->before);
   else if (e->isMeshChange())
     applyMeshChange(e->meshChange, true);
-  else
+  else if (!e->cubeChanges.empty() || (!e->lookAfter && e->pixelChange.empty()))
     applyCubeChanges(e->cubeChanges, true);
   history_.stepForward();
   return true;
+}
+
+// ---- the look ----
+
+void Editor::setLook(const ModelLook& look) {
+  if (look.atlas != look_.atlas) {
+    atlasReplaced_ = lookRevision_ + 1;
+    pixelJournal_.clear();
+  }
+  look_ = look;
+  ++lookRevision_;  // (not the model's revision: views upload the atlas alone, the faces stay)
+}
+
+void Editor::applyPixels(const PixelChange& change, bool forward) {
+  if (!look_.atlas) return;
+  change.apply(*look_.atlas, forward);
+  int lo = look_.atlas->height, hi = 0;
+  for (uint32_t p : change.pixels) {
+    const int row = int(p / uint32_t(look_.atlas->width));
+    lo = std::min(lo, row);
+    hi = std::max(hi, row + 1);
+  }
+  ++lookRevision_;
+  constexpr size_t kJournal = 64;
+  pixelJournal_.push_back({lookRevision_, {lo, hi}});
+  if (pixelJournal_.size() > kJournal) {
+    atlasReplaced_ = std::max(atlasReplaced_, pixelJournal_.front().first);  // older ones are forgotten
+    pixelJournal_.pop_front();
+  }
+}
+
+std::optional<std::pair<int, int>> Editor::atlasRowsSince(uint64_t since) const {
+  if (since >= lookRevision_) return std::pair<int, int>{0, 0};
+  if (since < atlasReplaced_) return std::nullopt;
+  std::pair<int, int> rows{INT32_MAX, 0};
+  for (const auto& [revision, r] : pixelJournal_)
+    if (revision > since) rows = {std::min(rows.first, r.first), std::max(rows.second, r.second)};
+  if (rows.first > rows.second) rows.first = rows.second;
+  return rows;
+}
+
+void Editor::commitLook(ModelLook after, std::vector<CubeChange> changes, const std::string& label) {
+  HistoryEntry entry;
+  entry.label = label;
+  entry.lookBefore = look_;
+  entry.lookAfter = after;
+  entry.cubeChanges = std::move(changes);
+  history_.push(std::move(entry));  // before anything changes: an allocation failing here changes nothing
+  const HistoryEntry& pushed = *history_.undoEntry();
+  setLook(*pushed.lookAfter);
+  if (!pushed.cubeChanges.empty()) applyCubeChanges(pushed.cubeChanges, true);
+}
+
+void Editor::commitPixels(PixelChange change, const std::string& label, bool mergeWithLast) {
+  const HistoryEntry* last = history_.undoEntry();
+  if (mergeWithLast && last && !last->pixelChange.empty() && !history_.canRedo()) {
+    history_.amendLastPixels(change, label);
+  } else {
+    HistoryEntry entry;
+    entry.label = label;
+    entry.pixelChange = change;
+    history_.push(std::move(entry));
+  }
+  applyPixels(change, true);
 }
 
 std::optional<size_t> Editor::stepsBackToModelling() const {

@@ -39,8 +39,9 @@ class Editor {
   // The commands, their arguments and help texts are listed by commands() (commands.h).
   Json run(const Json& command);
 
-  // Replace the whole model (New, Open, Import). Undoable like every edit.
-  void replaceWithCubes(CubeGrid grid, const std::string& label);
+  // Replace the whole model (New, Open, Import), its look too (a file's texture and materials;
+  // none by default). Undoable like every edit.
+  void replaceWithCubes(CubeGrid grid, const std::string& label, ModelLook look = {});
   void replaceWithMesh(PolyMesh mesh, const std::string& label);
 
   bool undo();
@@ -161,6 +162,16 @@ class Editor {
   // is never refused: it frees memory.
   std::string memoryRefusal(double resultBytes, const std::string& doing) const;
 
+  // ---- the look: texture atlas and materials (core/look/) ----
+  // The atlas (null: none) and material library; lookRevision() changes with either (a view
+  // uploads the atlas again), atlasPixelsSince() says which pixels a stroke changed.
+  const TextureAtlas* atlas() const { return look_.atlas.get(); }
+  const MaterialLibrary& materials() const { return look_.materials; }
+  uint64_t lookRevision() const { return lookRevision_; }
+  // The rows of the atlas changed since lookRevision `since` by pixel strokes alone ([first,
+  // last), rows from the top), or nullopt when the atlas was replaced (upload it whole).
+  std::optional<std::pair<int, int>> atlasRowsSince(uint64_t since) const;
+
   // Post-processing: vertices the selection moves (from selected vertices, edges and faces).
   std::vector<uint32_t> selectedPostVertices() const;
   // Modelling: the cells of the selected cubes and of the cubes of selected faces.
@@ -179,11 +190,18 @@ class Editor {
   // Goes to the state `to` from the state `from`, the two sides of one history entry.
   void applySnapshot(const ModelSnapshot& to, const ModelSnapshot& from);
   ModelSnapshot snapshotNow(bool withGrid) const;
-  void commitSnapshot(ModelSnapshot before, ModelSnapshot after, const std::string& label);
+  void commitSnapshot(ModelSnapshot before, ModelSnapshot after, const std::string& label,
+                      std::optional<ModelLook> look = std::nullopt);
   void setPostMesh(std::shared_ptr<PolyMesh> mesh);
   // A post-processing edit that keeps the topology, changed in place (undo stores the change).
   void commitMeshChange(MeshChange change, const std::string& label);
   void applyMeshChange(const MeshChange& change, bool forward);
+  // The look replaced (with cube changes in the same undo step, e.g. faces that used a deleted
+  // material), or pixels painted (mergeWithLast: one stroke, one undo step).
+  void commitLook(ModelLook after, std::vector<CubeChange> changes, const std::string& label);
+  void commitPixels(PixelChange change, const std::string& label, bool mergeWithLast);
+  void setLook(const ModelLook& look);
+  void applyPixels(const PixelChange& change, bool forward);
   void pruneSelection();
   void touchModel();
   void touchSelection() { ++selectionRevision_; }
@@ -209,6 +227,11 @@ class Editor {
   size_t meshFaceLimit_ = kMaxEditorFaces, surfaceFaceLimit_ = kMaxEditorFaces;
   size_t memoryBudget_ = 0;
   Symmetry symmetry_;
+  ModelLook look_;
+  uint64_t lookRevision_ = 1;
+  // Pixel strokes since the atlas was last replaced: per look revision the rows it changed.
+  std::deque<std::pair<uint64_t, std::pair<int, int>>> pixelJournal_;
+  uint64_t atlasReplaced_ = 1;  // the look revision of the last replacement
   FaceAttr newCubeAttr_;
   std::vector<Rgba> recentColors_;
   // The paint stroke a "continue" paint command adds to: the faces it coloured, and the model
@@ -219,6 +242,11 @@ class Editor {
     size_t historySize = 0;
     std::set<uint64_t> faces;
   } paintStroke_;
+  // The same for pixel strokes (paintPixels with "continue"): the look revision after it.
+  struct PixelStroke {
+    uint64_t lookRevision = 0;
+    size_t historySize = 0;
+  } pixelStroke_;
   History history_;
   uint64_t revision_ = 1, selectionRevision_ = 1;
 

@@ -11,6 +11,15 @@ void MeshChange::apply(PolyMesh& mesh, bool forward) const {
   for (size_t i = 0; i < faces.size(); ++i) mesh.faces[faces[i]] = data[i];
 }
 
+void PixelChange::apply(TextureAtlas& atlas, bool forward) const {
+  const std::vector<uint32_t>& rgba = forward ? after : before;
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    uint8_t* p = atlas.rgba.data() + size_t(pixels[i]) * 4;
+    for (int k = 0; k < 4; ++k) p[k] = uint8_t(rgba[i] >> (8 * k));
+  }
+  atlas.png.clear();  // no longer the image it was read from
+}
+
 size_t History::estimateBytes(const HistoryEntry& e) {
   size_t b = sizeof(HistoryEntry) + e.label.size() + e.cubeChanges.size() * sizeof(CubeChange) +
              e.meshChange.vertices.size() * (sizeof(uint32_t) + 2 * sizeof(glm::dvec3)) +
@@ -24,8 +33,13 @@ size_t History::estimateBytes(const HistoryEntry& e) {
            s->mesh->faces.size() * (sizeof(FaceData) + 4);
     return n;
   };
-  // Snapshots are shared with the neighbouring entry, so count each side half.
-  return b + (snap(e.before) + snap(e.after)) / 2;
+  auto look = [](const std::optional<ModelLook>& l) -> size_t {
+    if (!l) return 0;
+    return (l->atlas ? l->atlas->memoryBytes() : 0) + l->materials.entries().size() * sizeof(MaterialLibrary::Entry);
+  };
+  b += e.pixelChange.pixels.size() * 3 * sizeof(uint32_t);
+  // Snapshots and looks are shared with the neighbouring entry, so count each side half.
+  return b + (snap(e.before) + snap(e.after) + look(e.lookBefore) + look(e.lookAfter)) / 2;
 }
 
 void History::push(HistoryEntry entry) {
@@ -48,6 +62,27 @@ void History::amendLast(const std::vector<CubeChange>& changes, const std::strin
     auto [it, inserted] = at.emplace(CubeGrid::key(c.cell), entry.cubeChanges.size());
     if (inserted) entry.cubeChanges.push_back(c);
     else entry.cubeChanges[it->second].after = c.after;
+  }
+  entry.label = label;
+  bytes_ -= entry.bytes;
+  entry.bytes = estimateBytes(entry);
+  bytes_ += entry.bytes;
+}
+
+void History::amendLastPixels(const PixelChange& change, const std::string& label) {
+  HistoryEntry& entry = entries_[cursor_ - 1];
+  PixelChange& p = entry.pixelChange;
+  std::unordered_map<uint32_t, size_t> at;
+  for (size_t i = 0; i < p.pixels.size(); ++i) at.emplace(p.pixels[i], i);
+  for (size_t i = 0; i < change.pixels.size(); ++i) {
+    auto [it, inserted] = at.emplace(change.pixels[i], p.pixels.size());
+    if (inserted) {
+      p.pixels.push_back(change.pixels[i]);
+      p.before.push_back(change.before[i]);
+      p.after.push_back(change.after[i]);
+    } else {
+      p.after[it->second] = change.after[i];
+    }
   }
   entry.label = label;
   bytes_ -= entry.bytes;

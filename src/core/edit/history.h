@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "core/grid/cube_grid.h"
+#include "core/look/atlas.h"
+#include "core/look/materials.h"
 #include "core/mesh/poly_mesh.h"
 
 namespace bl {
@@ -50,11 +52,32 @@ struct MeshChange {
   void apply(PolyMesh& mesh, bool forward) const;
 };
 
+// The model's look: its texture atlas (null: none) and its material library. The atlas is shared
+// as the mesh is: by the entries on either side of its state and the editor, which changes it
+// in place by PixelChanges only while it holds it.
+struct ModelLook {
+  std::shared_ptr<TextureAtlas> atlas;
+  MaterialLibrary materials;
+};
+
+// Pixels of the atlas an edit changed: indices y * width + x (each once) and their
+// RGBA (packed r | g << 8 | b << 16 | a << 24), as they were and as they became (in the order
+// painted: pixels need not be sorted, a stroke appends the new ones).
+struct PixelChange {
+  std::vector<uint32_t> pixels, before, after;
+  bool empty() const { return pixels.empty(); }
+  void apply(TextureAtlas& atlas, bool forward) const;
+};
+
 struct HistoryEntry {
   std::string label;
   std::vector<CubeChange> cubeChanges;  // cube edit, or
   MeshChange meshChange;                // post-processing edit, or
   std::optional<ModelSnapshot> before, after;  // snapshot edit
+  // Beside any of these: the look replaced (a texture loaded, materials changed, a new model),
+  // or pixels of the atlas painted.
+  std::optional<ModelLook> lookBefore, lookAfter;
+  PixelChange pixelChange;
   size_t bytes = 0;
   bool isSnapshot() const { return before.has_value(); }
   bool isMeshChange() const { return !before && !meshChange.empty(); }
@@ -69,6 +92,8 @@ class History {
   // undo step): a cell it already changes keeps its first `before` and takes the new `after`.
   // Needs a cube-change entry at the cursor with nothing to redo.
   void amendLast(const std::vector<CubeChange>& changes, const std::string& label);
+  // The same for a pixel stroke (a pixel-change entry at the cursor with nothing to redo).
+  void amendLastPixels(const PixelChange& change, const std::string& label);
   bool canUndo() const { return cursor_ > 0; }
   bool canRedo() const { return cursor_ < entries_.size(); }
   const HistoryEntry* undoEntry() const { return canUndo() ? &entries_[cursor_ - 1] : nullptr; }

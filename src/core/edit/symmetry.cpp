@@ -2,6 +2,8 @@
 
 #include <unordered_map>
 
+#include "core/look/atlas.h"
+
 namespace bl {
 
 glm::ivec3 mirrorCell(const glm::ivec3& cell, int axes, const Symmetry& symmetry) {
@@ -23,7 +25,16 @@ int mirrorDir(int dir, int axes) {
 Cube mirrorCube(const Cube& cube, int axes, const Symmetry& symmetry) {
   Cube m;
   m.cell = mirrorCell(cube.cell, axes, symmetry);
-  for (int d = 0; d < kDirCount; ++d) m.faces[mirrorDir(d, axes)] = cube.faces[d];
+  for (int d = 0; d < kDirCount; ++d) {
+    FaceAttr f = cube.faces[d];
+    int dir = d;
+    for (int axis = 0; axis < 3; ++axis)  // the mirror image of its tile, one plane at a time
+      if (axes & (1 << axis)) {
+        f.tile = reflectedTile(f.tile, dir, axis);
+        dir = mirrorDir(dir, 1 << axis);
+      }
+    m.faces[mirrorDir(d, axes)] = f;
+  }
   return m;
 }
 

@@ -20,8 +20,10 @@ struct FaceData {
   bool hasCube = false;        // face of a cube: the face factor pulls toward cubeCentre (4.13)
   glm::vec3 cubeCentre{0.0f};  // half-integer cell coordinates: exact in floats
   int32_t source = -1;         // the level-0 face this face descends from
+  FaceTile tile;               // its tile of the model's atlas (none for most faces)
+  MaterialId material = kNoMaterial;
 };
-static_assert(sizeof(FaceData) == 48, "a FaceData per shell slot and per mesh face: keep it small");
+static_assert(sizeof(FaceData) == 56, "a FaceData per shell slot and per mesh face: keep it small");
 
 struct PolyMesh {
   std::vector<glm::dvec3> positions;

@@ -760,6 +760,8 @@ FaceData Shell::faceData(const CubeGrid& grid, uint32_t slot) const {
     data.color = a.color;
     data.factors = a.factors;
     data.smooth = a.smooth;
+    data.tile = a.tile;
+    data.material = a.material;
   }
   data.hasCube = true;
   data.cubeCentre = glm::vec3(f.cell) + glm::vec3(0.5f);
