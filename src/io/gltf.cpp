@@ -4,6 +4,7 @@
 // averaged normal, flat faces get their own vertices with the face normal. Always +Y up and in
 // metres, as the specification says (an explicit up=z is refused). Buffer: [POSITION | NORMAL | indices], each part 4-byte aligned.
 #include <limits>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -21,11 +22,14 @@ using Json = nlohmann::json;
 struct Built {
   Json doc;
   std::vector<glm::vec3> pos, nrm;
+  std::vector<glm::vec2> uv;        // TEXCOORD_0, when a face shows a tile
   std::vector<uint32_t> cornerVertex;
-  detail::FaceColours colours;      // a primitive per colour
+  detail::FaceLooks looks;          // a primitive per colour, material and tile use
   std::vector<size_t> idxOffset;    // per primitive, from the start of the indices
   bool small = false;               // 16-bit indices
   size_t idxStart = 0, binSize = 0;
+  std::vector<uint8_t> png;         // the atlas, after the indices
+  size_t pngStart = 0;
 };
 
 size_t round4(size_t n) { return (n + 3) & ~size_t(3); }
@@ -43,6 +47,17 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
   const size_t nv = m.vertexCount(), nc = m.corners.size();
   const VertexCorners vc = vertexCorners(m);
   std::vector<glm::vec3> cn = detail::shadingNormals(m, vc);
+  // Primitives: one per distinct colour, material and tile use, in order of first use.
+  out.looks = detail::faceLooks(m, in.atlas, in.materials);
+  bool textured = false;
+  for (const detail::FaceLook& l : out.looks.looks) textured |= l.textured;
+  // Texture coordinates per corner (faces without a tile: 0, 0), so that vertices split by them too.
+  std::vector<glm::vec2> cornerUv;
+  if (textured) {
+    cornerUv.assign(nc, glm::vec2(0.0f));
+    for (size_t f = 0; f < m.faceCount(); ++f)
+      if (out.looks.looks[out.looks.ofFace[f]].textured) detail::cornerAtlasUv(m, *in.atlas, f, &cornerUv[m.faceStart[f]].x);
+  }
   std::vector<glm::vec3>& pos = out.pos;
   std::vector<glm::vec3>& nrm = out.nrm;
   // Found among the corners of each mesh vertex (a handful), not in a hash map of all corners:
@@ -61,16 +76,16 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
       const uint32_t id = uint32_t(pos.size());
       pos.emplace_back(m.positions[v] * scale);
       nrm.push_back(cn[c]);
+      if (textured) out.uv.push_back(cornerUv[c]);
       const detail::Vec3Key key = detail::keyOf(cn[c]);
       for (uint32_t j = i; j < start[v + 1]; ++j)
-        if (cornerVertex[around[j]] == kNone && detail::keyOf(cn[around[j]]) == key) cornerVertex[around[j]] = id;
+        if (cornerVertex[around[j]] == kNone && detail::keyOf(cn[around[j]]) == key && (!textured || cornerUv[around[j]] == cornerUv[c]))
+          cornerVertex[around[j]] = id;
     }
 
-  // Primitives: one per distinct colour, in order of first use; their index counts.
-  out.colours = detail::faceColours(m);
-  const std::vector<Rgba>& colours = out.colours.colours;
-  std::vector<size_t> idxCount(colours.size(), 0);
-  for (size_t f = 0; f < m.faceCount(); ++f) idxCount[out.colours.ofFace[f]] += 3 * size_t(m.faceSize(f) - 2);
+  const std::vector<detail::FaceLook>& looks = out.looks.looks;
+  std::vector<size_t> idxCount(looks.size(), 0);
+  for (size_t f = 0; f < m.faceCount(); ++f) idxCount[out.looks.ofFace[f]] += 3 * size_t(m.faceSize(f) - 2);
 
   // Buffer layout: [POSITION | NORMAL | indices per primitive], padded to 4 bytes.
   const size_t vcount = pos.size();
@@ -79,10 +94,10 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
-  const size_t posBytes = vcount * 12, nrmBytes = vcount * 12;
+  const size_t posBytes = vcount * 12, nrmBytes = vcount * 12, uvBytes = out.uv.size() * 8;
   out.small = vcount <= 65535;  // 65535 itself is the primitive restart value
   const bool small = out.small;
-  const size_t idxStart = posBytes + nrmBytes;
+  const size_t idxStart = posBytes + nrmBytes + uvBytes;
   std::vector<size_t>& idxOffset = out.idxOffset;
   size_t idxBytes = 0;
   for (size_t count : idxCount) {
@@ -90,7 +105,9 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
     idxBytes += count * (small ? 2 : 4);
   }
   out.idxStart = idxStart;
-  out.binSize = round4(idxStart + idxBytes);
+  if (textured) out.png = in.atlas->pngBytes();
+  out.pngStart = round4(idxStart + idxBytes);
+  out.binSize = round4(out.pngStart + out.png.size());
   const size_t binSize = out.binSize;
 
   Json& d = out.doc;
@@ -104,6 +121,14 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
       {{"buffer", 0}, {"byteOffset", posBytes}, {"byteLength", nrmBytes}, {"byteStride", 12}, {"target", 34962}},
       {{"buffer", 0}, {"byteOffset", idxStart}, {"byteLength", idxBytes}, {"target", 34963}},
   });
+  if (textured) {
+    d["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", posBytes + nrmBytes}, {"byteLength", uvBytes}, {"byteStride", 8}, {"target", 34962}});
+    d["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", out.pngStart}, {"byteLength", out.png.size()}});
+    d["images"] = Json::array({{{"bufferView", 4}, {"mimeType", "image/png"}, {"name", "atlas"}}});
+    // Sharp pixels and no bleeding at tile borders (NEAREST, clamped), as the editor draws them.
+    d["samplers"] = Json::array({{{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 33071}, {"wrapT", 33071}}});
+    d["textures"] = Json::array({{{"sampler", 0}, {"source", 0}}});
+  }
   Json accessors = Json::array();
   accessors.push_back({{"bufferView", 0},
                        {"componentType", 5126},
@@ -112,29 +137,59 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
                        {"min", {double(lo.x), double(lo.y), double(lo.z)}},
                        {"max", {double(hi.x), double(hi.y), double(hi.z)}}});
   accessors.push_back({{"bufferView", 1}, {"componentType", 5126}, {"count", vcount}, {"type", "VEC3"}});
+  const Json attributes = {{"POSITION", 0}, {"NORMAL", 1}};
+  Json tiledAttributes = attributes;  // only primitives that show the texture name its coordinates
+  if (textured) {
+    accessors.push_back({{"bufferView", 3}, {"componentType", 5126}, {"count", vcount}, {"type", "VEC2"}});
+    tiledAttributes["TEXCOORD_0"] = 2;
+  }
   Json prims = Json::array(), materials = Json::array();
-  for (size_t i = 0; i < colours.size(); ++i) {
+  std::set<std::string> extensions;
+  for (size_t i = 0; i < looks.size(); ++i) {
     accessors.push_back({{"bufferView", 2},
                          {"byteOffset", idxOffset[i]},
                          {"componentType", small ? 5123 : 5125},
                          {"count", idxCount[i]},
                          {"type", "SCALAR"}});
-    prims.push_back({{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}},
-                     {"indices", accessors.size() - 1},
-                     {"material", i},
-                     {"mode", 4}});
-    const Rgba& c = colours[i];
-    char name[64];
-    std::snprintf(name, sizeof name, "colour_%02x%02x%02x%02x", int(c.r * 255 + 0.5f), int(c.g * 255 + 0.5f),
-                  int(c.b * 255 + 0.5f), int(c.a * 255 + 0.5f));
-    Json mat = {{"name", name},
-                {"pbrMetallicRoughness",
-                 {{"baseColorFactor", {detail::srgbToLinear(c.r), detail::srgbToLinear(c.g), detail::srgbToLinear(c.b), double(c.a)}},
-                  {"metallicFactor", 0.0},
-                  {"roughnessFactor", 0.8}}}};
+    const detail::FaceLook& look = looks[i];
+    prims.push_back({{"attributes", look.textured ? tiledAttributes : attributes}, {"indices", accessors.size() - 1}, {"material", i}, {"mode", 4}});
+    const Material* material = in.materials ? in.materials->find(look.material) : nullptr;
+    // The face's colour times its material's base colour (both sRGB-encoded, as colours are).
+    Rgba c = look.color;
+    if (material) {
+      c.r *= material->baseColor.r;
+      c.g *= material->baseColor.g;
+      c.b *= material->baseColor.b;
+      c.a *= material->baseColor.a;
+    }
+    char name[96];
+    std::snprintf(name, sizeof name, "%s%scolour_%02x%02x%02x%02x", material ? material->name.c_str() : "", material ? "_" : "",
+                  int(look.color.r * 255 + 0.5f), int(look.color.g * 255 + 0.5f), int(look.color.b * 255 + 0.5f),
+                  int(look.color.a * 255 + 0.5f));
+    Json pbr = {{"baseColorFactor", {detail::srgbToLinear(c.r), detail::srgbToLinear(c.g), detail::srgbToLinear(c.b), double(c.a)}},
+                {"metallicFactor", material ? double(material->metallic) : 0.0},
+                {"roughnessFactor", material ? double(material->roughness) : 0.8}};
+    if (look.textured) pbr["baseColorTexture"] = {{"index", 0}};
+    Json mat = {{"name", std::string(look.textured ? "tiled_" : "") + name}, {"pbrMetallicRoughness", pbr}};
     if (c.a < 1.0f) mat["alphaMode"] = "BLEND";
+    else if (look.textured) {  // the atlas's transparent pixels are holes, as drawn
+      mat["alphaMode"] = "MASK";
+      mat["alphaCutoff"] = 0.5;
+    }
+    if (material && (material->emissive.x > 0 || material->emissive.y > 0 || material->emissive.z > 0)) {
+      mat["emissiveFactor"] = {double(material->emissive.x), double(material->emissive.y), double(material->emissive.z)};
+      if (material->emissiveStrength != 1.0f) {
+        mat["extensions"]["KHR_materials_emissive_strength"] = {{"emissiveStrength", double(material->emissiveStrength)}};
+        extensions.insert("KHR_materials_emissive_strength");
+      }
+    }
+    if (material && material->transmission > 0) {
+      mat["extensions"]["KHR_materials_transmission"] = {{"transmissionFactor", double(material->transmission)}};
+      extensions.insert("KHR_materials_transmission");
+    }
     materials.push_back(mat);
   }
+  if (!extensions.empty()) d["extensionsUsed"] = Json(std::vector<std::string>(extensions.begin(), extensions.end()));
   d["accessors"] = accessors;
   d["materials"] = materials;
   d["meshes"] = Json::array({{{"name", o.baseName}, {"primitives", prims}}});
@@ -145,14 +200,17 @@ Result<Built> build(const ExportInput& in, const ExportOptions& o) {
 void writeBin(const PolyMesh& m, const Built& b, Bytes& out) {
   static_assert(sizeof(glm::vec3) == 12, "a vec3 is the accessor's three floats");
   detail::ByteWriter w(out, b.binSize);  // zero-filled: the padding at the end is 0
-  uint8_t* const indices = w.at() + b.idxStart;
+  uint8_t* const base = w.at();
+  uint8_t* const indices = base + b.idxStart;
   w.bytes(b.pos.data(), b.pos.size() * 12);
   w.bytes(b.nrm.data(), b.nrm.size() * 12);
+  w.bytes(b.uv.data(), b.uv.size() * 8);
+  if (!b.png.empty()) std::memcpy(base + b.pngStart, b.png.data(), b.png.size());
   // Each primitive's indices go to its own part, faces in order, as if appended to a list each.
   std::vector<uint8_t*> at;
   for (size_t off : b.idxOffset) at.push_back(indices + off);
   for (size_t f = 0; f < m.faceCount(); ++f) {
-    uint8_t*& p = at[b.colours.ofFace[f]];
+    uint8_t*& p = at[b.looks.ofFace[f]];
     const uint32_t* vertexOf = b.cornerVertex.data() + m.faceStart[f];
     detail::forEachFaceTriangle(m, f, [&](uint32_t x, uint32_t y, uint32_t z) {
       for (uint32_t c : {x, y, z}) {

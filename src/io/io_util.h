@@ -18,6 +18,7 @@
 #include <fast_float/fast_float.h>
 #include <fmt/compile.h>
 #include <fmt/format.h>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "core/mesh/normals.h"
@@ -363,6 +364,55 @@ inline FaceColours faceColours(const PolyMesh& m) {
     out.ofFace[f] = it->second;
   }
   return out;
+}
+
+// The same by everything a face's material in a file depends on: its colour, its material and
+// whether it shows a tile of the atlas (one the atlas holds).
+struct FaceLook {
+  Rgba color;
+  MaterialId material = kNoMaterial;
+  bool textured = false;
+};
+struct FaceLooks {
+  std::vector<FaceLook> looks;  // by number, in order of first use
+  std::vector<uint32_t> ofFace;
+};
+inline FaceLooks faceLooks(const PolyMesh& m, const TextureAtlas* atlas, const MaterialLibrary* materials) {
+  FaceLooks out;
+  out.ofFace.resize(m.faceCount());
+  std::map<std::tuple<float, float, float, float, MaterialId, bool>, uint32_t> number;
+  const bool tiles = atlas && !atlas->empty() && m.cornerTile.size() == m.corners.size();
+  for (size_t f = 0; f < m.faceCount(); ++f) {
+    const FaceData& d = m.faces[f];
+    if (f > 0) {  // neighbouring faces mostly look alike: the map is asked when the look changes
+      const FaceData& p = m.faces[f - 1];
+      if (d.color == p.color && d.material == p.material && (tiles && atlas->holds(d.tile)) == (tiles && atlas->holds(p.tile))) {
+        out.ofFace[f] = out.ofFace[f - 1];
+        continue;
+      }
+    }
+    const MaterialId material = materials && materials->find(d.material) ? d.material : kNoMaterial;
+    const bool textured = tiles && atlas->holds(d.tile);
+    auto [it, fresh] = number.emplace(std::make_tuple(d.color.r, d.color.g, d.color.b, d.color.a, material, textured),
+                                      uint32_t(out.looks.size()));
+    if (fresh) out.looks.push_back({d.color, material, textured});
+    out.ofFace[f] = it->second;
+  }
+  return out;
+}
+
+// Where a face's corner finds its texel in the atlas (0..1, v from the top): its tile coordinates
+// within the cell the face lies in (the face's centre's), through the tile's turn and mirror. A
+// face wider than a cell (an entity's side at a low level) has its tile stretched over it.
+inline void cornerAtlasUv(const PolyMesh& m, const TextureAtlas& atlas, size_t f, float* uv) {
+  const uint32_t start = m.faceStart[f], n = m.faceSize(f);
+  glm::vec2 centre(0.0f);
+  for (uint32_t i = 0; i < n; ++i) centre += m.cornerTile[start + i];
+  const glm::vec2 cell = glm::floor(centre / float(n));
+  for (uint32_t i = 0; i < n; ++i) {
+    const glm::vec2 local = glm::clamp(m.cornerTile[start + i] - cell, glm::vec2(0.0f), glm::vec2(1.0f));
+    tileUv(atlas, m.faces[f].tile, local.x, local.y, uv[2 * i], uv[2 * i + 1]);
+  }
 }
 
 // Positions the readers accept: what the writers can write as floats.

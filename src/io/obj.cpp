@@ -242,18 +242,38 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
   Status s = detail::checkExportMesh(in, o);
   if (!s.ok()) return R::fail(s.error);
   const PolyMesh& m = *in.mesh;
-  const std::string mtlName = o.baseName + ".mtl";
+  const std::string mtlName = o.baseName + ".mtl", pngName = o.baseName + ".png";
   OutputFile obj{o.baseName + ".obj", {}}, mtl{mtlName, {}};
-  // Materials: one per distinct RGBA, numbered in order of first use.
-  const detail::FaceColours fc = detail::faceColours(m);
-  const std::vector<Rgba>& mats = fc.colours;
+  // Materials: one per distinct colour, material and tile use, numbered in order of first use.
+  // A material's base colour multiplies the face's; PBR values as the MTL extension of
+  // Blender and tinyobjloader (Pr roughness, Pm metallic, Ke emission); tiles through map_Kd,
+  // the atlas written beside as NAME.png.
+  const detail::FaceLooks fc = detail::faceLooks(m, in.atlas, in.materials);
+  bool textured = false;
   detail::TextOut mo(mtl.bytes);
   mo << "# MTL File Exported from Bricklayer\n";
-  for (size_t i = 0; i < mats.size(); ++i) {
-    const Rgba& c = mats[i];
+  for (size_t i = 0; i < fc.looks.size(); ++i) {
+    const detail::FaceLook& look = fc.looks[i];
+    const Material* material = in.materials ? in.materials->find(look.material) : nullptr;
+    Rgba c = look.color;
+    if (material) {
+      c.r *= material->baseColor.r;
+      c.g *= material->baseColor.g;
+      c.b *= material->baseColor.b;
+      c.a *= material->baseColor.a;
+    }
     auto kd = [&](float v) { return o.linearColours ? float(detail::srgbToLinear(v)) : v; };
     mo << "\nnewmtl material_" << i << "\nKa 0 0 0\nKd " << kd(c.r) << ' ' << kd(c.g) << ' ' << kd(c.b)
        << "\nKs 0 0 0\nd " << c.a << (c.a < 1.0f ? "\nillum 4\n" : "\nillum 2\n");
+    if (material) {
+      const float strength = material->emissiveStrength;
+      mo << "Pr " << material->roughness << "\nPm " << material->metallic << "\nKe " << material->emissive.x * strength << ' '
+         << material->emissive.y * strength << ' ' << material->emissive.z * strength << '\n';
+    }
+    if (look.textured) {
+      mo << "map_Kd " << std::string_view(pngName) << '\n';
+      textured = true;
+    }
   }
 
   {  // the text writer gives the file its size when it ends
@@ -301,6 +321,29 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
       cornerNormal[c] = it->second;
     }
 
+    // Texture coordinates of the tiled faces' corners (v upwards, as OBJ has it), each distinct
+    // one written once; 0: none (the corner's face shows no tile).
+    std::vector<uint32_t> cornerUv;
+    if (textured) {
+      cornerUv.assign(m.corners.size(), 0);
+      std::map<std::pair<float, float>, uint32_t> uvId;
+      std::vector<float> uv;
+      for (size_t f = 0; f < m.faceCount(); ++f) {
+        if (!fc.looks[fc.ofFace[f]].textured) continue;
+        uv.resize(2 * size_t(m.faceSize(f)));
+        detail::cornerAtlasUv(m, *in.atlas, f, uv.data());
+        for (uint32_t i = 0; i < m.faceSize(f); ++i) {
+          const std::pair<float, float> key{uv[2 * i], 1.0f - uv[2 * i + 1]};
+          auto [it, fresh] = uvId.emplace(key, uint32_t(uvId.size() + 1));
+          if (fresh) {
+            out.room(kLineChars);
+            out << "vt " << key.first << ' ' << key.second << '\n';
+          }
+          cornerUv[m.faceStart[f] + i] = it->second;
+        }
+      }
+    }
+
     size_t curMat = SIZE_MAX;
     int curSmooth = -1;
     constexpr size_t kCornerChars = 2 * detail::TextWriter::kIntChars + 3;  // " v//vn"
@@ -317,11 +360,17 @@ Result<std::vector<OutputFile>> writeObj(const ExportInput& in, const ExportOpti
       }
       out << 'f';
       const uint32_t* v = m.faceCorners(f);
-      for (uint32_t i = 0; i < m.faceSize(f); ++i) out << ' ' << v[i] + 1 << "//" << cornerNormal[m.faceStart[f] + i];
+      if (textured && cornerUv[m.faceStart[f]])
+        for (uint32_t i = 0; i < m.faceSize(f); ++i)
+          out << ' ' << v[i] + 1 << '/' << cornerUv[m.faceStart[f] + i] << '/' << cornerNormal[m.faceStart[f] + i];
+      else
+        for (uint32_t i = 0; i < m.faceSize(f); ++i) out << ' ' << v[i] + 1 << "//" << cornerNormal[m.faceStart[f] + i];
       out << '\n';
     }
   }
-  return detail::outputFiles(std::move(obj), std::move(mtl));
+  if (!textured) return detail::outputFiles(std::move(obj), std::move(mtl));
+  OutputFile png{pngName, in.atlas->pngBytes()};
+  return detail::outputFiles(std::move(obj), std::move(mtl), std::move(png));
 }
 
 }  // namespace bl::io

@@ -63,11 +63,11 @@ void allocateZeroed(unsigned target, size_t bytes) {
 
 // A width x rows texture of texels of `bytesPerTexel` (RGBA8 or R8), all zero (allocateZeroed's
 // reasons), read by texelFetch only.
+// bytesPerTexel 1 (R8), 4 (RGBA8) or 16 (RGBA32UI, read with texelFetch from a usampler2D).
 void allocateSlotTexture(unsigned texture, int width, int rows, int bytesPerTexel) {
   glBindTexture(GL_TEXTURE_2D, texture);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // no mipmaps: else incomplete
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  const bool rgba = bytesPerTexel == 4;
 #ifdef __EMSCRIPTEN__
   const void* zeros = nullptr;
 #else
@@ -75,8 +75,25 @@ void allocateSlotTexture(unsigned texture, int width, int rows, int bytesPerTexe
   const void* zeros = zeroBytes.data();
 #endif
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, rgba ? GL_RGBA8 : GL_R8, width, rows, 0, rgba ? GL_RGBA : GL_RED, GL_UNSIGNED_BYTE, zeros);
+  if (bytesPerTexel == 16)
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32UI, width, rows, 0, GL_RGBA_INTEGER, GL_UNSIGNED_INT, zeros);
+  else if (bytesPerTexel == 4)
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, rows, 0, GL_RGBA, GL_UNSIGNED_BYTE, zeros);
+  else
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, width, rows, 0, GL_RED, GL_UNSIGNED_BYTE, zeros);
   glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+// A slot's tile, material and tile frame as its look texel (MeshBuffers::slotLooks_).
+// Without a tile the frame is left out (zeros): untextured models never change these texels.
+void packSlotLook(const FaceData& d, const TileFrame& tileFrame, uint32_t* texel) {
+  const TileFrame frame = d.tile.has() ? tileFrame : TileFrame{0, 0, 0, 0, false};
+  const uint32_t column = d.tile.has() ? uint32_t(d.tile.column) + 1 : 0, row = d.tile.has() ? uint32_t(d.tile.row) : 0;
+  texel[0] = column | row << 16;
+  texel[1] = uint32_t(d.tile.rotation & 3) | uint32_t(d.tile.mirror) << 2 | uint32_t(frame.sAlongFirstEdge) << 3 |
+             uint32_t(d.material) << 16;
+  texel[2] = uint32_t(uint16_t(frame.s0)) | uint32_t(uint16_t(frame.t0)) << 16;
+  texel[3] = uint32_t(uint16_t(frame.s2)) | uint32_t(uint16_t(frame.t2)) << 16;
 }
 
 // Faces of a surface chunk: 16-bit indices reach 65,536 vertices.
@@ -121,7 +138,7 @@ MeshBuffers::~MeshBuffers() {
   clearRanges();
   for (unsigned b : {vbo_, tintVbo_, triangleIbo_, orderIbo_, cubeEdgeIbo_, subdivEdgeIbo_})
     if (b) glDeleteBuffers(1, &b);
-  for (unsigned t : {slotColorTex_, slotTintTex_})
+  for (unsigned t : {slotColorTex_, slotTintTex_, slotLookTex_, slotPlacesTex_, atlasTex_, materialsTex_})
     if (t) glDeleteTextures(1, &t);
   if (transparentVao_) glDeleteVertexArrays(1, &transparentVao_);
 }
@@ -160,7 +177,68 @@ void MeshBuffers::bindSlotTextures() const {
   glBindTexture(GL_TEXTURE_2D, slotColorTex_);
   glActiveTexture(GL_TEXTURE0 + kSlotTintUnit);
   glBindTexture(GL_TEXTURE_2D, slotTintTex_);
+  glActiveTexture(GL_TEXTURE0 + kSlotLookUnit);
+  glBindTexture(GL_TEXTURE_2D, slotLookTex_);
+  glActiveTexture(GL_TEXTURE0 + kSlotPlacesUnit);
+  glBindTexture(GL_TEXTURE_2D, slotPlacesTex_);
+  glActiveTexture(GL_TEXTURE0 + kAtlasUnit);
+  glBindTexture(GL_TEXTURE_2D, atlasTex_);
+  glActiveTexture(GL_TEXTURE0 + kMaterialsUnit);
+  glBindTexture(GL_TEXTURE_2D, materialsTex_);
   glActiveTexture(GL_TEXTURE0);
+}
+
+void MeshBuffers::setMaterials(const MaterialLibrary& materials) {
+  ensureObjects();
+  MaterialId top = 0;
+  for (const MaterialLibrary::Entry& e : materials.entries()) top = std::max(top, e.id);
+  const int width = 3 * 256, rows = int(top >> 8) + 1;
+  std::vector<float> texels(size_t(width) * rows * 4, 0.0f);
+  for (const MaterialLibrary::Entry& e : materials.entries()) {
+    const Material& m = e.material;
+    float* t = &texels[(size_t(e.id >> 8) * width + 3 * size_t(e.id & 255)) * 4];
+    const float values[12] = {m.baseColor.r, m.baseColor.g, m.baseColor.b, m.baseColor.a, m.metallic, m.roughness,
+                              m.transmission, m.emissiveStrength, m.emissive.x, m.emissive.y, m.emissive.z, 0.0f};
+    std::copy(values, values + 12, t);
+  }
+  glBindTexture(GL_TEXTURE_2D, materialsTex_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, rows, 0, GL_RGBA, GL_FLOAT, texels.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void MeshBuffers::setAtlas(const TextureAtlas* atlas) {
+  ensureObjects();
+  glBindTexture(GL_TEXTURE_2D, atlasTex_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // read by texelFetch: sharp pixels
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  if (!atlas || atlas->empty()) {
+    const uint8_t white[4] = {255, 255, 255, 255};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    atlasTileSize_ = atlasWidth_ = atlasHeight_ = 0;
+  } else {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, atlas->width, atlas->height, 0, GL_RGBA, GL_UNSIGNED_BYTE, atlas->rgba.data());
+    atlasTileSize_ = atlas->tileSize;
+    atlasWidth_ = atlas->width;
+    atlasHeight_ = atlas->height;
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void MeshBuffers::updateAtlasRows(const TextureAtlas& atlas, int firstRow, int lastRow) {
+  if (atlas.width != atlasWidth_ || atlas.height != atlasHeight_ || atlas.tileSize != atlasTileSize_) {
+    setAtlas(&atlas);
+    return;
+  }
+  if (lastRow <= firstRow) return;
+  glBindTexture(GL_TEXTURE_2D, atlasTex_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, firstRow, atlas.width, lastRow - firstRow, GL_RGBA, GL_UNSIGNED_BYTE,
+                  atlas.rgba.data() + size_t(firstRow) * size_t(atlas.width) * 4);
+  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void MeshBuffers::addRange(uint32_t first, uint32_t triangleIndices, uint32_t cubeEdgeIndices, uint32_t subdivEdgeIndices,
@@ -225,10 +303,14 @@ void MeshBuffers::drawSubdivEdges() const {
 void MeshBuffers::ensureObjects() {
   if (vbo_) return;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize_);  // WebGL answers it from its own cache
-  unsigned textures[2];
-  glGenTextures(2, textures);
+  unsigned textures[6];
+  glGenTextures(6, textures);
   slotColorTex_ = textures[0];
   slotTintTex_ = textures[1];
+  slotLookTex_ = textures[2];
+  slotPlacesTex_ = textures[3];
+  atlasTex_ = textures[4];
+  materialsTex_ = textures[5];
   unsigned buffers[6];
   glGenBuffers(6, buffers);
   vbo_ = buffers[0];
@@ -507,8 +589,17 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   const int rowWidth = 1 << slotRowShift_, rows = rowsFor(slotRowShift_);
   allocateSlotTexture(slotColorTex_, rowWidth, rows, 4);
   allocateSlotTexture(slotTintTex_, rowWidth, rows, 1);  // no tint
+  allocateSlotTexture(slotLookTex_, rowWidth, rows, 16);
   slotColors_.assign(size_t(rowWidth) * rows * 4, 0);
   slotTints_.assign(size_t(rowWidth) * rows, 0);
+  slotLooks_.assign(size_t(rowWidth) * rows * 4, 0);
+  // Where each point of a slot lies in it (the same in every slot): a row of RG32F texels.
+  glBindTexture(GL_TEXTURE_2D, slotPlacesTex_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, GLsizei(grid_.vertexPlace.size()), 1, 0, GL_RG, GL_FLOAT, grid_.vertexPlace.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
   slotRowsDirty_.assign(size_t(rows), 0);
   // One chunk's index lists, slot after slot (so that the first n slots' lines are a prefix);
   // the layout is the same in every slot, so they serve every chunk.
@@ -545,7 +636,7 @@ size_t MeshBuffers::beginSurface(const LiveSurface& s) {
   cubeEdgeCount_ = subdivEdgeCount_ = 0;
   vertexFace_.clear();
   collectSurfaceTransparent(s);  // none yet: the old ones are dropped
-  return vertexCount_ * sizeof(SurfaceVertex) + slotColors_.size() + slotTints_.size() +
+  return vertexCount_ * sizeof(SurfaceVertex) + slotColors_.size() + slotTints_.size() + slotLooks_.size() * 4 +
          (triangles.size() + cube.size() + subdiv.size()) * 2;
 }
 
@@ -628,11 +719,19 @@ void MeshBuffers::writeSurfaceSlots(const LiveSurface& s, uint32_t first, uint32
     SlotEdges edges;
     SurfaceVertex v{};
     uint8_t* color = &slotColors_[4 * size_t(slot)];
-    if (alive)
+    uint32_t* look = &slotLooks_[4 * size_t(slot)];
+    uint32_t newLook[4] = {0, 0, 0, 0};
+    if (alive) {
       setColor(color, s.faceData(slot * per).color);
-    else
+      packSlotLook(s.faceData(slot * per), s.tileFrame(slot), newLook);
+    } else {
       std::fill_n(color, 4, uint8_t(0));
+    }
     slotRowsDirty_[slot >> slotRowShift_] |= kColorRow;
+    if (!std::equal(newLook, newLook + 4, look)) {  // (untextured models never send their looks' rows)
+      std::copy(newLook, newLook + 4, look);
+      slotRowsDirty_[slot >> slotRowShift_] |= kLookRow;
+    }
     const bool translucent = alive && color[3] < 255;
     SurfaceVertex* out = vertices + size_t(slot - first) * slotVertices;
     if (!alive) {
@@ -711,10 +810,10 @@ size_t MeshBuffers::flushSlotTextures() {
   size_t bytes = 0;
   const int rowWidth = 1 << slotRowShift_, rows = int(slotRowsDirty_.size());
   // Runs of rows, one upload each, per texture.
-  for (const uint8_t which : {kColorRow, kTintRow}) {
-    const bool color = which == kColorRow;
-    glBindTexture(GL_TEXTURE_2D, color ? slotColorTex_ : slotTintTex_);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (const uint8_t which : {kColorRow, kTintRow, kLookRow}) {
+    const bool color = which == kColorRow, look = which == kLookRow;
+    glBindTexture(GL_TEXTURE_2D, color ? slotColorTex_ : look ? slotLookTex_ : slotTintTex_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, look ? 4 : 1);
     for (int row = 0; row < rows;) {
       if (!(slotRowsDirty_[row] & which)) {
         ++row;
@@ -722,9 +821,13 @@ size_t MeshBuffers::flushSlotTextures() {
       }
       int end = row + 1;
       while (end < rows && (slotRowsDirty_[end] & which)) ++end;
-      const size_t texelBytes = color ? 4 : 1, at = size_t(row) * rowWidth * texelBytes;
-      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, row, rowWidth, end - row, color ? GL_RGBA : GL_RED, GL_UNSIGNED_BYTE,
-                      (color ? slotColors_.data() : slotTints_.data()) + at);
+      const size_t texelBytes = color ? 4 : look ? 16 : 1, at = size_t(row) * rowWidth * texelBytes;
+      if (look)
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, row, rowWidth, end - row, GL_RGBA_INTEGER, GL_UNSIGNED_INT,
+                        reinterpret_cast<const uint8_t*>(slotLooks_.data()) + at);
+      else
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, row, rowWidth, end - row, color ? GL_RGBA : GL_RED, GL_UNSIGNED_BYTE,
+                        (color ? slotColors_.data() : slotTints_.data()) + at);
       bytes += size_t(end - row) * rowWidth * texelBytes;
       for (int r = row; r < end; ++r) slotRowsDirty_[r] &= uint8_t(~which);
       row = end;

@@ -22,6 +22,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/look/materials.h"
 #include "core/mesh/normals.h"
 #include "core/mesh/poly_mesh.h"
 #include "core/subdiv/live_surface.h"
@@ -83,7 +84,19 @@ class MeshBuffers {
   // The live surface's slot textures, on texture units kSlotColorUnit and kSlotTintUnit: slot s
   // is texel (s & (2^slotRowShift() - 1), s >> slotRowShift()).
   static constexpr int kSlotColorUnit = 1, kSlotTintUnit = 2;
+  // And the faces' tiles: per slot its tile, turn, mirror and material and the tile coordinates
+  // of its corners (kSlotLookUnit, RGBA32UI), per point of a slot its place in the slot
+  // (kSlotPlacesUnit), the model's atlas (kAtlasUnit; atlasTileSize() 0 when there is none).
+  // The materials by id (kMaterialsUnit): three RGBA32F texels each, at x = 3 (id & 255) + k,
+  // y = id >> 8: base colour; metallic, roughness, transmission, emissive strength; emissive.
+  static constexpr int kSlotLookUnit = 3, kSlotPlacesUnit = 4, kAtlasUnit = 5, kMaterialsUnit = 6;
   void bindSlotTextures() const;
+  // The model's texture atlas: whole (a new one, or none), or only its rows [firstRow, lastRow)
+  // after a pixel stroke.
+  void setAtlas(const TextureAtlas* atlas);
+  void updateAtlasRows(const TextureAtlas& atlas, int firstRow, int lastRow);
+  void setMaterials(const MaterialLibrary& materials);
+  int atlasTileSize() const { return atlasTileSize_; }
   int slotRowShift() const { return slotRowShift_; }
   int slotVertices() const { return int(grid_.vertices()); }  // per slot: (2^level + 1)^2
 
@@ -137,7 +150,8 @@ class MeshBuffers {
 
   unsigned transparentVao_ = 0;
   unsigned vbo_ = 0, tintVbo_ = 0, triangleIbo_ = 0, orderIbo_ = 0, cubeEdgeIbo_ = 0, subdivEdgeIbo_ = 0;
-  unsigned slotColorTex_ = 0, slotTintTex_ = 0;
+  unsigned slotColorTex_ = 0, slotTintTex_ = 0, slotLookTex_ = 0, slotPlacesTex_ = 0, atlasTex_ = 0, materialsTex_ = 0;
+  int atlasTileSize_ = 0, atlasWidth_ = 0, atlasHeight_ = 0;
   std::vector<DrawRange> ranges_;
   unsigned indexType_ = 0;  // GL_UNSIGNED_SHORT (surface chunks) or GL_UNSIGNED_INT (PolyMesh)
   size_t faces_ = 0;  // live faces
@@ -168,8 +182,11 @@ class MeshBuffers {
   // changed since the last upload (bit 1 colour, bit 2 tint).
   std::vector<uint8_t> slotColors_;  // RGBA per slot
   std::vector<uint8_t> slotTints_;   // 255: selected
+  // Per slot: column + 1 (0: no tile) | row << 16; turn | mirror << 2 | s along edge 0-1 << 3 |
+  // material << 16; the tile coordinates of corner 0 and of corner 2 (int16 s | t << 16).
+  std::vector<uint32_t> slotLooks_;
   std::vector<uint8_t> slotRowsDirty_;
-  enum : uint8_t { kColorRow = 1, kTintRow = 2 };
+  enum : uint8_t { kColorRow = 1, kTintRow = 2, kLookRow = 4 };
   int slotRowShift_ = 11;
   int maxTextureSize_ = 0;
   std::vector<SurfaceVertex> stagingVertices_;  // a piece of the surface on its way to the GPU

@@ -32,6 +32,10 @@ uniform int uSlotVertices;
 uniform int uRowShift;
 uniform sampler2D uSlotColors;
 uniform sampler2D uSlotTint;
+uniform highp usampler2D uSlotLook;
+uniform highp sampler2D uSlotPlaces;
+flat out uvec2 vTile;  // column + 1 | row << 16 (column 0: no tile); turn | mirror << 2 | ...
+out vec2 vSt;          // the face's own tile coordinates, in cells
 #else
 layout(location = 2) in vec4 aColor;
 layout(location = 3) in float aSelected;  // from its own buffer: the selection changes alone
@@ -50,6 +54,15 @@ void main() {
   ivec2 texel = ivec2(slot & ((1 << uRowShift) - 1), slot >> uRowShift);
   vColor = texelFetch(uSlotColors, texel, 0);
   vSelected = texelFetch(uSlotTint, texel, 0).r;
+  // The point's place in its slot, then in the face's tile coordinates (TileFrame: corners 0 and
+  // 2, and which edge s runs along).
+  uvec4 look = texelFetch(uSlotLook, texel, 0);
+  int point = gl_VertexID - (gl_VertexID / uSlotVertices) * uSlotVertices;
+  vec2 place = texelFetch(uSlotPlaces, ivec2(point, 0), 0).xy;
+  vec2 c0 = vec2(float(int(look.z << 16u) >> 16), float(int(look.z) >> 16));
+  vec2 c2 = vec2(float(int(look.w << 16u) >> 16), float(int(look.w) >> 16));
+  vSt = mix(c0, c2, (look.y & 8u) != 0u ? place : place.yx);
+  vTile = look.xy;
 #else
   vColor = aColor;
   vSelected = aSelected;
@@ -65,6 +78,13 @@ in vec3 vNormal;
 in vec3 vViewPos;
 in vec4 vColor;
 in float vSelected;
+#ifdef SURFACE
+flat in uvec2 vTile;
+in vec2 vSt;
+uniform highp sampler2D uAtlas;
+uniform int uTileSize;  // 0: the model has no atlas
+uniform highp sampler2D uMaterials;  // MeshBuffers::kMaterialsUnit
+#endif
 uniform float uStripeWidth;  // 0: the selection is not shown (a paint tool is on)
 uniform int uOpaquePass;  // the opaque pass leaves translucent faces to the sorted pass
 out vec4 fragColor;
@@ -80,6 +100,35 @@ void main() {
   float rim = max(dot(n, vec3(0.0, 0.0, 1.0)), 0.0);
   vec3 base = vColor.rgb;
   float alpha = vColor.a;
+#ifdef SURFACE
+  uint column = vTile.x & 0xffffu;
+  if (uTileSize > 0 && column != 0u) {
+    // The tile once per cell, its texel read as it is (sharp pixels, never a neighbour tile's):
+    // turned (counter-clockwise), then mirrored, as tileCoords() in core/look/atlas.cpp.
+    vec2 st = fract(vSt);
+    for (uint i = 0u; i < (vTile.y & 3u); ++i) st = vec2(st.y, 1.0 - st.x);
+    if ((vTile.y & 4u) != 0u) st.x = 1.0 - st.x;
+    ivec2 inTile = clamp(ivec2(floor(vec2(st.x, 1.0 - st.y) * float(uTileSize))), ivec2(0), ivec2(uTileSize - 1));
+    vec4 texel = texelFetch(uAtlas, ivec2(int(column) - 1, int(vTile.x >> 16u)) * uTileSize + inTile, 0);
+    if (texel.a < 0.5) discard;  // cut-out pixels (leaves, glass panes' frames) are holes
+    base *= texel.rgb;  // the face's colour tints its tile
+  }
+  // A material: its base colour tints; metal reflects the light as a highlight of its own colour
+  // (rougher: wider and dimmer); emissive light is added whatever the light (it glows in shadow).
+  uint material = vTile.y >> 16u;
+  vec3 glow = vec3(0.0);
+  float metallic = 0.0, roughness = 0.5;
+  if (material != 0u) {
+    ivec2 at = ivec2(3 * int(material & 255u), int(material >> 8u));
+    vec4 m0 = texelFetch(uMaterials, at, 0), m1 = texelFetch(uMaterials, at + ivec2(1, 0), 0),
+         m2 = texelFetch(uMaterials, at + ivec2(2, 0), 0);
+    base *= m0.rgb;
+    alpha *= m0.a;
+    metallic = m1.x;
+    roughness = m1.y;
+    glow = m2.rgb * m1.w;
+  }
+#endif
   if (vSelected > 0.5 && uStripeWidth > 0.0) {
     // Diagonal stripes in screen space, red and pale red, or on a face whose own colour is near
     // those, blue and pale blue: selected faces read as such on every colour.
@@ -92,7 +141,17 @@ void main() {
     base = mix(mark, pale, stripe);
     alpha = max(alpha, 0.75);
   }
+#ifdef SURFACE
+  vec3 lightDir = normalize(vec3(-0.35, 0.55, 1.0)), halfway = normalize(lightDir + vec3(0.0, 0.0, 1.0));
+  float shininess = mix(256.0, 8.0, roughness);
+  // (faces without a material keep the plain look they always had: no highlight)
+  float highlight = material != 0u ? pow(max(dot(n, halfway), 0.0), shininess) * mix(0.25, 1.0, 1.0 - roughness) : 0.0;
+  vec3 lit = base * (0.30 + 0.55 * diffuse * (1.0 - 0.8 * metallic) + 0.15 * rim) +
+             mix(vec3(0.35), base, metallic) * highlight * (0.3 + 0.7 * metallic);
+  fragColor = vec4(min(lit + glow, vec3(1.0)), alpha);
+#else
   fragColor = vec4(base * (0.30 + 0.55 * diffuse + 0.15 * rim), alpha);
+#endif
 }
 )";
 
@@ -394,6 +453,11 @@ bool Renderer::initLit(LitProgram& lit, bool surface) {
     glUseProgram(lit.id);
     glUniform1i(glGetUniformLocation(lit.id, "uSlotColors"), MeshBuffers::kSlotColorUnit);
     glUniform1i(glGetUniformLocation(lit.id, "uSlotTint"), MeshBuffers::kSlotTintUnit);
+    glUniform1i(glGetUniformLocation(lit.id, "uSlotLook"), MeshBuffers::kSlotLookUnit);
+    glUniform1i(glGetUniformLocation(lit.id, "uSlotPlaces"), MeshBuffers::kSlotPlacesUnit);
+    glUniform1i(glGetUniformLocation(lit.id, "uAtlas"), MeshBuffers::kAtlasUnit);
+    glUniform1i(glGetUniformLocation(lit.id, "uMaterials"), MeshBuffers::kMaterialsUnit);
+    lit.tileSize = glGetUniformLocation(lit.id, "uTileSize");
     glUseProgram(0);
   }
   return true;
@@ -411,6 +475,7 @@ const Renderer::LitProgram& Renderer::useLit(const MeshBuffers& mesh, const glm:
     glUniform1i(lit.slotVertices, mesh.slotVertices());
     glUniform1i(lit.rowShift, mesh.slotRowShift());
     glUniform1i(lit.firstSlot, 0);  // the translucent pass draws from vertex 0
+    glUniform1i(lit.tileSize, mesh.atlasTileSize());
     mesh.bindSlotTextures();
   }
   return lit;

@@ -154,7 +154,7 @@ class Renderer {
   struct LitProgram {
     unsigned id = 0;
     int viewProj = -1, view = -1, stripe = -1, opaquePass = -1;
-    int firstSlot = -1, slotVertices = -1, rowShift = -1;  // the surface variant's
+    int firstSlot = -1, slotVertices = -1, rowShift = -1, tileSize = -1;  // the surface variant's
   };
   bool initLit(LitProgram& lit, bool surface);
   // Binds the program for `mesh`'s variant with the frame's uniforms.

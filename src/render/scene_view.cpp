@@ -33,6 +33,19 @@ std::vector<uint8_t> selectedSlotTint(const Editor& editor, const LiveSurface& s
 }
 
 void SceneView::sync(const Editor& editor, double uploadBudgetMs) {
+  // The atlas: after a pixel stroke only the rows it changed, else (a new atlas, another
+  // editor) whole.
+  if (atlasEditor_ != &editor || atlasRevision_ != editor.lookRevision()) {
+    const std::optional<std::pair<int, int>> rows =
+        atlasEditor_ == &editor ? editor.atlasRowsSince(atlasRevision_) : std::nullopt;
+    if (rows && editor.atlas())
+      buffers_.updateAtlasRows(*editor.atlas(), rows->first, rows->second);
+    else
+      buffers_.setAtlas(editor.atlas());
+    buffers_.setMaterials(editor.materials());
+    atlasEditor_ = &editor;
+    atlasRevision_ = editor.lookRevision();
+  }
   // While the editor builds a new surface over several frames, the view keeps what it uploaded.
   if (editor.phase() == Phase::Modelling && editor.surfaceBuilding()) return;
   if (uploading() && surface_ && editor_ == &editor && editor.revision() == revision_ &&

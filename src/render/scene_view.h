@@ -98,6 +98,8 @@ class SceneView {
 
   MeshBuffers buffers_;
   MeshBvh bvh_;         // post-processing
+  const Editor* atlasEditor_ = nullptr;  // the atlas uploaded: whose, at which look revision
+  uint64_t atlasRevision_ = 0;
   SurfaceBvh surfaceBvh_;   // modelling
   // A new surface's picking tree is still to begin: once its vertices are all written (at once
   // when there are none to write, as for an empty model).

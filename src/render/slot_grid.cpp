@@ -43,6 +43,8 @@ SlotGrid::SlotGrid(const LiveSurface& s) {
       cornerVertex[c] = cornerVertex[r];  // r < c: numbered already
     }
   }
+  vertexPlace.resize(vertexCorner.size());
+  for (size_t k = 0; k < vertexCorner.size(); ++k) vertexPlace[k] = slotCornerPlace(vertexCorner[k], s.level());
 }
 
 bool SlotGrid::vertexNormals(const glm::vec3* normal, bool smooth, uint32_t* packed) const {

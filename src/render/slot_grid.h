@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/subdiv/live_surface.h"
@@ -42,6 +43,9 @@ struct SlotGrid {
   std::vector<uint8_t> cornerEdge;     // EdgeKind, by a corner's place in the slot
   std::vector<uint16_t> cornerVertex;  // by a corner's place: its point
   std::vector<uint16_t> vertexCorner;  // by point: its lowest corner (points numbered in that order)
+  // By point: where it lies in its shell face, (a, b) in [0, 1]^2 with a along the face's edge
+  // from corner 0 to corner 1 and b from corner 0 to corner 3 (the tiles' coordinates follow).
+  std::vector<glm::vec2> vertexPlace;
 
  private:
   mutable std::vector<glm::vec3> mean_;  // vertexNormals' sums, kept between calls

@@ -121,6 +121,7 @@ io::Bytes packExportJob(const ExportJob& job) {
     h["corners"] = job.mesh->corners.size();
     h["cornerOnBaseEdge"] = job.mesh->cornerOnBaseEdge.size();
     h["faces"] = job.mesh->faces.size();
+    h["cornerTile"] = job.mesh->cornerTile.size();
   }
   const std::string text = h.dump();
   io::Bytes out(kMagic, kMagic + 4);
@@ -134,6 +135,7 @@ io::Bytes packExportJob(const ExportJob& job) {
     putArray(out, job.mesh->corners);
     putArray(out, job.mesh->cornerOnBaseEdge);
     putArray(out, job.mesh->faces);
+    putArray(out, job.mesh->cornerTile);
   }
   return out;
 }
@@ -219,9 +221,9 @@ Result<ExportJob> unpackExportJob(const io::Bytes& bytes) {
   if (h.contains("positions")) {
     PolyMesh m;
     const auto np = count("positions"), ns = count("faceStart"), nk = count("corners"), ne = count("cornerOnBaseEdge"),
-               nf = count("faces");
-    if (!np || !ns || !nk || !ne || !nf || !r.take(m.positions, *np) || !r.take(m.faceStart, *ns) ||
-        !r.take(m.corners, *nk) || !r.take(m.cornerOnBaseEdge, *ne) || !r.take(m.faces, *nf))
+               nf = count("faces"), nt = count("cornerTile");
+    if (!np || !ns || !nk || !ne || !nf || !nt || !r.take(m.positions, *np) || !r.take(m.faceStart, *ns) ||
+        !r.take(m.corners, *nk) || !r.take(m.cornerOnBaseEdge, *ne) || !r.take(m.faces, *nf) || !r.take(m.cornerTile, *nt))
       return R::fail("export job: the mesh is cut off");
     const Status valid = validateMesh(m);
     if (!valid.ok()) return R::fail("export job: " + valid.error);

@@ -3,7 +3,7 @@
 // and BRL/OBJ text writing and reading (what the browser's autosave does every 2 s).
 // Prints one line per measurement: best of N wall-clock runs (io: the median).
 //   bl_bench [RUNS] [all|core|io|pipeline|post]
-//   bl_bench models DIR     writes sponge.brl, terrain.brl, their 100k-cube kin and box128.obj there (for tests/bench/browser.mjs)
+//   bl_bench models DIR     writes sponge.brl (and sponge-textured.brl), terrain.brl, their 100k-cube kin and box128.obj there (for tests/bench/browser.mjs)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -258,6 +258,36 @@ static int writeModels(const std::string& dir) {
     if (!r.ok()) return 1;
     const io::Bytes& bytes = r->front().bytes;
     FILE* f = std::fopen((dir + "/" + m.file).c_str(), "wb");
+    if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) return 1;
+    std::fclose(f);
+  }
+  // The sponge with every face textured (tiles of a 4-tile atlas, turned by place) and a metal
+  // material on every third face: textures must not cost edits.
+  {
+    CubeGrid grid = sponge();
+    Result<TextureAtlas> atlas = blankAtlas(4, 1, 16);
+    if (!atlas.ok()) return 1;
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 64; ++x) atlas->pixel(x, y)[x / 16] = uint8_t(64 * ((x + y) % 4));
+    MaterialLibrary materials;
+    const MaterialId metal = materials.define(presetMaterial(MaterialPreset::Metal, "metal"));
+    std::vector<Cube> cubes(grid.cubes().begin(), grid.cubes().end());
+    for (Cube& c : cubes) {
+      for (int d = 0; d < kDirCount; ++d) {
+        const int k = c.cell.x + c.cell.y + c.cell.z + d;
+        c.faces[d].tile = FaceTile{int16_t(k % 4), 0, uint8_t(k % 3), false};
+        if (k % 3 == 0) c.faces[d].material = metal;
+      }
+      grid.put(c);
+    }
+    io::ExportInput in;
+    in.cubes = &grid;
+    in.atlas = &*atlas;
+    in.materials = &materials;
+    auto r = io::writeBrl(in, io::ExportOptions());
+    if (!r.ok()) return 1;
+    const io::Bytes& bytes = r->front().bytes;
+    FILE* f = std::fopen((dir + "/sponge-textured.brl").c_str(), "wb");
     if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) return 1;
     std::fclose(f);
   }

@@ -117,6 +117,8 @@ if (!only.length || only.includes('sponge100k.brl')) {
 // cubes land among others: the hard case, contacts all around).
 const models = [
   { name: 'sponge.brl', levels: [1, 2], box: [27, 27, 27] },
+  // The same with every face textured and a third of them metal: textures must not cost edits.
+  { name: 'sponge-textured.brl', levels: [2], box: [27, 27, 27] },
   { name: 'terrain.brl', levels: [1, 2], box: [100, 7, 100] },
   // SwiftShader takes seconds per frame for a million quads: these are drawn as their bounding
   // box (View > Bounding box), so that "until drawn" is the editor's own time.

@@ -6,6 +6,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import zlib from 'node:zlib';
 import { after } from 'node:test';
+import assert from 'node:assert/strict';
 
 const require = createRequire(import.meta.url);
 export const { chromium } = require('../node_modules/playwright-core');
@@ -381,6 +382,28 @@ export async function meanColour(page, r) {
   const sum = [0, 0, 0];
   for (let i = 0; i < width * height; ++i) for (let k = 0; k < 3; ++k) sum[k] += data[i * 4 + k];
   return sum.map((v) => v / (width * height));
+}
+
+// Until the view has the model whole (built and uploaded), nothing hovered, a few frames later.
+export async function drawn(page) {
+  await page.waitForFunction(() => {
+    const b = window.bricklayer._debug().surfaceBuild;
+    return !b.building && !b.uploading;
+  }, null, { timeout: 60000 });
+  await page.mouse.move(5, 795);  // nothing hovered
+  await nextFrames(page, 4);
+}
+
+// The mean colour of 7 x 7 pixels around where the world point is drawn.
+export async function colourAt(page, p) {
+  const s = await project(page, p);
+  return meanColour(page, { x: Math.round(s.x) - 3, y: Math.round(s.y) - 3, w: 7, h: 7 });
+}
+export const show = (c) => c.map(Math.round).join(', ');
+export function assertHue(c, hue, what) {
+  const [r, g, b] = c, other = { red: Math.max(g, b), green: Math.max(r, b), blue: Math.max(r, g) }[hue];
+  const mine = { red: r, green: g, blue: b }[hue];
+  assert.ok(mine > 60 && mine > 1.8 * other, `${what} is ${hue} (${show(c)})`);
 }
 
 // A tap on a widget (touch emulation: the context needs hasTouch).

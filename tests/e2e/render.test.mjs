@@ -5,30 +5,10 @@
 // GPU buffers grow. And frames read no GL state that WebGL fetches from the GPU process.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { openEditor, menu, press, nextFrames, project, meanColour, screenshot, decodePng } from './helpers.mjs';
+import { openEditor, menu, press, nextFrames, project, meanColour, screenshot, decodePng, drawn, colourAt, show, assertHue } from './helpers.mjs';
 
 const run = (page, cmd) => page.evaluate((c) => window.bricklayer.run(c), cmd);
 
-async function drawn(page) {
-  await page.waitForFunction(() => {
-    const b = window.bricklayer._debug().surfaceBuild;
-    return !b.building && !b.uploading;
-  }, null, { timeout: 60000 });
-  await page.mouse.move(5, 795);  // nothing hovered
-  await nextFrames(page, 4);
-}
-
-// The mean colour of 7 x 7 pixels around where the world point is drawn.
-async function colourAt(page, p) {
-  const s = await project(page, p);
-  return meanColour(page, { x: Math.round(s.x) - 3, y: Math.round(s.y) - 3, w: 7, h: 7 });
-}
-const show = (c) => c.map(Math.round).join(', ');
-function assertHue(c, hue, what) {
-  const [r, g, b] = c, other = { red: Math.max(g, b), green: Math.max(r, b), blue: Math.max(r, g) }[hue];
-  const mine = { red: r, green: g, blue: b }[hue];
-  assert.ok(mine > 60 && mine > 1.8 * other, `${what} is ${hue} (${show(c)})`);
-}
 function assertBackground(c, what) {
   assert.ok(Math.max(...c) - Math.min(...c) < 14 && c[0] > 40 && c[0] < 110, `${what} shows the background (${show(c)})`);
 }

@@ -332,7 +332,7 @@ def main():
             text = f.read()
         if f"mtllib {name}.mtl\n" not in text:
             fail("no mtllib line")
-        tok = re.compile(r"^[0-9]+//[0-9]+$")
+        tok = re.compile(r"^[0-9]+/[0-9]*/[0-9]+$")  # v//vn, or v/vt/vn on faces with a tile
         nfaces = 0
         for line in text.splitlines():
             if line.startswith("f "):
@@ -357,8 +357,11 @@ def main():
         with open(path, "rb") as a, open(again, "rb") as b:
             if a.read() != b.read():
                 fail("BRL written twice differs")
-        # Cubes stay cubes: type 1, or type 1.1 when the model has entity cubes.
-        expected = "type 1.1\n" if base.get("entityCubes", 0) else "type 1\n"
+        # Cubes stay cubes: type 1, or type 1.1 when the model has entity cubes, type 1.2 when it has
+        # a texture or materials (as the file it came from).
+        with open(ns.model) as f:
+            looked = "type 1.2\n" in f.read(200)
+        expected = "type 1.2\n" if looked else "type 1.1\n" if base.get("entityCubes", 0) else "type 1\n"
         with open(path) as f:
             if expected not in f.read():
                 fail(f"a cube model at level 0 must be written as {expected.strip()}")

@@ -10,6 +10,9 @@
 #include "editor_test_util.h"
 #include "io/format.h"
 
+#define TINYOBJLOADER_USE_DOUBLE  // as src/io/obj.cpp, which compiles tinyobjloader
+#include <tiny_obj_loader.h>
+
 using namespace bl;
 using namespace bl::test;
 
@@ -300,4 +303,150 @@ TEST_CASE("bad type 1.2 records are refused with their line", "[look][io][brl]")
   CHECK(error("type 1.2\nmaterial 1 a 1 1 1 1 0 0.5 0 0 0 1\n").find("11 numbers") != std::string::npos);
   CHECK(error("type 1.2\nmaterial 1 a 1 1 1 1 2 0.5 0 0 0 1 0\n").find("outside [0, 1]") != std::string::npos);
   CHECK(error("type 1.2\nmaterial 1 a 1 1 1 1 0 0.5 0 0 0 1 0\nmaterial 1 b 1 1 1 1 0 0.5 0 0 0 1 0\n").find("twice") != std::string::npos);
+}
+
+TEST_CASE("glTF: tiles as TEXCOORD_0 inside their tile, the atlas embedded with NEAREST, materials as PBR", "[look][io][gltf]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 2}, {"nz", 2}, {"preset", "sphere"}});
+  ok(e, {{"op", "loadTexture"}, {"png", pngArg(32, 16)}, {"tileSize", 8}});  // 4 x 2 tiles
+  ok(e, {{"op", "defineMaterial"}, {"name", "neon"}, {"preset", "emit"}, {"emissive", {0.2, 1.0, 0.4}}});
+  ok(e, {{"op", "defineMaterial"}, {"name", "steel"}, {"preset", "metal"}});
+  ok(e, {{"op", "defineMaterial"}, {"name", "pane"}, {"preset", "glass"}});
+  std::vector<Json> tops;
+  for (int x = 0; x < 2; ++x)
+    for (int z = 0; z < 2; ++z) tops.push_back(face(x, 0, z, "top"));
+  ok(e, {{"op", "setFaces"}, {"faces", tops}, {"tile", {1, 1}}, {"tileRotation", 1}});
+  ok(e, {{"op", "setFaces"}, {"faces", {face(0, 0, 0, "top")}}, {"material", "neon"}});
+  ok(e, {{"op", "setFaces"}, {"faces", {face(1, 0, 1, "front")}}, {"material", "steel"}});
+  ok(e, {{"op", "setFaces"}, {"faces", {face(0, 0, 1, "front")}}, {"material", "pane"}});
+  for (int level : {0, 2}) {
+    INFO("level " << level);
+    ok(e, {{"op", "setSubdivLevel"}, {"level", level}});
+    const PolyMesh& mesh = e.displayMesh();
+    REQUIRE(mesh.cornerTile.size() == mesh.corners.size());
+    io::ExportInput in;
+    in.mesh = &mesh;
+    in.atlas = e.atlas();
+    in.materials = &e.materials();
+    auto files = io::formatById("glb")->write(in, io::ExportOptions());
+    REQUIRE(files.ok());
+    const io::Bytes& b = files->front().bytes;
+    uint32_t jsonLength;
+    std::memcpy(&jsonLength, b.data() + 12, 4);
+    const Json d = Json::parse(b.begin() + 20, b.begin() + 20 + jsonLength);
+    const uint8_t* bin = b.data() + 20 + jsonLength + 8;
+    REQUIRE(d["samplers"][0]["magFilter"] == 9728);
+    REQUIRE(d["samplers"][0]["minFilter"] == 9728);
+    REQUIRE(d["samplers"][0]["wrapS"] == 33071);
+    REQUIRE(d["images"][0]["mimeType"] == "image/png");
+    const Json& view = d["bufferViews"][d["images"][0]["bufferView"].get<int>()];
+    const io::Bytes png(bin + view["byteOffset"].get<size_t>(), bin + view["byteOffset"].get<size_t>() + view["byteLength"].get<size_t>());
+    CHECK(png == e.atlas()->pngBytes());
+    const std::set<std::string> used = d["extensionsUsed"].get<std::set<std::string>>();
+    CHECK(used.count("KHR_materials_emissive_strength"));
+    CHECK(used.count("KHR_materials_transmission"));
+    // Each primitive's material; the tiled ones' texture coordinates lie in tile [1, 1].
+    const Json& prims = d["meshes"][0]["primitives"];
+    int uvIndex = -1;
+    for (const Json& p : prims)
+      if (p["attributes"].contains("TEXCOORD_0")) uvIndex = p["attributes"]["TEXCOORD_0"].get<int>();
+    REQUIRE(uvIndex >= 0);
+    const Json& uvAccessor = d["accessors"][uvIndex];
+    const Json& uvView = d["bufferViews"][uvAccessor["bufferView"].get<int>()];
+    const float* uv = reinterpret_cast<const float*>(bin + uvView["byteOffset"].get<size_t>());
+    size_t tiled = 0, glowing = 0, metal = 0, glass = 0;
+    for (const Json& p : prims) {
+      const Json& m = d["materials"][p["material"].get<int>()];
+      const Json& pbr = m["pbrMetallicRoughness"];
+      REQUIRE(pbr.contains("metallicFactor"));
+      REQUIRE(pbr.contains("roughnessFactor"));
+      if (m.contains("emissiveFactor")) {
+        ++glowing;
+        CHECK(m["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] == 4.0);
+      }
+      if (pbr["metallicFactor"] == 1.0) ++metal;
+      if (m.contains("extensions") && m["extensions"].contains("KHR_materials_transmission")) ++glass;
+      CHECK(p["attributes"].contains("TEXCOORD_0") == pbr.contains("baseColorTexture"));
+      if (!pbr.contains("baseColorTexture")) continue;
+      ++tiled;
+      CHECK(m["alphaMode"] == "MASK");
+      const Json& idx = d["accessors"][p["indices"].get<int>()];
+      const Json& idxView = d["bufferViews"][idx["bufferView"].get<int>()];
+      const size_t count = idx["count"].get<size_t>(), at = idxView["byteOffset"].get<size_t>() + idx.value("byteOffset", size_t(0));
+      float lo[2] = {1, 1}, hi[2] = {0, 0};
+      for (size_t i = 0; i < count; ++i) {
+        uint32_t v;
+        if (idx["componentType"] == 5123) {
+          uint16_t s;
+          std::memcpy(&s, bin + at + 2 * i, 2);
+          v = s;
+        } else {
+          std::memcpy(&v, bin + at + 4 * i, 4);
+        }
+        for (int k = 0; k < 2; ++k) {
+          lo[k] = std::min(lo[k], uv[2 * v + k]);
+          hi[k] = std::max(hi[k], uv[2 * v + k]);
+        }
+      }
+      CHECK(lo[0] == Approx(0.25f));  // column 1 of 4
+      CHECK(hi[0] == Approx(0.5f));
+      CHECK(lo[1] == Approx(0.5f));   // row 1 of 2
+      CHECK(hi[1] == Approx(1.0f));
+    }
+    CHECK(tiled == 2);  // white tiled, and tiled with the emissive material
+    CHECK(glowing == 1);
+    CHECK(metal == 1);
+    CHECK(glass == 1);
+  }
+}
+
+TEST_CASE("OBJ: tiled faces get vt inside their tile and map_Kd naming the PNG written beside; materials as Pr, Pm, Ke (read by tinyobjloader)", "[look][io][obj]") {
+  Editor e;
+  ok(e, {{"op", "addCube"}, {"x", 0}, {"y", 0}, {"z", 0}, {"nx", 2}});
+  ok(e, {{"op", "loadTexture"}, {"png", pngArg(32, 16)}, {"tileSize", 8}});
+  ok(e, {{"op", "defineMaterial"}, {"name", "lamp"}, {"preset", "emit"}, {"emissive", {1.0, 0.5, 0.25}}, {"emissiveStrength", 2}});
+  ok(e, {{"op", "defineMaterial"}, {"name", "steel"}, {"preset", "metal"}, {"roughness", 0.3}});
+  ok(e, {{"op", "setFaces"}, {"faces", {face(0, 0, 0, "top"), face(1, 0, 0, "top")}}, {"tile", {2, 1}}});
+  ok(e, {{"op", "setFaces"}, {"faces", {face(1, 0, 0, "top")}}, {"material", "lamp"}});
+  ok(e, {{"op", "setFaces"}, {"faces", {face(0, 0, 0, "front")}}, {"material", "steel"}});
+  ok(e, {{"op", "setSubdivLevel"}, {"level", 1}});
+  io::ExportInput in;
+  in.mesh = &e.displayMesh();
+  in.atlas = e.atlas();
+  in.materials = &e.materials();
+  io::ExportOptions options;
+  options.baseName = "lit";
+  auto files = io::formatById("obj")->write(in, options);
+  REQUIRE(files.ok());
+  REQUIRE(files->size() == 3);
+  CHECK((*files)[2].name == "lit.png");
+  CHECK((*files)[2].bytes == e.atlas()->pngBytes());
+  const std::string obj((*files)[0].bytes.begin(), (*files)[0].bytes.end()), mtl((*files)[1].bytes.begin(), (*files)[1].bytes.end());
+  tinyobj::ObjReader reader;
+  REQUIRE(reader.ParseFromString(obj, mtl));
+  size_t tiled = 0, lamp = 0, steel = 0;
+  for (const tinyobj::material_t& m : reader.GetMaterials()) {
+    tiled += m.diffuse_texname == "lit.png";
+    if (m.emission[0] > 1.9f) {
+      ++lamp;
+      CHECK(m.emission[1] == Approx(1.0f));
+      CHECK(m.diffuse_texname == "lit.png");
+    }
+    if (m.metallic == 1.0f) {
+      ++steel;
+      CHECK(m.roughness == Approx(0.3f));
+    }
+  }
+  CHECK(tiled == 2);
+  CHECK(lamp == 1);
+  CHECK(steel == 1);
+  // Every texture coordinate lies in tile [2, 1] (u 0.5..0.75, v upwards 0..0.5).
+  const auto& uv = reader.GetAttrib().texcoords;
+  REQUIRE(!uv.empty());
+  for (size_t i = 0; i < uv.size(); i += 2) {
+    CHECK(uv[i] >= 0.5f - 1e-6f);
+    CHECK(uv[i] <= 0.75f + 1e-6f);
+    CHECK(uv[i + 1] >= -1e-6f);
+    CHECK(uv[i + 1] <= 0.5f + 1e-6f);
+  }
 }

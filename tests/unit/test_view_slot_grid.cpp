@@ -144,3 +144,42 @@ TEST_CASE("slot grid normals: shared where corners agree, averaged where they di
     CHECK(n.faceted > 0);
   }
 }
+
+TEST_CASE("slot grid: each point's place in its face, and the tile coordinates it takes", "[view][look]") {
+  // Block faces subdivide linearly: every corner of a slot lies where its place puts it between
+  // the slot's four level-0 corners (bilinear), at every level.
+  CubeGrid g = test::gridOf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, Preset::Block);
+  Shell shell;
+  shell.rebuild(g);
+  for (int level = 0; level <= 3; ++level) {
+    INFO("level " << level);
+    LiveSurface s;
+    s.build(shell, g, level);
+    const SlotGrid grid(s);
+    REQUIRE(grid.vertexPlace.size() == grid.vertices());
+    const uint32_t n = grid.corners();
+    size_t checked = 0;
+    for (uint32_t slot = 0; slot < s.baseSlots(); ++slot) {
+      if (!s.baseAlive(slot)) continue;
+      const auto& verts = shell.faceVerts(slot);
+      glm::vec3 base[4];
+      for (int i = 0; i < 4; ++i) base[i] = glm::vec3(shell.vertexPoint(verts[i]));
+      for (uint32_t c = 0; c < n; ++c) {
+        const glm::vec2 p = grid.vertexPlace[grid.cornerVertex[c]];
+        const glm::vec3 expected = base[0] + p.x * (base[1] - base[0]) + p.y * (base[3] - base[0]);
+        CHECK(glm::length(s.cornerPosition(slot * n + c) - expected) < 1e-5f);
+        ++checked;
+      }
+      // The tile frame: the face's corners 0 and 2 in its own (s, t), one cell apart.
+      const TileFrame f = s.tileFrame(slot);
+      CHECK(std::abs(f.s2 - f.s0) == 1);
+      CHECK(std::abs(f.t2 - f.t0) == 1);
+      float s0, t0, s1, t1;
+      cubeFaceCoords(shell.faceSource(slot).dir, base[0] - glm::vec3(shell.faceSource(slot).cell), s0, t0);
+      cubeFaceCoords(shell.faceSource(slot).dir, base[1] - glm::vec3(shell.faceSource(slot).cell), s1, t1);
+      CHECK(f.s0 == int(std::lround(s0)));
+      CHECK(f.sAlongFirstEdge == (std::lround(s1) != std::lround(s0)));
+    }
+    CHECK(checked > 0);
+  }
+}

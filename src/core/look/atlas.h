@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/result.h"
@@ -55,6 +56,21 @@ std::string tileProblem(const TextureAtlas& atlas, const FaceTile& t);
 void cubeFaceAxes(int dir, glm::ivec3& u, glm::ivec3& v);
 // (s, t) of point p on face `dir` of a unit cell, p relative to the cell's lowest corner.
 void cubeFaceCoords(int dir, const glm::vec3& p, float& s, float& t);
+
+// A shell face's corners in its own (s, t), in cells: corner 0 and the opposite corner 2, and
+// whether s runs along the edge from corner 0 to corner 1 (else along corner 0 to corner 3). A
+// unit face spans one cell; an entity cube's side spans several, and shows a tile per cell (the
+// fractions of s and t). Views and exports place every point of the face's subdivisions by it.
+struct TileFrame {
+  int16_t s0 = 0, t0 = 0, s2 = 1, t2 = 1;
+  bool sAlongFirstEdge = true;
+  // The tile coordinates of the face's point at `place` ((a, b) in [0, 1]^2: a along the edge from
+  // corner 0 to corner 1, b from corner 0 to corner 3).
+  glm::vec2 at(const glm::vec2& place) const {
+    const glm::vec2 p = sAlongFirstEdge ? place : glm::vec2(place.y, place.x);
+    return {float(s0) + p.x * float(s2 - s0), float(t0) + p.y * float(t2 - t0)};
+  }
+};
 
 // Where the point (s, t) of a face finds its texel in the tile (0..1 each, v from the tile's
 // top): the tile turned by its quarter turns counter-clockwise, mirrored left to right first.

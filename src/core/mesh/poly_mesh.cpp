@@ -171,7 +171,8 @@ MeshStats analyze(const PolyMesh& m) {
 
 Status validateMesh(const PolyMesh& m) {
   if (m.faceStart.empty() || m.faceStart.size() != m.faces.size() + 1) return Status::fail("mesh: face table size mismatch");
-  if (m.faceStart.back() != m.corners.size() || m.cornerOnBaseEdge.size() != m.corners.size())
+  if (m.faceStart.back() != m.corners.size() || m.cornerOnBaseEdge.size() != m.corners.size() ||
+      (!m.cornerTile.empty() && m.cornerTile.size() != m.corners.size()))
     return Status::fail("mesh: corner table size mismatch");
   for (size_t f = 0; f < m.faceCount(); ++f) {
     if (m.faceStart[f + 1] < m.faceStart[f] + 3) return Status::fail("mesh: face " + std::to_string(f) + " has fewer than 3 corners");

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/result.h"
@@ -32,6 +33,10 @@ struct PolyMesh {
   // Per corner: the edge from this corner to the next lies on an edge of the level-0 mesh
   // (drawn black, the cube edges; the others are subdivision edges, drawn orange).
   std::vector<uint8_t> cornerOnBaseEdge;
+  // Per corner, where it lies in its level-0 face's own tile coordinates (s, t in cells, as
+  // TileFrame; subdivision interpolates them linearly within each face). Empty when no face has
+  // a tile: the exporters then write no texture coordinates.
+  std::vector<glm::vec2> cornerTile;
   std::vector<FaceData> faces;
 
   size_t vertexCount() const { return positions.size(); }

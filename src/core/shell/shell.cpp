@@ -772,6 +772,20 @@ FaceData Shell::faceData(const CubeGrid& grid, uint32_t slot) const {
   return data;
 }
 
+TileFrame Shell::tileFrame(uint32_t slot) const {
+  const FaceSlot& f = faces_[slot];
+  float s[4], t[4];
+  for (int i = 0; i < 4; ++i)  // corners relative to the anchor cell's lowest corner, in cells
+    cubeFaceCoords(f.dir, glm::vec3(verts_[f.verts[i]].point - f.cell), s[i], t[i]);
+  TileFrame frame;
+  frame.s0 = int16_t(std::lround(s[0]));
+  frame.t0 = int16_t(std::lround(t[0]));
+  frame.s2 = int16_t(std::lround(s[2]));
+  frame.t2 = int16_t(std::lround(t[2]));
+  frame.sAlongFirstEdge = std::lround(s[1]) != std::lround(s[0]);
+  return frame;
+}
+
 void Shell::buildMesh(const CubeGrid& grid, PolyMesh& out, std::vector<FaceSource>& sources) const {
   out.clear();
   sources.clear();
@@ -791,6 +805,17 @@ void Shell::buildMesh(const CubeGrid& grid, PolyMesh& out, std::vector<FaceSourc
     data.source = int32_t(sources.size());
     out.addFace(v, 4, data);
     sources.push_back({f.cell, f.dir});
+  }
+  // Tile coordinates per corner, when some face has a tile (PolyMesh::cornerTile).
+  bool tiles = false;
+  for (const FaceData& d : out.faces) tiles |= d.tile.has();
+  if (!tiles) return;
+  out.cornerTile.reserve(out.corners.size());
+  static const glm::vec2 kCorner[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (uint32_t slot = 0; slot < faces_.size(); ++slot) {
+    if (faces_[slot].dir < 0) continue;
+    const TileFrame frame = tileFrame(slot);
+    for (const glm::vec2& c : kCorner) out.cornerTile.push_back(frame.at(c));
   }
 }
 

@@ -14,6 +14,7 @@
 
 #include "core/flat_map.h"
 #include "core/grid/cube_grid.h"
+#include "core/look/atlas.h"
 #include "core/mesh/poly_mesh.h"
 
 namespace bl {
@@ -88,6 +89,8 @@ class Shell {
   FaceSource faceSource(uint32_t slot) const { return {faces_[slot].cell, faces_[slot].dir}; }
   // What the face in `slot` carries into subdivision: its cube face's attributes and centre.
   FaceData faceData(const CubeGrid& grid, uint32_t slot) const;
+  // Where the face's corners are in its own tile coordinates (core/look/atlas.h).
+  TileFrame tileFrame(uint32_t slot) const;
   void buildMesh(const CubeGrid& grid, PolyMesh& out, std::vector<FaceSource>& sources) const;
 
  private:

@@ -50,6 +50,7 @@ void LiveSurface::allocate(const Shell& shell, int level) {
   baseAlive_.assign(cap, 0);
   baseSmooth_.assign(cap, 0);
   baseData_.assign(cap, FaceData());
+  baseFrame_.assign(cap, TileFrame());
   faceArea_.assign(top().faceCap, glm::vec3(0.0f));
   slotFigures_.assign(cap, SlotFigures());
   aliveBase_ = 0;
@@ -70,6 +71,7 @@ void LiveSurface::setBaseFace(const Shell& shell, const CubeGrid& grid, uint32_t
     if (level_ == 0) l0.posF[verts[i]] = glm::vec3(shell.vertexPoint(verts[i]));  // (else read from the shell)
   }
   baseData_[slot] = shell.faceData(grid, slot);
+  baseFrame_[slot] = shell.tileFrame(slot);
   baseSmooth_[slot] = baseData_[slot].smooth;
 }
 
@@ -600,7 +602,7 @@ void LiveSurface::bounds(glm::dvec3& lo, glm::dvec3& hi) const {
 
 size_t LiveSurface::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  size_t total = bytes(baseAlive_) + bytes(baseSmooth_) + bytes(baseData_) + bytes(faceArea_) + bytes(slotFigures_) + bytes(changedBase_);
+  size_t total = bytes(baseAlive_) + bytes(baseSmooth_) + bytes(baseData_) + bytes(baseFrame_) + bytes(faceArea_) + bytes(slotFigures_) + bytes(changedBase_);
   for (const Level& l : levels_)
     total += bytes(l.cornerVert) + bytes(l.twin) + bytes(l.vertCorner) + bytes(l.pos) + bytes(l.posF) + bytes(l.faceMark) + bytes(l.vertMark);
   return total;
@@ -629,11 +631,31 @@ bool LiveSurface::cornerOnBaseEdge(uint32_t corner) const {
   return true;
 }
 
+glm::vec2 slotCornerPlace(uint32_t corner, int level) {
+  const uint32_t face = corner >> 2;
+  glm::vec2 q[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (int l = level - 1; l >= 0; --l) {
+    const uint32_t d = (face >> (2 * l)) & 3u;
+    const glm::vec2 centre = 0.25f * (q[0] + q[1] + q[2] + q[3]);
+    const glm::vec2 child[4] = {q[d], 0.5f * (q[d] + q[(d + 1) & 3u]), centre, 0.5f * (q[(d + 3) & 3u] + q[d])};
+    for (int i = 0; i < 4; ++i) q[i] = child[i];
+  }
+  return q[corner & 3u];
+}
+
 void LiveSurface::toPolyMesh(PolyMesh& out) const {
   out.clear();
   const Level& t = top();
   const uint32_t per = facesPerBaseSlot();
   out.reserve(0, aliveFaceCount(), aliveFaceCount() * 4);
+  // Tile coordinates per corner, when some face has a tile (its slot's frame at the corner's place).
+  bool tiles = false;
+  for (uint32_t s = 0; s < baseAlive_.size() && !tiles; ++s) tiles = baseAlive_[s] && baseData_[s].tile.has();
+  std::vector<glm::vec2> places;
+  if (tiles) {
+    out.cornerTile.reserve(aliveFaceCount() * 4);
+    for (uint32_t c = 0; c < 4 * per; ++c) places.push_back(slotCornerPlace(c, level_));
+  }
   std::vector<uint32_t> remap(t.vertCap, kNone);
   int32_t source = 0;
   for (uint32_t s = 0; s < baseAlive_.size(); ++s) {
@@ -650,6 +672,8 @@ void LiveSurface::toPolyMesh(PolyMesh& out) const {
       }
       out.addFace(v, 4, data);
       for (int i = 0; i < 4; ++i) out.cornerOnBaseEdge[out.corners.size() - 4 + i] = cornerOnBaseEdge(4 * f + i);
+      if (tiles)
+        for (int i = 0; i < 4; ++i) out.cornerTile.push_back(baseFrame_[s].at(places[4 * (f - s * per) + uint32_t(i)]));
     }
   }
 }

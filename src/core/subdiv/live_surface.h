@@ -62,6 +62,8 @@ class LiveSurface {
   size_t baseSlots() const { return baseAlive_.size(); }
   bool baseAlive(uint32_t slot) const { return baseAlive_[slot] != 0; }
   const FaceData& faceData(uint32_t face) const { return baseData_[baseSlotOf(face)]; }
+  // A shell slot's corners in its tile coordinates (Shell::tileFrame), for views that draw tiles.
+  const TileFrame& tileFrame(uint32_t slot) const { return baseFrame_[slot]; }
   uint32_t cornerVertex(uint32_t corner) const { return vertAt(level_, corner); }
   const glm::vec3& position(uint32_t vertex) const { return top().posF[vertex]; }
   const glm::vec3& cornerPosition(uint32_t corner) const { return top().posF[vertAt(level_, corner)]; }
@@ -214,6 +216,7 @@ class LiveSurface {
   std::vector<Level> levels_;
   std::vector<uint8_t> baseAlive_;
   std::vector<FaceData> baseData_;
+  std::vector<TileFrame> baseFrame_;
   // baseData_'s smooth flags alone: the shading normals ask them of every face around every
   // vertex, and a whole FaceData per look missed the cache more often (7 % of their time).
   std::vector<uint8_t> baseSmooth_;
@@ -232,6 +235,11 @@ class LiveSurface {
   size_t journalSlots_ = 0;
   BuildJob job_;
 };
+
+// Where corner `corner` (of the 4 * 4^level in a slot) lies in its shell face: (a, b) in [0, 1]^2,
+// a along the face's edge from its corner 0 to corner 1, b from corner 0 to corner 3. Corner d's
+// child quad is (V'_d, E_d, F, E_{d-1}): the quarter at the parent's corner d.
+glm::vec2 slotCornerPlace(uint32_t corner, int level);
 
 // A cube model's subdivided surface at `level` as a PolyMesh, through a LiveSurface built for it
 // and freed before returning: about 100 bytes per output quad at its peak plus the mesh, where

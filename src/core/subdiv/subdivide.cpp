@@ -34,8 +34,14 @@ struct LevelView {
   const uint8_t* onBase = nullptr;     // per corner, as PolyMesh::cornerOnBaseEdge
   const glm::dvec3* pos = nullptr;
   size_t vertices = 0, edges = 0, faces = 0, corners = 0;
+  const glm::vec2* tile = nullptr;  // per corner, PolyMesh::cornerTile (null: none)
 
   uint32_t faceOf(uint32_t c) const { return faceStart ? cornerFace[c] : c >> 2; }
+  uint32_t next(uint32_t c) const {
+    if (!faceStart) return (c & ~3u) | ((c + 1) & 3u);
+    const uint32_t f = cornerFace[c];
+    return c + 1 == faceStart[f + 1] ? faceStart[f] : c + 1;
+  }
   uint32_t prev(uint32_t c) const {
     if (!faceStart) return (c & ~3u) | ((c + 3) & 3u);
     const uint32_t f = cornerFace[c];
@@ -49,10 +55,13 @@ struct Level {
   std::vector<std::array<uint32_t, 2>> edgeVerts;
   std::vector<uint8_t> edgeFaces, onBase;
   std::vector<glm::dvec3> pos;
+  std::vector<glm::vec2> tile;
 
   LevelView view() const {
-    return {nullptr, nullptr, cornerVert.data(), cornerEdge.data(), edgeVerts.data(), edgeFaces.data(), onBase.data(),
-            pos.data(), pos.size(), edgeVerts.size(), cornerVert.size() / 4, cornerVert.size()};
+    LevelView v{nullptr, nullptr, cornerVert.data(), cornerEdge.data(), edgeVerts.data(), edgeFaces.data(), onBase.data(),
+                pos.data(), pos.size(), edgeVerts.size(), cornerVert.size() / 4, cornerVert.size()};
+    v.tile = tile.empty() ? nullptr : tile.data();
+    return v;
   }
 };
 
@@ -255,6 +264,32 @@ Level refineLevel(const LevelView& p, const FaceWeights* weightOf, const uint32_
     b[1] = b[2] = 0;
     b[3] = p.onBase[pc];
   }
+  if (p.tile) {
+    // Tile coordinates, face-varying and linear (OpenSubdiv's "linear all"): a tile never
+    // smooths across its face's border.
+    child.tile.resize(4 * nc);
+    glm::vec2 centre(0.0f);
+    uint32_t centreOf = UINT32_MAX;
+    for (uint32_t c = 0; c < nc; ++c) {
+      const uint32_t f = p.faceOf(c);
+      if (f != centreOf) {
+        centre = glm::vec2(0.0f);
+        uint32_t n = 0;
+        for (uint32_t k = c;; k = p.next(k)) {
+          centre += p.tile[k];
+          ++n;
+          if (p.next(k) == c) break;
+        }
+        centre /= float(n);
+        centreOf = f;
+      }
+      glm::vec2* t = &child.tile[4 * c];
+      t[0] = p.tile[c];
+      t[1] = 0.5f * (p.tile[c] + p.tile[p.next(c)]);
+      t[2] = centre;
+      t[3] = 0.5f * (p.tile[p.prev(c)] + p.tile[c]);
+    }
+  }
   if (last) return child;
   child.cornerEdge.resize(4 * nc);
   child.edgeVerts.resize(2 * ne + nc);
@@ -284,9 +319,10 @@ Level refineLevel(const LevelView& p, const FaceWeights* weightOf, const uint32_
 PolyMesh subdivide(const PolyMesh& mesh, int levels) {
   if (levels <= 0) return mesh;
   const BaseEdges t(mesh);
-  const LevelView zero{mesh.faceStart.data(), t.cornerFace.data(), mesh.corners.data(), t.cornerEdge.data(),
-                       t.edgeVerts.data(), t.edgeFaces.data(), mesh.cornerOnBaseEdge.data(), mesh.positions.data(),
-                       mesh.vertexCount(), t.edgeVerts.size(), mesh.faceCount(), mesh.corners.size()};
+  LevelView zero{mesh.faceStart.data(), t.cornerFace.data(), mesh.corners.data(), t.cornerEdge.data(),
+                 t.edgeVerts.data(), t.edgeFaces.data(), mesh.cornerOnBaseEdge.data(), mesh.positions.data(),
+                 mesh.vertexCount(), t.edgeVerts.size(), mesh.faceCount(), mesh.corners.size()};
+  zero.tile = mesh.cornerTile.empty() ? nullptr : mesh.cornerTile.data();
   std::vector<VertexSums> sums;
   const WeightTable first(mesh, 1);
   Level level = refineLevel(zero, first.entries.data(), first.ofBaseFace.data(), levels == 1, sums);
@@ -309,6 +345,7 @@ PolyMesh subdivide(const PolyMesh& mesh, int levels) {
   out.positions = std::move(level.pos);
   out.corners = std::move(level.cornerVert);
   out.cornerOnBaseEdge = std::move(level.onBase);
+  out.cornerTile = std::move(level.tile);
   const size_t faces = out.corners.size() / 4;
   out.faceStart.resize(faces + 1);
   for (size_t f = 0; f <= faces; ++f) out.faceStart[f] = uint32_t(4 * f);
